@@ -1,0 +1,129 @@
+import * as THREE from 'three';
+import { readCapabilities, type GLCapabilities } from './capabilities.js';
+import { assertSize, createHeadlessContext, destroyHeadlessContext, type HeadlessGL } from './headlessContext.js';
+import { HeadlessCanvas } from './HeadlessCanvas.js';
+import { flipRows, type FloatImage, type RGBA8Image } from './images.js';
+
+export interface HeadlessRendererOptions {
+  width: number;
+  height: number;
+  /** Passed to WebGLRenderer (antialias is ignored: headless-gl forces it off). */
+  renderer?: Omit<THREE.WebGLRendererParameters, 'canvas' | 'context'>;
+}
+
+export interface ReadRect {
+  x?: number;
+  y?: number;
+  width?: number;
+  height?: number;
+}
+
+/** A THREE.WebGLRenderer on a headless-gl WebGL2 context, for tests and offline renders in node. */
+export class HeadlessRenderer {
+  readonly gl: HeadlessGL;
+  readonly canvas: HeadlessCanvas;
+  readonly renderer: THREE.WebGLRenderer;
+  private disposed = false;
+
+  constructor(options: HeadlessRendererOptions) {
+    if (typeof options !== 'object' || options === null) throw new TypeError('createHeadlessRenderer: options must be an object { width, height }');
+    assertSize('width', options.width);
+    assertSize('height', options.height);
+    this.gl = createHeadlessContext(options.width, options.height, { antialias: false, preserveDrawingBuffer: true });
+    this.canvas = new HeadlessCanvas(this.gl, options.width, options.height);
+    this.renderer = new THREE.WebGLRenderer({
+      ...options.renderer,
+      antialias: false,
+      canvas: this.canvas as unknown as HTMLCanvasElement,
+      context: this.gl,
+    });
+    this.renderer.setSize(options.width, options.height, false);
+  }
+
+  get width(): number {
+    return this.gl.drawingBufferWidth;
+  }
+  get height(): number {
+    return this.gl.drawingBufferHeight;
+  }
+
+  capabilities(): GLCapabilities {
+    this.assertAlive();
+    return readCapabilities(this.gl);
+  }
+
+  /**
+   * Reads the canvas (no target) or a render target as a top-down image. The kit allocates the
+   * buffer: headless-gl crashes the process on a readPixels into a buffer that is too small.
+   * 'rgba8' from a float target clamps to [0,1]; 'float32' from an 8-bit target gives value/255.
+   */
+  readPixels(target?: THREE.WebGLRenderTarget | null, format?: 'rgba8', rect?: ReadRect): RGBA8Image;
+  readPixels(target: THREE.WebGLRenderTarget | null | undefined, format: 'float32', rect?: ReadRect): FloatImage;
+  readPixels(target: THREE.WebGLRenderTarget | null = null, format: 'rgba8' | 'float32' = 'rgba8', rect: ReadRect = {}): RGBA8Image | FloatImage {
+    this.assertAlive();
+    const fullWidth = target ? target.width : this.width;
+    const fullHeight = target ? target.height : this.height;
+    const x = rect.x ?? 0;
+    const y = rect.y ?? 0;
+    const width = rect.width ?? fullWidth - x;
+    const height = rect.height ?? fullHeight - y;
+    if (!Number.isInteger(x) || x < 0 || x >= fullWidth) throw new RangeError(`readPixels: x must be an integer in [0, ${fullWidth - 1}], got ${x}`);
+    if (!Number.isInteger(y) || y < 0 || y >= fullHeight) throw new RangeError(`readPixels: y must be an integer in [0, ${fullHeight - 1}], got ${y}`);
+    assertSize('readPixels: width', width, fullWidth - x);
+    assertSize('readPixels: height', height, fullHeight - y);
+    // rect.y counts from the top, like the returned image.
+    const glY = fullHeight - y - height;
+    const type = target ? target.texture.type : THREE.UnsignedByteType;
+    let raw: Uint8Array | Float32Array;
+    if (type === THREE.FloatType) raw = new Float32Array(width * height * 4);
+    else if (type === THREE.HalfFloatType) raw = new Float32Array(width * height * 4);
+    else if (type === THREE.UnsignedByteType) raw = new Uint8Array(width * height * 4);
+    else throw new TypeError(`readPixels: render targets of texture type ${type} are not supported (use UnsignedByteType, HalfFloatType or FloatType)`);
+
+    if (target) {
+      if (type === THREE.HalfFloatType) {
+        const half = new Uint16Array(width * height * 4);
+        this.renderer.readRenderTargetPixels(target, x, glY, width, height, half);
+        for (let i = 0; i < half.length; i++) raw[i] = THREE.DataUtils.fromHalfFloat(half[i] ?? 0);
+      } else {
+        this.renderer.readRenderTargetPixels(target, x, glY, width, height, raw);
+      }
+    } else {
+      this.renderer.setRenderTarget(null);
+      this.gl.readPixels(x, glY, width, height, this.gl.RGBA, this.gl.UNSIGNED_BYTE, raw);
+    }
+    flipRows(raw, width, height);
+
+    if (format === 'float32') {
+      const data = raw instanceof Float32Array ? raw : Float32Array.from(raw, (v) => v / 255);
+      return { width, height, data };
+    }
+    if (raw instanceof Uint8Array) return { width, height, data: raw };
+    const bytes = new Uint8Array(raw.length);
+    for (let i = 0; i < raw.length; i++) bytes[i] = Math.round(Math.min(1, Math.max(0, raw[i] ?? 0)) * 255);
+    return { width, height, data: bytes };
+  }
+
+  /** Resizes the canvas and the drawing buffer. */
+  setSize(width: number, height: number): void {
+    this.assertAlive();
+    assertSize('width', width);
+    assertSize('height', height);
+    this.renderer.setSize(width, height, false);
+  }
+
+  dispose(): void {
+    if (this.disposed) return;
+    this.disposed = true;
+    this.renderer.dispose();
+    destroyHeadlessContext(this.gl);
+  }
+
+  private assertAlive(): void {
+    if (this.disposed) throw new Error('HeadlessRenderer: used after dispose()');
+  }
+}
+
+export function createHeadlessRenderer(options: HeadlessRendererOptions): HeadlessRenderer {
+  return new HeadlessRenderer(options);
+}

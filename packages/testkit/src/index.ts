@@ -1,0 +1,7 @@
+export { createHeadlessRenderer, HeadlessRenderer, type HeadlessRendererOptions, type ReadRect } from './HeadlessRenderer.js';
+export { createHeadlessContext, destroyHeadlessContext, NoDisplayError, XVFB_HINT, type HeadlessGL } from './headlessContext.js';
+export { readCapabilities, type GLCapabilities } from './capabilities.js';
+export { GLSLEvaluator, evaluateGLSL, disposeSharedEvaluator, MAX_EVALUATIONS, type EvaluateOptions, type GLSLVersion } from './GLSLEvaluator.js';
+export { ShaderCompileError, linkProgram } from './ShaderCompileError.js';
+export { compareImages, type CompareOptions, type ImageComparison } from './compareImages.js';
+export { flipRows, readPNG, savePNG, toPNG, toRGBA8, type FloatImage, type Image, type RGBA8Image } from './images.js';

@@ -1,0 +1,13 @@
+// shoal_reflect — the perfect reflection of the light direction about the normal (Novén 2017, eq 15).
+// Unlike GLSL's reflect(I, N), which reflects an incoming direction, this takes L pointing from the
+// surface towards the light and returns R pointing away from the surface: R = 2(L·N)N − L.
+// in:  L, N — unit vectors
+// out: R, a unit vector
+// precision: float32 (a dot product and a multiply-add)
+#ifndef SHOAL_LIGHTING_REFLECT
+#define SHOAL_LIGHTING_REFLECT
+
+vec3 shoal_reflect(vec3 L, vec3 N) { return 2.0 * dot(L, N) * N - L; }
+
+#pragma glslify: export(shoal_reflect)
+#endif

@@ -1,0 +1,96 @@
+// shoal_snoiseGrad — 3D simplex noise with its analytic gradient.
+// Algorithm: S. Gustavson, "Simplex noise demystified" (2005), in the textureless form of
+// McEwan & Gustavson's webgl-noise (permutation polynomial mod 289, 7x7 gradients folded onto an
+// octahedron), with its later kernel correction: radius² 0.5 and scale 105, so every corner's
+// kernel is zero before the point leaves that corner's simplices and there are no seams.
+// in:  p — any vec3; float32 keeps ~1e-3 of sub-cell resolution up to |p| ~ 1e4 (see docs/stability)
+// out: .x the value, in [-1, 1]; .yzw the gradient d(value)/dp (continuous for the default kernel)
+// options: SHOAL_SNOISE_LEGACY — the original webgl-noise kernel (radius² 0.6, scale 42), exactly as
+//          the glsl-noise npm package computes it; its kernels are cut off at simplex boundaries.
+// precision: float32; within 2e-6 (value) of a float64 evaluation of the same algorithm (tests/shaders/noise.test.ts)
+#ifndef SHOAL_NOISE_SIMPLEX3D
+#define SHOAL_NOISE_SIMPLEX3D
+
+#ifdef SHOAL_SNOISE_LEGACY
+#define SHOAL_SNOISE_RADIUS2 0.6
+#define SHOAL_SNOISE_SCALE 42.0
+#else
+// 105 normalises the radius²-0.5 kernel to a peak of about ±1.
+#define SHOAL_SNOISE_RADIUS2 0.5
+#define SHOAL_SNOISE_SCALE 105.0
+#endif
+
+// x mod 289 without integers (GLSL ES 1.00 has none that are wide enough): 289 = 17², the ring of
+// the permutation polynomial below.
+vec3 shoal_simplexMod289v3(vec3 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
+vec4 shoal_simplexMod289v4(vec4 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
+
+// The permutation (34x² + x) mod 289: a cheap hash of lattice coordinates, exact in float32
+// because every intermediate stays an integer below 2^24.
+vec4 shoal_simplexPermute(vec4 x) { return shoal_simplexMod289v4((x * 34.0 + 1.0) * x); }
+
+vec4 shoal_snoiseGrad(vec3 p) {
+  // Skew into the cubic lattice (F3 = 1/3), find the cell, unskew (G3 = 1/6) to the offset from its origin.
+  vec3 cell = floor(p + dot(p, vec3(1.0 / 3.0)));
+  vec3 d0 = p - cell + dot(cell, vec3(1.0 / 6.0));
+
+  // Which of the six simplices of the cell: rank the components of d0.
+  vec3 ge = step(d0.yzx, d0.xyz);
+  vec3 lt = 1.0 - ge;
+  vec3 o1 = min(ge, lt.zxy);
+  vec3 o2 = max(ge, lt.zxy);
+
+  // Offsets to the other three corners (each step adds G3 = 1/6 back).
+  vec3 d1 = d0 - o1 + 1.0 / 6.0;
+  vec3 d2 = d0 - o2 + 1.0 / 3.0;
+  vec3 d3 = d0 - 0.5;
+
+  // Hash the four corners.
+  cell = shoal_simplexMod289v3(cell);
+  vec4 h = shoal_simplexPermute(shoal_simplexPermute(shoal_simplexPermute(
+             cell.z + vec4(0.0, o1.z, o2.z, 1.0))
+           + cell.y + vec4(0.0, o1.y, o2.y, 1.0))
+           + cell.x + vec4(0.0, o1.x, o2.x, 1.0));
+
+  // Hash → one of 49 gradients: a 7x7 grid over [-1,1]² lifted onto the octahedron |x|+|y|+|z| = 1,
+  // the lower half folded over. 289 ≈ 6·49, so h mod 49 is close to uniform.
+  const float sevenths = 0.142857142857; // 1/7
+  vec4 j = h - 49.0 * floor(h * sevenths * sevenths);
+  vec4 gi = floor(j * sevenths);
+  vec4 gk = floor(j - 7.0 * gi);
+  vec4 gx = gi * (2.0 * sevenths) + (0.5 * sevenths - 1.0);
+  vec4 gy = gk * (2.0 * sevenths) + (0.5 * sevenths - 1.0);
+  vec4 gz = 1.0 - abs(gx) - abs(gy);
+  vec4 fold = step(gz, vec4(0.0));
+  gx -= (floor(gx) * 2.0 + 1.0) * fold;
+  gy -= (floor(gy) * 2.0 + 1.0) * fold;
+
+  vec3 g0 = vec3(gx.x, gy.x, gz.x);
+  vec3 g1 = vec3(gx.y, gy.y, gz.y);
+  vec3 g2 = vec3(gx.z, gy.z, gz.z);
+  vec3 g3 = vec3(gx.w, gy.w, gz.w);
+  // Normalise with the first-order Taylor expansion of 1/sqrt(r) about r = 0.7 (part of the
+  // function's definition: the float64 reference uses it too).
+  vec4 inv = 1.79284291400159 - 0.85373472095314 *
+             vec4(dot(g0, g0), dot(g1, g1), dot(g2, g2), dot(g3, g3));
+  g0 *= inv.x;
+  g1 *= inv.y;
+  g2 *= inv.z;
+  g3 *= inv.w;
+
+  // Sum the corners' radial kernels m⁴ (g·d), m = max(r² − |d|², 0).
+  vec4 m = max(SHOAL_SNOISE_RADIUS2 - vec4(dot(d0, d0), dot(d1, d1), dot(d2, d2), dot(d3, d3)), 0.0);
+  vec4 m2 = m * m;
+  vec4 m4 = m2 * m2;
+  vec4 gd = vec4(dot(g0, d0), dot(g1, d1), dot(g2, d2), dot(g3, d3));
+  float value = SHOAL_SNOISE_SCALE * dot(m4, gd);
+
+  // d/dp [m⁴ (g·d)] = m⁴ g − 8 m³ (g·d) d   (dd/dp = I inside a cell)
+  vec4 t = m2 * m * gd;
+  vec3 grad = m4.x * g0 + m4.y * g1 + m4.z * g2 + m4.w * g3
+            - 8.0 * (t.x * d0 + t.y * d1 + t.z * d2 + t.w * d3);
+  return vec4(value, SHOAL_SNOISE_SCALE * grad);
+}
+
+#pragma glslify: export(shoal_snoiseGrad)
+#endif

@@ -1,0 +1,40 @@
+// shoal_terrainHeight — the terrain of Novén 2017 (section 7): the Gaussian of eq 9 with simplex
+// noise on its amplitude and on both spreads, plus its analytic gradient.
+//   h(p) = base + A(p) · exp(−Q(p)),  Q = (x − x0)² / 2σx(p)² + (y − y0)² / 2σy(p)²
+//   A(p) = A · (1 + s·nA(p)),  σx(p) = σx · exp(s·nX(p)),  σy(p) = σy · exp(s·nY(p))
+// The spreads are scaled by exp(·) rather than (1 + ·) so they stay positive for any strength s.
+// nA, nX, nY are three decorrelated slices of shoal_snoiseGrad at (p · noiseScale, seed).
+//   ∇h = exp(−Q) · (∇A − A ∇Q),  ∇Q = (d/σ²) − s (ex ∇nX + ey ∇nY),  e = d²/σ²,  ∇n = noiseScale · ∇snoise
+// in:  p — ground-plane position; center; sigma > 0; amplitude (negative for a valley);
+//      base — height far from the centre; noiseStrength s ≥ 0; noiseScale > 0 (1/feature size);
+//      seed — any number of moderate size (|seed| < ~1e3 keeps float32 noise detail)
+// out: .x the height; .yz = (∂h/∂x, ∂h/∂y)
+// precision: float32; see tests/shaders/terrain.test.ts for the measured bounds
+#ifndef SHOAL_TERRAIN_HEIGHT
+#define SHOAL_TERRAIN_HEIGHT
+#pragma glslify: shoal_snoiseGrad = require(../noise/simplex3d.glsl)
+
+// Offsets that give the spreads' noise fields their own, uncorrelated, regions of the noise.
+#define SHOAL_TERRAIN_SHIFT_X vec2(37.31, 11.93)
+#define SHOAL_TERRAIN_SHIFT_Y vec2(-19.67, 43.21)
+
+vec3 shoal_terrainHeight(vec2 p, vec2 center, vec2 sigma, float amplitude, float base,
+                         float noiseStrength, float noiseScale, float seed) {
+  vec2 q = p * noiseScale;
+  vec4 nA = shoal_snoiseGrad(vec3(q, seed));
+  vec4 nX = shoal_snoiseGrad(vec3(q + SHOAL_TERRAIN_SHIFT_X, seed));
+  vec4 nY = shoal_snoiseGrad(vec3(q + SHOAL_TERRAIN_SHIFT_Y, seed));
+  float s = noiseStrength;
+  float a = amplitude * (1.0 + s * nA.x);
+  vec2 spread = sigma * exp(s * vec2(nX.x, nY.x));
+  vec2 d = p - center;
+  vec2 u = d / (spread * spread);
+  vec2 e = d * u;
+  float g = exp(-0.5 * (e.x + e.y));
+  vec2 gradQ = u - (s * noiseScale) * (e.x * nX.yz + e.y * nY.yz);
+  vec2 gradA = (amplitude * s * noiseScale) * nA.yz;
+  return vec3(base + a * g, g * (gradA - a * gradQ));
+}
+
+#pragma glslify: export(shoal_terrainHeight)
+#endif

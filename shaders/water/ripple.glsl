@@ -1,0 +1,24 @@
+// shoal_rippleOffset — animated distortion of the reflection/refraction lookups (Novén 2017, eqs 7–8):
+//   nx = snoise(u, v, t),  ny = snoise(u, v + t, c),  with (u, v) = uv · scale and t = time · speed.
+// in:  uv — surface coordinate (world xz or texture uv); time — seconds; scale > 0 — ripples per
+//      unit; speed — noise-space units per second; strength — offset size in texture uv
+// out: the uv offset, each component in [−strength, strength]
+// precision: float32; t must stay small enough to keep sub-unit resolution in the noise's z
+//      (|t| < ~1e4; long-running callers wrap time, see docs/stability)
+#ifndef SHOAL_WATER_RIPPLE
+#define SHOAL_WATER_RIPPLE
+#pragma glslify: shoal_snoise = require(../noise/snoise.glsl)
+
+// The constant third coordinate c of eq 8: any slice away from eq 7's z = t.
+#define SHOAL_RIPPLE_SLICE 7.31
+
+vec2 shoal_rippleOffset(vec2 uv, float time, float scale, float speed, float strength) {
+  vec2 q = uv * scale;
+  float t = time * speed;
+  float nx = shoal_snoise(vec3(q, t));                            // eq 7
+  float ny = shoal_snoise(vec3(q.x, q.y + t, SHOAL_RIPPLE_SLICE)); // eq 8
+  return strength * vec2(nx, ny);
+}
+
+#pragma glslify: export(shoal_rippleOffset)
+#endif

@@ -1,0 +1,20 @@
+// shoal_sampleEdgeSafe — sample a projective texture at a distorted coordinate that stays inside it
+// (see water/edge-safe.glsl for why).
+// in:  tex — the texture; uv — undistorted coordinate; offset — the distortion (uv units);
+//      texel — 1 / texture size
+// out: the texel colour at the kept-inside coordinate
+// precision: that of the sampler
+#ifndef SHOAL_WATER_SAMPLE_EDGE_SAFE
+#define SHOAL_WATER_SAMPLE_EDGE_SAFE
+#pragma glslify: shoal_edgeSafeUV = require(./edge-safe.glsl)
+
+vec4 shoal_sampleEdgeSafe(sampler2D tex, vec2 uv, vec2 offset, vec2 texel) {
+#if __VERSION__ >= 300
+  return texture(tex, shoal_edgeSafeUV(uv, offset, texel));
+#else
+  return texture2D(tex, shoal_edgeSafeUV(uv, offset, texel));
+#endif
+}
+
+#pragma glslify: export(shoal_sampleEdgeSafe)
+#endif
