@@ -6,7 +6,8 @@
 //      iAmbient, iDiffuse, iSpecular — the light's intensities
 // out: outgoing colour (linear), ≥ 0
 // precision: float32; pow() loses relative accuracy as (R·V) → 0, where the term is ~0 anyway
-#ifndef SHOAL_LIGHTING_PHONG
+// glslify keeps a renamed copy of a module per requirer, so the guard is for plain #includes only.
+#if !defined(SHOAL_LIGHTING_PHONG) || defined(GLSLIFY)
 #define SHOAL_LIGHTING_PHONG
 #pragma glslify: shoal_reflect = require(./reflect.glsl)
 
@@ -19,5 +20,5 @@ vec3 shoal_phong(vec3 N, vec3 L, vec3 V, vec3 ka, vec3 kd, vec3 ks, float alpha,
        + lit * (kd * nDotL * iDiffuse + ks * pow(rDotV, alpha) * iSpecular);
 }
 
-#pragma glslify: export(shoal_phong)
 #endif
+#pragma glslify: export(shoal_phong)

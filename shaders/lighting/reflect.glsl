@@ -4,10 +4,11 @@
 // in:  L, N — unit vectors
 // out: R, a unit vector
 // precision: float32 (a dot product and a multiply-add)
-#ifndef SHOAL_LIGHTING_REFLECT
+// glslify keeps a renamed copy of a module per requirer, so the guard is for plain #includes only.
+#if !defined(SHOAL_LIGHTING_REFLECT) || defined(GLSLIFY)
 #define SHOAL_LIGHTING_REFLECT
 
 vec3 shoal_reflect(vec3 L, vec3 N) { return 2.0 * dot(L, N) * N - L; }
 
-#pragma glslify: export(shoal_reflect)
 #endif
+#pragma glslify: export(shoal_reflect)

@@ -5,31 +5,58 @@
 // kernel is zero before the point leaves that corner's simplices and there are no seams.
 // in:  p — any vec3; float32 keeps ~1e-3 of sub-cell resolution up to |p| ~ 1e4 (see docs/stability)
 // out: .x the value, in [-1, 1]; .yzw the gradient d(value)/dp (continuous for the default kernel)
-// options: SHOAL_SNOISE_LEGACY — the original webgl-noise kernel (radius² 0.6, scale 42), exactly as
-//          the glsl-noise npm package computes it; its kernels are cut off at simplex boundaries.
-// precision: float32; within 2e-6 (value) of a float64 evaluation of the same algorithm (tests/shaders/noise.test.ts)
-#ifndef SHOAL_NOISE_SIMPLEX3D
+// options: SHOAL_SNOISE_LEGACY — the original webgl-noise (2011) exactly as the glsl-noise npm
+//          package computes it: kernel radius² 0.6 and scale 42, cut off at simplex boundaries
+//          (seams), and its float32 hash rounding (see shoal_simplexFloorDiv4).
+// precision: float32; the error grows with |p| as ~ulp(|p|)·|∇n|: at |p| ≤ 8, within 4e-6 (value) and
+//            3e-5 (gradient) of a float64 evaluation (tests/shaders/noise.test.ts)
+// glslify keeps a renamed copy of a module per requirer, so the guard is for plain #includes only.
+#if !defined(SHOAL_NOISE_SIMPLEX3D) || defined(GLSLIFY)
 #define SHOAL_NOISE_SIMPLEX3D
 
+// floor(x / m) for the integer-valued hash arithmetic, in floats (GLSL ES 1.00 has no wide ints).
+// x · (1/m) rounds to just below k when x is an exact multiple k·m, and floor() then gives k − 1:
+// the 2011 code does this, picking a wrong gradient for ~14% of points. Adding 0.5 first keeps the
+// product ≥ 0.5/m away from any integer, so the corrected code hashes exactly.
+vec3 shoal_simplexFloorDiv3(vec3 x, float m) {
 #ifdef SHOAL_SNOISE_LEGACY
-#define SHOAL_SNOISE_RADIUS2 0.6
-#define SHOAL_SNOISE_SCALE 42.0
+  return floor(x * (1.0 / m));
 #else
-// 105 normalises the radius²-0.5 kernel to a peak of about ±1.
-#define SHOAL_SNOISE_RADIUS2 0.5
-#define SHOAL_SNOISE_SCALE 105.0
+  return floor((x + 0.5) * (1.0 / m));
 #endif
+}
+vec4 shoal_simplexFloorDiv4(vec4 x, float m) {
+#ifdef SHOAL_SNOISE_LEGACY
+  return floor(x * (1.0 / m));
+#else
+  return floor((x + 0.5) * (1.0 / m));
+#endif
+}
 
-// x mod 289 without integers (GLSL ES 1.00 has none that are wide enough): 289 = 17², the ring of
-// the permutation polynomial below.
-vec3 shoal_simplexMod289v3(vec3 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
-vec4 shoal_simplexMod289v4(vec4 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
+// x mod 289: 289 = 17², the ring of the permutation polynomial below.
+vec3 shoal_simplexMod289v3(vec3 x) { return x - shoal_simplexFloorDiv3(x, 289.0) * 289.0; }
+vec4 shoal_simplexMod289v4(vec4 x) { return x - shoal_simplexFloorDiv4(x, 289.0) * 289.0; }
 
 // The permutation (34x² + x) mod 289: a cheap hash of lattice coordinates, exact in float32
-// because every intermediate stays an integer below 2^24.
-vec4 shoal_simplexPermute(vec4 x) { return shoal_simplexMod289v4((x * 34.0 + 1.0) * x); }
+// because every intermediate is an integer below 2^24.
+vec4 shoal_simplexPermute(vec4 x) {
+#ifdef SHOAL_SNOISE_LEGACY
+  return shoal_simplexMod289v4((x * 34.0 + 1.0) * x);
+#else
+  // Reduced in two steps, so no product passes ~1.7e5 and the floor-division's 0.5 margin stays wider
+  // than float32's rounding of x · (1/289) (at 1.1e7, the one-step form, it would not).
+  return shoal_simplexMod289v4(shoal_simplexMod289v4(x * 34.0 + 1.0) * x);
+#endif
+}
 
 vec4 shoal_snoiseGrad(vec3 p) {
+#ifdef SHOAL_SNOISE_LEGACY
+  const float radius2 = 0.6;
+  const float scale = 42.0;
+#else
+  const float radius2 = 0.5;
+  const float scale = 105.0; // normalises the radius²-0.5 kernel to a peak of about ±1
+#endif
   // Skew into the cubic lattice (F3 = 1/3), find the cell, unskew (G3 = 1/6) to the offset from its origin.
   vec3 cell = floor(p + dot(p, vec3(1.0 / 3.0)));
   vec3 d0 = p - cell + dot(cell, vec3(1.0 / 6.0));
@@ -55,15 +82,33 @@ vec4 shoal_snoiseGrad(vec3 p) {
   // Hash → one of 49 gradients: a 7x7 grid over [-1,1]² lifted onto the octahedron |x|+|y|+|z| = 1,
   // the lower half folded over. 289 ≈ 6·49, so h mod 49 is close to uniform.
   const float sevenths = 0.142857142857; // 1/7
-  vec4 j = h - 49.0 * floor(h * sevenths * sevenths);
-  vec4 gi = floor(j * sevenths);
-  vec4 gk = floor(j - 7.0 * gi);
+#ifdef SHOAL_SNOISE_LEGACY
+  vec4 j = h - 49.0 * floor(h * sevenths * sevenths); // the 2011 arithmetic, bit for bit
+#else
+  vec4 j = h - 49.0 * shoal_simplexFloorDiv4(h, 49.0);
+#endif
+  vec4 gi = shoal_simplexFloorDiv4(j, 7.0);
+  vec4 gk = j - 7.0 * gi;
+#ifdef SHOAL_SNOISE_LEGACY
   vec4 gx = gi * (2.0 * sevenths) + (0.5 * sevenths - 1.0);
   vec4 gy = gk * (2.0 * sevenths) + (0.5 * sevenths - 1.0);
-  vec4 gz = 1.0 - abs(gx) - abs(gy);
+  vec4 gz = 1.0 - abs(gx) - abs(gy); // rounding decides the fold where |x| + |y| = 1 exactly
   vec4 fold = step(gz, vec4(0.0));
   gx -= (floor(gx) * 2.0 + 1.0) * fold;
   gy -= (floor(gy) * 2.0 + 1.0) * fold;
+#else
+  // Counted in sevenths, x = 2i − 6.5 is a half-integer, so the octahedron test and the fold are
+  // exact: points with |x| + |y| = 1 fold, as the lower half's definition (z ≤ 0) says.
+  vec4 ax = gi * 2.0 - 6.5;
+  vec4 ay = gk * 2.0 - 6.5;
+  vec4 az = 7.0 - abs(ax) - abs(ay);
+  vec4 fold = step(az, vec4(0.0));
+  ax -= sign(ax) * 7.0 * fold;
+  ay -= sign(ay) * 7.0 * fold;
+  vec4 gx = ax * sevenths;
+  vec4 gy = ay * sevenths;
+  vec4 gz = az * sevenths;
+#endif
 
   vec3 g0 = vec3(gx.x, gy.x, gz.x);
   vec3 g1 = vec3(gx.y, gy.y, gz.y);
@@ -79,18 +124,18 @@ vec4 shoal_snoiseGrad(vec3 p) {
   g3 *= inv.w;
 
   // Sum the corners' radial kernels m⁴ (g·d), m = max(r² − |d|², 0).
-  vec4 m = max(SHOAL_SNOISE_RADIUS2 - vec4(dot(d0, d0), dot(d1, d1), dot(d2, d2), dot(d3, d3)), 0.0);
+  vec4 m = max(radius2 - vec4(dot(d0, d0), dot(d1, d1), dot(d2, d2), dot(d3, d3)), 0.0);
   vec4 m2 = m * m;
   vec4 m4 = m2 * m2;
   vec4 gd = vec4(dot(g0, d0), dot(g1, d1), dot(g2, d2), dot(g3, d3));
-  float value = SHOAL_SNOISE_SCALE * dot(m4, gd);
+  float value = scale * dot(m4, gd);
 
   // d/dp [m⁴ (g·d)] = m⁴ g − 8 m³ (g·d) d   (dd/dp = I inside a cell)
   vec4 t = m2 * m * gd;
   vec3 grad = m4.x * g0 + m4.y * g1 + m4.z * g2 + m4.w * g3
             - 8.0 * (t.x * d0 + t.y * d1 + t.z * d2 + t.w * d3);
-  return vec4(value, SHOAL_SNOISE_SCALE * grad);
+  return vec4(value, scale * grad);
 }
 
-#pragma glslify: export(shoal_snoiseGrad)
 #endif
+#pragma glslify: export(shoal_snoiseGrad)

@@ -4,11 +4,12 @@
 // in:  p — any vec3 (see noise/simplex3d.glsl for float32 limits)
 // out: noise value in [-1, 1]
 // precision: that of shoal_snoiseGrad
-#ifndef SHOAL_NOISE_SNOISE
+// glslify keeps a renamed copy of a module per requirer, so the guard is for plain #includes only.
+#if !defined(SHOAL_NOISE_SNOISE) || defined(GLSLIFY)
 #define SHOAL_NOISE_SNOISE
 #pragma glslify: shoal_snoiseGrad = require(./simplex3d.glsl)
 
 float shoal_snoise(vec3 p) { return shoal_snoiseGrad(p).x; }
 
-#pragma glslify: export(shoal_snoise)
 #endif
+#pragma glslify: export(shoal_snoise)

@@ -6,7 +6,8 @@
 // out: reflectance R in [0,1]. Past the critical angle (only when n1 > n2) there is no transmitted
 //      ray: total internal reflection, R = 1.
 // precision: float32; within 1e-6 absolute of the float64 equations (tests/shaders/fresnel.test.ts)
-#ifndef SHOAL_OPTICS_FRESNEL_EXACT
+// glslify keeps a renamed copy of a module per requirer, so the guard is for plain #includes only.
+#if !defined(SHOAL_OPTICS_FRESNEL_EXACT) || defined(GLSLIFY)
 #define SHOAL_OPTICS_FRESNEL_EXACT
 
 float shoal_fresnelExact(float cosTheta, float n1, float n2) {
@@ -22,5 +23,5 @@ float shoal_fresnelExact(float cosTheta, float n1, float n2) {
   return 0.5 * (rs * rs + rp * rp);                                       // eq 4
 }
 
-#pragma glslify: export(shoal_fresnelExact)
 #endif
+#pragma glslify: export(shoal_fresnelExact)

@@ -9,7 +9,8 @@
 //      n1, n2 — refractive indices of the incident and the other medium, both > 0
 // out: reflectance in [0,1]; 1 past the critical angle when n1 > n2
 // precision: float32; as an approximation, within 0.0xx of the exact form (see the test's table)
-#ifndef SHOAL_OPTICS_FRESNEL_SCHLICK
+// glslify keeps a renamed copy of a module per requirer, so the guard is for plain #includes only.
+#if !defined(SHOAL_OPTICS_FRESNEL_SCHLICK) || defined(GLSLIFY)
 #define SHOAL_OPTICS_FRESNEL_SCHLICK
 
 float shoal_fresnelSchlick(float cosTheta, float n1, float n2) {
@@ -27,5 +28,5 @@ float shoal_fresnelSchlick(float cosTheta, float n1, float n2) {
   return r0 + (1.0 - r0) * (f2 * f2 * f);    // eq 5
 }
 
-#pragma glslify: export(shoal_fresnelSchlick)
 #endif
+#pragma glslify: export(shoal_fresnelSchlick)

@@ -6,7 +6,8 @@
 //           by +h along n0 pass g = −∇h (times the bump strength).
 // out: the unit perturbed normal N̂
 // precision: float32; |N̂| = 1 within 1e-6
-#ifndef SHOAL_SURFACE_PERTURB_NORMAL
+// glslify keeps a renamed copy of a module per requirer, so the guard is for plain #includes only.
+#if !defined(SHOAL_SURFACE_PERTURB_NORMAL) || defined(GLSLIFY)
 #define SHOAL_SURFACE_PERTURB_NORMAL
 
 vec3 shoal_perturbNormal(vec3 n0, vec3 g) {
@@ -16,5 +17,5 @@ vec3 shoal_perturbNormal(vec3 n0, vec3 g) {
   return normalize(n + gPerpendicular); // eqs 12–13
 }
 
-#pragma glslify: export(shoal_perturbNormal)
 #endif
+#pragma glslify: export(shoal_perturbNormal)

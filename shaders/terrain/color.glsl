@@ -5,7 +5,8 @@
 //      that transition; noise — a noise value in [-1,1]; grass, mud, sand — linear colours
 // out: linear colour
 // precision: float32, no cancellation
-#ifndef SHOAL_TERRAIN_COLOR
+// glslify keeps a renamed copy of a module per requirer, so the guard is for plain #includes only.
+#if !defined(SHOAL_TERRAIN_COLOR) || defined(GLSLIFY)
 #define SHOAL_TERRAIN_COLOR
 
 float shoal_terrainGrassWeight(float height, float shoreHeight, float blend, float noise) {
@@ -19,5 +20,5 @@ vec3 shoal_terrainColor(float height, float shoreHeight, float blend, float nois
   return mix(ground, sand, smoothstep(0.35, 0.9, noise));
 }
 
-#pragma glslify: export(shoal_terrainColor)
 #endif
+#pragma glslify: export(shoal_terrainColor)

@@ -4,7 +4,8 @@
 //      amplitude — A (negative for a valley)
 // out: f(p)
 // precision: float32; relative error ~1e-6 where exp() does not underflow
-#ifndef SHOAL_TERRAIN_GAUSSIAN
+// glslify keeps a renamed copy of a module per requirer, so the guard is for plain #includes only.
+#if !defined(SHOAL_TERRAIN_GAUSSIAN) || defined(GLSLIFY)
 #define SHOAL_TERRAIN_GAUSSIAN
 
 float shoal_gaussian2(vec2 p, vec2 center, vec2 sigma, float amplitude) {
@@ -12,5 +13,5 @@ float shoal_gaussian2(vec2 p, vec2 center, vec2 sigma, float amplitude) {
   return amplitude * exp(-0.5 * dot(d, d));
 }
 
-#pragma glslify: export(shoal_gaussian2)
 #endif
+#pragma glslify: export(shoal_gaussian2)

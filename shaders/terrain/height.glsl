@@ -10,20 +10,20 @@
 //      seed — any number of moderate size (|seed| < ~1e3 keeps float32 noise detail)
 // out: .x the height; .yz = (∂h/∂x, ∂h/∂y)
 // precision: float32; see tests/shaders/terrain.test.ts for the measured bounds
-#ifndef SHOAL_TERRAIN_HEIGHT
+// glslify keeps a renamed copy of a module per requirer, so the guard is for plain #includes only.
+#if !defined(SHOAL_TERRAIN_HEIGHT) || defined(GLSLIFY)
 #define SHOAL_TERRAIN_HEIGHT
 #pragma glslify: shoal_snoiseGrad = require(../noise/simplex3d.glsl)
 
-// Offsets that give the spreads' noise fields their own, uncorrelated, regions of the noise.
-#define SHOAL_TERRAIN_SHIFT_X vec2(37.31, 11.93)
-#define SHOAL_TERRAIN_SHIFT_Y vec2(-19.67, 43.21)
-
 vec3 shoal_terrainHeight(vec2 p, vec2 center, vec2 sigma, float amplitude, float base,
                          float noiseStrength, float noiseScale, float seed) {
+  // Offsets that give the spreads' noise fields their own, uncorrelated, regions of the noise.
+  const vec2 shiftX = vec2(37.31, 11.93);
+  const vec2 shiftY = vec2(-19.67, 43.21);
   vec2 q = p * noiseScale;
   vec4 nA = shoal_snoiseGrad(vec3(q, seed));
-  vec4 nX = shoal_snoiseGrad(vec3(q + SHOAL_TERRAIN_SHIFT_X, seed));
-  vec4 nY = shoal_snoiseGrad(vec3(q + SHOAL_TERRAIN_SHIFT_Y, seed));
+  vec4 nX = shoal_snoiseGrad(vec3(q + shiftX, seed));
+  vec4 nY = shoal_snoiseGrad(vec3(q + shiftY, seed));
   float s = noiseStrength;
   float a = amplitude * (1.0 + s * nA.x);
   vec2 spread = sigma * exp(s * vec2(nX.x, nY.x));
@@ -36,5 +36,5 @@ vec3 shoal_terrainHeight(vec2 p, vec2 center, vec2 sigma, float amplitude, float
   return vec3(base + a * g, g * (gradA - a * gradQ));
 }
 
-#pragma glslify: export(shoal_terrainHeight)
 #endif
+#pragma glslify: export(shoal_terrainHeight)

@@ -6,7 +6,8 @@
 // in:  uv — undistorted coordinate; offset — the distortion; texel — 1 / texture size
 // out: uv' within [texel/2, 1 − texel/2]²
 // precision: float32
-#ifndef SHOAL_WATER_EDGE_SAFE
+// glslify keeps a renamed copy of a module per requirer, so the guard is for plain #includes only.
+#if !defined(SHOAL_WATER_EDGE_SAFE) || defined(GLSLIFY)
 #define SHOAL_WATER_EDGE_SAFE
 
 vec2 shoal_edgeSafeUV(vec2 uv, vec2 offset, vec2 texel) {
@@ -17,5 +18,5 @@ vec2 shoal_edgeSafeUV(vec2 uv, vec2 offset, vec2 texel) {
   return clamp(uv + offset * fade, lo, hi);
 }
 
-#pragma glslify: export(shoal_edgeSafeUV)
 #endif
+#pragma glslify: export(shoal_edgeSafeUV)

@@ -5,10 +5,11 @@
 //      per fragment; divide here, not in the vertex shader, or the mapping is not projective
 // out: uv in [0,1]² for points inside the view
 // precision: float32
-#ifndef SHOAL_WATER_PROJECTIVE
+// glslify keeps a renamed copy of a module per requirer, so the guard is for plain #includes only.
+#if !defined(SHOAL_WATER_PROJECTIVE) || defined(GLSLIFY)
 #define SHOAL_WATER_PROJECTIVE
 
 vec2 shoal_projectiveUV(vec4 clipPos) { return clipPos.xy / clipPos.w * 0.5 + 0.5; }
 
-#pragma glslify: export(shoal_projectiveUV)
 #endif
+#pragma glslify: export(shoal_projectiveUV)

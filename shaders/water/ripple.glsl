@@ -5,20 +5,19 @@
 // out: the uv offset, each component in [−strength, strength]
 // precision: float32; t must stay small enough to keep sub-unit resolution in the noise's z
 //      (|t| < ~1e4; long-running callers wrap time, see docs/stability)
-#ifndef SHOAL_WATER_RIPPLE
+// glslify keeps a renamed copy of a module per requirer, so the guard is for plain #includes only.
+#if !defined(SHOAL_WATER_RIPPLE) || defined(GLSLIFY)
 #define SHOAL_WATER_RIPPLE
 #pragma glslify: shoal_snoise = require(../noise/snoise.glsl)
 
-// The constant third coordinate c of eq 8: any slice away from eq 7's z = t.
-#define SHOAL_RIPPLE_SLICE 7.31
-
 vec2 shoal_rippleOffset(vec2 uv, float time, float scale, float speed, float strength) {
+  const float slice = 7.31; // the constant c of eq 8: any slice away from eq 7's z = t
   vec2 q = uv * scale;
   float t = time * speed;
   float nx = shoal_snoise(vec3(q, t));                            // eq 7
-  float ny = shoal_snoise(vec3(q.x, q.y + t, SHOAL_RIPPLE_SLICE)); // eq 8
+  float ny = shoal_snoise(vec3(q.x, q.y + t, slice)); // eq 8
   return strength * vec2(nx, ny);
 }
 
-#pragma glslify: export(shoal_rippleOffset)
 #endif
+#pragma glslify: export(shoal_rippleOffset)

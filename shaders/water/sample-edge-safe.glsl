@@ -4,7 +4,8 @@
 //      texel — 1 / texture size
 // out: the texel colour at the kept-inside coordinate
 // precision: that of the sampler
-#ifndef SHOAL_WATER_SAMPLE_EDGE_SAFE
+// glslify keeps a renamed copy of a module per requirer, so the guard is for plain #includes only.
+#if !defined(SHOAL_WATER_SAMPLE_EDGE_SAFE) || defined(GLSLIFY)
 #define SHOAL_WATER_SAMPLE_EDGE_SAFE
 #pragma glslify: shoal_edgeSafeUV = require(./edge-safe.glsl)
 
@@ -16,5 +17,5 @@ vec4 shoal_sampleEdgeSafe(sampler2D tex, vec2 uv, vec2 offset, vec2 texel) {
 #endif
 }
 
-#pragma glslify: export(shoal_sampleEdgeSafe)
 #endif
+#pragma glslify: export(shoal_sampleEdgeSafe)
