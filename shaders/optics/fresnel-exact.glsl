@@ -5,7 +5,8 @@
 //      mean). n1 — refractive index of the incident medium, n2 — of the other, both > 0.
 // out: reflectance R in [0,1]. Past the critical angle (only when n1 > n2) there is no transmitted
 //      ray: total internal reflection, R = 1.
-// precision: float32; within 1e-6 absolute of the float64 equations (tests/shaders/fresnel.test.ts)
+// precision: float32; within 2e-6 of the float64 equations, plus R's own sensitivity to a 4-ulp change
+//            of n1/n2, which grows near the critical angle (tests/shaders/fresnel.test.ts)
 // glslify keeps a renamed copy of a module per requirer, so the guard is for plain #includes only.
 #if !defined(SHOAL_OPTICS_FRESNEL_EXACT) || defined(GLSLIFY)
 #define SHOAL_OPTICS_FRESNEL_EXACT

@@ -8,7 +8,8 @@
 // in:  cosTheta — cosine between normal and viewer on the incident side (clamped to [0,1]);
 //      n1, n2 — refractive indices of the incident and the other medium, both > 0
 // out: reflectance in [0,1]; 1 past the critical angle when n1 > n2
-// precision: float32; as an approximation, within 0.0xx of the exact form (see the test's table)
+// precision: as an approximation, within 0.059 of the exact form both ways (air→water at ~84°,
+//            water→air at ~48°; the naive form errs by 0.975 there). Table: tests/shaders/fresnel.test.ts
 // glslify keeps a renamed copy of a module per requirer, so the guard is for plain #includes only.
 #if !defined(SHOAL_OPTICS_FRESNEL_SCHLICK) || defined(GLSLIFY)
 #define SHOAL_OPTICS_FRESNEL_SCHLICK

@@ -17,9 +17,10 @@
 
 vec3 shoal_terrainHeight(vec2 p, vec2 center, vec2 sigma, float amplitude, float base,
                          float noiseStrength, float noiseScale, float seed) {
-  // Offsets that give the spreads' noise fields their own, uncorrelated, regions of the noise.
-  const vec2 shiftX = vec2(37.31, 11.93);
-  const vec2 shiftY = vec2(-19.67, 43.21);
+  // Offsets that give the spreads' noise fields their own regions of the noise: a few units is
+  // uncorrelated (features are ~0.5 wide), and small offsets keep float32 detail in the lookups.
+  const vec2 shiftX = vec2(5.31, 2.93);
+  const vec2 shiftY = vec2(-3.67, 6.21);
   vec2 q = p * noiseScale;
   vec4 nA = shoal_snoiseGrad(vec3(q, seed));
   vec4 nX = shoal_snoiseGrad(vec3(q + shiftX, seed));

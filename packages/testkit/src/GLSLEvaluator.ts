@@ -6,10 +6,12 @@ export type GLSLVersion = '300 es' | '100';
 export interface EvaluateOptions {
   /** GLSL placed before the evaluation: functions, chunks, #defines. */
   source?: string;
-  /** A GLSL expression of `x` (the vec4 input) whose value is a float, vec2, vec3 or vec4. */
+  /** A GLSL expression of `x` (the vec4 input; `x1`…`x3` with moreInputs) whose value is a float, vec2, vec3 or vec4. */
   expression: string;
   /** One vec4 per evaluation: a flat Float32Array (length a multiple of 4) or an array of up-to-4-tuples. */
   inputs: Float32Array | ReadonlyArray<ArrayLike<number>>;
+  /** Up to 3 more vec4 per evaluation, visible as `x1`, `x2`, `x3`; each as long as `inputs`. */
+  moreInputs?: ReadonlyArray<Float32Array | ReadonlyArray<ArrayLike<number>>>;
   /** Shading language version of the generated fragment shader; default '300 es'. */
   version?: GLSLVersion;
 }
@@ -17,6 +19,7 @@ export interface EvaluateOptions {
 /** Evaluations that one call may take: 4096² texels of RGBA32F (256 MiB both ways). */
 export const MAX_EVALUATIONS = 4096 * 4096;
 const ROW = 4096;
+const MAX_EXTRA_INPUTS = 3;
 
 const VERTEX_300 = `#version 300 es
 in vec2 shoal_evalCorner;
@@ -29,7 +32,8 @@ vec4 shoal_evalWiden(vec3 v) { return vec4(v, 0.0); }
 vec4 shoal_evalWiden(vec4 v) { return v; }
 `;
 
-function fragmentSource(version: GLSLVersion, source: string, expression: string): string {
+function fragmentSource(version: GLSLVersion, source: string, expression: string, extra: number): string {
+  const names = Array.from({ length: extra + 1 }, (_, k) => (k === 0 ? 'x' : `x${k}`));
   if (version === '300 es') {
     return `#version 300 es
 precision highp float;
@@ -37,10 +41,10 @@ precision highp int;
 precision highp sampler2D;
 ${source}
 ${WIDEN}
-uniform sampler2D shoal_evalInputs;
+${names.map((_, k) => `uniform sampler2D shoal_evalInputs${k};`).join('\n')}
 out vec4 shoal_evalResult;
 void main() {
-  vec4 x = texelFetch(shoal_evalInputs, ivec2(gl_FragCoord.xy), 0);
+${names.map((name, k) => `  vec4 ${name} = texelFetch(shoal_evalInputs${k}, ivec2(gl_FragCoord.xy), 0);`).join('\n')}
   shoal_evalResult = shoal_evalWiden(${expression});
 }
 `;
@@ -48,10 +52,10 @@ void main() {
   return `precision highp float;
 ${source}
 ${WIDEN}
-uniform sampler2D shoal_evalInputs;
+${names.map((_, k) => `uniform sampler2D shoal_evalInputs${k};`).join('\n')}
 uniform vec2 shoal_evalSize;
 void main() {
-  vec4 x = texture2D(shoal_evalInputs, gl_FragCoord.xy / shoal_evalSize);
+${names.map((name, k) => `  vec4 ${name} = texture2D(shoal_evalInputs${k}, gl_FragCoord.xy / shoal_evalSize);`).join('\n')}
   gl_FragColor = shoal_evalWiden(${expression});
 }
 `;
@@ -101,7 +105,7 @@ export class GLSLEvaluator {
 
   /** Compiles (and caches) the program only; throws ShaderCompileError on failure. */
   compile(source: string, expression = '0.0', version: GLSLVersion = '300 es'): void {
-    this.program(version, source, expression);
+    this.program(version, source, expression, 0);
   }
 
   evaluate(options: EvaluateOptions): Float32Array {
@@ -113,24 +117,37 @@ export class GLSLEvaluator {
     if (version !== '300 es' && version !== '100') throw new RangeError(`evaluateGLSL: version must be '300 es' or '100', got ${String(version)}`);
     const { data, count } = packInputs(options.inputs);
     if (count > MAX_EVALUATIONS) throw new RangeError(`evaluateGLSL: at most ${MAX_EVALUATIONS} inputs per call, got ${count}`);
+    const more = options.moreInputs ?? [];
+    if (!Array.isArray(more) || more.length > MAX_EXTRA_INPUTS) {
+      throw new RangeError(`evaluateGLSL: moreInputs must be an array of at most ${MAX_EXTRA_INPUTS} input sets`);
+    }
+    const sets = [data, ...more.map((set, k) => {
+      const packed = packInputs(set);
+      if (packed.count !== count) throw new RangeError(`evaluateGLSL: moreInputs[${k}] has ${packed.count} vec4s, inputs has ${count}`);
+      return packed.data;
+    })];
 
     const gl = this.gl;
-    const program = this.program(version, options.source ?? '', options.expression);
+    const program = this.program(version, options.source ?? '', options.expression, sets.length - 1);
     const width = Math.min(count, ROW);
     const height = Math.ceil(count / width);
-    const padded = new Float32Array(width * height * 4);
-    padded.set(data);
 
-    const input = gl.createTexture();
+    const textures = sets.map(() => gl.createTexture());
     const output = gl.createTexture();
     const framebuffer = gl.createFramebuffer();
     try {
-      gl.bindTexture(gl.TEXTURE_2D, input);
-      gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
-      gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
       gl.pixelStorei(gl.UNPACK_ALIGNMENT, 1);
-      gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA32F, width, height, 0, gl.RGBA, gl.FLOAT, padded);
+      sets.forEach((set, k) => {
+        const padded = set.length === width * height * 4 ? set : new Float32Array(width * height * 4);
+        if (padded !== set) padded.set(set);
+        gl.activeTexture(gl.TEXTURE0 + k);
+        gl.bindTexture(gl.TEXTURE_2D, textures[k]!);
+        gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
+        gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
+        gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA32F, width, height, 0, gl.RGBA, gl.FLOAT, padded);
+      });
 
+      gl.activeTexture(gl.TEXTURE0 + sets.length);
       gl.bindTexture(gl.TEXTURE_2D, output);
       gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA32F, width, height, 0, gl.RGBA, gl.FLOAT, null);
       gl.bindFramebuffer(gl.FRAMEBUFFER, framebuffer);
@@ -139,9 +156,7 @@ export class GLSLEvaluator {
       if (status !== gl.FRAMEBUFFER_COMPLETE) throw new Error(`evaluateGLSL: RGBA32F framebuffer incomplete (status 0x${status.toString(16)})`);
 
       gl.useProgram(program);
-      gl.activeTexture(gl.TEXTURE0);
-      gl.bindTexture(gl.TEXTURE_2D, input);
-      gl.uniform1i(gl.getUniformLocation(program, 'shoal_evalInputs'), 0);
+      sets.forEach((_, k) => gl.uniform1i(gl.getUniformLocation(program, `shoal_evalInputs${k}`), k));
       const size = gl.getUniformLocation(program, 'shoal_evalSize');
       if (size) gl.uniform2f(size, width, height);
       const corner = gl.getAttribLocation(program, 'shoal_evalCorner');
@@ -152,7 +167,6 @@ export class GLSLEvaluator {
       gl.disable(gl.BLEND);
       gl.drawArrays(gl.TRIANGLE_STRIP, 0, 4);
 
-      // Sized by us, never by a caller: headless-gl crashes on a readPixels into too small a buffer.
       const result = new Float32Array(width * height * 4);
       gl.readPixels(0, 0, width, height, gl.RGBA, gl.FLOAT, result);
       const error = gl.getError();
@@ -162,8 +176,9 @@ export class GLSLEvaluator {
       gl.bindFramebuffer(gl.FRAMEBUFFER, null);
       gl.bindTexture(gl.TEXTURE_2D, null);
       gl.deleteFramebuffer(framebuffer);
-      gl.deleteTexture(input);
+      for (const texture of textures) gl.deleteTexture(texture);
       gl.deleteTexture(output);
+      gl.activeTexture(gl.TEXTURE0);
     }
   }
 
@@ -176,8 +191,8 @@ export class GLSLEvaluator {
     destroyHeadlessContext(this.gl);
   }
 
-  private program(version: GLSLVersion, source: string, expression: string): WebGLProgram {
-    const fragment = fragmentSource(version, source, expression);
+  private program(version: GLSLVersion, source: string, expression: string, extra: number): WebGLProgram {
+    const fragment = fragmentSource(version, source, expression, extra);
     const cached = this.programs.get(fragment);
     if (cached) return cached;
     const program = linkProgram(this.gl, version === '300 es' ? VERTEX_300 : VERTEX_100, fragment);
