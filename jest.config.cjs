@@ -13,6 +13,7 @@ module.exports = {
     '^@shoal/(shaders|testkit)$': '<rootDir>/packages/$1/src/index.ts',
     '^(\\.{1,2}/.*)\\.js$': '$1',
   },
+  reporters: ['default', '<rootDir>/scripts/jest-summary-reporter.cjs'],
   // GPU work on llvmpipe is slow on 2 cores; no test here measures time.
   testTimeout: 120000,
 };
