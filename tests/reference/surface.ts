@@ -31,3 +31,25 @@ export function phong(n: Vec3, l: Vec3, v: Vec3, ka: Vec3, kd: Vec3, ks: Vec3, a
 export function gaussian2(x: number, y: number, cx: number, cy: number, sx: number, sy: number, a: number): number {
   return a * Math.exp(-((x - cx) ** 2 / (2 * sx * sx) + (y - cy) ** 2 / (2 * sy * sy)));
 }
+
+const clamp = (v: number, lo: number, hi: number): number => Math.min(hi, Math.max(lo, v));
+export const smoothstep = (e0: number, e1: number, v: number): number => {
+  const t = clamp((v - e0) / (e1 - e0), 0, 1);
+  return t * t * (3 - 2 * t);
+};
+const mix = (a: number, b: number, t: number): number => a * (1 - t) + b * t;
+
+/** Grass weight and colour as shoal_terrainColor documents them. */
+export function terrainColor(height: number, shore: number, blend: number, noise: number, grass: Vec3, mud: Vec3, sand: Vec3): Vec3 {
+  const w = smoothstep(shore - blend, shore + blend, height + blend * noise);
+  const s = smoothstep(0.35, 0.9, noise);
+  return [0, 1, 2].map((c) => mix(mix(mud[c]!, grass[c]!, w), sand[c]!, s)) as Vec3;
+}
+
+/** The edge-safe distorted coordinate of one axis, as water/edge-safe.glsl documents it. */
+export function edgeSafe(uv: number, offset: number, texel: number, margin: number): number {
+  const lo = texel / 2;
+  const hi = 1 - texel / 2;
+  const room = Math.max(Math.min(uv - lo, hi - uv), 0);
+  return clamp(uv + offset * clamp(room / margin, 0, 1), lo, hi);
+}

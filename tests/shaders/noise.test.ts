@@ -74,6 +74,13 @@ describe('shoal_snoiseGrad properties', () => {
     expect(worst).toBeLessThan(1e-3);
   });
 
+  it('shoal_snoise is the value of shoal_snoiseGrad, on 20,000 inputs', () => {
+    const inputs = randomInputs(20_000, [[-SPAN, SPAN], [-SPAN, SPAN], [-SPAN, SPAN]], 9);
+    const out = gpu.evaluate({ source: resolveChunks(['noise/snoise.glsl']), expression: 'shoal_snoise(x.xyz)', inputs });
+    const expected = reference(inputs, CORRECTED_KERNEL);
+    expect(deviation(out, expected, () => VALUE_BOUND, (i) => i % 4 === 0)).toMatchObject({ failures: 0 });
+  });
+
   it('stays within [-1, 1] and uses most of it', () => {
     const inputs = randomInputs(200_000, [[-50, 50], [-50, 50], [-50, 50]], 3);
     const out = gpu.evaluate({ source: simplex, expression: 'shoal_snoiseGrad(x.xyz)', inputs });

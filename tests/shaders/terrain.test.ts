@@ -2,7 +2,7 @@ import { resolveChunks } from '@shoal/shaders';
 import { useEvaluator } from '../helpers/gpu';
 import { randomInputs } from '../helpers/random';
 import { deviation, EPS32 } from '../helpers/tolerance';
-import { gaussian2 } from '../reference/surface';
+import { gaussian2, terrainColor, type Vec3 } from '../reference/surface';
 import { terrainGradient, terrainHeight, type TerrainParameters } from '../reference/terrain';
 
 const gpu = useEvaluator();
@@ -86,6 +86,17 @@ describe('shoal_terrainHeight (eq 9 with noise on amplitude and spreads)', () =>
 describe('shoal_terrainColor', () => {
   const source = resolveChunks(['terrain/color.glsl']);
   const colours = 'vec3(0.2, 0.5, 0.1), vec3(0.3, 0.2, 0.1), vec3(0.8, 0.7, 0.5)'; // grass, mud, sand
+  const [grass, mud, sand]: Vec3[] = [[0.2, 0.5, 0.1], [0.3, 0.2, 0.1], [0.8, 0.7, 0.5]];
+
+  it('matches the float64 smoothstep/mix definition on 20,000 inputs', () => {
+    const x = randomInputs(N, [[-3, 4], [-1, 1], [-1, 2], [0.1, 1]], 47); // height, noise, shore, blend
+    const out = gpu.evaluate({ source, expression: `shoal_terrainColor(x.x, x.z, x.w, x.y, ${colours})`, inputs: x });
+    const expected = new Float64Array(N * 4);
+    for (let i = 0; i < N; i++) expected.set(terrainColor(x[i * 4]!, x[i * 4 + 2]!, x[i * 4 + 3]!, x[i * 4 + 1]!, grass!, mud!, sand!), i * 4);
+    // smoothstep of (h + b·n − s + b)/(2b): the quotient carries ~4 ulp of |h|+|s|+b ≤ 7 relative to 2b ≥ 0.2,
+    // and smoothstep's slope is ≤ 1.5, so the weights are good to 1.5·4·EPS32·7/0.2 ≈ 2.5e-5; colours ≤ 1.
+    expect(deviation(out, expected, () => 3e-5, (i) => i % 4 < 3)).toMatchObject({ failures: 0 });
+  });
 
   it('is mud well below the shore line, grass well above it, sand where the noise is high', () => {
     const out = gpu.evaluate({

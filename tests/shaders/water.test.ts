@@ -3,6 +3,7 @@ import { useEvaluator } from '../helpers/gpu';
 import { randomInputs } from '../helpers/random';
 import { deviation, EPS32 } from '../helpers/tolerance';
 import { simplexNoiseGrad } from '../reference/simplex';
+import { edgeSafe } from '../reference/surface';
 
 const gpu = useEvaluator();
 const N = 20_000;
@@ -59,6 +60,14 @@ describe('shoal_edgeSafeUV and shoal_sampleEdgeSafe', () => {
   const source = resolveChunks(['water/edge-safe.glsl', 'water/sample-edge-safe.glsl']);
   const texel = 1 / 256;
 
+  it('matches its float64 definition on 20,000 inputs', () => {
+    const x = randomInputs(N, [[-0.1, 1.1], [-0.1, 1.1], [-0.08, 0.08], [-0.08, 0.08]], 79);
+    const out = gpu.evaluate({ source, expression: `shoal_edgeSafeUV(x.xy, x.zw, vec2(${texel}), 0.05)`, inputs: x });
+    const expected = Float64Array.from({ length: N * 4 }, (_, k) => (k % 4 < 2 ? edgeSafe(x[k]!, x[k + 2]!, texel, 0.05) : 0));
+    // room/margin and the multiply-add: ~4 roundings of values ≤ 1.1 → 4·EPS32·1.1·(1 + |offset|/margin)
+    expect(deviation(out, expected, () => 4 * EPS32 * 1.1 * 2.6, (i) => i % 4 < 2)).toMatchObject({ failures: 0 });
+  });
+
   it('never leaves [texel/2, 1 − texel/2]², whatever the offset', () => {
     const x = randomInputs(N, [[-0.1, 1.1], [-0.1, 1.1], [-0.5, 0.5], [-0.5, 0.5]], 71);
     const out = gpu.evaluate({ source, expression: `shoal_edgeSafeUV(x.xy, x.zw, vec2(${texel}), 0.05)`, inputs: x });
@@ -96,22 +105,32 @@ describe('shoal_edgeSafeUV and shoal_sampleEdgeSafe', () => {
     expect(distinct.size).toBeGreaterThan(3); // clamp(uv − 0.03) would give texel 0 for all of them
   });
 
-  it('samples the texel the kept-inside coordinate names (sampling the evaluator\'s own input texture)', () => {
-    // The evaluator's first input texture (shoal_evalInputs0, NEAREST) holds x; its layout is one
-    // row of N texels here, so a lookup at u lands on texel floor(u·N).
-    const n = 256;
-    const x = Array.from({ length: n }, (_, i) => [i, (i * 7) % n / n, 0, 0]);
+  it('samples the texel the kept-inside coordinate names, on 12,288 lookups (the evaluator\'s own input texture)', () => {
+    // The evaluator's first input texture (shoal_evalInputs0, NEAREST, 4096 texels a row) holds x;
+    // with 12,288 inputs it is 4096×3 and x.x is the texel's own index, so a lookup returns the
+    // index of the texel it hit: compare with the float64 kept-inside coordinate.
+    const width = 4096;
+    const rows = 3;
+    const n = width * rows;
+    const x = randomInputs(n, [[0, 0], [-0.05, 1.05], [-0.05, 1.05], [-0.3, 0.3]], 83);
+    for (let i = 0; i < n; i++) x[i * 4] = i;
+    const texelX = 1 / width;
+    const texelY = 1 / rows;
     const out = gpu.evaluate({
       source,
-      expression: `shoal_sampleEdgeSafe(shoal_evalInputs0, vec2(x.y, 0.5), vec2(-0.2, 0.0), vec2(${1 / n}, 1.0), 0.25).x`,
+      expression: `shoal_sampleEdgeSafe(shoal_evalInputs0, x.yz, vec2(x.w, -x.w), vec2(${texelX}, ${texelY}), 0.3).x`,
       inputs: x,
     });
+    let mismatches = 0;
     for (let i = 0; i < n; i++) {
-      const u = ((i * 7) % n) / n;
-      const lo = 0.5 / n;
-      const room = Math.max(Math.min(u - lo, 1 - lo - u), 0);
-      const kept = Math.min(Math.max(u - 0.2 * Math.min(room / 0.25, 1), lo), 1 - lo);
-      expect(out[i * 4]!).toBe(Math.min(n - 1, Math.floor(kept * n + 1e-9)));
+      const u = edgeSafe(x[i * 4 + 1]!, x[i * 4 + 3]!, texelX, 0.3);
+      const v = edgeSafe(x[i * 4 + 2]!, -x[i * 4 + 3]!, texelY, 0.3);
+      const column = Math.floor(u * width);
+      const row = Math.floor(v * rows);
+      // a coordinate within float32 rounding of a texel boundary may land on either side
+      const nearBoundary = Math.abs(u * width - Math.round(u * width)) < 1e-3 || Math.abs(v * rows - Math.round(v * rows)) < 1e-5;
+      if (out[i * 4] !== row * width + column && !nearBoundary) mismatches++;
     }
+    expect(mismatches).toBe(0);
   });
 });
