@@ -1,0 +1,132 @@
+import { Box3, Color, Mesh, PlaneGeometry, Sphere, Vector2, Vector3 } from 'three';
+import { checkColor, checkDirection, checkKnownKeys, checkNumber, checkOptionsObject, checkVector2 } from './options.js';
+import { TerrainMaterial, type TerrainUniforms } from './TerrainMaterial.js';
+
+export interface TerrainOptions {
+  /** Any number in [-1000, 1000]: picks the noise (the paper's "one number changes the look"). Default 1. */
+  seed?: number;
+  /** Noise on the Gaussian's amplitude and spreads, in [0, 4] (0: a perfect Gaussian). Default 0.45. */
+  noiseStrength?: number;
+  /** Gaussian amplitude A in world units, in [-1e4, 1e4]; negative makes a valley. Default -7. */
+  amplitude?: number;
+  /** Spreads (σx, σz), each > 0. Default [26, 20]. */
+  sigma?: [number, number] | Vector2;
+  /** Centre (x0, z0) of the Gaussian. Default [0, 0]. */
+  center?: [number, number] | Vector2;
+  /** Height far from the centre. Default 2.5. */
+  base?: number;
+  /** Noise frequency, features per world unit, > 0. Default 0.035. */
+  noiseScale?: number;
+  /** Side of the square grid in world units, > 0. Default 160. */
+  size?: number;
+  /** Grid cells per side, an integer in [1, 2048]. Default 192. */
+  segments?: number;
+  /** Height where mud turns to grass. Default 0.6. */
+  shoreHeight?: number;
+  /** Half-width of the mud/grass blend, > 0. Default 0.6. */
+  shoreBlend?: number;
+  /** Frequency of the colour and bump noise, > 0. Default 0.15. */
+  colorNoiseScale?: number;
+  /** Height of the fine bump in world units, in [0, 10]. Default 0.15. */
+  detailStrength?: number;
+  /** Octaves of the colour/bump noise, 1–6. Default 3. */
+  octaves?: number;
+  grassColor?: Color | number | string;
+  mudColor?: Color | number | string;
+  sandColor?: Color | number | string;
+  sunDirection?: Vector3 | [number, number, number];
+  sunColor?: Color | number | string;
+  ambientColor?: Color | number | string;
+}
+
+export const TERRAIN_DEFAULTS = {
+  seed: 1,
+  noiseStrength: 0.45,
+  amplitude: -7,
+  sigma: [26, 20] as [number, number],
+  center: [0, 0] as [number, number],
+  base: 2.5,
+  noiseScale: 0.035,
+  size: 160,
+  segments: 192,
+  shoreHeight: 0.6,
+  shoreBlend: 0.6,
+  colorNoiseScale: 0.15,
+  detailStrength: 0.15,
+  octaves: 3,
+  grassColor: 0x4d7a2a,
+  mudColor: 0x5a4530,
+  sandColor: 0xc2b080,
+  sunDirection: [0.45, 0.55, -0.7] as [number, number, number],
+  sunColor: 0xfff3dd,
+  ambientColor: 0x8797a8,
+};
+
+const OWNER = 'createTerrain';
+
+/** The procedural terrain mesh: displaced on the GPU, with bounds that cover every displacement. */
+export class Terrain extends Mesh<PlaneGeometry, TerrainMaterial> {
+  readonly isTerrain = true;
+  readonly size: number;
+  readonly segments: number;
+
+  constructor(options: TerrainOptions = {}) {
+    const given = checkOptionsObject(OWNER, options);
+    checkKnownKeys(OWNER, given, Object.keys(TERRAIN_DEFAULTS));
+    const o = { ...TERRAIN_DEFAULTS, ...given } as typeof TERRAIN_DEFAULTS;
+    const size = checkNumber(OWNER, 'size', o.size, { min: 0, minExclusive: true, max: 1e6 });
+    const segments = checkNumber(OWNER, 'segments', o.segments, { min: 1, max: 2048, integer: true });
+    const uniforms: TerrainUniforms = {
+      center: { value: checkVector2(OWNER, 'center', o.center, { min: -1e6, max: 1e6 }) },
+      sigma: { value: checkVector2(OWNER, 'sigma', o.sigma, { min: 0, minExclusive: true, max: 1e6 }) },
+      amplitude: { value: checkNumber(OWNER, 'amplitude', o.amplitude, { min: -1e4, max: 1e4 }) },
+      base: { value: checkNumber(OWNER, 'base', o.base, { min: -1e4, max: 1e4 }) },
+      noiseStrength: { value: checkNumber(OWNER, 'noiseStrength', o.noiseStrength, { min: 0, max: 4 }) },
+      noiseScale: { value: checkNumber(OWNER, 'noiseScale', o.noiseScale, { min: 0, minExclusive: true, max: 100 }) },
+      seed: { value: checkNumber(OWNER, 'seed', o.seed, { min: -1000, max: 1000 }) },
+      shoreHeight: { value: checkNumber(OWNER, 'shoreHeight', o.shoreHeight, { min: -1e4, max: 1e4 }) },
+      shoreBlend: { value: checkNumber(OWNER, 'shoreBlend', o.shoreBlend, { min: 0, minExclusive: true, max: 1e4 }) },
+      colorNoiseScale: { value: checkNumber(OWNER, 'colorNoiseScale', o.colorNoiseScale, { min: 0, minExclusive: true, max: 100 }) },
+      detailStrength: { value: checkNumber(OWNER, 'detailStrength', o.detailStrength, { min: 0, max: 10 }) },
+      grassColor: { value: checkColor(OWNER, 'grassColor', o.grassColor) },
+      mudColor: { value: checkColor(OWNER, 'mudColor', o.mudColor) },
+      sandColor: { value: checkColor(OWNER, 'sandColor', o.sandColor) },
+      sunDirection: { value: checkDirection(OWNER, 'sunDirection', o.sunDirection) },
+      sunColor: { value: checkColor(OWNER, 'sunColor', o.sunColor) },
+      ambientColor: { value: checkColor(OWNER, 'ambientColor', o.ambientColor) },
+    };
+    const octaves = checkNumber(OWNER, 'octaves', o.octaves, { min: 1, max: 6, integer: true });
+    super(new PlaneGeometry(size, size, segments, segments).rotateX(-Math.PI / 2), new TerrainMaterial(uniforms, octaves));
+    this.name = 'ShoalTerrain';
+    this.size = size;
+    this.segments = segments;
+    this.updateBounds();
+  }
+
+  /**
+   * Sets the geometry's bounds to cover every height the shader can produce, so culling and the
+   * water's "is anything above me" test stay right. |n| ≤ 1 bounds the amplitude by |A|(1 + s);
+   * call again after changing amplitude, base or noiseStrength.
+   */
+  updateBounds(): void {
+    const u = this.material.uniforms;
+    const reach = Math.abs(u.amplitude.value) * (1 + u.noiseStrength.value);
+    const low = u.base.value + Math.min(0, Math.sign(u.amplitude.value) * reach);
+    const high = u.base.value + Math.max(0, Math.sign(u.amplitude.value) * reach);
+    const half = this.size / 2;
+    const box = new Box3(new Vector3(-half, low, -half), new Vector3(half, high, half));
+    this.geometry.boundingBox = box;
+    this.geometry.boundingSphere = box.getBoundingSphere(new Sphere());
+  }
+
+  override dispose(): void {
+    this.geometry.dispose();
+    this.material.dispose();
+    this.removeFromParent();
+  }
+}
+
+/** The paper's terrain (section 7): a subdivided plane displaced by the noisy Gaussian of eq 9. */
+export function createTerrain(options: TerrainOptions = {}): Terrain {
+  return new Terrain(options);
+}

@@ -1,0 +1,45 @@
+import { Color, ShaderChunk, ShaderMaterial, Vector2, Vector3, type IUniform } from 'three';
+import { registerShaderChunks } from '@shoal/shaders';
+import { glsl } from './glsl.generated.js';
+
+export interface TerrainUniforms {
+  [name: string]: IUniform;
+  center: IUniform<Vector2>;
+  sigma: IUniform<Vector2>;
+  amplitude: IUniform<number>;
+  base: IUniform<number>;
+  noiseStrength: IUniform<number>;
+  noiseScale: IUniform<number>;
+  seed: IUniform<number>;
+  shoreHeight: IUniform<number>;
+  shoreBlend: IUniform<number>;
+  colorNoiseScale: IUniform<number>;
+  detailStrength: IUniform<number>;
+  grassColor: IUniform<Color>;
+  mudColor: IUniform<Color>;
+  sandColor: IUniform<Color>;
+  sunDirection: IUniform<Vector3>;
+  sunColor: IUniform<Color>;
+  ambientColor: IUniform<Color>;
+}
+
+/**
+ * The terrain's material: displacement, colour and light from the @shoal/shaders chunks. Built by
+ * createTerrain, which validates the values; every one is a uniform, so a GUI can change the
+ * seed or the noise strength live without recompiling.
+ */
+export class TerrainMaterial extends ShaderMaterial {
+  declare uniforms: TerrainUniforms;
+
+  constructor(uniforms: TerrainUniforms, octaves: number) {
+    registerShaderChunks(ShaderChunk as unknown as Record<string, string>);
+    super({
+      name: 'ShoalTerrainMaterial',
+      uniforms,
+      vertexShader: glsl['terrain.vert.glsl'],
+      fragmentShader: glsl['terrain.frag.glsl'],
+      defines: { SHOAL_FBM_OCTAVES: octaves },
+      clipping: true,
+    });
+  }
+}

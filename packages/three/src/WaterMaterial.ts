@@ -1,0 +1,137 @@
+import { Color, Matrix4, ShaderChunk, ShaderMaterial, Vector2, Vector3, type IUniform, type Texture } from 'three';
+import { registerShaderChunks } from '@shoal/shaders';
+import { glsl } from './glsl.generated.js';
+import { checkChoice, checkColor, checkDirection, checkKnownKeys, checkNumber, checkOptionsObject } from './options.js';
+
+export type FresnelMode = 'exact' | 'schlick';
+
+export interface WaterMaterialOptions {
+  /** Exact Fresnel (eqs 2–4) or Schlick (eqs 5–6); only the chosen code is compiled. Default 'schlick'. */
+  fresnel?: FresnelMode;
+  /** Octaves of the ripple normals' noise, 1–6 (compile-time). Default 3. */
+  octaves?: number;
+  /** Ripples per world unit, > 0. Default 0.35. */
+  rippleScale?: number;
+  /** Noise-space units per second, ≥ 0. Default 0.4. */
+  rippleSpeed?: number;
+  /** Lookup distortion in texture units, in [0, 0.2]. Default 0.012. */
+  rippleStrength?: number;
+  /** Height of the ripples' bumps in world units (tilts the normals), in [0, 10]. Default 0.12. */
+  normalStrength?: number;
+  /** Refractive index of the water, in [1, 3]. Default 1.333. */
+  ior?: number;
+  waterColor?: Color | number | string;
+  /** How much of the water colour covers the refracted image, in [0, 1]. Default 0.35. */
+  waterOpacity?: number;
+  sunDirection?: Vector3 | [number, number, number];
+  sunColor?: Color | number | string;
+  /** Phong exponent α of the glints, > 0. Default 200. */
+  shininess?: number;
+  /** Specular coefficient k_s, ≥ 0. Default 1. */
+  specularStrength?: number;
+  skyHorizon?: Color | number | string;
+  skyZenith?: Color | number | string;
+}
+
+export const WATER_MATERIAL_DEFAULTS = {
+  fresnel: 'schlick' as FresnelMode,
+  octaves: 3,
+  rippleScale: 0.35,
+  rippleSpeed: 0.4,
+  rippleStrength: 0.012,
+  normalStrength: 0.12,
+  ior: 1.333,
+  waterColor: 0x1b4a52,
+  waterOpacity: 0.35,
+  sunDirection: [0.45, 0.55, -0.7] as [number, number, number],
+  sunColor: 0xfff3dd,
+  shininess: 200,
+  specularStrength: 1.0,
+  skyHorizon: 0xbcd3e6,
+  skyZenith: 0x3f6fb0,
+};
+
+export interface WaterUniforms {
+  [name: string]: IUniform;
+  reflectionMap: IUniform<Texture | null>;
+  refractionMap: IUniform<Texture | null>;
+  reflectionTexel: IUniform<Vector2>;
+  refractionTexel: IUniform<Vector2>;
+  reflectionSource: IUniform<number>;
+  refractionSource: IUniform<number>;
+  shoalReflectionMatrix: IUniform<Matrix4>;
+  waterLevel: IUniform<number>;
+  time: IUniform<number>;
+  rippleScale: IUniform<number>;
+  rippleSpeed: IUniform<number>;
+  rippleStrength: IUniform<number>;
+  normalStrength: IUniform<number>;
+  ior: IUniform<number>;
+  waterColor: IUniform<Color>;
+  waterOpacity: IUniform<number>;
+  sunDirection: IUniform<Vector3>;
+  sunColor: IUniform<Color>;
+  shininess: IUniform<number>;
+  specularStrength: IUniform<number>;
+  skyHorizon: IUniform<Color>;
+  skyZenith: IUniform<Color>;
+  skyFlat: IUniform<number>;
+}
+
+const KNOWN = Object.keys(WATER_MATERIAL_DEFAULTS);
+const OWNER = 'WaterMaterial';
+
+/**
+ * The water surface's material, built from the @shoal/shaders chunks. Every look parameter is a
+ * uniform (a GUI can bind to `material.uniforms.rippleStrength` directly); only the Fresnel form
+ * and the octave count are compile-time, so the code a scene does not use is not compiled.
+ */
+export class WaterMaterial extends ShaderMaterial {
+  declare uniforms: WaterUniforms;
+  readonly fresnel: FresnelMode;
+  readonly octaves: number;
+
+  constructor(options: WaterMaterialOptions = {}) {
+    const given = checkOptionsObject(OWNER, options);
+    checkKnownKeys(OWNER, given, KNOWN);
+    const o = { ...WATER_MATERIAL_DEFAULTS, ...given } as typeof WATER_MATERIAL_DEFAULTS;
+    const fresnel = checkChoice(OWNER, 'fresnel', o.fresnel, ['exact', 'schlick'] as const);
+    const octaves = checkNumber(OWNER, 'octaves', o.octaves, { min: 1, max: 6, integer: true });
+    registerShaderChunks(ShaderChunk as unknown as Record<string, string>);
+    const uniforms: WaterUniforms = {
+      reflectionMap: { value: null },
+      refractionMap: { value: null },
+      reflectionTexel: { value: new Vector2(1 / 512, 1 / 512) },
+      refractionTexel: { value: new Vector2(1 / 512, 1 / 512) },
+      reflectionSource: { value: 0 },
+      refractionSource: { value: 0 },
+      shoalReflectionMatrix: { value: new Matrix4() },
+      waterLevel: { value: 0 },
+      time: { value: 0 },
+      rippleScale: { value: checkNumber(OWNER, 'rippleScale', o.rippleScale, { min: 0, minExclusive: true, max: 1e3 }) },
+      rippleSpeed: { value: checkNumber(OWNER, 'rippleSpeed', o.rippleSpeed, { min: 0, max: 1e3 }) },
+      rippleStrength: { value: checkNumber(OWNER, 'rippleStrength', o.rippleStrength, { min: 0, max: 0.2 }) },
+      normalStrength: { value: checkNumber(OWNER, 'normalStrength', o.normalStrength, { min: 0, max: 10 }) },
+      ior: { value: checkNumber(OWNER, 'ior', o.ior, { min: 1, max: 3 }) },
+      waterColor: { value: checkColor(OWNER, 'waterColor', o.waterColor) },
+      waterOpacity: { value: checkNumber(OWNER, 'waterOpacity', o.waterOpacity, { min: 0, max: 1 }) },
+      sunDirection: { value: checkDirection(OWNER, 'sunDirection', o.sunDirection) },
+      sunColor: { value: checkColor(OWNER, 'sunColor', o.sunColor) },
+      shininess: { value: checkNumber(OWNER, 'shininess', o.shininess, { min: 0, minExclusive: true, max: 1e4 }) },
+      specularStrength: { value: checkNumber(OWNER, 'specularStrength', o.specularStrength, { min: 0, max: 100 }) },
+      skyHorizon: { value: checkColor(OWNER, 'skyHorizon', o.skyHorizon) },
+      skyZenith: { value: checkColor(OWNER, 'skyZenith', o.skyZenith) },
+      skyFlat: { value: 0 },
+    };
+    super({
+      name: 'ShoalWaterMaterial',
+      uniforms,
+      vertexShader: glsl['water.vert.glsl'],
+      fragmentShader: glsl['water.frag.glsl'],
+      defines: { SHOAL_FBM_OCTAVES: octaves, ...(fresnel === 'exact' ? { SHOAL_FRESNEL_EXACT: '' } : {}) },
+      clipping: true,
+    });
+    this.fresnel = fresnel;
+    this.octaves = octaves;
+  }
+}

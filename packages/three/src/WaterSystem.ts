@@ -1,0 +1,352 @@
+import {
+  Box3,
+  Color,
+  FramebufferTexture,
+  HalfFloatType,
+  LinearFilter,
+  Mesh,
+  NoToneMapping,
+  Object3D,
+  PlaneGeometry,
+  Plane,
+  SRGBColorSpace,
+  UnsignedByteType,
+  Vector2,
+  Vector3,
+  WebGLRenderTarget,
+  type Camera,
+  type Scene,
+  type WebGLRenderer,
+} from 'three';
+import { applyObliqueNearPlane, reflectCamera, waterClipPlane } from './mirrorCamera.js';
+import { checkBoolean, checkChoice, checkKnownKeys, checkNumber, checkOptionsObject } from './options.js';
+import { WaterMaterial, WATER_MATERIAL_DEFAULTS, type WaterMaterialOptions } from './WaterMaterial.js';
+
+export type ClipMode = 'oblique' | 'clipPlane';
+export type RefractionMode = 'separate' | 'reuse';
+
+export interface WaterSystemOptions extends WaterMaterialOptions {
+  /** Side of the square water plane in world units, > 0. Default 200. */
+  size?: number;
+  /** Height of the water plane (y), finite. Default 0. */
+  level?: number;
+  /** Reflection/refraction target size as a share of the drawing buffer, in (0, 1]. Default 0.5. */
+  resolutionScale?: number;
+  /** How the reflection keeps only what is above the water: 'oblique' near plane (default) or 'clipPlane'. */
+  clipMode?: ClipMode;
+  /** Offset of the clip plane into the clipped side, ≥ 0 world units: hides seams at the waterline. Default 0.01. */
+  clipBias?: number;
+  /**
+   * 'separate' (the paper's method): the scene below the water is rendered again into its own
+   * target. 'reuse': the opaque scene drawn before the water is copied and looked up instead —
+   * no second scene pass (see README for when it falls back to 'separate').
+   */
+  refraction?: RefractionMode;
+  /** Skip passes that add nothing (no geometry on that side, or only sky). Default true. */
+  skipEmptyPasses?: boolean;
+}
+
+const SYSTEM_DEFAULTS = {
+  size: 200,
+  level: 0,
+  resolutionScale: 0.5,
+  clipMode: 'oblique' as ClipMode,
+  clipBias: 0.01,
+  refraction: 'separate' as RefractionMode,
+  skipEmptyPasses: true,
+};
+const KNOWN = [...Object.keys(SYSTEM_DEFAULTS), ...Object.keys(WATER_MATERIAL_DEFAULTS)];
+const OWNER = 'WaterSystem';
+
+// Module-level temporaries: nothing is allocated per frame.
+const _bufferSize = new Vector2();
+const _box = new Box3();
+const _cameraPosition = new Vector3();
+const _plane = new Plane();
+/** Counts the WaterSystem passes in progress, so a water surface never starts passes inside another's. */
+let passDepth = 0;
+
+/** What one traversal of the scene found: geometry above and below the plane, and a Shoal sky. */
+interface SceneSurvey {
+  up: boolean;
+  down: boolean;
+  sky: (Object3D & { skyUniforms?: SkyUniformsLike }) | null;
+}
+interface SkyUniformsLike {
+  horizon: { value: Color };
+  zenith: { value: Color };
+  sunDirection: { value: Vector3 };
+}
+const _survey: SceneSurvey = { up: false, down: false, sky: null };
+
+/**
+ * A water surface that renders its own reflection and refraction: add it to a scene and render as
+ * usual. When the surface is in view, its onBeforeRender renders the mirrored scene (and, in
+ * 'separate' mode, the scene beyond the surface) into `reflectionTarget` / `refractionTarget`.
+ */
+export class WaterSystem extends Object3D {
+  readonly isWaterSystem = true;
+  readonly material: WaterMaterial;
+  readonly surface: Mesh<PlaneGeometry, WaterMaterial>;
+  readonly reflectionTarget: WebGLRenderTarget;
+  readonly refractionTarget: WebGLRenderTarget;
+  readonly size: number;
+  resolutionScale: number;
+  clipMode: ClipMode;
+  clipBias: number;
+  refraction: RefractionMode;
+  skipEmptyPasses: boolean;
+  /** What the last frame did: which passes ran (for tests, benchmarks and debugging). */
+  readonly lastFrame = { reflection: false, refraction: false, reusedOpaque: false };
+
+  private readonly mirrors = new WeakMap<Camera, Camera>();
+  private copyTexture: FramebufferTexture | null = null;
+  private targetTypeChecked = false;
+
+  constructor(options: WaterSystemOptions = {}) {
+    const given = checkOptionsObject(OWNER, options);
+    checkKnownKeys(OWNER, given, KNOWN);
+    super();
+    const o = { ...SYSTEM_DEFAULTS, ...given };
+    this.size = checkNumber(OWNER, 'size', o.size, { min: 0, minExclusive: true, max: 1e7 });
+    this.position.y = checkNumber(OWNER, 'level', o.level, { min: -1e7, max: 1e7 });
+    this.resolutionScale = checkNumber(OWNER, 'resolutionScale', o.resolutionScale, { min: 0, minExclusive: true, max: 1 });
+    this.clipMode = checkChoice(OWNER, 'clipMode', o.clipMode, ['oblique', 'clipPlane'] as const);
+    this.clipBias = checkNumber(OWNER, 'clipBias', o.clipBias, { min: 0, max: 1e3 });
+    this.refraction = checkChoice(OWNER, 'refraction', o.refraction, ['separate', 'reuse'] as const);
+    this.skipEmptyPasses = checkBoolean(OWNER, 'skipEmptyPasses', o.skipEmptyPasses);
+    const materialOptions: WaterMaterialOptions = {};
+    for (const key of Object.keys(WATER_MATERIAL_DEFAULTS) as Array<keyof WaterMaterialOptions>) {
+      if (given[key] !== undefined) (materialOptions as Record<string, unknown>)[key] = given[key];
+    }
+    this.material = new WaterMaterial(materialOptions);
+
+    // Half-float keeps the HDR range of a linear scene; the type is confirmed at the first frame.
+    const targetOptions = { type: HalfFloatType, minFilter: LinearFilter, magFilter: LinearFilter, depthBuffer: true, generateMipmaps: false };
+    this.reflectionTarget = new WebGLRenderTarget(1, 1, targetOptions);
+    this.refractionTarget = new WebGLRenderTarget(1, 1, targetOptions);
+    this.reflectionTarget.texture.name = 'ShoalWater.reflection';
+    this.refractionTarget.texture.name = 'ShoalWater.refraction';
+
+    this.surface = new Mesh(new PlaneGeometry(this.size, this.size).rotateX(-Math.PI / 2), this.material);
+    this.surface.name = 'ShoalWater.surface';
+    // Drawn after the other opaque objects, so 'reuse' can copy what is behind it.
+    this.surface.renderOrder = 1e6;
+    this.surface.userData.shoalWater = true;
+    this.surface.onBeforeRender = (renderer, scene, camera) => this.renderPasses(renderer, scene, camera);
+    this.add(this.surface);
+  }
+
+  /** Height of the water plane in world space. */
+  get level(): number {
+    this.updateWorldMatrix(true, false);
+    return this.matrixWorld.elements[13]!;
+  }
+
+  /** Advances the ripple clock by deltaSeconds (finite, ≥ 0). */
+  update(deltaSeconds: number): void {
+    checkNumber(OWNER, 'update(deltaSeconds)', deltaSeconds, { min: 0, max: 1e6 });
+    this.material.uniforms.time.value += deltaSeconds;
+  }
+
+  /** Renders scene with camera: the same as renderer.render(scene, camera), for explicit pipelines. */
+  render(renderer: WebGLRenderer, scene: Scene, camera: Camera): void {
+    renderer.render(scene, camera);
+  }
+
+  /** Frees every GPU resource this system created. */
+  override dispose(): void {
+    this.reflectionTarget.dispose();
+    this.refractionTarget.dispose();
+    this.copyTexture?.dispose();
+    this.copyTexture = null;
+    this.surface.geometry.dispose();
+    this.material.dispose();
+    this.removeFromParent();
+  }
+
+  private renderPasses(renderer: WebGLRenderer, scene: Scene, camera: Camera): void {
+    const uniforms = this.material.uniforms;
+    const level = this.level;
+    uniforms.waterLevel.value = level;
+    const survey = this.survey(scene, level);
+    this.describeSky(scene, survey);
+    if (passDepth > 0) return; // inside another surface's pass: draw with what we have
+    this.checkTargetType(renderer);
+
+    _cameraPosition.setFromMatrixPosition(camera.matrixWorld);
+    const above = _cameraPosition.y >= level;
+    const near = !this.skipEmptyPasses || (above ? survey.up : survey.down);
+    const far = !this.skipEmptyPasses || (above ? survey.down : survey.up);
+    // The reflection of sky alone is shaded analytically when the sky is known (a Shoal sky or a
+    // plain background colour); anything else is rendered.
+    const skyIsAnalytic = survey.sky !== null || scene.background === null || (scene.background as Color).isColor === true;
+    const reflect = near || !skyIsAnalytic;
+    const current = renderer.getRenderTarget();
+    const reuse = this.refraction === 'reuse' && this.canReuse(renderer, current);
+    this.resizeTargets(renderer, current);
+
+    passDepth++;
+    const state = this.saveState(renderer);
+    try {
+      this.surface.visible = false;
+      if (reflect) this.renderReflection(renderer, scene, camera, level, above);
+      if (far && !reuse) this.renderRefraction(renderer, scene, camera, level, above);
+    } finally {
+      this.surface.visible = true;
+      this.restoreState(renderer, state, current);
+      passDepth--;
+    }
+    if (far && reuse) this.copyOpaque(renderer, current);
+
+    uniforms.reflectionSource.value = reflect ? 1 : 0;
+    uniforms.reflectionMap.value = reflect ? this.reflectionTarget.texture : null;
+    uniforms.refractionSource.value = !far ? 0 : reuse ? (this.copyIsEncoded(renderer, current) ? 2 : 1) : 1;
+    uniforms.refractionMap.value = !far ? null : reuse ? this.copyTexture : this.refractionTarget.texture;
+    this.lastFrame.reflection = reflect;
+    this.lastFrame.refraction = far && !reuse;
+    this.lastFrame.reusedOpaque = far && reuse;
+  }
+
+  private renderReflection(renderer: WebGLRenderer, scene: Scene, camera: Camera, level: number, above: boolean): void {
+    let mirror = this.mirrors.get(camera);
+    if (!mirror) {
+      mirror = camera.clone();
+      this.mirrors.set(camera, mirror);
+    }
+    reflectCamera(camera, level, mirror);
+    // The mirror sees the camera's own side of the water.
+    waterClipPlane(level, above, this.clipBias, _plane);
+    if (this.clipMode === 'oblique') applyObliqueNearPlane(mirror, _plane);
+    else renderer.clippingPlanes = [_plane];
+    this.material.uniforms.shoalReflectionMatrix.value.multiplyMatrices(mirror.projectionMatrix, mirror.matrixWorldInverse);
+    renderer.setRenderTarget(this.reflectionTarget);
+    renderer.clear();
+    renderer.render(scene, mirror);
+    renderer.clippingPlanes = [];
+  }
+
+  private renderRefraction(renderer: WebGLRenderer, scene: Scene, camera: Camera, level: number, above: boolean): void {
+    // The paper's method: the scene beyond the surface, from the same camera, clipped at the plane.
+    renderer.clippingPlanes = [waterClipPlane(level, !above, this.clipBias, _plane)];
+    renderer.setRenderTarget(this.refractionTarget);
+    renderer.clear();
+    renderer.render(scene, camera);
+    renderer.clippingPlanes = [];
+  }
+
+  /** Copies what has been drawn so far (every opaque object but the water) for the refraction lookup. */
+  private copyOpaque(renderer: WebGLRenderer, current: WebGLRenderTarget | null): void {
+    const width = current ? current.width : renderer.getDrawingBufferSize(_bufferSize).x;
+    const height = current ? current.height : _bufferSize.y;
+    // copyTexSubImage2D needs the copy's component type to match the framebuffer's.
+    const type = current ? current.texture.type : UnsignedByteType;
+    const copy = this.copyTexture;
+    if (!copy || copy.image.width !== width || copy.image.height !== height || copy.type !== type) {
+      copy?.dispose();
+      this.copyTexture = new FramebufferTexture(width, height);
+      this.copyTexture.type = type;
+      this.copyTexture.name = 'ShoalWater.opaqueCopy';
+      this.copyTexture.minFilter = LinearFilter;
+      this.copyTexture.magFilter = LinearFilter;
+    }
+    renderer.copyFramebufferToTexture(this.copyTexture!);
+    this.material.uniforms.refractionTexel.value.set(1 / width, 1 / height);
+  }
+
+  /**
+   * 'reuse' copies the framebuffer being drawn: impossible from a multisampled target, and on the
+   * canvas the copy holds output colours — sRGB can be decoded, tone mapping cannot be undone.
+   * Otherwise the system falls back to the separate refraction pass.
+   */
+  private canReuse(renderer: WebGLRenderer, current: WebGLRenderTarget | null): boolean {
+    if (current) return current.samples === 0;
+    return renderer.toneMapping === NoToneMapping;
+  }
+
+  private copyIsEncoded(renderer: WebGLRenderer, current: WebGLRenderTarget | null): boolean {
+    return current ? current.texture.colorSpace === SRGBColorSpace : renderer.outputColorSpace === SRGBColorSpace;
+  }
+
+  private resizeTargets(renderer: WebGLRenderer, current: WebGLRenderTarget | null): void {
+    if (current) _bufferSize.set(current.width, current.height);
+    else renderer.getDrawingBufferSize(_bufferSize);
+    const width = Math.max(1, Math.round(_bufferSize.x * this.resolutionScale));
+    const height = Math.max(1, Math.round(_bufferSize.y * this.resolutionScale));
+    for (const target of [this.reflectionTarget, this.refractionTarget]) {
+      if (target.width !== width || target.height !== height) target.setSize(width, height);
+    }
+    this.material.uniforms.reflectionTexel.value.set(1 / width, 1 / height);
+    if (this.refraction === 'separate') this.material.uniforms.refractionTexel.value.set(1 / width, 1 / height);
+  }
+
+  private checkTargetType(renderer: WebGLRenderer): void {
+    if (this.targetTypeChecked) return;
+    this.targetTypeChecked = true;
+    const halfFloat = renderer.extensions.has('EXT_color_buffer_float') || renderer.extensions.has('EXT_color_buffer_half_float');
+    if (!halfFloat) {
+      for (const target of [this.reflectionTarget, this.refractionTarget]) {
+        target.texture.type = UnsignedByteType;
+        target.dispose();
+      }
+    }
+  }
+
+  /** One traversal: which sides of the plane hold visible geometry (not water or sky), and the sky. */
+  private survey(scene: Scene, level: number): SceneSurvey {
+    _survey.up = false;
+    _survey.down = false;
+    _survey.sky = null;
+    scene.traverseVisible((object) => {
+      if (object.userData.shoalSky) {
+        _survey.sky ??= object;
+        return;
+      }
+      if (object.userData.shoalWater || (_survey.up && _survey.down)) return;
+      const geometry = (object as Mesh).geometry;
+      if (!geometry || !((object as Mesh).isMesh || (object as { isPoints?: boolean }).isPoints || (object as { isLine?: boolean }).isLine)) return;
+      if (!geometry.boundingBox) geometry.computeBoundingBox();
+      _box.copy(geometry.boundingBox!).applyMatrix4(object.matrixWorld);
+      if (_box.max.y > level) _survey.up = true;
+      if (_box.min.y < level) _survey.down = true;
+    });
+    return _survey;
+  }
+
+  /** Keeps the analytic sky in step with the scene's: a Shoal sky's colours and sun, or the background colour. */
+  private describeSky(scene: Scene, survey: SceneSurvey): void {
+    const uniforms = this.material.uniforms;
+    const sky = survey.sky?.skyUniforms;
+    if (sky) {
+      uniforms.skyFlat.value = 0;
+      uniforms.skyHorizon.value.copy(sky.horizon.value);
+      uniforms.skyZenith.value.copy(sky.zenith.value);
+      uniforms.sunDirection.value.copy(sky.sunDirection.value);
+    } else if (scene.background && (scene.background as Color).isColor) {
+      uniforms.skyFlat.value = 1;
+      uniforms.skyHorizon.value.copy(scene.background as Color);
+    }
+  }
+
+  /** Saves what the passes change, and turns off what a nested render must not do. */
+  private saveState(renderer: WebGLRenderer) {
+    const state = {
+      xr: renderer.xr.enabled,
+      shadowAutoUpdate: renderer.shadowMap.autoUpdate,
+      autoReset: renderer.info.autoReset,
+      clippingPlanes: renderer.clippingPlanes,
+    };
+    renderer.xr.enabled = false; // the mirrored camera is not an XR camera
+    renderer.shadowMap.autoUpdate = false; // shadows were rendered for this frame already
+    renderer.info.autoReset = false; // keep counting this frame's calls through the passes
+    return state;
+  }
+
+  private restoreState(renderer: WebGLRenderer, state: ReturnType<WaterSystem['saveState']>, current: WebGLRenderTarget | null): void {
+    renderer.xr.enabled = state.xr;
+    renderer.shadowMap.autoUpdate = state.shadowAutoUpdate;
+    renderer.info.autoReset = state.autoReset;
+    renderer.clippingPlanes = state.clippingPlanes;
+    renderer.setRenderTarget(current);
+  }
+}

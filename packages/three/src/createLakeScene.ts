@@ -1,0 +1,91 @@
+import { PerspectiveCamera, Scene, Vector3 } from 'three';
+import { checkChoice, checkKnownKeys, checkNumber, checkOptionsObject } from './options.js';
+import { Sky, SKY_DEFAULTS } from './Sky.js';
+import { Terrain, TERRAIN_DEFAULTS, type TerrainOptions } from './Terrain.js';
+import { WaterSystem, type WaterSystemOptions } from './WaterSystem.js';
+
+export type LakePreset = 'calm' | 'rugged';
+export type LakeView = 'default' | 'grazing' | 'topDown';
+
+export interface LakeSceneOptions {
+  /** 'calm' (the paper's Figures 1 and 6, default) or 'rugged' (Figure 8: strong noise). */
+  preset?: LakePreset;
+  /** Camera placement: 'default', 'grazing' (Figure 7: just above the water) or 'topDown'. */
+  view?: LakeView;
+  /** Width / height of the view, > 0. Default 1. */
+  aspect?: number;
+  /** Ripple clock in seconds, ≥ 0. Default 0. */
+  time?: number;
+  /** Overrides for the terrain and the water. */
+  terrain?: TerrainOptions;
+  water?: WaterSystemOptions;
+}
+
+export interface LakeScene {
+  scene: Scene;
+  camera: PerspectiveCamera;
+  water: WaterSystem;
+  terrain: Terrain;
+  sky: Sky;
+  /** Moves the camera to one of the named views. */
+  setView(view: LakeView): void;
+  dispose(): void;
+}
+
+export const LAKE_PRESETS: Record<LakePreset, TerrainOptions> = {
+  calm: {},
+  rugged: { seed: 7, noiseStrength: 1.4, amplitude: -8, sigma: [24, 22], noiseScale: 0.05 },
+};
+
+const VIEWS: Record<LakeView, { position: [number, number, number]; target: [number, number, number] }> = {
+  default: { position: [-58, 20, 52], target: [0, -1, 0] },
+  grazing: { position: [-40, 1.2, 36], target: [20, 0.2, -18] },
+  topDown: { position: [0.01, 70, 0], target: [0, 0, 0] },
+};
+
+const OWNER = 'createLakeScene';
+
+/**
+ * The paper's scene: a lake in a Gaussian valley with grass, mud and sand banks, an analytic sky
+ * with a sun, and rippling water with reflection and refraction. One builder for the demo, the
+ * headless render and the benchmark, so all three show the same thing.
+ */
+export function createLakeScene(options: LakeSceneOptions = {}): LakeScene {
+  const given = checkOptionsObject(OWNER, options);
+  checkKnownKeys(OWNER, given, ['preset', 'view', 'aspect', 'time', 'terrain', 'water']);
+  const preset = checkChoice(OWNER, 'preset', given.preset ?? 'calm', ['calm', 'rugged'] as const);
+  const view = checkChoice(OWNER, 'view', given.view ?? 'default', ['default', 'grazing', 'topDown'] as const);
+  const aspect = checkNumber(OWNER, 'aspect', given.aspect ?? 1, { min: 0, minExclusive: true, max: 100 });
+  const time = checkNumber(OWNER, 'time', given.time ?? 0, { min: 0, max: 1e7 });
+
+  const scene = new Scene();
+  const sky = new Sky({ sunDirection: SKY_DEFAULTS.sunDirection });
+  const terrain = new Terrain({ ...LAKE_PRESETS[preset], ...(given.terrain as TerrainOptions | undefined), sunDirection: TERRAIN_DEFAULTS.sunDirection });
+  const water = new WaterSystem({ size: terrain.size, level: 0, ...(given.water as WaterSystemOptions | undefined) });
+  water.update(time);
+  scene.add(sky, terrain, water);
+
+  const camera = new PerspectiveCamera(50, aspect, 0.5, 1000);
+  const setView = (name: LakeView): void => {
+    const v = VIEWS[checkChoice(OWNER, 'view', name, ['default', 'grazing', 'topDown'] as const)];
+    camera.position.set(...v.position);
+    camera.up.set(0, 1, 0);
+    camera.lookAt(new Vector3(...v.target));
+    camera.updateMatrixWorld();
+  };
+  setView(view);
+
+  return {
+    scene,
+    camera,
+    water,
+    terrain,
+    sky,
+    setView,
+    dispose() {
+      water.dispose();
+      terrain.dispose();
+      sky.dispose();
+    },
+  };
+}

@@ -1,0 +1,99 @@
+// WaterSystem surface shading (Novén 2017): ripple offsets of the projective lookups (eqs 7–8)
+// through the edge-safe helper, normals from the noise gradient (eqs 10–13), Fresnel exact
+// (eqs 2–4) or Schlick (eqs 5–6, corrected from below) by define, Phong sun light (eqs 14–15).
+#include <common>
+#include <logdepthbuf_pars_fragment>
+#include <clipping_planes_pars_fragment>
+#include <shoal_noise>
+#include <shoal_surface>
+#include <shoal_optics>
+#include <shoal_lighting>
+#include <shoal_water>
+
+uniform sampler2D reflectionMap;
+uniform sampler2D refractionMap;
+uniform vec2 reflectionTexel;
+uniform vec2 refractionTexel;
+// 0: analytic sky, 1: the reflection target
+uniform float reflectionSource;
+// 0: deep water colour only, 1: the refraction target, 2: the refraction target, sRGB-encoded
+uniform float refractionSource;
+uniform float waterLevel;
+uniform float time;
+uniform float rippleScale;
+uniform float rippleSpeed;
+uniform float rippleStrength;
+uniform float normalStrength;
+uniform float ior;
+uniform vec3 waterColor;
+uniform float waterOpacity;
+uniform vec3 sunDirection;
+uniform vec3 sunColor;
+uniform float shininess;
+uniform float specularStrength;
+uniform vec3 skyHorizon;
+uniform vec3 skyZenith;
+// 0: gradient sky with sun (shoal_skyColor), 1: flat skyHorizon (a plain background colour)
+uniform float skyFlat;
+
+varying vec3 vShoalWorld;
+varying vec4 vShoalReflectionClip;
+varying vec4 vShoalRefractionClip;
+
+vec3 shoal_waterSky(vec3 dir) {
+  return skyFlat > 0.5 ? skyHorizon : shoal_skyColor(dir, sunDirection, skyHorizon, skyZenith, sunColor);
+}
+
+vec3 shoal_srgbToLinear(vec3 c) {
+  return mix(c / 12.92, pow((c + 0.055) / 1.055, vec3(2.4)), step(0.04045, c));
+}
+
+void main() {
+  #include <clipping_planes_fragment>
+  #include <logdepthbuf_fragment>
+
+  vec2 ground = vShoalWorld.xz;
+  bool below = cameraPosition.y < waterLevel;
+
+  // Normal: the surface y = h, h = normalStrength · fbm(ground · scale, t); its normal is
+  // (−∇h, 1) — eq 12 adds g⊥, so pass g = −∇h (∇ in world units: chain rule gives · scale).
+  vec4 ripple = shoal_fbmGrad(vec3(ground * rippleScale, time * rippleSpeed), 2.0, 0.5);
+  vec3 gradient = normalStrength * rippleScale * vec3(ripple.y, 0.0, ripple.z);
+  vec3 normal = shoal_perturbNormal(vec3(0.0, 1.0, 0.0), -gradient);
+  vec3 facing = below ? -normal : normal;
+
+  vec3 toEye = normalize(cameraPosition - vShoalWorld);
+  float cosTheta = abs(dot(facing, toEye));
+  float n1 = below ? ior : 1.0;
+  float n2 = below ? 1.0 : ior;
+#ifdef SHOAL_FRESNEL_EXACT
+  float reflectance = shoal_fresnelExact(cosTheta, n1, n2);
+#else
+  float reflectance = shoal_fresnelSchlick(cosTheta, n1, n2);
+#endif
+
+  // Ripples (eqs 7–8) distort both lookups, kept inside their textures.
+  vec2 offset = shoal_rippleOffset(ground, time, rippleScale, rippleSpeed, rippleStrength);
+  float margin = max(rippleStrength, 1e-4);
+
+  vec3 reflected;
+  if (reflectionSource > 0.5) {
+    reflected = shoal_sampleEdgeSafe(reflectionMap, shoal_projectiveUV(vShoalReflectionClip), offset, reflectionTexel, margin).rgb;
+  } else {
+    reflected = shoal_waterSky(reflect(-toEye, facing));
+  }
+
+  vec3 refracted = waterColor;
+  if (refractionSource > 0.5) {
+    vec3 seen = shoal_sampleEdgeSafe(refractionMap, shoal_projectiveUV(vShoalRefractionClip), offset, refractionTexel, margin).rgb;
+    if (refractionSource > 1.5) seen = shoal_srgbToLinear(seen);
+    refracted = mix(seen, waterColor, waterOpacity);
+  }
+
+  // Sun glints (eqs 14–15): specular only, the water's diffuse look comes from the refraction.
+  vec3 glint = below ? vec3(0.0) : shoal_phong(facing, sunDirection, toEye, vec3(0.0), vec3(0.0), vec3(specularStrength), shininess, vec3(0.0), vec3(0.0), sunColor);
+
+  gl_FragColor = vec4(mix(refracted, reflected, reflectance) + glint, 1.0);
+  #include <tonemapping_fragment>
+  #include <colorspace_fragment>
+}

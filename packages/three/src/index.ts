@@ -1,0 +1,6 @@
+export { WaterSystem, type WaterSystemOptions, type ClipMode, type RefractionMode } from './WaterSystem.js';
+export { WaterMaterial, WATER_MATERIAL_DEFAULTS, type WaterMaterialOptions, type WaterUniforms, type FresnelMode } from './WaterMaterial.js';
+export { Terrain, createTerrain, TERRAIN_DEFAULTS, type TerrainOptions } from './Terrain.js';
+export { TerrainMaterial, type TerrainUniforms } from './TerrainMaterial.js';
+export { Sky, SKY_DEFAULTS, type SkyOptions, type SkyUniforms } from './Sky.js';
+export { createLakeScene, LAKE_PRESETS, type LakeScene, type LakeSceneOptions, type LakePreset, type LakeView } from './createLakeScene.js';
