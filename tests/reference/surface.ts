@@ -53,3 +53,14 @@ export function edgeSafe(uv: number, offset: number, texel: number, margin: numb
   const room = Math.max(Math.min(uv - lo, hi - uv), 0);
   return clamp(uv + offset * clamp(room / margin, 0, 1), lo, hi);
 }
+
+/** shoal_skyColor as its header defines it. */
+export function skyColor(dir: Vec3, sun: Vec3, horizon: Vec3, zenith: Vec3, sunColor: Vec3): Vec3 {
+  const up = clamp(dir[1], -1, 1);
+  const toSun = Math.max(dot(dir, sun), 0);
+  const glow = toSun ** 2000 + 0.04 * toSun ** 32;
+  return [0, 1, 2].map((c) => {
+    const base = up >= 0 ? mix(horizon[c]!, zenith[c]!, Math.sqrt(up)) : mix(horizon[c]!, horizon[c]! * 0.35, Math.sqrt(-up));
+    return base + sunColor[c]! * glow;
+  }) as Vec3;
+}

@@ -3,7 +3,7 @@ import { useEvaluator } from '../helpers/gpu';
 import { seededRandom } from '../helpers/random';
 import { deviation } from '../helpers/tolerance';
 import { pack, packExpected, unitVectors } from '../helpers/vectors';
-import { perturbNormal, phong, reflectLight, type Vec3 } from '../reference/surface';
+import { perturbNormal, phong, reflectLight, skyColor, type Vec3 } from '../reference/surface';
 
 const gpu = useEvaluator();
 const N = 20_000;
@@ -79,5 +79,18 @@ describe('shoal_reflect (eq 15) and shoal_phong (eq 14)', () => {
       inputs: [[0]],
     });
     expect(Array.from(out.slice(0, 3))).toEqual([expect.closeTo(0.1, 7), expect.closeTo(0.1, 7), expect.closeTo(0.1, 7)]);
+  });
+});
+
+describe('shoal_skyColor', () => {
+  const source = resolveChunks(['lighting/sky.glsl']);
+  it('matches its float64 definition on 20,000 directions', () => {
+    const dirs = unitVectors(N, 9);
+    const sun = [0.45, 0.55, -0.7].map((v, _, a) => v / Math.hypot(...a)) as Vec3;
+    const out = gpu.evaluate({ source, expression: `shoal_skyColor(x.xyz, vec3(${sun.join(', ')}), vec3(0.7, 0.8, 0.9), vec3(0.2, 0.4, 0.8), vec3(20.0))`, inputs: pack(dirs) });
+    const expected = packExpected(dirs.map((d) => skyColor(d, sun, [0.7, 0.8, 0.9], [0.2, 0.4, 0.8], [20, 20, 20])));
+    // pow(t, 2000) near t = 1 has relative error ~2000·ulp(t) ≈ 2.4e-4 (times the sun's 20): so the
+    // bound is relative, 3e-4·value, plus 2e-6 for the gradient's few roundings
+    expect(deviation(out, expected, (_, e) => 2e-6 + 3e-4 * Math.abs(e), (i) => i % 4 < 3)).toMatchObject({ failures: 0 });
   });
 });

@@ -105,14 +105,16 @@ export class Terrain extends Mesh<PlaneGeometry, TerrainMaterial> {
 
   /**
    * Sets the geometry's bounds to cover every height the shader can produce, so culling and the
-   * water's "is anything above me" test stay right. |n| ≤ 1 bounds the amplitude by |A|(1 + s);
-   * call again after changing amplitude, base or noiseStrength.
+   * water's "is anything above me" test stay right: with |n| ≤ 1 the amplitude A(1 + s·n) lies
+   * between A(1 − s) and A(1 + s), and the Gaussian factor in [0, 1]. Call again after changing
+   * amplitude, base or noiseStrength.
    */
   updateBounds(): void {
     const u = this.material.uniforms;
-    const reach = Math.abs(u.amplitude.value) * (1 + u.noiseStrength.value);
-    const low = u.base.value + Math.min(0, Math.sign(u.amplitude.value) * reach);
-    const high = u.base.value + Math.max(0, Math.sign(u.amplitude.value) * reach);
+    const a = u.amplitude.value;
+    const s = u.noiseStrength.value;
+    const low = u.base.value + Math.min(0, a * (1 - s), a * (1 + s));
+    const high = u.base.value + Math.max(0, a * (1 - s), a * (1 + s));
     const half = this.size / 2;
     const box = new Box3(new Vector3(-half, low, -half), new Vector3(half, high, half));
     this.geometry.boundingBox = box;

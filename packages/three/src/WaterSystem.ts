@@ -2,6 +2,8 @@ import {
   Box3,
   Color,
   FramebufferTexture,
+  Frustum,
+  Matrix4,
   HalfFloatType,
   LinearFilter,
   Mesh,
@@ -61,6 +63,8 @@ const OWNER = 'WaterSystem';
 // Module-level temporaries: nothing is allocated per frame.
 const _bufferSize = new Vector2();
 const _box = new Box3();
+const _frustum = new Frustum();
+const _viewProjection = new Matrix4();
 const _cameraPosition = new Vector3();
 const _plane = new Plane();
 /** Counts the WaterSystem passes in progress, so a water surface never starts passes inside another's. */
@@ -172,6 +176,11 @@ export class WaterSystem extends Object3D {
     const survey = this.survey(scene, level);
     this.describeSky(scene, survey);
     if (passDepth > 0) return; // inside another surface's pass: draw with what we have
+    if (!this.inView(camera)) {
+      // three's culling tests a bounding sphere; the flat quad itself is not in view: nothing to do.
+      this.lastFrame.reflection = this.lastFrame.refraction = this.lastFrame.reusedOpaque = false;
+      return;
+    }
     this.checkTargetType(renderer);
 
     _cameraPosition.setFromMatrixPosition(camera.matrixWorld);
@@ -290,6 +299,15 @@ export class WaterSystem extends Object3D {
         target.dispose();
       }
     }
+  }
+
+  /** Whether the water quad (a flat box, tighter than three's bounding sphere) meets the view frustum. */
+  private inView(camera: Camera): boolean {
+    const geometry = this.surface.geometry;
+    if (!geometry.boundingBox) geometry.computeBoundingBox();
+    _box.copy(geometry.boundingBox!).applyMatrix4(this.surface.matrixWorld);
+    _viewProjection.multiplyMatrices(camera.projectionMatrix, camera.matrixWorldInverse);
+    return _frustum.setFromProjectionMatrix(_viewProjection).intersectsBox(_box);
   }
 
   /** One traversal: which sides of the plane hold visible geometry (not water or sky), and the sky. */
