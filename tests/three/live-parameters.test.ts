@@ -16,7 +16,8 @@ describe('one number changes the look, live (uniforms, no recompilation)', () =>
     ['ripple scale', (lake: ReturnType<typeof createLakeScene>) => (lake.water.material.uniforms.rippleScale.value = 1.2)],
     ['water colour', (lake: ReturnType<typeof createLakeScene>) => lake.water.material.uniforms.waterColor.value.set(0x802020)],
   ])('%s', (_name, change) => {
-    const lake = createLakeScene({ time: 1 });
+    // the grazing view: near water whose ripples span many pixels (far ripples fade out by design)
+    const lake = createLakeScene({ time: 1, view: 'grazing' });
     kit.renderer.render(lake.scene, lake.camera);
     const before = kit.readPixels();
     const programs = kit.renderer.info.programs!.length;
@@ -29,7 +30,7 @@ describe('one number changes the look, live (uniforms, no recompilation)', () =>
   });
 
   it('the water clock animates the ripples', () => {
-    const lake = createLakeScene({ time: 1 });
+    const lake = createLakeScene({ time: 1, view: 'grazing' });
     kit.renderer.render(lake.scene, lake.camera);
     const before = kit.readPixels();
     lake.water.update(0.5);

@@ -88,8 +88,8 @@ const OWNER = 'WaterMaterial';
  */
 export class WaterMaterial extends ShaderMaterial {
   declare uniforms: WaterUniforms;
-  readonly fresnel: FresnelMode;
-  readonly octaves: number;
+  private fresnelMode: FresnelMode;
+  private octaveCount: number;
 
   constructor(options: WaterMaterialOptions = {}) {
     const given = checkOptionsObject(OWNER, options);
@@ -131,7 +131,32 @@ export class WaterMaterial extends ShaderMaterial {
       defines: { SHOAL_FBM_OCTAVES: octaves, ...(fresnel === 'exact' ? { SHOAL_FRESNEL_EXACT: '' } : {}) },
       clipping: true,
     });
-    this.fresnel = fresnel;
-    this.octaves = octaves;
+    this.fresnelMode = fresnel;
+    this.octaveCount = octaves;
+  }
+
+  /** The Fresnel form; changing it recompiles the shader once (it is a define). */
+  get fresnel(): FresnelMode {
+    return this.fresnelMode;
+  }
+  set fresnel(mode: FresnelMode) {
+    const next = checkChoice(OWNER, 'fresnel', mode, ['exact', 'schlick'] as const);
+    if (next === this.fresnelMode) return;
+    this.fresnelMode = next;
+    if (next === 'exact') this.defines.SHOAL_FRESNEL_EXACT = '';
+    else delete this.defines.SHOAL_FRESNEL_EXACT;
+    this.needsUpdate = true;
+  }
+
+  /** Octaves of the ripple normals' noise (1–6); changing it recompiles the shader once. */
+  get octaves(): number {
+    return this.octaveCount;
+  }
+  set octaves(count: number) {
+    const next = checkNumber(OWNER, 'octaves', count, { min: 1, max: 6, integer: true });
+    if (next === this.octaveCount) return;
+    this.octaveCount = next;
+    this.defines.SHOAL_FBM_OCTAVES = next;
+    this.needsUpdate = true;
   }
 }

@@ -67,6 +67,7 @@ const _frustum = new Frustum();
 const _viewProjection = new Matrix4();
 const _cameraPosition = new Vector3();
 const _plane = new Plane();
+const _clearColor = new Color();
 /** Counts the WaterSystem passes in progress, so a water surface never starts passes inside another's. */
 let passDepth = 0;
 
@@ -200,7 +201,7 @@ export class WaterSystem extends Object3D {
     try {
       this.surface.visible = false;
       if (reflect) this.renderReflection(renderer, scene, camera, level, above);
-      if (far && !reuse) this.renderRefraction(renderer, scene, camera, level, above);
+      if (far && !reuse) this.renderRefraction(renderer, scene, camera, level, above, survey.sky);
     } finally {
       this.surface.visible = true;
       this.restoreState(renderer, state, current);
@@ -235,13 +236,30 @@ export class WaterSystem extends Object3D {
     renderer.clippingPlanes = [];
   }
 
-  private renderRefraction(renderer: WebGLRenderer, scene: Scene, camera: Camera, level: number, above: boolean): void {
+  private renderRefraction(renderer: WebGLRenderer, scene: Scene, camera: Camera, level: number, above: boolean, sky: Object3D | null): void {
     // The paper's method: the scene beyond the surface, from the same camera, clipped at the plane.
     renderer.clippingPlanes = [waterClipPlane(level, !above, this.clipBias, _plane)];
     renderer.setRenderTarget(this.refractionTarget);
-    renderer.clear();
-    renderer.render(scene, camera);
-    renderer.clippingPlanes = [];
+    // From above, nothing beyond the surface is sky: where a distorted lookup reaches a clipped-away
+    // bank it should find water colour, not a sky colour bleeding in along the shore.
+    const background = scene.background;
+    const skyVisible = sky?.visible ?? false;
+    renderer.getClearColor(_clearColor);
+    const clearAlpha = renderer.getClearAlpha();
+    if (above) {
+      scene.background = null;
+      if (sky) sky.visible = false;
+      renderer.setClearColor(this.material.uniforms.waterColor.value, 1);
+    }
+    try {
+      renderer.clear();
+      renderer.render(scene, camera);
+    } finally {
+      scene.background = background;
+      if (sky) sky.visible = skyVisible;
+      renderer.setClearColor(_clearColor, clearAlpha);
+      renderer.clippingPlanes = [];
+    }
   }
 
   /** Copies what has been drawn so far (every opaque object but the water) for the refraction lookup. */

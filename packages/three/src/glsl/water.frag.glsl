@@ -58,7 +58,11 @@ void main() {
   // Normal: the surface y = h, h = normalStrength · fbm(ground · scale, t); its normal is
   // (−∇h, 1) — eq 12 adds g⊥, so pass g = −∇h (∇ in world units: chain rule gives · scale).
   vec4 ripple = shoal_fbmGrad(vec3(ground * rippleScale, time * rippleSpeed), 2.0, 0.5);
-  vec3 gradient = normalStrength * rippleScale * vec3(ripple.y, 0.0, ripple.z);
+  // Ripples finer than a pixel alias into sparkling glints: fade the bump as the pixel footprint
+  // (in ripple periods; the finest octave is 2^(octaves−1) times finer) grows past ~1/4.
+  float footprint = length(fwidth(ground)) * rippleScale * exp2(float(SHOAL_FBM_OCTAVES - 1));
+  float antialias = 1.0 / (1.0 + 16.0 * footprint * footprint);
+  vec3 gradient = antialias * normalStrength * rippleScale * vec3(ripple.y, 0.0, ripple.z);
   vec3 normal = shoal_perturbNormal(vec3(0.0, 1.0, 0.0), -gradient);
   vec3 facing = below ? -normal : normal;
 

@@ -1,0 +1,72 @@
+import GUI from 'lil-gui';
+import { Vector3 } from 'three';
+import { LAKE_PRESETS, TERRAIN_DEFAULTS, type LakePreset, type LakeScene } from '@shoal/three';
+
+/** Sun placement for the panel, in degrees. */
+export interface SunAngles {
+  elevation: number;
+  azimuth: number;
+}
+
+export function sunDirection({ elevation, azimuth }: SunAngles, target = new Vector3()): Vector3 {
+  const e = (elevation * Math.PI) / 180;
+  const a = (azimuth * Math.PI) / 180;
+  return target.set(Math.cos(e) * Math.sin(a), Math.sin(e), -Math.cos(e) * Math.cos(a));
+}
+
+/**
+ * The lil-gui panel. Controllers bind straight to the materials' uniforms (a uniform's `value` is
+ * what the shader reads), so every change shows at the next frame without a recompile — except
+ * the Fresnel form, a define, which recompiles once.
+ */
+export function createControls(lake: LakeScene): GUI {
+  const gui = new GUI({ title: 'Shoal' });
+  const terrain = lake.terrain.material.uniforms;
+  const water = lake.water.material.uniforms;
+  const refreshBounds = (): void => lake.terrain.updateBounds();
+
+  const state = {
+    preset: 'calm' as LakePreset,
+    waterColor: `#${water.waterColor.value.getHexString()}`,
+    sun: { elevation: 33, azimuth: 33 } as SunAngles,
+  };
+
+  gui.add(state, 'preset', ['calm', 'rugged']).name('preset').onChange((preset: LakePreset) => {
+    const values = { ...TERRAIN_DEFAULTS, ...LAKE_PRESETS[preset] };
+    terrain.seed.value = values.seed;
+    terrain.noiseStrength.value = values.noiseStrength;
+    terrain.amplitude.value = values.amplitude;
+    terrain.sigma.value.fromArray(values.sigma as number[]);
+    terrain.noiseScale.value = values.noiseScale;
+    refreshBounds();
+    gui.controllersRecursive().forEach((controller) => controller.updateDisplay());
+  });
+
+  const ground = gui.addFolder('Terrain');
+  ground.add(terrain.seed, 'value', -100, 100, 1).name('seed');
+  ground.add(terrain.noiseStrength, 'value', 0, 2, 0.01).name('noise strength').onChange(refreshBounds);
+  ground.add(terrain.amplitude, 'value', -15, 5, 0.1).name('amplitude').onChange(refreshBounds);
+  ground.add(terrain.sigma.value, 'x', 2, 60, 0.5).name('spread σx');
+  ground.add(terrain.sigma.value, 'y', 2, 60, 0.5).name('spread σz');
+
+  const ripples = gui.addFolder('Water');
+  ripples.add(water.rippleScale, 'value', 0.02, 2, 0.01).name('ripple scale');
+  ripples.add(water.rippleSpeed, 'value', 0, 3, 0.01).name('ripple speed');
+  ripples.add(water.rippleStrength, 'value', 0, 0.06, 0.001).name('ripple strength');
+  ripples.add(water.normalStrength, 'value', 0, 1, 0.01).name('normal strength');
+  ripples.add(lake.water.material, 'fresnel', ['schlick', 'exact']).name('Fresnel');
+  ripples.add(lake.water, 'resolutionScale', 0.125, 1, 0.125).name('target resolution');
+  ripples.add(lake.water, 'refraction', ['separate', 'reuse']).name('refraction');
+  ripples.addColor(state, 'waterColor').name('water colour').onChange((hex: string) => water.waterColor.value.set(hex));
+  ripples.add(water.waterOpacity, 'value', 0, 1, 0.01).name('water opacity');
+
+  const light = gui.addFolder('Sun');
+  const applySun = (): void => {
+    sunDirection(state.sun, lake.sky.skyUniforms.sunDirection.value);
+    terrain.sunDirection.value.copy(lake.sky.skyUniforms.sunDirection.value);
+  };
+  light.add(state.sun, 'elevation', 2, 89, 1).name('elevation °').onChange(applySun);
+  light.add(state.sun, 'azimuth', -180, 180, 1).name('azimuth °').onChange(applySun);
+  applySun();
+  return gui;
+}
