@@ -6,8 +6,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 # xvfb + xauth: a virtual X display for headless-gl; libgl1-mesa-dri, libgl1, libegl1: Mesa's
-# software rasteriser (llvmpipe) behind it; g++, make, python3: node-gyp builds headless-gl.
-packages=(xvfb xauth libgl1-mesa-dri libgl1 libegl1 g++ make python3)
+# software rasteriser (llvmpipe) behind it; g++, make, python3: node-gyp builds headless-gl;
+# chromium: the browser tests (the demo, and the Godot web export).
+packages=(xvfb xauth libgl1-mesa-dri libgl1 libegl1 g++ make python3 chromium)
 missing=()
 for package in "${packages[@]}"; do
   dpkg -s "$package" >/dev/null 2>&1 || missing+=("$package")

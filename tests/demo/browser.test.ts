@@ -1,0 +1,111 @@
+import { spawnSync } from 'node:child_process';
+import { mkdirSync, mkdtempSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import type { Browser, ConsoleMessage, Page } from 'playwright-core';
+import { compareImages, readPNG, type RGBA8Image } from '@shoal/testkit';
+import { launchChromium, serveFolder } from '../helpers/browser';
+
+// The built demo in real Chromium (Debian's, SwiftShader WebGL2), served on 127.0.0.1.
+const out = mkdtempSync(join(tmpdir(), 'shoal-demo-'));
+let server: Awaited<ReturnType<typeof serveFolder>>;
+let browser: Browser;
+let page: Page;
+const messages: string[] = [];
+
+async function frames(): Promise<number> {
+  return page.evaluate(() => (window as unknown as { shoalDemo?: { timer: { frames: number } } }).shoalDemo?.timer.frames ?? 0);
+}
+async function waitFrames(count: number): Promise<void> {
+  const start = await frames();
+  await page.waitForFunction((target) => ((window as unknown as { shoalDemo?: { timer: { frames: number } } }).shoalDemo?.timer.frames ?? 0) >= target, start + count, { timeout: 90_000, polling: 100 });
+}
+/** The canvas with the overlays (title, readout, panel) masked by a flat colour. */
+async function canvasImage(): Promise<RGBA8Image> {
+  const mask = [page.locator('#stats'), page.locator('#title'), page.locator('.lil-gui.lil-root')];
+  return readPNG(await page.locator('canvas').screenshot({ mask, maskColor: '#ff00ff' }));
+}
+
+beforeAll(async () => {
+  const built = spawnSync(process.execPath, ['node_modules/vite/bin/vite.js', 'build', '--config', 'examples/demo/vite.config.ts', '--outDir', out, '--logLevel', 'warn'], { encoding: 'utf8' });
+  if (built.status !== 0) throw new Error(`vite build failed:\n${built.stdout}\n${built.stderr}`);
+  server = await serveFolder(out);
+  browser = await launchChromium();
+  page = await browser.newPage({ viewport: { width: 480, height: 320 } });
+  page.on('console', (message: ConsoleMessage) => {
+    if (message.type() === 'error' || message.type() === 'warning') messages.push(`${message.type()}: ${message.text()}`);
+  });
+  page.on('pageerror', (error) => messages.push(`pageerror: ${error.message}`));
+  await page.goto(server.url);
+  await page.waitForFunction(() => (window as unknown as { shoalDemo?: unknown }).shoalDemo !== undefined, undefined, { timeout: 60_000 });
+  await waitFrames(3);
+}, 180_000);
+
+afterAll(async () => {
+  await browser?.close();
+  await server?.close();
+});
+
+it('loads without console errors or warnings', () => {
+  expect(messages).toEqual([]);
+});
+
+it('shows water and terrain, not a blank or single-colour frame (screenshot in test-output/)', async () => {
+  const image = await canvasImage();
+  mkdirSync('test-output', { recursive: true });
+  writeFileSync('test-output/demo.png', await page.screenshot());
+  let green = 0;
+  let water = 0;
+  const colours = new Set<number>();
+  for (let i = 0; i < image.data.length; i += 4) {
+    const [r, g, b] = [image.data[i]!, image.data[i + 1]!, image.data[i + 2]!];
+    colours.add((r << 16) | (g << 8) | b);
+    if (g > r * 1.2 && g > b * 1.2) green++; // grass
+    if (b >= r && b >= g * 0.9 && Math.max(r, g, b) < 200) water++; // the lake's grey-blues (not the pale sky)
+  }
+  const pixels = image.width * image.height;
+  expect(colours.size).toBeGreaterThan(1000);
+  expect(green / pixels).toBeGreaterThan(0.15);
+  expect(water / pixels).toBeGreaterThan(0.05);
+});
+
+it('changing the seed in the GUI changes the picture', async () => {
+  // Freeze the ripples (speed 0) so that only the seed can change the frame: first show that two
+  // frames without a change are identical, then that the seed changes it.
+  await page.evaluate(() => {
+    (window as unknown as { shoalDemo: { lake: { water: { material: { uniforms: { rippleSpeed: { value: number } } } } } } }).shoalDemo.lake.water.material.uniforms.rippleSpeed.value = 0;
+  });
+  await waitFrames(2);
+  const before = await canvasImage();
+  await waitFrames(2);
+  expect(compareImages(before, await canvasImage(), { threshold: 0 }).mismatched).toBe(0);
+  const seed = page.locator('.lil-gui .lil-controller', { has: page.locator('.lil-name', { hasText: /^seed$/ }) }).locator('input').last();
+  await seed.fill('17');
+  await seed.press('Enter');
+  const value = await page.evaluate(() => (window as unknown as { shoalDemo: { lake: { terrain: { material: { uniforms: { seed: { value: number } } } } } } }).shoalDemo.lake.terrain.material.uniforms.seed.value);
+  expect(value).toBe(17);
+  await waitFrames(2);
+  const after = await canvasImage();
+  // the shoreline and banks move (measured: ~3% of all pixels at this size; the panel covers a third)
+  expect(compareImages(before, after, { threshold: 0.1 }).ratio).toBeGreaterThan(0.01);
+});
+
+it('updates the frame-time readout', async () => {
+  const first = await page.textContent('#stats');
+  await waitFrames(3);
+  await page.waitForTimeout(300);
+  const second = await page.textContent('#stats');
+  expect(first).toMatch(/^frame \d+\.\d ms/);
+  expect(second).toMatch(/^frame \d+\.\d ms/);
+  expect(second).not.toBe(first);
+});
+
+it('follows a resize of the window', async () => {
+  await page.setViewportSize({ width: 360, height: 300 });
+  await waitFrames(2);
+  const size = await page.evaluate(() => {
+    const canvas = document.querySelector('canvas')!;
+    return [canvas.width, canvas.height, window.devicePixelRatio];
+  });
+  expect(size).toEqual([360 * size[2]!, 300 * size[2]!, size[2]]);
+});
