@@ -1,3 +1,9 @@
+/**
+ * Shoal's GLSL chunks: simplex noise with gradients, Fresnel, Phong, terrain and ripples. As strings, as glslify modules, and as one copy-paste bundle.
+ *
+ * @packageDocumentation
+ * @module @shoal/shaders
+ */
 export { chunkSources, type ChunkPath } from './chunks.generated.js';
 export {
   allChunkPaths,

@@ -1,3 +1,9 @@
+/**
+ * Headless WebGL2 tests for shaders in node: a three.js renderer on headless-gl, a GPU GLSL evaluator, pixel readback and image comparison.
+ *
+ * @packageDocumentation
+ * @module @shoal/testkit
+ */
 export { createHeadlessRenderer, HeadlessRenderer, type HeadlessRendererOptions, type ReadRect } from './HeadlessRenderer.js';
 export { createHeadlessContext, destroyHeadlessContext, NoDisplayError, XVFB_HINT, type HeadlessGL } from './headlessContext.js';
 export { readCapabilities, type GLCapabilities } from './capabilities.js';

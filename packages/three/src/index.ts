@@ -1,3 +1,9 @@
+/**
+ * Procedural water and terrain for three.js: a WaterSystem with reflection and refraction targets, WaterMaterial, createTerrain and the paper's lake scene.
+ *
+ * @packageDocumentation
+ * @module @shoal/three
+ */
 export { WaterSystem, type WaterSystemOptions, type ClipMode, type RefractionMode } from './WaterSystem.js';
 export { WaterMaterial, WATER_MATERIAL_DEFAULTS, type WaterMaterialOptions, type WaterUniforms, type FresnelMode } from './WaterMaterial.js';
 export { Terrain, createTerrain, TERRAIN_DEFAULTS, type TerrainOptions } from './Terrain.js';
