@@ -134,3 +134,53 @@ describe('shoal_edgeSafeUV and shoal_sampleEdgeSafe', () => {
     expect(mismatches).toBe(0);
   });
 });
+
+describe('shoal_rippleClock', () => {
+  const source = resolveChunks(['water/ripple-clock.glsl', 'water/ripple.glsl']);
+
+  it('matches its float64 definition on 20,000 times', () => {
+    const x = randomInputs(N, [[0, 7200], [0, 2], [60, 3600]], 91); // time, speed, period
+    const out = gpu.evaluate({ source, expression: 'shoal_rippleClock(x.x, x.y, x.z)', inputs: x });
+    const expected = new Float64Array(N * 4);
+    for (let i = 0; i < N; i++) {
+      const [time, speed, period] = [x[i * 4]!, x[i * 4 + 1]!, x[i * 4 + 2]!];
+      const r = (period * speed) / (2 * Math.PI);
+      const angle = 2 * Math.PI * ((time / period) % 1);
+      expected.set([r * (Math.cos(angle) - 1), r * Math.sin(angle)], i * 4);
+    }
+    // time/period rounds to ulp(time/period), so the phase is off by up to 2·EPS32·time/period turns: a
+    // position error r·2π·that = 2·EPS32·speed·time; cos and sin add a few ulp of the radius r
+    const bound = (i: number): number => {
+      const k = i - (i % 4);
+      const [time, speed, period] = [x[k]!, x[k + 1]!, x[k + 2]!];
+      return 1e-6 + EPS32 * (4 * speed * time + 8 * (period * speed) / (2 * Math.PI));
+    };
+    expect(deviation(out, expected, bound, (i) => i % 4 < 2)).toMatchObject({ failures: 0 });
+  });
+
+  it('repeats exactly after one period, so a clock that wraps there (Godot\'s TIME at 3600 s) does not jump', () => {
+    // ripple offsets just before the wrap and just after restarting from 0: equal up to the step
+    const expression = (t: string): string => `shoal_rippleOffsetAt(x.xy * 0.35 + vec2(shoal_rippleClock(${t}, 0.4, 3600.0).x, 0.0), shoal_rippleClock(${t}, 0.4, 3600.0).y, 0.02)`;
+    const x = randomInputs(4000, [[-50, 50], [-50, 50]], 93);
+    const wrapped = gpu.evaluate({ source, expression: `vec4(${expression('3599.999')}, ${expression('0.001')})`, inputs: x });
+    const linear = gpu.evaluate({ source, expression: 'vec4(shoal_rippleOffset(x.xy, 3599.999, 0.35, 0.4, 0.02), shoal_rippleOffset(x.xy, 0.001, 0.35, 0.4, 0.02))', inputs: x });
+    let clockJump = 0;
+    let naiveJump = 0;
+    for (let i = 0; i < 4000; i++) {
+      clockJump = Math.max(clockJump, Math.abs(wrapped[i * 4]! - wrapped[i * 4 + 2]!), Math.abs(wrapped[i * 4 + 1]! - wrapped[i * 4 + 3]!));
+      naiveJump = Math.max(naiveJump, Math.abs(linear[i * 4]! - linear[i * 4 + 2]!), Math.abs(linear[i * 4 + 1]! - linear[i * 4 + 3]!));
+    }
+    // 2 ms of motion at 0.4 units/s moves the noise by 8e-4 units: offsets change by ≤ 0.02·3·8e-4·… ≈ 1e-4;
+    // the linear clock t·speed jumps from 1440 to 0 — an unrelated pattern, offsets differ by ~strength
+    expect(clockJump).toBeLessThan(2e-4);
+    expect(naiveJump).toBeGreaterThan(0.015);
+  });
+
+  it('runs at the given speed: for short times it is eq 7\'s t = time · speed', () => {
+    const out = gpu.evaluate({ source, expression: 'shoal_rippleClock(x.x, 0.4, 3600.0)', inputs: [[0], [1], [10]] });
+    expect(out[0]).toBe(0);
+    expect(out[1]).toBe(0);
+    expect(out[5]!).toBeCloseTo(0.4, 5);
+    expect(out[9]!).toBeCloseTo(4 * (1 - (2 * Math.PI * 10 / 3600) ** 2 / 6), 3); // 4·sinc
+  });
+});

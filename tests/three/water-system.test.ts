@@ -241,6 +241,9 @@ describe('update()', () => {
     water.update(0.5);
     water.update(0.25);
     expect(water.material.uniforms.time.value).toBeCloseTo(0.75, 12);
+    // kept modulo the ripple period (3600 s by default), in double precision
+    water.update(3600);
+    expect(water.material.uniforms.time.value).toBeCloseTo(0.75, 9);
     expect(() => water.update(-1)).toThrow(/update\(deltaSeconds\) must be a finite number in \[0, 1000000\], got -1/);
     expect(() => water.update(Number.NaN)).toThrow(RangeError);
     water.dispose();

@@ -14,6 +14,8 @@ export interface WaterMaterialOptions {
   rippleScale?: number;
   /** Noise-space units per second, ≥ 0. Default 0.4. */
   rippleSpeed?: number;
+  /** Seconds after which the ripples repeat exactly (their clock runs round a loop), in (0, 1e6]. Default 3600. */
+  ripplePeriod?: number;
   /** Lookup distortion in texture units, in [0, 0.2]. Default 0.012. */
   rippleStrength?: number;
   /** Height of the ripples' bumps in world units (tilts the normals), in [0, 10]. Default 0.12. */
@@ -39,6 +41,7 @@ export const WATER_MATERIAL_DEFAULTS = {
   rippleScale: 0.35,
   rippleSpeed: 0.4,
   rippleStrength: 0.012,
+  ripplePeriod: 3600,
   normalStrength: 0.12,
   ior: 1.333,
   waterColor: 0x1b4a52,
@@ -65,6 +68,7 @@ export interface WaterUniforms {
   rippleScale: IUniform<number>;
   rippleSpeed: IUniform<number>;
   rippleStrength: IUniform<number>;
+  ripplePeriod: IUniform<number>;
   normalStrength: IUniform<number>;
   ior: IUniform<number>;
   waterColor: IUniform<Color>;
@@ -111,6 +115,7 @@ export class WaterMaterial extends ShaderMaterial {
       rippleScale: { value: checkNumber(OWNER, 'rippleScale', o.rippleScale, { min: 0, minExclusive: true, max: 1e3 }) },
       rippleSpeed: { value: checkNumber(OWNER, 'rippleSpeed', o.rippleSpeed, { min: 0, max: 1e3 }) },
       rippleStrength: { value: checkNumber(OWNER, 'rippleStrength', o.rippleStrength, { min: 0, max: 0.2 }) },
+      ripplePeriod: { value: checkNumber(OWNER, 'ripplePeriod', o.ripplePeriod, { min: 0, minExclusive: true, max: 1e6 }) },
       normalStrength: { value: checkNumber(OWNER, 'normalStrength', o.normalStrength, { min: 0, max: 10 }) },
       ior: { value: checkNumber(OWNER, 'ior', o.ior, { min: 1, max: 3 }) },
       waterColor: { value: checkColor(OWNER, 'waterColor', o.waterColor) },

@@ -148,10 +148,14 @@ export class WaterSystem extends Object3D {
     return this.matrixWorld.elements[13]!;
   }
 
-  /** Advances the ripple clock by deltaSeconds (finite, ≥ 0). */
+  /**
+   * Advances the ripple clock by deltaSeconds (finite, ≥ 0). The clock is kept modulo the
+   * ripple period in double precision, so the shader's float32 time never loses resolution.
+   */
   update(deltaSeconds: number): void {
     checkNumber(OWNER, 'update(deltaSeconds)', deltaSeconds, { min: 0, max: 1e6 });
-    this.material.uniforms.time.value += deltaSeconds;
+    const uniforms = this.material.uniforms;
+    uniforms.time.value = (uniforms.time.value + deltaSeconds) % uniforms.ripplePeriod.value;
   }
 
   /** Renders scene with camera: the same as renderer.render(scene, camera), for explicit pipelines. */

@@ -23,6 +23,7 @@ uniform float time;
 uniform float rippleScale;
 uniform float rippleSpeed;
 uniform float rippleStrength;
+uniform float ripplePeriod;
 uniform float normalStrength;
 uniform float ior;
 uniform vec3 waterColor;
@@ -57,7 +58,11 @@ void main() {
 
   // Normal: the surface y = h, h = normalStrength · fbm(ground · scale, t); its normal is
   // (−∇h, 1) — eq 12 adds g⊥, so pass g = −∇h (∇ in world units: chain rule gives · scale).
-  vec4 ripple = shoal_fbmGrad(vec3(ground * rippleScale, time * rippleSpeed), 2.0, 0.5);
+  // Noise-space position of this point now: eqs 7–8 move along z at rippleSpeed; the clock keeps
+  // that bounded and periodic (water/ripple-clock.glsl).
+  vec2 clock = shoal_rippleClock(time, rippleSpeed, ripplePeriod);
+  vec2 q = ground * rippleScale + vec2(clock.x, 0.0);
+  vec4 ripple = shoal_fbmGrad(vec3(q, clock.y), 2.0, 0.5);
   // Ripples finer than a pixel alias into sparkling glints: fade the bump as the pixel footprint
   // (in ripple periods; the finest octave is 2^(octaves−1) times finer) grows past ~1/4.
   float footprint = length(fwidth(ground)) * rippleScale * exp2(float(SHOAL_FBM_OCTAVES - 1));
@@ -77,7 +82,7 @@ void main() {
 #endif
 
   // Ripples (eqs 7–8) distort both lookups, kept inside their textures.
-  vec2 offset = shoal_rippleOffset(ground, time, rippleScale, rippleSpeed, rippleStrength);
+  vec2 offset = shoal_rippleOffsetAt(q, clock.y, rippleStrength);
   float margin = max(rippleStrength, 1e-4);
 
   vec3 reflected;
