@@ -4,6 +4,7 @@ import { tmpdir } from 'node:os';
 import { join, relative } from 'node:path';
 import glslify from 'glslify';
 import { bundleChunks } from '@shoal/shaders';
+import { GodotHarness } from '@shoal/testkit';
 import { useEvaluator } from '../helpers/gpu';
 
 // The README's code must not rot: every ```ts block is type-checked against the packages, every
@@ -56,6 +57,18 @@ it('every glsl block compiles (through glslify, or after the pasted bundle)', ()
     expect(() => gpu.get().compile(source, 'waterNormal(x.xy, x.z)')).not.toThrow();
   }
 });
+
+it('the gdshader block compiles in Godot 4.6', async () => {
+  const [code] = blocks('gdshader');
+  expect(code).toBeDefined();
+  const godot = await GodotHarness.start({ resRoot: 'shaders/godot' });
+  try {
+    const result = await godot.compile(code!);
+    expect(result.errors).toEqual([]);
+  } finally {
+    await godot.close();
+  }
+}, 180_000);
 
 it('the committed API reference (docs/api) is what typedoc generates now', () => {
   const out = mkdtempSync(join(tmpdir(), 'shoal-api-'));

@@ -4,7 +4,8 @@
 //  2. writes src/chunks.generated.ts, every chunk as a string keyed by that path;
 //  3. compiles the TypeScript;
 //  4. writes dist/shoal.glsl, every chunk in dependency order, through the compiled bundler (one
-//     implementation of the ordering, shared with the runtime API).
+//     implementation of the ordering, shared with the runtime API);
+//  5. writes the Godot pack's .gdshaderinc files (shaders/godot/addons/shoal/).
 import { execFileSync } from 'node:child_process';
 import { appendFileSync, cpSync, mkdirSync, readdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { dirname, join, relative, sep } from 'node:path';
@@ -42,7 +43,13 @@ execFileSync(process.execPath, [join(packageDir, '..', '..', 'node_modules', 'ty
   stdio: 'inherit',
 });
 
-const { bundleChunks } = await import(pathToFileURL(join(packageDir, 'dist', 'index.js')).href);
+const { bundleChunks, chunkFamilies, toGodotInclude } = await import(pathToFileURL(join(packageDir, 'dist', 'index.js')).href);
 mkdirSync(join(packageDir, 'dist'), { recursive: true });
 writeFileSync(join(packageDir, 'dist', 'shoal.glsl'), bundleChunks());
-console.log(`@shoal/shaders: ${chunkPaths.length} chunks, dist/shoal.glsl written`);
+
+// 5. The Godot pack's includes, committed so Godot users can copy the folder from the repository
+//    (a test checks they match this output).
+const godotDir = join(sourceDir, 'godot', 'addons', 'shoal');
+mkdirSync(godotDir, { recursive: true });
+for (const family of chunkFamilies) writeFileSync(join(godotDir, `${family}.gdshaderinc`), toGodotInclude(family));
+console.log(`@shoal/shaders: ${chunkPaths.length} chunks, dist/shoal.glsl and ${chunkFamilies.length} Godot includes written`);

@@ -15,3 +15,4 @@ export {
   resolveChunks,
 } from './ChunkGraph.js';
 export { chunkFamilies, familySource, registerShaderChunks, type ChunkFamily } from './registerShaderChunks.js';
+export { GODOT_ADDON_PATH, godotFamilyDependencies, toGodotChunk, toGodotInclude } from './godot.js';

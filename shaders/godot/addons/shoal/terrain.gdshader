@@ -1,0 +1,50 @@
+// Shoal terrain for Godot 4 (spatial): Novén 2017, section 7. A subdivided PlaneMesh displaced by
+// the Gaussian of eq 9 with noise on its amplitude and spreads, its exact normal from the analytic
+// gradient, coloured grass/mud/sand by height and noise, with a fine bump (eqs 10–13). Lit by
+// Godot's own lights. One number — seed or noise_strength — changes the look.
+shader_type spatial;
+
+#include "res://addons/shoal/noise.gdshaderinc"
+#include "res://addons/shoal/surface.gdshaderinc"
+#include "res://addons/shoal/terrain.gdshaderinc"
+
+group_uniforms shape;
+uniform float seed : hint_range(-1000.0, 1000.0, 1.0) = 1.0;
+uniform float noise_strength : hint_range(0.0, 4.0, 0.01) = 0.45;
+uniform float amplitude : hint_range(-50.0, 50.0, 0.1) = -7.0;
+uniform vec2 sigma = vec2(26.0, 20.0);
+uniform vec2 center = vec2(0.0, 0.0);
+uniform float base_height : hint_range(-50.0, 50.0, 0.1) = 2.5;
+uniform float noise_scale : hint_range(0.001, 1.0, 0.001) = 0.035;
+
+group_uniforms colour;
+uniform vec3 grass_color : source_color = vec3(0.302, 0.478, 0.165);
+uniform vec3 mud_color : source_color = vec3(0.353, 0.271, 0.188);
+uniform vec3 sand_color : source_color = vec3(0.761, 0.69, 0.502);
+uniform float shore_height : hint_range(-10.0, 10.0, 0.01) = 0.6;
+uniform float shore_blend : hint_range(0.01, 5.0, 0.01) = 0.6;
+uniform float color_noise_scale : hint_range(0.001, 2.0, 0.001) = 0.15;
+uniform float detail_strength : hint_range(0.0, 2.0, 0.01) = 0.15;
+group_uniforms;
+
+varying vec3 v_ground; // model-space x, height, z
+
+void vertex() {
+  vec3 h = shoal_terrainHeight(VERTEX.xz, center, max(sigma, vec2(1e-3)), amplitude, base_height, noise_strength, noise_scale, seed);
+  VERTEX.y += h.x;
+  // the surface y = h(x, z) has the normal (−∂h/∂x, 1, −∂h/∂z)
+  NORMAL = normalize(vec3(-h.y, 1.0, -h.z));
+  v_ground = VERTEX;
+}
+
+void fragment() {
+  vec4 detail = shoal_fbmGrad(vec3(v_ground.xz * color_noise_scale, seed), 2.0, 0.5);
+  // fbm spans ±1.75 with 3 octaves; scaled so sand forms occasional patches
+  ALBEDO = shoal_terrainColor(v_ground.y, shore_height, shore_blend, 0.45 * detail.x, grass_color, mud_color, sand_color);
+  // fine bump: g = −∇(detail_strength · fbm), taken to view space with the normal
+  vec3 gradient = detail_strength * color_noise_scale * vec3(detail.y, 0.0, detail.z);
+  vec3 view_gradient = (VIEW_MATRIX * MODEL_MATRIX * vec4(gradient, 0.0)).xyz;
+  NORMAL = shoal_perturbNormal(NORMAL, -view_gradient);
+  ROUGHNESS = 0.95;
+  SPECULAR = 0.2;
+}
