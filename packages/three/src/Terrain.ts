@@ -9,7 +9,7 @@ export interface TerrainOptions {
   noiseStrength?: number;
   /** Gaussian amplitude A in world units, in [-1e4, 1e4]; negative makes a valley. Default -7. */
   amplitude?: number;
-  /** Spreads (σx, σz), each > 0. Default [26, 20]. */
+  /** Spreads (σx, σz), each in [1e-4, 1e6] world units. Default [26, 20]. */
   sigma?: [number, number] | Vector2;
   /** Centre (x0, z0) of the Gaussian. Default [0, 0]. */
   center?: [number, number] | Vector2;
@@ -78,7 +78,7 @@ export class Terrain extends Mesh<PlaneGeometry, TerrainMaterial> {
     const segments = checkNumber(OWNER, 'segments', o.segments, { min: 1, max: 2048, integer: true });
     const uniforms: TerrainUniforms = {
       center: { value: checkVector2(OWNER, 'center', o.center, { min: -1e6, max: 1e6 }) },
-      sigma: { value: checkVector2(OWNER, 'sigma', o.sigma, { min: 0, minExclusive: true, max: 1e6 }) },
+      sigma: { value: checkVector2(OWNER, 'sigma', o.sigma, { min: 1e-4, max: 1e6 }) },
       amplitude: { value: checkNumber(OWNER, 'amplitude', o.amplitude, { min: -1e4, max: 1e4 }) },
       base: { value: checkNumber(OWNER, 'base', o.base, { min: -1e4, max: 1e4 }) },
       noiseStrength: { value: checkNumber(OWNER, 'noiseStrength', o.noiseStrength, { min: 0, max: 4 }) },

@@ -63,7 +63,8 @@ export interface WaterUniforms {
   reflectionSource: IUniform<number>;
   refractionSource: IUniform<number>;
   shoalReflectionMatrix: IUniform<Matrix4>;
-  waterLevel: IUniform<number>;
+  rippleOrigin: IUniform<Vector2>;
+  eyeOffset: IUniform<Vector3>;
   time: IUniform<number>;
   rippleScale: IUniform<number>;
   rippleSpeed: IUniform<number>;
@@ -110,7 +111,8 @@ export class WaterMaterial extends ShaderMaterial {
       reflectionSource: { value: 0 },
       refractionSource: { value: 0 },
       shoalReflectionMatrix: { value: new Matrix4() },
-      waterLevel: { value: 0 },
+      rippleOrigin: { value: new Vector2() },
+      eyeOffset: { value: new Vector3(0, 1, 0) },
       time: { value: 0 },
       rippleScale: { value: checkNumber(OWNER, 'rippleScale', o.rippleScale, { min: 0, minExclusive: true, max: 1e3 }) },
       rippleSpeed: { value: checkNumber(OWNER, 'rippleSpeed', o.rippleSpeed, { min: 0, max: 1e3 }) },

@@ -12,6 +12,7 @@ import {
   PlaneGeometry,
   Plane,
   SRGBColorSpace,
+  type PerspectiveCamera,
   UnsignedByteType,
   Vector2,
   Vector3,
@@ -68,6 +69,8 @@ const _viewProjection = new Matrix4();
 const _cameraPosition = new Vector3();
 const _plane = new Plane();
 const _clearColor = new Color();
+/** Simplex noise repeats exactly over 867 units along each axis (3 · 289: the hash's ring). */
+const NOISE_PERIOD = 867;
 /** Counts the WaterSystem passes in progress, so a water surface never starts passes inside another's. */
 let passDepth = 0;
 
@@ -177,7 +180,7 @@ export class WaterSystem extends Object3D {
   private renderPasses(renderer: WebGLRenderer, scene: Scene, camera: Camera): void {
     const uniforms = this.material.uniforms;
     const level = this.level;
-    uniforms.waterLevel.value = level;
+    this.placeForCamera(camera);
     const survey = this.survey(scene, level);
     this.describeSky(scene, survey);
     if (passDepth > 0) return; // inside another surface's pass: draw with what we have
@@ -231,9 +234,15 @@ export class WaterSystem extends Object3D {
     reflectCamera(camera, level, mirror);
     // The mirror sees the camera's own side of the water.
     waterClipPlane(level, above, this.clipBias, _plane);
-    if (this.clipMode === 'oblique') applyObliqueNearPlane(mirror, _plane);
+    // An eye on (or nearer than its near plane to) the water leaves no room for an oblique near
+    // plane: its depth range collapses. Clip with a plane instead for such frames.
+    const near = (camera as PerspectiveCamera).isPerspectiveCamera ? (camera as PerspectiveCamera).near : 1e-3;
+    const oblique = this.clipMode === 'oblique' && Math.abs(_cameraPosition.y - level) > near;
+    if (oblique) applyObliqueNearPlane(mirror, _plane);
     else renderer.clippingPlanes = [_plane];
-    this.material.uniforms.shoalReflectionMatrix.value.multiplyMatrices(mirror.projectionMatrix, mirror.matrixWorldInverse);
+    this.material.uniforms.shoalReflectionMatrix.value
+      .multiplyMatrices(mirror.projectionMatrix, mirror.matrixWorldInverse)
+      .multiply(this.surface.matrixWorld);
     renderer.setRenderTarget(this.reflectionTarget);
     renderer.clear();
     renderer.render(scene, mirror);
@@ -321,6 +330,22 @@ export class WaterSystem extends Object3D {
         target.dispose();
       }
     }
+  }
+
+  /**
+   * Per camera, in double precision: the camera relative to the surface origin, and that origin
+   * reduced modulo the ripples' period (867 noise units repeat exactly along x and z, see
+   * docs/stability.md), so the shader only ever sees small numbers, however far from the world
+   * origin the water is.
+   */
+  private placeForCamera(camera: Camera): void {
+    const uniforms = this.material.uniforms;
+    const e = this.surface.matrixWorld.elements;
+    const m = camera.matrixWorld.elements;
+    uniforms.eyeOffset.value.set(m[12]! - e[12]!, m[13]! - e[13]!, m[14]! - e[14]!);
+    const period = NOISE_PERIOD / uniforms.rippleScale.value;
+    const wrap = (v: number): number => v - Math.floor(v / period) * period;
+    uniforms.rippleOrigin.value.set(wrap(e[12]!), wrap(e[14]!));
   }
 
   /** Whether the water quad (a flat box, tighter than three's bounding sphere) meets the view frustum. */

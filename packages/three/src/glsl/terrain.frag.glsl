@@ -1,5 +1,6 @@
 // Terrain colour: grass/mud/sand by height and noise (section 7), a fine bump from the noise
-// gradient (eqs 10–13), Phong-lit by the sun (eqs 14–15).
+// gradient (eqs 10–13), Phong-lit by the sun (eqs 14–15). Lit in view space, where every vector
+// is small.
 #include <common>
 #include <logdepthbuf_pars_fragment>
 #include <clipping_planes_pars_fragment>
@@ -20,20 +21,26 @@ uniform vec3 sunDirection;
 uniform vec3 sunColor;
 uniform vec3 ambientColor;
 
-varying vec3 vShoalWorld;
-varying vec3 vShoalNormal;
+varying vec3 vShoalLocal;
+varying float vShoalHeight;
+varying vec3 vShoalViewPosition;
+varying vec3 vShoalViewNormal;
+varying vec3 vShoalViewAxisX;
+varying vec3 vShoalViewAxisZ;
 
 void main() {
   #include <clipping_planes_fragment>
   #include <logdepthbuf_fragment>
-  vec4 detail = shoal_fbmGrad(vec3(vShoalWorld.xz * colorNoiseScale, seed), 2.0, 0.5);
+  vec4 detail = shoal_fbmGrad(vec3(vShoalLocal.xz * colorNoiseScale, seed), 2.0, 0.5);
   // fbm spans ±1.75 with 3 octaves; scaled so sand (noise > 0.35) forms occasional patches
-  vec3 albedo = shoal_terrainColor(vShoalWorld.y, shoreHeight, shoreBlend, 0.45 * detail.x, grassColor, mudColor, sandColor);
-  // a bump of height detailStrength · fbm: g = −∇h, ∇ in world units by the chain rule
-  vec3 gradient = detailStrength * colorNoiseScale * vec3(detail.y, 0.0, detail.z);
-  vec3 normal = shoal_perturbNormal(vShoalNormal, -gradient);
-  vec3 toEye = normalize(cameraPosition - vShoalWorld);
-  vec3 lit = shoal_phong(normal, sunDirection, toEye, albedo, albedo, vec3(0.03), 24.0, ambientColor, sunColor, sunColor);
+  vec3 albedo = shoal_terrainColor(vShoalHeight, shoreHeight, shoreBlend, 0.45 * detail.x, grassColor, mudColor, sandColor);
+  // a bump of height detailStrength · fbm: g = −∇h (∇ in the terrain's units by the chain rule), in view space
+  vec2 gradient = detailStrength * colorNoiseScale * detail.yz;
+  vec3 viewGradient = gradient.x * vShoalViewAxisX + gradient.y * vShoalViewAxisZ;
+  vec3 normal = shoal_perturbNormal(vShoalViewNormal, -viewGradient);
+  vec3 toEye = normalize(-vShoalViewPosition);
+  vec3 sun = normalize((viewMatrix * vec4(sunDirection, 0.0)).xyz);
+  vec3 lit = shoal_phong(normal, sun, toEye, albedo, albedo, vec3(0.03), 24.0, ambientColor, sunColor, sunColor);
   gl_FragColor = vec4(lit, 1.0);
   #include <tonemapping_fragment>
   #include <colorspace_fragment>

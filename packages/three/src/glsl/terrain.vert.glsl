@@ -1,5 +1,7 @@
 // Terrain: a flat grid displaced by shoal_terrainHeight (Novén 2017, eq 9 with noise on amplitude
-// and spreads); the normal is the heightfield's exact one, from the analytic gradient.
+// and spreads); the normal is the heightfield's exact one, from the analytic gradient. The shape
+// is defined in the terrain's own frame (move the mesh, and the valley moves with it), which also
+// keeps float32 inputs small however far from the world origin the terrain stands.
 #include <common>
 #include <logdepthbuf_pars_vertex>
 #include <clipping_planes_pars_vertex>
@@ -13,18 +15,25 @@ uniform float noiseStrength;
 uniform float noiseScale;
 uniform float seed;
 
-varying vec3 vShoalWorld;
-varying vec3 vShoalNormal;
+varying vec3 vShoalLocal;       // displaced position in the terrain's frame
+varying float vShoalHeight;     // world height, for the shore line
+varying vec3 vShoalViewPosition;
+varying vec3 vShoalViewNormal;
+varying vec3 vShoalViewAxisX;   // the terrain's x and z axes in view space, for the fine bump
+varying vec3 vShoalViewAxisZ;
 
 void main() {
   // The grid lies in the xz plane (y up); the chunk's 2D ground coordinate is (x, z).
-  vec4 world = modelMatrix * vec4(position, 1.0);
-  vec3 h = shoal_terrainHeight(world.xz, center, sigma, amplitude, base, noiseStrength, noiseScale, seed);
-  world.y += h.x;
-  vShoalWorld = world.xyz;
+  vec3 h = shoal_terrainHeight(position.xz, center, sigma, amplitude, base, noiseStrength, noiseScale, seed);
+  vec3 displaced = vec3(position.x, position.y + h.x, position.z);
+  vShoalLocal = displaced;
+  vShoalHeight = (modelMatrix * vec4(displaced, 1.0)).y;
   // the surface y = h(x, z) has the normal (−∂h/∂x, 1, −∂h/∂z)
-  vShoalNormal = normalize(vec3(-h.y, 1.0, -h.z));
-  vec4 mvPosition = viewMatrix * world;
+  vShoalViewNormal = normalize(normalMatrix * vec3(-h.y, 1.0, -h.z));
+  vShoalViewAxisX = mat3(modelViewMatrix) * vec3(1.0, 0.0, 0.0);
+  vShoalViewAxisZ = mat3(modelViewMatrix) * vec3(0.0, 0.0, 1.0);
+  vec4 mvPosition = modelViewMatrix * vec4(displaced, 1.0);
+  vShoalViewPosition = mvPosition.xyz;
   gl_Position = projectionMatrix * mvPosition;
   #include <logdepthbuf_vertex>
   #include <clipping_planes_vertex>

@@ -18,7 +18,7 @@ uniform vec2 refractionTexel;
 uniform float reflectionSource;
 // 0: deep water colour only, 1: the refraction target, 2: the refraction target, sRGB-encoded
 uniform float refractionSource;
-uniform float waterLevel;
+uniform vec3 eyeOffset;
 uniform float time;
 uniform float rippleScale;
 uniform float rippleSpeed;
@@ -37,7 +37,8 @@ uniform vec3 skyZenith;
 // 0: gradient sky with sun (shoal_skyColor), 1: flat skyHorizon (a plain background colour)
 uniform float skyFlat;
 
-varying vec3 vShoalWorld;
+varying vec2 vShoalGround;
+varying vec3 vShoalToEye;
 varying vec4 vShoalReflectionClip;
 varying vec4 vShoalRefractionClip;
 
@@ -53,8 +54,8 @@ void main() {
   #include <clipping_planes_fragment>
   #include <logdepthbuf_fragment>
 
-  vec2 ground = vShoalWorld.xz;
-  bool below = cameraPosition.y < waterLevel;
+  vec2 ground = vShoalGround;
+  bool below = eyeOffset.y < 0.0;
 
   // Normal: the surface y = h, h = normalStrength · fbm(ground · scale, t); its normal is
   // (−∇h, 1) — eq 12 adds g⊥, so pass g = −∇h (∇ in world units: chain rule gives · scale).
@@ -69,9 +70,10 @@ void main() {
   float antialias = 1.0 / (1.0 + 16.0 * footprint * footprint);
   vec3 gradient = antialias * normalStrength * rippleScale * vec3(ripple.y, 0.0, ripple.z);
   vec3 normal = shoal_perturbNormal(vec3(0.0, 1.0, 0.0), -gradient);
-  vec3 facing = below ? -normal : normal;
-
-  vec3 toEye = normalize(cameraPosition - vShoalWorld);
+  vec3 toEye = normalize(vShoalToEye);
+  // A strong bump can tilt the normal away from the viewer (n·v < 0, a facet we could not see):
+  // keep it on the viewer's side, edge-on at worst (surface/face-viewer.glsl).
+  vec3 facing = shoal_faceViewer(below ? -normal : normal, toEye, 0.0);
   float cosTheta = abs(dot(facing, toEye));
   float n1 = below ? ior : 1.0;
   float n2 = below ? 1.0 : ior;

@@ -1,19 +1,26 @@
 // WaterSystem surface: the paper's plane of two triangles; all detail is in the fragment shader.
+// Positions stay small for float32 wherever the water is: ripples use the local position plus an
+// origin the CPU reduces modulo the noise's period, and the view vector is taken relative to the
+// camera (the CPU forms camera − surface origin in double precision).
 #include <common>
 #include <logdepthbuf_pars_vertex>
 #include <clipping_planes_pars_vertex>
 
-uniform mat4 shoalReflectionMatrix; // mirror camera's projection × view: world → its clip space
+uniform mat4 shoalReflectionMatrix; // mirror camera's projection × view × this model: local → its clip space
+uniform vec2 rippleOrigin;          // world xz of the surface origin, modulo the ripples' period
+uniform vec3 eyeOffset;             // camera position − surface origin (world units)
 
-varying vec3 vShoalWorld;
+varying vec2 vShoalGround;
+varying vec3 vShoalToEye;
 varying vec4 vShoalReflectionClip;
 varying vec4 vShoalRefractionClip;
 
 void main() {
-  vec4 world = modelMatrix * vec4(position, 1.0);
-  vShoalWorld = world.xyz;
-  vShoalReflectionClip = shoalReflectionMatrix * world;
-  vec4 mvPosition = viewMatrix * world;
+  vec3 offset = mat3(modelMatrix) * position;
+  vShoalGround = offset.xz + rippleOrigin;
+  vShoalToEye = eyeOffset - offset;
+  vShoalReflectionClip = shoalReflectionMatrix * vec4(position, 1.0);
+  vec4 mvPosition = modelViewMatrix * vec4(position, 1.0);
   gl_Position = projectionMatrix * mvPosition;
   vShoalRefractionClip = gl_Position;
   #include <logdepthbuf_vertex>

@@ -55,6 +55,7 @@ float shoal_gaussian2(vec2 p, vec2 center, vec2 sigma, float amplitude) {
 //   ∇h = exp(−Q) · (∇A − A ∇Q),  ∇Q = (d/σ²) − s (ex ∇nX + ey ∇nY),  e = d²/σ²,  ∇n = noiseScale · ∇snoise
 // in:  p — ground-plane position; center; sigma > 0; amplitude (negative for a valley);
 //      base — height far from the centre; noiseStrength s ≥ 0; noiseScale > 0 (1/feature size);
+//      (finite for any sigma > 0: a spread that rounds to nothing gives the base height, slope 0)
 //      seed — any number of moderate size (|seed| < ~1e3 keeps float32 noise detail)
 // out: .x the height; .yz = (∂h/∂x, ∂h/∂y)
 // precision: float32; see tests/shaders/terrain.test.ts for the measured bounds
@@ -75,12 +76,16 @@ vec3 shoal_terrainHeight(vec2 p, vec2 center, vec2 sigma, float amplitude, float
   float a = amplitude * (1.0 + s * nA.x);
   vec2 spread = sigma * exp(s * vec2(nX.x, nY.x));
   vec2 d = p - center;
-  vec2 u = d / (spread * spread);
-  vec2 e = d * u;
+  vec2 r = d / spread;  // (x − x0)/σ: no σ², which underflows for tiny spreads
+  vec2 e = r * r;
   float g = exp(-0.5 * (e.x + e.y));
+  vec2 u = r / spread;  // d/σ²
   vec2 gradQ = u - (s * noiseScale) * (e.x * nX.yz + e.y * nY.yz);
   vec2 gradA = (amplitude * s * noiseScale) * nA.yz;
-  return vec3(base + a * g, g * (gradA - a * gradQ));
+  // Where the Gaussian has vanished (g = 0: far out, or a needle-thin spread) so has its slope;
+  // testing first keeps 0 · ∞ from making a NaN.
+  vec2 slope = g > 0.0 ? g * (gradA - a * gradQ) : vec2(0.0);
+  return vec3(base + a * g, slope);
 }
 
 #endif
