@@ -1,4 +1,4 @@
-import { Color, Matrix4, ShaderChunk, ShaderMaterial, Vector2, Vector3, type IUniform, type Texture } from 'three';
+import { Color, DoubleSide, Matrix4, ShaderChunk, ShaderMaterial, Vector2, Vector3, type IUniform, type Texture } from 'three';
 import { registerShaderChunks } from '@shoal/shaders';
 import { glsl } from './glsl.generated.js';
 import { checkChoice, checkColor, checkDirection, checkKnownKeys, checkNumber, checkOptionsObject } from './options.js';
@@ -137,6 +137,8 @@ export class WaterMaterial extends ShaderMaterial {
       fragmentShader: glsl['water.frag.glsl'],
       defines: { SHOAL_FBM_OCTAVES: octaves, ...(fresnel === 'exact' ? { SHOAL_FRESNEL_EXACT: '' } : {}) },
       clipping: true,
+      // seen from below too (the shader knows which side the camera is on)
+      side: DoubleSide,
     });
     this.fresnelMode = fresnel;
     this.octaveCount = octaves;

@@ -94,7 +94,9 @@ void main() {
     reflected = shoal_waterSky(reflect(-toEye, facing));
   }
 
-  vec3 refracted = waterColor;
+  // Nothing rendered beyond the surface: from above that is deep water; from below, the sky,
+  // seen along the refracted ray (past the critical angle refract() gives 0, but R is 1 there).
+  vec3 refracted = below ? shoal_waterSky(refract(-toEye, facing, n1 / n2)) : waterColor;
   if (refractionSource > 0.5) {
     vec3 seen = shoal_sampleEdgeSafe(refractionMap, shoal_projectiveUV(vShoalRefractionClip), offset, refractionTexel, margin).rgb;
     if (refractionSource > 1.5) seen = shoal_srgbToLinear(seen);
