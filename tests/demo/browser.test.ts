@@ -5,6 +5,7 @@ import { join } from 'node:path';
 import type { Browser, ConsoleMessage, Page } from 'playwright-core';
 import { compareImages, readPNG, type RGBA8Image } from '@shoal/testkit';
 import { launchChromium, serveFolder } from '../helpers/browser';
+import { recordStability } from '../helpers/stability';
 
 // The built demo in real Chromium (Debian's, SwiftShader WebGL2), served on 127.0.0.1.
 const out = mkdtempSync(join(tmpdir(), 'shoal-demo-'));
@@ -47,7 +48,7 @@ afterAll(async () => {
 });
 
 it('loads without console errors or warnings', () => {
-  expect(messages).toEqual([]);
+  expect([...messages]).toEqual([]);
 });
 
 it('shows water and terrain, not a blank or single-colour frame (screenshot in test-output/)', async () => {
@@ -108,4 +109,26 @@ it('follows a resize of the window', async () => {
     return [canvas.width, canvas.height, window.devicePixelRatio];
   });
   expect(size).toEqual([360 * size[2]!, 300 * size[2]!, size[2]]);
+});
+
+it('recovers from a WebGL context loss (WEBGL_lose_context) and keeps rendering', async () => {
+  await page.evaluate(() => (window as unknown as { shoalDemo: { renderer: { forceContextLoss(): void } } }).shoalDemo.renderer.forceContextLoss());
+  await page.waitForFunction(() => (window as unknown as { shoalDemo: { renderer: { getContext(): WebGL2RenderingContext } } }).shoalDemo.renderer.getContext().isContextLost(), undefined, { timeout: 10_000 });
+  await page.evaluate(() => (window as unknown as { shoalDemo: { renderer: { forceContextRestore(): void } } }).shoalDemo.renderer.forceContextRestore());
+  await page.waitForFunction(() => !(window as unknown as { shoalDemo: { renderer: { getContext(): WebGL2RenderingContext } } }).shoalDemo.renderer.getContext().isContextLost(), undefined, { timeout: 10_000 });
+  await waitFrames(3);
+  const image = await canvasImage();
+  const colours = new Set<number>();
+  for (let i = 0; i < image.data.length; i += 4) colours.add((image.data[i]! << 16) | (image.data[i + 1]! << 8) | image.data[i + 2]!);
+  expect(colours.size).toBeGreaterThan(1000);
+  // three reports the loss itself as a console message; nothing may be thrown, nor any other error
+  expect(messages.filter((m) => m.startsWith('pageerror') || (m.startsWith('error') && !/context lost/i.test(m)))).toEqual([]);
+  recordStability({
+    id: '12',
+    case: 'WebGL context loss and restore in Chromium (the demo)',
+    breaks: 'every GPU resource is gone: targets, programs, timer queries',
+    naive: '—',
+    shoal: 'three rebuilds its state on restore; the WaterSystem re-creates its targets on the next frame; the demo resets its timer queries',
+    measured: `after restore: ${colours.size} distinct colours on the canvas, no page error`,
+  });
 });

@@ -8,7 +8,7 @@ export class FrameTimer {
   gpuMs: number | null = null;
   frames = 0;
   private last = 0;
-  private readonly timer: { TIME_ELAPSED_EXT: number; GPU_DISJOINT_EXT: number } | null;
+  private timer: { TIME_ELAPSED_EXT: number; GPU_DISJOINT_EXT: number } | null;
   private readonly pending: WebGLQuery[] = [];
   private active: WebGLQuery | null = null;
 
@@ -16,11 +16,20 @@ export class FrameTimer {
     this.timer = gl.getExtension('EXT_disjoint_timer_query_webgl2');
   }
 
+  /** After a context loss the queries and the extension object are gone: start again. */
+  reset(): void {
+    this.pending.length = 0;
+    this.active = null;
+    this.gpuMs = null;
+    this.timer = this.gl.isContextLost() ? null : this.gl.getExtension('EXT_disjoint_timer_query_webgl2');
+  }
+
   get hasGpuTimer(): boolean {
     return this.timer !== null;
   }
 
   begin(now: number): void {
+    if (this.gl.isContextLost()) return;
     if (this.last > 0) {
       const dt = now - this.last;
       this.frameMs = this.frames < 2 ? dt : this.frameMs * 0.9 + dt * 0.1;
@@ -36,6 +45,7 @@ export class FrameTimer {
 
   end(): void {
     const gl = this.gl;
+    if (gl.isContextLost()) return;
     if (this.timer && this.active) {
       gl.endQuery(this.timer.TIME_ELAPSED_EXT);
       this.pending.push(this.active);

@@ -23,6 +23,9 @@ function resize(): void {
   lake.camera.updateProjectionMatrix();
 }
 addEventListener('resize', resize);
+// three rebuilds its GPU state when the context comes back; the timer's queries must start over
+canvas.addEventListener('webglcontextlost', () => timer.reset());
+canvas.addEventListener('webglcontextrestored', () => timer.reset());
 resize();
 
 let previous: number | null = null;

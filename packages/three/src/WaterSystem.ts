@@ -110,6 +110,7 @@ export class WaterSystem extends Object3D {
   private readonly mirrors = new WeakMap<Camera, Camera>();
   private copyTexture: FramebufferTexture | null = null;
   private targetTypeChecked = false;
+  private refractionTargetAllocated = false;
 
   constructor(options: WaterSystemOptions = {}) {
     const given = checkOptionsObject(OWNER, options);
@@ -215,6 +216,7 @@ export class WaterSystem extends Object3D {
       passDepth--;
     }
     if (far && reuse) this.copyOpaque(renderer, current);
+    this.releaseUnused(far && reuse, far && !reuse);
 
     uniforms.reflectionSource.value = reflect ? 1 : 0;
     uniforms.reflectionMap.value = reflect ? this.reflectionTarget.texture : null;
@@ -292,6 +294,19 @@ export class WaterSystem extends Object3D {
     }
     renderer.copyFramebufferToTexture(this.copyTexture!);
     this.material.uniforms.refractionTexel.value.set(1 / width, 1 / height);
+  }
+
+  /** Frees the refraction resource the current mode does not use (after a switch of mode). */
+  private releaseUnused(copyInUse: boolean, targetInUse: boolean): void {
+    if (!copyInUse && this.copyTexture) {
+      this.copyTexture.dispose();
+      this.copyTexture = null;
+    }
+    if (targetInUse) this.refractionTargetAllocated = true;
+    else if (this.refractionTargetAllocated) {
+      this.refractionTarget.dispose(); // GPU memory only: three recreates it if it is drawn into again
+      this.refractionTargetAllocated = false;
+    }
   }
 
   /**

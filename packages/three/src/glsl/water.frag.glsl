@@ -72,8 +72,9 @@ void main() {
   vec3 normal = shoal_perturbNormal(vec3(0.0, 1.0, 0.0), -gradient);
   vec3 toEye = normalize(vShoalToEye);
   // A strong bump can tilt the normal away from the viewer (n·v < 0, a facet we could not see):
-  // keep it on the viewer's side, edge-on at worst (surface/face-viewer.glsl).
-  vec3 facing = shoal_faceViewer(below ? -normal : normal, toEye, 0.0);
+  // keep it on the viewer's side, nearly edge-on at worst (surface/face-viewer.glsl; the 1e-3
+  // margin absorbs float32 rounding, and leaves flat water seen 0.06° above it untouched).
+  vec3 facing = shoal_faceViewer(below ? -normal : normal, toEye, 1e-3);
   float cosTheta = abs(dot(facing, toEye));
   float n1 = below ? ior : 1.0;
   float n2 = below ? 1.0 : ior;

@@ -84,7 +84,7 @@ void fragment() {
   vec3 gradient = antialias * normal_strength * ripple_scale * vec3(ripple.y, 0.0, ripple.z);
   vec3 normal = shoal_perturbNormal(vec3(0.0, 1.0, 0.0), -gradient);
   // a strong bump can tilt the normal away from the viewer: keep it on the viewer's side
-  vec3 facing = shoal_faceViewer(below ? -normal : normal, to_eye, 0.0);
+  vec3 facing = shoal_faceViewer(below ? -normal : normal, to_eye, 1e-3);
 
   float cos_theta = abs(dot(facing, to_eye));
   float n1 = below ? ior : 1.0;
