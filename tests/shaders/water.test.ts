@@ -2,8 +2,8 @@ import { resolveChunks } from '@shoal/shaders';
 import { useEvaluator } from '../helpers/gpu';
 import { randomInputs } from '../helpers/random';
 import { deviation, EPS32 } from '../helpers/tolerance';
-import { simplexNoiseGrad } from '../reference/simplex';
-import { edgeSafe } from '../reference/surface';
+import { simplexNoiseGrad } from '../../packages/bench/src/reference/simplex';
+import { edgeSafe } from '../../packages/bench/src/reference/surface';
 
 const gpu = useEvaluator();
 const N = 20_000;

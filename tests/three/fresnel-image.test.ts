@@ -1,7 +1,7 @@
 import * as THREE from 'three';
 import { createHeadlessRenderer, type HeadlessRenderer } from '@shoal/testkit';
 import { WaterSystem, type FresnelMode } from '@shoal/three';
-import { fresnelExact, schlickCorrected } from '../reference/optics';
+import { fresnelExact, schlickCorrected } from '../../packages/bench/src/reference/optics';
 import { disposeMeshes } from '../helpers/scenes';
 
 // Flat water (no ripples, no tint, no glints) over a red floor under a blue sky: the final pixel is
@@ -52,7 +52,7 @@ describe.each([
     // 8-bit rounding (±0.002) plus the spread of view angles over the 2×2 pixels (±0.01 in R here)
     expect(Math.abs(r.blue - expected)).toBeLessThan(0.015);
     expect(Math.abs(r.red - (1 - expected))).toBeLessThan(0.015);
-    expect(r.lastFrame).toMatchObject({ reflection: false, refraction: true }); // only sky above: analytic
+    expect(r.lastFrame).toMatchObject({ reflection: false, reusedOpaque: true }); // only sky above: analytic
   });
 
   it('looking straight down a water pixel is close to the refracted colour (R = R0 ≈ 0.02)', () => {

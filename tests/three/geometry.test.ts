@@ -23,7 +23,7 @@ function camera(): THREE.PerspectiveCamera {
 function renderWith(objects: THREE.Object3D[], clipMode: ClipMode) {
   const scene = new THREE.Scene();
   scene.background = new THREE.Color(0, 0, 0);
-  const water = new WaterSystem({ size: 60, level: 0, resolutionScale: 1, clipMode, clipBias: 0, skipEmptyPasses: false });
+  const water = new WaterSystem({ size: 60, level: 0, resolutionScale: 1, clipMode, clipBias: 0, skipEmptyPasses: false, refraction: 'separate' });
   scene.add(water, ...objects);
   const cam = camera();
   kit.renderer.render(scene, cam);

@@ -1,6 +1,6 @@
 import { compareImages, createHeadlessRenderer, type HeadlessRenderer } from '@shoal/testkit';
 import { createLakeScene } from '@shoal/three';
-import { terrainHeight, type TerrainParameters } from '../reference/terrain';
+import { terrainHeight, type TerrainParameters } from '../../packages/bench/src/reference/terrain';
 
 let kit: HeadlessRenderer;
 beforeAll(() => {
@@ -15,9 +15,10 @@ describe('one number changes the look, live (uniforms, no recompilation)', () =>
     ['ripple strength', (lake: ReturnType<typeof createLakeScene>) => (lake.water.material.uniforms.rippleStrength.value = 0.05)],
     ['ripple scale', (lake: ReturnType<typeof createLakeScene>) => (lake.water.material.uniforms.rippleScale.value = 1.2)],
     ['water colour', (lake: ReturnType<typeof createLakeScene>) => lake.water.material.uniforms.waterColor.value.set(0x802020)],
-  ])('%s', (_name, change) => {
-    // the grazing view: near water whose ripples span many pixels (far ripples fade out by design)
-    const lake = createLakeScene({ time: 1, view: 'grazing' });
+  ])('%s', (name, change) => {
+    // the grazing view: near water whose ripples span many pixels (far ripples fade out by design);
+    // the water's own colour shows where little is reflected: looking down
+    const lake = createLakeScene({ time: 1, view: name === 'water colour' ? 'topDown' : 'grazing' });
     kit.renderer.render(lake.scene, lake.camera);
     const before = kit.readPixels();
     const programs = kit.renderer.info.programs!.length;

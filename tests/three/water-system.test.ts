@@ -100,7 +100,7 @@ describe('passes the frame does not need are skipped', () => {
   const floorScene = (withAbove: boolean, withBelow: boolean) => {
     const scene = new THREE.Scene();
     scene.background = new THREE.Color(0.5, 0.6, 0.8);
-    const water = new WaterSystem({ size: 50 });
+    const water = new WaterSystem({ size: 50, refraction: 'separate' });
     scene.add(water);
     if (withBelow) scene.add(marker([0, -2, 0], [40, 0.5, 40], 0x806040));
     if (withAbove) scene.add(marker([3, 2, -3], [1, 1, 1], 0xff0000));
@@ -150,7 +150,7 @@ describe('passes the frame does not need are skipped', () => {
 
 describe('render targets', () => {
   it('follow the drawing buffer (pixel ratio included) times resolutionScale, and renderer resizes', () => {
-    const lake = createLakeScene({ water: { resolutionScale: 0.5 } });
+    const lake = createLakeScene({ water: { resolutionScale: 0.5, refraction: 'separate' } });
     kit.renderer.render(lake.scene, lake.camera);
     expect([lake.water.reflectionTarget.width, lake.water.reflectionTarget.height]).toEqual([96, 96]);
     kit.renderer.setPixelRatio(2);
@@ -169,8 +169,8 @@ describe('render targets', () => {
   it('two WaterSystems in one scene each render their passes once, never into their own targets', () => {
     const scene = new THREE.Scene();
     scene.background = new THREE.Color(0.5, 0.6, 0.8);
-    const a = new WaterSystem({ size: 20 });
-    const b = new WaterSystem({ size: 20, level: -0.5 });
+    const a = new WaterSystem({ size: 20, refraction: 'separate' });
+    const b = new WaterSystem({ size: 20, level: -0.5, refraction: 'separate' });
     a.position.x = -12;
     b.position.x = 12;
     scene.add(a, b, marker([0, 2, 0], [2, 2, 2], 0xff0000), marker([0, -3, 0], [60, 1, 60], 0x806040));

@@ -42,7 +42,7 @@ export interface WaterSystemOptions extends WaterMaterialOptions {
   /**
    * 'separate' (the paper's method): the scene below the water is rendered again into its own
    * target. 'reuse': the opaque scene drawn before the water is copied and looked up instead —
-   * no second scene pass (see README for when it falls back to 'separate').
+   * no second scene pass (the default; see README for when it falls back to 'separate').
    */
   refraction?: RefractionMode;
   /** Skip passes that add nothing (no geometry on that side, or only sky). Default true. */
@@ -55,7 +55,8 @@ const SYSTEM_DEFAULTS = {
   resolutionScale: 0.5,
   clipMode: 'oblique' as ClipMode,
   clipBias: 0.01,
-  refraction: 'separate' as RefractionMode,
+  // measured by the benchmark: the same error against the reference, ~1.6× cheaper (docs/bench)
+  refraction: 'reuse' as RefractionMode,
   skipEmptyPasses: true,
 };
 const KNOWN = [...Object.keys(SYSTEM_DEFAULTS), ...Object.keys(WATER_MATERIAL_DEFAULTS)];

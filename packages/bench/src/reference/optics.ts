@@ -25,3 +25,13 @@ export function schlickCorrected(cosI: number, n1: number, n2: number): number {
   if (sinT > 1) return 1;
   return schlickNaive(Math.sqrt(1 - sinT * sinT), n1, n2);
 }
+
+/** Unpolarised Fresnel transmittance from the transmission amplitudes (the power that crosses). */
+export function fresnelTransmittance(cosI: number, n1: number, n2: number): number {
+  const sinT = (n1 / n2) * Math.sqrt(Math.max(0, 1 - cosI * cosI));
+  if (sinT > 1) return 0;
+  const cosT = Math.sqrt(1 - sinT * sinT);
+  const ts = (2 * n1 * cosI) / (n1 * cosI + n2 * cosT);
+  const tp = (2 * n1 * cosI) / (n2 * cosI + n1 * cosT);
+  return ((n2 * cosT) / (n1 * cosI)) * ((ts * ts + tp * tp) / 2);
+}

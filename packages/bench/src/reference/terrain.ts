@@ -1,7 +1,7 @@
 // Float64 reference of the terrain height (Novén 2017, section 7 and eq 9) as shoal_terrainHeight
 // documents it: the Gaussian with noise on its amplitude and on both spreads.
-import { simplexNoiseGrad } from './simplex';
-import { gaussian2 } from './surface';
+import { simplexNoiseGrad } from './simplex.js';
+import { gaussian2 } from './surface.js';
 
 export interface TerrainParameters {
   center: [number, number];

@@ -1,0 +1,227 @@
+// A float64 ray tracer of the lake scene: the ground truth the GPU configurations are measured
+// against. Same functions as the shaders (written independently, in ./), but none of their
+// approximations: exact Fresnel (eqs 2–4), the reflected ray traced against the terrain and the
+// sky, the refracted ray bent by Snell's law and traced to the lake bed, the terrain's true
+// height function instead of a mesh, the water's normals without the pixel-footprint fade, and
+// 2×2 samples per water pixel.
+import { fresnelExact } from './optics.js';
+import { fbmGrad } from './simplex.js';
+import { normalize, perturbNormal, phong, skyColor, terrainColor, type Vec3 } from './surface.js';
+import { terrainHeight, type TerrainParameters } from './terrain.js';
+
+export interface ReferenceScene {
+  terrain: TerrainParameters & { size: number; shoreHeight: number; shoreBlend: number; colorNoiseScale: number; detailStrength: number; grass: Vec3; mud: Vec3; sand: Vec3; ambient: Vec3 };
+  water: { size: number; level: number; rippleScale: number; rippleSpeed: number; ripplePeriod: number; normalStrength: number; ior: number; waterColor: Vec3; waterOpacity: number; shininess: number; specularStrength: number; time: number; octaves: number };
+  sky: { horizon: Vec3; zenith: Vec3; sun: Vec3; sunColor: Vec3 };
+  camera: { position: Vec3; /** column-major 4×4: clip → world direction basis */ inverseViewProjection: number[] };
+}
+
+export interface ReferenceImage {
+  width: number;
+  height: number;
+  /** linear RGB, float64, top-down */
+  linear: Float64Array;
+  /** 1 where the camera ray meets the water first */
+  waterMask: Uint8Array;
+}
+
+const add = (a: Vec3, b: Vec3): Vec3 => [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
+const scale = (a: Vec3, s: number): Vec3 => [a[0] * s, a[1] * s, a[2] * s];
+const dot = (a: Vec3, b: Vec3): number => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+const mix3 = (a: Vec3, b: Vec3, t: number): Vec3 => [a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t, a[2] + (b[2] - a[2]) * t];
+
+/** GLSL's refract(I, N, eta), or null past the critical angle. */
+export function refractRay(incident: Vec3, normal: Vec3, eta: number): Vec3 | null {
+  const c = dot(normal, incident);
+  const k = 1 - eta * eta * (1 - c * c);
+  if (k < 0) return null;
+  return add(scale(incident, eta), scale(normal, -(eta * c + Math.sqrt(k))));
+}
+
+/** I − 2(N·I)N. */
+export const reflectRay = (incident: Vec3, normal: Vec3): Vec3 => add(incident, scale(normal, -2 * dot(normal, incident)));
+
+export class LakeReference {
+  private readonly grid: Float64Array;
+  private readonly cells: number;
+  private readonly half: number;
+
+  constructor(private readonly scene: ReferenceScene, gridCells = 1024) {
+    // A fine height grid speeds up the ray march; every hit is then refined on the true function.
+    this.cells = gridCells;
+    this.half = scene.terrain.size / 2;
+    this.grid = new Float64Array((gridCells + 1) * (gridCells + 1));
+    for (let j = 0; j <= gridCells; j++) {
+      for (let i = 0; i <= gridCells; i++) {
+        this.grid[j * (gridCells + 1) + i] = this.height(-this.half + (i / gridCells) * scene.terrain.size, -this.half + (j / gridCells) * scene.terrain.size);
+      }
+    }
+  }
+
+  height(x: number, z: number): number {
+    return terrainHeight(x, z, this.scene.terrain);
+  }
+
+  private gridHeight(x: number, z: number): number {
+    const u = ((x + this.half) / this.scene.terrain.size) * this.cells;
+    const v = ((z + this.half) / this.scene.terrain.size) * this.cells;
+    const i = Math.min(this.cells - 1, Math.max(0, Math.floor(u)));
+    const j = Math.min(this.cells - 1, Math.max(0, Math.floor(v)));
+    const fu = u - i;
+    const fv = v - j;
+    const row = this.cells + 1;
+    const g = this.grid;
+    return (g[j * row + i]! * (1 - fu) + g[j * row + i + 1]! * fu) * (1 - fv) + (g[(j + 1) * row + i]! * (1 - fu) + g[(j + 1) * row + i + 1]! * fu) * fv;
+  }
+
+  /** Distance along the ray to the terrain, or Infinity. */
+  traceTerrain(origin: Vec3, dir: Vec3, maxT = 1000): number {
+    // the ray's span over the terrain's square
+    let t0 = 0;
+    let t1 = maxT;
+    for (const axis of [0, 2] as const) {
+      if (Math.abs(dir[axis]) < 1e-12) {
+        if (Math.abs(origin[axis]) > this.half) return Infinity;
+        continue;
+      }
+      const a = (-this.half - origin[axis]) / dir[axis];
+      const b = (this.half - origin[axis]) / dir[axis];
+      t0 = Math.max(t0, Math.min(a, b));
+      t1 = Math.min(t1, Math.max(a, b));
+    }
+    if (t0 >= t1) return Infinity;
+    const step = this.scene.terrain.size / this.cells / 2;
+    let previous = t0;
+    let above = origin[1] + dir[1] * t0 - this.gridHeight(origin[0] + dir[0] * t0, origin[2] + dir[2] * t0);
+    if (above < 0) return t0;
+    for (let t = t0 + step; t <= t1 + step; t += step) {
+      const tt = Math.min(t, t1);
+      const d = origin[1] + dir[1] * tt - this.gridHeight(origin[0] + dir[0] * tt, origin[2] + dir[2] * tt);
+      if (d < 0) {
+        // refine on the true height: bisection between the last point above and this one
+        let lo = previous;
+        let hi = tt;
+        for (let k = 0; k < 24; k++) {
+          const mid = (lo + hi) / 2;
+          const p: Vec3 = add(origin, scale(dir, mid));
+          if (p[1] - this.height(p[0], p[2]) < 0) hi = mid;
+          else lo = mid;
+        }
+        return (lo + hi) / 2;
+      }
+      previous = tt;
+      above = d;
+      if (tt === t1) break;
+    }
+    return Infinity;
+  }
+
+  /** Phong-lit terrain colour at a point on it, seen from direction toEye (unit). */
+  shadeTerrain(p: Vec3, toEye: Vec3): Vec3 {
+    const t = this.scene.terrain;
+    const s = this.scene.sky;
+    const e = 1e-4;
+    const hx = (this.height(p[0] + e, p[2]) - this.height(p[0] - e, p[2])) / (2 * e);
+    const hz = (this.height(p[0], p[2] + e) - this.height(p[0], p[2] - e)) / (2 * e);
+    const detail = fbmGrad(p[0] * t.colorNoiseScale, p[2] * t.colorNoiseScale, t.seed, 3, 2, 0.5);
+    const albedo = terrainColor(p[1], t.shoreHeight, t.shoreBlend, 0.45 * detail[0], t.grass, t.mud, t.sand);
+    const g: Vec3 = [-t.detailStrength * t.colorNoiseScale * detail[1], 0, -t.detailStrength * t.colorNoiseScale * detail[2]];
+    const n = perturbNormal(normalize([-hx, 1, -hz]), g);
+    return phong(n, s.sun, toEye, albedo, albedo, [0.03, 0.03, 0.03], 24, t.ambient, s.sunColor, s.sunColor);
+  }
+
+  /** Colour seen along a ray leaving the water: terrain or sky. */
+  private traceOut(origin: Vec3, dir: Vec3): Vec3 {
+    const t = this.traceTerrain(origin, dir);
+    if (t === Infinity) return skyColor(dir, this.scene.sky.sun, this.scene.sky.horizon, this.scene.sky.zenith, this.scene.sky.sunColor);
+    return this.shadeTerrain(add(origin, scale(dir, t)), scale(dir, -1));
+  }
+
+  /** The water's normal at a point: the fBm bump at the looped ripple clock (as the shader). */
+  waterNormal(x: number, z: number): Vec3 {
+    const w = this.scene.water;
+    const radius = (w.ripplePeriod * w.rippleSpeed) / (2 * Math.PI);
+    const angle = 2 * Math.PI * ((w.time / w.ripplePeriod) % 1);
+    const fbm = fbmGrad(x * w.rippleScale + radius * (Math.cos(angle) - 1), z * w.rippleScale, radius * Math.sin(angle), w.octaves, 2, 0.5);
+    return perturbNormal([0, 1, 0], [-w.normalStrength * w.rippleScale * fbm[1], 0, -w.normalStrength * w.rippleScale * fbm[2]]);
+  }
+
+  /** The colour along one camera ray, and whether it met the water first. */
+  tracePrimary(origin: Vec3, dir: Vec3): { colour: Vec3; water: boolean } {
+    const w = this.scene.water;
+    const tTerrain = this.traceTerrain(origin, dir);
+    const tWater = Math.abs(dir[1]) > 1e-12 ? (w.level - origin[1]) / dir[1] : Infinity;
+    const onWater = tWater > 0 && tWater < tTerrain && (() => {
+      const p = add(origin, scale(dir, tWater));
+      return Math.abs(p[0]) <= w.size / 2 && Math.abs(p[2]) <= w.size / 2;
+    })();
+    if (!onWater) {
+      if (tTerrain === Infinity) return { colour: skyColor(dir, this.scene.sky.sun, this.scene.sky.horizon, this.scene.sky.zenith, this.scene.sky.sunColor), water: false };
+      return { colour: this.shadeTerrain(add(origin, scale(dir, tTerrain)), scale(dir, -1)), water: false };
+    }
+    const p = add(origin, scale(dir, tWater));
+    const toEye = scale(dir, -1);
+    let n = this.waterNormal(p[0], p[2]);
+    if (dot(n, toEye) < 1e-3) {
+      // the shader's face-viewer rule (surface/face-viewer.glsl) is part of the model
+      const c = dot(n, toEye);
+      const tangent = normalize(add(n, scale(toEye, -c)));
+      n = add(scale(tangent, Math.sqrt(1 - 1e-6)), scale(toEye, 1e-3));
+    }
+    const R = fresnelExact(Math.abs(dot(n, toEye)), 1, w.ior);
+    const reflected = this.traceOut(add(p, [0, 1e-4, 0]), normalize(reflectRay(dir, n)));
+    const bent = refractRay(dir, n, 1 / w.ior);
+    let refracted = w.waterColor;
+    if (bent) {
+      const t = this.traceTerrain(add(p, [0, -1e-4, 0]), normalize(bent));
+      if (t !== Infinity) refracted = mix3(this.shadeTerrain(add(p, scale(normalize(bent), t)), scale(normalize(bent), -1)), w.waterColor, w.waterOpacity);
+    }
+    const glint = phong(n, this.scene.sky.sun, toEye, [0, 0, 0], [0, 0, 0], [w.specularStrength, w.specularStrength, w.specularStrength], w.shininess, [0, 0, 0], [0, 0, 0], this.scene.sky.sunColor);
+    return { colour: add(mix3(refracted, reflected, R), glint), water: true };
+  }
+
+  /** Renders width × height, 2×2 samples on water pixels; progress(done, total) after each row. */
+  render(width: number, height: number, progress?: (done: number, total: number) => void): ReferenceImage {
+    const linear = new Float64Array(width * height * 3);
+    const waterMask = new Uint8Array(width * height);
+    const m = this.scene.camera.inverseViewProjection;
+    const o = this.scene.camera.position;
+    const ray = (sx: number, sy: number): Vec3 => {
+      const x = (sx / width) * 2 - 1;
+      const y = 1 - (sy / height) * 2;
+      // unproject (x, y, 1) (far plane) with the column-major inverse view-projection
+      const px = m[0]! * x + m[4]! * y + m[8]! + m[12]!;
+      const py = m[1]! * x + m[5]! * y + m[9]! + m[13]!;
+      const pz = m[2]! * x + m[6]! * y + m[10]! + m[14]!;
+      const pw = m[3]! * x + m[7]! * y + m[11]! + m[15]!;
+      return normalize([px / pw - o[0], py / pw - o[1], pz / pw - o[2]]);
+    };
+    for (let j = 0; j < height; j++) {
+      for (let i = 0; i < width; i++) {
+        const centre = this.tracePrimary(o, ray(i + 0.5, j + 0.5));
+        let colour = centre.colour;
+        if (centre.water) {
+          colour = [0, 0, 0];
+          for (const [dx, dy] of [[0.25, 0.25], [0.75, 0.25], [0.25, 0.75], [0.75, 0.75]] as const) colour = add(colour, scale(this.tracePrimary(o, ray(i + dx, j + dy)).colour, 0.25));
+        }
+        linear.set(colour, (j * width + i) * 3);
+        waterMask[j * width + i] = centre.water ? 1 : 0;
+      }
+      progress?.(j + 1, height);
+    }
+    return { width, height, linear, waterMask };
+  }
+}
+
+/** Linear → 8-bit sRGB, the encoding three's output applies. */
+export function encodeSRGB(image: ReferenceImage): Uint8Array {
+  const out = new Uint8Array(image.width * image.height * 4);
+  for (let k = 0; k < image.width * image.height; k++) {
+    for (let c = 0; c < 3; c++) {
+      const v = Math.min(1, Math.max(0, image.linear[k * 3 + c]!));
+      out[k * 4 + c] = Math.round(255 * (v <= 0.0031308 ? 12.92 * v : 1.055 * v ** (1 / 2.4) - 0.055));
+    }
+    out[k * 4 + 3] = 255;
+  }
+  return out;
+}

@@ -1,0 +1,52 @@
+import { Matrix4, type Color } from 'three';
+import type { LakeScene } from '@shoal/three';
+import type { ReferenceScene } from './reference/LakeReference.js';
+import type { Vec3 } from './reference/surface.js';
+
+const rgb = (c: Color): Vec3 => [c.r, c.g, c.b];
+
+/** The reference's description of a lake scene, read from the very uniforms the GPU renders with. */
+export function referenceSceneFromLake(lake: LakeScene): ReferenceScene {
+  const t = lake.terrain.material.uniforms;
+  const w = lake.water.material.uniforms;
+  const s = lake.sky.skyUniforms;
+  lake.camera.updateMatrixWorld();
+  const inverse = new Matrix4().multiplyMatrices(lake.camera.projectionMatrix, lake.camera.matrixWorldInverse).invert();
+  return {
+    terrain: {
+      center: [t.center.value.x, t.center.value.y],
+      sigma: [t.sigma.value.x, t.sigma.value.y],
+      amplitude: t.amplitude.value,
+      base: t.base.value,
+      noiseStrength: t.noiseStrength.value,
+      noiseScale: t.noiseScale.value,
+      seed: t.seed.value,
+      size: lake.terrain.size,
+      shoreHeight: t.shoreHeight.value,
+      shoreBlend: t.shoreBlend.value,
+      colorNoiseScale: t.colorNoiseScale.value,
+      detailStrength: t.detailStrength.value,
+      grass: rgb(t.grassColor.value),
+      mud: rgb(t.mudColor.value),
+      sand: rgb(t.sandColor.value),
+      ambient: rgb(t.ambientColor.value),
+    },
+    water: {
+      size: lake.water.size,
+      level: lake.water.level,
+      rippleScale: w.rippleScale.value,
+      rippleSpeed: w.rippleSpeed.value,
+      ripplePeriod: w.ripplePeriod.value,
+      normalStrength: w.normalStrength.value,
+      ior: w.ior.value,
+      waterColor: rgb(w.waterColor.value),
+      waterOpacity: w.waterOpacity.value,
+      shininess: w.shininess.value,
+      specularStrength: w.specularStrength.value,
+      time: w.time.value,
+      octaves: lake.water.material.octaves,
+    },
+    sky: { horizon: rgb(s.horizon.value), zenith: rgb(s.zenith.value), sun: s.sunDirection.value.toArray() as Vec3, sunColor: rgb(s.sunColor.value) },
+    camera: { position: lake.camera.position.toArray() as Vec3, inverseViewProjection: inverse.elements.slice() },
+  };
+}

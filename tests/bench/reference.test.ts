@@ -1,0 +1,77 @@
+import { createLakeScene } from '@shoal/three';
+import { LakeReference, reflectRay, refractRay } from '../../packages/bench/src/reference/LakeReference';
+import { fresnelExact, fresnelTransmittance } from '../../packages/bench/src/reference/optics';
+import { skyColor, type Vec3 } from '../../packages/bench/src/reference/surface';
+import { referenceSceneFromLake } from '../../packages/bench/src/referenceScene';
+
+// The reference renderer's own checks: optics identities and a flat mirror in closed form.
+const norm = (v: Vec3): Vec3 => {
+  const l = Math.hypot(...v);
+  return [v[0] / l, v[1] / l, v[2] / l];
+};
+
+it("Snell's law: refractRay bends by n1 sin θ1 = n2 sin θ2 and reports total internal reflection", () => {
+  for (let k = 1; k < 90; k++) {
+    const a = (k * Math.PI) / 180;
+    const incident: Vec3 = [Math.sin(a), -Math.cos(a), 0];
+    const bent = refractRay(incident, [0, 1, 0], 1 / 1.333)!;
+    expect(Math.hypot(...bent)).toBeCloseTo(1, 12);
+    expect(Math.abs(bent[0])).toBeCloseTo(Math.sin(a) / 1.333, 12);
+    // and back up from below: past the critical angle, none
+    const up = refractRay([Math.sin(a), Math.cos(a), 0], [0, -1, 0], 1.333);
+    if (1.333 * Math.sin(a) > 1) expect(up).toBeNull();
+    else expect(Math.abs(up![0])).toBeCloseTo(1.333 * Math.sin(a), 12);
+  }
+});
+
+it('Fresnel identities: reciprocity R(θi; n1→n2) = R(θt; n2→n1), and energy R + T = 1', () => {
+  for (let k = 0; k <= 89; k++) {
+    const cosI = Math.cos((k * Math.PI) / 180);
+    const sinT = Math.sqrt(1 - cosI * cosI) / 1.333;
+    const cosT = Math.sqrt(1 - sinT * sinT);
+    expect(fresnelExact(cosI, 1, 1.333)).toBeCloseTo(fresnelExact(cosT, 1.333, 1), 12);
+    expect(fresnelExact(cosI, 1, 1.333) + fresnelTransmittance(cosI, 1, 1.333)).toBeCloseTo(1, 12);
+    expect(fresnelExact(cosI, 1.333, 1) + fresnelTransmittance(cosI, 1.333, 1)).toBeCloseTo(1, 12);
+  }
+});
+
+it('a flat mirror: a ray onto still water is R·sky(mirror direction) + (1 − R)·refraction + the glint, in closed form', () => {
+  const lake = createLakeScene({ water: { normalStrength: 0, specularStrength: 0 } });
+  const scene = referenceSceneFromLake(lake);
+  lake.dispose();
+  const reference = new LakeReference(scene, 128);
+  // from the middle of the lake looking across it, slightly down: the reflection sees only sky
+  const origin: Vec3 = [0, 2, 5];
+  const dir = norm([0, -0.2, -1]);
+  const hit = reference.tracePrimary(origin, dir);
+  expect(hit.water).toBe(true);
+  const mirror = reflectRay(dir, [0, 1, 0]);
+  expect(mirror).toEqual([dir[0], -dir[1], dir[2]]);
+  const t0 = (scene.water.level - origin[1]) / dir[1];
+  expect(reference.traceTerrain([origin[0] + dir[0] * t0, 1e-4, origin[2] + dir[2] * t0], mirror)).toBe(Infinity); // only sky in the mirror
+  const R = fresnelExact(-dir[1], 1, scene.water.ior);
+  const sky = skyColor(mirror, scene.sky.sun, scene.sky.horizon, scene.sky.zenith, scene.sky.sunColor);
+  // the refracted part: the lake bed along Snell's direction, tinted — taken from the tracer itself,
+  // so this checks the mixing and the mirror; the bend is checked above
+  const t = (scene.water.level - origin[1]) / dir[1];
+  const p: Vec3 = [origin[0] + dir[0] * t, origin[1] + dir[1] * t, origin[2] + dir[2] * t];
+  const bent = norm(refractRay(dir, [0, 1, 0], 1 / scene.water.ior)!);
+  const depth = reference.traceTerrain([p[0], p[1] - 1e-4, p[2]], bent);
+  expect(depth).toBeLessThan(Infinity);
+  const bed = reference.shadeTerrain([p[0] + bent[0] * depth, p[1] - 1e-4 + bent[1] * depth, p[2] + bent[2] * depth], [-bent[0], -bent[1], -bent[2]]);
+  const refracted = bed.map((c, i) => c + (scene.water.waterColor[i]! - c) * scene.water.waterOpacity);
+  for (let c = 0; c < 3; c++) expect(hit.colour[c]).toBeCloseTo(R * sky[c]! + (1 - R) * refracted[c]!, 9);
+});
+
+it('traces the terrain where its height says (the march and bisection agree with the true function)', () => {
+  const lake = createLakeScene();
+  const reference = new LakeReference(referenceSceneFromLake(lake), 256);
+  lake.dispose();
+  for (const [x, z] of [[-30, 20], [10, -5], [45, 45]] as const) {
+    const origin: Vec3 = [x, 50, z + 10];
+    const dir = norm([0, -5, -1]);
+    const t = reference.traceTerrain(origin, dir);
+    const p: Vec3 = [origin[0] + dir[0] * t, origin[1] + dir[1] * t, origin[2] + dir[2] * t];
+    expect(Math.abs(p[1] - reference.height(p[0], p[2]))).toBeLessThan(1e-5);
+  }
+});

@@ -1,0 +1,31 @@
+import { execFileSync } from 'node:child_process';
+import { existsSync, mkdtempSync, readFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+
+// `npm run bench -- --quick` as a smoke check: the outputs are well-formed (speed is not asserted).
+it('bench --quick writes well-formed results.json, chart (SVG and PNG) and table', () => {
+  const out = mkdtempSync(join(tmpdir(), 'shoal-bench-'));
+  const printed = execFileSync(process.execPath, ['packages/bench/dist/cli.js', '--quick', '--out', out, '--size', '64'], { encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] });
+  expect(printed).toMatch(/bench: \d+ configurations/);
+  const results = JSON.parse(readFileSync(join(out, 'results.json'), 'utf8'));
+  expect(results.device).toMatchObject({ glRenderer: expect.any(String), glVersion: expect.any(String), cpu: expect.any(String) });
+  expect(results.results.length).toBeGreaterThanOrEqual(5);
+  for (const r of results.results) {
+    expect(Number.isFinite(r.medianMs) && r.medianMs > 0).toBe(true);
+    expect(Number.isFinite(r.ratioToFloor)).toBe(true);
+    expect(r.ssim).toBeGreaterThanOrEqual(-1);
+    expect(r.ssim).toBeLessThanOrEqual(1);
+    expect(r.drawCalls).toBeGreaterThan(0);
+  }
+  expect(results.results[0]).toMatchObject({ name: 'floor (no water)', ratioToFloor: 1 });
+  expect(results.results.map((r: { name: string }) => r.name)).toEqual(expect.arrayContaining(['three Water2', 'three Water', 'Shoal default']));
+  expect(results.pareto.length).toBeGreaterThan(0);
+  expect(Object.keys(results.goals)).toHaveLength(3);
+  const svg = readFileSync(join(out, 'speed-vs-accuracy.svg'), 'utf8');
+  expect(svg).toMatch(/^<svg [^>]*xmlns="http:\/\/www.w3.org\/2000\/svg"/);
+  expect(svg).toContain('three Water2');
+  expect(svg).toContain('</svg>');
+  expect(readFileSync(join(out, 'README.md'), 'utf8')).toMatch(/\| Shoal default \| [\d.]+ \|/);
+  if (existsSync('/usr/bin/chromium')) expect(readFileSync(join(out, 'speed-vs-accuracy.png')).subarray(1, 4).toString()).toBe('PNG');
+}, 180_000);
