@@ -14,7 +14,7 @@ const BAD: Record<Kind, unknown[]> = {
   pair: [[Number.NaN, 1], [1], 'a', [1, Infinity], [1e30, 1], null],
 };
 
-const SYSTEM_KINDS: Record<string, Kind> = { size: 'number', level: 'number', resolutionScale: 'number', clipMode: 'choice', clipBias: 'number', refraction: 'choice', skipEmptyPasses: 'boolean' };
+const SYSTEM_KINDS: Record<string, Kind> = { size: 'number', level: 'number', resolutionScale: 'number', clipMode: 'choice', clipBias: 'number', refraction: 'choice', skipEmptyPasses: 'boolean', quality: 'choice', errorBudget: 'number' };
 const MATERIAL_KINDS: Record<string, Kind> = {
   fresnel: 'choice', octaves: 'count', rippleScale: 'number', rippleSpeed: 'number', rippleStrength: 'number', ripplePeriod: 'number', normalStrength: 'number', ior: 'number',
   waterColor: 'color', waterOpacity: 'number', sunDirection: 'direction', sunColor: 'color', shininess: 'number', specularStrength: 'number', skyHorizon: 'color', skyZenith: 'color',
@@ -60,7 +60,7 @@ it.each([
   ['WaterMaterial.fresnel =', (v: unknown) => { new WaterMaterial().fresnel = v as never; }, ['approx', 1, null], 'fresnel'],
   ['WaterMaterial.octaves =', (v: unknown) => { new WaterMaterial().octaves = v as number; }, [0, 7, 1.5, Number.NaN], 'octaves'],
   ['createLakeScene().setView', (v: unknown) => createLakeScene().setView(v as never), ['side', 3], 'view'],
-  ['createLakeScene', (v: unknown) => createLakeScene({ time: v as number }), [-1, Number.NaN, Infinity], 'time'],
+  ['createLakeScene', (v: unknown) => createLakeScene({ time: v as number }), [-1, Number.NaN, Infinity, null, '2'], 'time'],
 ] as const)('%s rejects bad values, naming the parameter', (_name, call, values, name) => {
   for (const value of values) expect(() => call(value)).toThrow(new RegExp(name));
 });

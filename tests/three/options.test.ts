@@ -63,3 +63,35 @@ it('the water surface is two triangles, and only the chosen Fresnel form is comp
   water.dispose();
   schlick.dispose();
 });
+
+describe("quality: 'auto'", () => {
+  it('picks the cheapest measured profile within the error budget, the most accurate when none is', async () => {
+    const { chooseQualityProfile, QUALITY_PROFILES } = await import('@shoal/three');
+    expect(QUALITY_PROFILES.length).toBeGreaterThan(0);
+    const cheapest = QUALITY_PROFILES.reduce((a, b) => (b.ratio < a.ratio ? b : a));
+    const accurate = QUALITY_PROFILES.reduce((a, b) => (b.error < a.error ? b : a));
+    expect(chooseQualityProfile(1)).toBe(cheapest);
+    expect(chooseQualityProfile(0)).toBe(accurate);
+    const profiles = [
+      { name: 'fast', error: 0.3, ratio: 1.0, options: { resolutionScale: 0.25 } },
+      { name: 'good', error: 0.1, ratio: 1.5, options: { resolutionScale: 1, fresnel: 'exact' as const } },
+    ];
+    expect(chooseQualityProfile(0.35, profiles).name).toBe('fast');
+    expect(chooseQualityProfile(0.2, profiles).name).toBe('good');
+    expect(chooseQualityProfile(0.05, profiles).name).toBe('good');
+  });
+
+  it("applies the profile's options, explicit options winning, and validates the budget", () => {
+    const auto = new WaterSystem({ quality: 'auto', errorBudget: 0 });
+    expect(auto.qualityProfile).not.toBeNull();
+    const given = { quality: 'auto' as const, errorBudget: 0, resolutionScale: 0.125 };
+    const explicit = new WaterSystem(given);
+    expect(explicit.resolutionScale).toBe(0.125);
+    expect(given).toEqual({ quality: 'auto', errorBudget: 0, resolutionScale: 0.125 }); // not modified
+    expect(new WaterSystem().qualityProfile).toBeNull();
+    expect(() => new WaterSystem({ quality: 'auto', errorBudget: 2 })).toThrow(/errorBudget must be a finite number in \[0, 1\], got 2/);
+    expect(() => new WaterSystem({ quality: 'best' as never })).toThrow(/quality must be one of 'manual', 'auto'/);
+    auto.dispose();
+    explicit.dispose();
+  });
+});

@@ -33,12 +33,12 @@ export function configurations(quick: boolean): Configuration[] {
     { name: 'floor (no water)', kind: 'floor' },
     { name: 'three Water2', kind: 'peer', peer: 'Water2' },
     { name: 'three Water', kind: 'peer', peer: 'Water' },
-    shoal('Shoal default'),
+    shoal('Shoal default'), // reuse refraction, targets 1/2, Schlick, 3 octaves, terrain 192
     shoal('exact Fresnel', { fresnel: 'exact' }),
     shoal('targets 1', { resolutionScale: 1 }),
     shoal('targets 1/4', { resolutionScale: 0.25 }),
-    shoal('reuse refraction', { refraction: 'reuse' }),
-    shoal('reuse + targets 1/4', { refraction: 'reuse', resolutionScale: 0.25 }),
+    shoal('separate refraction', { refraction: 'separate' }),
+    shoal('separate + targets 1/4', { refraction: 'separate', resolutionScale: 0.25 }),
     shoal('1 octave', { octaves: 1 }),
     shoal('2 octaves', { octaves: 2 }),
     shoal('4 octaves', { octaves: 4 }),
@@ -47,7 +47,7 @@ export function configurations(quick: boolean): Configuration[] {
     shoal('terrain 256', {}, 256),
     shoal('terrain 512', {}, 512),
   ];
-  return quick ? full.filter((c) => ['floor (no water)', 'three Water2', 'three Water', 'Shoal default', 'reuse refraction', 'targets 1/4', 'terrain 64'].includes(c.name)) : full;
+  return quick ? full.filter((c) => ['floor (no water)', 'three Water2', 'three Water', 'Shoal default', 'separate refraction', 'targets 1/4', 'terrain 64'].includes(c.name)) : full;
 }
 
 interface Built {

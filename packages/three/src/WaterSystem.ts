@@ -23,6 +23,7 @@ import {
 } from 'three';
 import { applyObliqueNearPlane, reflectCamera, waterClipPlane } from './mirrorCamera.js';
 import { checkBoolean, checkChoice, checkKnownKeys, checkNumber, checkOptionsObject } from './options.js';
+import { chooseQualityProfile } from './quality.js';
 import { WaterMaterial, WATER_MATERIAL_DEFAULTS, type WaterMaterialOptions } from './WaterMaterial.js';
 
 export type ClipMode = 'oblique' | 'clipPlane';
@@ -47,6 +48,14 @@ export interface WaterSystemOptions extends WaterMaterialOptions {
   refraction?: RefractionMode;
   /** Skip passes that add nothing (no geometry on that side, or only sky). Default true. */
   skipEmptyPasses?: boolean;
+  /**
+   * 'auto' picks, from the configurations the benchmark measured (docs/bench), the cheapest whose
+   * error against the ray-traced reference is within `errorBudget`; options given explicitly
+   * still win. Default 'manual'.
+   */
+  quality?: 'manual' | 'auto';
+  /** With quality 'auto': the largest acceptable error, 1 − SSIM on the water, in [0, 1]. Default 0.2. */
+  errorBudget?: number;
 }
 
 const SYSTEM_DEFAULTS = {
@@ -58,6 +67,8 @@ const SYSTEM_DEFAULTS = {
   // measured by the benchmark: the same error against the reference, ~1.6× cheaper (docs/bench)
   refraction: 'reuse' as RefractionMode,
   skipEmptyPasses: true,
+  quality: 'manual' as 'manual' | 'auto',
+  errorBudget: 0.2,
 };
 const KNOWN = [...Object.keys(SYSTEM_DEFAULTS), ...Object.keys(WATER_MATERIAL_DEFAULTS)];
 const OWNER = 'WaterSystem';
@@ -105,6 +116,8 @@ export class WaterSystem extends Object3D {
   clipBias: number;
   refraction: RefractionMode;
   skipEmptyPasses: boolean;
+  /** The measured profile quality 'auto' chose, or null. */
+  readonly qualityProfile: string | null;
   /** What the last frame did: which passes ran (for tests, benchmarks and debugging). */
   readonly lastFrame = { reflection: false, refraction: false, reusedOpaque: false };
 
@@ -117,7 +130,13 @@ export class WaterSystem extends Object3D {
     const given = checkOptionsObject(OWNER, options);
     checkKnownKeys(OWNER, given, KNOWN);
     super();
-    const o = { ...SYSTEM_DEFAULTS, ...given };
+    const quality = checkChoice(OWNER, 'quality', given.quality === undefined ? SYSTEM_DEFAULTS.quality : given.quality, ['manual', 'auto'] as const);
+    const errorBudget = checkNumber(OWNER, 'errorBudget', given.errorBudget === undefined ? SYSTEM_DEFAULTS.errorBudget : given.errorBudget, { min: 0, max: 1 });
+    const profile = quality === 'auto' ? chooseQualityProfile(errorBudget) : null;
+    this.qualityProfile = profile?.name ?? null;
+    // the chosen profile's options, under the ones given explicitly (the caller's object is not touched)
+    const chosen: Record<string, unknown> = { ...(profile?.options ?? {}), ...given };
+    const o = { ...SYSTEM_DEFAULTS, ...chosen };
     this.size = checkNumber(OWNER, 'size', o.size, { min: 0, minExclusive: true, max: 1e7 });
     this.position.y = checkNumber(OWNER, 'level', o.level, { min: -1e7, max: 1e7 });
     this.resolutionScale = checkNumber(OWNER, 'resolutionScale', o.resolutionScale, { min: 0, minExclusive: true, max: 1 });
@@ -127,7 +146,7 @@ export class WaterSystem extends Object3D {
     this.skipEmptyPasses = checkBoolean(OWNER, 'skipEmptyPasses', o.skipEmptyPasses);
     const materialOptions: WaterMaterialOptions = {};
     for (const key of Object.keys(WATER_MATERIAL_DEFAULTS) as Array<keyof WaterMaterialOptions>) {
-      if (given[key] !== undefined) (materialOptions as Record<string, unknown>)[key] = given[key];
+      if (chosen[key] !== undefined) (materialOptions as Record<string, unknown>)[key] = chosen[key];
     }
     this.material = new WaterMaterial(materialOptions);
 

@@ -53,10 +53,10 @@ const OWNER = 'createLakeScene';
 export function createLakeScene(options: LakeSceneOptions = {}): LakeScene {
   const given = checkOptionsObject(OWNER, options);
   checkKnownKeys(OWNER, given, ['preset', 'view', 'aspect', 'time', 'terrain', 'water']);
-  const preset = checkChoice(OWNER, 'preset', given.preset ?? 'calm', ['calm', 'rugged'] as const);
-  const view = checkChoice(OWNER, 'view', given.view ?? 'default', ['default', 'grazing', 'topDown'] as const);
-  const aspect = checkNumber(OWNER, 'aspect', given.aspect ?? 1, { min: 0, minExclusive: true, max: 100 });
-  const time = checkNumber(OWNER, 'time', given.time ?? 0, { min: 0, max: 1e7 });
+  const preset = checkChoice(OWNER, 'preset', (given.preset === undefined ? 'calm' : given.preset), ['calm', 'rugged'] as const);
+  const view = checkChoice(OWNER, 'view', (given.view === undefined ? 'default' : given.view), ['default', 'grazing', 'topDown'] as const);
+  const aspect = checkNumber(OWNER, 'aspect', (given.aspect === undefined ? 1 : given.aspect), { min: 0, minExclusive: true, max: 100 });
+  const time = checkNumber(OWNER, 'time', (given.time === undefined ? 0 : given.time), { min: 0, max: 1e7 });
 
   const scene = new Scene();
   const sky = new Sky({ sunDirection: SKY_DEFAULTS.sunDirection });

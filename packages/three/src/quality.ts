@@ -1,0 +1,26 @@
+import type { FresnelMode } from './WaterMaterial.js';
+import type { RefractionMode } from './WaterSystem.js';
+import { QUALITY_PROFILES } from './qualityProfiles.generated.js';
+
+/** One measured configuration: its error against the ray-traced reference and its cost. */
+export interface QualityProfile {
+  name: string;
+  /** 1 − SSIM of the water against the float64 reference (docs/bench). */
+  error: number;
+  /** Frame time ÷ the same scene without water. */
+  ratio: number;
+  options: { refraction?: RefractionMode; resolutionScale?: number; octaves?: number; fresnel?: FresnelMode };
+}
+
+/**
+ * "No more than the scene needs", made executable: the cheapest measured configuration whose error
+ * is within the budget, or the most accurate one when none is.
+ */
+export function chooseQualityProfile(errorBudget: number, profiles: readonly QualityProfile[] = QUALITY_PROFILES): QualityProfile {
+  if (profiles.length === 0) throw new Error('chooseQualityProfile: no measured profiles (run npm run bench)');
+  const within = profiles.filter((p) => p.error <= errorBudget);
+  if (within.length > 0) return within.reduce((best, p) => (p.ratio < best.ratio ? p : best));
+  return profiles.reduce((best, p) => (p.error < best.error ? p : best));
+}
+
+export { QUALITY_PROFILES };
