@@ -12,6 +12,7 @@ import { markPareto, speedAccuracySVG, type ChartPoint } from './chart.js';
 import { encodeSRGB, LakeReference } from './reference/LakeReference.js';
 import { referenceSceneFromLake } from './referenceScene.js';
 import { deviceRecord, runSweep, type Measurement } from './sweep.js';
+import { runBrowserSweep, type BrowserSweep } from './browserSweep.js';
 
 const { values } = parseArgs({ options: { quick: { type: 'boolean', default: false }, out: { type: 'string', default: 'docs/bench' }, size: { type: 'string' } } });
 const quick = values.quick === true;
@@ -48,6 +49,14 @@ if (process.stderr.isTTY) process.stderr.write('\n');
 const device = deviceRecord(kit);
 kit.dispose();
 
+// 2b. The same in Chromium, with GPU timer queries where they exist (skipped, and said, without Chromium).
+let browserSweep: BrowserSweep | null = null;
+try {
+  browserSweep = await runBrowserSweep({ size, quick, rounds: quick ? 3 : 8, warmup: 2, time, reference: referenceImage, waterMask: image.waterMask });
+} catch (error) {
+  console.error(`bench: no Chromium sweep (${(error as Error).message.split('\n')[0]})`);
+}
+
 // 3. Outputs.
 const points = markPareto(results.filter((r) => r.kind !== 'floor').map((r): ChartPoint => ({ name: r.name, ratio: r.ratioToFloor, error: 1 - r.ssim, kind: r.kind === 'peer' ? 'peer' : 'shoal', pareto: false })));
 const find = (name: string): Measurement | undefined => results.find((r) => r.name === name);
@@ -59,7 +68,7 @@ const goals = {
   ssimAtLeastWater2s: { value: shoal.ssim - water2.ssim, met: shoal.ssim >= water2.ssim },
 };
 mkdirSync(out, { recursive: true });
-const summary = { generated: new Date().toISOString(), quick, size, time, referenceSeconds, device, goals, results, pareto: points.filter((p) => p.pareto).map((p) => p.name) };
+const summary = { generated: new Date().toISOString(), quick, size, time, referenceSeconds, device, goals, results, pareto: points.filter((p) => p.pareto).map((p) => p.name), chromium: browserSweep };
 writeFileSync(join(out, 'results.json'), `${JSON.stringify(summary, null, 2)}\n`);
 const svg = speedAccuracySVG(points, `Shoal: speed against accuracy (${size}², ${String(device.glRenderer)} / ${String(device.cpu)})`);
 writeFileSync(join(out, 'speed-vs-accuracy.svg'), svg);
@@ -75,6 +84,18 @@ const table = [
   '|---|---|---|---|---|---|---|---|',
   ...results.map(row),
   '',
+  ...(browserSweep
+    ? [
+        `## In Chromium: ${browserSweep.renderer}`,
+        '',
+        `The same scenes in ${browserSweep.userAgent.match(/Chrome\/[\d.]+/)?.[0] ?? 'Chromium'}; CPU time per frame (the page waits for each frame)${browserSweep.timerQueries ? ' and GPU time from EXT_disjoint_timer_query_webgl2' : ' (no timer queries here)'}. Ratios are never mixed with the headless-gl ones above.`,
+        '',
+        '| configuration | CPU ms | × floor | GPU ms | GPU × floor | SSIM | MAE |',
+        '|---|---|---|---|---|---|---|',
+        ...browserSweep.results.map((r, i) => `| ${r.name} | ${r.cpuMedianMs.toFixed(2)} | ${r.ratioToFloor.toFixed(2)}× | ${r.gpuMedianMs === null ? '—' : r.gpuMedianMs.toFixed(2)} | ${r.gpuRatioToFloor === null ? '—' : `${r.gpuRatioToFloor.toFixed(2)}×`} | ${i === 0 ? '—' : r.ssim.toFixed(4)} | ${i === 0 ? '—' : r.meanAbsoluteError.toFixed(4)} |`),
+        '',
+      ]
+    : []),
   '## Goals (reported, not asserted)',
   '',
   `- Shoal's default costs ${shoal.ratioToFloor.toFixed(2)}× the floor (goal ≤ 1.35×): ${goals.defaultCostAtMost1_35xFloor.met ? 'met' : 'not met'}.`,

@@ -5,6 +5,7 @@
  */
 export { LakeReference, encodeSRGB, reflectRay, refractRay, type ReferenceImage, type ReferenceScene } from './reference/LakeReference.js';
 export { referenceSceneFromLake } from './referenceScene.js';
-export { configurations, runSweep, deviceRecord, type Configuration, type Measurement, type SweepOptions } from './sweep.js';
+export { runSweep, deviceRecord, waterMetrics, type Measurement, type SweepOptions } from './sweep.js';
+export { build, configurations, type Built, type Configuration } from './scenes.js';
 export { markPareto, speedAccuracySVG, type ChartPoint } from './chart.js';
 export { createWater1, createWater2, proceduralNormalMap, type Peer } from './peers.js';

@@ -6,7 +6,7 @@ export const QUALITY_PROFILES: readonly QualityProfile[] = [
   {
     "name": "exact Fresnel",
     "error": 0.1665,
-    "ratio": 1.206,
+    "ratio": 1.112,
     "options": {
       "fresnel": "exact"
     }
@@ -14,23 +14,15 @@ export const QUALITY_PROFILES: readonly QualityProfile[] = [
   {
     "name": "targets 1/4",
     "error": 0.1705,
-    "ratio": 1.157,
+    "ratio": 1.025,
     "options": {
       "resolutionScale": 0.25
     }
   },
   {
-    "name": "1 octave",
-    "error": 0.1709,
-    "ratio": 1.132,
-    "options": {
-      "octaves": 1
-    }
-  },
-  {
     "name": "2 octaves",
     "error": 0.1688,
-    "ratio": 1.159,
+    "ratio": 1.055,
     "options": {
       "octaves": 2
     }

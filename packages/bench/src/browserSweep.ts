@@ -1,0 +1,79 @@
+// The same sweep in Chromium (SwiftShader, or the machine's GPU where it has one): the page in
+// ../browser is built with Vite, served on 127.0.0.1, and asked to time and draw every
+// configuration; its images are compared with the same reference.
+import { spawnSync } from 'node:child_process';
+import { mkdtempSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { launchChromium, readPNG, serveStatic, type RGBA8Image } from '@shoal/testkit';
+import { waterMetrics } from './sweep.js';
+
+export interface BrowserMeasurement {
+  name: string;
+  cpuMedianMs: number;
+  gpuMedianMs: number | null;
+  ratioToFloor: number;
+  gpuRatioToFloor: number | null;
+  ssim: number;
+  meanAbsoluteError: number;
+}
+
+export interface BrowserSweep {
+  renderer: string;
+  vendor: string;
+  timerQueries: boolean;
+  userAgent: string;
+  results: BrowserMeasurement[];
+}
+
+interface PageResult {
+  renderer: string;
+  vendor: string;
+  timerQueries: boolean;
+  userAgent: string;
+  results: Array<{ name: string; cpuMedianMs: number; gpuMedianMs: number | null; png: string }>;
+}
+
+export async function runBrowserSweep(options: { size: number; quick: boolean; rounds: number; warmup: number; time: number; reference: RGBA8Image; waterMask: Uint8Array }): Promise<BrowserSweep> {
+  const out = mkdtempSync(join(tmpdir(), 'shoal-bench-page-'));
+  try {
+    const built = spawnSync(process.execPath, ['node_modules/vite/bin/vite.js', 'build', '--config', 'packages/bench/browser/vite.config.ts', '--outDir', out], { encoding: 'utf8', env: { ...process.env, VITE_CONFIG_NATIVE_IGNORE_WARNING: 'true' } });
+    if (built.status !== 0) throw new Error(`vite build of the bench page failed:\n${built.stderr}`);
+    const server = await serveStatic(out);
+    const browser = await launchChromium();
+    try {
+      const page = await browser.newPage({ viewport: { width: options.size, height: options.size } });
+      await page.goto(server.url);
+      await page.waitForFunction(() => 'runShoalBench' in window, undefined, { timeout: 60_000 });
+      const result = (await page.evaluate(
+        (o) => (window as unknown as { runShoalBench(o: unknown): Promise<unknown> }).runShoalBench(o),
+        { size: options.size, quick: options.quick, rounds: options.rounds, warmup: options.warmup, time: options.time },
+      )) as PageResult;
+      const floor = result.results[0]!;
+      return {
+        renderer: result.renderer,
+        vendor: result.vendor,
+        timerQueries: result.timerQueries,
+        userAgent: result.userAgent,
+        results: result.results.map((r) => {
+          const image = readPNG(Buffer.from(r.png.slice(r.png.indexOf(',') + 1), 'base64'));
+          const metrics = waterMetrics(image, options.reference, options.waterMask);
+          return {
+            name: r.name,
+            cpuMedianMs: r.cpuMedianMs,
+            gpuMedianMs: r.gpuMedianMs,
+            ratioToFloor: r.cpuMedianMs / floor.cpuMedianMs,
+            gpuRatioToFloor: r.gpuMedianMs !== null && floor.gpuMedianMs ? r.gpuMedianMs / floor.gpuMedianMs : null,
+            ssim: metrics.ssim,
+            meanAbsoluteError: metrics.mae,
+          };
+        }),
+      };
+    } finally {
+      await browser.close();
+      await server.close();
+    }
+  } finally {
+    rmSync(out, { recursive: true, force: true });
+  }
+}

@@ -1,0 +1,53 @@
+// The benchmark's scenes, the same in node (headless-gl) and in the browser page (Chromium):
+// the lake with Shoal in each configuration, without water (the floor), or with three's peers.
+import { createLakeScene, type LakeScene, type WaterSystemOptions } from '@shoal/three';
+import { createWater1, createWater2, type Peer } from './peers.js';
+
+export interface Configuration {
+  name: string;
+  kind: 'floor' | 'shoal' | 'peer';
+  /** Shoal's options (water and terrain) or the peer to build. */
+  water?: WaterSystemOptions;
+  segments?: number;
+  peer?: 'Water2' | 'Water';
+}
+
+export function configurations(quick: boolean): Configuration[] {
+  const shoal = (name: string, water: WaterSystemOptions = {}, segments?: number): Configuration => ({ name, kind: 'shoal', water, ...(segments ? { segments } : {}) });
+  const full: Configuration[] = [
+    { name: 'floor (no water)', kind: 'floor' },
+    { name: 'three Water2', kind: 'peer', peer: 'Water2' },
+    { name: 'three Water', kind: 'peer', peer: 'Water' },
+    shoal('Shoal default'), // reuse refraction, targets 1/2, Schlick, 3 octaves, terrain 192
+    shoal('exact Fresnel', { fresnel: 'exact' }),
+    shoal('targets 1', { resolutionScale: 1 }),
+    shoal('targets 1/4', { resolutionScale: 0.25 }),
+    shoal('separate refraction', { refraction: 'separate' }),
+    shoal('separate + targets 1/4', { refraction: 'separate', resolutionScale: 0.25 }),
+    shoal('1 octave', { octaves: 1 }),
+    shoal('2 octaves', { octaves: 2 }),
+    shoal('4 octaves', { octaves: 4 }),
+    shoal('terrain 64', {}, 64),
+    shoal('terrain 128', {}, 128),
+    shoal('terrain 256', {}, 256),
+    shoal('terrain 512', {}, 512),
+  ];
+  return quick ? full.filter((c) => ['floor (no water)', 'three Water2', 'three Water', 'Shoal default', 'separate refraction', 'targets 1/4', 'terrain 64'].includes(c.name)) : full;
+}
+
+export interface Built {
+  config: Configuration;
+  lake: LakeScene;
+  peer: Peer | null;
+}
+
+export function build(config: Configuration, aspect: number, time: number): Built {
+  const lake = createLakeScene({ aspect, time, water: config.water ?? {}, terrain: config.segments ? { segments: config.segments } : {} });
+  let peer: Peer | null = null;
+  if (config.kind !== 'shoal') lake.scene.remove(lake.water);
+  if (config.peer === 'Water2') peer = createWater2(lake.terrain.size);
+  if (config.peer === 'Water') peer = createWater1(lake.terrain.size, lake.sky.skyUniforms.sunDirection.value.clone());
+  if (peer) lake.scene.add(peer.object);
+  return { config, lake, peer };
+}
+
