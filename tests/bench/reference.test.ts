@@ -75,3 +75,13 @@ it('traces the terrain where its height says (the march and bisection agree with
     expect(Math.abs(p[1] - reference.height(p[0], p[2]))).toBeLessThan(1e-5);
   }
 });
+
+it.each(['calm', 'rugged'] as const)('every named view of the %s lake puts the camera above the ground (the true height)', (preset) => {
+  for (const view of ['default', 'grazing', 'topDown'] as const) {
+    const lake = createLakeScene({ preset, view });
+    const reference = new LakeReference(referenceSceneFromLake(lake), 16);
+    const { x, y, z } = lake.camera.position;
+    lake.dispose();
+    expect(y).toBeGreaterThan(Math.max(reference.height(x, z), 0));
+  }
+});

@@ -16,9 +16,11 @@ describe('one number changes the look, live (uniforms, no recompilation)', () =>
     ['ripple scale', (lake: ReturnType<typeof createLakeScene>) => (lake.water.material.uniforms.rippleScale.value = 1.2)],
     ['water colour', (lake: ReturnType<typeof createLakeScene>) => lake.water.material.uniforms.waterColor.value.set(0x802020)],
   ])('%s', (name, change) => {
-    // the grazing view: near water whose ripples span many pixels (far ripples fade out by design);
-    // the water's own colour shows where little is reflected: looking down
-    const lake = createLakeScene({ time: 1, view: name === 'water colour' ? 'topDown' : 'grazing' });
+    // the terrain shows whole in the default view; ripples in the grazing one, over near water whose
+    // ripples span many pixels (far ripples fade out by design); the water's own colour where little
+    // is reflected: looking down
+    const view = name.startsWith('terrain') ? 'default' : name === 'water colour' ? 'topDown' : 'grazing';
+    const lake = createLakeScene({ time: 1, view });
     kit.renderer.render(lake.scene, lake.camera);
     const before = kit.readPixels();
     const programs = kit.renderer.info.programs!.length;

@@ -39,7 +39,8 @@ export const LAKE_PRESETS: Record<LakePreset, TerrainOptions> = {
 
 const VIEWS: Record<LakeView, { position: [number, number, number]; target: [number, number, number] }> = {
   default: { position: [-58, 20, 52], target: [0, -1, 0] },
-  grazing: { position: [-40, 1.2, 36], target: [20, 0.2, -18] },
+  // over the water (the terrain there is ~2 below it), 0.8 up, looking across the lake
+  grazing: { position: [-12, 0.8, 12], target: [25, 0.3, -25] },
   topDown: { position: [0.01, 70, 0], target: [0, 0, 0] },
 };
 

@@ -6,7 +6,7 @@ export const QUALITY_PROFILES: readonly QualityProfile[] = [
   {
     "name": "exact Fresnel",
     "error": 0.1665,
-    "ratio": 1.112,
+    "ratio": 1.142,
     "options": {
       "fresnel": "exact"
     }
@@ -14,7 +14,7 @@ export const QUALITY_PROFILES: readonly QualityProfile[] = [
   {
     "name": "targets 1/4",
     "error": 0.1705,
-    "ratio": 1.025,
+    "ratio": 1.042,
     "options": {
       "resolutionScale": 0.25
     }
@@ -22,7 +22,7 @@ export const QUALITY_PROFILES: readonly QualityProfile[] = [
   {
     "name": "2 octaves",
     "error": 0.1688,
-    "ratio": 1.055,
+    "ratio": 1.128,
     "options": {
       "octaves": 2
     }
