@@ -27,6 +27,18 @@ export function proceduralNormalMap(seed: number, size = 256): DataTexture {
   return texture;
 }
 
+/**
+ * Frees a peer's material and the render-target textures its uniforms hold. Neither Water2 nor
+ * Water has a dispose() of its own; their targets are reachable only through these uniforms (one
+ * of the flaws Shoal avoids).
+ */
+function disposeThroughUniforms(water: Object3D, names: readonly string[]): void {
+  const material = (water as unknown as { material: { uniforms: Record<string, { value: { dispose?: () => void } | null }>; dispose(): void } }).material;
+  for (const name of names) material.uniforms[name]?.value?.dispose?.();
+  material.dispose();
+  water.removeFromParent();
+}
+
 export interface Peer {
   object: Object3D;
   dispose(): void;
@@ -45,13 +57,7 @@ export function createWater2(size: number): Peer {
       geometry.dispose();
       normalMap0.dispose();
       normalMap1.dispose();
-      // Water2 keeps its Reflector and Refractor private and has no dispose(): their targets
-      // can only be reached through the material's uniforms (one of the flaws Shoal avoids)
-      const uniforms = (water.material as unknown as { uniforms: Record<string, { value: { dispose?: () => void } | null }> }).uniforms;
-      uniforms.tReflectionMap?.value?.dispose?.();
-      uniforms.tRefractionMap?.value?.dispose?.();
-      (water.material as unknown as { dispose(): void }).dispose();
-      water.removeFromParent();
+      disposeThroughUniforms(water, ['tReflectionMap', 'tRefractionMap']);
     },
   };
 }
@@ -67,10 +73,7 @@ export function createWater1(size: number, sunDirection: Vector3): Peer {
     dispose() {
       geometry.dispose();
       normals.dispose();
-      const uniforms = (water.material as unknown as { uniforms: Record<string, { value: { dispose?: () => void } | null }> }).uniforms;
-      uniforms.mirrorSampler?.value?.dispose?.();
-      (water.material as unknown as { dispose(): void }).dispose();
-      water.removeFromParent();
+      disposeThroughUniforms(water, ['mirrorSampler']);
     },
   };
 }

@@ -98,6 +98,31 @@ interface SkyUniformsLike {
   sunDirection: { value: Vector3 };
 }
 const _survey: SceneSurvey = { up: false, down: false, sky: null };
+let _surveyLevel = 0;
+/** The traversal callback, made once (a closure per frame would allocate). */
+function surveyObject(object: Object3D): void {
+  if (object.userData.shoalSky) {
+    _survey.sky ??= object;
+    return;
+  }
+  if (object.userData.shoalWater || (_survey.up && _survey.down)) return;
+  const geometry = (object as Mesh).geometry;
+  if (!geometry || !((object as Mesh).isMesh || (object as { isPoints?: boolean }).isPoints || (object as { isLine?: boolean }).isLine)) return;
+  if (!geometry.boundingBox) geometry.computeBoundingBox();
+  _box.copy(geometry.boundingBox!).applyMatrix4(object.matrixWorld);
+  if (_box.max.y > _surveyLevel) _survey.up = true;
+  if (_box.min.y < _surveyLevel) _survey.down = true;
+}
+/** One clip plane, and none: arrays made once and handed to renderer.clippingPlanes. */
+const _clipPlanes: Plane[] = [];
+const _noClipPlanes: Plane[] = [];
+function clipWith(plane: Plane): Plane[] {
+  _clipPlanes[0] = plane;
+  _clipPlanes.length = 1;
+  return _clipPlanes;
+}
+/** What the passes change on the renderer, saved and restored without allocating. */
+const _saved = { xr: false, shadowAutoUpdate: true, autoReset: true, clippingPlanes: _noClipPlanes as Plane[] };
 
 /**
  * A water surface that renders its own reflection and refraction: add it to a scene and render as
@@ -261,19 +286,19 @@ export class WaterSystem extends Object3D {
     const near = (camera as PerspectiveCamera).isPerspectiveCamera ? (camera as PerspectiveCamera).near : 1e-3;
     const oblique = this.clipMode === 'oblique' && Math.abs(_cameraPosition.y - level) > near;
     if (oblique) applyObliqueNearPlane(mirror, _plane);
-    else renderer.clippingPlanes = [_plane];
+    else renderer.clippingPlanes = clipWith(_plane);
     this.material.uniforms.shoalReflectionMatrix.value
       .multiplyMatrices(mirror.projectionMatrix, mirror.matrixWorldInverse)
       .multiply(this.surface.matrixWorld);
     renderer.setRenderTarget(this.reflectionTarget);
     renderer.clear();
     renderer.render(scene, mirror);
-    renderer.clippingPlanes = [];
+    renderer.clippingPlanes = _noClipPlanes;
   }
 
   private renderRefraction(renderer: WebGLRenderer, scene: Scene, camera: Camera, level: number, above: boolean, sky: Object3D | null): void {
     // The paper's method: the scene beyond the surface, from the same camera, clipped at the plane.
-    renderer.clippingPlanes = [waterClipPlane(level, !above, this.clipBias, _plane)];
+    renderer.clippingPlanes = clipWith(waterClipPlane(level, !above, this.clipBias, _plane));
     renderer.setRenderTarget(this.refractionTarget);
     // From above, nothing beyond the surface is sky: where a distorted lookup reaches a clipped-away
     // bank it should find water colour, not a sky colour bleeding in along the shore.
@@ -293,7 +318,7 @@ export class WaterSystem extends Object3D {
       scene.background = background;
       if (sky) sky.visible = skyVisible;
       renderer.setClearColor(_clearColor, clearAlpha);
-      renderer.clippingPlanes = [];
+      renderer.clippingPlanes = _noClipPlanes;
     }
   }
 
@@ -379,8 +404,7 @@ export class WaterSystem extends Object3D {
     const m = camera.matrixWorld.elements;
     uniforms.eyeOffset.value.set(m[12]! - e[12]!, m[13]! - e[13]!, m[14]! - e[14]!);
     const period = NOISE_PERIOD / uniforms.rippleScale.value;
-    const wrap = (v: number): number => v - Math.floor(v / period) * period;
-    uniforms.rippleOrigin.value.set(wrap(e[12]!), wrap(e[14]!));
+    uniforms.rippleOrigin.value.set(e[12]! - Math.floor(e[12]! / period) * period, e[14]! - Math.floor(e[14]! / period) * period);
   }
 
   /** Whether the water quad (a flat box, tighter than three's bounding sphere) meets the view frustum. */
@@ -397,19 +421,8 @@ export class WaterSystem extends Object3D {
     _survey.up = false;
     _survey.down = false;
     _survey.sky = null;
-    scene.traverseVisible((object) => {
-      if (object.userData.shoalSky) {
-        _survey.sky ??= object;
-        return;
-      }
-      if (object.userData.shoalWater || (_survey.up && _survey.down)) return;
-      const geometry = (object as Mesh).geometry;
-      if (!geometry || !((object as Mesh).isMesh || (object as { isPoints?: boolean }).isPoints || (object as { isLine?: boolean }).isLine)) return;
-      if (!geometry.boundingBox) geometry.computeBoundingBox();
-      _box.copy(geometry.boundingBox!).applyMatrix4(object.matrixWorld);
-      if (_box.max.y > level) _survey.up = true;
-      if (_box.min.y < level) _survey.down = true;
-    });
+    _surveyLevel = level;
+    scene.traverseVisible(surveyObject);
     return _survey;
   }
 
@@ -429,20 +442,18 @@ export class WaterSystem extends Object3D {
   }
 
   /** Saves what the passes change, and turns off what a nested render must not do. */
-  private saveState(renderer: WebGLRenderer) {
-    const state = {
-      xr: renderer.xr.enabled,
-      shadowAutoUpdate: renderer.shadowMap.autoUpdate,
-      autoReset: renderer.info.autoReset,
-      clippingPlanes: renderer.clippingPlanes,
-    };
+  private saveState(renderer: WebGLRenderer): typeof _saved {
+    _saved.xr = renderer.xr.enabled;
+    _saved.shadowAutoUpdate = renderer.shadowMap.autoUpdate;
+    _saved.autoReset = renderer.info.autoReset;
+    _saved.clippingPlanes = renderer.clippingPlanes;
     renderer.xr.enabled = false; // the mirrored camera is not an XR camera
     renderer.shadowMap.autoUpdate = false; // shadows were rendered for this frame already
     renderer.info.autoReset = false; // keep counting this frame's calls through the passes
-    return state;
+    return _saved;
   }
 
-  private restoreState(renderer: WebGLRenderer, state: ReturnType<WaterSystem['saveState']>, current: WebGLRenderTarget | null): void {
+  private restoreState(renderer: WebGLRenderer, state: typeof _saved, current: WebGLRenderTarget | null): void {
     renderer.xr.enabled = state.xr;
     renderer.shadowMap.autoUpdate = state.shadowAutoUpdate;
     renderer.info.autoReset = state.autoReset;
