@@ -18,13 +18,6 @@
 // x · (1/m) rounds to just below k when x is an exact multiple k·m, and floor() then gives k − 1:
 // the 2011 code does this, picking a wrong gradient for ~14% of points. Adding 0.5 first keeps the
 // product ≥ 0.5/m away from any integer, so the corrected code hashes exactly.
-vec3 shoal_simplexFloorDiv3(vec3 x, float m) {
-#ifdef SHOAL_SNOISE_LEGACY
-  return floor(x * (1.0 / m));
-#else
-  return floor((x + 0.5) * (1.0 / m));
-#endif
-}
 vec4 shoal_simplexFloorDiv4(vec4 x, float m) {
 #ifdef SHOAL_SNOISE_LEGACY
   return floor(x * (1.0 / m));
@@ -34,7 +27,7 @@ vec4 shoal_simplexFloorDiv4(vec4 x, float m) {
 }
 
 // x mod 289: 289 = 17², the ring of the permutation polynomial below.
-vec3 shoal_simplexMod289v3(vec3 x) { return x - shoal_simplexFloorDiv3(x, 289.0) * 289.0; }
+vec3 shoal_simplexMod289v3(vec3 x) { return x - shoal_simplexFloorDiv4(vec4(x, 0.0), 289.0).xyz * 289.0; }
 vec4 shoal_simplexMod289v4(vec4 x) { return x - shoal_simplexFloorDiv4(x, 289.0) * 289.0; }
 
 // The permutation (34x² + x) mod 289: a cheap hash of lattice coordinates, exact in float32
