@@ -10,7 +10,7 @@ module.exports = {
     '^.+\\.ts$': ['ts-jest', { tsconfig: '<rootDir>/tests/tsconfig.json', useESM: true }],
   },
   moduleNameMapper: {
-    '^@shoal/(shaders|testkit|three)$': '<rootDir>/packages/$1/src/index.ts',
+    '^@shoal/(shaders|testkit|three|reference|bench)$': '<rootDir>/packages/$1/src/index.ts',
     '^(\\.{1,2}/.*)\\.js$': '$1',
   },
   reporters: ['default', '<rootDir>/scripts/jest-summary-reporter.cjs'],

@@ -1,8 +1,6 @@
 import { createLakeScene } from '@shoal/three';
-import { LakeReference, reflectRay, refractRay } from '../../packages/bench/src/reference/LakeReference';
-import { fresnelExact, fresnelTransmittance } from '../../packages/bench/src/reference/optics';
-import { skyColor, type Vec3 } from '../../packages/bench/src/reference/surface';
-import { referenceSceneFromLake } from '../../packages/bench/src/referenceScene';
+import { LakeReference, reflectRay, refractRay, fresnelExact, fresnelTransmittance, skyColor, type Vec3 } from '@shoal/reference';
+import { referenceSceneFromLake } from '@shoal/bench';
 
 // The reference renderer's own checks: optics identities and a flat mirror in closed form.
 const norm = (v: Vec3): Vec3 => {

@@ -1,5 +1,5 @@
 import { seededRandom } from './random';
-import type { Vec3 } from '../../packages/bench/src/reference/surface';
+import type { Vec3 } from '@shoal/reference';
 
 /** Seeded unit vectors, uniform on the sphere. */
 export function unitVectors(n: number, seed: number): Vec3[] {

@@ -2,7 +2,7 @@ import * as THREE from 'three';
 import { allChunkPaths, bundleChunks, chunkDependencies, chunkFamilies, chunkSources, familySource, plainChunkSource, registerShaderChunks, resolveChunks } from '@shoal/shaders';
 import { createHeadlessRenderer, ShaderCompileError } from '@shoal/testkit';
 import { useEvaluator } from '../helpers/gpu';
-import { simplexNoiseGrad } from '../../packages/bench/src/reference/simplex';
+import { simplexNoiseGrad } from '@shoal/reference';
 
 const gpu = useEvaluator();
 

@@ -3,7 +3,7 @@ import { resolveChunks } from '@shoal/shaders';
 import { useEvaluator } from '../helpers/gpu';
 import { randomInputs } from '../helpers/random';
 import { deviation, EPS32 } from '../helpers/tolerance';
-import { fresnelExact, schlickCorrected, schlickNaive } from '../../packages/bench/src/reference/optics';
+import { fresnelExact, schlickCorrected, schlickNaive } from '@shoal/reference';
 
 const gpu = useEvaluator();
 const source = resolveChunks(['optics/fresnel-exact.glsl', 'optics/fresnel-schlick.glsl']);

@@ -3,7 +3,7 @@ import { useEvaluator } from '../helpers/gpu';
 import { seededRandom } from '../helpers/random';
 import { deviation } from '../helpers/tolerance';
 import { pack, packExpected, unitVectors } from '../helpers/vectors';
-import { perturbNormal, phong, reflectLight, skyColor, type Vec3 } from '../../packages/bench/src/reference/surface';
+import { perturbNormal, phong, reflectLight, skyColor, type Vec3 } from '@shoal/reference';
 
 const gpu = useEvaluator();
 const N = 20_000;

@@ -5,9 +5,7 @@ import { ShaderCompileError } from '@shoal/testkit';
 import { useEvaluator } from '../helpers/gpu';
 import { randomInputs } from '../helpers/random';
 import { deviation, EPS32 } from '../helpers/tolerance';
-import { fresnelExact } from '../../packages/bench/src/reference/optics';
-import { simplexNoiseGrad } from '../../packages/bench/src/reference/simplex';
-import { perturbNormal, type Vec3 } from '../../packages/bench/src/reference/surface';
+import { fresnelExact, simplexNoiseGrad, perturbNormal, type Vec3 } from '@shoal/reference';
 
 const gpu = useEvaluator();
 

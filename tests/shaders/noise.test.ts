@@ -3,7 +3,7 @@ import glslify from 'glslify';
 import { useEvaluator } from '../helpers/gpu';
 import { randomInputs } from '../helpers/random';
 import { deviation, EPS32 } from '../helpers/tolerance';
-import { CORRECTED_KERNEL, LEGACY_KERNEL, simplexNoiseGrad, fbmGrad, type SimplexKernel } from '../../packages/bench/src/reference/simplex';
+import { CORRECTED_KERNEL, LEGACY_KERNEL, simplexNoiseGrad, fbmGrad, type SimplexKernel } from '@shoal/reference';
 
 const gpu = useEvaluator();
 const simplex = resolveChunks(['noise/simplex3d.glsl']);

@@ -2,8 +2,7 @@ import { resolveChunks } from '@shoal/shaders';
 import { useEvaluator } from '../helpers/gpu';
 import { randomInputs } from '../helpers/random';
 import { deviation, EPS32 } from '../helpers/tolerance';
-import { gaussian2, terrainColor, type Vec3 } from '../../packages/bench/src/reference/surface';
-import { terrainGradient, terrainHeight, type TerrainParameters } from '../../packages/bench/src/reference/terrain';
+import { gaussian2, terrainColor, type Vec3, terrainGradient, terrainHeight, type TerrainParameters } from '@shoal/reference';
 
 const gpu = useEvaluator();
 const N = 20_000;

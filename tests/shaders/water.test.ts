@@ -2,8 +2,7 @@ import { resolveChunks } from '@shoal/shaders';
 import { useEvaluator } from '../helpers/gpu';
 import { randomInputs } from '../helpers/random';
 import { deviation, EPS32 } from '../helpers/tolerance';
-import { simplexNoiseGrad } from '../../packages/bench/src/reference/simplex';
-import { edgeSafe } from '../../packages/bench/src/reference/surface';
+import { simplexNoiseGrad, edgeSafe } from '@shoal/reference';
 
 const gpu = useEvaluator();
 const N = 20_000;

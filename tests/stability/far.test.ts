@@ -3,7 +3,7 @@ import { compareImages, createHeadlessRenderer, type HeadlessRenderer } from '@s
 import { createLakeScene } from '@shoal/three';
 import { useEvaluator } from '../helpers/gpu';
 import { fmt, recordStability } from '../helpers/stability';
-import { simplexNoiseGrad } from '../../packages/bench/src/reference/simplex';
+import { simplexNoiseGrad } from '@shoal/reference';
 
 // Case 2: water and terrain far from the world origin.
 const gpu = useEvaluator();

@@ -1,7 +1,7 @@
 import { resolveChunks } from '@shoal/shaders';
 import { useEvaluator } from '../helpers/gpu';
 import { fmt, recordStability } from '../helpers/stability';
-import { simplexNoiseGrad } from '../../packages/bench/src/reference/simplex';
+import { simplexNoiseGrad } from '@shoal/reference';
 
 // Case 1: ripples after a long time. The naive form feeds t · speed straight into the noise's z.
 const gpu = useEvaluator();

@@ -5,7 +5,7 @@ import { applyObliqueNearPlane, reflectCamera, waterClipPlane } from '../../pack
 import { useEvaluator } from '../helpers/gpu';
 import { disposeMeshes } from '../helpers/scenes';
 import { fmt, recordStability } from '../helpers/stability';
-import { fresnelExact, schlickCorrected, schlickNaive } from '../../packages/bench/src/reference/optics';
+import { fresnelExact, schlickCorrected, schlickNaive } from '@shoal/reference';
 
 // Cases 3–5: extreme camera placements. Frames are rendered into a float target and scanned for
 // NaN and Inf; colours are compared with the float64 Fresnel equations.

@@ -1,7 +1,7 @@
 import * as THREE from 'three';
 import { createHeadlessRenderer, type HeadlessRenderer } from '@shoal/testkit';
 import { WaterSystem, type FresnelMode } from '@shoal/three';
-import { fresnelExact, schlickCorrected } from '../../packages/bench/src/reference/optics';
+import { fresnelExact, schlickCorrected } from '@shoal/reference';
 import { disposeMeshes } from '../helpers/scenes';
 
 // Flat water (no ripples, no tint, no glints) over a red floor under a blue sky: the final pixel is

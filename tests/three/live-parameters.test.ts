@@ -1,6 +1,6 @@
 import { compareImages, createHeadlessRenderer, type HeadlessRenderer } from '@shoal/testkit';
 import { createLakeScene } from '@shoal/three';
-import { terrainHeight, type TerrainParameters } from '../../packages/bench/src/reference/terrain';
+import { terrainHeight, type TerrainParameters } from '@shoal/reference';
 
 let kit: HeadlessRenderer;
 beforeAll(() => {

@@ -9,7 +9,7 @@ import { parseArgs } from 'node:util';
 import { createHeadlessRenderer, launchChromium, savePNG, type RGBA8Image } from '@shoal/testkit';
 import { createLakeScene } from '@shoal/three';
 import { markPareto, speedAccuracySVG, type ChartPoint } from './chart.js';
-import { encodeSRGB, LakeReference } from './reference/LakeReference.js';
+import { encodeSRGB, LakeReference } from '@shoal/reference';
 import { referenceSceneFromLake } from './referenceScene.js';
 import { deviceRecord, runSweep, type Measurement } from './sweep.js';
 import { runBrowserSweep, type BrowserSweep } from './browserSweep.js';

@@ -3,7 +3,6 @@
  *
  * @packageDocumentation
  */
-export { LakeReference, encodeSRGB, reflectRay, refractRay, type ReferenceImage, type ReferenceScene } from './reference/LakeReference.js';
 export { referenceSceneFromLake } from './referenceScene.js';
 export { runSweep, deviceRecord, waterMetrics, type Measurement, type SweepOptions } from './sweep.js';
 export { build, configurations, type Built, type Configuration } from './scenes.js';

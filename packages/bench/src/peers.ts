@@ -4,7 +4,7 @@
 import { DataTexture, PlaneGeometry, RepeatWrapping, RGBAFormat, UnsignedByteType, Vector2, Vector3, type Object3D } from 'three';
 import { Water as Water2 } from 'three/examples/jsm/objects/Water2.js';
 import { Water as Water1 } from 'three/examples/jsm/objects/Water.js';
-import { fbmGrad } from './reference/simplex.js';
+import { fbmGrad } from '@shoal/reference';
 
 /** A tiling-free 256² normal map from fBm gradients (tangent space, +z up, encoded as RGB). */
 export function proceduralNormalMap(seed: number, size = 256): DataTexture {

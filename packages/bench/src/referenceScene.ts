@@ -1,7 +1,6 @@
 import { Matrix4, type Color } from 'three';
 import type { LakeScene } from '@shoal/three';
-import type { ReferenceScene } from './reference/LakeReference.js';
-import type { Vec3 } from './reference/surface.js';
+import type { ReferenceScene, Vec3 } from '@shoal/reference';
 
 const rgb = (c: Color): Vec3 => [c.r, c.g, c.b];
 

@@ -10,7 +10,7 @@ import { writeFileSync } from 'node:fs';
  */
 export function embedGlsl(sources, outFile, exportName, origin) {
   const lines = [
-    `// Generated from ${origin} by scripts/embed-glsl.mjs. Do not edit.`,
+    `// Generated from ${origin} by @shoal/build-tools. Do not edit.`,
     `export const ${exportName} = {`,
     ...Object.entries(sources).map(([key, text]) => `  ${JSON.stringify(key)}: ${JSON.stringify(text)},`),
     '} as const;',

@@ -1,0 +1,12 @@
+/**
+ * Shoal's float64 oracles (private): the scalar functions every shader chunk is checked against,
+ * written from the equations rather than ported from the GLSL, and the ray tracer of the lake
+ * that the benchmark treats as ground truth.
+ *
+ * @packageDocumentation
+ */
+export { LakeReference, encodeSRGB, reflectRay, refractRay, type ReferenceImage, type ReferenceScene } from './LakeReference.js';
+export { fresnelExact, fresnelTransmittance, schlickCorrected, schlickNaive } from './optics.js';
+export { CORRECTED_KERNEL, FBM_SHIFT, LEGACY_KERNEL, fbmGrad, simplexNoiseGrad, type SimplexKernel } from './simplex.js';
+export { edgeSafe, gaussian2, normalize, perturbNormal, phong, reflectLight, skyColor, smoothstep, terrainColor, type Vec3 } from './surface.js';
+export { SHIFT_X, SHIFT_Y, terrainGradient, terrainHeight, type TerrainParameters } from './terrain.js';
