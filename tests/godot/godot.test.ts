@@ -1,5 +1,5 @@
 import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
-import { chunkFamilies, resolveChunks, toGodotInclude } from '@shoal/shaders';
+import { chunkFamilies, godotPackFiles, godotWaterShader, resolveChunks, toGodotInclude } from '@shoal/shaders';
 import { compareImages, GodotHarness, inlineGodotIncludes, type GodotCompileResult, type RGBA8Image } from '@shoal/testkit';
 import { useEvaluator } from '../helpers/gpu';
 
@@ -44,6 +44,23 @@ describe('the pack is the GLSL chunks', () => {
     expect(readFileSync(`${PACK}/${family}.gdshaderinc`, 'utf8')).toBe(toGodotInclude(family));
   });
 
+  it('water.gdshader is what the build generates from its template and the shared defaults now', () => {
+    expect(readFileSync(`${PACK}/water.gdshader`, 'utf8')).toBe(godotPackFiles()['water.gdshader']);
+    // the shared defaults reach the uniforms (one of each kind)
+    expect(godotWaterShader()).toMatch(/uniform float ripple_scale : hint_range\([^)]*\) = 0\.35;/);
+    expect(godotWaterShader()).toMatch(/uniform vec3 water_color : source_color = vec3\(0\.1058824, 0\.2901961, 0\.3215686\);/);
+  });
+
+  it.each([
+    ['three.js', 'packages/three/src/glsl/water.frag.glsl'],
+    ['Godot', `${PACK}/water.gdshader`],
+  ])('the %s water calls shoal_waterShade and holds no copy of it', (_, file) => {
+    const text = readFileSync(file, 'utf8');
+    expect(text.match(/\bshoal_waterShade\(/g)).toHaveLength(1);
+    // what the composite does, done by hand: a Fresnel form, the glint, or the water-colour mix
+    expect(text).not.toMatch(/shoal_fresnel(Exact|Schlick)\(|shoal_phong\(|mix\([^;]*water_?[cC]olor/);
+  });
+
   it('uses no overloaded names (unreliable before Godot 4.4.1)', () => {
     const names = chunkFamilies.flatMap((family) => [...toGodotInclude(family).matchAll(/^(?:float|vec[234]|mat[234]|int|bool|void)\s+(\w+)\s*\(/gm)].map((m) => m[1]!));
     expect(new Set(names).size).toBe(names.length);
@@ -82,8 +99,8 @@ describe('cross-engine: Godot computes what the GLSL path computes', () => {
   };
   const level = (x: number, y: number): number => (x + 37 * y) % 256; // the ramp's input level, 0–255
 
-  it('shoal_snoise at FRAGCOORD matches the GPU evaluation within 8-bit rounding', async () => {
-    const plane = await planePixels();
+  /** Which way FRAGCOORD.y runs on the canvas, and Godot's output transfer: canvas byte per ALBEDO level (0–255, grey). */
+  async function measureTransfer(plane: Array<[number, number]>): Promise<{ fragY: (y: number) => number; transfer: Map<number, number> }> {
     // Which way FRAGCOORD.y runs: bright where FRAGCOORD.y < 128.
     const half = await godot.compile('shader_type spatial;\nrender_mode unshaded;\nvoid fragment() { ALBEDO = vec3(step(FRAGCOORD.y, 128.0)); }\n');
     const ramp = await godot.compile(`shader_type spatial;\nrender_mode unshaded;\nvoid fragment() { vec2 p = floor(FRAGCOORD.xy); ALBEDO = vec3(mod(p.x + 37.0 * p.y, 256.0) / 255.0); }\n`);
@@ -102,6 +119,12 @@ describe('cross-engine: Godot computes what the GLSL path computes', () => {
     }
     const transfer = new Map<number, number>();
     for (const [k, values] of samples) transfer.set(k, values.sort((a, b) => a - b)[values.length >> 1]!);
+    return { fragY, transfer };
+  }
+
+  it('shoal_snoise at FRAGCOORD matches the GPU evaluation within 8-bit rounding', async () => {
+    const plane = await planePixels();
+    const { fragY, transfer } = await measureTransfer(plane);
     // Only levels the output resolves (monotonic and unsaturated) are used: encode values into [0.15, 0.75].
     const encode = (v: number): number => 0.15 + 0.6 * (v * 0.5 + 0.5);
 
@@ -158,5 +181,119 @@ describe("Godot's TIME wrap at 3600 s", () => {
     const naiveBright = plane.filter((p) => red(b.image, p) > 60).length;
     expect(loopedMax).toBeLessThan(8);
     expect(naiveBright / plane.length).toBeGreaterThan(0.5);
+  });
+});
+
+describe('the generated water.gdshader computes what the three.js material computes', () => {
+  const pixels = (image: RGBA8Image, x: number, y: number): number[] => {
+    const i = (y * image.width + x) * 4;
+    return [image.data[i]!, image.data[i + 1]!, image.data[i + 2]!];
+  };
+  const srgbToLinear = (c: number): number => (c <= 0.04045 ? c / 12.92 : ((c + 0.055) / 1.055) ** 2.4);
+  /** A reflection image symmetric in x and y (so the flip conventions of either engine cannot matter), smooth so filtering cannot either. */
+  function radialImage(size: number): RGBA8Image {
+    const data = new Uint8Array(size * size * 4);
+    for (let y = 0; y < size; y++) {
+      for (let x = 0; x < size; x++) {
+        const r = Math.hypot((x + 0.5) / size - 0.5, (y + 0.5) / size - 0.5) / 0.7071;
+        data.set([Math.round(255 * (0.25 + 0.6 * r)), 160, Math.round(255 * (0.85 - 0.6 * r)), 255], (y * size + x) * 4);
+      }
+    }
+    return { width: size, height: size, data };
+  }
+
+  it('on a flat plane with a known reflection image and the measured scene behind it, within 2 output steps', async () => {
+    const plane = await planePixels();
+    // Godot's output transfer, measured level by level as in the noise check above
+    const ramp = await godot.compile('shader_type spatial;\nrender_mode unshaded;\nvoid fragment() { vec2 p = floor(FRAGCOORD.xy); ALBEDO = vec3(mod(p.x + 37.0 * p.y, 256.0) / 255.0); }\n');
+    const half = await godot.compile('shader_type spatial;\nrender_mode unshaded;\nvoid fragment() { ALBEDO = vec3(step(FRAGCOORD.y, 128.0)); }\n');
+    const fromTop = pixels(half.image, 128, 70)[0]! > 128;
+    const level = (x: number, y: number): number => (x + 37 * (fromTop ? y : 255 - y)) % 256;
+    const byLevel = new Map<number, number[]>();
+    for (const [x, y] of plane) byLevel.set(level(x, y), [...(byLevel.get(level(x, y)) ?? []), pixels(ramp.image, x, y)[0]!]);
+    const transfer = new Float64Array(256).fill(Number.NaN);
+    for (const [k, values] of byLevel) transfer[k] = values.sort((a, b) => a - b)[values.length >> 1]!;
+    const forward = (v: number): number | null => {
+      const k = Math.floor(v * 255);
+      const [a, b] = [transfer[k], transfer[k + 1]];
+      if (a === undefined || b === undefined || Number.isNaN(a) || Number.isNaN(b) || a <= 2 || b >= 253) return null; // crushed or saturated: unresolved
+      return a + (b - a) * (v * 255 - k);
+    };
+    const inverse = (byte: number): number | null => {
+      for (let k = 0; k < 255; k++) {
+        const [a, b] = [transfer[k]!, transfer[k + 1]!];
+        if (a <= 2 || b >= 253 || Number.isNaN(a) || Number.isNaN(b) || b <= a) continue;
+        if (byte >= a && byte <= b) return (k + (byte - a) / (b - a)) / 255;
+      }
+      return null;
+    };
+
+    // The scene behind the surface, as the shader reads it: the screen texture drawn straight.
+    const behindPass = await godot.compile('shader_type spatial;\nrender_mode unshaded;\nuniform sampler2D shoal_test_screen : hint_screen_texture, filter_linear_mipmap, repeat_disable;\nvoid fragment() { ALBEDO = texture(shoal_test_screen, SCREEN_UV).rgb; }\n');
+    expect(behindPass.errors).toEqual([]);
+
+    // Whether this renderer decodes source_color values to linear before the shader sees them
+    // (the Compatibility renderer may not): a source_color grey against the same grey unhinted.
+    const hinted = await godot.compile('shader_type spatial;\nrender_mode unshaded;\nuniform vec3 shoal_test_grey : source_color = vec3(0.6);\nvoid fragment() { ALBEDO = shoal_test_grey; }\n');
+    const plain = await godot.compile('shader_type spatial;\nrender_mode unshaded;\nvoid fragment() { ALBEDO = vec3(0.6); }\n');
+    const [cx, cy] = plane[plane.length >> 1]!;
+    const decodes = Math.abs(pixels(hinted.image, cx, cy)[0]! - pixels(plain.image, cx, cy)[0]!) > 10;
+    const sourceColor = (c: number): number => (decodes ? srgbToLinear(c) : c);
+
+    const water = await godot.compile(readFileSync(`${PACK}/water.gdshader`, 'utf8'));
+    expect(water.errors).toEqual([]);
+    const reflection = radialImage(godot.width);
+    const opacity = 0.4;
+    const sun = [0.3, 0.4, 0.866];
+    const set = await godot.setParameters({
+      normal_strength: 0, ripple_strength: 0, use_reflection_texture: true, reflection_texture: reflection,
+      water_opacity: opacity, sun_direction: sun, shininess: 8, specular_strength: 0.5,
+    });
+    expect(set.errors).toEqual([]);
+    writeFileSync('test-output/godot-water-known-inputs.png', set.png);
+
+    // The preview's camera: at (0, 0, 2) looking at the plane (z = 0, normal +z), 75° vertical field of view.
+    const tanHalf = Math.tan((75 / 2) * (Math.PI / 180));
+    const waterColor = [0x1b, 0x4a, 0x52].map((c) => sourceColor(c / 255));
+    const sunColor = [0xff, 0xf3, 0xdd].map((c) => sourceColor(c / 255));
+    const cases: Array<{ x: number; y: number; inputs: number[][] }> = [];
+    for (const [x, y] of plane.filter((_, i) => i % 3 === 0)) {
+      const behind = pixels(behindPass.image, x, y).map(inverse);
+      if (behind.some((v) => v === null)) continue;
+      const d = [((x + 0.5) / godot.width * 2 - 1) * tanHalf, (1 - (y + 0.5) / godot.height * 2) * tanHalf, -1];
+      const length = Math.hypot(d[0]!, d[1]!, d[2]!);
+      const toEye = d.map((c) => -c / length);
+      const reflected = pixels(reflection, x, y).map((c) => sourceColor(c / 255));
+      cases.push({ x, y, inputs: [[0, 0, 1, 1 - opacity], [...toEye, 0], [...reflected, 0], [...(behind as number[]), 0]] });
+    }
+    expect(cases.length).toBeGreaterThan(1000);
+    const shade = (transmittance: number): Float32Array =>
+      gpu.evaluate({
+        source: resolveChunks(['water/shade.glsl']),
+        expression: `shoal_waterShade(x.xyz, x1.xyz, false, 1.333, false, x2.xyz, x3.xyz, ${transmittance.toFixed(6)}, vec3(${waterColor.join(', ')}), normalize(vec3(${sun.join(', ')})), vec3(${sunColor.join(', ')}), 0.5, 8.0)`,
+        inputs: cases.map((c) => c.inputs[0]!),
+        moreInputs: [1, 2, 3].map((k) => cases.map((c) => c.inputs[k]!)),
+      });
+    const worstAgainst = (values: Float32Array): { worst: number; checked: number } => {
+      let worst = 0;
+      let checked = 0;
+      cases.forEach(({ x, y }, i) => {
+        const drawn = pixels(set.image, x, y);
+        for (let c = 0; c < 3; c++) {
+          const want = forward(values[i * 4 + c]!);
+          if (want === null) continue;
+          worst = Math.max(worst, Math.abs(drawn[c]! - want));
+          checked++;
+        }
+      });
+      return { worst, checked };
+    };
+    const same = worstAgainst(shade(1 - opacity));
+    expect(same.checked).toBeGreaterThan(2000);
+    // Inverting the 8-bit read of the scene behind (½ step, × transmittance), interpolating the
+    // transfer (½ step) and the output's own rounding (½ step): 2 steps (measured: 1.38).
+    expect(same.worst).toBeLessThanOrEqual(2);
+    // and the check can fail: the water colour mixed in at 1 − opacity instead
+    expect(worstAgainst(shade(opacity)).worst).toBeGreaterThan(6);
   });
 });

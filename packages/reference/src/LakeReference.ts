@@ -3,11 +3,12 @@
 // approximations: exact Fresnel (eqs 2–4), the reflected ray traced against the terrain and the
 // sky, the refracted ray bent by Snell's law and traced to the lake bed, the terrain's true
 // height function instead of a mesh, the water's normals without the pixel-footprint fade, and
-// 2×2 samples per water pixel.
-import { fresnelExact } from './optics.js';
+// 2×2 samples per water pixel. The water's composite is ./waterShade.ts, the mirror of
+// shaders/water/shade.glsl.
 import { fbmGrad } from './simplex.js';
 import { normalize, perturbNormal, phong, skyColor, terrainColor, type Vec3 } from './surface.js';
 import { terrainHeight, type TerrainParameters } from './terrain.js';
+import { waterShade } from './waterShade.js';
 
 export interface ReferenceScene {
   terrain: TerrainParameters & { size: number; shoreHeight: number; shoreBlend: number; colorNoiseScale: number; detailStrength: number; grass: Vec3; mud: Vec3; sand: Vec3; ambient: Vec3 };
@@ -28,7 +29,6 @@ export interface ReferenceImage {
 const add = (a: Vec3, b: Vec3): Vec3 => [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
 const scale = (a: Vec3, s: number): Vec3 => [a[0] * s, a[1] * s, a[2] * s];
 const dot = (a: Vec3, b: Vec3): number => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-const mix3 = (a: Vec3, b: Vec3, t: number): Vec3 => [a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t, a[2] + (b[2] - a[2]) * t];
 
 /** GLSL's refract(I, N, eta), or null past the critical angle. */
 export function refractRay(incident: Vec3, normal: Vec3, eta: number): Vec3 | null {
@@ -168,16 +168,21 @@ export class LakeReference {
       const tangent = normalize(add(n, scale(toEye, -c)));
       n = add(scale(tangent, Math.sqrt(1 - 1e-6)), scale(toEye, 1e-3));
     }
-    const R = fresnelExact(Math.abs(dot(n, toEye)), 1, w.ior);
     const reflected = this.traceOut(add(p, [0, 1e-4, 0]), normalize(reflectRay(dir, n)));
     const bent = refractRay(dir, n, 1 / w.ior);
-    let refracted = w.waterColor;
+    // Nothing met beyond the surface is deep water: nothing of it transmitted.
+    let behind = w.waterColor;
+    let transmittance = 0;
     if (bent) {
       const t = this.traceTerrain(add(p, [0, -1e-4, 0]), normalize(bent));
-      if (t !== Infinity) refracted = mix3(this.shadeTerrain(add(p, scale(normalize(bent), t)), scale(normalize(bent), -1)), w.waterColor, w.waterOpacity);
+      if (t !== Infinity) {
+        behind = this.shadeTerrain(add(p, scale(normalize(bent), t)), scale(normalize(bent), -1));
+        transmittance = 1 - w.waterOpacity;
+      }
     }
-    const glint = phong(n, this.scene.sky.sun, toEye, [0, 0, 0], [0, 0, 0], [w.specularStrength, w.specularStrength, w.specularStrength], w.shininess, [0, 0, 0], [0, 0, 0], this.scene.sky.sunColor);
-    return { colour: add(mix3(refracted, reflected, R), glint), water: true };
+    const s = this.scene.sky;
+    const colour = waterShade({ facing: n, toEye, below: false, ior: w.ior, exactFresnel: true, reflected, behind, transmittance, waterColor: w.waterColor, sunDirection: s.sun, sunColor: s.sunColor, specular: w.specularStrength, shininess: w.shininess });
+    return { colour, water: true };
   }
 
   /** Renders width × height, 2×2 samples on water pixels; progress(done, total) after each row. */

@@ -10,3 +10,4 @@ export { fresnelExact, fresnelTransmittance, schlickCorrected, schlickNaive } fr
 export { CORRECTED_KERNEL, FBM_SHIFT, LEGACY_KERNEL, fbmGrad, simplexNoiseGrad, type SimplexKernel } from './simplex.js';
 export { edgeSafe, gaussian2, normalize, perturbNormal, phong, reflectLight, skyColor, smoothstep, terrainColor, type Vec3 } from './surface.js';
 export { SHIFT_X, SHIFT_Y, terrainGradient, terrainHeight, type TerrainParameters } from './terrain.js';
+export { waterShade, type WaterShadeInputs } from './waterShade.js';

@@ -15,4 +15,6 @@ export {
   resolveChunks,
 } from './ChunkGraph.js';
 export { chunkFamilies, familySource, registerShaderChunks, type ChunkFamily } from './registerShaderChunks.js';
-export { GODOT_ADDON_PATH, godotFamilyDependencies, toGodotChunk, toGodotInclude } from './godot.js';
+export { GODOT_ADDON_PATH, godotFamilyDependencies, godotPackFiles, toGodotChunk, toGodotInclude } from './godot.js';
+export { godotWaterShader } from './godotWater.js';
+export { WATER_DEFAULTS } from './waterDefaults.js';

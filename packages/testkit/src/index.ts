@@ -13,5 +13,5 @@ export { compareImages, type CompareOptions, type ImageComparison } from './comp
 export { flipRows, readPNG, savePNG, toPNG, toRGBA8, type FloatImage, type Image, type RGBA8Image } from './images.js';
 export { launchChromium, chromiumPath, CHROMIUM_ARGS } from './browser/chromium.js';
 export { serveStatic, type StaticServer, type ServeOptions } from './browser/serveStatic.js';
-export { GodotHarness, compileGodotShader, defaultGodotExportDir, type GodotHarnessOptions, type GodotCompileResult, type GodotDisplayMode } from './godot/GodotHarness.js';
+export { GodotHarness, compileGodotShader, defaultGodotExportDir, type GodotHarnessOptions, type GodotCompileResult, type GodotDisplayMode, type GodotParameterValue } from './godot/GodotHarness.js';
 export { inlineGodotIncludes } from './godot/inlineGodotIncludes.js';

@@ -1,5 +1,5 @@
-import { Color, DoubleSide, Matrix4, ShaderChunk, ShaderMaterial, Vector2, Vector3, type IUniform, type Texture } from 'three';
-import { registerShaderChunks } from '@shoal/shaders';
+import { Color, DoubleSide, Matrix3, Matrix4, ShaderChunk, ShaderMaterial, Vector2, Vector3, type IUniform, type Texture } from 'three';
+import { registerShaderChunks, WATER_DEFAULTS } from '@shoal/shaders';
 import { glsl } from './glsl.generated.js';
 import { checkChoice, checkColor, checkDirection, checkKnownKeys, checkNumber, checkOptionsObject } from './options.js';
 
@@ -35,24 +35,8 @@ export interface WaterMaterialOptions {
   skyZenith?: Color | number | string;
 }
 
-export const WATER_MATERIAL_DEFAULTS = {
-  fresnel: 'schlick' as FresnelMode,
-  octaves: 3,
-  rippleScale: 0.35,
-  rippleSpeed: 0.4,
-  rippleStrength: 0.012,
-  ripplePeriod: 3600,
-  normalStrength: 0.12,
-  ior: 1.333,
-  waterColor: 0x1b4a52,
-  waterOpacity: 0.35,
-  sunDirection: [0.45, 0.55, -0.7] as [number, number, number],
-  sunColor: 0xfff3dd,
-  shininess: 200,
-  specularStrength: 1.0,
-  skyHorizon: 0xbcd3e6,
-  skyZenith: 0x3f6fb0,
-};
+/** The shared water defaults (@shoal/shaders' WATER_DEFAULTS: the Godot pack is generated with the same). */
+export const WATER_MATERIAL_DEFAULTS = { ...WATER_DEFAULTS, fresnel: WATER_DEFAULTS.fresnel as FresnelMode };
 
 export interface WaterUniforms {
   [name: string]: IUniform;
@@ -63,6 +47,8 @@ export interface WaterUniforms {
   reflectionSource: IUniform<number>;
   refractionSource: IUniform<number>;
   shoalReflectionMatrix: IUniform<Matrix4>;
+  /** The plane's world axes (along x, normal, along z) as columns, orthonormal. */
+  shoalPlaneFrame: IUniform<Matrix3>;
   rippleOrigin: IUniform<Vector2>;
   eyeOffset: IUniform<Vector3>;
   time: IUniform<number>;
@@ -111,6 +97,7 @@ export class WaterMaterial extends ShaderMaterial {
       reflectionSource: { value: 0 },
       refractionSource: { value: 0 },
       shoalReflectionMatrix: { value: new Matrix4() },
+      shoalPlaneFrame: { value: new Matrix3() },
       rippleOrigin: { value: new Vector2() },
       eyeOffset: { value: new Vector3(0, 1, 0) },
       time: { value: 0 },

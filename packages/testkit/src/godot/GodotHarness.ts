@@ -4,7 +4,7 @@ import { dirname, join } from 'node:path';
 import type { Browser, Page } from 'playwright-core';
 import { launchChromium } from '../browser/chromium.js';
 import { serveStatic, type StaticServer } from '../browser/serveStatic.js';
-import { readPNG, type RGBA8Image } from '../images.js';
+import { readPNG, toPNG, type RGBA8Image } from '../images.js';
 import { assertSize } from '../headlessContext.js';
 import { inlineGodotIncludes } from './inlineGodotIncludes.js';
 
@@ -33,6 +33,9 @@ export interface GodotCompileResult {
 }
 
 export type GodotDisplayMode = 'Plane' | 'Circle';
+
+/** A shader parameter's value: a number, a bool, a vector (vec2–vec4, colours) or an image for a sampler2D. */
+export type GodotParameterValue = number | boolean | readonly number[] | RGBA8Image;
 
 interface HarnessWindow {
   shoalGodot: { prints: string[]; errors: string[]; failed: string | null };
@@ -124,7 +127,7 @@ export class GodotHarness {
     // The viewer reports "load_shader: onSuccess notified" once the material is applied (even
     // when compilation failed: errors arrive through onPrintError); then let a few frames render.
     await page.waitForFunction((from) => (window as unknown as HarnessWindow).shoalGodot.prints.slice(from).some((line) => line.includes('load_shader: onSuccess notified') || line.includes('load_shader: onError')), start.prints, { timeout: 60_000, polling: 50 });
-    await page.evaluate(() => new Promise<void>((done) => { let frames = 0; const tick = (): void => { if (++frames >= 6) done(); else requestAnimationFrame(tick); }; requestAnimationFrame(tick); }));
+    await this.frames(6);
     const { prints, errors } = await page.evaluate((mark) => {
       const w = window as unknown as HarnessWindow;
       return { prints: w.shoalGodot.prints.slice(mark.prints), errors: w.shoalGodot.errors.slice(mark.errors) };
@@ -132,6 +135,37 @@ export class GodotHarness {
     const png = await page.locator('canvas').screenshot();
     const shaderErrors = errors.filter((line) => line.startsWith('SHADER ERROR') || line.includes('Shader compilation failed') || /^\s+at: /.test(line));
     return { ok: !errors.some((line) => line.startsWith('SHADER ERROR') || line.includes('compilation failed')), errors: shaderErrors, log: prints, image: readPNG(png), png };
+  }
+
+  /**
+   * Sets uniforms of the loaded shader (the preview's setParameter), then lets a few frames render
+   * and returns the canvas. Vectors travel as JSON arrays, images as PNG data: URLs (the viewer
+   * decodes only PNG). Values persist across compile() calls, as in the viewer. Errors the engine
+   * prints while setting them are returned, less the viewer's own noise: it tries every value as
+   * JSON first (a failed parse of a plain value is logged), and after a PNG decodes it tries the
+   * JPEG decoder too (whose failure is logged).
+   */
+  async setParameters(parameters: Record<string, GodotParameterValue>): Promise<{ errors: string[]; image: RGBA8Image; png: Buffer }> {
+    const encoded: Array<[string, string | number | boolean]> = Object.entries(parameters).map(([name, value]) => {
+      if (typeof value === 'number' || typeof value === 'boolean') return [name, value];
+      if (Array.isArray(value)) return [name, JSON.stringify(value)];
+      return [name, `data:image/png;base64,${toPNG(value as RGBA8Image).toString('base64')}`];
+    });
+    const mark = await this.page.evaluate((entries) => {
+      const w = window as unknown as HarnessWindow;
+      const from = w.shoalGodot.errors.length;
+      for (const [name, value] of entries) w.GodotShaderViewer!.setParameter!(name, value as string);
+      return from;
+    }, encoded);
+    await this.frames(6);
+    const errors = await this.page.evaluate((from) => (window as unknown as HarnessWindow).shoalGodot.errors.slice(from), mark);
+    const png = await this.page.locator('canvas').screenshot();
+    const noise = /Parse JSON failed|jpeg|Condition "err" is true\. Returning: Ref<Image>\(\)|Condition "image\.is_null\(\)" is true|^\s+at: /i;
+    return { errors: errors.filter((line) => !noise.test(line)), image: readPNG(png), png };
+  }
+
+  private async frames(count: number): Promise<void> {
+    await this.page.evaluate((n) => new Promise<void>((done) => { let frames = 0; const tick = (): void => { if (++frames >= n) done(); else requestAnimationFrame(tick); }; requestAnimationFrame(tick); }), count);
   }
 
   async close(): Promise<void> {

@@ -1,13 +1,13 @@
-// WaterSystem surface shading (Novén 2017): ripple offsets of the projective lookups (eqs 7–8)
-// through the edge-safe helper, normals from the noise gradient (eqs 10–13), Fresnel exact
-// (eqs 2–4) or Schlick (eqs 5–6, corrected from below) by define, Phong sun light (eqs 14–15).
+// WaterSystem surface shading (Novén 2017): the inputs three.js has — the reflection target or
+// the analytic sky, the refraction target or the copy of the opaque pass — gathered here and
+// composed by shoal_waterShade (shaders/water/shade.glsl), the composite every engine calls.
+// Ripples offset both projective lookups (eqs 7–8) through the edge-safe helper; normals come
+// from the noise gradient (eqs 10–13, shaders/water/ripple-normal.glsl).
 #include <common>
 #include <logdepthbuf_pars_fragment>
 #include <clipping_planes_pars_fragment>
-#include <shoal_noise>
-#include <shoal_surface>
-#include <shoal_optics>
 #include <shoal_lighting>
+#include <shoal_surface>
 #include <shoal_water>
 
 uniform sampler2D reflectionMap;
@@ -16,8 +16,9 @@ uniform vec2 reflectionTexel;
 uniform vec2 refractionTexel;
 // 0: analytic sky, 1: the reflection target
 uniform float reflectionSource;
-// 0: deep water colour only, 1: the refraction target, 2: the refraction target, sRGB-encoded
+// 0: nothing behind the surface was rendered, 1: the refraction target, 2: the same, sRGB-encoded
 uniform float refractionSource;
+uniform mat3 shoalPlaneFrame;
 uniform vec3 eyeOffset;
 uniform float time;
 uniform float rippleScale;
@@ -42,6 +43,12 @@ varying vec3 vShoalToEye;
 varying vec4 vShoalReflectionClip;
 varying vec4 vShoalRefractionClip;
 
+#ifdef SHOAL_FRESNEL_EXACT
+const bool shoal_exactFresnel = true;
+#else
+const bool shoal_exactFresnel = false;
+#endif
+
 vec3 shoal_waterSky(vec3 dir) {
   return skyFlat > 0.5 ? skyHorizon : shoal_skyColor(dir, sunDirection, skyHorizon, skyZenith, sunColor);
 }
@@ -54,35 +61,19 @@ void main() {
   #include <clipping_planes_fragment>
   #include <logdepthbuf_fragment>
 
-  vec2 ground = vShoalGround;
-  bool below = eyeOffset.y < 0.0;
+  vec3 planeNormal = shoalPlaneFrame[1];
+  bool below = dot(eyeOffset, planeNormal) < 0.0;
 
-  // Normal: the surface y = h, h = normalStrength · fbm(ground · scale, t); its normal is
-  // (−∇h, 1) — eq 12 adds g⊥, so pass g = −∇h (∇ in world units: chain rule gives · scale).
   // Noise-space position of this point now: eqs 7–8 move along z at rippleSpeed; the clock keeps
   // that bounded and periodic (water/ripple-clock.glsl).
   vec2 clock = shoal_rippleClock(time, rippleSpeed, ripplePeriod);
-  vec2 q = ground * rippleScale + vec2(clock.x, 0.0);
-  vec4 ripple = shoal_fbmGrad(vec3(q, clock.y), 2.0, 0.5);
-  // Ripples finer than a pixel alias into sparkling glints: fade the bump as the pixel footprint
-  // (in ripple periods; the finest octave is 2^(octaves−1) times finer) grows past ~1/4.
-  float footprint = length(fwidth(ground)) * rippleScale * exp2(float(SHOAL_FBM_OCTAVES - 1));
-  float antialias = 1.0 / (1.0 + 16.0 * footprint * footprint);
-  vec3 gradient = antialias * normalStrength * rippleScale * vec3(ripple.y, 0.0, ripple.z);
-  vec3 normal = shoal_perturbNormal(vec3(0.0, 1.0, 0.0), -gradient);
+  vec2 q = vShoalGround * rippleScale + vec2(clock.x, 0.0);
+  vec3 normal = shoalPlaneFrame * shoal_rippleNormal(q, clock.y, normalStrength * rippleScale, length(fwidth(vShoalGround)) * rippleScale);
   vec3 toEye = normalize(vShoalToEye);
   // A strong bump can tilt the normal away from the viewer (n·v < 0, a facet we could not see):
   // keep it on the viewer's side, nearly edge-on at worst (surface/face-viewer.glsl; the 1e-3
   // margin absorbs float32 rounding, and leaves flat water seen 0.06° above it untouched).
   vec3 facing = shoal_faceViewer(below ? -normal : normal, toEye, 1e-3);
-  float cosTheta = abs(dot(facing, toEye));
-  float n1 = below ? ior : 1.0;
-  float n2 = below ? 1.0 : ior;
-#ifdef SHOAL_FRESNEL_EXACT
-  float reflectance = shoal_fresnelExact(cosTheta, n1, n2);
-#else
-  float reflectance = shoal_fresnelSchlick(cosTheta, n1, n2);
-#endif
 
   // Ripples (eqs 7–8) distort both lookups, kept inside their textures.
   vec2 offset = shoal_rippleOffsetAt(q, clock.y, rippleStrength);
@@ -95,19 +86,19 @@ void main() {
     reflected = shoal_waterSky(reflect(-toEye, facing));
   }
 
-  // Nothing rendered beyond the surface: from above that is deep water; from below, the sky,
-  // seen along the refracted ray (past the critical angle refract() gives 0, but R is 1 there).
-  vec3 refracted = below ? shoal_waterSky(refract(-toEye, facing, n1 / n2)) : waterColor;
+  // Nothing rendered beyond the surface: from above that is deep water (nothing transmitted);
+  // from below, the sky seen along the refracted ray (past the critical angle refract() gives 0,
+  // but the reflectance is 1 there).
+  vec3 behind = below ? shoal_waterSky(refract(-toEye, facing, ior)) : waterColor;
+  float transmittance = below ? 1.0 : 0.0;
   if (refractionSource > 0.5) {
-    vec3 seen = shoal_sampleEdgeSafe(refractionMap, shoal_projectiveUV(vShoalRefractionClip), offset, refractionTexel, margin).rgb;
-    if (refractionSource > 1.5) seen = shoal_srgbToLinear(seen);
-    refracted = mix(seen, waterColor, waterOpacity);
+    behind = shoal_sampleEdgeSafe(refractionMap, shoal_projectiveUV(vShoalRefractionClip), offset, refractionTexel, margin).rgb;
+    if (refractionSource > 1.5) behind = shoal_srgbToLinear(behind);
+    transmittance = 1.0 - waterOpacity;
   }
 
-  // Sun glints (eqs 14–15): specular only, the water's diffuse look comes from the refraction.
-  vec3 glint = below ? vec3(0.0) : shoal_phong(facing, sunDirection, toEye, vec3(0.0), vec3(0.0), vec3(specularStrength), shininess, vec3(0.0), vec3(0.0), sunColor);
-
-  gl_FragColor = vec4(mix(refracted, reflected, reflectance) + glint, 1.0);
+  gl_FragColor = vec4(shoal_waterShade(facing, toEye, below, ior, shoal_exactFresnel, reflected, behind, transmittance,
+                                       waterColor, sunDirection, sunColor, specularStrength, shininess), 1.0);
   #include <tonemapping_fragment>
   #include <colorspace_fragment>
 }

@@ -3,6 +3,9 @@
 #ifndef SHOAL_GODOT_WATER
 #define SHOAL_GODOT_WATER
 #include "res://addons/shoal/noise.gdshaderinc"
+#include "res://addons/shoal/optics.gdshaderinc"
+#include "res://addons/shoal/lighting.gdshaderinc"
+#include "res://addons/shoal/surface.gdshaderinc"
 
 // ---- water/edge-safe.glsl
 // shoal_edgeSafeUV — a distorted lookup that stays inside its texture.
@@ -68,6 +71,32 @@ vec2 shoal_rippleClock(float time, float speed, float period) {
 
 #endif
 
+// ---- water/ripple-normal.glsl
+// shoal_rippleNormal — the water's normal from the analytic gradient of its ripple noise
+// (Novén 2017, eqs 10–13), in the plane's own frame (x, z along the surface, y its normal).
+// The surface is y = h, h = height · fbm(q, t) with q the noise-space position; its normal is
+// (−∇h, 1), so eq 12 adds g⊥ with g = −∇h. Ripples finer than a pixel alias into sparkling
+// glints: the bump fades as the pixel footprint, in the finest octave's periods
+// (2^(octaves−1) times finer than the first), grows past ~1/4.
+// in:  q, t — the noise-space position and slice (water/ripple-clock.glsl gives the moving ones);
+//      slope — height · (noise units per world unit): the bump's world-space scale of ∇fbm;
+//      footprint ≥ 0 — a pixel's size in first-octave noise units (length(fwidth(q)))
+// out: the unit normal, y ≥ 0
+// options: SHOAL_FBM_OCTAVES (noise/fbm.glsl)
+// precision: float32
+#ifndef SHOAL_WATER_RIPPLE_NORMAL
+#define SHOAL_WATER_RIPPLE_NORMAL
+
+vec3 shoal_rippleNormal(vec2 q, float t, float slope, float footprint) {
+  vec4 ripple = shoal_fbmGrad(vec3(q, t), 2.0, 0.5);
+  float finest = footprint * exp2(float(SHOAL_FBM_OCTAVES - 1));
+  float antialias = 1.0 / (1.0 + 16.0 * finest * finest);
+  vec3 gradient = antialias * slope * vec3(ripple.y, 0.0, ripple.z);
+  return shoal_perturbNormal(vec3(0.0, 1.0, 0.0), -gradient);
+}
+
+#endif
+
 // ---- water/ripple.glsl
 // shoal_rippleOffset — animated distortion of the reflection/refraction lookups (Novén 2017, eqs 7–8):
 //   nx = snoise(u, v, t),  ny = snoise(u, v + t, c),  with (u, v) = uv · scale and t = time · speed.
@@ -106,6 +135,40 @@ vec2 shoal_rippleOffset(vec2 uv, float time, float scale, float speed, float str
 
 vec4 shoal_sampleEdgeSafe(sampler2D tex, vec2 uv, vec2 offset, vec2 texel, float margin) {
   return texture(tex, shoal_edgeSafeUV(uv, offset, texel, margin));
+}
+
+#endif
+
+// ---- water/shade.glsl
+// shoal_waterShade — the water's colour from what it reflects and what lies behind it: the one
+// composite every engine calls (three.js's WaterMaterial, the Godot pack's water.gdshader) and the
+// float64 reference mirrors (@shoal/reference, waterShade). Novén 2017: Fresnel reflectance, exact
+// (eqs 2–4) or Schlick (eqs 5–6, taken at the transmitted angle from below), mixes reflection
+// and refraction; the refracted light is the scene behind, seen through water colour; a Phong
+// glint (eqs 14–15, specular only) adds the sun's reflection above the water.
+// in:  facing — the unit normal on the viewer's side (surface/face-viewer.glsl); toEye — unit,
+//      towards the eye; below — the eye is under the water; ior ≥ 1 — the water's index;
+//      exactFresnel — eqs 2–4 rather than Schlick (pass a constant and the other form compiles away);
+//      reflected — the colour seen along the reflected ray; behind — the colour of the scene seen
+//      through the surface; transmittance in [0, 1] — the share of `behind` that reaches the eye
+//      (the rest is waterColor); sunDirection — unit, towards the sun; sunColor; specular ≥ 0 (k_s);
+//      shininess > 0 (α)
+// out: linear RGB
+// precision: float32; that of the Fresnel forms (optics/) and Phong (lighting/phong.glsl)
+#ifndef SHOAL_WATER_SHADE
+#define SHOAL_WATER_SHADE
+
+vec3 shoal_waterShade(vec3 facing, vec3 toEye, bool below, float ior, bool exactFresnel,
+                      vec3 reflected, vec3 behind, float transmittance, vec3 waterColor,
+                      vec3 sunDirection, vec3 sunColor, float specular, float shininess) {
+  float cosTheta = abs(dot(facing, toEye));
+  float n1 = below ? ior : 1.0;
+  float n2 = below ? 1.0 : ior;
+  float reflectance = exactFresnel ? shoal_fresnelExact(cosTheta, n1, n2) : shoal_fresnelSchlick(cosTheta, n1, n2);
+  vec3 refracted = mix(waterColor, behind, transmittance);
+  // From below the sun's glint would be seen through the surface, refracted: not modelled.
+  vec3 glint = below ? vec3(0.0) : shoal_phong(facing, sunDirection, toEye, vec3(0.0), vec3(0.0), vec3(specular), shininess, vec3(0.0), vec3(0.0), sunColor);
+  return mix(refracted, reflected, reflectance) + glint;
 }
 
 #endif

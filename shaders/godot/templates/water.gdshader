@@ -1,0 +1,112 @@
+// Shoal water for Godot 4 (spatial): Novén 2017's procedural water. The shading itself is
+// shoal_waterShade (shaders/water/shade.glsl), the composite three.js calls too; this shader
+// gathers Godot's inputs for it. Refraction reads the opaque scene Godot already rendered
+// (hint_screen_texture: no extra pass), seen through water_opacity and, when absorption > 0,
+// absorbed over the depth of water behind the surface (hint_depth_texture); ripples (eqs 7–8)
+// distort both lookups through an edge-safe helper; normals come from the noise gradient
+// (eqs 10–13). Reflection: a planar-reflection viewport's texture if you assign one, else an
+// analytic sky. Put it on a PlaneMesh (two triangles are enough: the detail is in the shader);
+// rotate or scale the node as you like, the water follows its plane.
+shader_type spatial;
+render_mode unshaded, cull_disabled, depth_draw_always;
+
+// Octaves of the ripple normals' noise (compile-time: the loop unrolls).
+#define SHOAL_FBM_OCTAVES {{octaves}}
+#include "res://addons/shoal/lighting.gdshaderinc"
+#include "res://addons/shoal/surface.gdshaderinc"
+#include "res://addons/shoal/water.gdshaderinc"
+
+group_uniforms ripples;
+uniform float ripple_scale : hint_range(0.01, 4.0, 0.01) = {{rippleScale}};
+uniform float ripple_speed : hint_range(0.0, 4.0, 0.01) = {{rippleSpeed}};
+uniform float ripple_strength : hint_range(0.0, 0.1, 0.001) = {{rippleStrength}};
+uniform float normal_strength : hint_range(0.0, 2.0, 0.01) = {{normalStrength}};
+// Godot's TIME wraps at 3600 s: the ripples' clock loops (water/ripple-clock), repeating exactly
+// this many times an hour, so the wrap is invisible.
+uniform int ripple_cycles_per_hour : hint_range(1, 60) = 1;
+
+group_uniforms optics;
+uniform bool fresnel_exact = {{fresnelExact}};
+uniform float ior : hint_range(1.0, 2.5, 0.001) = {{ior}};
+uniform vec3 water_color : source_color = {{waterColor}};
+// The share of the water colour over the scene behind the surface (as three.js's waterOpacity).
+uniform float water_opacity : hint_range(0.0, 1.0, 0.01) = {{waterOpacity}};
+// Beer–Lambert absorption per metre of water behind the surface, towards water_color; 0 leaves
+// water_opacity alone, as three.js does.
+uniform float absorption : hint_range(0.0, 4.0, 0.01) = 0.0;
+
+group_uniforms sun;
+uniform vec3 sun_direction = {{sunDirection}};
+uniform vec3 sun_color : source_color = {{sunColor}};
+uniform float shininess : hint_range(1.0, 2000.0, 1.0) = {{shininess}};
+uniform float specular_strength : hint_range(0.0, 4.0, 0.01) = {{specularStrength}};
+
+group_uniforms reflection;
+// The view of a camera mirrored in the water plane, rendered by a SubViewport.
+uniform bool use_reflection_texture = false;
+uniform sampler2D reflection_texture : source_color, filter_linear, repeat_disable;
+// A look-at mirror camera sees the world left-right mirrored: sample at (1 − x, y).
+uniform bool reflection_flip_x = true;
+uniform vec3 sky_horizon : source_color = {{skyHorizon}};
+uniform vec3 sky_zenith : source_color = {{skyZenith}};
+group_uniforms;
+
+uniform sampler2D screen_texture : hint_screen_texture, filter_linear_mipmap, repeat_disable;
+uniform sampler2D depth_texture : hint_depth_texture, filter_nearest, repeat_disable;
+
+varying vec3 v_world;
+
+void vertex() {
+  v_world = (MODEL_MATRIX * vec4(VERTEX, 1.0)).xyz;
+}
+
+// View-space depth (positive distance) of the opaque scene at a screen position.
+float shoal_godotSceneDistance(vec2 screen_uv, mat4 inv_projection) {
+  float depth = texture(depth_texture, screen_uv).x;
+#if CURRENT_RENDERER == RENDERER_COMPATIBILITY
+  vec3 ndc = vec3(screen_uv * 2.0 - 1.0, depth * 2.0 - 1.0);
+#else
+  vec3 ndc = vec3(screen_uv * 2.0 - 1.0, depth);
+#endif
+  vec4 view = inv_projection * vec4(ndc, 1.0);
+  return -view.z / view.w;
+}
+
+void fragment() {
+  // The plane's world frame (along x, normal, along z), from the node's transform.
+  vec3 along_x = normalize(MODEL_MATRIX[0].xyz);
+  vec3 plane_normal = normalize(cross(MODEL_MATRIX[2].xyz, MODEL_MATRIX[0].xyz));
+  mat3 plane_frame = mat3(along_x, plane_normal, cross(along_x, plane_normal));
+  vec3 camera_world = INV_VIEW_MATRIX[3].xyz;
+  vec3 to_eye = normalize(camera_world - v_world);
+  bool below = dot(camera_world - v_world, plane_normal) < 0.0;
+
+  float period = 3600.0 / float(ripple_cycles_per_hour);
+  vec2 clock = shoal_rippleClock(TIME, ripple_speed, period);
+  vec2 ground = vec2(dot(v_world, plane_frame[0]), dot(v_world, plane_frame[2]));
+  vec2 q = ground * ripple_scale + vec2(clock.x, 0.0);
+  vec3 normal = plane_frame * shoal_rippleNormal(q, clock.y, normal_strength * ripple_scale, length(fwidth(ground)) * ripple_scale);
+  // a strong bump can tilt the normal away from the viewer: keep it on the viewer's side
+  vec3 facing = shoal_faceViewer(below ? -normal : normal, to_eye, 1e-3);
+
+  vec2 offset = shoal_rippleOffsetAt(q, clock.y, ripple_strength);
+  float margin = max(ripple_strength, 1e-4);
+  vec2 texel = 1.0 / VIEWPORT_SIZE;
+
+  vec3 reflected;
+  if (use_reflection_texture) {
+    vec2 uv = reflection_flip_x ? vec2(1.0 - SCREEN_UV.x, SCREEN_UV.y) : SCREEN_UV;
+    reflected = texture(reflection_texture, shoal_edgeSafeUV(uv, offset, texel, margin)).rgb;
+  } else {
+    reflected = shoal_skyColor(reflect(-to_eye, facing), normalize(sun_direction), sky_horizon, sky_zenith, sun_color);
+  }
+
+  // Refraction: the opaque scene behind the surface, through the water over its thickness there.
+  vec2 refract_uv = shoal_edgeSafeUV(SCREEN_UV, offset, texel, margin);
+  vec3 behind = texture(screen_texture, refract_uv).rgb;
+  float thickness = max(shoal_godotSceneDistance(refract_uv, INV_PROJECTION_MATRIX) + VERTEX.z, 0.0);
+  float transmittance = (1.0 - water_opacity) * exp(-absorption * thickness);
+
+  ALBEDO = shoal_waterShade(facing, to_eye, below, ior, fresnel_exact, reflected, behind, transmittance,
+                            water_color, normalize(sun_direction), sun_color, specular_strength, shininess);
+}

@@ -1,0 +1,37 @@
+// shoal_waterShade — the water's colour from what it reflects and what lies behind it: the one
+// composite every engine calls (three.js's WaterMaterial, the Godot pack's water.gdshader) and the
+// float64 reference mirrors (@shoal/reference, waterShade). Novén 2017: Fresnel reflectance, exact
+// (eqs 2–4) or Schlick (eqs 5–6, taken at the transmitted angle from below), mixes reflection
+// and refraction; the refracted light is the scene behind, seen through water colour; a Phong
+// glint (eqs 14–15, specular only) adds the sun's reflection above the water.
+// in:  facing — the unit normal on the viewer's side (surface/face-viewer.glsl); toEye — unit,
+//      towards the eye; below — the eye is under the water; ior ≥ 1 — the water's index;
+//      exactFresnel — eqs 2–4 rather than Schlick (pass a constant and the other form compiles away);
+//      reflected — the colour seen along the reflected ray; behind — the colour of the scene seen
+//      through the surface; transmittance in [0, 1] — the share of `behind` that reaches the eye
+//      (the rest is waterColor); sunDirection — unit, towards the sun; sunColor; specular ≥ 0 (k_s);
+//      shininess > 0 (α)
+// out: linear RGB
+// precision: float32; that of the Fresnel forms (optics/) and Phong (lighting/phong.glsl)
+// glslify keeps a renamed copy of a module per requirer, so the guard is for plain #includes only.
+#if !defined(SHOAL_WATER_SHADE) || defined(GLSLIFY)
+#define SHOAL_WATER_SHADE
+#pragma glslify: shoal_fresnelExact = require(../optics/fresnel-exact.glsl)
+#pragma glslify: shoal_fresnelSchlick = require(../optics/fresnel-schlick.glsl)
+#pragma glslify: shoal_phong = require(../lighting/phong.glsl)
+
+vec3 shoal_waterShade(vec3 facing, vec3 toEye, bool below, float ior, bool exactFresnel,
+                      vec3 reflected, vec3 behind, float transmittance, vec3 waterColor,
+                      vec3 sunDirection, vec3 sunColor, float specular, float shininess) {
+  float cosTheta = abs(dot(facing, toEye));
+  float n1 = below ? ior : 1.0;
+  float n2 = below ? 1.0 : ior;
+  float reflectance = exactFresnel ? shoal_fresnelExact(cosTheta, n1, n2) : shoal_fresnelSchlick(cosTheta, n1, n2);
+  vec3 refracted = mix(waterColor, behind, transmittance);
+  // From below the sun's glint would be seen through the surface, refracted: not modelled.
+  vec3 glint = below ? vec3(0.0) : shoal_phong(facing, sunDirection, toEye, vec3(0.0), vec3(0.0), vec3(specular), shininess, vec3(0.0), vec3(0.0), sunColor);
+  return mix(refracted, reflected, reflectance) + glint;
+}
+
+#endif
+#pragma glslify: export(shoal_waterShade)
