@@ -176,8 +176,9 @@ describe('5: camera exactly at the water level, and looking straight up from bel
     // naive: Lengyel's oblique projection with the eye on the plane — the depth of points in front
     // of the camera no longer depends on their distance (the near plane passes through the eye)
     const mirror = atLevel.camera.clone();
-    reflectCamera(atLevel.camera, 0, mirror);
-    applyObliqueNearPlane(mirror, waterClipPlane(0, true, 0, new THREE.Plane()));
+    const water = new THREE.Plane(new THREE.Vector3(0, 1, 0), 0);
+    reflectCamera(atLevel.camera, water, mirror);
+    applyObliqueNearPlane(mirror, waterClipPlane(water, true, 0, new THREE.Plane()));
     const depth = (d: number): number => new THREE.Vector3(0, 0, -d).applyMatrix4(mirror.projectionMatrix).z;
     const spread = Math.abs(depth(10) - depth(100));
     const finite = mirror.projectionMatrix.elements.every(Number.isFinite);

@@ -55,15 +55,6 @@ describe('refraction by reuse of the opaque pass', () => {
     reuse.dispose();
   });
 
-  it('water.render(renderer, scene, camera) runs the same pipeline explicitly', () => {
-    const lake = createLakeScene({ water: { refraction: 'reuse' } });
-    kit.renderer.info.reset();
-    lake.water.render(kit.renderer, lake.scene, lake.camera);
-    expect(lake.water.lastFrame).toEqual({ reflection: true, refraction: false, reusedOpaque: true });
-    expect(kit.renderer.info.render.calls).toBeGreaterThan(0);
-    lake.dispose();
-  });
-
   it('falls back to the separate pass where a copy cannot be reused (tone-mapped canvas)', () => {
     const lake = createLakeScene({ water: { refraction: 'reuse' } });
     kit.renderer.toneMapping = THREE.ACESFilmicToneMapping;

@@ -1,7 +1,8 @@
 import { BackSide, BoxGeometry, Color, Mesh, ShaderChunk, ShaderMaterial, Vector3, type IUniform } from 'three';
-import { registerShaderChunks } from '@shoal/shaders';
+import { registerShaderChunks, WATER_DEFAULTS } from '@shoal/shaders';
 import { glsl } from './glsl.generated.js';
-import { checkColor, checkDirection, checkKnownKeys, checkOptionsObject } from './options.js';
+import { checkKnownKeys, checkOptionsObject } from './options.js';
+import { environmentFrom, type WaterEnvironment } from './WaterEnvironment.js';
 
 export interface SkyOptions {
   horizon?: Color | number | string;
@@ -9,6 +10,8 @@ export interface SkyOptions {
   /** Direction to the sun (normalised). WaterSystems in the same scene take it for their glints. */
   sunDirection?: Vector3 | [number, number, number];
   sunColor?: Color | number | string;
+  /** A sun and sky to draw instead of making one from the options above (not with them). */
+  environment?: WaterEnvironment;
 }
 
 export interface SkyUniforms {
@@ -19,33 +22,37 @@ export interface SkyUniforms {
   sunColor: IUniform<Color>;
 }
 
+/** The shared defaults (@shoal/shaders' WATER_DEFAULTS), under the sky's own names. */
 export const SKY_DEFAULTS = {
-  horizon: 0xbcd3e6,
-  zenith: 0x3f6fb0,
-  sunDirection: [0.45, 0.55, -0.7] as [number, number, number],
-  sunColor: 0xfff3dd,
+  horizon: WATER_DEFAULTS.skyHorizon,
+  zenith: WATER_DEFAULTS.skyZenith,
+  sunDirection: WATER_DEFAULTS.sunDirection,
+  sunColor: WATER_DEFAULTS.sunColor,
 };
 
 const OWNER = 'Sky';
 
 /**
- * An analytic sky (shoal_skyColor) drawn behind everything. A WaterSystem that finds one in its
- * scene shades reflected sky with the same function and skips its reflection pass when nothing
- * else stands above the water.
+ * An analytic sky (shoal_skyColor) drawn behind everything, from a WaterEnvironment it makes (or is
+ * given): pass `sky.environment` to WaterSystem and createTerrain and they share its sun. A
+ * WaterSystem with this environment shades reflected sky with the same function and skips its
+ * reflection pass when nothing else stands above the water.
  */
 export class Sky extends Mesh<BoxGeometry, ShaderMaterial> {
   readonly skyUniforms: SkyUniforms;
+  readonly environment: WaterEnvironment;
 
   constructor(options: SkyOptions = {}) {
     const given = checkOptionsObject(OWNER, options);
-    checkKnownKeys(OWNER, given, Object.keys(SKY_DEFAULTS));
-    const o = { ...SKY_DEFAULTS, ...given } as typeof SKY_DEFAULTS;
+    checkKnownKeys(OWNER, given, [...Object.keys(SKY_DEFAULTS), 'environment']);
+    const environment = environmentFrom(OWNER, given, { sunDirection: 'sunDirection', sunColor: 'sunColor', skyHorizon: 'horizon', skyZenith: 'zenith' });
     registerShaderChunks(ShaderChunk as unknown as Record<string, string>);
+    // the environment's own objects: a change to it is a change to the sky, with no copy to sync
     const uniforms: SkyUniforms = {
-      horizon: { value: checkColor(OWNER, 'horizon', o.horizon) },
-      zenith: { value: checkColor(OWNER, 'zenith', o.zenith) },
-      sunDirection: { value: checkDirection(OWNER, 'sunDirection', o.sunDirection) },
-      sunColor: { value: checkColor(OWNER, 'sunColor', o.sunColor) },
+      horizon: { value: environment.skyHorizon },
+      zenith: { value: environment.skyZenith },
+      sunDirection: { value: environment.sunDirection },
+      sunColor: { value: environment.sunColor },
     };
     const material = new ShaderMaterial({
       name: 'ShoalSkyMaterial',
@@ -58,12 +65,14 @@ export class Sky extends Mesh<BoxGeometry, ShaderMaterial> {
     super(new BoxGeometry(2, 2, 2), material);
     this.name = 'ShoalSky';
     this.skyUniforms = uniforms;
+    this.environment = environment;
+    environment.sky = this;
     this.frustumCulled = false; // it surrounds every camera
     this.renderOrder = -1e6;
-    this.userData.shoalSky = true;
   }
 
   override dispose(): void {
+    if (this.environment.sky === this) this.environment.sky = null;
     this.geometry.dispose();
     this.material.dispose();
     this.removeFromParent();

@@ -1,6 +1,8 @@
 import { Box3, Color, Mesh, PlaneGeometry, Sphere, Vector2, Vector3 } from 'three';
-import { checkColor, checkDirection, checkKnownKeys, checkNumber, checkOptionsObject, checkVector2 } from './options.js';
+import { WATER_DEFAULTS } from '@shoal/shaders';
+import { checkColor, checkKnownKeys, checkNumber, checkOptionsObject, checkVector2 } from './options.js';
 import { TerrainMaterial, type TerrainUniforms } from './TerrainMaterial.js';
+import { environmentFrom, type WaterEnvironment } from './WaterEnvironment.js';
 
 export interface TerrainOptions {
   /** Any number in [-1000, 1000]: picks the noise (the paper's "one number changes the look"). Default 1. */
@@ -36,6 +38,8 @@ export interface TerrainOptions {
   sandColor?: Color | number | string;
   sunDirection?: Vector3 | [number, number, number];
   sunColor?: Color | number | string;
+  /** The shared sun (for example `sky.environment`) instead of sunDirection and sunColor. */
+  environment?: WaterEnvironment;
   ambientColor?: Color | number | string;
 }
 
@@ -57,8 +61,8 @@ export const TERRAIN_DEFAULTS = {
   grassColor: 0x4d7a2a,
   mudColor: 0x5a4530,
   sandColor: 0xc2b080,
-  sunDirection: [0.45, 0.55, -0.7] as [number, number, number],
-  sunColor: 0xfff3dd,
+  sunDirection: WATER_DEFAULTS.sunDirection,
+  sunColor: WATER_DEFAULTS.sunColor,
   ambientColor: 0x8797a8,
 };
 
@@ -66,13 +70,15 @@ const OWNER = 'createTerrain';
 
 /** The procedural terrain mesh: displaced on the GPU, with bounds that cover every displacement. */
 export class Terrain extends Mesh<PlaneGeometry, TerrainMaterial> {
-  readonly isTerrain = true;
   readonly size: number;
   readonly segments: number;
+  /** The sun it is lit by (shared when one was given). */
+  readonly environment: WaterEnvironment;
 
   constructor(options: TerrainOptions = {}) {
     const given = checkOptionsObject(OWNER, options);
-    checkKnownKeys(OWNER, given, Object.keys(TERRAIN_DEFAULTS));
+    checkKnownKeys(OWNER, given, [...Object.keys(TERRAIN_DEFAULTS), 'environment']);
+    const environment = environmentFrom(OWNER, given, { sunDirection: 'sunDirection', sunColor: 'sunColor' });
     const o = { ...TERRAIN_DEFAULTS, ...given } as typeof TERRAIN_DEFAULTS;
     const size = checkNumber(OWNER, 'size', o.size, { min: 0, minExclusive: true, max: 1e6 });
     const segments = checkNumber(OWNER, 'segments', o.segments, { min: 1, max: 2048, integer: true });
@@ -91,8 +97,8 @@ export class Terrain extends Mesh<PlaneGeometry, TerrainMaterial> {
       grassColor: { value: checkColor(OWNER, 'grassColor', o.grassColor) },
       mudColor: { value: checkColor(OWNER, 'mudColor', o.mudColor) },
       sandColor: { value: checkColor(OWNER, 'sandColor', o.sandColor) },
-      sunDirection: { value: checkDirection(OWNER, 'sunDirection', o.sunDirection) },
-      sunColor: { value: checkColor(OWNER, 'sunColor', o.sunColor) },
+      sunDirection: { value: environment.sunDirection },
+      sunColor: { value: environment.sunColor },
       ambientColor: { value: checkColor(OWNER, 'ambientColor', o.ambientColor) },
     };
     const octaves = checkNumber(OWNER, 'octaves', o.octaves, { min: 1, max: 6, integer: true });
@@ -100,6 +106,7 @@ export class Terrain extends Mesh<PlaneGeometry, TerrainMaterial> {
     this.name = 'ShoalTerrain';
     this.size = size;
     this.segments = segments;
+    this.environment = environment;
     this.updateBounds();
   }
 

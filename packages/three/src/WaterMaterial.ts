@@ -1,7 +1,8 @@
 import { Color, DoubleSide, Matrix3, Matrix4, ShaderChunk, ShaderMaterial, Vector2, Vector3, type IUniform, type Texture } from 'three';
 import { registerShaderChunks, WATER_DEFAULTS } from '@shoal/shaders';
 import { glsl } from './glsl.generated.js';
-import { checkChoice, checkColor, checkDirection, checkKnownKeys, checkNumber, checkOptionsObject } from './options.js';
+import { environmentFrom, type WaterEnvironment } from './WaterEnvironment.js';
+import { checkChoice, checkColor, checkKnownKeys, checkNumber, checkOptionsObject } from './options.js';
 
 export type FresnelMode = 'exact' | 'schlick';
 
@@ -33,6 +34,11 @@ export interface WaterMaterialOptions {
   specularStrength?: number;
   skyHorizon?: Color | number | string;
   skyZenith?: Color | number | string;
+  /**
+   * The shared sun and sky (for example `sky.environment`) instead of sunDirection, sunColor,
+   * skyHorizon and skyZenith: the uniforms then hold the environment's own objects.
+   */
+  environment?: WaterEnvironment;
 }
 
 /** The shared water defaults (@shoal/shaders' WATER_DEFAULTS: the Godot pack is generated with the same). */
@@ -66,10 +72,12 @@ export interface WaterUniforms {
   specularStrength: IUniform<number>;
   skyHorizon: IUniform<Color>;
   skyZenith: IUniform<Color>;
+  /** 1: reflect the flat skyFlatColor (a plain background colour) instead of the environment's sky. */
   skyFlat: IUniform<number>;
+  skyFlatColor: IUniform<Color>;
 }
 
-const KNOWN = Object.keys(WATER_MATERIAL_DEFAULTS);
+const KNOWN = [...Object.keys(WATER_MATERIAL_DEFAULTS), 'environment'];
 const OWNER = 'WaterMaterial';
 
 /**
@@ -79,6 +87,8 @@ const OWNER = 'WaterMaterial';
  */
 export class WaterMaterial extends ShaderMaterial {
   declare uniforms: WaterUniforms;
+  /** The sun and sky its uniforms hold (shared when one was given). */
+  readonly environment: WaterEnvironment;
   private fresnelMode: FresnelMode;
   private octaveCount: number;
 
@@ -88,6 +98,7 @@ export class WaterMaterial extends ShaderMaterial {
     const o = { ...WATER_MATERIAL_DEFAULTS, ...given } as typeof WATER_MATERIAL_DEFAULTS;
     const fresnel = checkChoice(OWNER, 'fresnel', o.fresnel, ['exact', 'schlick'] as const);
     const octaves = checkNumber(OWNER, 'octaves', o.octaves, { min: 1, max: 6, integer: true });
+    const environment = environmentFrom(OWNER, given, { sunDirection: 'sunDirection', sunColor: 'sunColor', skyHorizon: 'skyHorizon', skyZenith: 'skyZenith' });
     registerShaderChunks(ShaderChunk as unknown as Record<string, string>);
     const uniforms: WaterUniforms = {
       reflectionMap: { value: null },
@@ -109,13 +120,14 @@ export class WaterMaterial extends ShaderMaterial {
       ior: { value: checkNumber(OWNER, 'ior', o.ior, { min: 1, max: 3 }) },
       waterColor: { value: checkColor(OWNER, 'waterColor', o.waterColor) },
       waterOpacity: { value: checkNumber(OWNER, 'waterOpacity', o.waterOpacity, { min: 0, max: 1 }) },
-      sunDirection: { value: checkDirection(OWNER, 'sunDirection', o.sunDirection) },
-      sunColor: { value: checkColor(OWNER, 'sunColor', o.sunColor) },
+      sunDirection: { value: environment.sunDirection },
+      sunColor: { value: environment.sunColor },
       shininess: { value: checkNumber(OWNER, 'shininess', o.shininess, { min: 0, minExclusive: true, max: 1e4 }) },
       specularStrength: { value: checkNumber(OWNER, 'specularStrength', o.specularStrength, { min: 0, max: 100 }) },
-      skyHorizon: { value: checkColor(OWNER, 'skyHorizon', o.skyHorizon) },
-      skyZenith: { value: checkColor(OWNER, 'skyZenith', o.skyZenith) },
+      skyHorizon: { value: environment.skyHorizon },
+      skyZenith: { value: environment.skyZenith },
       skyFlat: { value: 0 },
+      skyFlatColor: { value: new Color() },
     };
     super({
       name: 'ShoalWaterMaterial',
@@ -129,6 +141,7 @@ export class WaterMaterial extends ShaderMaterial {
     });
     this.fresnelMode = fresnel;
     this.octaveCount = octaves;
+    this.environment = environment;
   }
 
   /** The Fresnel form; changing it recompiles the shader once (it is a define). */

@@ -1,7 +1,7 @@
 import { PerspectiveCamera, Scene, Vector3 } from 'three';
 import { checkChoice, checkKnownKeys, checkNumber, checkOptionsObject } from './options.js';
-import { Sky, SKY_DEFAULTS } from './Sky.js';
-import { Terrain, TERRAIN_DEFAULTS, type TerrainOptions } from './Terrain.js';
+import { Sky } from './Sky.js';
+import { Terrain, type TerrainOptions } from './Terrain.js';
 import { WaterSystem, type WaterSystemOptions } from './WaterSystem.js';
 
 export type LakePreset = 'calm' | 'rugged';
@@ -60,9 +60,10 @@ export function createLakeScene(options: LakeSceneOptions = {}): LakeScene {
   const time = checkNumber(OWNER, 'time', (given.time === undefined ? 0 : given.time), { min: 0, max: 1e7 });
 
   const scene = new Scene();
-  const sky = new Sky({ sunDirection: SKY_DEFAULTS.sunDirection });
-  const terrain = new Terrain({ ...LAKE_PRESETS[preset], ...(given.terrain as TerrainOptions | undefined), sunDirection: TERRAIN_DEFAULTS.sunDirection });
-  const water = new WaterSystem({ size: terrain.size, level: 0, ...(given.water as WaterSystemOptions | undefined) });
+  // one sun and sky for all three: the sky's environment, shared by the terrain and the water
+  const sky = new Sky();
+  const terrain = new Terrain({ ...LAKE_PRESETS[preset], ...(given.terrain as TerrainOptions | undefined), environment: sky.environment });
+  const water = new WaterSystem({ size: terrain.size, level: 0, environment: sky.environment, ...(given.water as WaterSystemOptions | undefined) });
   water.update(time);
   scene.add(sky, terrain, water);
 

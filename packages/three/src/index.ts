@@ -5,6 +5,12 @@
  * @module @shoal/three
  */
 export { WaterSystem, type WaterSystemOptions, type ClipMode, type RefractionMode } from './WaterSystem.js';
+export { WaterEnvironment, type WaterEnvironmentOptions } from './WaterEnvironment.js';
+export { ReflectionPass } from './passes/ReflectionPass.js';
+export { RefractionPass } from './passes/RefractionPass.js';
+export { OpaqueCopy } from './passes/OpaqueCopy.js';
+export { RendererState } from './passes/RendererState.js';
+export { ScenePassPolicy, worldBounds, type PassPolicy, type PassQuery, type PassDecision } from './passes/PassPolicy.js';
 export { WaterMaterial, WATER_MATERIAL_DEFAULTS, type WaterMaterialOptions, type WaterUniforms, type FresnelMode } from './WaterMaterial.js';
 export { Terrain, createTerrain, TERRAIN_DEFAULTS, type TerrainOptions } from './Terrain.js';
 export { TerrainMaterial, type TerrainUniforms } from './TerrainMaterial.js';

@@ -5,26 +5,38 @@
 import { Matrix4, Plane, Vector3, Vector4, type Camera } from 'three';
 
 const _position = new Vector3();
+const _target = new Vector3();
 const _forward = new Vector3();
 const _up = new Vector3();
 const _plane = new Plane();
-const _planeNormal = new Vector3();
 const _clip = new Vector4();
 const _corner = new Vector4();
 const _inverse = new Matrix4();
 
+/** The mirror image of a point in `plane`: p − 2 (n·p + c) n. */
+export function reflectPoint(plane: Plane, point: Vector3): Vector3 {
+  return point.addScaledVector(plane.normal, -2 * plane.distanceToPoint(point));
+}
+
+/** The mirror image of a direction in `plane`: v − 2 (n·v) n. */
+export function reflectDirection(plane: Plane, direction: Vector3): Vector3 {
+  return direction.addScaledVector(plane.normal, -2 * plane.normal.dot(direction));
+}
+
 /**
- * Places `mirror` as the reflection of `camera` about the horizontal plane y = level: position,
- * look target and up vector all reflected; projection copied. The image it renders is mirrored
- * left-right (lookAt builds a right-handed frame), which the projective lookup undoes.
+ * Places `mirror` as the reflection of `camera` in `plane` (unit normal, any orientation): the
+ * position, the look target and the up vector all reflected; the projection copied. The image it
+ * renders is mirrored left-right (lookAt builds a right-handed frame), which the projective lookup
+ * through the mirror's own matrices undoes.
  */
-export function reflectCamera(camera: Camera, level: number, mirror: Camera): void {
+export function reflectCamera(camera: Camera, plane: Plane, mirror: Camera): void {
   _position.setFromMatrixPosition(camera.matrixWorld);
   camera.getWorldDirection(_forward);
   _up.setFromMatrixColumn(camera.matrixWorld, 1).normalize();
-  mirror.position.set(_position.x, 2 * level - _position.y, _position.z);
-  mirror.up.set(_up.x, -_up.y, _up.z);
-  mirror.lookAt(_position.x + _forward.x, 2 * level - (_position.y + _forward.y), _position.z + _forward.z);
+  _target.copy(_position).add(_forward);
+  mirror.position.copy(reflectPoint(plane, _position));
+  mirror.up.copy(reflectDirection(plane, _up));
+  mirror.lookAt(reflectPoint(plane, _target));
   mirror.updateMatrixWorld(true);
   mirror.projectionMatrix.copy(camera.projectionMatrix);
   mirror.projectionMatrixInverse.copy(camera.projectionMatrixInverse);
@@ -32,11 +44,15 @@ export function reflectCamera(camera: Camera, level: number, mirror: Camera): vo
 }
 
 /**
- * The horizontal plane that keeps y > level − bias (keepAbove) or y < level + bias, as a
- * THREE.Plane (points at positive distance are kept, as three's clipping planes expect).
+ * The plane that keeps what lies on `plane`'s front side (keepFront) or its back, down to `bias`
+ * beyond it, as a THREE.Plane (points at positive distance are kept, as three's clipping planes
+ * expect).
  */
-export function waterClipPlane(level: number, keepAbove: boolean, bias: number, target: Plane): Plane {
-  return keepAbove ? target.set(_planeNormal.set(0, 1, 0), bias - level) : target.set(_planeNormal.set(0, -1, 0), level + bias);
+export function waterClipPlane(plane: Plane, keepFront: boolean, bias: number, target: Plane): Plane {
+  if (keepFront) return target.set(plane.normal, plane.constant + bias);
+  target.normal.copy(plane.normal).negate();
+  target.constant = bias - plane.constant;
+  return target;
 }
 
 /**

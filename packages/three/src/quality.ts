@@ -1,5 +1,5 @@
 import type { FresnelMode } from './WaterMaterial.js';
-import type { RefractionMode } from './WaterSystem.js';
+import type { RefractionMode } from './waterSystemOptions.js';
 import { QUALITY_PROFILES } from './qualityProfiles.generated.js';
 
 /** One measured configuration: its error against the ray-traced reference and its cost. */

@@ -35,8 +35,9 @@ uniform float shininess;
 uniform float specularStrength;
 uniform vec3 skyHorizon;
 uniform vec3 skyZenith;
-// 0: gradient sky with sun (shoal_skyColor), 1: flat skyHorizon (a plain background colour)
+// 0: gradient sky with sun (shoal_skyColor), 1: flat skyFlatColor (a plain background colour)
 uniform float skyFlat;
+uniform vec3 skyFlatColor;
 
 varying vec2 vShoalGround;
 varying vec3 vShoalToEye;
@@ -50,7 +51,7 @@ const bool shoal_exactFresnel = false;
 #endif
 
 vec3 shoal_waterSky(vec3 dir) {
-  return skyFlat > 0.5 ? skyHorizon : shoal_skyColor(dir, sunDirection, skyHorizon, skyZenith, sunColor);
+  return skyFlat > 0.5 ? skyFlatColor : shoal_skyColor(dir, sunDirection, skyHorizon, skyZenith, sunColor);
 }
 
 vec3 shoal_srgbToLinear(vec3 c) {

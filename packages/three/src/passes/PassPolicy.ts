@@ -1,0 +1,119 @@
+import { Box3, Color, Frustum, Matrix4, Vector3, type BufferGeometry, type Camera, type Object3D, type Plane, type Scene } from 'three';
+
+/** What a frame shows of the water, for deciding which passes it needs. */
+export interface PassQuery {
+  scene: Scene;
+  camera: Camera;
+  /** The water plane (unit normal, front side = the surface's local +y). */
+  plane: Plane;
+  cameraInFront: boolean;
+  /** The water surface's world bounds. */
+  surfaceBounds: Box3;
+  /** Objects the passes never need to draw for their own sake (the water surfaces, the analytic sky). */
+  ignores(object: Object3D): boolean;
+  /** Whether the sky can be shaded analytically where nothing is rendered (a Shoal sky, or a plain background). */
+  skyIsAnalytic: boolean;
+}
+
+export interface PassDecision {
+  /** Whether the water is in view at all; when not, nothing runs and its resources are kept for the next frame. */
+  inView: boolean;
+  /** The mirrored view of the camera's side. */
+  reflection: boolean;
+  /** The view beyond the surface (a separate pass or the copy of the opaque pass). */
+  refraction: boolean;
+}
+
+/** Decides, each frame, which of the water's passes the frame needs. Replace it on a WaterSystem (`water.passPolicy`) to decide otherwise. */
+export interface PassPolicy {
+  decide(query: PassQuery, decision: PassDecision): PassDecision;
+}
+
+const _frustum = new Frustum();
+const _viewProjection = new Matrix4();
+const _box = new Box3();
+const _centre = new Vector3();
+const _extent = new Vector3();
+
+/** An object's world bounds through three's own helpers: instances, batches and skinning included. */
+export function worldBounds(object: Object3D, target: Box3): Box3 | null {
+  // InstancedMesh, BatchedMesh and SkinnedMesh keep bounds of their own (over instances, batches,
+  // the posed skeleton); other objects have their geometry's.
+  const own = object as Object3D & { boundingBox?: Box3 | null; computeBoundingBox?: () => void; geometry?: BufferGeometry };
+  if (typeof own.computeBoundingBox === 'function' && 'boundingBox' in own) {
+    if (own.boundingBox === null) own.computeBoundingBox();
+    if (own.boundingBox) return target.copy(own.boundingBox).applyMatrix4(object.matrixWorld);
+  }
+  const geometry = own.geometry;
+  if (!geometry) return null;
+  if (!geometry.boundingBox) geometry.computeBoundingBox();
+  return target.copy(geometry.boundingBox!).applyMatrix4(object.matrixWorld);
+}
+
+/** The range of signed distances of a box's points to a plane: [min, max] written to out. */
+export function planeSpan(box: Box3, plane: Plane, out: { min: number; max: number }): void {
+  box.getCenter(_centre);
+  box.getSize(_extent).multiplyScalar(0.5);
+  const n = plane.normal;
+  const middle = plane.distanceToPoint(_centre);
+  const reach = Math.abs(n.x) * _extent.x + Math.abs(n.y) * _extent.y + Math.abs(n.z) * _extent.z;
+  out.min = middle - reach;
+  out.max = middle + reach;
+}
+
+/**
+ * The default policy ("no pass the frame does not use"): nothing when the water is outside the
+ * view frustum; the reflection when something stands on the camera's side of the plane, or when
+ * the sky there cannot be shaded analytically; the refraction when something lies beyond it.
+ * One traversal of the visible scene per frame, allocating nothing.
+ */
+export class ScenePassPolicy implements PassPolicy {
+  /** false: both passes every frame the water is in view. */
+  skipEmptyPasses = true;
+  private front = false;
+  private back = false;
+  private query: PassQuery | null = null;
+  private readonly span = { min: 0, max: 0 };
+  /** The traversal callback, made once (a closure per frame would allocate). */
+  private readonly visit = (object: Object3D): void => {
+    const query = this.query!;
+    if ((this.front && this.back) || query.ignores(object)) return;
+    const drawable = object as Object3D & { isMesh?: boolean; isPoints?: boolean; isLine?: boolean };
+    if (!(drawable.isMesh || drawable.isPoints || drawable.isLine)) return;
+    if (!worldBounds(object, _box)) return;
+    planeSpan(_box, query.plane, this.span);
+    if (this.span.max > 0) this.front = true;
+    if (this.span.min < 0) this.back = true;
+  };
+
+  decide(query: PassQuery, decision: PassDecision): PassDecision {
+    const camera = query.camera;
+    _viewProjection.multiplyMatrices(camera.projectionMatrix, camera.matrixWorldInverse);
+    decision.inView = _frustum.setFromProjectionMatrix(_viewProjection).intersectsBox(query.surfaceBounds);
+    if (!decision.inView) {
+      decision.reflection = decision.refraction = false;
+      return decision;
+    }
+    if (!this.skipEmptyPasses) {
+      decision.reflection = decision.refraction = true;
+      return decision;
+    }
+    this.front = this.back = false;
+    this.query = query;
+    try {
+      query.scene.traverseVisible(this.visit);
+    } finally {
+      this.query = null;
+    }
+    const near = query.cameraInFront ? this.front : this.back;
+    const far = query.cameraInFront ? this.back : this.front;
+    decision.reflection = near || !query.skyIsAnalytic;
+    decision.refraction = far;
+    return decision;
+  }
+}
+
+/** Whether a background can be shaded analytically: none, or a plain colour. */
+export function isAnalyticBackground(background: Scene['background']): boolean {
+  return background === null || (background as Color).isColor === true;
+}

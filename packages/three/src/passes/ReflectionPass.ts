@@ -1,0 +1,95 @@
+import { HalfFloatType, LinearFilter, Matrix4, Plane, UnsignedByteType, Vector3, WebGLRenderTarget, type Camera, type PerspectiveCamera, type Scene, type WebGLRenderer } from 'three';
+import { applyObliqueNearPlane, reflectCamera, waterClipPlane } from '../mirrorCamera.js';
+import type { RendererState } from './RendererState.js';
+
+export type ClipMode = 'oblique' | 'clipPlane';
+
+const _eye = new Vector3();
+
+/**
+ * The planar reflection (Novén 2017, section 5): the scene seen by the camera mirrored in the
+ * water plane, clipped at the plane, into its own target. The mirrored cameras are kept per
+ * renderer × camera. Run it between RendererState.enterPasses and leavePasses.
+ */
+export class ReflectionPass {
+  readonly target: WebGLRenderTarget;
+  /** Mirror camera's projection × view: world → the reflection's clip space (for the projective lookup). */
+  readonly viewProjection = new Matrix4();
+  clipMode: ClipMode = 'oblique';
+  /** Offset of the clip plane into the clipped side, world units: hides seams at the waterline. */
+  clipBias = 0.01;
+  private readonly mirrors = new WeakMap<WebGLRenderer, WeakMap<Camera, Camera>>();
+  private readonly clipPlane = new Plane();
+  /** The user's clipping planes and the water's, handed to the renderer (kept between frames: no allocation). */
+  private readonly planes: Plane[] = [];
+
+  constructor(name = 'ShoalWater.reflection') {
+    // Half-float keeps the HDR range of a linear scene; useEightBit() drops to 8 bits where it cannot render.
+    this.target = new WebGLRenderTarget(1, 1, { type: HalfFloatType, minFilter: LinearFilter, magFilter: LinearFilter, depthBuffer: true, generateMipmaps: false });
+    this.target.texture.name = name;
+  }
+
+  /** Sizes the target (see viewTargetSize: the view being drawn × the resolution scale). */
+  setSize(width: number, height: number): void {
+    if (this.target.width !== width || this.target.height !== height) this.target.setSize(width, height);
+  }
+
+  /** For renderers that cannot render to half-float targets. */
+  useEightBit(): void {
+    this.target.texture.type = UnsignedByteType;
+    this.target.dispose();
+  }
+
+  /**
+   * Renders `scene` from `camera` mirrored in `plane` (unit normal) into the target, keeping only
+   * the camera's side of the plane; the user's clipping planes still clip.
+   */
+  render(renderer: WebGLRenderer, scene: Scene, camera: Camera, plane: Plane, cameraInFront: boolean, state: RendererState): void {
+    const mirror = this.mirrorOf(renderer, camera);
+    reflectCamera(camera, plane, mirror);
+    waterClipPlane(plane, cameraInFront, this.clipBias, this.clipPlane);
+    // An eye on (or nearer than its near plane to) the water leaves no room for an oblique near
+    // plane: its depth range collapses. Clip with a plane instead for such frames.
+    const near = (camera as PerspectiveCamera).isPerspectiveCamera ? (camera as PerspectiveCamera).near : 1e-3;
+    _eye.setFromMatrixPosition(camera.matrixWorld);
+    const oblique = this.clipMode === 'oblique' && Math.abs(plane.distanceToPoint(_eye)) > near;
+    const user = state.userClippingPlanes;
+    if (oblique) {
+      applyObliqueNearPlane(mirror, this.clipPlane);
+      renderer.clippingPlanes = user as Plane[];
+    } else {
+      this.planes.length = 0;
+      for (const userPlane of user) this.planes.push(userPlane);
+      this.planes.push(this.clipPlane);
+      renderer.clippingPlanes = this.planes;
+    }
+    this.viewProjection.multiplyMatrices(mirror.projectionMatrix, mirror.matrixWorldInverse);
+    renderer.setRenderTarget(this.target);
+    renderer.render(scene, mirror);
+    renderer.clippingPlanes = user as Plane[];
+  }
+
+  /** The reflection's clip-space matrix for a surface: viewProjection × model. */
+  lookupMatrix(model: Matrix4, target: Matrix4): Matrix4 {
+    return target.multiplyMatrices(this.viewProjection, model);
+  }
+
+  dispose(): void {
+    this.target.dispose();
+  }
+
+  private mirrorOf(renderer: WebGLRenderer, camera: Camera): Camera {
+    let byCamera = this.mirrors.get(renderer);
+    if (!byCamera) {
+      byCamera = new WeakMap();
+      this.mirrors.set(renderer, byCamera);
+    }
+    let mirror = byCamera.get(camera);
+    if (!mirror) {
+      // the camera alone: its children (a light, a gun) have no place in the mirror
+      mirror = (camera.clone as (recursive?: boolean) => Camera).call(camera, false);
+      byCamera.set(camera, mirror);
+    }
+    return mirror;
+  }
+}

@@ -1,0 +1,92 @@
+import { checkBoolean, checkChoice, checkKnownKeys, checkNumber, checkOptionsObject } from './options.js';
+import type { ClipMode } from './passes/ReflectionPass.js';
+import { chooseQualityProfile } from './quality.js';
+import { ENVIRONMENT_KEYS, environmentFrom } from './WaterEnvironment.js';
+import { WATER_MATERIAL_DEFAULTS, type WaterMaterialOptions } from './WaterMaterial.js';
+
+export type RefractionMode = 'separate' | 'reuse';
+
+export interface WaterSystemOptions extends WaterMaterialOptions {
+  /** Side of the square water plane in world units, > 0. Default 200. */
+  size?: number;
+  /** Height of the water plane (y), finite. Default 0. Rotate or scale the system as any Object3D: it reflects in its own plane. */
+  level?: number;
+  /** Reflection/refraction target size as a share of the view being drawn, in (0, 1]. Default 0.5. */
+  resolutionScale?: number;
+  /** How the reflection keeps only what is on the camera's side: 'oblique' near plane (default) or 'clipPlane'. */
+  clipMode?: ClipMode;
+  /** Offset of the clip plane into the clipped side, ≥ 0 world units: hides seams at the waterline. Default 0.01. */
+  clipBias?: number;
+  /**
+   * 'separate' (the paper's method): the scene beyond the water is rendered again into its own
+   * target. 'reuse': the opaque scene drawn before the water is copied and looked up instead —
+   * no second scene pass (the default; see README for when it falls back to 'separate').
+   */
+  refraction?: RefractionMode;
+  /** Skip passes that add nothing (no geometry on that side, or only sky). Default true. */
+  skipEmptyPasses?: boolean;
+  /**
+   * 'auto' picks, from the configurations the benchmark measured (docs/bench), the cheapest whose
+   * error against the ray-traced reference is within `errorBudget`; options given explicitly
+   * still win. Default 'manual'.
+   */
+  quality?: 'manual' | 'auto';
+  /** With quality 'auto': the largest acceptable error, 1 − SSIM on the water, in [0, 1]. Default 0.2. */
+  errorBudget?: number;
+}
+
+export const SYSTEM_DEFAULTS = {
+  size: 200,
+  level: 0,
+  resolutionScale: 0.5,
+  clipMode: 'oblique' as ClipMode,
+  clipBias: 0.01,
+  // measured by the benchmark: the same error against the reference, ~1.6× cheaper (docs/bench)
+  refraction: 'reuse' as RefractionMode,
+  skipEmptyPasses: true,
+  quality: 'manual' as 'manual' | 'auto',
+  errorBudget: 0.2,
+};
+
+const OWNER = 'WaterSystem';
+const KNOWN = [...Object.keys(SYSTEM_DEFAULTS), ...Object.keys(WATER_MATERIAL_DEFAULTS), 'environment'];
+
+export interface ResolvedWaterSystemOptions {
+  size: number;
+  level: number;
+  resolutionScale: number;
+  clipMode: ClipMode;
+  clipBias: number;
+  refraction: RefractionMode;
+  skipEmptyPasses: boolean;
+  /** The measured profile quality 'auto' chose, or null. */
+  qualityProfile: string | null;
+  material: WaterMaterialOptions;
+}
+
+/** Validates a WaterSystem's options once; quality 'auto' merges the chosen profile under the options given. */
+export function resolveWaterSystemOptions(options: unknown): ResolvedWaterSystemOptions {
+  const given = checkOptionsObject(OWNER, options);
+  checkKnownKeys(OWNER, given, KNOWN);
+  const quality = checkChoice(OWNER, 'quality', given.quality === undefined ? SYSTEM_DEFAULTS.quality : given.quality, ['manual', 'auto'] as const);
+  const errorBudget = checkNumber(OWNER, 'errorBudget', given.errorBudget === undefined ? SYSTEM_DEFAULTS.errorBudget : given.errorBudget, { min: 0, max: 1 });
+  const profile = quality === 'auto' ? chooseQualityProfile(errorBudget) : null;
+  // the chosen profile's options, under the ones given explicitly (the caller's object is not touched)
+  const chosen: Record<string, unknown> = { ...(profile?.options ?? {}), ...given };
+  const o = { ...SYSTEM_DEFAULTS, ...chosen };
+  const material: Record<string, unknown> = {};
+  for (const key of Object.keys(WATER_MATERIAL_DEFAULTS)) if (chosen[key] !== undefined && !ENVIRONMENT_KEYS.includes(key as never)) material[key] = chosen[key];
+  // the sun and sky, checked here so errors name the WaterSystem
+  material.environment = environmentFrom(OWNER, chosen, { sunDirection: 'sunDirection', sunColor: 'sunColor', skyHorizon: 'skyHorizon', skyZenith: 'skyZenith' });
+  return {
+    size: checkNumber(OWNER, 'size', o.size, { min: 0, minExclusive: true, max: 1e7 }),
+    level: checkNumber(OWNER, 'level', o.level, { min: -1e7, max: 1e7 }),
+    resolutionScale: checkNumber(OWNER, 'resolutionScale', o.resolutionScale, { min: 0, minExclusive: true, max: 1 }),
+    clipMode: checkChoice(OWNER, 'clipMode', o.clipMode, ['oblique', 'clipPlane'] as const),
+    clipBias: checkNumber(OWNER, 'clipBias', o.clipBias, { min: 0, max: 1e3 }),
+    refraction: checkChoice(OWNER, 'refraction', o.refraction, ['separate', 'reuse'] as const),
+    skipEmptyPasses: checkBoolean(OWNER, 'skipEmptyPasses', o.skipEmptyPasses),
+    qualityProfile: profile?.name ?? null,
+    material: material as WaterMaterialOptions,
+  };
+}

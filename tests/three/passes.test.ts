@@ -1,0 +1,348 @@
+// WaterSystem's passes as a user's frame sees them: renderer state put back, split screens,
+// the user's clipping planes, two renderers, rotated and scaled water, instanced bounds and the
+// shared environment.
+import * as THREE from 'three';
+import { compareImages, createHeadlessRenderer, type HeadlessRenderer, type RGBA8Image } from '@shoal/testkit';
+import { createLakeScene, ReflectionPass, RendererState, Sky, WaterEnvironment, WaterSystem, type RefractionMode } from '@shoal/three';
+import { disposeMeshes, marker, projectToPixel } from '../helpers/scenes';
+
+const SIZE = 128;
+let kit: HeadlessRenderer;
+beforeAll(() => {
+  kit = createHeadlessRenderer({ width: SIZE, height: SIZE });
+});
+afterAll(() => kit.dispose());
+
+/** Every piece of renderer state a water pass may touch, as plain values (the clipping planes by identity and content). */
+function snapshot(renderer: THREE.WebGLRenderer) {
+  const v = new THREE.Vector4();
+  const c = new THREE.Color();
+  return {
+    target: renderer.getRenderTarget(),
+    face: renderer.getActiveCubeFace(),
+    mip: renderer.getActiveMipmapLevel(),
+    viewport: renderer.getViewport(v).toArray(),
+    scissor: renderer.getScissor(v).toArray(),
+    scissorTest: renderer.getScissorTest(),
+    clearColor: renderer.getClearColor(c).toArray(),
+    clearAlpha: renderer.getClearAlpha(),
+    autoClear: renderer.autoClear,
+    clippingPlanes: renderer.clippingPlanes,
+    clippingPlaneValues: renderer.clippingPlanes.map((p) => [...p.normal.toArray(), p.constant]),
+    xr: renderer.xr.enabled,
+    shadowAutoUpdate: renderer.shadowMap.autoUpdate,
+    infoAutoReset: renderer.info.autoReset,
+  };
+}
+
+/** Sets every piece of that state away from its default, so a pass that resets instead of restoring is seen. */
+function unusualState(renderer: THREE.WebGLRenderer, userPlane: THREE.Plane): void {
+  renderer.setViewport(10, 12, 90, 100);
+  renderer.setScissor(8, 9, 80, 96);
+  renderer.setScissorTest(true);
+  renderer.setClearColor(new THREE.Color(0.1, 0.2, 0.3), 0.4);
+  renderer.autoClear = false;
+  renderer.clippingPlanes = [userPlane];
+  renderer.xr.enabled = true;
+  renderer.shadowMap.autoUpdate = false;
+  renderer.info.autoReset = false;
+}
+
+function resetState(renderer: THREE.WebGLRenderer): void {
+  renderer.setRenderTarget(null);
+  renderer.setViewport(0, 0, SIZE, SIZE);
+  renderer.setScissor(0, 0, SIZE, SIZE);
+  renderer.setScissorTest(false);
+  renderer.setClearColor(0x000000, 1);
+  renderer.autoClear = true;
+  renderer.clippingPlanes = [];
+  renderer.xr.enabled = false;
+  renderer.shadowMap.autoUpdate = true;
+  renderer.info.autoReset = true;
+}
+
+describe('the renderer state after a frame with water is what it was before', () => {
+  // a user plane that keeps nearly everything (so the passes still have work to do)
+  const userPlane = new THREE.Plane(new THREE.Vector3(1, 0, 0), 500);
+  afterEach(() => resetState(kit.renderer));
+
+  it.each(['separate', 'reuse'] as const)('on the canvas, %s refraction', (refraction: RefractionMode) => {
+    const lake = createLakeScene({ time: 2, water: { refraction } });
+    unusualState(kit.renderer, userPlane);
+    kit.renderer.clear();
+    const before = snapshot(kit.renderer);
+    kit.renderer.render(lake.scene, lake.camera);
+    expect(lake.water.lastFrame).toEqual({ reflection: true, refraction: refraction === 'separate', reusedOpaque: refraction === 'reuse' });
+    const after = snapshot(kit.renderer);
+    expect(after).toEqual(before);
+    expect(after.clippingPlanes).toBe(before.clippingPlanes); // the user's own array, not a copy
+    lake.dispose();
+  });
+
+  it.each(['separate', 'reuse'] as const)("in a user's render target (a cube face and mip level), %s refraction", (refraction: RefractionMode) => {
+    const lake = createLakeScene({ time: 2, water: { refraction } });
+    const cube = new THREE.WebGLCubeRenderTarget(64, { generateMipmaps: false });
+    unusualState(kit.renderer, userPlane);
+    kit.renderer.setRenderTarget(cube, 3, 0);
+    kit.renderer.clear();
+    const before = snapshot(kit.renderer);
+    const camera = lake.camera.clone();
+    camera.aspect = 1;
+    camera.updateProjectionMatrix();
+    kit.renderer.render(lake.scene, camera);
+    expect(lake.water.lastFrame.reflection).toBe(true);
+    expect(snapshot(kit.renderer)).toEqual(before);
+    kit.renderer.setRenderTarget(null);
+    cube.dispose();
+    lake.dispose();
+  });
+
+  it('the comparison sees a pass run without RendererState (the check can fail)', () => {
+    const lake = createLakeScene({ time: 2 });
+    unusualState(kit.renderer, userPlane);
+    const before = snapshot(kit.renderer);
+    const pass = new ReflectionPass();
+    const state = new RendererState();
+    // a bare pass: it binds its own target and leaves it bound
+    pass.setSize(32, 32);
+    pass.render(kit.renderer, lake.scene, lake.camera, new THREE.Plane(new THREE.Vector3(0, 1, 0), 0), true, state);
+    expect(snapshot(kit.renderer)).not.toEqual(before);
+    pass.dispose();
+    lake.dispose();
+  });
+});
+
+/** The left or right half of an image. */
+function half(image: RGBA8Image, side: 'left' | 'right'): RGBA8Image {
+  const w = image.width / 2;
+  const data = new Uint8Array(w * image.height * 4);
+  for (let y = 0; y < image.height; y++) data.set(image.data.subarray((y * image.width + (side === 'left' ? 0 : w)) * 4, (y * image.width + (side === 'left' ? w : image.width)) * 4), y * w * 4);
+  return { width: w, height: image.height, data };
+}
+
+describe('split screen: two cameras side by side with setViewport and setScissor', () => {
+  afterEach(() => {
+    resetState(kit.renderer);
+    kit.renderer.setSize(SIZE, SIZE, false);
+  });
+
+  it.each(['separate', 'reuse'] as const)('each half equals that camera rendered alone at the half size (%s refraction)', (refraction: RefractionMode) => {
+    const lake = createLakeScene({ time: 2, aspect: 0.5, water: { refraction } });
+    const other = lake.camera.clone();
+    lake.setView('grazing');
+    const cameras = { left: other, right: lake.camera };
+    const w = SIZE / 2;
+    // each camera alone, on a canvas the size of its half
+    kit.renderer.setSize(w, SIZE, false);
+    const alone = { left: (kit.renderer.render(lake.scene, cameras.left), kit.readPixels()), right: (kit.renderer.render(lake.scene, cameras.right), kit.readPixels()) };
+    kit.renderer.setSize(SIZE, SIZE, false);
+    kit.renderer.setScissorTest(true);
+    for (const [side, camera] of Object.entries(cameras) as Array<['left' | 'right', THREE.PerspectiveCamera]>) {
+      const x = side === 'left' ? 0 : w;
+      kit.renderer.setViewport(x, 0, w, SIZE);
+      kit.renderer.setScissor(x, 0, w, SIZE);
+      kit.renderer.render(lake.scene, camera);
+      expect(lake.water.lastFrame).toMatchObject({ reflection: true, refraction: refraction === 'separate', reusedOpaque: refraction === 'reuse' });
+    }
+    const split = kit.readPixels();
+    for (const side of ['left', 'right'] as const) {
+      // the same target sizes and the same lookups at the same pixel sizes: identical on llvmpipe
+      // (measured: SSIM 1, no pixel off); a copy of the canvas's corner instead of the half's
+      // viewport gives SSIM 0.982 and 0.17% of pixels off on the right half
+      const comparison = compareImages(half(split, side), alone[side], { threshold: 0.1 });
+      expect(comparison.ssim).toBeGreaterThan(0.995);
+      expect(comparison.ratio).toBeLessThan(0.001);
+    }
+    lake.dispose();
+  });
+});
+
+describe("the user's clipping planes", () => {
+  afterEach(() => resetState(kit.renderer));
+
+  it.each(['oblique', 'clipPlane'] as const)('clip the user\'s objects in the main pass and in the reflection, and stay the user\'s (%s)', (clipMode) => {
+    const scene = new THREE.Scene();
+    scene.background = new THREE.Color(0, 0, 0);
+    const water = new WaterSystem({ size: 40, resolutionScale: 1, clipMode, refraction: 'separate', normalStrength: 0, rippleStrength: 0 });
+    const kept = marker([-3, 2, 0], [2, 2, 2], 0x00ff00);
+    const clipped = marker([3, 2, 0], [2, 2, 2], 0xff0000);
+    scene.add(water, kept, clipped);
+    const camera = new THREE.PerspectiveCamera(60, 1, 0.1, 100);
+    camera.position.set(0, 6, 14);
+    camera.lookAt(0, 0, 0);
+    camera.updateMatrixWorld();
+    const planes = [new THREE.Plane(new THREE.Vector3(-1, 0, 0), 0)]; // keeps x < 0
+    kit.renderer.clippingPlanes = planes;
+    kit.renderer.render(scene, camera);
+    expect(kit.renderer.clippingPlanes).toBe(planes);
+    expect(planes).toHaveLength(1);
+    const count = (image: RGBA8Image, channel: 0 | 1): number => {
+      let n = 0;
+      for (let i = 0; i < image.data.length; i += 4) if (image.data[i + channel]! > 100 && image.data[i + (1 - channel)]! < 60) n++;
+      return n;
+    };
+    const main = kit.readPixels();
+    const reflection = kit.readPixels(water.reflectionTarget);
+    expect(count(main, 1)).toBeGreaterThan(200); // the kept marker, seen directly
+    expect(count(main, 0)).toBe(0); // the clipped one is not
+    expect(count(reflection, 1)).toBeGreaterThan(200); // the kept marker in the mirror
+    expect(count(reflection, 0)).toBe(0); // and the clipped one not there either
+    disposeMeshes(scene);
+    water.dispose();
+  });
+});
+
+describe('two WaterSystems on two renderers in one process', () => {
+  it('do not disturb each other: each frame equals the same frame rendered with one renderer alone', () => {
+    const second = createHeadlessRenderer({ width: SIZE, height: SIZE });
+    const lakes = [createLakeScene({ time: 2 }), createLakeScene({ time: 2, view: 'grazing' })];
+    const kits = [kit, second];
+    const alone = lakes.map((lake, i) => {
+      kits[i]!.renderer.render(lake.scene, lake.camera);
+      return kits[i]!.readPixels();
+    });
+    // interleaved: one renderer's frame between every two of the other's, three times
+    for (let round = 0; round < 3; round++) {
+      lakes.forEach((lake, i) => kits[i]!.renderer.render(lake.scene, lake.camera));
+      lakes.forEach((_, i) => {
+        const comparison = compareImages(kits[i]!.readPixels(), alone[i]!, { threshold: 0.05 });
+        expect(comparison.ratio).toBe(0);
+      });
+    }
+    // the same scene drawn by both renderers: each keeps its own mirrored camera and pass guard
+    kit.renderer.render(lakes[0]!.scene, lakes[0]!.camera);
+    second.renderer.render(lakes[0]!.scene, lakes[0]!.camera);
+    expect(compareImages(kit.readPixels(), alone[0]!, { threshold: 0.05 }).ratio).toBe(0);
+    expect(compareImages(second.readPixels(), alone[0]!, { threshold: 0.05 }).ratio).toBe(0);
+    lakes.forEach((lake) => lake.dispose());
+    second.dispose();
+  });
+});
+
+describe('rotated and scaled water reflects in its own plane', () => {
+  /** Bright-red pixels too dim to be the marker itself: its reflection. */
+  function reflectionCentroid(image: RGBA8Image): { x: number; y: number; count: number } {
+    let sx = 0;
+    let sy = 0;
+    let count = 0;
+    for (let y = 0; y < image.height; y++) {
+      for (let x = 0; x < image.width; x++) {
+        const i = (y * image.width + x) * 4;
+        const [r, g, b] = [image.data[i]!, image.data[i + 1]!, image.data[i + 2]!];
+        if (r > 25 && r < 200 && g < 12 && b < 40) {
+          sx += x + 0.5;
+          sy += y + 0.5;
+          count++;
+        }
+      }
+    }
+    return { x: sx / count, y: sy / count, count };
+  }
+
+  it.each([
+    ['tilted 25° about z', new THREE.Euler(0, 0, THREE.MathUtils.degToRad(25)), new THREE.Vector3(1, 1, 1)],
+    ['tilted and scaled (2, 1, 0.5)', new THREE.Euler(THREE.MathUtils.degToRad(-20), THREE.MathUtils.degToRad(30), 0), new THREE.Vector3(2, 1, 0.5)],
+  ])('%s: a marker in front of the plane appears where the mirror law puts it', (_, rotation, scale) => {
+    const scene = new THREE.Scene();
+    scene.background = new THREE.Color(0, 0, 0.05);
+    const water = new WaterSystem({ size: 30, level: 0, resolutionScale: 1, normalStrength: 0, rippleStrength: 0, waterColor: 0x000000, specularStrength: 0, refraction: 'separate' });
+    water.rotation.copy(rotation);
+    water.scale.copy(scale);
+    water.updateMatrixWorld(true);
+    const plane = new THREE.Plane().setFromNormalAndCoplanarPoint(new THREE.Vector3(0, 1, 0).applyEuler(rotation).normalize(), new THREE.Vector3());
+    const centre = new THREE.Vector3(1.5, 0, -1).addScaledVector(plane.normal, 2.5);
+    const box = marker(centre.toArray() as [number, number, number], [0.8, 0.8, 0.8], 0xff0000);
+    scene.add(water, box);
+    const camera = new THREE.PerspectiveCamera(55, 1, 0.1, 200);
+    camera.position.copy(new THREE.Vector3(-3, 0, 9).addScaledVector(plane.normal, 7));
+    camera.up.copy(plane.normal);
+    camera.lookAt(0, 0, 0);
+    camera.updateMatrixWorld();
+    kit.renderer.render(scene, camera);
+    expect(water.lastFrame.reflection).toBe(true);
+    const image = kit.readPixels();
+    const seen = reflectionCentroid(image);
+    expect(seen.count).toBeGreaterThan(20);
+    // the mirror law: the image of the marker's centre reflected in the plane
+    const mirrored = centre.clone().addScaledVector(plane.normal, -2 * plane.distanceToPoint(centre));
+    const [px, py] = projectToPixel(mirrored, camera, SIZE, SIZE);
+    // a box's reflection is centred on its mirrored centre up to perspective: within 3 px
+    expect(Math.hypot(seen.x - px, seen.y - py)).toBeLessThan(3);
+    // and the check can fail: a mirror in the horizontal plane y = 0 puts it elsewhere
+    const flat = centre.clone().setY(-centre.y);
+    const [fx, fy] = projectToPixel(flat, camera, SIZE, SIZE);
+    expect(Math.hypot(seen.x - fx, seen.y - fy)).toBeGreaterThan(10);
+    disposeMeshes(scene);
+    water.dispose();
+  });
+});
+
+describe('the pass policy', () => {
+  it("counts an InstancedMesh by its instances' bounds, not its geometry's", () => {
+    const scene = new THREE.Scene();
+    scene.background = new THREE.Color(0.5, 0.6, 0.8);
+    const water = new WaterSystem({ size: 40, refraction: 'separate' });
+    // the object sits below the water; its instances stand above it
+    const instances = new THREE.InstancedMesh(new THREE.BoxGeometry(1, 1, 1), new THREE.MeshBasicMaterial({ color: 0xff0000 }), 2);
+    instances.position.y = -5;
+    instances.setMatrixAt(0, new THREE.Matrix4().makeTranslation(-2, 8, 0));
+    instances.setMatrixAt(1, new THREE.Matrix4().makeTranslation(2, 8, 0));
+    instances.updateMatrixWorld();
+    scene.add(water, instances);
+    const camera = new THREE.PerspectiveCamera(50, 1, 0.1, 200);
+    camera.position.set(0, 8, 20);
+    camera.lookAt(0, 0, 0);
+    camera.updateMatrixWorld();
+    kit.renderer.render(scene, camera);
+    expect(water.lastFrame).toMatchObject({ reflection: true, refraction: false });
+    instances.geometry.dispose();
+    instances.material.dispose();
+    instances.dispose();
+    water.dispose();
+  });
+
+  it('can be replaced: a policy that asks for no pass gets none', () => {
+    const lake = createLakeScene({ time: 2 });
+    lake.water.passPolicy = { decide: (_, decision) => Object.assign(decision, { inView: true, reflection: false, refraction: false }) };
+    kit.renderer.render(lake.scene, lake.camera);
+    expect(lake.water.lastFrame).toEqual({ reflection: false, refraction: false, reusedOpaque: false });
+    expect(() => (lake.water.skipEmptyPasses = false)).toThrow(/skipEmptyPasses belongs to the default pass policy/);
+    lake.dispose();
+  });
+});
+
+describe('the shared environment', () => {
+  it("is one set of objects: the sky's, the water's and the terrain's uniforms hold the environment's own", () => {
+    const lake = createLakeScene();
+    const environment = lake.sky.environment;
+    expect(lake.water.environment).toBe(environment);
+    expect(lake.water.material.uniforms.sunDirection.value).toBe(environment.sunDirection);
+    expect(lake.terrain.material.uniforms.sunDirection.value).toBe(environment.sunDirection);
+    expect(lake.sky.skyUniforms.horizon.value).toBe(environment.skyHorizon);
+    environment.sunDirection.set(0, 1, 0);
+    expect(lake.water.material.uniforms.sunDirection.value.toArray()).toEqual([0, 1, 0]);
+    lake.dispose();
+  });
+
+  it('never overwrites what the user set: a water with its own sun keeps it beside a Sky', () => {
+    const scene = new THREE.Scene();
+    const sky = new Sky({ sunDirection: [1, 1, 0] });
+    const water = new WaterSystem({ size: 20, sunDirection: [0, 1, 0] });
+    scene.add(sky, water, marker([0, -2, 0], [30, 1, 30], 0x806040));
+    const camera = new THREE.PerspectiveCamera(50, 1, 0.1, 200);
+    camera.position.set(0, 8, 20);
+    camera.lookAt(0, 0, 0);
+    kit.renderer.render(scene, camera);
+    expect(water.material.uniforms.sunDirection.value.toArray()).toEqual([0, 1, 0]);
+    disposeMeshes(scene);
+    sky.dispose();
+    water.dispose();
+  });
+
+  it('rejects an environment together with its own sun or sky options, naming both', () => {
+    const environment = new WaterEnvironment();
+    expect(() => new WaterSystem({ environment, sunColor: 0xffffff })).toThrow(/WaterSystem: give either environment or sunColor, not both/);
+    expect(() => new Sky({ environment, horizon: 0xffffff })).toThrow(/Sky: give either environment or horizon, not both/);
+    expect(() => new WaterSystem({ environment: {} as WaterEnvironment })).toThrow(/environment must be a WaterEnvironment/);
+  });
+});
