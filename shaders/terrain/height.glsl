@@ -15,6 +15,7 @@
 #if !defined(SHOAL_TERRAIN_HEIGHT) || defined(GLSLIFY)
 #define SHOAL_TERRAIN_HEIGHT
 #pragma glslify: shoal_snoiseGrad = require(../noise/simplex3d.glsl)
+#pragma glslify: shoal_gaussian2 = require(./gaussian.glsl)
 
 vec3 shoal_terrainHeight(vec2 p, vec2 center, vec2 sigma, float amplitude, float base,
                          float noiseStrength, float noiseScale, float seed) {
@@ -32,7 +33,7 @@ vec3 shoal_terrainHeight(vec2 p, vec2 center, vec2 sigma, float amplitude, float
   vec2 d = p - center;
   vec2 r = d / spread;  // (x − x0)/σ: no σ², which underflows for tiny spreads
   vec2 e = r * r;
-  float g = exp(-0.5 * (e.x + e.y));
+  float g = shoal_gaussian2(p, center, spread, 1.0); // eq 9 with the noisy spreads; A(p) applied below
   vec2 u = r / spread;  // d/σ²
   vec2 gradQ = u - (s * noiseScale) * (e.x * nX.yz + e.y * nY.yz);
   vec2 gradA = (amplitude * s * noiseScale) * nA.yz;
