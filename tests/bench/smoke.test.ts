@@ -6,6 +6,7 @@ import { join } from 'node:path';
 // `npm run bench -- --quick` as a smoke check: the outputs are well-formed (speed is not asserted).
 it('bench --quick writes well-formed results.json, chart (SVG and PNG) and table', () => {
   const out = mkdtempSync(join(tmpdir(), 'shoal-bench-'));
+  const profiles = readFileSync('packages/three/src/qualityProfiles.generated.ts', 'utf8');
   const printed = execFileSync(process.execPath, ['packages/bench/dist/cli.js', '--quick', '--out', out, '--size', '64'], { encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] });
   expect(printed).toMatch(/bench: \d+ configurations/);
   const results = JSON.parse(readFileSync(join(out, 'results.json'), 'utf8'));
@@ -27,5 +28,7 @@ it('bench --quick writes well-formed results.json, chart (SVG and PNG) and table
   expect(svg).toContain('three Water2');
   expect(svg).toContain('</svg>');
   expect(readFileSync(join(out, 'README.md'), 'utf8')).toMatch(/\| Shoal default \| [\d.]+ \|/);
+  // the bench writes only its own outputs: product source is promoted separately (--promote)
+  expect(readFileSync('packages/three/src/qualityProfiles.generated.ts', 'utf8')).toBe(profiles);
   if (existsSync('/usr/bin/chromium')) expect(readFileSync(join(out, 'speed-vs-accuracy.png')).subarray(1, 4).toString()).toBe('PNG');
 }, 180_000);

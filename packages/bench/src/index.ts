@@ -8,3 +8,4 @@ export { runSweep, deviceRecord, waterMetrics, type Measurement, type SweepOptio
 export { build, configurations, type Built, type Configuration } from './scenes.js';
 export { markPareto, speedAccuracySVG, type ChartPoint } from './chart.js';
 export { createWater1, createWater2, proceduralNormalMap, type Peer } from './peers.js';
+export { profilesFromResults, profilesModule, promote, type PromotedProfile } from './promote.js';

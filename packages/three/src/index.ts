@@ -16,4 +16,4 @@ export { Terrain, createTerrain, TERRAIN_DEFAULTS, type TerrainOptions } from '.
 export { TerrainMaterial, type TerrainUniforms } from './TerrainMaterial.js';
 export { Sky, SKY_DEFAULTS, type SkyOptions, type SkyUniforms } from './Sky.js';
 export { createLakeScene, LAKE_PRESETS, type LakeScene, type LakeSceneOptions, type LakePreset, type LakeView } from './createLakeScene.js';
-export { chooseQualityProfile, QUALITY_PROFILES, type QualityProfile } from './quality.js';
+export { chooseQualityProfile, QUALITY_PROFILES, QUALITY_PROFILES_MEASURED, type QualityProfile } from './quality.js';

@@ -1,6 +1,6 @@
 import type { FresnelMode } from './WaterMaterial.js';
 import type { RefractionMode } from './waterSystemOptions.js';
-import { QUALITY_PROFILES } from './qualityProfiles.generated.js';
+import { QUALITY_PROFILES, QUALITY_PROFILES_MEASURED } from './qualityProfiles.generated.js';
 
 /** One measured configuration: its error against the ray-traced reference and its cost. */
 export interface QualityProfile {
@@ -23,4 +23,5 @@ export function chooseQualityProfile(errorBudget: number, profiles: readonly Qua
   return profiles.reduce((best, p) => (p.error < best.error ? p : best));
 }
 
-export { QUALITY_PROFILES };
+/** The profiles, and where and when they were measured (promoted from a benchmark run). */
+export { QUALITY_PROFILES, QUALITY_PROFILES_MEASURED };
