@@ -61,9 +61,9 @@ export function createControls(lake: LakeScene): GUI {
   ripples.add(water.waterOpacity, 'value', 0, 1, 0.01).name('water opacity');
 
   const light = gui.addFolder('Sun');
+  // the sky, the water and the terrain share one environment: one write moves the sun for all three
   const applySun = (): void => {
-    sunDirection(state.sun, lake.sky.skyUniforms.sunDirection.value);
-    terrain.sunDirection.value.copy(lake.sky.skyUniforms.sunDirection.value);
+    sunDirection(state.sun, lake.sky.environment.sunDirection);
   };
   light.add(state.sun, 'elevation', 2, 89, 1).name('elevation °').onChange(applySun);
   light.add(state.sun, 'azimuth', -180, 180, 1).name('azimuth °').onChange(applySun);

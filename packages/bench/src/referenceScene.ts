@@ -8,7 +8,7 @@ const rgb = (c: Color): Vec3 => [c.r, c.g, c.b];
 export function referenceSceneFromLake(lake: LakeScene): ReferenceScene {
   const t = lake.terrain.material.uniforms;
   const w = lake.water.material.uniforms;
-  const s = lake.sky.skyUniforms;
+  const s = lake.sky.environment;
   lake.camera.updateMatrixWorld();
   const inverse = new Matrix4().multiplyMatrices(lake.camera.projectionMatrix, lake.camera.matrixWorldInverse).invert();
   return {
@@ -45,7 +45,7 @@ export function referenceSceneFromLake(lake: LakeScene): ReferenceScene {
       time: w.time.value,
       octaves: lake.water.material.octaves,
     },
-    sky: { horizon: rgb(s.horizon.value), zenith: rgb(s.zenith.value), sun: s.sunDirection.value.toArray() as Vec3, sunColor: rgb(s.sunColor.value) },
+    sky: { horizon: rgb(s.skyHorizon), zenith: rgb(s.skyZenith), sun: s.sunDirection.toArray() as Vec3, sunColor: rgb(s.sunColor) },
     camera: { position: lake.camera.position.toArray() as Vec3, inverseViewProjection: inverse.elements.slice() },
   };
 }

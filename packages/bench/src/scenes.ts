@@ -46,7 +46,7 @@ export function build(config: Configuration, aspect: number, time: number): Buil
   let peer: Peer | null = null;
   if (config.kind !== 'shoal') lake.scene.remove(lake.water);
   if (config.peer === 'Water2') peer = createWater2(lake.terrain.size);
-  if (config.peer === 'Water') peer = createWater1(lake.terrain.size, lake.sky.skyUniforms.sunDirection.value.clone());
+  if (config.peer === 'Water') peer = createWater1(lake.terrain.size, lake.sky.environment.sunDirection.clone());
   if (peer) lake.scene.add(peer.object);
   return { config, lake, peer };
 }
