@@ -25,16 +25,15 @@ export function projectToPixel(point: THREE.Vector3, camera: THREE.Camera, width
   return [(x * 0.5 + 0.5) * width, (1 - (ndc.y * 0.5 + 0.5)) * height];
 }
 
-/** Centroid (in pixel coordinates, centres at +0.5) and count of pixels brighter than `threshold` in channel sum. */
-export function brightCentroid(image: { width: number; height: number; data: ArrayLike<number> }, threshold: number): { x: number; y: number; count: number } {
+/** Centroid (in pixel coordinates, centres at +0.5) and count of the pixels whose RGB passes `test`. */
+export function centroidWhere(image: { width: number; height: number; data: ArrayLike<number> }, test: (r: number, g: number, b: number) => boolean): { x: number; y: number; count: number } {
   let sx = 0;
   let sy = 0;
   let count = 0;
   for (let y = 0; y < image.height; y++) {
     for (let x = 0; x < image.width; x++) {
       const i = (y * image.width + x) * 4;
-      const sum = image.data[i]! + image.data[i + 1]! + image.data[i + 2]!;
-      if (sum > threshold) {
+      if (test(image.data[i]!, image.data[i + 1]!, image.data[i + 2]!)) {
         sx += x + 0.5;
         sy += y + 0.5;
         count++;
@@ -42,6 +41,11 @@ export function brightCentroid(image: { width: number; height: number; data: Arr
     }
   }
   return { x: sx / count, y: sy / count, count };
+}
+
+/** Centroid and count of pixels brighter than `threshold` in channel sum. */
+export function brightCentroid(image: { width: number; height: number; data: ArrayLike<number> }, threshold: number): { x: number; y: number; count: number } {
+  return centroidWhere(image, (r, g, b) => r + g + b > threshold);
 }
 
 export function pixel(image: { width: number; data: ArrayLike<number> }, x: number, y: number): [number, number, number] {

@@ -4,7 +4,7 @@
 import * as THREE from 'three';
 import { compareImages, createHeadlessRenderer, type HeadlessRenderer, type RGBA8Image } from '@shoal/testkit';
 import { createLakeScene, ReflectionPass, RendererState, Sky, WaterEnvironment, WaterSystem, type RefractionMode } from '@shoal/three';
-import { disposeMeshes, marker, projectToPixel } from '../helpers/scenes';
+import { centroidWhere, disposeMeshes, marker, projectToPixel } from '../helpers/scenes';
 
 const SIZE = 128;
 let kit: HeadlessRenderer;
@@ -221,23 +221,7 @@ describe('two WaterSystems on two renderers in one process', () => {
 
 describe('rotated and scaled water reflects in its own plane', () => {
   /** Bright-red pixels too dim to be the marker itself: its reflection. */
-  function reflectionCentroid(image: RGBA8Image): { x: number; y: number; count: number } {
-    let sx = 0;
-    let sy = 0;
-    let count = 0;
-    for (let y = 0; y < image.height; y++) {
-      for (let x = 0; x < image.width; x++) {
-        const i = (y * image.width + x) * 4;
-        const [r, g, b] = [image.data[i]!, image.data[i + 1]!, image.data[i + 2]!];
-        if (r > 25 && r < 200 && g < 12 && b < 40) {
-          sx += x + 0.5;
-          sy += y + 0.5;
-          count++;
-        }
-      }
-    }
-    return { x: sx / count, y: sy / count, count };
-  }
+  const reflectionCentroid = (image: RGBA8Image) => centroidWhere(image, (r, g, b) => r > 25 && r < 200 && g < 12 && b < 40);
 
   it.each([
     ['tilted 25° about z', new THREE.Euler(0, 0, THREE.MathUtils.degToRad(25)), new THREE.Vector3(1, 1, 1)],

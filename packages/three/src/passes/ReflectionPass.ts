@@ -1,5 +1,6 @@
-import { HalfFloatType, LinearFilter, Matrix4, Plane, UnsignedByteType, Vector3, WebGLRenderTarget, type Camera, type PerspectiveCamera, type Scene, type WebGLRenderer } from 'three';
+import { Matrix4, Plane, Vector3, type WebGLRenderTarget, type Camera, type PerspectiveCamera, type Scene, type WebGLRenderer } from 'three';
 import { applyObliqueNearPlane, reflectCamera, waterClipPlane } from '../mirrorCamera.js';
+import { createPassTarget, sizePassTarget, useEightBit } from './passTarget.js';
 import type { RendererState } from './RendererState.js';
 
 export type ClipMode = 'oblique' | 'clipPlane';
@@ -24,20 +25,15 @@ export class ReflectionPass {
   private readonly planes: Plane[] = [];
 
   constructor(name = 'ShoalWater.reflection') {
-    // Half-float keeps the HDR range of a linear scene; useEightBit() drops to 8 bits where it cannot render.
-    this.target = new WebGLRenderTarget(1, 1, { type: HalfFloatType, minFilter: LinearFilter, magFilter: LinearFilter, depthBuffer: true, generateMipmaps: false });
-    this.target.texture.name = name;
+    this.target = createPassTarget(name);
   }
 
-  /** Sizes the target (see viewTargetSize: the view being drawn × the resolution scale). */
   setSize(width: number, height: number): void {
-    if (this.target.width !== width || this.target.height !== height) this.target.setSize(width, height);
+    sizePassTarget(this.target, width, height);
   }
 
-  /** For renderers that cannot render to half-float targets. */
   useEightBit(): void {
-    this.target.texture.type = UnsignedByteType;
-    this.target.dispose();
+    useEightBit(this.target);
   }
 
   /**

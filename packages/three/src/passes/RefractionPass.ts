@@ -1,5 +1,6 @@
-import { Color, HalfFloatType, LinearFilter, Plane, UnsignedByteType, WebGLRenderTarget, type Camera, type Object3D, type Scene, type WebGLRenderer } from 'three';
+import { Color, Plane, type WebGLRenderTarget, type Camera, type Object3D, type Scene, type WebGLRenderer } from 'three';
 import { waterClipPlane } from '../mirrorCamera.js';
+import { createPassTarget, sizePassTarget, useEightBit } from './passTarget.js';
 import type { RendererState } from './RendererState.js';
 
 
@@ -21,18 +22,15 @@ export class RefractionPass {
   private allocated = false;
 
   constructor(name = 'ShoalWater.refraction') {
-    this.target = new WebGLRenderTarget(1, 1, { type: HalfFloatType, minFilter: LinearFilter, magFilter: LinearFilter, depthBuffer: true, generateMipmaps: false });
-    this.target.texture.name = name;
+    this.target = createPassTarget(name);
   }
 
-  /** Sizes the target (see viewTargetSize: the view being drawn × the resolution scale). */
   setSize(width: number, height: number): void {
-    if (this.target.width !== width || this.target.height !== height) this.target.setSize(width, height);
+    sizePassTarget(this.target, width, height);
   }
 
   useEightBit(): void {
-    this.target.texture.type = UnsignedByteType;
-    this.target.dispose();
+    useEightBit(this.target);
   }
 
   /** Renders what lies beyond `plane` as seen by `camera` (in front of the plane when cameraInFront). */
