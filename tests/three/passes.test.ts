@@ -192,6 +192,75 @@ describe("the user's clipping planes", () => {
   });
 });
 
+describe("a pass's own clip plane ends with the pass", () => {
+  afterEach(() => {
+    resetState(kit.renderer);
+    kit.renderer.toneMapping = THREE.NoToneMapping;
+  });
+
+  /**
+   * Pixels of two transparent boxes drawn after the water, in a frame with or without it: a red one
+   * above the water, a green one below the water's level but beside the surface (so nothing hides
+   * it). A pass's clip plane left on for the rest of the frame cuts one or the other.
+   */
+  function transparentBoxPixels(options: ConstructorParameters<typeof WaterSystem>[0] | null, eyeHeight = 6): { red: number; green: number } {
+    const scene = new THREE.Scene();
+    scene.background = new THREE.Color(0, 0, 0);
+    const floor = marker([0, -2, 0], [16, 0.5, 16], 0x204060); // something beyond the surface, so refraction runs
+    const seeThrough = (color: number) => new THREE.MeshBasicMaterial({ color, transparent: true, opacity: 0.9 });
+    const above = new THREE.Mesh(new THREE.BoxGeometry(2, 2, 2), seeThrough(0xff0000));
+    above.position.set(0, 1.5, 0);
+    const beside = new THREE.Mesh(new THREE.BoxGeometry(2, 2, 2), seeThrough(0x00ff00));
+    beside.position.set(-7, -1.5, 0);
+    scene.add(floor, above, beside);
+    const water = options ? new WaterSystem({ size: 8, ...options }) : null;
+    if (water) scene.add(water);
+    const camera = new THREE.PerspectiveCamera(70, 1, 0.1, 100);
+    camera.position.set(0, eyeHeight, 12);
+    camera.lookAt(-2, 0.5, 0);
+    camera.updateMatrixWorld();
+    kit.renderer.render(scene, camera);
+    const image = kit.readPixels();
+    // the red box itself only: the rows above the gap between it and the water (its reflection is below)
+    const [, gapRow] = projectToPixel(new THREE.Vector3(0, 0.25, 0), camera, SIZE, SIZE);
+    const count = { red: 0, green: 0 };
+    for (let y = 0; y < SIZE; y++) {
+      for (let x = 0; x < SIZE; x++) {
+        const i = (y * SIZE + x) * 4;
+        const [r, g] = [image.data[i]!, image.data[i + 1]!];
+        if (r > 150 && g < 80 && y < gapRow) count.red++;
+        if (g > 150 && r < 80) count.green++;
+      }
+    }
+    disposeMeshes(scene);
+    for (const box of [above, beside]) box.geometry.dispose();
+    water?.dispose();
+    return count;
+  }
+
+  it.each([
+    ['separate refraction (oblique)', { refraction: 'separate' as const }],
+    ['clip-plane reflection', { clipMode: 'clipPlane' as const }],
+    ['clip-plane reflection, separate refraction', { clipMode: 'clipPlane' as const, refraction: 'separate' as const }],
+  ])('%s: transparent objects drawn after the water are still drawn whole', (_, options) => {
+    const without = transparentBoxPixels(null);
+    expect(without.red).toBeGreaterThan(200);
+    expect(without.green).toBeGreaterThan(100); // measured: 198 of each
+    expect(transparentBoxPixels(options)).toEqual(without);
+  });
+
+  it('with the eye within its near distance of the water (the clip-plane fallback of both passes)', () => {
+    const without = transparentBoxPixels(null, 0.05);
+    expect(without.red).toBeGreaterThan(200);
+    expect(transparentBoxPixels({ refraction: 'separate' }, 0.05)).toEqual(without);
+  });
+
+  it('on a tone-mapped canvas, where reuse falls back to the separate pass', () => {
+    kit.renderer.toneMapping = THREE.ACESFilmicToneMapping;
+    expect(transparentBoxPixels({ refraction: 'reuse' })).toEqual(transparentBoxPixels(null));
+  });
+});
+
 describe('two WaterSystems on two renderers in one process', () => {
   it('do not disturb each other: each frame equals the same frame rendered with one renderer alone', () => {
     const second = createHeadlessRenderer({ width: SIZE, height: SIZE });

@@ -187,7 +187,7 @@ export class WaterSystem extends Object3D {
       } finally {
         this.surface.visible = true;
         endPass(renderer);
-        this.state.leavePasses(renderer);
+        this.state.leavePasses(renderer, camera);
       }
     }
     if (reuse) this.opaqueCopy.copy(renderer, current);

@@ -1,5 +1,6 @@
 import { Matrix4, Plane, Vector3, type WebGLRenderTarget, type Camera, type PerspectiveCamera, type Scene, type WebGLRenderer } from 'three';
 import { applyObliqueNearPlane, reflectCamera, waterClipPlane } from '../mirrorCamera.js';
+import { CameraCopies } from './cameraCopies.js';
 import { createPassTarget, sizePassTarget, useEightBit } from './passTarget.js';
 import type { RendererState } from './RendererState.js';
 
@@ -19,10 +20,8 @@ export class ReflectionPass {
   clipMode: ClipMode = 'oblique';
   /** Offset of the clip plane into the clipped side, world units: hides seams at the waterline. */
   clipBias = 0.01;
-  private readonly mirrors = new WeakMap<WebGLRenderer, WeakMap<Camera, Camera>>();
+  private readonly mirrors = new CameraCopies();
   private readonly clipPlane = new Plane();
-  /** The user's clipping planes and the water's, handed to the renderer (kept between frames: no allocation). */
-  private readonly planes: Plane[] = [];
 
   constructor(name = 'ShoalWater.reflection') {
     this.target = createPassTarget(name);
@@ -41,7 +40,7 @@ export class ReflectionPass {
    * the camera's side of the plane; the user's clipping planes still clip.
    */
   render(renderer: WebGLRenderer, scene: Scene, camera: Camera, plane: Plane, cameraInFront: boolean, state: RendererState): void {
-    const mirror = this.mirrorOf(renderer, camera);
+    const mirror = this.mirrors.of(renderer, camera);
     reflectCamera(camera, plane, mirror);
     waterClipPlane(plane, cameraInFront, this.clipBias, this.clipPlane);
     // An eye on (or nearer than its near plane to) the water leaves no room for an oblique near
@@ -49,20 +48,12 @@ export class ReflectionPass {
     const near = (camera as PerspectiveCamera).isPerspectiveCamera ? (camera as PerspectiveCamera).near : 1e-3;
     _eye.setFromMatrixPosition(camera.matrixWorld);
     const oblique = this.clipMode === 'oblique' && Math.abs(plane.distanceToPoint(_eye)) > near;
-    const user = state.userClippingPlanes;
-    if (oblique) {
-      applyObliqueNearPlane(mirror, this.clipPlane);
-      renderer.clippingPlanes = user as Plane[];
-    } else {
-      this.planes.length = 0;
-      for (const userPlane of user) this.planes.push(userPlane);
-      this.planes.push(this.clipPlane);
-      renderer.clippingPlanes = this.planes;
-    }
+    if (oblique) applyObliqueNearPlane(mirror, this.clipPlane);
+    else state.clipAlso(renderer, this.clipPlane);
     this.viewProjection.multiplyMatrices(mirror.projectionMatrix, mirror.matrixWorldInverse);
     renderer.setRenderTarget(this.target);
     renderer.render(scene, mirror);
-    renderer.clippingPlanes = user as Plane[];
+    state.clipAsUser(renderer);
   }
 
   /** The reflection's clip-space matrix for a surface: viewProjection × model. */
@@ -72,20 +63,5 @@ export class ReflectionPass {
 
   dispose(): void {
     this.target.dispose();
-  }
-
-  private mirrorOf(renderer: WebGLRenderer, camera: Camera): Camera {
-    let byCamera = this.mirrors.get(renderer);
-    if (!byCamera) {
-      byCamera = new WeakMap();
-      this.mirrors.set(renderer, byCamera);
-    }
-    let mirror = byCamera.get(camera);
-    if (!mirror) {
-      // the camera alone: its children (a light, a gun) have no place in the mirror
-      mirror = (camera.clone as (recursive?: boolean) => Camera).call(camera, false);
-      byCamera.set(camera, mirror);
-    }
-    return mirror;
   }
 }

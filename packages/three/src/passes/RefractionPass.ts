@@ -1,22 +1,36 @@
-import { Color, Plane, type WebGLRenderTarget, type Camera, type Object3D, type Scene, type WebGLRenderer } from 'three';
-import { waterClipPlane } from '../mirrorCamera.js';
+import { Color, Plane, Vector3, type Camera, type Object3D, type PerspectiveCamera, type Scene, type WebGLRenderer, type WebGLRenderTarget } from 'three';
+import { applyObliqueNearPlane, waterClipPlane } from '../mirrorCamera.js';
+import { CameraCopies } from './cameraCopies.js';
 import { createPassTarget, sizePassTarget, useEightBit } from './passTarget.js';
 import type { RendererState } from './RendererState.js';
 
 
 /**
- * The paper's refraction ('separate'): the scene beyond the water plane, from the camera itself,
- * clipped at the plane, into its own target. From above, nothing beyond the surface is sky: the
+ * The paper's refraction ('separate'): the scene beyond the water plane, from the camera's place,
+ * clipped at the plane by an oblique near plane (Lengyel 2005, as three's Refractor does; x and y
+ * of the projection are the camera's, so the lookup is the camera's own), or by a clip plane when
+ * the eye is too near the water for one, into its own target. From above, nothing beyond the surface is sky: the
  * background and the environment's sky are hidden and the target clears to the water colour, so a
  * distorted lookup that reaches a clipped-away bank finds water, not sky. Restores the scene's
  * background, the sky's visibility and the clear colour it changed; run it between
  * RendererState.enterPasses and leavePasses.
  */
+const _eye = new Vector3();
+
+/** Puts `view` where `camera` is in the world, with its projection (the view has no parent). */
+function placeAs(camera: Camera, view: Camera): void {
+  camera.matrixWorld.decompose(view.position, view.quaternion, view.scale);
+  view.updateMatrixWorld(true);
+  view.projectionMatrix.copy(camera.projectionMatrix);
+  view.projectionMatrixInverse.copy(camera.projectionMatrixInverse);
+  view.layers.mask = camera.layers.mask;
+}
+
 export class RefractionPass {
   readonly target: WebGLRenderTarget;
   clipBias = 0.01;
   private readonly clipPlane = new Plane();
-  private readonly planes: Plane[] = [];
+  private readonly cameras = new CameraCopies();
   private readonly clearColor = new Color();
   /** Whether the target holds GPU memory now (it is freed while another refraction source is used). */
   private allocated = false;
@@ -36,28 +50,30 @@ export class RefractionPass {
   /** Renders what lies beyond `plane` as seen by `camera` (in front of the plane when cameraInFront). */
   render(renderer: WebGLRenderer, scene: Scene, camera: Camera, plane: Plane, cameraInFront: boolean, waterColor: Color, sky: Object3D | null, state: RendererState): void {
     waterClipPlane(plane, !cameraInFront, this.clipBias, this.clipPlane);
-    this.planes.length = 0;
-    for (const userPlane of state.userClippingPlanes) this.planes.push(userPlane);
-    this.planes.push(this.clipPlane);
+    const view = this.cameras.of(renderer, camera);
+    placeAs(camera, view);
+    const near = (camera as PerspectiveCamera).isPerspectiveCamera ? (camera as PerspectiveCamera).near : 1e-3;
+    const oblique = Math.abs(plane.distanceToPoint(_eye.setFromMatrixPosition(camera.matrixWorld))) > near;
     const background = scene.background;
     const skyVisible = sky?.visible ?? false;
     renderer.getClearColor(this.clearColor);
     const clearAlpha = renderer.getClearAlpha();
     try {
-      renderer.clippingPlanes = this.planes;
+      if (oblique) applyObliqueNearPlane(view, this.clipPlane);
+      else state.clipAlso(renderer, this.clipPlane);
       if (cameraInFront) {
         scene.background = null;
         if (sky) sky.visible = false;
         renderer.setClearColor(waterColor, 1);
       }
       renderer.setRenderTarget(this.target);
-      renderer.render(scene, camera);
+      renderer.render(scene, view);
       this.allocated = true;
     } finally {
       scene.background = background;
       if (sky) sky.visible = skyVisible;
       renderer.setClearColor(this.clearColor, clearAlpha);
-      renderer.clippingPlanes = state.userClippingPlanes as Plane[];
+      state.clipAsUser(renderer);
     }
   }
 

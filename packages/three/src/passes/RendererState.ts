@@ -1,4 +1,4 @@
-import { Color, Vector4, type Plane, type WebGLRenderer, type WebGLRenderTarget } from 'three';
+import { Color, Scene, Vector4, type Camera, type Plane, type WebGLRenderer, type WebGLRenderTarget } from 'three';
 
 /**
  * Everything a water pass may change on a renderer, saved before the passes and put back after
@@ -19,6 +19,10 @@ export class RendererState {
   private shadowAutoUpdate = true;
   private infoAutoReset = true;
   private clippingPlanes: Plane[] = [];
+  /** The user's planes and one of the water's, handed to the renderer (kept between frames: no allocation). */
+  private readonly withWaterPlane: Plane[] = [];
+  private waterPlaneUsed = false;
+  private readonly empty = new Scene();
 
   /** Saves the renderer's state, then sets what a nested pass needs. */
   enterPasses(renderer: WebGLRenderer): void {
@@ -41,23 +45,43 @@ export class RendererState {
     renderer.info.autoReset = false; // keep counting this frame's calls through the passes
   }
 
-  /** The user's clipping planes as they were when the passes began. */
-  get userClippingPlanes(): readonly Plane[] {
-    return this.clippingPlanes;
+  /** For the next render: the user's clipping planes and `plane` (a clip-plane pass; the user's still clip). */
+  clipAlso(renderer: WebGLRenderer, plane: Plane): void {
+    this.withWaterPlane.length = 0;
+    for (const userPlane of this.clippingPlanes) this.withWaterPlane.push(userPlane);
+    this.withWaterPlane.push(plane);
+    renderer.clippingPlanes = this.withWaterPlane;
+    this.waterPlaneUsed = true;
   }
 
-  /** Puts back everything enterPasses saved; the render target last, so its own viewport applies. */
-  leavePasses(renderer: WebGLRenderer): void {
-    renderer.autoClear = this.autoClear;
-    renderer.xr.enabled = this.xrEnabled;
-    renderer.shadowMap.autoUpdate = this.shadowAutoUpdate;
-    renderer.info.autoReset = this.infoAutoReset;
+  /** Back to the user's own clipping planes (their array, untouched). */
+  clipAsUser(renderer: WebGLRenderer): void {
+    renderer.clippingPlanes = this.clippingPlanes;
+  }
+
+  /**
+   * Puts back everything enterPasses saved; the render target last, so its own viewport applies.
+   * `camera` is the frame's: where a pass clipped with a plane of its own, three's clipping state
+   * for the rest of the frame still holds that pass's planes (a nested render ends by re-projecting
+   * renderer.clippingPlanes as they are then, and keeps its plane count), so an empty render with
+   * the user's planes, which clears nothing, puts the frame's clipping back.
+   */
+  leavePasses(renderer: WebGLRenderer, camera: Camera): void {
     renderer.clippingPlanes = this.clippingPlanes;
     renderer.setClearColor(this.clearColor, this.clearAlpha);
     renderer.setViewport(this.viewport);
     renderer.setScissor(this.scissor);
     renderer.setScissorTest(this.scissorTest);
     renderer.setRenderTarget(this.target, this.activeCubeFace, this.activeMipmapLevel);
+    if (this.waterPlaneUsed) {
+      renderer.autoClear = false;
+      renderer.render(this.empty, camera);
+      this.waterPlaneUsed = false;
+    }
+    renderer.autoClear = this.autoClear;
+    renderer.xr.enabled = this.xrEnabled;
+    renderer.shadowMap.autoUpdate = this.shadowAutoUpdate;
+    renderer.info.autoReset = this.infoAutoReset;
     this.target = null; // hold no reference to the user's target between frames
   }
 }
