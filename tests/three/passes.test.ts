@@ -292,20 +292,37 @@ describe('rotated and scaled water reflects in its own plane', () => {
   /** Bright-red pixels too dim to be the marker itself: its reflection. */
   const reflectionCentroid = (image: RGBA8Image) => centroidWhere(image, (r, g, b) => r > 25 && r < 200 && g < 12 && b < 40);
 
+  /** The world plane through the transformed surface's corners, normal towards where local +y maps: independent of WaterSystem's own. */
+  function planeOfCorners(water: WaterSystem): THREE.Plane {
+    const m = water.surface.matrixWorld;
+    const [a, b, c] = [new THREE.Vector3(0, 0, 0), new THREE.Vector3(1, 0, 0), new THREE.Vector3(0, 0, 1)].map((p) => p.applyMatrix4(m));
+    const plane = new THREE.Plane().setFromCoplanarPoints(a!, c!, b!);
+    const up = new THREE.Vector3(0, 1, 0).applyMatrix4(m).sub(a!);
+    if (plane.normal.dot(up) < 0) plane.negate();
+    return plane;
+  }
+
   it.each([
-    ['tilted 25° about z', new THREE.Euler(0, 0, THREE.MathUtils.degToRad(25)), new THREE.Vector3(1, 1, 1)],
-    ['tilted and scaled (2, 1, 0.5)', new THREE.Euler(THREE.MathUtils.degToRad(-20), THREE.MathUtils.degToRad(30), 0), new THREE.Vector3(2, 1, 0.5)],
-  ])('%s: a marker in front of the plane appears where the mirror law puts it', (_, rotation, scale) => {
+    ['tilted 25° about z', new THREE.Euler(0, 0, THREE.MathUtils.degToRad(25)), new THREE.Vector3(1, 1, 1), new THREE.Vector3(1, 1, 1)],
+    ['tilted and scaled (2, 1, 0.5)', new THREE.Euler(THREE.MathUtils.degToRad(-20), THREE.MathUtils.degToRad(30), 0), new THREE.Vector3(2, 1, 0.5), new THREE.Vector3(1, 1, 1)],
+    // a parent's non-uniform scale shears the tilted plane: its normal is no longer the rotation's
+    ['tilted inside a parent scaled (1, 2.5, 1)', new THREE.Euler(0, 0, THREE.MathUtils.degToRad(20)), new THREE.Vector3(1, 1, 1), new THREE.Vector3(1, 2.5, 1)],
+    // mirrored (negative determinant): the front is still where local +y maps
+    ['tilted and mirrored (−1, 1, 1)', new THREE.Euler(0, 0, THREE.MathUtils.degToRad(25)), new THREE.Vector3(-1, 1, 1), new THREE.Vector3(1, 1, 1)],
+  ])('%s: a marker in front of the plane appears where the mirror law puts it', (_, rotation, scale, parentScale) => {
     const scene = new THREE.Scene();
     scene.background = new THREE.Color(0, 0, 0.05);
     const water = new WaterSystem({ size: 30, level: 0, resolutionScale: 1, normalStrength: 0, rippleStrength: 0, waterColor: 0x000000, specularStrength: 0, refraction: 'separate' });
+    const parent = new THREE.Group();
+    parent.scale.copy(parentScale);
     water.rotation.copy(rotation);
     water.scale.copy(scale);
-    water.updateMatrixWorld(true);
-    const plane = new THREE.Plane().setFromNormalAndCoplanarPoint(new THREE.Vector3(0, 1, 0).applyEuler(rotation).normalize(), new THREE.Vector3());
+    parent.add(water);
+    parent.updateMatrixWorld(true);
+    const plane = planeOfCorners(water);
     const centre = new THREE.Vector3(1.5, 0, -1).addScaledVector(plane.normal, 2.5);
     const box = marker(centre.toArray() as [number, number, number], [0.8, 0.8, 0.8], 0xff0000);
-    scene.add(water, box);
+    scene.add(parent, box);
     const camera = new THREE.PerspectiveCamera(55, 1, 0.1, 200);
     camera.position.copy(new THREE.Vector3(-3, 0, 9).addScaledVector(plane.normal, 7));
     camera.up.copy(plane.normal);
@@ -327,6 +344,19 @@ describe('rotated and scaled water reflects in its own plane', () => {
     expect(Math.hypot(seen.x - fx, seen.y - fy)).toBeGreaterThan(10);
     disposeMeshes(scene);
     water.dispose();
+  });
+
+  it('a mirrored water (scale.x = −1) is shaded from above, as the same water unmirrored', () => {
+    const frame = (scaleX: number): RGBA8Image => {
+      const lake = createLakeScene({ time: 2, water: { normalStrength: 0, rippleStrength: 0 } });
+      lake.water.scale.x = scaleX;
+      lake.water.updateMatrixWorld(true);
+      kit.renderer.render(lake.scene, lake.camera);
+      lake.dispose();
+      return kit.readPixels();
+    };
+    // flat water is symmetric under x → −x: the same image, up to rasterising the mirrored quad
+    expect(compareImages(frame(-1), frame(1), { threshold: 0.1 }).ratio).toBeLessThan(0.002);
   });
 });
 
@@ -352,6 +382,54 @@ describe('the pass policy', () => {
     instances.material.dispose();
     instances.dispose();
     water.dispose();
+  });
+
+  /** A scene with the water at y = 0, a camera at (0, eyeY, 20) looking at the origin, and `objects`. */
+  function policyFrame(objects: THREE.Object3D[], eyeY = 8, background: THREE.Scene['background'] = new THREE.Color(0.5, 0.6, 0.8)) {
+    const scene = new THREE.Scene();
+    scene.background = background;
+    const water = new WaterSystem({ size: 40, refraction: 'separate' });
+    scene.add(water, ...objects);
+    const camera = new THREE.PerspectiveCamera(50, 1, 0.1, 200);
+    camera.position.set(0, eyeY, 20);
+    camera.lookAt(0, 0, 0);
+    camera.updateMatrixWorld();
+    kit.renderer.render(scene, camera);
+    const frame = { ...water.lastFrame };
+    water.dispose();
+    return frame;
+  }
+
+  it("counts a BatchedMesh by its instances' bounds", () => {
+    const batched = new THREE.BatchedMesh(2, 100, 100, new THREE.MeshBasicMaterial({ color: 0x00ff00 }));
+    const box = batched.addGeometry(new THREE.BoxGeometry(1, 1, 1));
+    batched.setMatrixAt(batched.addInstance(box), new THREE.Matrix4().makeTranslation(0, 8, 0));
+    batched.position.y = -5; // the object below the water, its one instance above it
+    batched.updateMatrixWorld();
+    expect(policyFrame([batched])).toMatchObject({ reflection: true, refraction: false });
+    batched.dispose();
+    batched.material.dispose();
+  });
+
+  it('counts a sprite by the sphere it turns in', () => {
+    const sprite = new THREE.Sprite(new THREE.SpriteMaterial({ color: 0xff0000 }));
+    sprite.position.set(0, 3, 0);
+    sprite.scale.set(2, 2, 1);
+    sprite.updateMatrixWorld();
+    expect(policyFrame([sprite])).toMatchObject({ reflection: true, refraction: false });
+    sprite.material.dispose();
+  });
+
+  it('renders the refraction from below when the sky beyond the surface is a texture, with nothing else above', () => {
+    const texture = new THREE.DataTexture(new Uint8Array([255, 0, 0, 255]), 1, 1);
+    texture.needsUpdate = true;
+    const floor = marker([0, -6, 0], [40, 0.5, 40], 0x806040);
+    expect(policyFrame([floor], -2, texture)).toMatchObject({ refraction: true });
+    // and from below with a plain colour there is nothing to render beyond
+    expect(policyFrame([floor], -2)).toMatchObject({ refraction: false });
+    floor.geometry.dispose();
+    (floor.material as THREE.Material).dispose();
+    texture.dispose();
   });
 
   it('can be replaced: a policy that asks for no pass gets none', () => {
@@ -390,6 +468,14 @@ describe('the shared environment', () => {
     disposeMeshes(scene);
     sky.dispose();
     water.dispose();
+  });
+
+  it("createLakeScene gives an object that sets its own sun an environment of its own, not an error", () => {
+    const lake = createLakeScene({ water: { sunDirection: [0, 1, 0] }, terrain: { sunColor: 0xff0000 } });
+    expect(lake.water.environment).not.toBe(lake.sky.environment);
+    expect(lake.terrain.environment).not.toBe(lake.sky.environment);
+    expect(lake.water.material.uniforms.sunDirection.value.toArray()).toEqual([0, 1, 0]);
+    lake.dispose();
   });
 
   it('rejects an environment together with its own sun or sky options, naming both', () => {

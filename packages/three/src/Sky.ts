@@ -7,7 +7,7 @@ import { environmentFrom, type WaterEnvironment } from './WaterEnvironment.js';
 export interface SkyOptions {
   horizon?: Color | number | string;
   zenith?: Color | number | string;
-  /** Direction to the sun (normalised). WaterSystems in the same scene take it for their glints. */
+  /** Direction to the sun (normalised). Share it with the water and terrain through `sky.environment`. */
   sunDirection?: Vector3 | [number, number, number];
   sunColor?: Color | number | string;
   /** A sun and sky to draw instead of making one from the options above (not with them). */
@@ -36,7 +36,8 @@ const OWNER = 'Sky';
  * An analytic sky (shoal_skyColor) drawn behind everything, from a WaterEnvironment it makes (or is
  * given): pass `sky.environment` to WaterSystem and createTerrain and they share its sun. A
  * WaterSystem with this environment shades reflected sky with the same function and skips its
- * reflection pass when nothing else stands above the water.
+ * reflection pass when nothing else stands above the water; a water with an environment of its
+ * own treats this sky as any other mesh (it renders its reflection).
  */
 export class Sky extends Mesh<BoxGeometry, ShaderMaterial> {
   readonly skyUniforms: SkyUniforms;

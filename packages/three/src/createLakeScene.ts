@@ -2,6 +2,7 @@ import { PerspectiveCamera, Scene, Vector3 } from 'three';
 import { checkChoice, checkKnownKeys, checkNumber, checkOptionsObject } from './options.js';
 import { Sky } from './Sky.js';
 import { Terrain, type TerrainOptions } from './Terrain.js';
+import { ENVIRONMENT_KEYS } from './WaterEnvironment.js';
 import { WaterSystem, type WaterSystemOptions } from './WaterSystem.js';
 
 export type LakePreset = 'calm' | 'rugged';
@@ -46,6 +47,11 @@ const VIEWS: Record<LakeView, { position: [number, number, number]; target: [num
 
 const OWNER = 'createLakeScene';
 
+/** Whether options set a sun or sky of their own (or an environment). */
+function ownsSun(options: object): boolean {
+  return ['environment', ...ENVIRONMENT_KEYS].some((key) => (options as Record<string, unknown>)[key] !== undefined);
+}
+
 /**
  * The paper's scene: a lake in a Gaussian valley with grass, mud and sand banks, an analytic sky
  * with a sun, and rippling water with reflection and refraction. One builder for the demo, the
@@ -62,8 +68,11 @@ export function createLakeScene(options: LakeSceneOptions = {}): LakeScene {
   const scene = new Scene();
   // one sun and sky for all three: the sky's environment, shared by the terrain and the water
   const sky = new Sky();
-  const terrain = new Terrain({ ...LAKE_PRESETS[preset], ...(given.terrain as TerrainOptions | undefined), environment: sky.environment });
-  const water = new WaterSystem({ size: terrain.size, level: 0, environment: sky.environment, ...(given.water as WaterSystemOptions | undefined) });
+  // (an override of the sun or sky gives that object an environment of its own instead)
+  const terrainOptions = (given.terrain ?? {}) as TerrainOptions;
+  const waterOptions = (given.water ?? {}) as WaterSystemOptions;
+  const terrain = new Terrain({ ...LAKE_PRESETS[preset], ...(ownsSun(terrainOptions) ? {} : { environment: sky.environment }), ...terrainOptions });
+  const water = new WaterSystem({ size: terrain.size, level: 0, ...(ownsSun(waterOptions) ? {} : { environment: sky.environment }), ...waterOptions });
   water.update(time);
   scene.add(sky, terrain, water);
 

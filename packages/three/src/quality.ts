@@ -17,7 +17,7 @@ export interface QualityProfile {
  * is within the budget, or the most accurate one when none is.
  */
 export function chooseQualityProfile(errorBudget: number, profiles: readonly QualityProfile[] = QUALITY_PROFILES): QualityProfile {
-  if (profiles.length === 0) throw new Error('chooseQualityProfile: no measured profiles (run npm run bench)');
+  if (profiles.length === 0) throw new Error('chooseQualityProfile: no measured profiles (run npm run bench, then npm run bench -- --promote)');
   const within = profiles.filter((p) => p.error <= errorBudget);
   if (within.length > 0) return within.reduce((best, p) => (p.ratio < best.ratio ? p : best));
   return profiles.reduce((best, p) => (p.error < best.error ? p : best));

@@ -7,20 +7,22 @@ const _normal = new Vector3();
 
 /**
  * The world plane of a water surface whose local plane is y = 0 (a PlaneGeometry rotated onto xz),
- * from its world matrix: any rotation, scale or translation. Writes the plane (unit normal, the
- * local +y side in front) and the plane's orthonormal frame as the columns of `frame`: along the
- * local x axis, the normal, along the local z axis. The frame's x is made orthogonal to the normal
- * (a parent's shear can tilt it), so distances measured in it are world distances.
+ * from its world matrix: any rotation, scale (mirroring included) or translation, a parent's shear
+ * too. Writes the plane (unit normal towards where local +y maps: the front) and the plane's
+ * orthonormal frame as the columns of `frame`: along the local x axis, the normal, and their cross
+ * product (along the local z axis unless a shear tilts it), so distances measured in it are world distances.
  */
 export function surfacePlane(matrixWorld: Matrix4, plane: Plane, frame: Matrix3): void {
   _origin.setFromMatrixPosition(matrixWorld);
   _alongX.setFromMatrixColumn(matrixWorld, 0);
   _alongZ.setFromMatrixColumn(matrixWorld, 2);
-  // the normal of the surface spanned by the local x and z axes, towards local +y (z × x = y)
+  // the normal of the surface spanned by the local x and z axes (z × x = y), turned towards where
+  // local +y maps: a mirroring transform (negative determinant) flips z × x but not the front
   _normal.crossVectors(_alongZ, _alongX).normalize();
   if (!(_normal.lengthSq() > 0.5)) throw new RangeError('WaterSystem: the surface has collapsed (a zero scale in its world matrix): no plane to reflect in');
+  if (matrixWorld.determinant() < 0) _normal.negate();
   plane.setFromNormalAndCoplanarPoint(_normal, _origin);
-  _alongX.addScaledVector(_normal, -_alongX.dot(_normal)).normalize();
+  _alongX.normalize(); // already orthogonal to the normal (a cross product with it)
   _alongZ.crossVectors(_alongX, _normal);
   frame.set(_alongX.x, _normal.x, _alongZ.x, _alongX.y, _normal.y, _alongZ.y, _alongX.z, _normal.z, _alongZ.z);
 }

@@ -73,9 +73,11 @@ float shoal_godotSceneDistance(vec2 screen_uv, mat4 inv_projection) {
 }
 
 void fragment() {
-  // The plane's world frame (along x, normal, along z), from the node's transform.
+  // The plane's world frame (along x, normal, along z), from the node's transform; a mirroring
+  // transform (negative determinant) flips z × x but not the side local +y maps to.
   vec3 along_x = normalize(MODEL_MATRIX[0].xyz);
-  vec3 plane_normal = normalize(cross(MODEL_MATRIX[2].xyz, MODEL_MATRIX[0].xyz));
+  float mirrored = sign(determinant(mat3(MODEL_MATRIX)));
+  vec3 plane_normal = mirrored * normalize(cross(MODEL_MATRIX[2].xyz, MODEL_MATRIX[0].xyz));
   mat3 plane_frame = mat3(along_x, plane_normal, cross(along_x, plane_normal));
   vec3 camera_world = INV_VIEW_MATRIX[3].xyz;
   vec3 to_eye = normalize(camera_world - v_world);

@@ -8,7 +8,7 @@ uniform vec3 sunColor;
 varying vec3 vShoalDirection;
 
 void main() {
-  gl_FragColor = vec4(shoal_skyColor(normalize(vShoalDirection), sunDirection, horizon, zenith, sunColor), 1.0);
+  gl_FragColor = vec4(shoal_skyColor(normalize(vShoalDirection), normalize(sunDirection), horizon, zenith, sunColor), 1.0);
   #include <tonemapping_fragment>
   #include <colorspace_fragment>
 }

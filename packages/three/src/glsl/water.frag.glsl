@@ -51,7 +51,7 @@ const bool shoal_exactFresnel = false;
 #endif
 
 vec3 shoal_waterSky(vec3 dir) {
-  return skyFlat > 0.5 ? skyFlatColor : shoal_skyColor(dir, sunDirection, skyHorizon, skyZenith, sunColor);
+  return skyFlat > 0.5 ? skyFlatColor : shoal_skyColor(dir, normalize(sunDirection), skyHorizon, skyZenith, sunColor);
 }
 
 vec3 shoal_srgbToLinear(vec3 c) {
@@ -63,6 +63,7 @@ void main() {
   #include <logdepthbuf_fragment>
 
   vec3 planeNormal = shoalPlaneFrame[1];
+  vec3 sun = normalize(sunDirection); // the shared environment's, as the user set it
   bool below = dot(eyeOffset, planeNormal) < 0.0;
 
   // Noise-space position of this point now: eqs 7–8 move along z at rippleSpeed; the clock keeps
@@ -99,7 +100,7 @@ void main() {
   }
 
   gl_FragColor = vec4(shoal_waterShade(facing, toEye, below, ior, shoal_exactFresnel, reflected, behind, transmittance,
-                                       waterColor, sunDirection, sunColor, specularStrength, shininess), 1.0);
+                                       waterColor, sun, sunColor, specularStrength, shininess), 1.0);
   #include <tonemapping_fragment>
   #include <colorspace_fragment>
 }

@@ -1,4 +1,4 @@
-import { Box3, Color, Frustum, Matrix4, Vector3, type BufferGeometry, type Camera, type Object3D, type Plane, type Scene } from 'three';
+import { Box3, Color, Frustum, Matrix4, Quaternion, Vector3, type BufferGeometry, type Camera, type Object3D, type Plane, type Scene } from 'three';
 
 /** What a frame shows of the water, for deciding which passes it needs. */
 export interface PassQuery {
@@ -34,8 +34,13 @@ const _viewProjection = new Matrix4();
 const _box = new Box3();
 const _centre = new Vector3();
 const _extent = new Vector3();
+const _rotation = new Quaternion();
 
-/** An object's world bounds through three's own helpers: instances, batches and skinning included. */
+/**
+ * An object's world bounds through three's own helpers: instances, batches and skinning included.
+ * Like three's own culling, a bounds computed once is kept: after moving instances or posing a
+ * skeleton far from where it was, call the object's computeBoundingBox().
+ */
 export function worldBounds(object: Object3D, target: Box3): Box3 | null {
   // InstancedMesh, BatchedMesh and SkinnedMesh keep bounds of their own (over instances, batches,
   // the posed skeleton); other objects have their geometry's.
@@ -48,6 +53,16 @@ export function worldBounds(object: Object3D, target: Box3): Box3 | null {
   if (!geometry) return null;
   if (!geometry.boundingBox) geometry.computeBoundingBox();
   return target.copy(geometry.boundingBox!).applyMatrix4(object.matrixWorld);
+}
+
+/**
+ * A sprite turns to face each camera: its bounds are the box around every way it can turn (a
+ * sphere of its quad's half-diagonal at its world scale, around its world position).
+ */
+function spriteBounds(object: Object3D, target: Box3): Box3 {
+  object.matrixWorld.decompose(_centre, _rotation, _extent);
+  const reach = Math.SQRT1_2 * Math.max(Math.abs(_extent.x), Math.abs(_extent.y));
+  return target.setFromCenterAndSize(_centre, _extent.setScalar(2 * reach));
 }
 
 /** The range of signed distances of a box's points to a plane: [min, max] written to out. */
@@ -78,9 +93,9 @@ export class ScenePassPolicy implements PassPolicy {
   private readonly visit = (object: Object3D): void => {
     const query = this.query!;
     if ((this.front && this.back) || query.ignores(object)) return;
-    const drawable = object as Object3D & { isMesh?: boolean; isPoints?: boolean; isLine?: boolean };
-    if (!(drawable.isMesh || drawable.isPoints || drawable.isLine)) return;
-    if (!worldBounds(object, _box)) return;
+    const drawable = object as Object3D & { isMesh?: boolean; isPoints?: boolean; isLine?: boolean; isSprite?: boolean };
+    if (drawable.isSprite) spriteBounds(object, _box);
+    else if (!(drawable.isMesh || drawable.isPoints || drawable.isLine) || !worldBounds(object, _box)) return;
     planeSpan(_box, query.plane, this.span);
     if (this.span.max > 0) this.front = true;
     if (this.span.min < 0) this.back = true;
@@ -107,8 +122,10 @@ export class ScenePassPolicy implements PassPolicy {
     }
     const near = query.cameraInFront ? this.front : this.back;
     const far = query.cameraInFront ? this.back : this.front;
+    // A sky that cannot be shaded analytically is rendered: on the camera's side by the reflection,
+    // and, seen from below, beyond the surface by the refraction.
     decision.reflection = near || !query.skyIsAnalytic;
-    decision.refraction = far;
+    decision.refraction = far || (!query.cameraInFront && !query.skyIsAnalytic);
     return decision;
   }
 }
