@@ -1,7 +1,8 @@
 import { execFileSync } from 'node:child_process';
-import { readdirSync, readFileSync } from 'node:fs';
+import { mkdirSync, mkdtempSync, readdirSync, readFileSync, rmSync, symlinkSync } from 'node:fs';
+import { tmpdir } from 'node:os';
 import { builtinModules } from 'node:module';
-import { join } from 'node:path';
+import { join, resolve } from 'node:path';
 
 // Each package builds with its own scripts and dependencies, and `npm pack` ships a complete
 // package: prepack builds dist/ (gitignored), and every entry point it declares is in the tarball.
@@ -55,4 +56,26 @@ it('the shaders tarball holds the composite and the bundle, the three tarball it
   expect(list('shaders')).toEqual(expect.arrayContaining(['water/shade.glsl', 'water/ripple-normal.glsl', 'dist/shoal.glsl', 'dist/index.js']));
   expect(list('three')).toEqual(expect.arrayContaining(['dist/passes/ReflectionPass.js', 'dist/passes/RefractionPass.js', 'dist/passes/OpaqueCopy.js', 'dist/WaterSystem.d.ts']));
   expect(list('testkit')).toContain('dist/godot/harness.html');
+});
+
+describe('from a clean checkout (no dist anywhere)', () => {
+  let clone: string;
+  beforeAll(() => {
+    // a clone of the committed tree, its dependencies linked from this checkout's node_modules and
+    // its own packages as the @shoal/* ones: nothing of it is built
+    clone = join(mkdtempSync(join(tmpdir(), 'shoal-clean-')), 'repo');
+    execFileSync('git', ['clone', '-q', '--no-hardlinks', resolve('.'), clone]);
+    const modules = join(clone, 'node_modules');
+    mkdirSync(join(modules, '@shoal'), { recursive: true });
+    for (const entry of readdirSync('node_modules')) if (entry !== '@shoal') symlinkSync(resolve('node_modules', entry), join(modules, entry));
+    for (const dir of ALL) symlinkSync(join(clone, 'packages', dir), join(modules, '@shoal', manifest(dir).name.slice('@shoal/'.length)));
+  }, 60_000);
+  afterAll(() => rmSync(join(clone, '..'), { recursive: true, force: true }));
+
+  it('npm pack of @shoal/three builds what it needs (@shoal/shaders first) and ships a complete package', () => {
+    const printed = execFileSync('npm', ['pack', '--dry-run', '--json', '-w', 'packages/three'], { cwd: clone, encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] });
+    expect(printed).toContain('shoal-build-dependencies: building @shoal/shaders first');
+    const files: string[] = JSON.parse(printed.slice(printed.indexOf('\n[') + 1))[0].files.map((file: { path: string }) => file.path);
+    expect(files).toEqual(expect.arrayContaining(['dist/index.js', 'dist/index.d.ts', 'dist/WaterSystem.js', 'dist/passes/ReflectionPass.js', 'README.md']));
+  }, 180_000);
 });
