@@ -68,6 +68,8 @@ describe('the renderer state after a frame with water is what it was before', ()
 
   it.each(['separate', 'reuse'] as const)('on the canvas, %s refraction', (refraction: RefractionMode) => {
     const lake = createLakeScene({ time: 2, water: { refraction } });
+    const background = new THREE.Color(0.2, 0.1, 0.05); // (behind the sky; the refraction from above hides both)
+    lake.scene.background = background;
     unusualState(kit.renderer, userPlane);
     kit.renderer.clear();
     const before = snapshot(kit.renderer);
@@ -76,6 +78,8 @@ describe('the renderer state after a frame with water is what it was before', ()
     const after = snapshot(kit.renderer);
     expect(after).toEqual(before);
     expect(after.clippingPlanes).toBe(before.clippingPlanes); // the user's own array, not a copy
+    expect(lake.scene.background).toBe(background);
+    expect(lake.sky.visible).toBe(true);
     lake.dispose();
   });
 
@@ -90,7 +94,8 @@ describe('the renderer state after a frame with water is what it was before', ()
     camera.aspect = 1;
     camera.updateProjectionMatrix();
     kit.renderer.render(lake.scene, camera);
-    expect(lake.water.lastFrame.reflection).toBe(true);
+    // an 8-bit, single-sampled target: reuse copies it
+    expect(lake.water.lastFrame).toEqual({ reflection: true, refraction: refraction === 'separate', reusedOpaque: refraction === 'reuse' });
     expect(snapshot(kit.renderer)).toEqual(before);
     kit.renderer.setRenderTarget(null);
     cube.dispose();
@@ -278,6 +283,27 @@ describe('two WaterSystems on two renderers in one process', () => {
         expect(comparison.ratio).toBe(0);
       });
     }
+    // one renderer's frame drawn in the middle of the other's reflection pass: the pass guard is
+    // per renderer, so the inner frame runs its own passes and comes out whole
+    const trigger = marker([0, 4, 0], [0.5, 0.5, 0.5], 0xffffff);
+    let draws = 0;
+    let inner: RGBA8Image | null = null;
+    trigger.onBeforeRender = () => {
+      // its first draw is in the main pass (it draws before the water), its second in the reflection
+      if (++draws === 2) {
+        lakes[1]!.water.lastFrame.reflection = false; // set again only if its passes run
+        second.renderer.render(lakes[1]!.scene, lakes[1]!.camera);
+        inner = second.readPixels();
+      }
+    };
+    lakes[0]!.scene.add(trigger);
+    kit.renderer.render(lakes[0]!.scene, lakes[0]!.camera);
+    expect(draws).toBeGreaterThanOrEqual(2);
+    expect(lakes[1]!.water.lastFrame.reflection).toBe(true);
+    expect(compareImages(inner!, alone[1]!, { threshold: 0.05 }).ratio).toBe(0);
+    lakes[0]!.scene.remove(trigger);
+    trigger.geometry.dispose();
+    (trigger.material as THREE.Material).dispose();
     // the same scene drawn by both renderers: each keeps its own mirrored camera and pass guard
     kit.renderer.render(lakes[0]!.scene, lakes[0]!.camera);
     second.renderer.render(lakes[0]!.scene, lakes[0]!.camera);
