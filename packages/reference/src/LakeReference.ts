@@ -45,6 +45,8 @@ export class LakeReference {
   private readonly grid: Float64Array;
   private readonly cells: number;
   private readonly half: number;
+  /** Above this height nothing of the terrain stands (the grid's highest point, with a margin for what lies between its nodes). */
+  private readonly top: number;
 
   constructor(private readonly scene: ReferenceScene, gridCells = 1024) {
     // A fine height grid speeds up the ray march; every hit is then refined on the true function.
@@ -56,6 +58,11 @@ export class LakeReference {
         this.grid[j * (gridCells + 1) + i] = this.height(-this.half + (i / gridCells) * scene.terrain.size, -this.half + (j / gridCells) * scene.terrain.size);
       }
     }
+    // the grid's highest node, raised by the most a true height can exceed its grid cell (a
+    // generous slope bound × the cell's half diagonal), so rays above it can stop marching
+    let top = -Infinity;
+    for (const h of this.grid) top = Math.max(top, h);
+    this.top = top + 4 * (scene.terrain.size / gridCells);
   }
 
   height(x: number, z: number): number {
@@ -89,6 +96,12 @@ export class LakeReference {
       t0 = Math.max(t0, Math.min(a, b));
       t1 = Math.min(t1, Math.max(a, b));
     }
+    // the part of the ray below the terrain's top: above it, nothing can be hit
+    if (Math.abs(dir[1]) > 1e-12) {
+      const tTop = (this.top - origin[1]) / dir[1];
+      if (dir[1] > 0) t1 = Math.min(t1, tTop);
+      else t0 = Math.max(t0, tTop);
+    } else if (origin[1] > this.top) return Infinity;
     if (t0 >= t1) return Infinity;
     const step = this.scene.terrain.size / this.cells / 2;
     let previous = t0;
@@ -101,7 +114,7 @@ export class LakeReference {
         // refine on the true height: bisection between the last point above and this one
         let lo = previous;
         let hi = tt;
-        for (let k = 0; k < 24; k++) {
+        for (let k = 0; k < 16; k++) {
           const mid = (lo + hi) / 2;
           const p: Vec3 = add(origin, scale(dir, mid));
           if (p[1] - this.height(p[0], p[2]) < 0) hi = mid;
@@ -185,29 +198,39 @@ export class LakeReference {
     return { colour, water: true };
   }
 
-  /** Renders width × height, 2×2 samples on water pixels; progress(done, total) after each row. */
+  /** The camera ray through image point (sx, sy) of a width × height view, in pixels from the top left. */
+  primaryRay(sx: number, sy: number, width: number, height: number): Vec3 {
+    const m = this.scene.camera.inverseViewProjection;
+    const o = this.scene.camera.position;
+    const x = (sx / width) * 2 - 1;
+    const y = 1 - (sy / height) * 2;
+    // unproject (x, y, 1) (far plane) with the column-major inverse view-projection
+    const px = m[0]! * x + m[4]! * y + m[8]! + m[12]!;
+    const py = m[1]! * x + m[5]! * y + m[9]! + m[13]!;
+    const pz = m[2]! * x + m[6]! * y + m[10]! + m[14]!;
+    const pw = m[3]! * x + m[7]! * y + m[11]! + m[15]!;
+    return normalize([px / pw - o[0], py / pw - o[1], pz / pw - o[2]]);
+  }
+
+  /** The colour seen through image point (sx, sy) of a width × height view, and whether the water is met first. */
+  sample(sx: number, sy: number, width: number, height: number): { colour: Vec3; water: boolean } {
+    return this.tracePrimary(this.scene.camera.position, this.primaryRay(sx, sy, width, height));
+  }
+
+  /**
+   * Renders width × height with 2×2 samples on water pixels (a quick look; see renderConverged for
+   * ground truth); progress(done, total) after each row.
+   */
   render(width: number, height: number, progress?: (done: number, total: number) => void): ReferenceImage {
     const linear = new Float64Array(width * height * 3);
     const waterMask = new Uint8Array(width * height);
-    const m = this.scene.camera.inverseViewProjection;
-    const o = this.scene.camera.position;
-    const ray = (sx: number, sy: number): Vec3 => {
-      const x = (sx / width) * 2 - 1;
-      const y = 1 - (sy / height) * 2;
-      // unproject (x, y, 1) (far plane) with the column-major inverse view-projection
-      const px = m[0]! * x + m[4]! * y + m[8]! + m[12]!;
-      const py = m[1]! * x + m[5]! * y + m[9]! + m[13]!;
-      const pz = m[2]! * x + m[6]! * y + m[10]! + m[14]!;
-      const pw = m[3]! * x + m[7]! * y + m[11]! + m[15]!;
-      return normalize([px / pw - o[0], py / pw - o[1], pz / pw - o[2]]);
-    };
     for (let j = 0; j < height; j++) {
       for (let i = 0; i < width; i++) {
-        const centre = this.tracePrimary(o, ray(i + 0.5, j + 0.5));
+        const centre = this.sample(i + 0.5, j + 0.5, width, height);
         let colour = centre.colour;
         if (centre.water) {
           colour = [0, 0, 0];
-          for (const [dx, dy] of [[0.25, 0.25], [0.75, 0.25], [0.25, 0.75], [0.75, 0.75]] as const) colour = add(colour, scale(this.tracePrimary(o, ray(i + dx, j + dy)).colour, 0.25));
+          for (const [dx, dy] of [[0.25, 0.25], [0.75, 0.25], [0.25, 0.75], [0.75, 0.75]] as const) colour = add(colour, scale(this.sample(i + dx, j + dy, width, height).colour, 0.25));
         }
         linear.set(colour, (j * width + i) * 3);
         waterMask[j * width + i] = centre.water ? 1 : 0;

@@ -11,3 +11,5 @@ export { CORRECTED_KERNEL, FBM_SHIFT, LEGACY_KERNEL, fbmGrad, simplexNoiseGrad, 
 export { edgeSafe, gaussian2, normalize, perturbNormal, phong, reflectLight, skyColor, smoothstep, terrainColor, type Vec3 } from './surface.js';
 export { SHIFT_X, SHIFT_Y, terrainGradient, terrainHeight, type TerrainParameters } from './terrain.js';
 export { waterShade, type WaterShadeInputs } from './waterShade.js';
+export { renderConverged, type ConvergedImage, type ConvergenceOptions, type Residual } from './renderConverged.js';
+export { sampleSeed, stratified } from './stratifiedSamples.js';
