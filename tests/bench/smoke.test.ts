@@ -8,15 +8,20 @@ it('bench --quick writes well-formed results.json, chart (SVG and PNG) and table
   const out = mkdtempSync(join(tmpdir(), 'shoal-bench-'));
   const profiles = readFileSync('packages/three/src/qualityProfiles.generated.ts', 'utf8');
   const printed = execFileSync(process.execPath, ['packages/bench/dist/cli.js', '--quick', '--out', out, '--size', '64'], { encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] });
-  expect(printed).toMatch(/bench: \d+ configurations/);
   const results = JSON.parse(readFileSync(join(out, 'results.json'), 'utf8'));
+  expect(printed).toMatch(/bench: \d+ configurations/);
+  // the reference states its own residual against the convergence bound
+  expect(printed).toMatch(/bench: reference default (converged|NOT converged): the two sample sets differ on the water by [\d.]+\/255 mean \(bound 0\.5\)/);
+  expect(results.references.default.residual).toMatchObject({ meanBound: 0.5 / 255, p99Bound: 1 / 255, converged: expect.any(Boolean) });
   expect(results.device).toMatchObject({ glRenderer: expect.any(String), glVersion: expect.any(String), cpu: expect.any(String) });
   expect(results.results.length).toBeGreaterThanOrEqual(5);
   for (const r of results.results) {
     expect(Number.isFinite(r.medianMs) && r.medianMs > 0).toBe(true);
     expect(Number.isFinite(r.ratioToFloor)).toBe(true);
-    expect(r.ssim).toBeGreaterThanOrEqual(-1);
-    expect(r.ssim).toBeLessThanOrEqual(1);
+    expect(r.score.frame.deltaE).toBeGreaterThanOrEqual(0);
+    expect(r.score.water.mae).toBeLessThanOrEqual(1);
+    expect(r.score.waterSSIM).toBeLessThanOrEqual(1);
+    expect(Object.keys(r.views)).toEqual(results.views);
     expect(r.drawCalls).toBeGreaterThan(0);
   }
   expect(results.results[0]).toMatchObject({ name: 'floor (no water)', ratioToFloor: 1 });
@@ -28,6 +33,7 @@ it('bench --quick writes well-formed results.json, chart (SVG and PNG) and table
   expect(svg).toContain('three Water2');
   expect(svg).toContain('</svg>');
   expect(readFileSync(join(out, 'README.md'), 'utf8')).toMatch(/\| Shoal default \| [\d.]+ \|/);
+  expect(readFileSync(join(out, 'README.md'), 'utf8')).toContain('whole-frame mean CIEDE2000');
   // the bench writes only its own outputs: product source is promoted separately (--promote)
   expect(readFileSync('packages/three/src/qualityProfiles.generated.ts', 'utf8')).toBe(profiles);
   if (existsSync('/usr/bin/chromium')) expect(readFileSync(join(out, 'speed-vs-accuracy.png')).subarray(1, 4).toString()).toBe('PNG');

@@ -70,7 +70,7 @@ describe("quality: 'auto'", () => {
     expect(QUALITY_PROFILES.length).toBeGreaterThan(0);
     const cheapest = QUALITY_PROFILES.reduce((a, b) => (b.ratio < a.ratio ? b : a));
     const accurate = QUALITY_PROFILES.reduce((a, b) => (b.error < a.error ? b : a));
-    expect(chooseQualityProfile(1)).toBe(cheapest);
+    expect(chooseQualityProfile(100)).toBe(cheapest); // the largest budget: every profile is within it
     expect(chooseQualityProfile(0)).toBe(accurate);
     const profiles = [
       { name: 'fast', error: 0.3, ratio: 1.0, options: { resolutionScale: 0.25 } },
@@ -89,7 +89,7 @@ describe("quality: 'auto'", () => {
     expect(explicit.resolutionScale).toBe(0.125);
     expect(given).toEqual({ quality: 'auto', errorBudget: 0, resolutionScale: 0.125 }); // not modified
     expect(new WaterSystem().qualityProfile).toBeNull();
-    expect(() => new WaterSystem({ quality: 'auto', errorBudget: 2 })).toThrow(/errorBudget must be a finite number in \[0, 1\], got 2/);
+    expect(() => new WaterSystem({ quality: 'auto', errorBudget: 200 })).toThrow(/errorBudget must be a finite number in \[0, 100\], got 200/);
     expect(() => new WaterSystem({ quality: 'best' as never })).toThrow(/quality must be one of 'manual', 'auto'/);
     auto.dispose();
     explicit.dispose();

@@ -5,8 +5,8 @@ import { spawnSync } from 'node:child_process';
 import { mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { launchChromium, readPNG, serveStatic, type RGBA8Image } from '@shoal/testkit';
-import { waterMetrics } from './sweep.js';
+import { launchChromium, readPNG, serveStatic } from '@shoal/testkit';
+import type { ImageScore, ImageScorer } from './metrics/ImageScorer.js';
 
 export interface BrowserMeasurement {
   name: string;
@@ -14,8 +14,8 @@ export interface BrowserMeasurement {
   gpuMedianMs: number | null;
   ratioToFloor: number;
   gpuRatioToFloor: number | null;
-  ssim: number;
-  meanAbsoluteError: number;
+  /** Against the default view's converged reference (the page draws that view). */
+  score: ImageScore;
 }
 
 export interface BrowserSweep {
@@ -34,7 +34,7 @@ interface PageResult {
   results: Array<{ name: string; cpuMedianMs: number; gpuMedianMs: number | null; png: string }>;
 }
 
-export async function runBrowserSweep(options: { size: number; quick: boolean; rounds: number; warmup: number; time: number; reference: RGBA8Image; waterMask: Uint8Array }): Promise<BrowserSweep> {
+export async function runBrowserSweep(options: { size: number; quick: boolean; rounds: number; warmup: number; time: number; scorer: ImageScorer }): Promise<BrowserSweep> {
   const out = mkdtempSync(join(tmpdir(), 'shoal-bench-page-'));
   try {
     const built = spawnSync(process.execPath, ['node_modules/vite/bin/vite.js', 'build', '--config', 'packages/bench/browser/vite.config.ts', '--outDir', out], { encoding: 'utf8', env: { ...process.env, VITE_CONFIG_NATIVE_IGNORE_WARNING: 'true' } });
@@ -57,15 +57,13 @@ export async function runBrowserSweep(options: { size: number; quick: boolean; r
         userAgent: result.userAgent,
         results: result.results.map((r) => {
           const image = readPNG(Buffer.from(r.png.slice(r.png.indexOf(',') + 1), 'base64'));
-          const metrics = waterMetrics(image, options.reference, options.waterMask);
           return {
             name: r.name,
             cpuMedianMs: r.cpuMedianMs,
             gpuMedianMs: r.gpuMedianMs,
             ratioToFloor: r.cpuMedianMs / floor.cpuMedianMs,
             gpuRatioToFloor: r.gpuMedianMs !== null && floor.gpuMedianMs ? r.gpuMedianMs / floor.gpuMedianMs : null,
-            ssim: metrics.ssim,
-            meanAbsoluteError: metrics.mae,
+            score: options.scorer.score(image),
           };
         }),
       };

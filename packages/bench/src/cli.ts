@@ -1,6 +1,6 @@
 #!/usr/bin/env node
-// npm run bench [-- --quick] [--out docs/bench] [--size 256]
-// Renders the float64 reference of the lake, sweeps Shoal's configurations against three's Water2
+// npm run bench [-- --quick] [--out docs/bench] [--size 256] [--cache-dir node_modules/.cache/shoal-bench]
+// Traces the converged float64 reference of the lake in each view (cached by scene), sweeps Shoal's configurations against three's Water2
 // and Water side by side, and writes results.json, the speed-vs-accuracy chart (SVG, and PNG
 // through Chromium where it is installed) and a markdown table — its own outputs only.
 // npm run bench -- --promote [--from docs/bench/results.json]: turns a full run's results into
@@ -9,15 +9,16 @@ import { mkdirSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { parseArgs } from 'node:util';
 import { createHeadlessRenderer, launchChromium, savePNG, type RGBA8Image } from '@shoal/testkit';
-import { createLakeScene } from '@shoal/three';
+import { createLakeScene, type LakeView } from '@shoal/three';
 import { markPareto, speedAccuracySVG, type ChartPoint } from './chart.js';
-import { encodeSRGB, LakeReference } from '@shoal/reference';
+import { encodeSRGB, renderConverged, type ConvergedImage } from '@shoal/reference';
+import { ImageScorer } from './metrics/ImageScorer.js';
 import { referenceSceneFromLake } from './referenceScene.js';
 import { deviceRecord, runSweep, type Measurement } from './sweep.js';
 import { runBrowserSweep, type BrowserSweep } from './browserSweep.js';
 import { promote } from './promote.js';
 
-const { values } = parseArgs({ options: { quick: { type: 'boolean', default: false }, out: { type: 'string', default: 'docs/bench' }, size: { type: 'string' }, promote: { type: 'boolean', default: false }, from: { type: 'string', default: 'docs/bench/results.json' } } });
+const { values } = parseArgs({ options: { quick: { type: 'boolean', default: false }, out: { type: 'string', default: 'docs/bench' }, size: { type: 'string' }, promote: { type: 'boolean', default: false }, from: { type: 'string', default: 'docs/bench/results.json' }, 'cache-dir': { type: 'string', default: 'node_modules/.cache/shoal-bench' } } });
 if (values.promote) {
   const written = promote(values.from!, 'packages/three/src/qualityProfiles.generated.ts');
   console.log(`bench: promoted the profiles of ${values.from} to ${written}`);
@@ -33,43 +34,39 @@ const out = values.out!;
 const time = 2;
 const started = Date.now();
 
-// 1. The reference, with a progress bar.
-const lake = createLakeScene({ time });
-const reference = new LakeReference(referenceSceneFromLake(lake), quick ? 512 : 1024);
-let shown = -1;
-const image = reference.render(size, size, (done, total) => {
-  // a bar on a terminal; a line per 10% in a log
-  const width = 30;
-  const percent = Math.floor((done / total) * 100);
-  if (process.stderr.isTTY) process.stderr.write(`\rreference ${'█'.repeat(Math.round((done / total) * width))}${'░'.repeat(width - Math.round((done / total) * width))} ${done}/${total} rows`);
-  else if (Math.floor(percent / 10) !== shown) process.stderr.write(`reference ${percent}%\n`);
-  shown = Math.floor(percent / 10);
-});
-if (process.stderr.isTTY) process.stderr.write('\n');
-lake.dispose();
-const referenceImage: RGBA8Image = { width: size, height: size, data: encodeSRGB(image) };
-const referenceSeconds = (Date.now() - started) / 1000;
-mkdirSync(out, { recursive: true });
-savePNG(join(out, 'reference-default.png'), referenceImage);
-
-// The other reference views (full runs): grazing and top-down, each timed.
-const viewSeconds: Record<string, number> = { default: referenceSeconds };
-if (!quick) {
-  for (const view of ['grazing', 'topDown'] as const) {
-    const viewStarted = Date.now();
-    const viewLake = createLakeScene({ time, view });
-    const rendered = new LakeReference(referenceSceneFromLake(viewLake), 1024).render(size, size, (done, total) => {
-      if (done === total || done % Math.ceil(total / 10) === 0) process.stderr.write(`reference ${view} ${Math.round((done / total) * 100)}%\n`);
-    });
-    viewLake.dispose();
-    savePNG(join(out, `reference-${view}.png`), { width: size, height: size, data: encodeSRGB(rendered) });
-    viewSeconds[view] = (Date.now() - viewStarted) / 1000;
-  }
+// 1. The converged references, one per view, with a progress bar; cached by scene.
+const views: LakeView[] = quick ? ['default'] : ['default', 'grazing', 'topDown'];
+const cacheDir = values['cache-dir']!;
+const references: Array<{ view: LakeView; image: ConvergedImage; scorer: ImageScorer }> = [];
+for (const view of views) {
+  const lake = createLakeScene({ time, view });
+  const scene = referenceSceneFromLake(lake);
+  lake.dispose();
+  let shown = '';
+  const image = await renderConverged(scene, size, size, {
+    // --quick: a small budget, reported as not converged where it is not
+    maxSamples: quick ? 4 : 32,
+    gridCells: quick ? 512 : 1024,
+    cacheDir,
+    progress: ({ pass, samples, done, total }) => {
+      const line = `reference ${view}: pass ${pass + 1} (${samples} samples a set) ${Math.floor((100 * done) / total)}%`;
+      if (process.stderr.isTTY) process.stderr.write(`\r${line}   `);
+      else if (line.replace(/\d+%$/, '') + Math.floor((10 * done) / total) !== shown) process.stderr.write(`${line}\n`);
+      shown = line.replace(/\d+%$/, '') + Math.floor((10 * done) / total);
+    },
+  });
+  if (process.stderr.isTTY) process.stderr.write('\n');
+  const encoded: RGBA8Image = { width: size, height: size, data: encodeSRGB(image) };
+  mkdirSync(out, { recursive: true });
+  savePNG(join(out, `reference-${view}.png`), encoded);
+  const r = image.residual;
+  console.log(`bench: reference ${view} ${r.converged ? 'converged' : 'NOT converged'}: the two sample sets differ on the water by ${(255 * r.waterMean).toFixed(2)}/255 mean (bound ${(255 * r.meanBound).toFixed(1)}), ${(255 * r.waterP99).toFixed(2)}/255 at the 99th percentile (bound ${(255 * r.p99Bound).toFixed(1)}); whole frame ${(255 * r.frameMean).toFixed(2)}/255; ${r.samplesMin}–${r.samplesMax} samples a pixel; ${image.cached ? 'from the cache' : `${image.seconds.toFixed(0)} s`}`);
+  references.push({ view, image, scorer: new ImageScorer(encoded, image.waterMask) });
 }
 
-// 2. The sweep.
+// 2. The sweep, scored in every view.
 const kit = createHeadlessRenderer({ width: size, height: size });
-const results: Measurement[] = runSweep({ kit, reference: referenceImage, waterMask: image.waterMask, time, rounds: quick ? 5 : 15, warmup: quick ? 2 : 4, quick, log: (line) => process.stderr.write(process.stderr.isTTY ? `\r${line}   ` : `${line}\n`) });
+const results: Measurement[] = runSweep({ kit, views: references.map(({ view, scorer }) => ({ view, scorer })), time, rounds: quick ? 5 : 15, warmup: quick ? 2 : 4, quick, log: (line) => process.stderr.write(process.stderr.isTTY ? `\r${line}   ` : `${line}\n`) });
 if (process.stderr.isTTY) process.stderr.write('\n');
 const device = deviceRecord(kit);
 kit.dispose();
@@ -77,48 +74,65 @@ kit.dispose();
 // 2b. The same in Chromium, with GPU timer queries where they exist (skipped, and said, without Chromium).
 let browserSweep: BrowserSweep | null = null;
 try {
-  browserSweep = await runBrowserSweep({ size, quick, rounds: quick ? 3 : 8, warmup: 2, time, reference: referenceImage, waterMask: image.waterMask });
+  browserSweep = await runBrowserSweep({ size, quick, rounds: quick ? 3 : 8, warmup: 2, time, scorer: references[0]!.scorer });
 } catch (error) {
   console.error(`bench: no Chromium sweep (${(error as Error).message.split('\n')[0]})`);
 }
 
 // 3. Outputs.
-const points = markPareto(results.filter((r) => r.kind !== 'floor').map((r): ChartPoint => ({ name: r.name, ratio: r.ratioToFloor, error: 1 - r.ssim, kind: r.kind === 'peer' ? 'peer' : 'shoal', pareto: false })));
+const points = markPareto(results.map((r): ChartPoint => ({ name: r.name, ratio: r.ratioToFloor, error: r.score.frame.deltaE, kind: r.kind, pareto: false })));
 const find = (name: string): Measurement | undefined => results.find((r) => r.name === name);
 const shoal = find('Shoal default')!;
 const water2 = find('three Water2')!;
 const goals = {
   defaultCostAtMost1_35xFloor: { value: shoal.ratioToFloor, met: shoal.ratioToFloor <= 1.35 },
   atLeast2_5xFasterThanWater2: { value: water2.medianMs / shoal.medianMs, met: water2.medianMs / shoal.medianMs >= 2.5 },
-  ssimAtLeastWater2s: { value: shoal.ssim - water2.ssim, met: shoal.ssim >= water2.ssim },
+  errorAtMostWater2s: { value: shoal.score.frame.deltaE - water2.score.frame.deltaE, met: shoal.score.frame.deltaE <= water2.score.frame.deltaE },
 };
-const summary = { generated: new Date().toISOString(), quick, size, time, referenceSeconds, referenceViews: viewSeconds, device, goals, results, pareto: points.filter((p) => p.pareto).map((p) => p.name), chromium: browserSweep };
+const referenceSummary = Object.fromEntries(references.map(({ view, image }) => [view, { residual: image.residual, seconds: image.seconds, cached: image.cached }]));
+const summary = { generated: new Date().toISOString(), quick, size, time, metric: 'whole-frame mean CIEDE2000, mean over the views', views, references: referenceSummary, device, goals, results, pareto: points.filter((p) => p.pareto).map((p) => p.name), chromium: browserSweep };
 writeFileSync(join(out, 'results.json'), `${JSON.stringify(summary, null, 2)}\n`);
 const svg = speedAccuracySVG(points, `Shoal: speed against accuracy (${size}², ${String(device.glRenderer)} / ${String(device.cpu)})`);
 writeFileSync(join(out, 'speed-vs-accuracy.svg'), svg);
-const row = (r: Measurement): string => `| ${r.name} | ${r.medianMs.toFixed(2)} | ${r.ratioToFloor.toFixed(2)}× | ${r.drawCalls} | ${r.kind === 'floor' ? '—' : r.ssim.toFixed(4)} | ${r.kind === 'floor' ? '—' : r.meanAbsoluteError.toFixed(4)} | ${r.kind === 'floor' ? '—' : `${(100 * r.visibleShare).toFixed(1)}%`} | ${points.find((p) => p.name === r.name)?.pareto ? '✓' : ''} |`;
+const row = (r: Measurement): string => `| ${r.name} | ${r.medianMs.toFixed(2)} | ${r.ratioToFloor.toFixed(2)}× | ${r.drawCalls} | ${r.score.frame.deltaE.toFixed(2)} | ${r.score.frame.deltaE95.toFixed(2)} | ${r.score.water.deltaE.toFixed(2)} | ${r.score.water.mae.toFixed(4)} | ${r.score.waterSSIM.toFixed(3)} | ${points.find((p) => p.name === r.name)?.pareto ? '✓' : ''} |`;
+const pct = (v: number): string => `${(255 * v).toFixed(2)}/255`;
+const front = points.filter((p) => p.pareto).sort((p, q) => p.ratio - q.ratio);
 const table = [
   '# Speed against accuracy',
   '',
-  `Generated by \`npm run bench${quick ? ' -- --quick' : ''}\` at ${size}×${size} on ${String(device.backend)}, ${String(device.glRenderer)}, ${String(device.cpu)} (${String(device.cores)} cores). Frame times are medians of interleaved rounds in one process; ratios are to the same scene without water, measured alongside. Errors are against the float64 ray-traced reference (${referenceSeconds.toFixed(0)} s to render), on its water pixels: SSIM of the water region, mean absolute error, and the share of pixels off by more than 8/255.`,
+  `Generated by \`npm run bench${quick ? ' -- --quick' : ''}\` at ${size}×${size} on ${String(device.backend)}, ${String(device.glRenderer)}, ${String(device.cpu)} (${String(device.cores)} cores). Frame times are medians of interleaved rounds in one process, in the default view; ratios are to the same scene without water, measured alongside.`,
+  '',
+  '## The metric',
+  '',
+  `Accuracy is the **whole-frame mean CIEDE2000** (Sharma et al. 2005, through culori; about 1–2.5 is one just-noticeable difference) against the converged reference, averaged over the views ${views.join(', ')}: a configuration is judged on every view, not the one it was tuned on, and over the whole frame, so terrain detail and the water's edges count. The water region's mean CIEDE2000 and MAE are reported beside it, and SSIM of the water region only as a secondary figure: it cannot tell water from no water (the sanity ladder in tests/bench/ladder.test.ts shows it failing), so it ranks nothing. The ladder — no water, no reflection, no refraction, a wrong index of refraction, 1/8-resolution targets — must score worse than the default by 5% on every ranking metric, no water worst, or the test fails.`,
+  '',
+  '## The reference and its convergence',
+  '',
+  'Each reference pixel is the float64 model integrated over its footprint: two independent stratified sample sets per pixel, resampled four times as densely where they disagree; the image is their mean, and the tool reports how far the sets still differ (the bound: 0.5/255 mean and 1/255 at the 99th percentile on the water).',
+  '',
+  '| view | converged | water mean | water p99 | whole frame | samples a pixel | time |',
+  '|---|---|---|---|---|---|---|',
+  ...references.map(({ view, image }) => `| ${view} | ${image.residual.converged ? 'yes' : '**no**'} | ${pct(image.residual.waterMean)} | ${pct(image.residual.waterP99)} | ${pct(image.residual.frameMean)} | ${image.residual.samplesMin}–${image.residual.samplesMax} | ${image.cached ? 'cached' : `${image.seconds.toFixed(0)} s`} |`),
+  '',
+  `Where a view is not converged, its glints (a Phong lobe of exponent 200 on noise normals) are what is left: the residual bounds how much of a configuration's error the reference itself may carry. Views: ${references.map(({ view }) => `![${view}](reference-${view}.png)`).join(' ')}`,
   '',
   '![speed against accuracy](speed-vs-accuracy.svg)',
   '',
-  `Reference views (float64 ray tracing, ${Object.entries(viewSeconds).map(([v, t]) => `${v} ${t.toFixed(0)} s`).join(', ')}): ${Object.keys(viewSeconds).map((v) => `![${v}](reference-${v}.png)`).join(' ')}`,
-  '',
-  '| configuration | median ms | × floor | draw calls | SSIM | MAE | > 8/255 | Pareto |',
-  '|---|---|---|---|---|---|---|---|',
+  '| configuration | median ms | × floor | draw calls | ΔE00 frame | ΔE00 frame p95 | ΔE00 water | MAE water | SSIM water (secondary) | Pareto |',
+  '|---|---|---|---|---|---|---|---|---|---|',
   ...results.map(row),
+  '',
+  `On the Pareto front (no configuration both faster and more accurate): ${front.map((p) => `${p.name} (${p.ratio.toFixed(2)}×, ΔE00 ${p.error.toFixed(2)})`).join(', ')}. \`npm run bench -- --promote\` turns the Shoal water configurations among them into \`quality: 'auto'\` profiles.`,
   '',
   ...(browserSweep
     ? [
         `## In Chromium: ${browserSweep.renderer}`,
         '',
-        `The same scenes in ${browserSweep.userAgent.match(/Chrome\/[\d.]+/)?.[0] ?? 'Chromium'}; CPU time per frame (the page waits for each frame)${browserSweep.timerQueries ? ' and GPU time from EXT_disjoint_timer_query_webgl2' : ' (no timer queries here)'}. Ratios are never mixed with the headless-gl ones above.`,
+        `The same scenes in ${browserSweep.userAgent.match(/Chrome\/[\d.]+/)?.[0] ?? 'Chromium'}; CPU time per frame (the page waits for each frame)${browserSweep.timerQueries ? ' and GPU time from EXT_disjoint_timer_query_webgl2' : ' (no timer queries here)'}, errors against the default view's reference. Ratios are never mixed with the headless-gl ones above.`,
         '',
-        '| configuration | CPU ms | × floor | GPU ms | GPU × floor | SSIM | MAE |',
+        '| configuration | CPU ms | × floor | GPU ms | GPU × floor | ΔE00 frame | ΔE00 water |',
         '|---|---|---|---|---|---|---|',
-        ...browserSweep.results.map((r, i) => `| ${r.name} | ${r.cpuMedianMs.toFixed(2)} | ${r.ratioToFloor.toFixed(2)}× | ${r.gpuMedianMs === null ? '—' : r.gpuMedianMs.toFixed(2)} | ${r.gpuRatioToFloor === null ? '—' : `${r.gpuRatioToFloor.toFixed(2)}×`} | ${i === 0 ? '—' : r.ssim.toFixed(4)} | ${i === 0 ? '—' : r.meanAbsoluteError.toFixed(4)} |`),
+        ...browserSweep.results.map((r) => `| ${r.name} | ${r.cpuMedianMs.toFixed(2)} | ${r.ratioToFloor.toFixed(2)}× | ${r.gpuMedianMs === null ? '—' : r.gpuMedianMs.toFixed(2)} | ${r.gpuRatioToFloor === null ? '—' : `${r.gpuRatioToFloor.toFixed(2)}×`} | ${r.score.frame.deltaE.toFixed(2)} | ${r.score.water.deltaE.toFixed(2)} |`),
         '',
       ]
     : []),
@@ -126,7 +140,7 @@ const table = [
   '',
   `- Shoal's default costs ${shoal.ratioToFloor.toFixed(2)}× the floor (goal ≤ 1.35×): ${goals.defaultCostAtMost1_35xFloor.met ? 'met' : 'not met'}.`,
   `- Water2 takes ${(water2.medianMs / shoal.medianMs).toFixed(2)}× Shoal's default frame time (goal ≥ 2.5×): ${goals.atLeast2_5xFasterThanWater2.met ? 'met' : 'not met'}.`,
-  `- SSIM: Shoal ${shoal.ssim.toFixed(4)}, Water2 ${water2.ssim.toFixed(4)} (goal: equal or better): ${goals.ssimAtLeastWater2s.met ? 'met' : 'not met'}.`,
+  `- Whole-frame ΔE00: Shoal ${shoal.score.frame.deltaE.toFixed(2)}, Water2 ${water2.score.frame.deltaE.toFixed(2)} (goal: equal or better): ${goals.errorAtMostWater2s.met ? 'met' : 'not met'}.`,
   '',
 ].join('\n');
 writeFileSync(join(out, 'README.md'), table);
@@ -142,4 +156,4 @@ try {
   console.error(`bench: no PNG of the chart (${(error as Error).message.split('\n')[0]})`);
 }
 console.log(`bench: ${results.length} configurations in ${((Date.now() - started) / 1000).toFixed(0)} s; wrote ${join(out, 'results.json')}, speed-vs-accuracy.svg/.png, README.md${quick ? '' : ' (npm run bench -- --promote turns them into quality profiles)'}`);
-for (const r of results) console.log(`  ${r.name.padEnd(22)} ${r.medianMs.toFixed(2).padStart(8)} ms  ${r.ratioToFloor.toFixed(2)}×  SSIM ${r.kind === 'floor' ? '   —  ' : r.ssim.toFixed(4)}`);
+for (const r of results) console.log(`  ${r.name.padEnd(22)} ${r.medianMs.toFixed(2).padStart(8)} ms  ${r.ratioToFloor.toFixed(2)}×  ΔE00 ${r.score.frame.deltaE.toFixed(2)}`);

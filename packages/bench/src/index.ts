@@ -4,7 +4,7 @@
  * @packageDocumentation
  */
 export { referenceSceneFromLake } from './referenceScene.js';
-export { runSweep, deviceRecord, waterMetrics, type Measurement, type SweepOptions } from './sweep.js';
+export { runSweep, deviceRecord, meanScore, type Measurement, type SweepOptions } from './sweep.js';
 export { build, configurations, type Built, type Configuration } from './scenes.js';
 export { markPareto, speedAccuracySVG, type ChartPoint } from './chart.js';
 export { createWater1, createWater2, proceduralNormalMap, type Peer } from './peers.js';

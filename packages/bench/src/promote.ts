@@ -27,7 +27,7 @@ export function profilesFromResults(summary: BenchSummary): PromotedProfile[] {
   if (summary.quick) throw new Error('bench --promote: these results come from a --quick run; promote a full run only');
   return summary.results
     .filter((r) => r.kind === 'shoal' && !('segments' in r.options) && summary.pareto.includes(r.name))
-    .map((r) => ({ name: r.name, error: Number((1 - r.ssim).toFixed(4)), ratio: Number(r.ratioToFloor.toFixed(3)), options: r.options }));
+    .map((r) => ({ name: r.name, error: Number(r.score.frame.deltaE.toFixed(3)), ratio: Number(r.ratioToFloor.toFixed(3)), options: r.options }));
 }
 
 /** The TypeScript module @shoal/three reads, recording where and when the numbers were measured. */

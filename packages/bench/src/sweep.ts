@@ -1,8 +1,10 @@
 // The sweep: every configuration renders the same lake, camera and resolution in one process;
 // timings are interleaved (A B C … A B C …, after warm-up rounds) and reduced to medians, and each
-// image is compared with the float64 reference on the water pixels.
+// configuration's image in every view is scored against that view's converged reference.
 import { cpus } from 'node:os';
-import { compareImages, type HeadlessRenderer, type RGBA8Image } from '@shoal/testkit';
+import type { HeadlessRenderer } from '@shoal/testkit';
+import type { LakeView } from '@shoal/three';
+import type { ImageScore, ImageScorer } from './metrics/ImageScorer.js';
 import { build, configurations, type Built, type Configuration } from './scenes.js';
 
 export interface Measurement {
@@ -11,10 +13,11 @@ export interface Measurement {
   options: Record<string, unknown>;
   medianMs: number;
   ratioToFloor: number;
-  ssim: number;
-  meanAbsoluteError: number;
-  visibleShare: number;
   drawCalls: number;
+  /** Against the converged references, the mean over the views: whole-frame mean CIEDE2000 ranks. */
+  score: ImageScore;
+  /** The same per view. */
+  views: Record<string, ImageScore>;
 }
 
 /** One frame, waited for: a 1-pixel readback makes the GPU finish before the clock stops. */
@@ -31,39 +34,10 @@ const median = (values: number[]): number => {
   return sorted.length % 2 ? sorted[mid]! : (sorted[mid - 1]! + sorted[mid]!) / 2;
 };
 
-/** Errors on the reference's water pixels: mean absolute error (0–1), share over 8/255 in any channel. */
-function waterErrors(image: RGBA8Image, reference: RGBA8Image, mask: Uint8Array): { mae: number; visible: number } {
-  let sum = 0;
-  let over = 0;
-  let count = 0;
-  for (let k = 0; k < mask.length; k++) {
-    if (!mask[k]) continue;
-    let worst = 0;
-    for (let c = 0; c < 3; c++) {
-      const d = Math.abs(image.data[k * 4 + c]! - reference.data[k * 4 + c]!);
-      sum += d / 255;
-      worst = Math.max(worst, d);
-    }
-    if (worst > 8) over++;
-    count++;
-  }
-  return { mae: sum / (3 * Math.max(count, 1)), visible: over / Math.max(count, 1) };
-}
-
-/** SSIM of the water region only: both images with everything but the water set to mid-grey. */
-function waterSSIM(image: RGBA8Image, reference: RGBA8Image, mask: Uint8Array): number {
-  const keep = (source: RGBA8Image): RGBA8Image => {
-    const data = new Uint8Array(source.data);
-    for (let k = 0; k < mask.length; k++) if (!mask[k]) data.set([128, 128, 128, 255], k * 4);
-    return { width: source.width, height: source.height, data };
-  };
-  return compareImages(keep(image), keep(reference)).ssim;
-}
-
 export interface SweepOptions {
   kit: HeadlessRenderer;
-  reference: RGBA8Image;
-  waterMask: Uint8Array;
+  /** One scorer per view, against that view's converged reference; timing uses the first view. */
+  views: ReadonlyArray<{ view: LakeView; scorer: ImageScorer }>;
   time: number;
   rounds: number;
   warmup: number;
@@ -71,15 +45,23 @@ export interface SweepOptions {
   log?: (line: string) => void;
 }
 
-export function waterMetrics(image: RGBA8Image, reference: RGBA8Image, mask: Uint8Array): { ssim: number; mae: number; visible: number } {
-  const { mae, visible } = waterErrors(image, reference, mask);
-  return { ssim: waterSSIM(image, reference, mask), mae, visible };
+/** The mean of each figure over the views: the accuracy a configuration has on all of them. */
+export function meanScore(scores: readonly ImageScore[]): ImageScore {
+  const mean = (pick: (s: ImageScore) => number): number => scores.reduce((sum, s) => sum + pick(s), 0) / scores.length;
+  const region = (key: 'frame' | 'water') => ({
+    deltaE: mean((s) => s[key].deltaE),
+    deltaE95: mean((s) => s[key].deltaE95),
+    mae: mean((s) => s[key].mae),
+    pixels: mean((s) => s[key].pixels),
+  });
+  return { frame: region('frame'), water: region('water'), waterSSIM: mean((s) => s.waterSSIM) };
 }
 
 export function runSweep(options: SweepOptions): Measurement[] {
-  const { kit, reference, waterMask } = options;
-  const aspect = reference.width / reference.height;
-  const built = configurations(options.quick).map((config) => build(config, aspect, options.time));
+  const { kit } = options;
+  const built = configurations(options.quick).map((config) => build(config, 1, options.time));
+  const timedView = options.views[0]!.view;
+  for (const b of built) b.lake.setView(timedView);
   const times = built.map(() => [] as number[]);
   for (let round = 0; round < options.warmup + options.rounds; round++) {
     built.forEach((b, i) => {
@@ -90,23 +72,26 @@ export function runSweep(options: SweepOptions): Measurement[] {
   }
   const floor = median(times[0]!);
   const results = built.map((b, i): Measurement => {
+    b.lake.setView(timedView);
     kit.renderer.info.autoReset = false;
     kit.renderer.info.reset();
     kit.renderer.render(b.lake.scene, b.lake.camera);
     const drawCalls = kit.renderer.info.render.calls;
     kit.renderer.info.autoReset = true;
-    const image = kit.readPixels();
-    const { mae, visible } = waterErrors(image, reference, waterMask);
+    const perView = options.views.map(({ view, scorer }) => {
+      b.lake.setView(view);
+      kit.renderer.render(b.lake.scene, b.lake.camera);
+      return { view, score: scorer.score(kit.readPixels()) };
+    });
     return {
       name: b.config.name,
       kind: b.config.kind,
       options: { ...(b.config.water ?? {}), ...(b.config.segments ? { segments: b.config.segments } : {}), ...(b.config.peer ? { peer: b.config.peer } : {}) },
       medianMs: median(times[i]!),
       ratioToFloor: median(times[i]!) / floor,
-      ssim: waterSSIM(image, reference, waterMask),
-      meanAbsoluteError: mae,
-      visibleShare: visible,
       drawCalls,
+      score: meanScore(perView.map((v) => v.score)),
+      views: Object.fromEntries(perView.map((v) => [v.view, v.score])),
     };
   });
   for (const b of built) {

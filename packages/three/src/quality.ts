@@ -5,7 +5,7 @@ import { QUALITY_PROFILES, QUALITY_PROFILES_MEASURED } from './qualityProfiles.g
 /** One measured configuration: its error against the ray-traced reference and its cost. */
 export interface QualityProfile {
   name: string;
-  /** 1 − SSIM of the water against the float64 reference (docs/bench). */
+  /** Whole-frame mean CIEDE2000 against the converged float64 reference, the mean over the bench's views (docs/bench). */
   error: number;
   /** Frame time ÷ the same scene without water. */
   ratio: number;

@@ -31,7 +31,11 @@ export interface WaterSystemOptions extends WaterMaterialOptions {
    * still win. Default 'manual'.
    */
   quality?: 'manual' | 'auto';
-  /** With quality 'auto': the largest acceptable error, 1 − SSIM on the water, in [0, 1]. Default 0.2. */
+  /**
+   * With quality 'auto': the largest acceptable error, the whole-frame mean CIEDE2000 against the
+   * converged reference over the bench's views (docs/bench; ~1–2.5 is one just-noticeable
+   * difference), in [0, 100]. Default 3.
+   */
   errorBudget?: number;
 }
 
@@ -45,7 +49,7 @@ export const SYSTEM_DEFAULTS = {
   refraction: 'reuse' as RefractionMode,
   skipEmptyPasses: true,
   quality: 'manual' as 'manual' | 'auto',
-  errorBudget: 0.2,
+  errorBudget: 3,
 };
 
 const OWNER = 'WaterSystem';
@@ -69,7 +73,7 @@ export function resolveWaterSystemOptions(options: unknown): ResolvedWaterSystem
   const given = checkOptionsObject(OWNER, options);
   checkKnownKeys(OWNER, given, KNOWN);
   const quality = checkChoice(OWNER, 'quality', given.quality === undefined ? SYSTEM_DEFAULTS.quality : given.quality, ['manual', 'auto'] as const);
-  const errorBudget = checkNumber(OWNER, 'errorBudget', given.errorBudget === undefined ? SYSTEM_DEFAULTS.errorBudget : given.errorBudget, { min: 0, max: 1 });
+  const errorBudget = checkNumber(OWNER, 'errorBudget', given.errorBudget === undefined ? SYSTEM_DEFAULTS.errorBudget : given.errorBudget, { min: 0, max: 100 });
   const profile = quality === 'auto' ? chooseQualityProfile(errorBudget) : null;
   // the chosen profile's options, under the ones given explicitly (the caller's object is not touched)
   const chosen: Record<string, unknown> = { ...(profile?.options ?? {}), ...given };
