@@ -74,12 +74,33 @@ it('traces the terrain where its height says (the march and bisection agree with
   }
 });
 
-it.each(['calm', 'rugged'] as const)('every named view of the %s lake puts the camera above the ground (the true height)', (preset) => {
-  for (const view of ['default', 'grazing', 'topDown'] as const) {
+it.each(['calm', 'rugged'] as const)('every named view of the %s lake puts the camera above the ground (the true height), and above the water but for the underwater view', (preset) => {
+  for (const view of ['default', 'grazing', 'topDown', 'underwater'] as const) {
     const lake = createLakeScene({ preset, view });
     const reference = new LakeReference(referenceSceneFromLake(lake), 16);
     const { x, y, z } = lake.camera.position;
     lake.dispose();
-    expect(y).toBeGreaterThan(Math.max(reference.height(x, z), 0));
+    expect(y).toBeGreaterThan(reference.height(x, z));
+    if (view === 'underwater') expect(y).toBeLessThan(0);
+    else expect(y).toBeGreaterThan(0);
   }
+});
+
+it('from below, the surface reflects the lake bed past the critical angle and shows the sky through Snell\'s window', () => {
+  const lake = createLakeScene({ view: 'underwater', water: { normalStrength: 0 } });
+  const scene = referenceSceneFromLake(lake);
+  lake.dispose();
+  const reference = new LakeReference(scene, 128);
+  const origin = scene.camera.position;
+  // straight up: inside the window, the colour is mostly the sky straight above (R ≈ 0.02)
+  const up = reference.tracePrimary(origin, [0, 1, 0]);
+  const zenith = skyColor([0, 1, 0], scene.sky.sun, scene.sky.horizon, scene.sky.zenith, scene.sky.sunColor);
+  expect(up.water).toBe(true);
+  const w = 1 - scene.water.waterOpacity;
+  for (let c = 0; c < 3; c++) expect(up.colour[c]).toBeGreaterThan(0.9 * w * zenith[c]!);
+  // 70° from the vertical, beyond the 48.6° critical angle: total internal reflection, no sky
+  const a = (70 * Math.PI) / 180;
+  const grazing = reference.tracePrimary(origin, [Math.sin(a) / Math.SQRT2, Math.cos(a), -Math.sin(a) / Math.SQRT2]);
+  expect(grazing.water).toBe(true);
+  expect(grazing.colour[2]).toBeLessThan(0.5 * zenith[2]!); // the brownish bed or deep water, not the blue sky
 });

@@ -38,7 +38,7 @@ const cases: Case[] = [
   ['createTerrain amplitude', () => createTerrain({ amplitude: Number.NaN }), RangeError, /amplitude must be/],
   ['Sky horizon', () => new Sky({ horizon: {} as never }), TypeError, /Sky: horizon must be a colour/],
   ['createLakeScene preset', () => createLakeScene({ preset: 'stormy' as never }), RangeError, /preset must be one of 'calm', 'rugged'/],
-  ['createLakeScene view', () => createLakeScene({ view: 'side' as never }), RangeError, /view must be one of 'default', 'grazing', 'topDown'/],
+  ['createLakeScene view', () => createLakeScene({ view: 'side' as never }), RangeError, /view must be one of 'default', 'grazing', 'topDown', 'underwater'/],
   ['createLakeScene aspect', () => createLakeScene({ aspect: 0 }), RangeError, /aspect must be a finite number in \(0, 100\]/],
 ];
 

@@ -9,10 +9,11 @@ import { mkdirSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { parseArgs } from 'node:util';
 import { createHeadlessRenderer, launchChromium, savePNG, type RGBA8Image } from '@shoal/testkit';
-import { createLakeScene, type LakeView } from '@shoal/three';
+import { createLakeScene } from '@shoal/three';
 import { markPareto, speedAccuracySVG, type ChartPoint } from './chart.js';
 import { encodeSRGB, renderConverged, type ConvergedImage } from '@shoal/reference';
 import { ImageScorer } from './metrics/ImageScorer.js';
+import { BENCH_VIEWS, type BenchView } from './views.js';
 import { referenceSceneFromLake } from './referenceScene.js';
 import { deviceRecord, runSweep, type Measurement } from './sweep.js';
 import { runBrowserSweep, type BrowserSweep } from './browserSweep.js';
@@ -35,11 +36,11 @@ const time = 2;
 const started = Date.now();
 
 // 1. The converged references, one per view, with a progress bar; cached by scene.
-const views: LakeView[] = quick ? ['default'] : ['default', 'grazing', 'topDown'];
+const views: BenchView[] = quick ? BENCH_VIEWS.slice(0, 1) : [...BENCH_VIEWS];
 const cacheDir = values['cache-dir']!;
-const references: Array<{ view: LakeView; image: ConvergedImage; scorer: ImageScorer }> = [];
+const references: Array<{ view: BenchView; image: ConvergedImage; scorer: ImageScorer }> = [];
 for (const view of views) {
-  const lake = createLakeScene({ time, view });
+  const lake = createLakeScene({ time, view: view.view, water: view.water ?? {} });
   const scene = referenceSceneFromLake(lake);
   lake.dispose();
   let shown = '';
@@ -49,7 +50,7 @@ for (const view of views) {
     gridCells: quick ? 512 : 1024,
     cacheDir,
     progress: ({ pass, samples, done, total }) => {
-      const line = `reference ${view}: pass ${pass + 1} (${samples} samples a set) ${Math.floor((100 * done) / total)}%`;
+      const line = `reference ${view.name}: pass ${pass + 1} (${samples} samples a set) ${Math.floor((100 * done) / total)}%`;
       if (process.stderr.isTTY) process.stderr.write(`\r${line}   `);
       else if (line.replace(/\d+%$/, '') + Math.floor((10 * done) / total) !== shown) process.stderr.write(`${line}\n`);
       shown = line.replace(/\d+%$/, '') + Math.floor((10 * done) / total);
@@ -58,9 +59,9 @@ for (const view of views) {
   if (process.stderr.isTTY) process.stderr.write('\n');
   const encoded: RGBA8Image = { width: size, height: size, data: encodeSRGB(image) };
   mkdirSync(out, { recursive: true });
-  savePNG(join(out, `reference-${view}.png`), encoded);
+  savePNG(join(out, `reference-${view.name}.png`), encoded);
   const r = image.residual;
-  console.log(`bench: reference ${view} ${r.converged ? 'converged' : 'NOT converged'}: the two sample sets differ on the water by ${(255 * r.waterMean).toFixed(2)}/255 mean (bound ${(255 * r.meanBound).toFixed(1)}), ${(255 * r.waterP99).toFixed(2)}/255 at the 99th percentile (bound ${(255 * r.p99Bound).toFixed(1)}); whole frame ${(255 * r.frameMean).toFixed(2)}/255; ${r.samplesMin}–${r.samplesMax} samples a pixel; ${image.cached ? 'from the cache' : `${image.seconds.toFixed(0)} s`}`);
+  console.log(`bench: reference ${view.name} ${r.converged ? 'converged' : 'NOT converged'}: the two sample sets differ on the water by ${(255 * r.waterMean).toFixed(2)}/255 mean (bound ${(255 * r.meanBound).toFixed(1)}), ${(255 * r.waterP99).toFixed(2)}/255 at the 99th percentile (bound ${(255 * r.p99Bound).toFixed(1)}); whole frame ${(255 * r.frameMean).toFixed(2)}/255; ${r.samplesMin}–${r.samplesMax} samples a pixel; ${image.cached ? 'from the cache' : `${image.seconds.toFixed(0)} s`}`);
   references.push({ view, image, scorer: new ImageScorer(encoded, image.waterMask) });
 }
 
@@ -89,8 +90,8 @@ const goals = {
   atLeast2_5xFasterThanWater2: { value: water2.medianMs / shoal.medianMs, met: water2.medianMs / shoal.medianMs >= 2.5 },
   errorAtMostWater2s: { value: shoal.score.frame.deltaE - water2.score.frame.deltaE, met: shoal.score.frame.deltaE <= water2.score.frame.deltaE },
 };
-const referenceSummary = Object.fromEntries(references.map(({ view, image }) => [view, { residual: image.residual, seconds: image.seconds, cached: image.cached }]));
-const summary = { generated: new Date().toISOString(), quick, size, time, metric: 'whole-frame mean CIEDE2000, mean over the views', views, references: referenceSummary, device, goals, results, pareto: points.filter((p) => p.pareto).map((p) => p.name), chromium: browserSweep };
+const referenceSummary = Object.fromEntries(references.map(({ view, image }) => [view.name, { residual: image.residual, seconds: image.seconds, cached: image.cached }]));
+const summary = { generated: new Date().toISOString(), quick, size, time, metric: 'whole-frame mean CIEDE2000, mean over the views', views: views.map((v) => v.name), references: referenceSummary, device, goals, results, pareto: points.filter((p) => p.pareto).map((p) => p.name), chromium: browserSweep };
 writeFileSync(join(out, 'results.json'), `${JSON.stringify(summary, null, 2)}\n`);
 const svg = speedAccuracySVG(points, `Shoal: speed against accuracy (${size}², ${String(device.glRenderer)} / ${String(device.cpu)})`);
 writeFileSync(join(out, 'speed-vs-accuracy.svg'), svg);
@@ -104,7 +105,7 @@ const table = [
   '',
   '## The metric',
   '',
-  `Accuracy is the **whole-frame mean CIEDE2000** (Sharma et al. 2005, through culori; about 1–2.5 is one just-noticeable difference) against the converged reference, averaged over the views ${views.join(', ')}: a configuration is judged on every view, not the one it was tuned on, and over the whole frame, so terrain detail and the water's edges count. The water region's mean CIEDE2000 and MAE are reported beside it, and SSIM of the water region only as a secondary figure: it cannot tell water from no water (the sanity ladder in tests/bench/ladder.test.ts shows it failing), so it ranks nothing. The ladder — no water, no reflection, no refraction, a wrong index of refraction, 1/8-resolution targets — must score worse than the default by 5% on every ranking metric, no water worst, or the test fails.`,
+  `Accuracy is the **whole-frame mean CIEDE2000** (Sharma et al. 2005, through culori; about 1–2.5 is one just-noticeable difference) against the converged reference, averaged over the views ${views.map((v) => v.name).join(', ')} (rough: the default view with bumps four times as tall): a configuration is judged on every view, not the one it was tuned on, and over the whole frame, so terrain detail and the water's edges count. The water region's mean CIEDE2000 and MAE are reported beside it, and SSIM of the water region only as a secondary figure: it cannot tell water from no water (the sanity ladder in tests/bench/ladder.test.ts shows it failing), so it ranks nothing. The ladder — no water, no reflection, no refraction, a wrong index of refraction, 1/8-resolution targets — must score worse than the default by 5% on every ranking metric, no water worst, or the test fails.`,
   '',
   '## The reference and its convergence',
   '',
@@ -112,9 +113,9 @@ const table = [
   '',
   '| view | converged | water mean | water p99 | whole frame | samples a pixel | time |',
   '|---|---|---|---|---|---|---|',
-  ...references.map(({ view, image }) => `| ${view} | ${image.residual.converged ? 'yes' : '**no**'} | ${pct(image.residual.waterMean)} | ${pct(image.residual.waterP99)} | ${pct(image.residual.frameMean)} | ${image.residual.samplesMin}–${image.residual.samplesMax} | ${image.cached ? 'cached' : `${image.seconds.toFixed(0)} s`} |`),
+  ...references.map(({ view, image }) => `| ${view.name} | ${image.residual.converged ? 'yes' : '**no**'} | ${pct(image.residual.waterMean)} | ${pct(image.residual.waterP99)} | ${pct(image.residual.frameMean)} | ${image.residual.samplesMin}–${image.residual.samplesMax} | ${image.cached ? 'cached' : `${image.seconds.toFixed(0)} s`} |`),
   '',
-  `Where a view is not converged, its glints (a Phong lobe of exponent 200 on noise normals) are what is left: the residual bounds how much of a configuration's error the reference itself may carry. Views: ${references.map(({ view }) => `![${view}](reference-${view}.png)`).join(' ')}`,
+  `Where a view is not converged, its glints (a Phong lobe of exponent 200 on noise normals) are what is left: the residual bounds how much of a configuration's error the reference itself may carry. Views: ${references.map(({ view }) => `![${view.name}](reference-${view.name}.png)`).join(' ')}`,
   '',
   '![speed against accuracy](speed-vs-accuracy.svg)',
   '',

@@ -12,3 +12,4 @@ export { profilesFromResults, profilesModule, promote, type PromotedProfile } fr
 export { ImageScorer, type ImageScore, type RegionScore } from './metrics/ImageScorer.js';
 export { deltaE2000, labOf } from './metrics/colourDifference.js';
 export { DEFAULT_RUNG, LADDER, type Rung } from './ladder.js';
+export { BENCH_VIEWS, enterView, type BenchView } from './views.js';

@@ -3,9 +3,9 @@
 // configuration's image in every view is scored against that view's converged reference.
 import { cpus } from 'node:os';
 import type { HeadlessRenderer } from '@shoal/testkit';
-import type { LakeView } from '@shoal/three';
 import type { ImageScore, ImageScorer } from './metrics/ImageScorer.js';
 import { build, configurations, type Built, type Configuration } from './scenes.js';
+import { enterView, type BenchView } from './views.js';
 
 export interface Measurement {
   name: string;
@@ -37,7 +37,7 @@ const median = (values: number[]): number => {
 export interface SweepOptions {
   kit: HeadlessRenderer;
   /** One scorer per view, against that view's converged reference; timing uses the first view. */
-  views: ReadonlyArray<{ view: LakeView; scorer: ImageScorer }>;
+  views: ReadonlyArray<{ view: BenchView; scorer: ImageScorer }>;
   time: number;
   rounds: number;
   warmup: number;
@@ -61,7 +61,7 @@ export function runSweep(options: SweepOptions): Measurement[] {
   const { kit } = options;
   const built = configurations(options.quick).map((config) => build(config, 1, options.time));
   const timedView = options.views[0]!.view;
-  for (const b of built) b.lake.setView(timedView);
+  const leave = built.map((b) => enterView(b.lake, timedView));
   const times = built.map(() => [] as number[]);
   for (let round = 0; round < options.warmup + options.rounds; round++) {
     built.forEach((b, i) => {
@@ -70,18 +70,21 @@ export function runSweep(options: SweepOptions): Measurement[] {
     });
     options.log?.(`round ${round + 1}/${options.warmup + options.rounds}`);
   }
+  leave.forEach((undo) => undo());
   const floor = median(times[0]!);
   const results = built.map((b, i): Measurement => {
-    b.lake.setView(timedView);
+    const undoTimed = enterView(b.lake, timedView);
     kit.renderer.info.autoReset = false;
     kit.renderer.info.reset();
     kit.renderer.render(b.lake.scene, b.lake.camera);
     const drawCalls = kit.renderer.info.render.calls;
     kit.renderer.info.autoReset = true;
+    undoTimed();
     const perView = options.views.map(({ view, scorer }) => {
-      b.lake.setView(view);
+      const undo = enterView(b.lake, view);
       kit.renderer.render(b.lake.scene, b.lake.camera);
-      return { view, score: scorer.score(kit.readPixels()) };
+      undo();
+      return { view: view.name, score: scorer.score(kit.readPixels()) };
     });
     return {
       name: b.config.name,

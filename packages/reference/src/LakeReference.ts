@@ -150,6 +150,12 @@ export class LakeReference {
     return this.shadeTerrain(add(origin, scale(dir, t)), scale(dir, -1));
   }
 
+  /** Colour along a ray under the water: the lake bed it meets, else deep water. */
+  private traceUnderwater(origin: Vec3, dir: Vec3): Vec3 {
+    const t = this.traceTerrain(origin, dir);
+    return t === Infinity ? this.scene.water.waterColor : this.shadeTerrain(add(origin, scale(dir, t)), scale(dir, -1));
+  }
+
   /** The water's normal at a point: the fBm bump at the looped ripple clock (as the shader). */
   waterNormal(x: number, z: number): Vec3 {
     const w = this.scene.water;
@@ -174,27 +180,45 @@ export class LakeReference {
     }
     const p = add(origin, scale(dir, tWater));
     const toEye = scale(dir, -1);
+    // Seen from below, the surface's normal on the viewer's side points down (as the shader flips it).
+    const below = origin[1] < w.level;
     let n = this.waterNormal(p[0], p[2]);
+    if (below) n = scale(n, -1);
     if (dot(n, toEye) < 1e-3) {
       // the shader's face-viewer rule (surface/face-viewer.glsl) is part of the model
       const c = dot(n, toEye);
       const tangent = normalize(add(n, scale(toEye, -c)));
       n = add(scale(tangent, Math.sqrt(1 - 1e-6)), scale(toEye, 1e-3));
     }
-    const reflected = this.traceOut(add(p, [0, 1e-4, 0]), normalize(reflectRay(dir, n)));
-    const bent = refractRay(dir, n, 1 / w.ior);
-    // Nothing met beyond the surface is deep water: nothing of it transmitted.
+    const side: Vec3 = [0, below ? -1e-4 : 1e-4, 0];
+    const beyond: Vec3 = [0, below ? 1e-4 : -1e-4, 0];
+    // The reflected ray stays on the viewer's side: in the air, terrain or sky; under the water,
+    // the lake bed (or, meeting nothing, deep water).
+    const mirrored = normalize(reflectRay(dir, n));
+    const reflected = below ? this.traceUnderwater(add(p, side), mirrored) : this.traceOut(add(p, side), mirrored);
+    // The refracted ray (Snell; none past the critical angle, where the reflectance is 1): from
+    // above, down to the lake bed or deep water; from below, up into the air (Snell's window).
+    const n1 = below ? w.ior : 1;
+    const n2 = below ? 1 : w.ior;
+    const bent = refractRay(dir, n, n1 / n2);
     let behind = w.waterColor;
     let transmittance = 0;
     if (bent) {
-      const t = this.traceTerrain(add(p, [0, -1e-4, 0]), normalize(bent));
-      if (t !== Infinity) {
-        behind = this.shadeTerrain(add(p, scale(normalize(bent), t)), scale(normalize(bent), -1));
+      const ray = normalize(bent);
+      if (below) {
+        behind = this.traceOut(add(p, beyond), ray);
         transmittance = 1 - w.waterOpacity;
+      } else {
+        const t = this.traceTerrain(add(p, beyond), ray);
+        // nothing met beyond the surface is deep water: nothing of it transmitted
+        if (t !== Infinity) {
+          behind = this.shadeTerrain(add(p, scale(ray, t)), scale(ray, -1));
+          transmittance = 1 - w.waterOpacity;
+        }
       }
     }
     const s = this.scene.sky;
-    const colour = waterShade({ facing: n, toEye, below: false, ior: w.ior, exactFresnel: true, reflected, behind, transmittance, waterColor: w.waterColor, sunDirection: s.sun, sunColor: s.sunColor, specular: w.specularStrength, shininess: w.shininess });
+    const colour = waterShade({ facing: n, toEye, below, ior: w.ior, exactFresnel: true, reflected, behind, transmittance, waterColor: w.waterColor, sunDirection: s.sun, sunColor: s.sunColor, specular: w.specularStrength, shininess: w.shininess });
     return { colour, water: true };
   }
 

@@ -6,12 +6,12 @@ import { ENVIRONMENT_KEYS } from './WaterEnvironment.js';
 import { WaterSystem, type WaterSystemOptions } from './WaterSystem.js';
 
 export type LakePreset = 'calm' | 'rugged';
-export type LakeView = 'default' | 'grazing' | 'topDown';
+export type LakeView = 'default' | 'grazing' | 'topDown' | 'underwater';
 
 export interface LakeSceneOptions {
   /** 'calm' (the paper's Figures 1 and 6, default) or 'rugged' (Figure 8: strong noise). */
   preset?: LakePreset;
-  /** Camera placement: 'default', 'grazing' (Figure 7: just above the water) or 'topDown'. */
+  /** Camera placement: 'default', 'grazing' (Figure 7: just above the water), 'topDown' or 'underwater' (in the lake, looking up). */
   view?: LakeView;
   /** Width / height of the view, > 0. Default 1. */
   aspect?: number;
@@ -43,6 +43,8 @@ const VIEWS: Record<LakeView, { position: [number, number, number]; target: [num
   // over the water (the terrain there is ~2 below it), 0.8 up, looking across the lake
   grazing: { position: [-12, 0.8, 12], target: [25, 0.3, -25] },
   topDown: { position: [0.01, 70, 0], target: [0, 0, 0] },
+  // in the lake, looking up at the surface and the far bank: Snell's window, total internal reflection
+  underwater: { position: [-8, -2, 8], target: [2, 6, -2] },
 };
 
 const OWNER = 'createLakeScene';
@@ -61,7 +63,7 @@ export function createLakeScene(options: LakeSceneOptions = {}): LakeScene {
   const given = checkOptionsObject(OWNER, options);
   checkKnownKeys(OWNER, given, ['preset', 'view', 'aspect', 'time', 'terrain', 'water']);
   const preset = checkChoice(OWNER, 'preset', (given.preset === undefined ? 'calm' : given.preset), ['calm', 'rugged'] as const);
-  const view = checkChoice(OWNER, 'view', (given.view === undefined ? 'default' : given.view), ['default', 'grazing', 'topDown'] as const);
+  const view = checkChoice(OWNER, 'view', (given.view === undefined ? 'default' : given.view), ['default', 'grazing', 'topDown', 'underwater'] as const);
   const aspect = checkNumber(OWNER, 'aspect', (given.aspect === undefined ? 1 : given.aspect), { min: 0, minExclusive: true, max: 100 });
   const time = checkNumber(OWNER, 'time', (given.time === undefined ? 0 : given.time), { min: 0, max: 1e7 });
 
@@ -78,7 +80,7 @@ export function createLakeScene(options: LakeSceneOptions = {}): LakeScene {
 
   const camera = new PerspectiveCamera(50, aspect, 0.5, 1000);
   const setView = (name: LakeView): void => {
-    const v = VIEWS[checkChoice(OWNER, 'view', name, ['default', 'grazing', 'topDown'] as const)];
+    const v = VIEWS[checkChoice(OWNER, 'view', name, ['default', 'grazing', 'topDown', 'underwater'] as const)];
     camera.position.set(...v.position);
     camera.up.set(0, 1, 0);
     camera.lookAt(new Vector3(...v.target));

@@ -8,16 +8,16 @@ export const QUALITY_PROFILES_MEASURED = {"date":"2026-12-13","device":"ANGLE on
 export const QUALITY_PROFILES: readonly QualityProfile[] = [
   {
     "name": "exact Fresnel",
-    "error": 2.468,
-    "ratio": 1.056,
+    "error": 3.109,
+    "ratio": 1.107,
     "options": {
       "fresnel": "exact"
     }
   },
   {
     "name": "targets 1/4",
-    "error": 2.545,
-    "ratio": 1.017,
+    "error": 3.181,
+    "ratio": 1.07,
     "options": {
       "resolutionScale": 0.25
     }

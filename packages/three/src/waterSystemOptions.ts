@@ -34,7 +34,7 @@ export interface WaterSystemOptions extends WaterMaterialOptions {
   /**
    * With quality 'auto': the largest acceptable error, the whole-frame mean CIEDE2000 against the
    * converged reference over the bench's views (docs/bench; ~1–2.5 is one just-noticeable
-   * difference), in [0, 100]. Default 3.
+   * difference), in [0, 100]. Default 4.
    */
   errorBudget?: number;
 }
@@ -49,7 +49,7 @@ export const SYSTEM_DEFAULTS = {
   refraction: 'reuse' as RefractionMode,
   skipEmptyPasses: true,
   quality: 'manual' as 'manual' | 'auto',
-  errorBudget: 3,
+  errorBudget: 4,
 };
 
 const OWNER = 'WaterSystem';
