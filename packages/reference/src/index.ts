@@ -12,4 +12,4 @@ export { edgeSafe, gaussian2, normalize, perturbNormal, phong, reflectLight, sky
 export { SHIFT_X, SHIFT_Y, terrainGradient, terrainHeight, type TerrainParameters } from './terrain.js';
 export { waterShade, type WaterShadeInputs } from './waterShade.js';
 export { renderConverged, type ConvergedImage, type ConvergenceOptions, type Residual } from './renderConverged.js';
-export { sampleSeed, stratified } from './stratifiedSamples.js';
+export { sampleSeed, seededRandom, stratified } from './stratifiedSamples.js';

@@ -3,7 +3,7 @@
 // integrand is smooth within cells). Deterministic: seeded by pixel, pass and set.
 
 /** mulberry32, a small seeded PRNG uniform in [0, 1). */
-function random(seed: number): () => number {
+export function seededRandom(seed: number): () => number {
   let a = seed >>> 0;
   return () => {
     a = (a + 0x6d2b79f5) >>> 0;
@@ -23,6 +23,6 @@ export function sampleSeed(pixel: number, pass: number, set: number): number {
 
 /** Calls `visit(dx, dy)` for n × n stratified points in the unit pixel square. */
 export function stratified(n: number, seed: number, visit: (dx: number, dy: number) => void): void {
-  const next = random(seed);
+  const next = seededRandom(seed);
   for (let j = 0; j < n; j++) for (let i = 0; i < n; i++) visit((i + next()) / n, (j + next()) / n);
 }
