@@ -46,7 +46,7 @@ for (const view of views) {
   let shown = '';
   const image = await renderConverged(scene, size, size, {
     // --quick: a small budget, reported as not converged where it is not
-    maxSamples: quick ? 4 : 32,
+    maxSamples: quick ? 4 : 64,
     gridCells: quick ? 512 : 1024,
     cacheDir,
     progress: ({ pass, samples, done, total }) => {

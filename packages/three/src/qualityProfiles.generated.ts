@@ -9,7 +9,7 @@ export const QUALITY_PROFILES: readonly QualityProfile[] = [
   {
     "name": "exact Fresnel",
     "error": 3.109,
-    "ratio": 1.107,
+    "ratio": 1.165,
     "options": {
       "fresnel": "exact"
     }
@@ -17,7 +17,7 @@ export const QUALITY_PROFILES: readonly QualityProfile[] = [
   {
     "name": "targets 1/4",
     "error": 3.181,
-    "ratio": 1.07,
+    "ratio": 1.095,
     "options": {
       "resolutionScale": 0.25
     }
