@@ -156,9 +156,10 @@ export class WaterSystem extends Object3D {
 
   private beforeSurfaceRender(renderer: WebGLRenderer, scene: Scene, camera: Camera): void {
     this.placeForCamera(camera);
-    this.describeSky(scene);
+    const skyInScene = this.skyInScene(scene);
+    this.describeSky(scene, skyInScene);
     if (insidePasses(renderer)) return; // inside a water pass (this one's or another's): draw with what we have
-    const decision = this.decide(scene, camera);
+    const decision = this.decide(scene, camera, skyInScene);
     if (!decision.inView) {
       this.lastFrame.reflection = this.lastFrame.refraction = this.lastFrame.reusedOpaque = false;
       return;
@@ -200,7 +201,7 @@ export class WaterSystem extends Object3D {
   }
 
   /** The passes this frame needs (the plane was placed by placeForCamera). */
-  private decide(scene: Scene, camera: Camera): PassDecision {
+  private decide(scene: Scene, camera: Camera, skyInScene: boolean): PassDecision {
     const geometry = this.surface.geometry;
     if (!geometry.boundingBox) geometry.computeBoundingBox();
     this.surfaceBounds.copy(geometry.boundingBox!).applyMatrix4(this.surface.matrixWorld);
@@ -208,7 +209,7 @@ export class WaterSystem extends Object3D {
     query.scene = scene;
     query.camera = camera;
     query.cameraInFront = this.plane.distanceToPoint(_eye.setFromMatrixPosition(camera.matrixWorld)) >= 0;
-    query.skyIsAnalytic = this.skyInScene(scene) || isAnalyticBackground(scene.background);
+    query.skyIsAnalytic = skyInScene || isAnalyticBackground(scene.background);
     try {
       return this.passPolicy.decide(query, this.decision);
     } finally {
@@ -277,9 +278,9 @@ export class WaterSystem extends Object3D {
   }
 
   /** Reflected sky where nothing is rendered: the environment's sky, or a plain background colour. */
-  private describeSky(scene: Scene): void {
+  private describeSky(scene: Scene, skyInScene: boolean): void {
     const uniforms = this.material.uniforms;
-    const flat = !this.skyInScene(scene) && scene.background !== null && (scene.background as Color).isColor === true;
+    const flat = !skyInScene && scene.background !== null && (scene.background as Color).isColor === true;
     uniforms.skyFlat.value = flat ? 1 : 0;
     if (flat) uniforms.skyFlatColor.value.copy(scene.background as Color);
   }

@@ -2,7 +2,7 @@
 // Lengyel's oblique near-plane clipping ("Oblique View Frustum Depth Projection and Clipping",
 // Journal of Game Development 1(2), 2005): the near plane is moved onto the water plane, so the
 // mirrored view keeps only what is on the reflected side, without clip-plane shader variants.
-import { Matrix4, Plane, Vector3, Vector4, type Camera } from 'three';
+import { Matrix4, Plane, Vector3, Vector4, type Camera, type PerspectiveCamera } from 'three';
 
 const _position = new Vector3();
 const _target = new Vector3();
@@ -12,6 +12,7 @@ const _plane = new Plane();
 const _clip = new Vector4();
 const _corner = new Vector4();
 const _inverse = new Matrix4();
+const _eye = new Vector3();
 
 /** The mirror image of a point in `plane`: p − 2 (n·p + c) n. */
 export function reflectPoint(plane: Plane, point: Vector3): Vector3 {
@@ -53,6 +54,16 @@ export function waterClipPlane(plane: Plane, keepFront: boolean, bias: number, t
   target.normal.copy(plane.normal).negate();
   target.constant = bias - plane.constant;
   return target;
+}
+
+/**
+ * Whether an oblique near plane on `plane` can clip for `camera`: an eye on the plane, or nearer to
+ * it than its near plane, leaves the oblique projection no depth range (it collapses); such frames
+ * clip with a clip plane instead.
+ */
+export function obliqueClipFits(camera: Camera, plane: Plane): boolean {
+  const near = (camera as PerspectiveCamera).isPerspectiveCamera ? (camera as PerspectiveCamera).near : 1e-3;
+  return Math.abs(plane.distanceToPoint(_eye.setFromMatrixPosition(camera.matrixWorld))) > near;
 }
 
 /**

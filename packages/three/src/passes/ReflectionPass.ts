@@ -1,20 +1,18 @@
-import { Matrix4, Plane, Vector3, type WebGLRenderTarget, type Camera, type PerspectiveCamera, type Scene, type WebGLRenderer } from 'three';
-import { applyObliqueNearPlane, reflectCamera, waterClipPlane } from '../mirrorCamera.js';
+import { Matrix4, Plane, type Camera, type Scene, type WebGLRenderer } from 'three';
+import { applyObliqueNearPlane, obliqueClipFits, reflectCamera, waterClipPlane } from '../mirrorCamera.js';
 import { CameraCopies } from './cameraCopies.js';
-import { createPassTarget, sizePassTarget, useEightBit } from './passTarget.js';
 import type { RendererState } from './RendererState.js';
+import { TargetPass } from './TargetPass.js';
 
 export type ClipMode = 'oblique' | 'clipPlane';
 
-const _eye = new Vector3();
 
 /**
  * The planar reflection (Novén 2017, section 5): the scene seen by the camera mirrored in the
  * water plane, clipped at the plane, into its own target. The mirrored cameras are kept per
  * renderer × camera. Run it between RendererState.enterPasses and leavePasses.
  */
-export class ReflectionPass {
-  readonly target: WebGLRenderTarget;
+export class ReflectionPass extends TargetPass {
   /** Mirror camera's projection × view: world → the reflection's clip space (for the projective lookup). */
   readonly viewProjection = new Matrix4();
   clipMode: ClipMode = 'oblique';
@@ -24,15 +22,7 @@ export class ReflectionPass {
   private readonly clipPlane = new Plane();
 
   constructor(name = 'ShoalWater.reflection') {
-    this.target = createPassTarget(name);
-  }
-
-  setSize(width: number, height: number): void {
-    sizePassTarget(this.target, width, height);
-  }
-
-  useEightBit(): void {
-    useEightBit(this.target);
+    super(name);
   }
 
   /**
@@ -45,9 +35,7 @@ export class ReflectionPass {
     waterClipPlane(plane, cameraInFront, this.clipBias, this.clipPlane);
     // An eye on (or nearer than its near plane to) the water leaves no room for an oblique near
     // plane: its depth range collapses. Clip with a plane instead for such frames.
-    const near = (camera as PerspectiveCamera).isPerspectiveCamera ? (camera as PerspectiveCamera).near : 1e-3;
-    _eye.setFromMatrixPosition(camera.matrixWorld);
-    const oblique = this.clipMode === 'oblique' && Math.abs(plane.distanceToPoint(_eye)) > near;
+    const oblique = this.clipMode === 'oblique' && obliqueClipFits(camera, plane);
     if (oblique) applyObliqueNearPlane(mirror, this.clipPlane);
     else state.clipAlso(renderer, this.clipPlane);
     this.viewProjection.multiplyMatrices(mirror.projectionMatrix, mirror.matrixWorldInverse);
@@ -61,7 +49,4 @@ export class ReflectionPass {
     return target.multiplyMatrices(this.viewProjection, model);
   }
 
-  dispose(): void {
-    this.target.dispose();
-  }
 }

@@ -1,8 +1,8 @@
-import { Color, Plane, Vector3, type Camera, type Object3D, type PerspectiveCamera, type Scene, type WebGLRenderer, type WebGLRenderTarget } from 'three';
-import { applyObliqueNearPlane, waterClipPlane } from '../mirrorCamera.js';
+import { Color, Plane, type Camera, type Object3D, type Scene, type WebGLRenderer } from 'three';
+import { applyObliqueNearPlane, obliqueClipFits, waterClipPlane } from '../mirrorCamera.js';
 import { CameraCopies } from './cameraCopies.js';
-import { createPassTarget, sizePassTarget, useEightBit } from './passTarget.js';
 import type { RendererState } from './RendererState.js';
+import { TargetPass } from './TargetPass.js';
 
 
 /**
@@ -15,8 +15,6 @@ import type { RendererState } from './RendererState.js';
  * background, the sky's visibility and the clear colour it changed; run it between
  * RendererState.enterPasses and leavePasses.
  */
-const _eye = new Vector3();
-
 /** Puts `view` where `camera` is in the world, with its projection (the view has no parent). */
 function placeAs(camera: Camera, view: Camera): void {
   camera.matrixWorld.decompose(view.position, view.quaternion, view.scale);
@@ -26,8 +24,7 @@ function placeAs(camera: Camera, view: Camera): void {
   view.layers.mask = camera.layers.mask;
 }
 
-export class RefractionPass {
-  readonly target: WebGLRenderTarget;
+export class RefractionPass extends TargetPass {
   clipBias = 0.01;
   private readonly clipPlane = new Plane();
   private readonly cameras = new CameraCopies();
@@ -36,15 +33,7 @@ export class RefractionPass {
   private allocated = false;
 
   constructor(name = 'ShoalWater.refraction') {
-    this.target = createPassTarget(name);
-  }
-
-  setSize(width: number, height: number): void {
-    sizePassTarget(this.target, width, height);
-  }
-
-  useEightBit(): void {
-    useEightBit(this.target);
+    super(name);
   }
 
   /** Renders what lies beyond `plane` as seen by `camera` (in front of the plane when cameraInFront). */
@@ -52,8 +41,7 @@ export class RefractionPass {
     waterClipPlane(plane, !cameraInFront, this.clipBias, this.clipPlane);
     const view = this.cameras.of(renderer, camera);
     placeAs(camera, view);
-    const near = (camera as PerspectiveCamera).isPerspectiveCamera ? (camera as PerspectiveCamera).near : 1e-3;
-    const oblique = Math.abs(plane.distanceToPoint(_eye.setFromMatrixPosition(camera.matrixWorld))) > near;
+    const oblique = obliqueClipFits(camera, plane);
     const background = scene.background;
     const skyVisible = sky?.visible ?? false;
     renderer.getClearColor(this.clearColor);
@@ -84,8 +72,8 @@ export class RefractionPass {
     this.allocated = false;
   }
 
-  dispose(): void {
-    this.target.dispose();
+  override dispose(): void {
+    super.dispose();
     this.allocated = false;
   }
 }
