@@ -102,6 +102,49 @@ describe('the renderer state after a frame with water is what it was before', ()
     lake.dispose();
   });
 
+  it.each(['separate', 'reuse'] as const)("in a user's scene (standard materials, shadows, fog, instances, a transparent object), %s refraction", (refraction: RefractionMode) => {
+    kit.renderer.shadowMap.enabled = true;
+    const scene = new THREE.Scene();
+    scene.fog = new THREE.Fog(0x99aabb, 10, 80);
+    const sky = new Sky();
+    const water = new WaterSystem({ size: 60, environment: sky.environment, refraction });
+    const standard = (color: number, extra: THREE.MeshStandardMaterialParameters = {}) => new THREE.MeshStandardMaterial({ color, ...extra });
+    const ground = new THREE.Mesh(new THREE.PlaneGeometry(80, 80, 32, 32).rotateX(-Math.PI / 2), standard(0x556633));
+    ground.position.y = -2;
+    ground.receiveShadow = true;
+    const ball = new THREE.Mesh(new THREE.SphereGeometry(2, 24, 12), standard(0xcc3322, { roughness: 0.4 }));
+    ball.position.set(0, 2.5, 0);
+    ball.castShadow = true;
+    const boxes = new THREE.InstancedMesh(new THREE.BoxGeometry(1, 1, 1), standard(0x3366cc), 12);
+    for (let i = 0; i < 12; i++) boxes.setMatrixAt(i, new THREE.Matrix4().makeTranslation(-9 + i * 1.5, i % 2 ? 1 : -1.5, -8));
+    const glass = new THREE.Mesh(new THREE.BoxGeometry(2, 2, 2), standard(0x88ffcc, { transparent: true, opacity: 0.5 }));
+    glass.position.set(5, 1.5, 3);
+    const sun = new THREE.DirectionalLight(0xffffff, 2);
+    sun.position.set(10, 20, 5);
+    sun.castShadow = true;
+    scene.add(sky, water, ground, ball, boxes, glass, sun, new THREE.AmbientLight(0x404040));
+    const camera = new THREE.PerspectiveCamera(55, 1, 0.1, 200);
+    unusualState(kit.renderer, userPlane);
+    kit.renderer.shadowMap.autoUpdate = true; // this frame renders its shadows; the passes must not again
+    kit.renderer.clear();
+    const before = snapshot(kit.renderer);
+    const gl = kit.gl;
+    while (gl.getError() !== gl.NO_ERROR);
+    for (let frame = 0; frame < 3; frame++) {
+      camera.position.set(-20 + frame, 8, 22); // a moving camera
+      camera.lookAt(0, 0, 0);
+      kit.renderer.render(scene, camera);
+      expect(water.lastFrame).toEqual({ reflection: true, refraction: refraction === 'separate', reusedOpaque: refraction === 'reuse' });
+      expect(snapshot(kit.renderer)).toEqual(before);
+    }
+    expect(gl.getError()).toBe(gl.NO_ERROR);
+    kit.renderer.shadowMap.enabled = false;
+    disposeMeshes(scene);
+    sun.dispose();
+    sky.dispose();
+    water.dispose();
+  });
+
   it('the comparison sees a pass run without RendererState (the check can fail)', () => {
     const lake = createLakeScene({ time: 2 });
     unusualState(kit.renderer, userPlane);
