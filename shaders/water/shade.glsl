@@ -4,13 +4,22 @@
 // (eqs 2–4) or Schlick (eqs 5–6, taken at the transmitted angle from below), mixes reflection
 // and refraction; the refracted light is the scene behind, seen through water colour; a Phong
 // glint (eqs 14–15, specular only) adds the sun's reflection above the water.
+// Two additions keep the average a pixel sees when its ripples are finer than it:
+// - a facet tilted far enough sends the reflected ray across the mean plane, into the water (or,
+//   from below, out of it): it meets the surface again at grazing incidence, where the share F of
+//   it is reflected on (`reflected`, the colour the mirror shows there) and the rest is waterColor;
+// - the slope variance the normal's filter took away (water/ripple-normal.glsl) widens the glint's
+//   lobe and lowers its peak, keeping its energy: for a lobe (R·V)^α ≈ exp(−α φ²/2), slopes of
+//   variance σ² per axis spread R by 4σ², so α' = α / (1 + 4σ²α) and the peak scales by α'/α
+//   (Toksvig 2005; Olano & Baker 2010).
 // in:  facing — the unit normal on the viewer's side (surface/face-viewer.glsl); toEye — unit,
-//      towards the eye; below — the eye is under the water; ior ≥ 1 — the water's index;
-//      exactFresnel — eqs 2–4 rather than Schlick (pass a constant and the other form compiles away);
-//      reflected — the colour seen along the reflected ray; behind — the colour of the scene seen
-//      through the surface; transmittance in [0, 1] — the share of `behind` that reaches the eye
-//      (the rest is waterColor); sunDirection — unit, towards the sun; sunColor; specular ≥ 0 (k_s);
-//      shininess > 0 (α)
+//      towards the eye; planeNormal — the mean plane's unit normal, towards the air; below — the
+//      eye is under the water; ior ≥ 1 — the water's index; exactFresnel — eqs 2–4 rather than
+//      Schlick (pass a constant and the other form compiles away); reflected — the colour seen
+//      along the reflected ray; behind — the colour of the scene seen through the surface;
+//      transmittance in [0, 1] — the share of `behind` that reaches the eye (the rest is
+//      waterColor); sunDirection — unit, towards the sun; sunColor; specular ≥ 0 (k_s);
+//      shininess > 0 (α); slopeVariance ≥ 0 — unresolved slope variance per axis (0: none)
 // out: linear RGB
 // precision: float32; that of the Fresnel forms (optics/) and Phong (lighting/phong.glsl)
 // glslify keeps a renamed copy of a module per requirer, so the guard is for plain #includes only.
@@ -20,16 +29,23 @@
 #pragma glslify: shoal_fresnelSchlick = require(../optics/fresnel-schlick.glsl)
 #pragma glslify: shoal_phong = require(../lighting/phong.glsl)
 
-vec3 shoal_waterShade(vec3 facing, vec3 toEye, bool below, float ior, bool exactFresnel,
+vec3 shoal_waterShade(vec3 facing, vec3 toEye, vec3 planeNormal, bool below, float ior, bool exactFresnel,
                       vec3 reflected, vec3 behind, float transmittance, vec3 waterColor,
-                      vec3 sunDirection, vec3 sunColor, float specular, float shininess) {
+                      vec3 sunDirection, vec3 sunColor, float specular, float shininess, float slopeVariance) {
   float cosTheta = abs(dot(facing, toEye));
   float n1 = below ? ior : 1.0;
   float n2 = below ? 1.0 : ior;
   float reflectance = exactFresnel ? shoal_fresnelExact(cosTheta, n1, n2) : shoal_fresnelSchlick(cosTheta, n1, n2);
+  // the reflected ray's height over the plane, on the eye's side: < 0, it crosses into the other medium
+  float away = dot(2.0 * dot(facing, toEye) * facing - toEye, planeNormal) * (below ? -1.0 : 1.0);
+  if (away < 0.0) {
+    float again = exactFresnel ? shoal_fresnelExact(-away, n1, n2) : shoal_fresnelSchlick(-away, n1, n2);
+    reflected = mix(waterColor, reflected, again);
+  }
   vec3 refracted = mix(waterColor, behind, transmittance);
   // From below the sun's glint would be seen through the surface, refracted: not modelled.
-  vec3 glint = below ? vec3(0.0) : shoal_phong(facing, sunDirection, toEye, vec3(0.0), vec3(0.0), vec3(specular), shininess, vec3(0.0), vec3(0.0), sunColor);
+  float spread = 1.0 / (1.0 + 4.0 * slopeVariance * shininess);
+  vec3 glint = below ? vec3(0.0) : shoal_phong(facing, sunDirection, toEye, vec3(0.0), vec3(0.0), vec3(specular * spread), shininess * spread, vec3(0.0), vec3(0.0), sunColor);
   return mix(refracted, reflected, reflectance) + glint;
 }
 

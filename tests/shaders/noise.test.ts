@@ -3,7 +3,7 @@ import glslify from 'glslify';
 import { useEvaluator } from '../helpers/gpu';
 import { randomInputs } from '../helpers/random';
 import { deviation, EPS32 } from '../helpers/tolerance';
-import { CORRECTED_KERNEL, LEGACY_KERNEL, simplexNoiseGrad, fbmGrad, type SimplexKernel } from '@shoal/reference';
+import { CORRECTED_KERNEL, LEGACY_KERNEL, SNOISE_GRADIENT_VARIANCE, simplexNoiseGrad, fbmGrad, fbmGradFiltered, seededRandom, type SimplexKernel } from '@shoal/reference';
 
 const gpu = useEvaluator();
 const simplex = resolveChunks(['noise/simplex3d.glsl']);
@@ -205,5 +205,51 @@ describe('shoal_fbmGrad', () => {
     const gradientBound = 4 * 2.3 ** (octaves - 1) * (40 * 8 * EPS32 * pMax + 4e-6);
     expect(deviation(out, expected, () => valueBound, (i) => i % 4 === 0)).toMatchObject({ failures: 0 });
     expect(deviation(out, expected, () => gradientBound, (i) => i % 4 !== 0)).toMatchObject({ failures: 0 });
+  });
+});
+
+describe('shoal_fbmGradFiltered (noise/fbm-filtered.glsl)', () => {
+  // the out parameter returned through a wrapper: (filtered ∂x, ∂y, sum, unresolved variance)
+  const wrapper = 'vec4 shoal_testFiltered(vec4 x) { float u; vec4 s = shoal_fbmGradFiltered(x.xyz, 2.0, 0.5, x.w, u); return vec4(s.yz, s.x, u); }';
+  const source = `${resolveChunks(['noise/fbm-filtered.glsl'])}\n${wrapper}`;
+
+  it('matches its float64 definition: weighted octaves, skipped ones, and the variance they leave', () => {
+    const inputs = randomInputs(20_000, [[-4, 4], [-4, 4], [-4, 4], [0, 3]], 41);
+    const out = gpu.evaluate({ source, expression: 'shoal_testFiltered(x)', inputs });
+    const expected = new Float64Array(out.length);
+    for (let i = 0; i < 20_000; i++) {
+      const { sum, unresolved } = fbmGradFiltered(inputs[i * 4]!, inputs[i * 4 + 1]!, inputs[i * 4 + 2]!, 3, 2, 0.5, inputs[i * 4 + 3]!);
+      expected.set([sum[1], sum[2], sum[0], unresolved], i * 4);
+    }
+    // as shoal_fbmGrad's bounds at three octaves (the weights only shrink each term); the variance
+    // sums (1 − w²) · 2.6 · 1 over three octaves, and 1 − w² cancels: a few ulp of its largest, 7.8
+    const pMax = 4 * 2 ** 2 + 2 * 32;
+    const gradientBound = 4 * 2 ** 2 * (40 * 8 * EPS32 * pMax + 4e-6);
+    const valueBound = 4 * (3 * 8 * EPS32 * pMax + 4e-7);
+    const bound = (i: number): number => (i % 4 === 3 ? 16 * EPS32 * 7.8 : i % 4 === 2 ? valueBound : gradientBound);
+    expect(deviation(out, expected, bound)).toMatchObject({ failures: 0 });
+    // at footprint 0 it is shoal_fbmGrad and leaves nothing; past ~4 cells every octave is skipped
+    const edge = gpu.evaluate({ source, expression: 'shoal_testFiltered(vec4(0.3, 0.7, 1.1, x.x))', inputs: new Float32Array([0, 0, 0, 0, 5, 0, 0, 0]) });
+    const plain = fbmGrad(0.3, 0.7, 1.1, 3, 2, 0.5);
+    expect(Math.abs(edge[0]! - plain[1])).toBeLessThan(gradientBound);
+    expect(edge[3]).toBe(0);
+    expect([edge[4], edge[5], edge[6]]).toEqual([0, 0, 0]);
+    expect(edge[7]! / (2.6 * 3)).toBeCloseTo(1, 5);
+  });
+
+  it.each([['corrected', CORRECTED_KERNEL], ['legacy', LEGACY_KERNEL]] as const)('uses the %s kernel\'s measured gradient variance (within 3%%)', (name, kernel) => {
+    // the variance of ∂n/∂x and ∂n/∂y over a region of many lattice cells, in float64
+    const random = seededRandom(5);
+    let sum = 0;
+    const samples = 200_000;
+    for (let i = 0; i < samples; i++) {
+      const g = simplexNoiseGrad(289 * random(), 289 * random(), 289 * random(), kernel);
+      sum += (g[1] * g[1] + g[2] * g[2]) / 2;
+    }
+    expect(SNOISE_GRADIENT_VARIANCE[name] / (sum / samples)).toBeGreaterThan(0.97);
+    expect(SNOISE_GRADIENT_VARIANCE[name] / (sum / samples)).toBeLessThan(1.03);
+    // and the chunk's constant is that number, for each kernel
+    const constant = gpu.evaluate({ source: `${name === 'legacy' ? '#define SHOAL_SNOISE_LEGACY\n' : ''}${source}`, expression: 'vec4(SHOAL_SNOISE_GRADIENT_VARIANCE)', inputs: new Float32Array(4) });
+    expect(constant[0]).toBeCloseTo(SNOISE_GRADIENT_VARIANCE[name], 6);
   });
 });

@@ -55,6 +55,10 @@ it('ripples at 1e4 and 1e5 units (and 1e6): the rebased origin keeps them; raw w
 });
 
 it('the whole lake scene moved 1e4 and 1e5 units away renders as it does at the origin', () => {
+  // The ripples are anchored to the world (water moved by a path shows other ripples), so the
+  // scene moves by the whole number of ripple periods (867 noise units) nearest each distance:
+  // there the same ripples are due, and any difference is float32's.
+  const period = 867 / 0.35;
   const render = (offset: number) => {
     const lake = createLakeScene({ time: 2 });
     for (const object of [lake.terrain, lake.water]) object.position.x += offset, object.position.z += offset;
@@ -68,7 +72,7 @@ it('the whole lake scene moved 1e4 and 1e5 units away renders as it does at the 
     return image;
   };
   const origin = render(0);
-  const results = DISTANCES.map((d) => compareImages(origin, render(d), { threshold: 0.1 }));
+  const results = DISTANCES.map((d) => compareImages(origin, render(Math.round(d / period) * period), { threshold: 0.1 }));
   // the view matrices are formed in double on the CPU; what remains is the depth buffer and the
   // projection's own float32 rounding of camera-space positions: a few pixels along edges
   for (const result of results) {

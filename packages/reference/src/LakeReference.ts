@@ -2,9 +2,9 @@
 // against. Same functions as the shaders (written independently, in ./), but none of their
 // approximations: exact Fresnel (eqs 2–4), the reflected ray traced against the terrain and the
 // sky, the refracted ray bent by Snell's law and traced to the lake bed, the terrain's true
-// height function instead of a mesh, the water's normals without the pixel-footprint fade, and
-// 2×2 samples per water pixel. The water's composite is ./waterShade.ts, the mirror of
-// shaders/water/shade.glsl.
+// height function instead of a mesh, the water's normals without any footprint filter (what the
+// filter must converge to), and 2×2 samples per water pixel. The water's composite is
+// ./waterShade.ts, the mirror of shaders/water/shade.glsl.
 import { fbmGrad } from './simplex.js';
 import { normalize, perturbNormal, phong, skyColor, terrainColor, type Vec3 } from './surface.js';
 import { terrainHeight, type TerrainParameters } from './terrain.js';
@@ -195,7 +195,12 @@ export class LakeReference {
     // The reflected ray stays on the viewer's side: in the air, terrain or sky; under the water,
     // the lake bed (or, meeting nothing, deep water).
     const mirrored = normalize(reflectRay(dir, n));
-    const reflected = below ? this.traceUnderwater(add(p, side), mirrored) : this.traceOut(add(p, side), mirrored);
+    // A tilted facet can send the reflected ray across the mean plane (into the water from above,
+    // out of it from below): it meets the surface again, at grazing incidence, beside this point,
+    // and what is reflected there goes on mirrored in the plane; waterShade weighs that share.
+    const crosses = below ? mirrored[1] > 0 : mirrored[1] < 0;
+    const onward: Vec3 = crosses ? [mirrored[0], -mirrored[1], mirrored[2]] : mirrored;
+    const reflected = below ? this.traceUnderwater(add(p, side), onward) : this.traceOut(add(p, side), onward);
     // The refracted ray (Snell; none past the critical angle, where the reflectance is 1): from
     // above, down to the lake bed or deep water; from below, up into the air (Snell's window).
     const n1 = below ? w.ior : 1;
@@ -218,7 +223,7 @@ export class LakeReference {
       }
     }
     const s = this.scene.sky;
-    const colour = waterShade({ facing: n, toEye, below, ior: w.ior, exactFresnel: true, reflected, behind, transmittance, waterColor: w.waterColor, sunDirection: s.sun, sunColor: s.sunColor, specular: w.specularStrength, shininess: w.shininess });
+    const colour = waterShade({ facing: n, toEye, planeNormal: [0, 1, 0], below, ior: w.ior, exactFresnel: true, reflected, behind, transmittance, waterColor: w.waterColor, sunDirection: s.sun, sunColor: s.sunColor, specular: w.specularStrength, shininess: w.shininess, slopeVariance: 0 });
     return { colour, water: true };
   }
 

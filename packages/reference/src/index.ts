@@ -7,7 +7,7 @@
  */
 export { LakeReference, encodeSRGB, reflectRay, refractRay, type ReferenceImage, type ReferenceScene } from './LakeReference.js';
 export { fresnelExact, fresnelTransmittance, schlickCorrected, schlickNaive } from './optics.js';
-export { CORRECTED_KERNEL, FBM_SHIFT, LEGACY_KERNEL, fbmGrad, simplexNoiseGrad, type SimplexKernel } from './simplex.js';
+export { CORRECTED_KERNEL, FBM_SHIFT, LEGACY_KERNEL, SNOISE_GRADIENT_VARIANCE, fbmGrad, fbmGradFiltered, simplexNoiseGrad, type SimplexKernel } from './simplex.js';
 export { edgeSafe, gaussian2, normalize, perturbNormal, phong, reflectLight, skyColor, smoothstep, terrainColor, type Vec3 } from './surface.js';
 export { SHIFT_X, SHIFT_Y, terrainGradient, terrainHeight, type TerrainParameters } from './terrain.js';
 export { waterShade, type WaterShadeInputs } from './waterShade.js';

@@ -4,7 +4,7 @@
 // water (mean and 99th percentile of their difference, in 8-bit sRGB steps) or the sample budget is
 // spent. The image is the mean of the two sets; its residual is reported, not assumed.
 import { createHash } from 'node:crypto';
-import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { existsSync, mkdirSync, readdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { availableParallelism } from 'node:os';
 import { join } from 'node:path';
 import { Worker } from 'node:worker_threads';
@@ -65,6 +65,17 @@ function percentile(values: Float64Array, p: number): number {
   if (values.length === 0) return 0;
   const sorted = Float64Array.from(values).sort();
   return sorted[Math.min(sorted.length - 1, Math.floor(p * sorted.length))]!;
+}
+
+/** A hash of the tracer's own built code: a change to the model invalidates every cached image. */
+let modelHash: string | null = null;
+function modelSourceHash(): string {
+  if (modelHash) return modelHash;
+  const hash = createHash('sha256');
+  const here = new URL('.', import.meta.url);
+  for (const file of readdirSync(here).filter((f) => f.endsWith('.js')).sort()) hash.update(file).update(readFileSync(new URL(file, here)));
+  modelHash = hash.digest('hex');
+  return modelHash;
 }
 
 /** A fixed pool of tracing workers, each with its own LakeReference. */
@@ -129,7 +140,7 @@ export async function renderConverged(scene: ReferenceScene, width: number, heig
   const startSamples = options.startSamples ?? 2;
   const maxSamples = options.maxSamples ?? 32;
   const gridCells = options.gridCells ?? 1024;
-  const key = createHash('sha256').update(JSON.stringify({ version: 1, scene, width, height, meanBound, p99Bound, startSamples, maxSamples, gridCells })).digest('hex').slice(0, 32);
+  const key = createHash('sha256').update(JSON.stringify({ model: modelSourceHash(), scene, width, height, meanBound, p99Bound, startSamples, maxSamples, gridCells })).digest('hex').slice(0, 32);
   const cacheFile = options.cacheDir ? join(options.cacheDir, `reference-${key}.json`) : null;
   if (cacheFile && existsSync(cacheFile)) {
     const entry = JSON.parse(readFileSync(cacheFile, 'utf8')) as CacheEntry;

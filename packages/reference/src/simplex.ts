@@ -125,3 +125,33 @@ export function fbmGrad(x: number, y: number, z: number, octaves: number, lacuna
   }
   return sum;
 }
+
+/** The variance of ∂n/∂x (and of ∂n/∂y) of simplexNoiseGrad over all points, per kernel: noise/fbm-filtered.glsl's SHOAL_SNOISE_GRADIENT_VARIANCE. */
+export const SNOISE_GRADIENT_VARIANCE = { corrected: 2.6, legacy: 2.3 } as const;
+
+/**
+ * shoal_fbmGradFiltered's definition: fbmGrad with octave k weighted by 1 / (1 + 4 (footprint·f_k)²)
+ * and skipped below 1/64; `unresolved` is the gradient variance per axis the weights removed.
+ */
+export function fbmGradFiltered(x: number, y: number, z: number, octaves: number, lacunarity: number, gain: number, footprint: number, gradientVariance: number = SNOISE_GRADIENT_VARIANCE.corrected): { sum: [number, number, number, number]; unresolved: number } {
+  const sum: [number, number, number, number] = [0, 0, 0, 0];
+  let unresolved = 0;
+  for (let k = 0; k < octaves; k++) {
+    const f = lacunarity ** k;
+    const a = gain ** k;
+    const cells = footprint * f;
+    const weight = 1 / (1 + 4 * cells * cells);
+    const slope2 = gradientVariance * (a * f) ** 2;
+    if (weight < 1 / 64) {
+      unresolved += slope2;
+      continue;
+    }
+    const n = simplexNoiseGrad(x * f + k * FBM_SHIFT[0], y * f + k * FBM_SHIFT[1], z * f + k * FBM_SHIFT[2]);
+    sum[0] += weight * a * n[0];
+    sum[1] += weight * a * f * n[1];
+    sum[2] += weight * a * f * n[2];
+    sum[3] += weight * a * f * n[3];
+    unresolved += (1 - weight * weight) * slope2;
+  }
+  return { sum, unresolved };
+}

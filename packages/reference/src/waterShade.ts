@@ -8,6 +8,8 @@ export interface WaterShadeInputs {
   facing: Vec3;
   /** Unit vector towards the eye. */
   toEye: Vec3;
+  /** The mean plane's unit normal, towards the air. */
+  planeNormal: Vec3;
   below: boolean;
   ior: number;
   exactFresnel: boolean;
@@ -20,17 +22,31 @@ export interface WaterShadeInputs {
   sunColor: Vec3;
   specular: number;
   shininess: number;
+  /** Unresolved slope variance per axis: widens the glint's lobe, keeping its energy (0: none). */
+  slopeVariance: number;
 }
 
-/** shoal_waterShade: Fresnel mix of reflection and refraction (eqs 2–6), plus a Phong glint above the water (eqs 14–15). */
+/**
+ * shoal_waterShade: Fresnel mix of reflection and refraction (eqs 2–6), a reflected ray that
+ * crosses the mean plane closed by its second reflection there, plus a Phong glint above the water
+ * (eqs 14–15) whose lobe the unresolved slope variance widens (α' = α / (1 + 4σ²α), peak × α'/α).
+ */
 export function waterShade(i: WaterShadeInputs): Vec3 {
-  const cosTheta = Math.abs(i.facing[0] * i.toEye[0] + i.facing[1] * i.toEye[1] + i.facing[2] * i.toEye[2]);
+  const dot = (a: Vec3, b: Vec3): number => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+  const signedCos = dot(i.facing, i.toEye);
+  const cosTheta = Math.abs(signedCos);
   const n1 = i.below ? i.ior : 1;
   const n2 = i.below ? 1 : i.ior;
-  const reflectance = i.exactFresnel ? fresnelExact(cosTheta, n1, n2) : schlickCorrected(cosTheta, n1, n2);
-  const glint: Vec3 = i.below ? [0, 0, 0] : phong(i.facing, i.sunDirection, i.toEye, [0, 0, 0], [0, 0, 0], [i.specular, i.specular, i.specular], i.shininess, [0, 0, 0], [0, 0, 0], i.sunColor);
+  const fresnel = (c: number): number => (i.exactFresnel ? fresnelExact(c, n1, n2) : schlickCorrected(c, n1, n2));
+  const reflectance = fresnel(cosTheta);
+  const r: Vec3 = [0, 1, 2].map((c) => 2 * signedCos * i.facing[c]! - i.toEye[c]!) as Vec3;
+  const away = dot(r, i.planeNormal) * (i.below ? -1 : 1);
+  const again = away < 0 ? fresnel(-away) : 1;
+  const spread = 1 / (1 + 4 * i.slopeVariance * i.shininess);
+  const glint: Vec3 = i.below ? [0, 0, 0] : phong(i.facing, i.sunDirection, i.toEye, [0, 0, 0], [0, 0, 0], [i.specular * spread, i.specular * spread, i.specular * spread], i.shininess * spread, [0, 0, 0], [0, 0, 0], i.sunColor);
   return [0, 1, 2].map((c) => {
     const refracted = i.waterColor[c]! + (i.behind[c]! - i.waterColor[c]!) * i.transmittance;
-    return refracted + (i.reflected[c]! - refracted) * reflectance + glint[c]!;
+    const reflected = i.waterColor[c]! + (i.reflected[c]! - i.waterColor[c]!) * again;
+    return refracted + (reflected - refracted) * reflectance + glint[c]!;
   }) as Vec3;
 }

@@ -5,7 +5,7 @@
  * Godot's source_color both read them.
  */
 export const WATER_DEFAULTS = {
-  fresnel: 'schlick' as 'exact' | 'schlick',
+  fresnel: 'exact' as 'exact' | 'schlick',
   octaves: 3,
   rippleScale: 0.35,
   rippleSpeed: 0.4,

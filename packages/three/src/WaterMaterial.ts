@@ -7,7 +7,7 @@ import { checkChoice, checkColor, checkKnownKeys, checkNumber, checkOptionsObjec
 export type FresnelMode = 'exact' | 'schlick';
 
 export interface WaterMaterialOptions {
-  /** Exact Fresnel (eqs 2–4) or Schlick (eqs 5–6); only the chosen code is compiled. Default 'schlick'. */
+  /** Exact Fresnel (eqs 2–4) or Schlick (eqs 5–6); only the chosen code is compiled. Default 'exact': as fast on the bench, and Schlick's error at grazing angles is visible (docs/bench). */
   fresnel?: FresnelMode;
   /** Octaves of the ripple normals' noise, 1–6 (compile-time). Default 3. */
   octaves?: number;

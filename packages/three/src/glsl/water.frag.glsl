@@ -2,7 +2,7 @@
 // the analytic sky, the refraction target or the copy of the opaque pass — gathered here and
 // composed by shoal_waterShade (shaders/water/shade.glsl), the composite every engine calls.
 // Ripples offset both projective lookups (eqs 7–8) through the edge-safe helper; normals come
-// from the noise gradient (eqs 10–13, shaders/water/ripple-normal.glsl).
+// from the noise gradient (eqs 10–13, shaders/water/ripple-normal.glsl), filtered to the pixel.
 #include <common>
 #include <logdepthbuf_pars_fragment>
 #include <clipping_planes_pars_fragment>
@@ -70,7 +70,9 @@ void main() {
   // that bounded and periodic (water/ripple-clock.glsl).
   vec2 clock = shoal_rippleClock(time, rippleSpeed, ripplePeriod);
   vec2 q = vShoalGround * rippleScale + vec2(clock.x, 0.0);
-  vec3 normal = shoalPlaneFrame * shoal_rippleNormal(q, clock.y, normalStrength * rippleScale, length(fwidth(vShoalGround)) * rippleScale);
+  // filtered to the pixel: .w is the slope variance of the octaves it cannot resolve
+  vec4 ripple = shoal_rippleNormal(q, clock.y, normalStrength * rippleScale, length(fwidth(vShoalGround)) * rippleScale);
+  vec3 normal = shoalPlaneFrame * ripple.xyz;
   vec3 toEye = normalize(vShoalToEye);
   // A strong bump can tilt the normal away from the viewer (n·v < 0, a facet we could not see):
   // keep it on the viewer's side, nearly edge-on at worst (surface/face-viewer.glsl; the 1e-3
@@ -99,8 +101,8 @@ void main() {
     transmittance = 1.0 - waterOpacity;
   }
 
-  gl_FragColor = vec4(shoal_waterShade(facing, toEye, below, ior, shoal_exactFresnel, reflected, behind, transmittance,
-                                       waterColor, sun, sunColor, specularStrength, shininess), 1.0);
+  gl_FragColor = vec4(shoal_waterShade(facing, toEye, planeNormal, below, ior, shoal_exactFresnel, reflected, behind, transmittance,
+                                       waterColor, sun, sunColor, specularStrength, shininess, ripple.w), 1.0);
   #include <tonemapping_fragment>
   #include <colorspace_fragment>
 }

@@ -6,7 +6,7 @@
 // (hint_screen_texture: no extra pass), seen through water_opacity and, when absorption > 0,
 // absorbed over the depth of water behind the surface (hint_depth_texture); ripples (eqs 7–8)
 // distort both lookups through an edge-safe helper; normals come from the noise gradient
-// (eqs 10–13). Reflection: a planar-reflection viewport's texture if you assign one, else an
+// (eqs 10–13), filtered to the pixel. Reflection: a planar-reflection viewport's texture if you assign one, else an
 // analytic sky. Put it on a PlaneMesh (two triangles are enough: the detail is in the shader);
 // rotate or scale the node as you like, the water follows its plane.
 shader_type spatial;
@@ -28,7 +28,7 @@ uniform float normal_strength : hint_range(0.0, 2.0, 0.01) = 0.12;
 uniform int ripple_cycles_per_hour : hint_range(1, 60) = 1;
 
 group_uniforms optics;
-uniform bool fresnel_exact = false;
+uniform bool fresnel_exact = true;
 uniform float ior : hint_range(1.0, 2.5, 0.001) = 1.333;
 uniform vec3 water_color : source_color = vec3(0.1058824, 0.2901961, 0.3215686);
 // The share of the water colour over the scene behind the surface (as three.js's waterOpacity).
@@ -89,7 +89,9 @@ void fragment() {
   vec2 clock = shoal_rippleClock(TIME, ripple_speed, period);
   vec2 ground = vec2(dot(v_world, plane_frame[0]), dot(v_world, plane_frame[2]));
   vec2 q = ground * ripple_scale + vec2(clock.x, 0.0);
-  vec3 normal = plane_frame * shoal_rippleNormal(q, clock.y, normal_strength * ripple_scale, length(fwidth(ground)) * ripple_scale);
+  // filtered to the pixel: .w is the slope variance of the octaves it cannot resolve
+  vec4 ripple = shoal_rippleNormal(q, clock.y, normal_strength * ripple_scale, length(fwidth(ground)) * ripple_scale);
+  vec3 normal = plane_frame * ripple.xyz;
   // a strong bump can tilt the normal away from the viewer: keep it on the viewer's side
   vec3 facing = shoal_faceViewer(below ? -normal : normal, to_eye, 1e-3);
 
@@ -111,6 +113,6 @@ void fragment() {
   float thickness = max(shoal_godotSceneDistance(refract_uv, INV_PROJECTION_MATRIX) + VERTEX.z, 0.0);
   float transmittance = (1.0 - water_opacity) * exp(-absorption * thickness);
 
-  ALBEDO = shoal_waterShade(facing, to_eye, below, ior, fresnel_exact, reflected, behind, transmittance,
-                            water_color, normalize(sun_direction), sun_color, specular_strength, shininess);
+  ALBEDO = shoal_waterShade(facing, to_eye, plane_normal, below, ior, fresnel_exact, reflected, behind, transmittance,
+                            water_color, normalize(sun_direction), sun_color, specular_strength, shininess, ripple.w);
 }

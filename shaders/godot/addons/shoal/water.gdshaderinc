@@ -73,26 +73,25 @@ vec2 shoal_rippleClock(float time, float speed, float period) {
 
 // ---- water/ripple-normal.glsl
 // shoal_rippleNormal — the water's normal from the analytic gradient of its ripple noise
-// (Novén 2017, eqs 10–13), in the plane's own frame (x, z along the surface, y its normal).
-// The surface is y = h, h = height · fbm(q, t) with q the noise-space position; its normal is
-// (−∇h, 1), so eq 12 adds g⊥ with g = −∇h. Ripples finer than a pixel alias into sparkling
-// glints: the bump fades as the pixel footprint, in the finest octave's periods
-// (2^(octaves−1) times finer than the first), grows past ~1/4.
+// (Novén 2017, eqs 10–13), in the plane's own frame (x, z along the surface, y its normal),
+// filtered to the pixel. The surface is y = h, h = height · fbm(q, t) with q the noise-space
+// position; its normal is (−∇h, 1), so eq 12 adds g⊥ with g = −∇h. Octaves finer than the pixel
+// would alias into sparkling glints: noise/fbm-filtered.glsl fades them with the footprint and
+// returns the slope variance they carried, for the glint's lobe (water/shade.glsl).
 // in:  q, t — the noise-space position and slice (water/ripple-clock.glsl gives the moving ones);
 //      slope — height · (noise units per world unit): the bump's world-space scale of ∇fbm;
 //      footprint ≥ 0 — a pixel's size in first-octave noise units (length(fwidth(q)))
-// out: the unit normal, y ≥ 0
-// options: SHOAL_FBM_OCTAVES (noise/fbm.glsl)
+// out: .xyz the unit normal, y ≥ 0; .w the unresolved slope variance per axis (world slopes)
+// options: SHOAL_FBM_OCTAVES (noise/fbm.glsl), the most octaves evaluated
 // precision: float32
 #ifndef SHOAL_WATER_RIPPLE_NORMAL
 #define SHOAL_WATER_RIPPLE_NORMAL
 
-vec3 shoal_rippleNormal(vec2 q, float t, float slope, float footprint) {
-  vec4 ripple = shoal_fbmGrad(vec3(q, t), 2.0, 0.5);
-  float finest = footprint * exp2(float(SHOAL_FBM_OCTAVES - 1));
-  float antialias = 1.0 / (1.0 + 16.0 * finest * finest);
-  vec3 gradient = antialias * slope * vec3(ripple.y, 0.0, ripple.z);
-  return shoal_perturbNormal(vec3(0.0, 1.0, 0.0), -gradient);
+vec4 shoal_rippleNormal(vec2 q, float t, float slope, float footprint) {
+  float unresolved;
+  vec4 ripple = shoal_fbmGradFiltered(vec3(q, t), 2.0, 0.5, footprint, unresolved);
+  vec3 gradient = slope * vec3(ripple.y, 0.0, ripple.z);
+  return vec4(shoal_perturbNormal(vec3(0.0, 1.0, 0.0), -gradient), slope * slope * unresolved);
 }
 
 #endif
@@ -146,28 +145,44 @@ vec4 shoal_sampleEdgeSafe(sampler2D tex, vec2 uv, vec2 offset, vec2 texel, float
 // (eqs 2–4) or Schlick (eqs 5–6, taken at the transmitted angle from below), mixes reflection
 // and refraction; the refracted light is the scene behind, seen through water colour; a Phong
 // glint (eqs 14–15, specular only) adds the sun's reflection above the water.
+// Two additions keep the average a pixel sees when its ripples are finer than it:
+// - a facet tilted far enough sends the reflected ray across the mean plane, into the water (or,
+//   from below, out of it): it meets the surface again at grazing incidence, where the share F of
+//   it is reflected on (`reflected`, the colour the mirror shows there) and the rest is waterColor;
+// - the slope variance the normal's filter took away (water/ripple-normal.glsl) widens the glint's
+//   lobe and lowers its peak, keeping its energy: for a lobe (R·V)^α ≈ exp(−α φ²/2), slopes of
+//   variance σ² per axis spread R by 4σ², so α' = α / (1 + 4σ²α) and the peak scales by α'/α
+//   (Toksvig 2005; Olano & Baker 2010).
 // in:  facing — the unit normal on the viewer's side (surface/face-viewer.glsl); toEye — unit,
-//      towards the eye; below — the eye is under the water; ior ≥ 1 — the water's index;
-//      exactFresnel — eqs 2–4 rather than Schlick (pass a constant and the other form compiles away);
-//      reflected — the colour seen along the reflected ray; behind — the colour of the scene seen
-//      through the surface; transmittance in [0, 1] — the share of `behind` that reaches the eye
-//      (the rest is waterColor); sunDirection — unit, towards the sun; sunColor; specular ≥ 0 (k_s);
-//      shininess > 0 (α)
+//      towards the eye; planeNormal — the mean plane's unit normal, towards the air; below — the
+//      eye is under the water; ior ≥ 1 — the water's index; exactFresnel — eqs 2–4 rather than
+//      Schlick (pass a constant and the other form compiles away); reflected — the colour seen
+//      along the reflected ray; behind — the colour of the scene seen through the surface;
+//      transmittance in [0, 1] — the share of `behind` that reaches the eye (the rest is
+//      waterColor); sunDirection — unit, towards the sun; sunColor; specular ≥ 0 (k_s);
+//      shininess > 0 (α); slopeVariance ≥ 0 — unresolved slope variance per axis (0: none)
 // out: linear RGB
 // precision: float32; that of the Fresnel forms (optics/) and Phong (lighting/phong.glsl)
 #ifndef SHOAL_WATER_SHADE
 #define SHOAL_WATER_SHADE
 
-vec3 shoal_waterShade(vec3 facing, vec3 toEye, bool below, float ior, bool exactFresnel,
+vec3 shoal_waterShade(vec3 facing, vec3 toEye, vec3 planeNormal, bool below, float ior, bool exactFresnel,
                       vec3 reflected, vec3 behind, float transmittance, vec3 waterColor,
-                      vec3 sunDirection, vec3 sunColor, float specular, float shininess) {
+                      vec3 sunDirection, vec3 sunColor, float specular, float shininess, float slopeVariance) {
   float cosTheta = abs(dot(facing, toEye));
   float n1 = below ? ior : 1.0;
   float n2 = below ? 1.0 : ior;
   float reflectance = exactFresnel ? shoal_fresnelExact(cosTheta, n1, n2) : shoal_fresnelSchlick(cosTheta, n1, n2);
+  // the reflected ray's height over the plane, on the eye's side: < 0, it crosses into the other medium
+  float away = dot(2.0 * dot(facing, toEye) * facing - toEye, planeNormal) * (below ? -1.0 : 1.0);
+  if (away < 0.0) {
+    float again = exactFresnel ? shoal_fresnelExact(-away, n1, n2) : shoal_fresnelSchlick(-away, n1, n2);
+    reflected = mix(waterColor, reflected, again);
+  }
   vec3 refracted = mix(waterColor, behind, transmittance);
   // From below the sun's glint would be seen through the surface, refracted: not modelled.
-  vec3 glint = below ? vec3(0.0) : shoal_phong(facing, sunDirection, toEye, vec3(0.0), vec3(0.0), vec3(specular), shininess, vec3(0.0), vec3(0.0), sunColor);
+  float spread = 1.0 / (1.0 + 4.0 * slopeVariance * shininess);
+  vec3 glint = below ? vec3(0.0) : shoal_phong(facing, sunDirection, toEye, vec3(0.0), vec3(0.0), vec3(specular * spread), shininess * spread, vec3(0.0), vec3(0.0), sunColor);
   return mix(refracted, reflected, reflectance) + glint;
 }
 
