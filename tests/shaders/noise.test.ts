@@ -237,6 +237,14 @@ describe('shoal_fbmGradFiltered (noise/fbm-filtered.glsl)', () => {
     expect(edge[7]! / (2.6 * 3)).toBeCloseTo(1, 5);
   });
 
+  it('weighs an octave by 1 / (1 + 4 cells²), the weight the water\'s lookup distortion fades by too', () => {
+    const cells = Float32Array.from([0, 0.1, 0.25, 0.5, 1, 2, 4, 8]);
+    const inputs = new Float32Array(cells.length * 4);
+    cells.forEach((c, i) => inputs.set([c, 0, 0, 0], i * 4));
+    const out = gpu.evaluate({ source, expression: 'vec4(shoal_octaveWeight(x.x))', inputs });
+    cells.forEach((c, i) => expect(Math.abs(out[i * 4]! - 1 / (1 + 4 * c * c))).toBeLessThan(4 * EPS32));
+  });
+
   it.each([['corrected', CORRECTED_KERNEL], ['legacy', LEGACY_KERNEL]] as const)('uses the %s kernel\'s measured gradient variance (within 3%%)', (name, kernel) => {
     // the variance of ∂n/∂x and ∂n/∂y over a region of many lattice cells, in float64
     const random = seededRandom(5);

@@ -71,7 +71,8 @@ void main() {
   vec2 clock = shoal_rippleClock(time, rippleSpeed, ripplePeriod);
   vec2 q = vShoalGround * rippleScale + vec2(clock.x, 0.0);
   // filtered to the pixel: .w is the slope variance of the octaves it cannot resolve
-  vec4 ripple = shoal_rippleNormal(q, clock.y, normalStrength * rippleScale, length(fwidth(vShoalGround)) * rippleScale);
+  float footprint = length(fwidth(vShoalGround)) * rippleScale;
+  vec4 ripple = shoal_rippleNormal(q, clock.y, normalStrength * rippleScale, footprint);
   vec3 normal = shoalPlaneFrame * ripple.xyz;
   vec3 toEye = normalize(vShoalToEye);
   // A strong bump can tilt the normal away from the viewer (n·v < 0, a facet we could not see):
@@ -79,8 +80,9 @@ void main() {
   // margin absorbs float32 rounding, and leaves flat water seen 0.06° above it untouched).
   vec3 facing = shoal_faceViewer(below ? -normal : normal, toEye, 1e-3);
 
-  // Ripples (eqs 7–8) distort both lookups, kept inside their textures.
-  vec2 offset = shoal_rippleOffsetAt(q, clock.y, rippleStrength);
+  // Ripples (eqs 7–8) distort both lookups, kept inside their textures; the distortion is the
+  // ripples' own, so it fades with them where the pixel cannot resolve them (far away).
+  vec2 offset = shoal_rippleOffsetAt(q, clock.y, rippleStrength * shoal_octaveWeight(footprint));
   float margin = max(rippleStrength, 1e-4);
 
   vec3 reflected;

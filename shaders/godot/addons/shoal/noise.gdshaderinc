@@ -167,6 +167,9 @@ vec4 shoal_snoiseGrad(vec3 p) {
 #endif
 #endif
 
+// How well a pixel resolves noise of unit frequency that spans `cells` of it: 1 fully, → 0 not at all.
+float shoal_octaveWeight(float cells) { return 1.0 / (1.0 + 4.0 * cells * cells); }
+
 vec4 shoal_fbmGradFiltered(vec3 p, float lacunarity, float gain, float footprint, out float unresolved) {
   // the same lattice offsets as shoal_fbmGrad, so a footprint of 0 gives its sum exactly
   const vec3 shift = vec3(17.13, 31.71, 5.37);
@@ -176,7 +179,7 @@ vec4 shoal_fbmGradFiltered(vec3 p, float lacunarity, float gain, float footprint
   float amplitude = 1.0;
   for (int k = 0; k < SHOAL_FBM_OCTAVES; k++) {
     float cells = footprint * frequency;
-    float weight = 1.0 / (1.0 + 4.0 * cells * cells);
+    float weight = shoal_octaveWeight(cells);
     float slope = amplitude * frequency;
     if (weight >= 1.0 / 64.0) {
       vec4 n = shoal_snoiseGrad(p * frequency + float(k) * shift);

@@ -90,12 +90,14 @@ void fragment() {
   vec2 ground = vec2(dot(v_world, plane_frame[0]), dot(v_world, plane_frame[2]));
   vec2 q = ground * ripple_scale + vec2(clock.x, 0.0);
   // filtered to the pixel: .w is the slope variance of the octaves it cannot resolve
-  vec4 ripple = shoal_rippleNormal(q, clock.y, normal_strength * ripple_scale, length(fwidth(ground)) * ripple_scale);
+  float footprint = length(fwidth(ground)) * ripple_scale;
+  vec4 ripple = shoal_rippleNormal(q, clock.y, normal_strength * ripple_scale, footprint);
   vec3 normal = plane_frame * ripple.xyz;
   // a strong bump can tilt the normal away from the viewer: keep it on the viewer's side
   vec3 facing = shoal_faceViewer(below ? -normal : normal, to_eye, 1e-3);
 
-  vec2 offset = shoal_rippleOffsetAt(q, clock.y, ripple_strength);
+  // the distortion is the ripples' own: it fades with them where the pixel cannot resolve them
+  vec2 offset = shoal_rippleOffsetAt(q, clock.y, ripple_strength * shoal_octaveWeight(footprint));
   float margin = max(ripple_strength, 1e-4);
   vec2 texel = 1.0 / VIEWPORT_SIZE;
 
