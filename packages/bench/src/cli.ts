@@ -85,7 +85,14 @@ const points = markPareto(results.map((r): ChartPoint => ({ name: r.name, ratio:
 const find = (name: string): Measurement | undefined => results.find((r) => r.name === name);
 const shoal = find('Shoal default')!;
 const water2 = find('three Water2')!;
+const waterIn = (view: string) => shoal.views[view]?.water;
+const accuracyIn = (view: string) => {
+  const w = waterIn(view);
+  return { mae: w?.mae ?? NaN, deltaE: w?.deltaE ?? NaN, met: w !== undefined && w.mae <= 0.02 && w.deltaE <= 2.5 };
+};
 const goals = {
+  waterAccuracyDefaultView: accuracyIn('default'),
+  waterAccuracyGrazingView: accuracyIn('grazing'),
   defaultCostAtMost1_35xFloor: { value: shoal.ratioToFloor, met: shoal.ratioToFloor <= 1.35 },
   atLeast2_5xFasterThanWater2: { value: water2.medianMs / shoal.medianMs, met: water2.medianMs / shoal.medianMs >= 2.5 },
   errorAtMostWater2s: { value: shoal.score.frame.deltaE - water2.score.frame.deltaE, met: shoal.score.frame.deltaE <= water2.score.frame.deltaE },
@@ -137,8 +144,22 @@ const table = [
         '',
       ]
     : []),
+  '## The water, filtered to its pixel',
+  '',
+  "Ripples finer than a pixel cannot be drawn one by one; what a pixel should show is their average. Shoal's water (shaders/noise/fbm-filtered.glsl, water/ripple-normal.glsl, water/shade.glsl) weighs each octave of the ripple noise by how well the pixel resolves it, skips the ones it cannot resolve at all, and moves the slope variance they carried into the glint's lobe (Toksvig 2005; LEAN mapping, Olano & Baker 2010), so the sun's glitter keeps its energy instead of vanishing with the bumps; a facet tilted so far that its reflected ray crosses the mean plane is closed by a second reflection there, as the reference does. The reference keeps the unfiltered model and integrates it over each pixel: it is what the filter has to converge to.",
+  '',
+  'Per view, on the water (the default configuration):',
+  '',
+  '| view | ΔE00 water | ΔE00 water p95 | MAE water | ΔE00 frame |',
+  '|---|---|---|---|---|',
+  ...Object.entries(shoal.views).map(([view, v]) => `| ${view} | ${v.water.deltaE.toFixed(2)} | ${v.water.deltaE95.toFixed(2)} | ${v.water.mae.toFixed(4)} | ${v.frame.deltaE.toFixed(2)} |`),
+  '',
   '## Goals (reported, not asserted)',
   '',
+  ...(['default', 'grazing'] as const).filter((view) => waterIn(view) !== undefined).map((view) => {
+    const g = accuracyIn(view);
+    return `- The water in the ${view} view: MAE ${g.mae.toFixed(4)} (goal ≤ 0.02), mean ΔE00 ${g.deltaE.toFixed(2)} (goal ≤ 2.5): ${g.met ? 'met' : 'not met'}.`;
+  }),
   `- Shoal's default costs ${shoal.ratioToFloor.toFixed(2)}× the floor (goal ≤ 1.35×): ${goals.defaultCostAtMost1_35xFloor.met ? 'met' : 'not met'}.`,
   `- Water2 takes ${(water2.medianMs / shoal.medianMs).toFixed(2)}× Shoal's default frame time (goal ≥ 2.5×): ${goals.atLeast2_5xFasterThanWater2.met ? 'met' : 'not met'}.`,
   `- Whole-frame ΔE00: Shoal ${shoal.score.frame.deltaE.toFixed(2)}, Water2 ${water2.score.frame.deltaE.toFixed(2)} (goal: equal or better): ${goals.errorAtMostWater2s.met ? 'met' : 'not met'}.`,
