@@ -10,8 +10,10 @@
 //   it is reflected on (`reflected`, the colour the mirror shows there) and the rest is waterColor;
 // - the slope variance the normal's filter took away (water/ripple-normal.glsl) widens the glint's
 //   lobe and lowers its peak, keeping its energy: for a lobe (R·V)^α ≈ exp(−α φ²/2), slopes of
-//   variance σ² per axis spread R by 4σ², so α' = α / (1 + 4σ²α) and the peak scales by α'/α
-//   (Toksvig 2005; Olano & Baker 2010).
+//   variance σ² per axis spread R by 4σ² in the plane of incidence and 4σ² (N·L)² across it, so
+//   with a = 4σ²α the lobe is 1 + a and 1 + a (N·L)² times as wide (in variance) along the two;
+//   one Phong exponent takes their geometric mean, α' = α / √((1 + a)(1 + a (N·L)²)), and the peak
+//   scales by α'/α (Toksvig 2005; Olano & Baker 2010).
 // in:  facing — the unit normal on the viewer's side (surface/face-viewer.glsl); toEye — unit,
 //      towards the eye; planeNormal — the mean plane's unit normal, towards the air; below — the
 //      eye is under the water; ior ≥ 1 — the water's index; exactFresnel — eqs 2–4 rather than
@@ -44,7 +46,9 @@ vec3 shoal_waterShade(vec3 facing, vec3 toEye, vec3 planeNormal, bool below, flo
   }
   vec3 refracted = mix(waterColor, behind, transmittance);
   // From below the sun's glint would be seen through the surface, refracted: not modelled.
-  float spread = 1.0 / (1.0 + 4.0 * slopeVariance * shininess);
+  float a = 4.0 * slopeVariance * shininess;
+  float nDotL = dot(facing, sunDirection);
+  float spread = inversesqrt((1.0 + a) * (1.0 + a * nDotL * nDotL));
   vec3 glint = below ? vec3(0.0) : shoal_phong(facing, sunDirection, toEye, vec3(0.0), vec3(0.0), vec3(specular * spread), shininess * spread, vec3(0.0), vec3(0.0), sunColor);
   return mix(refracted, reflected, reflectance) + glint;
 }

@@ -152,7 +152,7 @@ describe('the glint filter (Toksvig): the unfiltered lobe averaged over the slop
     const filtered = patch.reduce((sum, v) => sum + glint(up, v, variance), 0);
     expect(filtered / truth).toBeGreaterThan(0.75);
     expect(filtered / truth).toBeLessThan(1.25);
-    // without the filter the peak is (1 + 4σ²α) times too bright: 2.6× and 9× here
+    // without the filter the peak is √((1 + a)(1 + a (N·L)²)) times too bright (a = 4σ²α): 2.4× and 7.8× here
     expect(glint(up, mirrorEye, 0) / peakTruth).toBeGreaterThan(2);
   });
 });

@@ -29,7 +29,8 @@ export interface WaterShadeInputs {
 /**
  * shoal_waterShade: Fresnel mix of reflection and refraction (eqs 2–6), a reflected ray that
  * crosses the mean plane closed by its second reflection there, plus a Phong glint above the water
- * (eqs 14–15) whose lobe the unresolved slope variance widens (α' = α / (1 + 4σ²α), peak × α'/α).
+ * (eqs 14–15) whose lobe the unresolved slope variance widens (a = 4σ²α, α' = α / √((1 + a)(1 + a (N·L)²)),
+ * peak × α'/α).
  */
 export function waterShade(i: WaterShadeInputs): Vec3 {
   const dot = (a: Vec3, b: Vec3): number => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
@@ -42,7 +43,9 @@ export function waterShade(i: WaterShadeInputs): Vec3 {
   const r: Vec3 = [0, 1, 2].map((c) => 2 * signedCos * i.facing[c]! - i.toEye[c]!) as Vec3;
   const away = dot(r, i.planeNormal) * (i.below ? -1 : 1);
   const again = away < 0 ? fresnel(-away) : 1;
-  const spread = 1 / (1 + 4 * i.slopeVariance * i.shininess);
+  const a = 4 * i.slopeVariance * i.shininess;
+  const nDotL = dot(i.facing, i.sunDirection);
+  const spread = 1 / Math.sqrt((1 + a) * (1 + a * nDotL * nDotL));
   const glint: Vec3 = i.below ? [0, 0, 0] : phong(i.facing, i.sunDirection, i.toEye, [0, 0, 0], [0, 0, 0], [i.specular * spread, i.specular * spread, i.specular * spread], i.shininess * spread, [0, 0, 0], [0, 0, 0], i.sunColor);
   return [0, 1, 2].map((c) => {
     const refracted = i.waterColor[c]! + (i.behind[c]! - i.waterColor[c]!) * i.transmittance;
