@@ -35,7 +35,7 @@ appendFileSync(generated, '\nexport type ChunkPath = keyof typeof chunkSources;\
 // The Godot pack's shader templates, filled in by the compiled API (godotWater.ts).
 const templateDir = join(sourceDir, 'godot', 'templates');
 const templates = {};
-for (const name of readdirSync(templateDir).filter((file) => file.endsWith('.gdshader')).sort()) templates[name] = readFileSync(join(templateDir, name), 'utf8');
+for (const name of readdirSync(templateDir).filter((file) => file.endsWith('.gdshader') || file.endsWith('.gd')).sort()) templates[name] = readFileSync(join(templateDir, name), 'utf8');
 embedGlsl(templates, join(packageDir, 'src', 'godotTemplates.generated.ts'), 'godotTemplates', 'shaders/godot/templates');
 
 console.log(`@shoal/shaders: ${chunkPaths.length} chunks embedded`);

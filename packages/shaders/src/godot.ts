@@ -1,6 +1,6 @@
 import type { ChunkPath } from './chunks.generated.js';
 import { allChunkPaths, chunkDependencies, plainChunkSource } from './ChunkGraph.js';
-import { godotWaterShader } from './godotWater.js';
+import { godotWaterNode, godotWaterShader } from './godotWater.js';
 import { chunkFamilies, type ChunkFamily } from './registerShaderChunks.js';
 
 /** Where the pack goes in a Godot project; the includes name each other by this path. */
@@ -58,10 +58,11 @@ export function toGodotInclude(family: ChunkFamily): string {
   ].join('\n');
 }
 
-/** Every generated file of the Godot pack (addons/shoal/), by file name: a .gdshaderinc per family and water.gdshader. */
+/** Every generated file of the Godot pack (addons/shoal/), by file name: a .gdshaderinc per family, water.gdshader and the ShoalWater node. */
 export function godotPackFiles(): Record<string, string> {
   const files: Record<string, string> = {};
   for (const family of chunkFamilies) files[`${family}.gdshaderinc`] = toGodotInclude(family);
   files['water.gdshader'] = godotWaterShader();
+  files['shoal_water.gd'] = godotWaterNode();
   return files;
 }

@@ -24,6 +24,9 @@ uniform float normal_strength : hint_range(0.0, 2.0, 0.01) = {{normalStrength}};
 // Godot's TIME wraps at 3600 s: the ripples' clock loops (water/ripple-clock), repeating exactly
 // this many times an hour, so the wrap is invisible.
 uniform int ripple_cycles_per_hour : hint_range(1, 60) = 1;
+// Seconds, when a script runs the clock (ShoalWater does, modulo the ripples' period, so the
+// project's TIME rollover setting does not matter); < 0: TIME.
+uniform float clock_seconds = -1.0;
 
 group_uniforms optics;
 uniform bool fresnel_exact = {{fresnelExact}};
@@ -47,6 +50,10 @@ uniform bool use_reflection_texture = false;
 uniform sampler2D reflection_texture : source_color, filter_linear, repeat_disable;
 // A look-at mirror camera sees the world left-right mirrored: sample at (1 − x, y).
 uniform bool reflection_flip_x = true;
+// Where the mirror camera's projection is known (ShoalWater sets it): the texture is sampled where
+// that camera sees this point, whatever its orientation, instead of at the screen position.
+uniform bool reflection_projected = false;
+uniform mat4 reflection_view_projection;
 uniform vec3 sky_horizon : source_color = {{skyHorizon}};
 uniform vec3 sky_zenith : source_color = {{skyZenith}};
 group_uniforms;
@@ -84,7 +91,7 @@ void fragment() {
   bool below = dot(camera_world - v_world, plane_normal) < 0.0;
 
   float period = 3600.0 / float(ripple_cycles_per_hour);
-  vec2 clock = shoal_rippleClock(TIME, ripple_speed, period);
+  vec2 clock = shoal_rippleClock(clock_seconds >= 0.0 ? clock_seconds : TIME, ripple_speed, period);
   vec2 ground = vec2(dot(v_world, plane_frame[0]), dot(v_world, plane_frame[2]));
   vec2 q = ground * ripple_scale + vec2(clock.x, 0.0);
   // filtered to the pixel: .w is the slope variance of the octaves it cannot resolve
@@ -102,6 +109,11 @@ void fragment() {
   vec3 reflected;
   if (use_reflection_texture) {
     vec2 uv = reflection_flip_x ? vec2(1.0 - SCREEN_UV.x, SCREEN_UV.y) : SCREEN_UV;
+    if (reflection_projected) {
+      // texture rows run top-down: NDC y up is uv y down
+      vec4 clip = reflection_view_projection * vec4(v_world, 1.0);
+      uv = vec2(0.5, 0.5) + vec2(0.5, -0.5) * clip.xy / clip.w;
+    }
     reflected = texture(reflection_texture, shoal_edgeSafeUV(uv, offset, texel, margin)).rgb;
   } else {
     reflected = shoal_skyColor(reflect(-to_eye, facing), normalize(sun_direction), sky_horizon, sky_zenith, sun_color);

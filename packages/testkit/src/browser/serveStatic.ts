@@ -23,6 +23,8 @@ export interface ServeOptions {
   headers?: Record<string, string>;
   /** Pages served from memory, by path ('/harness.html'). */
   pages?: Record<string, string>;
+  /** Binary files served from memory, by path ('/custom.pck'). */
+  files?: Record<string, Uint8Array>;
 }
 
 /** Serves a folder on 127.0.0.1 at an ephemeral port: the loopback only, nothing outside root. */
@@ -33,6 +35,11 @@ export async function serveStatic(root: string, options: ServeOptions = {}): Pro
     const page = options.pages?.[path];
     if (page !== undefined) {
       response.writeHead(200, { 'content-type': TYPES['.html']!, ...options.headers }).end(page);
+      return;
+    }
+    const inMemory = options.files?.[path];
+    if (inMemory !== undefined) {
+      response.writeHead(200, { 'content-type': TYPES[extname(path)] ?? 'application/octet-stream', ...options.headers }).end(inMemory);
       return;
     }
     let file = join(base, normalize(path));

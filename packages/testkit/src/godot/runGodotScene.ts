@@ -1,0 +1,100 @@
+// Runs a Godot scene of the caller's own — text scenes, GDScript, shaders, the Shoal addon — in
+// the engine of the Godot 4.6 web export, in headless Chromium (Compatibility renderer, WebGL 2).
+// The export's own pack supplies the project settings (project.binary: its main scene is
+// uid://bqj8x7k3m4n5o) and the uid cache that maps that uid to res://main.tscn, so a main.tscn
+// that carries the uid is what runs.
+import { readFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { launchChromium } from '../browser/chromium.js';
+import { serveStatic } from '../browser/serveStatic.js';
+import { readPNG, type RGBA8Image } from '../images.js';
+import { defaultGodotExportDir } from './GodotHarness.js';
+import { readPack, writePack, type PackFile } from './pck.js';
+
+/** The uid the export's project names as its main scene: give main.tscn this uid. */
+export const GODOT_MAIN_SCENE_UID = 'uid://bqj8x7k3m4n5o';
+
+export interface GodotSceneOptions {
+  /** The project's files: res://main.tscn (with GODOT_MAIN_SCENE_UID) and whatever it loads. */
+  files: readonly PackFile[];
+  /** Command-line user arguments, read in GDScript with OS.get_cmdline_user_args(). */
+  args?: readonly string[];
+  /** The scene is done when a printed line contains this; default 'SHOAL_DONE'. */
+  doneMarker?: string;
+  /** Default 120 s; on timeout the result says done: false. */
+  timeoutMs?: number;
+  /** Canvas (and window) size; default 256×256. */
+  width?: number;
+  height?: number;
+  exportDir?: string;
+}
+
+export interface GodotSceneResult {
+  done: boolean;
+  /** print() lines, the engine's banner included. */
+  prints: string[];
+  /** printerr() lines and every engine error or warning (script, shader, resource). */
+  errors: string[];
+  /** What the scene handed over with shoalPut(name, text). */
+  outputs: Record<string, string>;
+  ms: number;
+}
+
+/** Decodes an image the scene handed over as a base64 PNG (Marshalls.raw_to_base64(image.save_png_to_buffer())). */
+export function sceneImage(result: GodotSceneResult, name: string): RGBA8Image {
+  const text = result.outputs[name];
+  if (text === undefined) throw new Error(`sceneImage: the scene handed over no '${name}' (it has: ${Object.keys(result.outputs).join(', ') || 'nothing'})`);
+  return readPNG(Buffer.from(text, 'base64'));
+}
+
+/** The export's project settings and uid cache, the caller's files, and an empty global class list. */
+export function godotScenePack(files: readonly PackFile[], exportDir = defaultGodotExportDir()): Buffer {
+  const exported = readPack(readFileSync(join(exportDir, 'index.pck')));
+  const reused = ['project.binary', '.godot/uid_cache.bin'].map((path) => {
+    const entry = exported.entries.find((e) => e.path === path);
+    if (!entry) throw new Error(`godotScenePack: the export's index.pck has no ${path}`);
+    return { path, data: entry.data };
+  });
+  // without one the engine reports "Could not load global script cache" (no class_name scripts)
+  const classes = { path: '.godot/global_script_class_cache.cfg', data: 'list=[]\n' };
+  return writePack([...reused, classes, ...files]);
+}
+
+export async function runGodotScene(options: GodotSceneOptions): Promise<GodotSceneResult> {
+  const started = Date.now();
+  const exportDir = options.exportDir ?? defaultGodotExportDir();
+  const marker = options.doneMarker ?? 'SHOAL_DONE';
+  const timeoutMs = options.timeoutMs ?? 120_000;
+  const server = await serveStatic(exportDir, {
+    pages: { '/shoal-scene.html': readFileSync(new URL('./scene.html', import.meta.url), 'utf8') },
+    files: { '/shoal-scene.pck': godotScenePack(options.files, exportDir) },
+  });
+  try {
+    const browser = await launchChromium();
+    try {
+      const page = await browser.newPage({ viewport: { width: options.width ?? 256, height: options.height ?? 256 } });
+      const pageErrors: string[] = [];
+      page.on('pageerror', (error) => pageErrors.push(`page: ${error.message}`));
+      const args = options.args?.length ? ['--', ...options.args] : [];
+      const query = new URLSearchParams({ width: String(options.width ?? 256), height: String(options.height ?? 256), args: JSON.stringify(args) });
+      await page.goto(`${server.url}shoal-scene.html?${query}`);
+      type SceneWindow = { shoalScene: { prints: string[]; errors: string[]; outputs: Record<string, string>; failed: string | null; exitCode: number | null } };
+      const finished = await page
+        .waitForFunction((m) => {
+          const s = (window as unknown as SceneWindow).shoalScene;
+          return s.failed !== null || s.exitCode !== null || s.prints.some((line) => line.includes(m));
+        }, marker, { timeout: timeoutMs, polling: 100 })
+        .then(() => true, (error: Error) => {
+          if (error.name === 'TimeoutError') return false;
+          throw error;
+        });
+      const state = await page.evaluate(() => (window as unknown as SceneWindow).shoalScene);
+      if (state.failed) throw new Error(`runGodotScene: the engine did not start: ${state.failed}`);
+      return { done: finished && state.prints.some((line) => line.includes(marker)), prints: state.prints, errors: [...state.errors, ...pageErrors], outputs: state.outputs, ms: Date.now() - started };
+    } finally {
+      await browser.close();
+    }
+  } finally {
+    await server.close();
+  }
+}

@@ -1,0 +1,167 @@
+@tool
+class_name ShoalWater
+extends MeshInstance3D
+## Shoal's water as a node (Novén 2017): a plane of two triangles shaded by water.gdshader, with
+## the paper's planar reflection — a camera mirrored in the plane renders the scene into a
+## SubViewport that shares this world, every frame, following the active camera — and the
+## ripples' clock run here, modulo their period, so Godot's TIME rollover does not matter.
+## Refraction is Godot's own screen and depth textures (no extra pass).
+## Godot has no oblique near plane: what lies below the water is drawn into the mirror too.
+
+const WATER_SHADER := preload("res://addons/shoal/water.gdshader")
+## The visual layer the water is drawn on; the mirror never draws it (the water would hide its own reflection).
+const WATER_LAYER := 1 << 19
+
+@export var size := Vector2(40.0, 40.0):
+	set(value):
+		if value.x <= 0.0 or value.y <= 0.0:
+			push_error("ShoalWater.size must be > 0 on both axes, got %s" % value)
+			return
+		size = value
+		_build_mesh()
+
+@export_group("Ripples")
+@export_range(0.01, 4.0, 0.01) var ripple_scale := {{rippleScale}}:
+	set(value):
+		ripple_scale = value
+		_set_parameter("ripple_scale", value)
+@export_range(0.0, 4.0, 0.01) var ripple_speed := {{rippleSpeed}}:
+	set(value):
+		ripple_speed = value
+		_set_parameter("ripple_speed", value)
+@export_range(0.0, 0.1, 0.001) var ripple_strength := {{rippleStrength}}:
+	set(value):
+		ripple_strength = value
+		_set_parameter("ripple_strength", value)
+@export_range(0.0, 2.0, 0.01) var normal_strength := {{normalStrength}}:
+	set(value):
+		normal_strength = value
+		_set_parameter("normal_strength", value)
+
+@export_group("Optics")
+@export var fresnel_exact := {{fresnelExact}}:
+	set(value):
+		fresnel_exact = value
+		_set_parameter("fresnel_exact", value)
+@export_range(1.0, 2.5, 0.001) var ior := {{ior}}:
+	set(value):
+		ior = value
+		_set_parameter("ior", value)
+@export var water_color := {{waterColor}}:
+	set(value):
+		water_color = value
+		_set_parameter("water_color", Vector3(value.r, value.g, value.b))
+@export_range(0.0, 1.0, 0.01) var water_opacity := {{waterOpacity}}:
+	set(value):
+		water_opacity = value
+		_set_parameter("water_opacity", value)
+
+@export_group("Reflection")
+## The mirror's resolution as a share of the view's, in (0, 1].
+@export_range(0.05, 1.0, 0.05) var resolution_scale := 0.5:
+	set(value):
+		if value <= 0.0 or value > 1.0:
+			push_error("ShoalWater.resolution_scale must be in (0, 1], got %s" % value)
+			return
+		resolution_scale = value
+## The layers the mirror draws (and the active camera's cull mask, less the water's own layer).
+@export_flags_3d_render var reflection_layers := 0xFFFFF:
+	set(value):
+		reflection_layers = value
+
+var _material: ShaderMaterial
+var _viewport: SubViewport
+var _mirror: Camera3D
+var _on_screen: VisibleOnScreenNotifier3D
+var _clock := 0.0
+
+
+func _init() -> void:
+	_material = ShaderMaterial.new()
+	_material.shader = WATER_SHADER
+	material_override = _material
+	layers = WATER_LAYER
+
+
+func _ready() -> void:
+	_build_mesh()
+	for property in ["ripple_scale", "ripple_speed", "ripple_strength", "normal_strength", "fresnel_exact", "ior", "water_opacity"]:
+		_set_parameter(property, get(property))
+	_set_parameter("water_color", Vector3(water_color.r, water_color.g, water_color.b))
+	if Engine.is_editor_hint():
+		return  # in the editor the analytic sky is reflected: no mirror follows the editor's camera
+	_viewport = SubViewport.new()
+	_viewport.name = "ShoalReflection"
+	_viewport.own_world_3d = false
+	_viewport.render_target_update_mode = SubViewport.UPDATE_ALWAYS
+	_mirror = Camera3D.new()
+	_viewport.add_child(_mirror)
+	add_child(_viewport, false, Node.INTERNAL_MODE_BACK)
+	_on_screen = VisibleOnScreenNotifier3D.new()
+	add_child(_on_screen, false, Node.INTERNAL_MODE_BACK)
+	_build_mesh()
+	_material.set_shader_parameter("reflection_texture", _viewport.get_texture())
+	_material.set_shader_parameter("reflection_projected", true)
+	_material.set_shader_parameter("use_reflection_texture", true)
+
+
+func _process(delta: float) -> void:
+	# the ripples' clock, modulo their period (the shader's ripple_cycles_per_hour loop)
+	var period: float = 3600.0 / float(_material.get_shader_parameter("ripple_cycles_per_hour") if _material.get_shader_parameter("ripple_cycles_per_hour") else 1)
+	_clock = fposmod(_clock + delta, period)
+	_material.set_shader_parameter("clock_seconds", _clock)
+	if _viewport == null:
+		return
+	var camera := get_viewport().get_camera_3d()
+	# no reflection is drawn while the whole plane is out of view
+	var visible_now := camera != null and is_visible_in_tree() and (_on_screen.is_on_screen() or _first_frame())
+	_viewport.render_target_update_mode = SubViewport.UPDATE_ALWAYS if visible_now else SubViewport.UPDATE_DISABLED
+	if not visible_now:
+		return
+	_follow(camera)
+
+
+## Mirrors the camera in the water's plane and copies what it sees with.
+func _follow(camera: Camera3D) -> void:
+	var normal := global_basis.y.normalized()
+	var point := global_position
+	var eye := camera.global_position
+	var forward := -camera.global_basis.z
+	var mirrored_eye := eye - 2.0 * normal.dot(eye - point) * normal
+	var mirrored_forward := forward - 2.0 * normal.dot(forward) * normal
+	var up := normal if absf(mirrored_forward.normalized().dot(normal)) < 0.999 else camera.global_basis.x
+	_mirror.look_at_from_position(mirrored_eye, mirrored_eye + mirrored_forward, up)
+	_mirror.projection = camera.projection
+	_mirror.fov = camera.fov
+	_mirror.size = camera.size
+	_mirror.keep_aspect = camera.keep_aspect
+	_mirror.near = camera.near
+	_mirror.far = camera.far
+	_mirror.environment = camera.environment
+	_mirror.attributes = camera.attributes
+	_mirror.cull_mask = reflection_layers & camera.cull_mask & ~WATER_LAYER
+	var view_size := get_viewport().get_visible_rect().size
+	_viewport.size = Vector2i(maxi(1, int(view_size.x * resolution_scale)), maxi(1, int(view_size.y * resolution_scale)))
+	# world → the mirror's clip space, so the shader samples where the mirror sees each point
+	var view_projection := _mirror.get_camera_projection() * Projection(_mirror.global_transform.affine_inverse())
+	_material.set_shader_parameter("reflection_view_projection", view_projection)
+
+
+## The notifier reports only after a frame is drawn: draw the mirror on the first one regardless.
+func _first_frame() -> bool:
+	return Engine.get_process_frames() <= 2
+
+
+func _build_mesh() -> void:
+	var plane := mesh as PlaneMesh
+	if plane == null:
+		plane = PlaneMesh.new()
+		mesh = plane
+	plane.size = size
+	if _on_screen:
+		_on_screen.aabb = AABB(Vector3(-size.x / 2.0, -0.5, -size.y / 2.0), Vector3(size.x, 1.0, size.y))
+
+
+func _set_parameter(parameter: String, value: Variant) -> void:
+	if _material:
+		_material.set_shader_parameter(parameter, value)
