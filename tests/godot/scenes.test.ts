@@ -69,3 +69,29 @@ describe('ShoalWater: the planar reflection in a Godot scene', () => {
     expect(Math.hypot(reflection!.x - result.reflection![0]!, reflection!.y - result.reflection![1]!)).toBeLessThan(2);
   });
 });
+
+describe('ShoalWater over 1,000 frames of a moving camera', () => {
+  let run: GodotSceneResult;
+  beforeAll(async () => {
+    run = await runGodotScene({ files: project('lifecycle'), args: ['--frames=1000'], width: 96, height: 96, timeoutMs: 400_000 });
+  }, 420_000);
+
+  it('runs with no error', () => {
+    expect(run.done).toBe(true);
+    expect(run.errors).toEqual([]);
+  });
+
+  it('changes the frame when a water property changes at run time', () => {
+    const before = sceneImage(run, 'before.png');
+    const after = sceneImage(run, 'after.png');
+    let changed = 0;
+    for (let k = 0; k < before.data.length; k += 4) if (Math.abs(before.data[k]! - after.data[k]!) > 20) changed++;
+    // the water (red now, and mostly its own colour) covers about half the frame
+    expect(changed).toBeGreaterThan(0.2 * before.width * before.height);
+  });
+
+  it('grows no object, resource, node or video-memory counter between frame 100 and frame 1,000', () => {
+    const { at100, atEnd } = resultOf(run);
+    expect(atEnd).toEqual(at100);
+  });
+});

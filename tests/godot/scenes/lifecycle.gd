@@ -1,0 +1,62 @@
+extends Node3D
+## A ShoalWater under a camera that moves every frame, for --frames=N frames (default 1000):
+## a water property changed at run time changes the frame (frames 20 and 24 handed over), and
+## the engine's object, resource, node and video-memory counters are printed at frame 100 and at
+## the end, so the test can see that nothing grows.
+
+const ShoalWater := preload("res://addons/shoal/shoal_water.gd")
+
+var camera: Camera3D
+var water: MeshInstance3D
+var frames := 1000
+var frame := 0
+var counters := {}
+
+
+func _ready() -> void:
+	for argument in OS.get_cmdline_user_args():
+		if argument.begins_with("--frames="):
+			frames = int(argument.get_slice("=", 1))
+	get_viewport().msaa_3d = Viewport.MSAA_DISABLED
+	camera = Camera3D.new()
+	add_child(camera)
+	camera.make_current()
+	var sun := DirectionalLight3D.new()
+	add_child(sun)
+	sun.look_at_from_position(Vector3.ZERO, Vector3(-0.45, -0.55, 0.7), Vector3.UP)
+	var hill := MeshInstance3D.new()
+	hill.mesh = SphereMesh.new()
+	add_child(hill)
+	hill.global_position = Vector3(3.0, 0.5, -6.0)
+	water = ShoalWater.new()
+	add_child(water)
+
+
+func _process(_delta: float) -> void:
+	frame += 1
+	var angle := 0.01 * frame
+	camera.look_at_from_position(Vector3(12.0 * sin(angle), 4.0 + sin(3.0 * angle), 12.0 * cos(angle)), Vector3.ZERO, Vector3.UP)
+	if frame == 20:
+		_capture("before.png")
+		water.water_color = Color(0.8, 0.1, 0.1)
+		water.water_opacity = 0.9
+	if frame == 24:
+		_capture("after.png")
+	if frame == 100:
+		counters["at100"] = _counters()
+	if frame == frames:
+		counters["atEnd"] = _counters()
+		print("SHOAL_RESULT ", JSON.stringify(counters))
+		print("SHOAL_DONE")
+
+
+func _counters() -> Array:
+	return [Performance.get_monitor(Performance.OBJECT_COUNT), Performance.get_monitor(Performance.OBJECT_RESOURCE_COUNT),
+		Performance.get_monitor(Performance.OBJECT_NODE_COUNT), Performance.get_monitor(Performance.OBJECT_ORPHAN_NODE_COUNT),
+		Performance.get_monitor(Performance.RENDER_VIDEO_MEM_USED), Performance.get_monitor(Performance.RENDER_TEXTURE_MEM_USED)]
+
+
+func _capture(name: String) -> void:
+	# the frame as drawn at this point (this _process's changes show in the next frame)
+	var image := get_viewport().get_texture().get_image()
+	JavaScriptBridge.eval("shoalPut('%s', '%s')" % [name, Marshalls.raw_to_base64(image.save_png_to_buffer())], true)
