@@ -1,17 +1,21 @@
 // Whole Godot scenes in the real engine (Godot 4.6's web export in headless Chromium): the pack's
 // nodes and shaders in scenes of Godot's own nodes, built by runGodotScene from text scenes and
 // GDScript in tests/godot/scenes/ and the addon as a user drops it into res://addons/shoal/.
-import { readdirSync, readFileSync, mkdirSync, writeFileSync } from 'node:fs';
-import { runGodotScene, sceneImage, toPNG, type GodotSceneResult, type PackFile, type RGBA8Image } from '@shoal/testkit';
+import { mkdirSync, readdirSync, readFileSync, statSync, writeFileSync } from 'node:fs';
+import { terrainHeight } from '@shoal/reference';
+import { compareImages, readPNG, runGodotScene, sceneImage, toPNG, type GodotSceneResult, type PackFile, type RGBA8Image } from '@shoal/testkit';
+import { seededRandom } from '../helpers/random';
 
 const ADDON = 'shaders/godot/addons/shoal';
 const SCENES = 'tests/godot/scenes';
 
 /** The addon as res://addons/shoal/, and one of the test scenes as res://main.tscn with its script. */
-function project(scene: string): PackFile[] {
-  const addon = readdirSync(ADDON).map((file) => ({ path: `res://addons/shoal/${file}`, data: readFileSync(`${ADDON}/${file}`) }));
+function project(scene: string, extra: PackFile[] = []): PackFile[] {
+  const addon = (readdirSync(ADDON, { recursive: true }) as string[])
+    .filter((file) => statSync(`${ADDON}/${file}`).isFile())
+    .map((file) => ({ path: `res://addons/shoal/${file}`, data: readFileSync(`${ADDON}/${file}`) }));
   const own = readdirSync(SCENES).filter((file) => file.endsWith('.gd')).map((file) => ({ path: `res://${file}`, data: readFileSync(`${SCENES}/${file}`) }));
-  return [...addon, ...own, { path: 'res://main.tscn', data: readFileSync(`${SCENES}/${scene}.tscn`) }];
+  return [...addon, ...own, ...extra, { path: 'res://main.tscn', data: readFileSync(`${SCENES}/${scene}.tscn`) }];
 }
 
 /** The JSON a scene printed after SHOAL_RESULT. */
@@ -90,8 +94,91 @@ describe('ShoalWater over 1,000 frames of a moving camera', () => {
     expect(changed).toBeGreaterThan(0.2 * before.width * before.height);
   });
 
+  it("changes the frame when ShoalTerrain's seed changes at run time", () => {
+    const before = sceneImage(run, 'after.png');
+    const after = sceneImage(run, 'reseeded.png');
+    let changed = 0;
+    for (let k = 0; k < before.data.length; k += 4) if (Math.abs(before.data[k + 1]! - after.data[k + 1]!) > 20) changed++;
+    expect(changed).toBeGreaterThan(0.05 * before.width * before.height);
+  });
+
   it('grows no object, resource, node or video-memory counter between frame 100 and frame 1,000', () => {
     const { at100, atEnd } = resultOf(run);
     expect(atEnd).toEqual(at100);
+  });
+});
+
+describe('ShoalTerrain: height_at on the CPU, the shader on the GPU', () => {
+  // createLakeScene's terrain, its rugged preset, and one with every parameter moved (Vector2
+  // values float32-exact: Godot's Vector2 is float32)
+  const defaults = { seed: 1, noise_strength: 0.45, amplitude: -7, base: 2.5, sigma: [26, 20], center: [0, 0], noise_scale: 0.035 };
+  const cases = [
+    { name: 'calm', params: {} },
+    { name: 'rugged', params: { seed: 7, noise_strength: 1.4, amplitude: -8, sigma: [24, 22], noise_scale: 0.05 } },
+    { name: 'moved', params: { seed: -3.7, noise_strength: 0.8, amplitude: 6.5, base: -1.25, sigma: [30.5, 12.25], center: [5.5, -3.25], noise_scale: 0.07 } },
+  ];
+  const random = seededRandom(12);
+  // the centre, corners, points off the mesh, and a scatter over ±100 (to 1e-4, float32-exact enough)
+  const points: Array<[number, number]> = [[0.5, -0.5], [80, 80], [-80, -80], [100, 0.25], [0.25, -100]];
+  while (points.length < 200) points.push([Math.round((random() * 200 - 100) * 1e4) / 1e4, Math.round((random() * 200 - 100) * 1e4) / 1e4]);
+  const json = JSON.stringify(cases.map((c) => ({ ...c, points })));
+  let run: GodotSceneResult;
+  beforeAll(async () => {
+    run = await runGodotScene({ files: project('terrain', [{ path: 'res://cases.json', data: json }]), timeoutMs: 150_000 });
+  }, 180_000);
+  const tagged = (tag: string) => run.prints.filter((l) => l.startsWith(tag)).map((l) => JSON.parse(l.slice(tag.length)) as Record<string, unknown>);
+
+  it('runs with no script or shader error', () => {
+    expect(run.done).toBe(true);
+    expect(run.errors).toEqual([]);
+  });
+
+  it('height_at is the float64 reference terrainHeight (within 1e-9) at 200 points, for three parameter sets', () => {
+    const got = tagged('HEIGHTS ');
+    expect(got.map((g) => g.name)).toEqual(cases.map((c) => c.name));
+    for (const g of got) {
+      const p = { ...defaults, ...cases.find((c) => c.name === g.name)!.params };
+      const t = { center: p.center as [number, number], sigma: p.sigma as [number, number], amplitude: p.amplitude, base: p.base, noiseStrength: p.noise_strength, noiseScale: p.noise_scale, seed: p.seed };
+      const worst = Math.max(...(g.heights as number[]).map((h, i) => Math.abs(h - terrainHeight(points[i]![0], points[i]![1], t))));
+      expect(worst).toBeLessThan(1e-9);
+    }
+  });
+
+  it("the shader's vertex heights are height_at within float32 bounds (2e-4) at every interior vertex", () => {
+    // read back exactly: the probe writes the displaced height as three base-128 digits (steps of
+    // 1.1e-5); the noise's float32 error (tests/shaders/noise.test.ts: ~3·8 ulp(|p|) per unit of
+    // its slope) times noise_strength and the Gaussian's size stays below 1e-4 here
+    const renders = tagged('RENDER ');
+    expect(renders.length).toBe(2);
+    for (const r of renders) {
+      expect(r.vertices).toBeGreaterThan(30_000);
+      expect(r.worst).toBeLessThan(2e-4);
+    }
+  });
+
+  it('its optional collision follows height_at (HeightMapShape3D, within 5e-3 at vertices)', () => {
+    const [collision] = tagged('COLLISION ');
+    expect(collision!.hits).toBeGreaterThan(100);
+    expect(collision!.worst_vertex).toBeLessThan(5e-3);
+  });
+});
+
+describe("the pack's lake scene (addons/shoal/demo/lake.tscn)", () => {
+  let run: GodotSceneResult;
+  beforeAll(async () => {
+    run = await runGodotScene({ files: project('lake'), width: 384, height: 384, timeoutMs: 150_000 });
+  }, 180_000);
+
+  it('runs in Godot 4.6 with no script or shader error', () => {
+    expect(run.done).toBe(true);
+    expect(run.errors).toEqual([]);
+    writeFileSync('test-output/godot-lake.png', toPNG(sceneImage(run, 'frame.png')));
+  });
+
+  it("is the picture in the README (docs/images/godot-lake.png, made by this runtime)", () => {
+    const frame = sceneImage(run, 'frame.png');
+    const committed = readPNG(readFileSync('docs/images/godot-lake.png'));
+    // the ripples move between runs (the clock is the frame time): the scene, not the pixels
+    expect(compareImages(frame, committed, { threshold: 0.1 }).ssim).toBeGreaterThan(0.9);
   });
 });

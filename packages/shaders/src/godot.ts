@@ -1,6 +1,6 @@
 import type { ChunkPath } from './chunks.generated.js';
 import { allChunkPaths, chunkDependencies, plainChunkSource } from './ChunkGraph.js';
-import { godotWaterNode, godotWaterShader } from './godotWater.js';
+import { godotSkyShader, godotWaterNode, godotWaterShader } from './godotWater.js';
 import { chunkFamilies, type ChunkFamily } from './registerShaderChunks.js';
 
 /** Where the pack goes in a Godot project; the includes name each other by this path. */
@@ -64,5 +64,6 @@ export function godotPackFiles(): Record<string, string> {
   for (const family of chunkFamilies) files[`${family}.gdshaderinc`] = toGodotInclude(family);
   files['water.gdshader'] = godotWaterShader();
   files['shoal_water.gd'] = godotWaterNode();
+  files['sky.gdshader'] = godotSkyShader();
   return files;
 }

@@ -64,6 +64,11 @@ export function godotWaterShader(): string {
   return fillTemplate('water.gdshader', 'shader');
 }
 
+/** The Godot pack's sky.gdshader: shoal_skyColor as a Godot sky, with the water's sky colours and sun. */
+export function godotSkyShader(): string {
+  return fillTemplate('sky.gdshader', 'shader');
+}
+
 /** The Godot pack's ShoalWater node (shoal_water.gd), its exported properties' defaults the shared ones. */
 export function godotWaterNode(): string {
   return fillTemplate('shoal_water.gd', 'script');

@@ -1,16 +1,21 @@
 extends Node3D
-## A ShoalWater under a camera that moves every frame, for --frames=N frames (default 1000):
-## a water property changed at run time changes the frame (frames 20 and 24 handed over), and
+## A ShoalWater and a ShoalTerrain under a camera that moves every frame, for --frames=N frames
+## (default 1000): a water property and then the terrain's seed changed at run time change the
+## frame (frames 20, 24 and 32 handed over), and
 ## the engine's object, resource, node and video-memory counters are printed at frame 100 and at
 ## the end, so the test can see that nothing grows.
 
 const ShoalWater := preload("res://addons/shoal/shoal_water.gd")
+const ShoalTerrain := preload("res://addons/shoal/shoal_terrain.gd")
 
 var camera: Camera3D
 var water: MeshInstance3D
+var terrain: MeshInstance3D
 var frames := 1000
 var frame := 0
 var counters := {}
+# the camera stands still while the terrain is reseeded, so only the seed changes the frame
+var camera_hold := false
 
 
 func _ready() -> void:
@@ -28,20 +33,31 @@ func _ready() -> void:
 	hill.mesh = SphereMesh.new()
 	add_child(hill)
 	hill.global_position = Vector3(3.0, 0.5, -6.0)
+	terrain = ShoalTerrain.new()
+	terrain.size = 40.0
+	terrain.segments = 64
+	terrain.noise_strength = 1.2
+	add_child(terrain)
 	water = ShoalWater.new()
 	add_child(water)
 
 
 func _process(_delta: float) -> void:
 	frame += 1
-	var angle := 0.01 * frame
-	camera.look_at_from_position(Vector3(12.0 * sin(angle), 4.0 + sin(3.0 * angle), 12.0 * cos(angle)), Vector3.ZERO, Vector3.UP)
+	if not camera_hold:
+		var angle := 0.01 * frame
+		camera.look_at_from_position(Vector3(12.0 * sin(angle), 4.0 + sin(3.0 * angle), 12.0 * cos(angle)), Vector3.ZERO, Vector3.UP)
 	if frame == 20:
 		_capture("before.png")
 		water.water_color = Color(0.8, 0.1, 0.1)
 		water.water_opacity = 0.9
 	if frame == 24:
 		_capture("after.png")
+		camera_hold = true
+		terrain.seed = 9.0
+	if frame == 32:
+		_capture("reseeded.png")
+		camera_hold = false
 	if frame == 100:
 		counters["at100"] = _counters()
 	if frame == frames:
