@@ -102,6 +102,13 @@ describe('ShoalWater over 1,000 frames of a moving camera', () => {
     expect(changed).toBeGreaterThan(0.05 * before.width * before.height);
   });
 
+  it('draws no reflection while the whole plane is out of view', () => {
+    const { drawsInView, drawsOutOfView } = resultOf(run);
+    // in view: the scene and its mirror; looking at the sky: not even the mirror's
+    expect(drawsInView![0]).toBeGreaterThan(2);
+    expect(drawsOutOfView![0]).toBeLessThan(drawsInView![0]! / 2);
+  });
+
   it('grows no object, resource, node or video-memory counter between frame 100 and frame 1,000', () => {
     const { at100, atEnd } = resultOf(run);
     expect(atEnd).toEqual(at100);

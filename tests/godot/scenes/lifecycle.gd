@@ -1,7 +1,8 @@
 extends Node3D
 ## A ShoalWater and a ShoalTerrain under a camera that moves every frame, for --frames=N frames
 ## (default 1000): a water property and then the terrain's seed changed at run time change the
-## frame (frames 20, 24 and 32 handed over), and
+## frame (frames 20, 24 and 32 handed over); the draw calls with the water in view and with the
+## camera turned to the sky (the mirror then draws nothing) are printed; and
 ## the engine's object, resource, node and video-memory counters are printed at frame 100 and at
 ## the end, so the test can see that nothing grows.
 
@@ -57,6 +58,12 @@ func _process(_delta: float) -> void:
 		terrain.seed = 9.0
 	if frame == 32:
 		_capture("reseeded.png")
+	if frame == 38:
+		counters["drawsInView"] = [Performance.get_monitor(Performance.RENDER_TOTAL_DRAW_CALLS_IN_FRAME)]
+		# the whole plane out of view: straight up at the sky
+		camera.look_at_from_position(Vector3(0.0, 4.0, 0.0), Vector3(0.0, 50.0, 0.1), Vector3.UP)
+	if frame == 44:
+		counters["drawsOutOfView"] = [Performance.get_monitor(Performance.RENDER_TOTAL_DRAW_CALLS_IN_FRAME)]
 		camera_hold = false
 	if frame == 100:
 		counters["at100"] = _counters()
