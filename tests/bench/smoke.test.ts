@@ -27,7 +27,8 @@ it('bench --quick writes well-formed results.json, chart (SVG and PNG) and table
   expect(results.results[0]).toMatchObject({ name: 'floor (no water)', ratioToFloor: 1 });
   expect(results.results.map((r: { name: string }) => r.name)).toEqual(expect.arrayContaining(['three Water2', 'three Water', 'Shoal default']));
   expect(results.pareto.length).toBeGreaterThan(0);
-  expect(Object.keys(results.goals)).toHaveLength(3);
+  // --quick scores the default view only: its water accuracy goal, and the three speed/error goals
+  expect(Object.keys(results.goals).sort()).toEqual(['atLeast2_5xFasterThanWater2', 'defaultCostAtMost1_35xFloor', 'errorAtMostWater2s', 'waterAccuracyDefaultView']);
   const svg = readFileSync(join(out, 'speed-vs-accuracy.svg'), 'utf8');
   expect(svg).toMatch(/^<svg [^>]*xmlns="http:\/\/www.w3.org\/2000\/svg"/);
   expect(svg).toContain('three Water2');

@@ -91,8 +91,9 @@ const accuracyIn = (view: string) => {
   return { mae: w?.mae ?? NaN, deltaE: w?.deltaE ?? NaN, met: w !== undefined && w.mae <= 0.02 && w.deltaE <= 2.5 };
 };
 const goals = {
-  waterAccuracyDefaultView: accuracyIn('default'),
-  waterAccuracyGrazingView: accuracyIn('grazing'),
+  // the accuracy goals of the views this run scored (--quick scores the default view only)
+  ...(waterIn('default') ? { waterAccuracyDefaultView: accuracyIn('default') } : {}),
+  ...(waterIn('grazing') ? { waterAccuracyGrazingView: accuracyIn('grazing') } : {}),
   defaultCostAtMost1_35xFloor: { value: shoal.ratioToFloor, met: shoal.ratioToFloor <= 1.35 },
   atLeast2_5xFasterThanWater2: { value: water2.medianMs / shoal.medianMs, met: water2.medianMs / shoal.medianMs >= 2.5 },
   errorAtMostWater2s: { value: shoal.score.frame.deltaE - water2.score.frame.deltaE, met: shoal.score.frame.deltaE <= water2.score.frame.deltaE },

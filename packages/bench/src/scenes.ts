@@ -19,7 +19,7 @@ export function configurations(quick: boolean): Configuration[] {
     { name: 'three Water2', kind: 'peer', peer: 'Water2' },
     { name: 'three Water', kind: 'peer', peer: 'Water' },
     shoal('Shoal default'), // reuse refraction, targets 1/2, Schlick, 3 octaves, terrain 192
-    shoal('exact Fresnel', { fresnel: 'exact' }),
+    shoal('Schlick Fresnel', { fresnel: 'schlick' }),
     shoal('targets 1', { resolutionScale: 1 }),
     shoal('targets 1/4', { resolutionScale: 0.25 }),
     shoal('separate refraction', { refraction: 'separate' }),

@@ -7,17 +7,9 @@ export const QUALITY_PROFILES_MEASURED = {"date":"2026-12-13","device":"ANGLE on
 
 export const QUALITY_PROFILES: readonly QualityProfile[] = [
   {
-    "name": "exact Fresnel",
-    "error": 3.109,
-    "ratio": 1.165,
-    "options": {
-      "fresnel": "exact"
-    }
-  },
-  {
     "name": "targets 1/4",
-    "error": 3.181,
-    "ratio": 1.095,
+    "error": 1.816,
+    "ratio": 0.939,
     "options": {
       "resolutionScale": 0.25
     }
