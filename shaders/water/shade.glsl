@@ -4,10 +4,14 @@
 // (eqs 2–4) or Schlick (eqs 5–6, taken at the transmitted angle from below), mixes reflection
 // and refraction; the refracted light is the scene behind, seen through water colour; a Phong
 // glint (eqs 14–15, specular only) adds the sun's reflection above the water.
-// Two additions keep the average a pixel sees when its ripples are finer than it:
+// Two additions for ripples finer than the pixel (both on the filtered normal: where the slopes
+// are unresolved, neither sees their spread — the Fresnel and crossing terms of the average are
+// still those of the mean normal):
 // - a facet tilted far enough sends the reflected ray across the mean plane, into the water (or,
 //   from below, out of it): it meets the surface again at grazing incidence, where the share F of
-//   it is reflected on (`reflected`, the colour the mirror shows there) and the rest is waterColor;
+//   it is reflected on (`reflected`, the colour the mirror shows there, or the sky along
+//   water/reflected-ray.glsl's onward ray) and the rest is waterColor (from below, where that
+//   rest would leave into the air, an approximation: past the critical angle it is 0);
 // - the slope variance the normal's filter took away (water/ripple-normal.glsl) widens the glint's
 //   lobe and lowers its peak, keeping its energy: for a lobe (R·V)^α ≈ exp(−α φ²/2), slopes of
 //   variance σ² per axis spread R by 4σ² in the plane of incidence and 4σ² (N·L)² across it, so

@@ -104,9 +104,11 @@ describe('ShoalWater over 1,000 frames of a moving camera', () => {
 
   it('draws no reflection while the whole plane is out of view', () => {
     const { drawsInView, drawsOutOfView } = resultOf(run);
-    // in view: the scene and its mirror; looking at the sky: not even the mirror's
-    expect(drawsInView![0]).toBeGreaterThan(2);
-    expect(drawsOutOfView![0]).toBeLessThan(drawsInView![0]! / 2);
+    // [all draw calls, the main view's]: the rest is the mirror's. In view it draws; with the plane
+    // behind the camera, which looks at a post a running mirror would draw too, it draws nothing
+    expect(drawsInView![0]! - drawsInView![1]!).toBeGreaterThan(0);
+    expect(drawsOutOfView![1]).toBeGreaterThan(0);
+    expect(drawsOutOfView![0]! - drawsOutOfView![1]!).toBe(0);
   });
 
   it('grows no object, resource, node or video-memory counter between frame 100 and frame 1,000', () => {

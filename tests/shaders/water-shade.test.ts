@@ -115,11 +115,13 @@ describe('shoal_waterShade: a reflected ray that crosses the mean plane', () => 
 describe('the glint filter (Toksvig): the unfiltered lobe averaged over the slopes it stands for', () => {
   // Independent of the closed form: Monte Carlo over Gaussian slopes of variance σ² per axis, the
   // plain Phong glint at each tilted normal, averaged; against the composite's filtered glint at
-  // the mean normal. The closed form is a small-angle Gaussian fit of the lobe, so it holds the
-  // lobe's energy, not each point: the peak and the glint summed over a patch of view directions.
-  const glint = (facing: Vec3, toEye: Vec3, variance: number): number =>
-    waterShade({ facing, toEye, planeNormal: [0, 1, 0], below: false, ior: 1.333, exactFresnel: true, reflected: [0, 0, 0], behind: [0, 0, 0], transmittance: 0, waterColor: [0, 0, 0], sunDirection: SUN, sunColor: [1, 1, 1], specular: 1, shininess: 200, slopeVariance: variance })[0];
-  const averaged = (facing: Vec3, toEye: Vec3, variance: number, samples: number, random: () => number): number => {
+  // the mean normal. The closed form is a small-angle Gaussian fit of the lobe: at the peak it is
+  // exact to ~0.5% (measured), over a patch of view directions it keeps the energy within ~25%.
+  // A low sun tells the anisotropic widening (4σ²(N·L)² across the plane of incidence) from an
+  // isotropic one, which is 10–55% off at the peak here.
+  const glint = (sun: Vec3, toEye: Vec3, variance: number): number =>
+    waterShade({ facing: [0, 1, 0], toEye, planeNormal: [0, 1, 0], below: false, ior: 1.333, exactFresnel: true, reflected: [0, 0, 0], behind: [0, 0, 0], transmittance: 0, waterColor: [0, 0, 0], sunDirection: sun, sunColor: [1, 1, 1], specular: 1, shininess: 200, slopeVariance: variance })[0];
+  const averaged = (sun: Vec3, toEye: Vec3, variance: number, samples: number, random: () => number): number => {
     let sum = 0;
     const sigma = Math.sqrt(variance);
     for (let s = 0; s < samples; s++) {
@@ -127,33 +129,34 @@ describe('the glint filter (Toksvig): the unfiltered lobe averaged over the slop
       const u = Math.max(random(), 1e-12);
       const a = 2 * Math.PI * random();
       const r = sigma * Math.sqrt(-2 * Math.log(u));
-      const n = perturbNormal(facing, [r * Math.cos(a), 0, r * Math.sin(a)]);
-      sum += phong(n, SUN, toEye, [0, 0, 0], [0, 0, 0], [1, 1, 1], 200, [0, 0, 0], [0, 0, 0], [1, 1, 1])[0];
+      const n = perturbNormal([0, 1, 0], [r * Math.cos(a), 0, r * Math.sin(a)]);
+      sum += phong(n, sun, toEye, [0, 0, 0], [0, 0, 0], [1, 1, 1], 200, [0, 0, 0], [0, 0, 0], [1, 1, 1])[0];
     }
     return sum / samples;
   };
-  // the eye where the flat water's mirror shows the sun, and directions around it
-  const mirrorEye = normalize([-SUN[0], SUN[1], -SUN[2]]);
-  const views = (spread: number): Vec3[] => {
-    const out: Vec3[] = [];
-    for (let a = -2; a <= 2; a++) for (let b = -2; b <= 2; b++) out.push(normalize([mirrorEye[0] + spread * a, mirrorEye[1], mirrorEye[2] + spread * b]));
-    return out;
-  };
 
-  it.each([0.002, 0.01])('keeps the energy of slopes of variance %f per axis (peak and patch within 25%%)', (variance) => {
+  it.each([
+    [0.002, 0.8],
+    [0.01, 0.8],
+    [0.002, 0.3],
+    [0.01, 0.3],
+  ])('keeps the energy of slopes of variance %f per axis, sun height %f (peak within 3%%, patch within 25%%)', (variance, sunHeight) => {
     const random = seededRandom(91);
-    const up: Vec3 = [0, 1, 0];
-    const peakTruth = averaged(up, mirrorEye, variance, 40_000, random);
-    const peakFiltered = glint(up, mirrorEye, variance);
-    expect(peakFiltered / peakTruth).toBeGreaterThan(0.75);
-    expect(peakFiltered / peakTruth).toBeLessThan(1.25);
-    const patch = views(Math.sqrt(variance));
-    const truth = patch.reduce((sum, v) => sum + averaged(up, v, variance, 8_000, random), 0);
-    const filtered = patch.reduce((sum, v) => sum + glint(up, v, variance), 0);
+    const sun = normalize([0.5, sunHeight, -0.3]);
+    // the eye where the flat water's mirror shows the sun, and directions around it
+    const mirrorEye = normalize([-sun[0], sun[1], -sun[2]]);
+    const peakTruth = averaged(sun, mirrorEye, variance, 100_000, random);
+    expect(glint(sun, mirrorEye, variance) / peakTruth).toBeGreaterThan(0.97);
+    expect(glint(sun, mirrorEye, variance) / peakTruth).toBeLessThan(1.03);
+    const spread = Math.sqrt(variance);
+    const patch: Vec3[] = [];
+    for (let a = -2; a <= 2; a++) for (let b = -2; b <= 2; b++) patch.push(normalize([mirrorEye[0] + spread * a, mirrorEye[1], mirrorEye[2] + spread * b]));
+    const truth = patch.reduce((sum, v) => sum + averaged(sun, v, variance, 8_000, random), 0);
+    const filtered = patch.reduce((sum, v) => sum + glint(sun, v, variance), 0);
     expect(filtered / truth).toBeGreaterThan(0.75);
     expect(filtered / truth).toBeLessThan(1.25);
-    // without the filter the peak is √((1 + a)(1 + a (N·L)²)) times too bright (a = 4σ²α): 2.4× and 7.8× here
-    expect(glint(up, mirrorEye, 0) / peakTruth).toBeGreaterThan(2);
+    // without the filter the peak is √((1 + a)(1 + a (N·L)²)) times too bright (a = 4σ²α): 2–8× here
+    expect(glint(sun, mirrorEye, 0) / peakTruth).toBeGreaterThan(1.8);
   });
 });
 
@@ -180,5 +183,30 @@ describe('shoal_rippleNormal (eqs 10–13 on the fBm gradient, filtered to the f
     expect(deviation(out, want, (i) => (i % 4 === 3 ? 16 * EPS32 * s * s * 7.8 : slope * gradientBound))).toMatchObject({ failures: 0 });
     // the filter is at work: some normals are flattened, some variance is carried
     expect(want.filter((_, i) => i % 4 === 3 && want[i]! > 0.5 * s * s * 2.6 * 3).length).toBeGreaterThan(N / 10);
+  });
+});
+
+describe('shoal_waterReflectedRay (water/reflected-ray.glsl)', () => {
+  it('is the mirror direction, or across the plane its second reflection: unit, on the eye\'s side, on 20,000 inputs', () => {
+    const { x, x1 } = composite(74);
+    const source = resolveChunks(['water/reflected-ray.glsl']);
+    const out = gpu.evaluate({ source, expression: `vec4(shoal_waterReflectedRay(x.xyz, x1.xyz, ${glslVec3(PLANE)}, x1.w > 0.5), 0.0)`, inputs: x, moreInputs: [x1] });
+    const dot = (a: Vec3, b: Vec3): number => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    let crossed = 0;
+    for (let i = 0; i < N; i++) {
+      const n: Vec3 = [x[i * 4]!, x[i * 4 + 1]!, x[i * 4 + 2]!];
+      const e: Vec3 = [x1[i * 4]!, x1[i * 4 + 1]!, x1[i * 4 + 2]!];
+      const side = x1[i * 4 + 3]! > 0.5 ? -1 : 1;
+      // the mirror law: r = 2(n·e)n − e; a ray that crosses the plane is mirrored in it
+      let r: Vec3 = [0, 1, 2].map((k) => 2 * dot(n, e) * n[k]! - e[k]!) as Vec3;
+      if (side * dot(r, PLANE) < 0) {
+        crossed++;
+        r = [0, 1, 2].map((k) => r[k]! - 2 * dot(r, PLANE) * PLANE[k]!) as Vec3;
+      }
+      const got: Vec3 = [out[i * 4]!, out[i * 4 + 1]!, out[i * 4 + 2]!];
+      for (let k = 0; k < 3; k++) expect(Math.abs(got[k]! - r[k]!)).toBeLessThan(1e-5);
+      expect(side * dot(got, PLANE)).toBeGreaterThan(-1e-5);
+    }
+    expect(crossed).toBeGreaterThan(N / 10);
   });
 });

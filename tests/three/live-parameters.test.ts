@@ -12,7 +12,8 @@ describe('one number changes the look, live (uniforms, no recompilation)', () =>
   it.each([
     ['terrain seed', (lake: ReturnType<typeof createLakeScene>) => (lake.terrain.material.uniforms.seed.value = 2)],
     ['terrain noise strength', (lake: ReturnType<typeof createLakeScene>) => (lake.terrain.material.uniforms.noiseStrength.value = 1.4)],
-    ['ripple strength', (lake: ReturnType<typeof createLakeScene>) => (lake.water.material.uniforms.rippleStrength.value = 0.05)],
+    // (the distortion fades with the ripples where a pixel cannot resolve them: a strong one shows at 128²)
+    ['ripple strength', (lake: ReturnType<typeof createLakeScene>) => (lake.water.material.uniforms.rippleStrength.value = 0.1)],
     ['ripple scale', (lake: ReturnType<typeof createLakeScene>) => (lake.water.material.uniforms.rippleScale.value = 1.2)],
     ['water colour', (lake: ReturnType<typeof createLakeScene>) => lake.water.material.uniforms.waterColor.value.set(0x802020)],
   ])('%s', (name, change) => {

@@ -23,18 +23,30 @@ const WATER_LAYER := 1 << 19
 @export_group("Ripples")
 @export_range(0.01, 4.0, 0.01) var ripple_scale := {{rippleScale}}:
 	set(value):
+		if not (value > 0.0):
+			push_error("ShoalWater.ripple_scale must be > 0, got %s" % value)
+			return
 		ripple_scale = value
 		_set_parameter("ripple_scale", value)
 @export_range(0.0, 4.0, 0.01) var ripple_speed := {{rippleSpeed}}:
 	set(value):
+		if not is_finite(value):
+			push_error("ShoalWater.ripple_speed must be a finite number, got %s" % value)
+			return
 		ripple_speed = value
 		_set_parameter("ripple_speed", value)
 @export_range(0.0, 0.1, 0.001) var ripple_strength := {{rippleStrength}}:
 	set(value):
+		if not (value >= 0.0 and value <= 0.5):
+			push_error("ShoalWater.ripple_strength must be in [0, 0.5], got %s" % value)
+			return
 		ripple_strength = value
 		_set_parameter("ripple_strength", value)
 @export_range(0.0, 2.0, 0.01) var normal_strength := {{normalStrength}}:
 	set(value):
+		if not (value >= 0.0 and value <= 10.0):
+			push_error("ShoalWater.normal_strength must be in [0, 10], got %s" % value)
+			return
 		normal_strength = value
 		_set_parameter("normal_strength", value)
 
@@ -45,6 +57,9 @@ const WATER_LAYER := 1 << 19
 		_set_parameter("fresnel_exact", value)
 @export_range(1.0, 2.5, 0.001) var ior := {{ior}}:
 	set(value):
+		if not (value >= 1.0 and value <= 4.0):
+			push_error("ShoalWater.ior must be in [1, 4], got %s" % value)
+			return
 		ior = value
 		_set_parameter("ior", value)
 @export var water_color := {{waterColor}}:
@@ -53,6 +68,9 @@ const WATER_LAYER := 1 << 19
 		_set_parameter("water_color", Vector3(value.r, value.g, value.b))
 @export_range(0.0, 1.0, 0.01) var water_opacity := {{waterOpacity}}:
 	set(value):
+		if not (value >= 0.0 and value <= 1.0):
+			push_error("ShoalWater.water_opacity must be in [0, 1], got %s" % value)
+			return
 		water_opacity = value
 		_set_parameter("water_opacity", value)
 
@@ -81,6 +99,20 @@ func _init() -> void:
 	_material.shader = WATER_SHADER
 	material_override = _material
 	layers = WATER_LAYER
+	# after the scripts that move cameras: the mirror follows this frame's camera, not the last one's
+	process_priority = 1000
+
+
+## The mesh and material are built from the exported properties: saving them would bring back a
+## stale material on load (and the clock with it) that the node no longer drives.
+func _validate_property(property: Dictionary) -> void:
+	if property.name in ["material_override", "mesh"]:
+		property.usage &= ~PROPERTY_USAGE_STORAGE
+
+
+## The SubViewport the mirror renders (null in the editor): for its texture or its render info.
+func reflection_viewport() -> SubViewport:
+	return _viewport
 
 
 func _ready() -> void:
@@ -98,6 +130,8 @@ func _ready() -> void:
 	_viewport.add_child(_mirror)
 	add_child(_viewport, false, Node.INTERNAL_MODE_BACK)
 	_on_screen = VisibleOnScreenNotifier3D.new()
+	# on the water's layer, which the mirror never draws, so only the real cameras count
+	_on_screen.layers = WATER_LAYER
 	add_child(_on_screen, false, Node.INTERNAL_MODE_BACK)
 	_build_mesh()
 	_material.set_shader_parameter("reflection_texture", _viewport.get_texture())
@@ -107,7 +141,9 @@ func _ready() -> void:
 
 func _process(delta: float) -> void:
 	# the ripples' clock, modulo their period (the shader's ripple_cycles_per_hour loop)
-	var period: float = 3600.0 / float(_material.get_shader_parameter("ripple_cycles_per_hour") if _material.get_shader_parameter("ripple_cycles_per_hour") else 1)
+	# a parameter left at its default reads as null: the shader's default (1) then
+	var cycles: Variant = _material.get_shader_parameter("ripple_cycles_per_hour")
+	var period := 3600.0 / float(cycles if cycles != null and int(cycles) >= 1 else 1)
 	_clock = fposmod(_clock + delta, period)
 	_material.set_shader_parameter("clock_seconds", _clock)
 	if _viewport == null:
@@ -123,14 +159,19 @@ func _process(delta: float) -> void:
 
 ## Mirrors the camera in the water's plane and copies what it sees with.
 func _follow(camera: Camera3D) -> void:
-	var normal := global_basis.y.normalized()
+	# the plane's normal as water.gdshader forms it (z × x, the side local +y maps to), so a sheared
+	# or mirrored transform puts both on the same plane
+	var basis := global_basis
+	var normal := signf(basis.determinant()) * basis.z.cross(basis.x).normalized()
 	var point := global_position
 	var eye := camera.global_position
 	var forward := -camera.global_basis.z
+	var up := camera.global_basis.y
 	var mirrored_eye := eye - 2.0 * normal.dot(eye - point) * normal
 	var mirrored_forward := forward - 2.0 * normal.dot(forward) * normal
-	var up := normal if absf(mirrored_forward.normalized().dot(normal)) < 0.999 else camera.global_basis.x
-	_mirror.look_at_from_position(mirrored_eye, mirrored_eye + mirrored_forward, up)
+	# the camera's own up, mirrored: the mirror keeps its roll, and straight-down views stay square
+	var mirrored_up := up - 2.0 * normal.dot(up) * normal
+	_mirror.look_at_from_position(mirrored_eye, mirrored_eye + mirrored_forward, mirrored_up)
 	_mirror.projection = camera.projection
 	_mirror.fov = camera.fov
 	_mirror.size = camera.size

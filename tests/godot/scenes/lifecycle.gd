@@ -34,6 +34,11 @@ func _ready() -> void:
 	hill.mesh = SphereMesh.new()
 	add_child(hill)
 	hill.global_position = Vector3(3.0, 0.5, -6.0)
+	var post := MeshInstance3D.new()
+	post.mesh = BoxMesh.new()
+	post.scale = Vector3(1.0, 4.0, 1.0)
+	add_child(post)
+	post.global_position = Vector3(0.0, 2.0, 45.0)
 	terrain = ShoalTerrain.new()
 	terrain.size = 40.0
 	terrain.segments = 64
@@ -59,11 +64,12 @@ func _process(_delta: float) -> void:
 	if frame == 32:
 		_capture("reseeded.png")
 	if frame == 38:
-		counters["drawsInView"] = [Performance.get_monitor(Performance.RENDER_TOTAL_DRAW_CALLS_IN_FRAME)]
-		# the whole plane out of view: straight up at the sky
-		camera.look_at_from_position(Vector3(0.0, 4.0, 0.0), Vector3(0.0, 50.0, 0.1), Vector3.UP)
+		counters["drawsInView"] = _draws()
+		# the whole plane out of view, behind the camera, which looks out at a post beyond its
+		# edge: a running mirror would see the post too (from below the plane)
+		camera.look_at_from_position(Vector3(0.0, 3.0, 30.0), Vector3(0.0, 3.0, 60.0), Vector3.UP)
 	if frame == 44:
-		counters["drawsOutOfView"] = [Performance.get_monitor(Performance.RENDER_TOTAL_DRAW_CALLS_IN_FRAME)]
+		counters["drawsOutOfView"] = _draws()
 		camera_hold = false
 	if frame == 100:
 		counters["at100"] = _counters()
@@ -71,6 +77,13 @@ func _process(_delta: float) -> void:
 		counters["atEnd"] = _counters()
 		print("SHOAL_RESULT ", JSON.stringify(counters))
 		print("SHOAL_DONE")
+
+
+## [all the frame's draw calls (every viewport's), the main view's own]: the difference is the
+## mirror's (a viewport that is not drawn keeps its last count, so it is not read directly).
+func _draws() -> Array:
+	return [Performance.get_monitor(Performance.RENDER_TOTAL_DRAW_CALLS_IN_FRAME),
+		RenderingServer.viewport_get_render_info(get_viewport().get_viewport_rid(), RenderingServer.VIEWPORT_RENDER_INFO_TYPE_VISIBLE, RenderingServer.VIEWPORT_RENDER_INFO_DRAW_CALLS_IN_FRAME)]
 
 
 func _counters() -> Array:

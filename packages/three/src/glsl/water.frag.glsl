@@ -89,7 +89,7 @@ void main() {
   if (reflectionSource > 0.5) {
     reflected = shoal_sampleEdgeSafe(reflectionMap, shoal_projectiveUV(vShoalReflectionClip), offset, reflectionTexel, margin).rgb;
   } else {
-    reflected = shoal_waterSky(reflect(-toEye, facing));
+    reflected = shoal_waterSky(shoal_waterReflectedRay(facing, toEye, planeNormal, below));
   }
 
   // Nothing rendered beyond the surface: from above that is deep water (nothing transmitted);

@@ -118,7 +118,7 @@ void fragment() {
     }
     reflected = texture(reflection_texture, shoal_edgeSafeUV(uv, offset, texel, margin)).rgb;
   } else {
-    reflected = shoal_skyColor(reflect(-to_eye, facing), normalize(sun_direction), sky_horizon, sky_zenith, sun_color);
+    reflected = shoal_skyColor(shoal_waterReflectedRay(facing, to_eye, plane_normal, below), normalize(sun_direction), sky_horizon, sky_zenith, sun_color);
   }
 
   // Refraction: the opaque scene behind the surface, through the water over its thickness there.

@@ -46,6 +46,27 @@ vec2 shoal_projectiveUV(vec4 clipPos) { return clipPos.xy / clipPos.w * 0.5 + 0.
 
 #endif
 
+// ---- water/reflected-ray.glsl
+// shoal_waterReflectedRay — the direction to look along for the water's reflection, where the
+// reflected ray is looked up by direction (an analytic sky): the mirror direction of toEye about
+// the facing normal, or, where a tilted facet sends it across the mean plane, that ray after its
+// second reflection there (mirrored in the plane), the ray water/shade.glsl weighs by that
+// reflection's Fresnel share. Without it a crossing ray would look up the sky below the horizon.
+// in:  facing — unit normal on the viewer's side; toEye — unit, towards the eye; planeNormal —
+//      the mean plane's unit normal, towards the air; below — the eye is under the water
+// out: a unit direction on the eye's side of the plane
+// precision: float32
+#ifndef SHOAL_WATER_REFLECTED_RAY
+#define SHOAL_WATER_REFLECTED_RAY
+
+vec3 shoal_waterReflectedRay(vec3 facing, vec3 toEye, vec3 planeNormal, bool below) {
+  vec3 r = 2.0 * dot(facing, toEye) * facing - toEye;
+  float away = dot(r, planeNormal) * (below ? -1.0 : 1.0);
+  return away < 0.0 ? r - 2.0 * dot(r, planeNormal) * planeNormal : r;
+}
+
+#endif
+
 // ---- water/ripple-clock.glsl
 // shoal_rippleClock — a bounded, periodic clock for the ripples' noise.
 // Eqs 7–8 move through the noise along z = time · speed, which grows without bound: float32 loses
@@ -145,10 +166,14 @@ vec4 shoal_sampleEdgeSafe(sampler2D tex, vec2 uv, vec2 offset, vec2 texel, float
 // (eqs 2–4) or Schlick (eqs 5–6, taken at the transmitted angle from below), mixes reflection
 // and refraction; the refracted light is the scene behind, seen through water colour; a Phong
 // glint (eqs 14–15, specular only) adds the sun's reflection above the water.
-// Two additions keep the average a pixel sees when its ripples are finer than it:
+// Two additions for ripples finer than the pixel (both on the filtered normal: where the slopes
+// are unresolved, neither sees their spread — the Fresnel and crossing terms of the average are
+// still those of the mean normal):
 // - a facet tilted far enough sends the reflected ray across the mean plane, into the water (or,
 //   from below, out of it): it meets the surface again at grazing incidence, where the share F of
-//   it is reflected on (`reflected`, the colour the mirror shows there) and the rest is waterColor;
+//   it is reflected on (`reflected`, the colour the mirror shows there, or the sky along
+//   water/reflected-ray.glsl's onward ray) and the rest is waterColor (from below, where that
+//   rest would leave into the air, an approximation: past the critical angle it is 0);
 // - the slope variance the normal's filter took away (water/ripple-normal.glsl) widens the glint's
 //   lobe and lowers its peak, keeping its energy: for a lobe (R·V)^α ≈ exp(−α φ²/2), slopes of
 //   variance σ² per axis spread R by 4σ² in the plane of incidence and 4σ² (N·L)² across it, so
