@@ -62,7 +62,9 @@ it('shows water and terrain, not a blank or single-colour frame (screenshot in t
     const [r, g, b] = [image.data[i]!, image.data[i + 1]!, image.data[i + 2]!];
     colours.add((r << 16) | (g << 8) | b);
     if (g > r * 1.2 && g > b * 1.2) green++; // grass
-    if (b >= r && b >= g * 0.9 && Math.max(r, g, b) < 200) water++; // the lake's grey-blues (not the pale sky)
+    // the lake's grey-blues and its (white-blue) glints, below the horizon, where no sky shows
+    const row = Math.floor(i / 4 / image.width);
+    if (row > 0.45 * image.height && b >= r && b >= g * 0.9) water++;
   }
   const pixels = image.width * image.height;
   expect(colours.size).toBeGreaterThan(1000);

@@ -183,7 +183,8 @@ func _follow(camera: Camera3D) -> void:
 	_mirror.environment = camera.environment
 	_mirror.attributes = camera.attributes
 	_mirror.cull_mask = reflection_layers & camera.cull_mask & ~WATER_LAYER
-	var view_size := get_viewport().get_visible_rect().size
+	# the view's rendered size (under content scaling its visible rect is the base size, not this)
+	var view_size := Vector2(get_viewport().get_texture().get_size())
 	_viewport.size = Vector2i(maxi(1, int(view_size.x * resolution_scale)), maxi(1, int(view_size.y * resolution_scale)))
 	# world → the mirror's clip space, so the shader samples where the mirror sees each point
 	var view_projection := _mirror.get_camera_projection() * Projection(_mirror.global_transform.affine_inverse())
