@@ -191,3 +191,33 @@ describe("the pack's lake scene (addons/shoal/demo/lake.tscn)", () => {
     expect(compareImages(frame, committed, { threshold: 0.1 }).ssim).toBeGreaterThan(0.9);
   });
 });
+
+describe('what lies below the water stays out of the mirror (no oblique near plane in Godot)', () => {
+  let run: GodotSceneResult;
+  beforeAll(async () => {
+    run = await runGodotScene({ files: project('clip'), timeoutMs: 120_000 });
+  }, 150_000);
+  const red = (image: RGBA8Image): number => {
+    let count = 0;
+    for (let k = 0; k < image.data.length; k += 4) if (image.data[k]! > 2 * image.data[k + 1]! + 20 && image.data[k]! > 2 * image.data[k + 2]! + 20) count++;
+    return count;
+  };
+
+  it('runs with no error', () => {
+    expect(run.done).toBe(true);
+    expect(run.errors).toEqual([]);
+  });
+
+  it("a submerged object in the group is not reflected; out of the group, it shows in the water", () => {
+    const clipped = sceneImage(run, 'clipped.png');
+    const unclipped = sceneImage(run, 'unclipped.png');
+    writeFileSync('test-output/godot-clip.png', toPNG(unclipped));
+    expect(red(unclipped)).toBeGreaterThan(30);
+    expect(red(clipped)).toBe(0);
+  });
+
+  it('ShoalTerrain is given the water plane, facing the camera (y = 0, normal +y)', () => {
+    const plane = resultOf(run).terrainPlane!;
+    expect(plane.map((v) => Math.round(v * 1e6) / 1e6)).toEqual([0, 1, 0, 0]);
+  });
+});

@@ -11,6 +11,10 @@ extends MeshInstance3D
 const WATER_SHADER := preload("res://addons/shoal/water.gdshader")
 ## The visual layer the water is drawn on; the mirror never draws it (the water would hide its own reflection).
 const WATER_LAYER := 1 << 19
+## Nodes in this group get the water plane each frame — through their set_mirror_clip_plane(plane)
+## (ShoalTerrain has one), or as `uniform vec4 mirror_clip_plane` of their material_override — and
+## discard what lies on the mirror's side of it (terrain.gdshader shows how).
+const MIRROR_CLIPPED_GROUP := &"shoal_mirror_clipped"
 
 @export var size := Vector2(40.0, 40.0):
 	set(value):
@@ -184,6 +188,15 @@ func _follow(camera: Camera3D) -> void:
 	# the view's rendered size (under content scaling its visible rect is the base size, not this)
 	var view_size := Vector2(get_viewport().get_texture().get_size())
 	_viewport.size = Vector2i(maxi(1, int(view_size.x * resolution_scale)), maxi(1, int(view_size.y * resolution_scale)))
+	# what lies below the water is cut from the mirror's view (no oblique near plane in Godot): the
+	# plane, facing the active camera, for the materials that discard on the mirror's side of it
+	var facing_camera := normal if normal.dot(eye - point) >= 0.0 else -normal
+	var clip_plane := Vector4(facing_camera.x, facing_camera.y, facing_camera.z, -facing_camera.dot(point))
+	for clipped in get_tree().get_nodes_in_group(MIRROR_CLIPPED_GROUP):
+		if clipped.has_method("set_mirror_clip_plane"):
+			clipped.set_mirror_clip_plane(clip_plane)
+		elif clipped is GeometryInstance3D and clipped.material_override is ShaderMaterial:
+			clipped.material_override.set_shader_parameter("mirror_clip_plane", clip_plane)
 	# world → the mirror's clip space, so the shader samples where the mirror sees each point
 	var view_projection := _mirror.get_camera_projection() * Projection(_mirror.global_transform.affine_inverse())
 	_material.set_shader_parameter("reflection_view_projection", view_projection)

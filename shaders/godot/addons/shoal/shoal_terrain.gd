@@ -96,11 +96,22 @@ var _collision_queued := false
 
 
 func _init() -> void:
+	# ShoalWater sets the water plane on the group's members, so the mirror does not draw what lies
+	# below the water (Godot has no oblique near plane)
+	add_to_group(&"shoal_mirror_clipped")
 	_material.shader = load(SHADER_PATH)
 	_plane.material = _material
 	mesh = _plane
 	_update_mesh()
 	_update_shape()
+
+
+## The water plane (ShoalWater calls this each frame): xyz its normal towards the active camera,
+## w = −normal·point; terrain.gdshader discards what lies beyond it for a camera beyond it.
+func set_mirror_clip_plane(plane: Vector4) -> void:
+	_material.set_shader_parameter("mirror_clip_plane", plane)
+	if material_override is ShaderMaterial:
+		material_override.set_shader_parameter("mirror_clip_plane", plane)
 
 
 # The generated mesh (and its material) is derived state: keep it out of saved scenes.

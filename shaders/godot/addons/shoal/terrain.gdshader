@@ -28,6 +28,13 @@ uniform float detail_strength : hint_range(0.0, 2.0, 0.01) = 0.15;
 group_uniforms;
 
 varying vec3 v_ground; // model-space x, height, z
+varying vec3 v_world;
+
+// Godot has no oblique near plane: ShoalWater sets this each frame on the materials of the nodes
+// in the group "shoal_mirror_clipped" (ShoalTerrain joins it), the water plane (xyz its unit
+// normal towards the active camera, w = −n·point). A camera on the other side of it — the mirror —
+// then discards what lies on its own side, below the water. (0, 0, 0, 0): nothing is discarded.
+uniform vec4 mirror_clip_plane = vec4(0.0);
 
 void vertex() {
   vec3 h = shoal_terrainHeight(VERTEX.xz, center, max(sigma, vec2(1e-3)), amplitude, base_height, noise_strength, noise_scale, seed);
@@ -35,9 +42,14 @@ void vertex() {
   // the surface y = h(x, z) has the normal (−∂h/∂x, 1, −∂h/∂z)
   NORMAL = normalize(vec3(-h.y, 1.0, -h.z));
   v_ground = VERTEX;
+  v_world = (MODEL_MATRIX * vec4(VERTEX, 1.0)).xyz;
 }
 
 void fragment() {
+  vec3 camera_world = INV_VIEW_MATRIX[3].xyz;
+  if (dot(mirror_clip_plane.xyz, camera_world) + mirror_clip_plane.w < 0.0 && dot(mirror_clip_plane.xyz, v_world) + mirror_clip_plane.w < 0.0) {
+    discard;
+  }
   vec4 detail = shoal_fbmGrad(vec3(v_ground.xz * color_noise_scale, seed), 2.0, 0.5);
   // fbm spans ±1.75 with 3 octaves; scaled so sand forms occasional patches
   ALBEDO = shoal_terrainColor(v_ground.y, shore_height, shore_blend, 0.45 * detail.x, grass_color, mud_color, sand_color);
