@@ -4,10 +4,9 @@ extends Node3D
 ## frame (frames 20, 24 and 32 handed over); the draw calls with the water in view and with the
 ## camera turned to the sky (the mirror then draws nothing) are printed; and
 ## the engine's object, resource, node and video-memory counters are printed at frame 100 and at
-## the end, so the test can see that nothing grows.
+## the end, so the test can see that nothing grows. It names the nodes by class_name, as a
+## user's script does.
 
-const ShoalWater := preload("res://addons/shoal/shoal_water.gd")
-const ShoalTerrain := preload("res://addons/shoal/shoal_terrain.gd")
 
 var camera: Camera3D
 var water: MeshInstance3D

@@ -47,7 +47,25 @@ export function sceneImage(result: GodotSceneResult, name: string): RGBA8Image {
   return readPNG(Buffer.from(text, 'base64'));
 }
 
-/** The export's project settings and uid cache, the caller's files, and an empty global class list. */
+/**
+ * The global class list Godot's editor would write for these files: each GDScript that declares
+ * `class_name`, so scenes and scripts can name the class (ShoalWater.new()) as in a real project.
+ */
+export function globalScriptClassCache(files: readonly PackFile[]): string {
+  const entries: string[] = [];
+  for (const { path, data } of files) {
+    if (!path.endsWith('.gd')) continue;
+    const text = typeof data === 'string' ? data : Buffer.from(data).toString('utf8');
+    const name = /^class_name\s+(\w+)/m.exec(text)?.[1];
+    if (!name) continue;
+    const base = /^extends\s+(\w+)/m.exec(text)?.[1] ?? 'RefCounted';
+    const resPath = path.startsWith('res://') ? path : `res://${path.replace(/^\/+/, '')}`;
+    entries.push(`{\n"base": &"${base}",\n"class": &"${name}",\n"icon": "",\n"is_abstract": false,\n"is_tool": ${/^@tool\b/m.test(text)},\n"language": &"GDScript",\n"path": "${resPath}"\n}`);
+  }
+  return `list=[${entries.join(', ')}]\n`;
+}
+
+/** The export's project settings and uid cache, the caller's files, and their global class list. */
 export function godotScenePack(files: readonly PackFile[], exportDir = defaultGodotExportDir()): Buffer {
   const exported = readPack(readFileSync(join(exportDir, 'index.pck')));
   const reused = ['project.binary', '.godot/uid_cache.bin'].map((path) => {
@@ -55,8 +73,8 @@ export function godotScenePack(files: readonly PackFile[], exportDir = defaultGo
     if (!entry) throw new Error(`godotScenePack: the export's index.pck has no ${path}`);
     return { path, data: entry.data };
   });
-  // without one the engine reports "Could not load global script cache" (no class_name scripts)
-  const classes = { path: '.godot/global_script_class_cache.cfg', data: 'list=[]\n' };
+  // without one the engine reports "Could not load global script cache"
+  const classes = { path: '.godot/global_script_class_cache.cfg', data: globalScriptClassCache(files) };
   return writePack([...reused, classes, ...files]);
 }
 
