@@ -144,10 +144,12 @@ func _ready() -> void:
 
 
 func _process(delta: float) -> void:
-	# the ripples' clock, modulo their period (the shader's ripple_cycles_per_hour loop)
-	# a parameter left at its default reads as null: the shader's default (1) then
+	# the ripples' clock, modulo their period (the shader's loop: ripple_cycles_per_hour a rollover),
+	# so it never loses float32 resolution and the project's TIME rollover does not matter; a
+	# parameter left at its default reads as null: the shader's default then
 	var cycles: Variant = _material.get_shader_parameter("ripple_cycles_per_hour")
-	var period := 3600.0 / float(cycles if cycles != null and int(cycles) >= 1 else 1)
+	var rollover: Variant = _material.get_shader_parameter("time_rollover")
+	var period := float(rollover if rollover != null else 3600.0) / float(cycles if cycles != null and int(cycles) >= 1 else 1)
 	_clock = fposmod(_clock + delta, period)
 	_material.set_shader_parameter("clock_seconds", _clock)
 	if _viewport == null:

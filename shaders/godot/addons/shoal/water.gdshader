@@ -23,8 +23,11 @@ uniform float ripple_scale : hint_range(0.01, 4.0, 0.01) = 0.35;
 uniform float ripple_speed : hint_range(0.0, 4.0, 0.01) = 0.4;
 uniform float ripple_strength : hint_range(0.0, 0.1, 0.001) = 0.012;
 uniform float normal_strength : hint_range(0.0, 2.0, 0.01) = 0.12;
-// Godot's TIME wraps at 3600 s: the ripples' clock loops (water/ripple-clock), repeating exactly
-// this many times an hour, so the wrap is invisible.
+// Godot's TIME wraps at the project setting rendering/limits/time/time_rollover_secs (3600 s by
+// default; set time_rollover to yours, or let ShoalWater run the clock): the ripples' clock loops
+// (water/ripple-clock), repeating exactly ripple_cycles_per_hour times a rollover, so the wrap is
+// invisible.
+uniform float time_rollover : hint_range(1.0, 86400.0, 1.0) = 3600.0;
 uniform int ripple_cycles_per_hour : hint_range(1, 60) = 1;
 // Seconds, when a script runs the clock (ShoalWater does, modulo the ripples' period, so the
 // project's TIME rollover setting does not matter); < 0: TIME.
@@ -92,7 +95,7 @@ void fragment() {
   vec3 to_eye = normalize(camera_world - v_world);
   bool below = dot(camera_world - v_world, plane_normal) < 0.0;
 
-  float period = 3600.0 / float(ripple_cycles_per_hour);
+  float period = time_rollover / float(ripple_cycles_per_hour);
   vec2 clock = shoal_rippleClock(clock_seconds >= 0.0 ? clock_seconds : TIME, ripple_speed, period);
   vec2 ground = vec2(dot(v_world, plane_frame[0]), dot(v_world, plane_frame[2]));
   vec2 q = ground * ripple_scale + vec2(clock.x, 0.0);
