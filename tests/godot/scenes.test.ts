@@ -56,21 +56,23 @@ describe('ShoalWater: the planar reflection in a Godot scene', () => {
     expect(run.errors).toEqual([]);
   });
 
-  it('shows the marker where the camera projects it, and its reflection where the camera projects its mirror image', () => {
+  it.each(['', 'rolled-'])('shows the marker where the camera projects it, and its reflection where the camera projects its mirror image (%scamera)', (prefix) => {
     const result = resultOf(run);
-    const withMarker = sceneImage(run, 'with.png');
-    const without = sceneImage(run, 'without.png');
-    writeFileSync('test-output/godot-mirror.png', toPNG(withMarker));
+    const withMarker = sceneImage(run, `${prefix}with.png`);
+    const without = sceneImage(run, `${prefix}without.png`);
+    writeFileSync(`test-output/godot-mirror-${prefix || 'level-'}camera.png`, toPNG(withMarker));
+    const at = result[`${prefix}marker`]!;
+    const image = result[`${prefix}reflection`]!;
     // the water line lies between the two: split the difference there
-    const split = (result.marker![1]! + result.reflection![1]!) / 2;
+    const split = (at[1]! + image[1]!) / 2;
     // the reflection is weighed by the Fresnel reflectance (~0.05 at this angle): a fainter blob
     const [marker, reflection] = blobs(withMarker, without, [60, 6], split);
     // the marker itself first: a check of the test's own geometry
     expect(marker!.count).toBeGreaterThan(30);
-    expect(Math.hypot(marker!.x - result.marker![0]!, marker!.y - result.marker![1]!)).toBeLessThan(1.5);
+    expect(Math.hypot(marker!.x - at[0]!, marker!.y - at[1]!)).toBeLessThan(1.5);
     // its reflection: where the mirror law puts it, within 2 px (the mirror is sampled bilinearly)
     expect(reflection!.count).toBeGreaterThan(15);
-    expect(Math.hypot(reflection!.x - result.reflection![0]!, reflection!.y - result.reflection![1]!)).toBeLessThan(2);
+    expect(Math.hypot(reflection!.x - image[0]!, reflection!.y - image[1]!)).toBeLessThan(2);
   });
 });
 

@@ -46,6 +46,18 @@ func _ready() -> void:
 
 
 func _run() -> void:
+	var result := {}
+	await _pose("", result)
+	# the same, the camera rolled by 25° (the mirror keeps the camera's own up, mirrored)
+	camera.look_at_from_position(Vector3(0.0, 5.0, 14.0), Vector3(0.0, 0.0, 0.0), Vector3(sin(0.44), cos(0.44), 0.0))
+	await _pose("rolled-", result)
+	print("SHOAL_RESULT ", JSON.stringify(result))
+	print("SHOAL_DONE")
+
+
+## Frames with and without the marker, and where the camera projects it and its mirror image.
+func _pose(prefix: String, result: Dictionary) -> void:
+	marker.visible = true
 	for i in 12:
 		await RenderingServer.frame_post_draw
 	var with_marker := get_viewport().get_texture().get_image()
@@ -60,10 +72,10 @@ func _run() -> void:
 	var to_pixels := Vector2(with_marker.get_size()) / get_viewport().get_visible_rect().size
 	var projected := camera.unproject_position(at) * to_pixels
 	var reflected := camera.unproject_position(mirrored) * to_pixels
-	_hand_over("with.png", with_marker)
-	_hand_over("without.png", without)
-	print("SHOAL_RESULT ", JSON.stringify({"marker": [projected.x, projected.y], "reflection": [reflected.x, reflected.y], "size": [with_marker.get_width(), with_marker.get_height()], "visible": [get_viewport().get_visible_rect().size.x, get_viewport().get_visible_rect().size.y]}))
-	print("SHOAL_DONE")
+	_hand_over(prefix + "with.png", with_marker)
+	_hand_over(prefix + "without.png", without)
+	result[prefix + "marker"] = [projected.x, projected.y]
+	result[prefix + "reflection"] = [reflected.x, reflected.y]
 
 
 func _hand_over(name: String, image: Image) -> void:
