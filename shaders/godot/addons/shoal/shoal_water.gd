@@ -96,7 +96,6 @@ const MIRROR_CLIPPED_GROUP := &"shoal_mirror_clipped"
 var _material: ShaderMaterial
 var _viewport: SubViewport
 var _mirror: Camera3D
-var _on_screen: VisibleOnScreenNotifier3D
 var _clock := 0.0
 
 
@@ -135,10 +134,6 @@ func _ready() -> void:
 	_mirror = Camera3D.new()
 	_viewport.add_child(_mirror)
 	add_child(_viewport, false, Node.INTERNAL_MODE_BACK)
-	_on_screen = VisibleOnScreenNotifier3D.new()
-	# on the water's layer, which the mirror never draws, so only the real cameras count
-	_on_screen.layers = WATER_LAYER
-	add_child(_on_screen, false, Node.INTERNAL_MODE_BACK)
 	_build_mesh()
 	_material.set_shader_parameter("reflection_texture", _viewport.get_texture())
 	_material.set_shader_parameter("reflection_projected", true)
@@ -158,7 +153,7 @@ func _process(delta: float) -> void:
 		return
 	var camera := get_viewport().get_camera_3d()
 	# no reflection is drawn while the whole plane is out of view
-	var visible_now := camera != null and is_visible_in_tree() and (_on_screen.is_on_screen() or _first_frame())
+	var visible_now := camera != null and is_visible_in_tree() and _in_view(camera)
 	_viewport.render_target_update_mode = SubViewport.UPDATE_ALWAYS if visible_now else SubViewport.UPDATE_DISABLED
 	if not visible_now:
 		return
@@ -206,9 +201,21 @@ func _follow(camera: Camera3D) -> void:
 	_material.set_shader_parameter("reflection_view_projection", view_projection)
 
 
-## The notifier reports only after a frame is drawn: draw the mirror on the first one regardless.
-func _first_frame() -> bool:
-	return Engine.get_process_frames() <= 2
+## Whether any of the plane lies in the camera's view this frame: outside if all four corners are
+## outside one of the frustum's planes (conservative: a plane that only grazes a corner counts).
+func _in_view(camera: Camera3D) -> bool:
+	var corners: Array[Vector3] = []
+	for corner in [Vector2(-0.5, -0.5), Vector2(0.5, -0.5), Vector2(-0.5, 0.5), Vector2(0.5, 0.5)]:
+		corners.append(global_transform * Vector3(corner.x * size.x, 0.0, corner.y * size.y))
+	for plane in camera.get_frustum():
+		var outside := true
+		for corner in corners:
+			if not plane.is_point_over(corner):
+				outside = false
+				break
+		if outside:
+			return false
+	return true
 
 
 func _build_mesh() -> void:
@@ -217,8 +224,6 @@ func _build_mesh() -> void:
 		plane = PlaneMesh.new()
 		mesh = plane
 	plane.size = size
-	if _on_screen:
-		_on_screen.aabb = AABB(Vector3(-size.x / 2.0, -0.5, -size.y / 2.0), Vector3(size.x, 1.0, size.y))
 
 
 func _set_parameter(parameter: String, value: Variant) -> void:
