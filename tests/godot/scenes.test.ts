@@ -43,6 +43,13 @@ function blobs(a: RGBA8Image, b: RGBA8Image, thresholds: [number, number], split
   return sums.map((s) => ({ x: s.x / s.count, y: s.y / s.count, count: s.count }));
 }
 
+/** Pixels whose `channel` (0 red, 1 green) differs by more than 20 of 255 between two frames. */
+function changedPixels(a: RGBA8Image, b: RGBA8Image, channel: 0 | 1): number {
+  let changed = 0;
+  for (let k = channel; k < a.data.length; k += 4) if (Math.abs(a.data[k]! - b.data[k]!) > 20) changed++;
+  return changed;
+}
+
 beforeAll(() => mkdirSync('test-output', { recursive: true }));
 
 describe('ShoalWater: the planar reflection in a Godot scene', () => {
@@ -90,8 +97,7 @@ describe('ShoalWater over 1,000 frames of a moving camera', () => {
   it('changes the frame when a water property changes at run time', () => {
     const before = sceneImage(run, 'before.png');
     const after = sceneImage(run, 'after.png');
-    let changed = 0;
-    for (let k = 0; k < before.data.length; k += 4) if (Math.abs(before.data[k]! - after.data[k]!) > 20) changed++;
+    const changed = changedPixels(before, after, 0);
     // the water (red now, and mostly its own colour) covers about half the frame
     expect(changed).toBeGreaterThan(0.2 * before.width * before.height);
   });
@@ -99,8 +105,7 @@ describe('ShoalWater over 1,000 frames of a moving camera', () => {
   it("changes the frame when ShoalTerrain's seed changes at run time", () => {
     const before = sceneImage(run, 'after.png');
     const after = sceneImage(run, 'reseeded.png');
-    let changed = 0;
-    for (let k = 0; k < before.data.length; k += 4) if (Math.abs(before.data[k + 1]! - after.data[k + 1]!) > 20) changed++;
+    const changed = changedPixels(before, after, 1);
     expect(changed).toBeGreaterThan(0.05 * before.width * before.height);
   });
 

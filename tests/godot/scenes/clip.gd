@@ -5,6 +5,8 @@ extends Node3D
 ## terrain.gdshader does, in the group ShoalWater keeps that plane set on. Frames with the box in
 ## the group and out of it are handed over, and the plane a ShoalTerrain was given is printed.
 
+const HandOver := preload("res://hand_over.gd")
+
 const ShoalWater := preload("res://addons/shoal/shoal_water.gd")
 const ShoalTerrain := preload("res://addons/shoal/shoal_terrain.gd")
 const CLIPPED := """
@@ -63,19 +65,16 @@ func _ready() -> void:
 func _run() -> void:
 	for i in 10:
 		await RenderingServer.frame_post_draw
-	_hand_over("clipped.png", get_viewport().get_texture().get_image())
+	HandOver.image("clipped.png", get_viewport().get_texture().get_image())
 	print("SHOAL_RESULT ", JSON.stringify({"terrainPlane": _vector(terrain.terrain_material.get_shader_parameter("mirror_clip_plane"))}))
 	box.remove_from_group(ShoalWater.MIRROR_CLIPPED_GROUP)
 	box.material_override.set_shader_parameter("mirror_clip_plane", Vector4.ZERO)
 	for i in 4:
 		await RenderingServer.frame_post_draw
-	_hand_over("unclipped.png", get_viewport().get_texture().get_image())
+	HandOver.image("unclipped.png", get_viewport().get_texture().get_image())
 	print("SHOAL_DONE")
 
 
 func _vector(v: Vector4) -> Array:
 	return [v.x, v.y, v.z, v.w]
 
-
-func _hand_over(name: String, image: Image) -> void:
-	JavaScriptBridge.eval("shoalPut('%s', '%s')" % [name, Marshalls.raw_to_base64(image.save_png_to_buffer())], true)

@@ -2,6 +2,8 @@ extends Node
 ## Lets the scene below run --frames=N frames (default 30), then hands the frame over as
 ## frame.png and prints SHOAL_DONE.
 
+const HandOver := preload("res://hand_over.gd")
+
 var frames := 30
 var frame := 0
 
@@ -21,5 +23,5 @@ func _process(_delta: float) -> void:
 func _finish() -> void:
 	await RenderingServer.frame_post_draw
 	var image := get_viewport().get_texture().get_image()
-	JavaScriptBridge.eval("shoalPut('frame.png', '%s')" % Marshalls.raw_to_base64(image.save_png_to_buffer()), true)
+	HandOver.image("frame.png", image)
 	print("SHOAL_DONE")

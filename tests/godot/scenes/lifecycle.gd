@@ -7,6 +7,8 @@ extends Node3D
 ## the end, so the test can see that nothing grows. It names the nodes by class_name, as a
 ## user's script does.
 
+const HandOver := preload("res://hand_over.gd")
+
 
 var camera: Camera3D
 var water: MeshInstance3D
@@ -94,4 +96,4 @@ func _counters() -> Array:
 func _capture(name: String) -> void:
 	# the frame as drawn at this point (this _process's changes show in the next frame)
 	var image := get_viewport().get_texture().get_image()
-	JavaScriptBridge.eval("shoalPut('%s', '%s')" % [name, Marshalls.raw_to_base64(image.save_png_to_buffer())], true)
+	HandOver.image(name, image)

@@ -4,6 +4,8 @@ extends Node3D
 ## and its reflection — and compares them with where the camera projects the marker and its
 ## mirror image (Camera3D.unproject_position). Hands over the two frames and the projections.
 
+const HandOver := preload("res://hand_over.gd")
+
 const ShoalWater := preload("res://addons/shoal/shoal_water.gd")
 
 var camera: Camera3D
@@ -72,11 +74,8 @@ func _pose(prefix: String, result: Dictionary) -> void:
 	var to_pixels := Vector2(with_marker.get_size()) / get_viewport().get_visible_rect().size
 	var projected := camera.unproject_position(at) * to_pixels
 	var reflected := camera.unproject_position(mirrored) * to_pixels
-	_hand_over(prefix + "with.png", with_marker)
-	_hand_over(prefix + "without.png", without)
+	HandOver.image(prefix + "with.png", with_marker)
+	HandOver.image(prefix + "without.png", without)
 	result[prefix + "marker"] = [projected.x, projected.y]
 	result[prefix + "reflection"] = [reflected.x, reflected.y]
 
-
-func _hand_over(name: String, image: Image) -> void:
-	JavaScriptBridge.eval("shoalPut('%s', '%s')" % [name, Marshalls.raw_to_base64(image.save_png_to_buffer())], true)

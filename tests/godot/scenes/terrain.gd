@@ -3,6 +3,8 @@ extends Node3D
 ## the float64 reference in Node), the HeightMapShape3D collision by raycasts, and the shader's own
 ## vertex heights read back from a top-down orthographic render.
 
+const HandOver := preload("res://hand_over.gd")
+
 # loaded by path: the runner's global class cache does not list ShoalTerrain
 const TerrainScript := preload("res://addons/shoal/shoal_terrain.gd")
 
@@ -154,7 +156,7 @@ func _check_render(cases: Array) -> void:
 		for name in ["seed", "noise_strength", "noise_scale", "amplitude", "base_height", "center", "sigma"]:
 			probe.set_shader_parameter(name, terrain.terrain_material.get_shader_parameter(name))
 		image = await _frame()
-		_hand_over("probe-%s.png" % case.name, image)
+		HandOver.image("probe-%s.png" % case.name, image)
 		var half: float = terrain.size / 2.0
 		# the image is the viewport's texture; project_ray_origin takes visible-rect coordinates
 		var to_rect := get_viewport().get_visible_rect().size / Vector2(view)
@@ -216,7 +218,3 @@ func _frame() -> Image:
 	await RenderingServer.frame_post_draw
 	return get_viewport().get_texture().get_image()
 
-
-func _hand_over(name: String, image: Image) -> void:
-	if OS.has_feature("web") and ClassDB.class_exists("JavaScriptBridge"):
-		JavaScriptBridge.eval("shoalPut('%s', '%s')" % [name, Marshalls.raw_to_base64(image.save_png_to_buffer())], true)
