@@ -192,6 +192,7 @@ describe('the generated water.gdshader computes what the three.js material compu
     return [image.data[i]!, image.data[i + 1]!, image.data[i + 2]!];
   };
   const srgbToLinear = (c: number): number => (c <= 0.04045 ? c / 12.92 : ((c + 0.055) / 1.055) ** 2.4);
+  const linearToSrgb = (c: number): number => (c <= 0.0031308 ? 12.92 * c : 1.055 * c ** (1 / 2.4) - 0.055);
   /** A reflection image symmetric in x and y (so the flip conventions of either engine cannot matter), smooth so filtering cannot either. */
   function radialImage(size: number): RGBA8Image {
     const data = new Uint8Array(size * size * 4);
@@ -234,13 +235,12 @@ describe('the generated water.gdshader computes what the three.js material compu
     const behindPass = await godot.compile('shader_type spatial;\nrender_mode unshaded;\nuniform sampler2D shoal_test_screen : hint_screen_texture, filter_linear_mipmap, repeat_disable;\nvoid fragment() { ALBEDO = texture(shoal_test_screen, SCREEN_UV).rgb; }\n');
     expect(behindPass.errors).toEqual([]);
 
-    // Whether this renderer decodes source_color values to linear before the shader sees them
-    // (the Compatibility renderer may not): a source_color grey against the same grey unhinted.
+    // The Compatibility renderer hands source_color values over encoded, as given (the water decodes
+    // them itself, with OUTPUT_IS_SRGB): a source_color grey draws as the same grey unhinted.
     const hinted = await godot.compile('shader_type spatial;\nrender_mode unshaded;\nuniform vec3 shoal_test_grey : source_color = vec3(0.6);\nvoid fragment() { ALBEDO = shoal_test_grey; }\n');
     const plain = await godot.compile('shader_type spatial;\nrender_mode unshaded;\nvoid fragment() { ALBEDO = vec3(0.6); }\n');
     const [cx, cy] = plane[plane.length >> 1]!;
-    const decodes = Math.abs(pixels(hinted.image, cx, cy)[0]! - pixels(plain.image, cx, cy)[0]!) > 10;
-    const sourceColor = (c: number): number => (decodes ? srgbToLinear(c) : c);
+    expect(Math.abs(pixels(hinted.image, cx, cy)[0]! - pixels(plain.image, cx, cy)[0]!)).toBeLessThanOrEqual(1);
 
     const water = await godot.compile(readFileSync(`${PACK}/water.gdshader`, 'utf8'));
     expect(water.errors).toEqual([]);
@@ -256,18 +256,18 @@ describe('the generated water.gdshader computes what the three.js material compu
 
     // The same inputs to three.js's WaterMaterial, drawn headlessly on the same plane from the same
     // camera: the preview's, at (0, 0, 2) looking at the plane (z = 0, facing +z), 75° vertical
-    // field of view. The reflection image and the colours as Godot's shader receives them (raw
-    // when it does not decode source_color), the scene behind as measured, per pixel.
+    // field of view. The colours and the reflection image decoded to linear light, as both shaders
+    // take them; the scene behind as measured, per pixel (Godot's screen holds it encoded).
     const W = godot.width;
     const H = godot.height;
-    const waterColor = [0x1b, 0x4a, 0x52].map((c) => sourceColor(c / 255));
-    const sunColor = [0xff, 0xf3, 0xdd].map((c) => sourceColor(c / 255));
+    const waterColor = [0x1b, 0x4a, 0x52].map((c) => srgbToLinear(c / 255));
+    const sunColor = [0xff, 0xf3, 0xdd].map((c) => srgbToLinear(c / 255));
     const behindData = new Float32Array(W * H * 4);
     const cases: Array<{ x: number; y: number }> = [];
     plane.forEach(([x, y], i) => {
       const behind = pixels(behindPass.image, x, y).map(inverse);
       if (behind.some((v) => v === null)) return;
-      behindData.set([...(behind as number[]), 1], ((H - 1 - y) * W + x) * 4); // texture rows run bottom-up
+      behindData.set([...(behind as number[]).map(srgbToLinear), 1], ((H - 1 - y) * W + x) * 4); // texture rows run bottom-up
       if (i % 3 === 0) cases.push({ x, y });
     });
     expect(cases.length).toBeGreaterThan(1000);
@@ -277,7 +277,7 @@ describe('the generated water.gdshader computes what the three.js material compu
     const reflectionData = new Uint8Array(W * H * 4);
     for (let y = 0; y < H; y++) reflectionData.set(reflection.data.subarray(y * W * 4, (y + 1) * W * 4), (H - 1 - y) * W * 4);
     const reflectionTexture = new THREE.DataTexture(reflectionData, W, H);
-    reflectionTexture.colorSpace = decodes ? THREE.SRGBColorSpace : THREE.NoColorSpace;
+    reflectionTexture.colorSpace = THREE.SRGBColorSpace;
     reflectionTexture.magFilter = reflectionTexture.minFilter = THREE.LinearFilter;
     reflectionTexture.needsUpdate = true;
     const camera = new THREE.PerspectiveCamera(75, W / H, 0.05, 4000);
@@ -321,7 +321,8 @@ describe('the generated water.gdshader computes what the three.js material compu
       cases.forEach(({ x, y }, i) => {
         const drawn = pixels(set.image, x, y);
         for (let c = 0; c < 3; c++) {
-          const want = forward(values[i * 4 + c]!);
+          // the water's output is encoded (shoal_linearToSrgb), then shown through the transfer
+          const want = forward(linearToSrgb(values[i * 4 + c]!));
           if (want === null) continue;
           worst = Math.max(worst, Math.abs(drawn[c]! - want));
           checked++;
@@ -336,7 +337,7 @@ describe('the generated water.gdshader computes what the three.js material compu
     kit.dispose();
     expect(same.checked).toBeGreaterThan(2000);
     // Inverting the 8-bit read of the scene behind (½ step, × transmittance), interpolating the
-    // transfer (½ step) and the output's own rounding (½ step): 2 steps (measured: 1.38; 41 when wrong).
+    // transfer (½ step) and the output's own rounding (½ step): 2 steps (measured: 1.40; 29 when wrong, 88 with the output left unencoded).
     expect(same.worst).toBeLessThanOrEqual(2);
     expect(wrong.worst).toBeGreaterThan(6);
   });

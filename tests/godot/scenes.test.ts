@@ -3,7 +3,9 @@
 // GDScript in tests/godot/scenes/ and the addon as a user drops it into res://addons/shoal/.
 import { mkdirSync, readdirSync, readFileSync, statSync, writeFileSync } from 'node:fs';
 import { terrainHeight } from '@shoal/reference';
-import { compareImages, readPNG, runGodotScene, sceneImage, toPNG, type GodotSceneResult, type PackFile, type RGBA8Image } from '@shoal/testkit';
+import * as THREE from 'three';
+import { compareImages, createHeadlessRenderer, readPNG, runGodotScene, sceneCanvas, sceneImage, toPNG, type FloatImage, type GodotSceneResult, type PackFile, type RGBA8Image } from '@shoal/testkit';
+import { createLakeScene, type LakeSceneOptions } from '@shoal/three';
 import { seededRandom } from '../helpers/random';
 
 const ADDON = 'shaders/godot/addons/shoal';
@@ -180,22 +182,145 @@ describe('ShoalTerrain: height_at on the CPU, the shader on the GPU', () => {
 });
 
 describe("the pack's lake scene (addons/shoal/demo/lake.tscn)", () => {
+  const SIZE = 384;
+  const CLOCK = 2;
   let run: GodotSceneResult;
   beforeAll(async () => {
-    run = await runGodotScene({ files: project('lake'), width: 384, height: 384, timeoutMs: 150_000 });
+    run = await runGodotScene({ files: project('lake'), args: [`--clock=${CLOCK}`], width: SIZE, height: SIZE, timeoutMs: 150_000 });
   }, 180_000);
 
   it('runs in Godot 4.6 with no script or shader error', () => {
     expect(run.done).toBe(true);
     expect(run.errors).toEqual([]);
-    writeFileSync('test-output/godot-lake.png', toPNG(sceneImage(run, 'frame.png')));
+    writeFileSync('test-output/godot-lake.png', toPNG(sceneCanvas(run, 'frame')));
   });
 
   it("is the picture in the README (docs/images/godot-lake.png, made by this runtime)", () => {
-    const frame = sceneImage(run, 'frame.png');
     const committed = readPNG(readFileSync('docs/images/godot-lake.png'));
-    // the ripples move between runs (the clock is the frame time): the scene, not the pixels
-    expect(compareImages(frame, committed, { threshold: 0.1 }).ssim).toBeGreaterThan(0.9);
+    expect(compareImages(sceneCanvas(run, 'frame'), committed, { threshold: 0.1 }).ssim).toBeGreaterThan(0.9);
+  });
+
+  describe("matches three.js's createLakeScene at the same camera and clock", () => {
+    /** three.js's lake, linear light (float), rows top-down as the canvas. */
+    function threeLake(options: LakeSceneOptions, hide: Array<'water' | 'terrain'> = []): FloatImage {
+      const kit = createHeadlessRenderer({ width: SIZE, height: SIZE });
+      const target = new THREE.WebGLRenderTarget(SIZE, SIZE, { type: THREE.FloatType });
+      const lake = createLakeScene({ aspect: 1, time: CLOCK, ...options });
+      for (const part of hide) lake[part].visible = false;
+      kit.renderer.setRenderTarget(target);
+      kit.renderer.render(lake.scene, lake.camera);
+      kit.renderer.setRenderTarget(null);
+      const image = kit.readPixels(target, 'float32');
+      lake.dispose();
+      target.dispose();
+      kit.dispose();
+      return image;
+    }
+    const linearToSrgb = (c: number): number => (c <= 0.0031308 ? 12.92 * c : 1.055 * Math.max(c, 0) ** (1 / 2.4) - 0.055);
+    type Region = 'sky' | 'terrain' | 'water';
+    const REGIONS: Region[] = ['sky', 'terrain', 'water'];
+    let truth: FloatImage;
+    let label: Uint8Array;
+    let transfer: Float64Array;
+    beforeAll(() => {
+      truth = threeLake({});
+      // Which pixels are sky, terrain or water: what the water changes (hidden: the lake bed shows),
+      // and what the terrain adds to the sky alone.
+      const noWater = threeLake({}, ['water']);
+      const skyOnly = threeLake({}, ['water', 'terrain']);
+      const differ = (a: FloatImage, b: FloatImage, i: number, by: number): boolean =>
+        Math.abs(a.data[i]! - b.data[i]!) + Math.abs(a.data[i + 1]! - b.data[i + 1]!) + Math.abs(a.data[i + 2]! - b.data[i + 2]!) > by;
+      label = new Uint8Array(SIZE * SIZE);
+      for (let p = 0; p < SIZE * SIZE; p++) label[p] = !differ(noWater, skyOnly, p * 4, 1e-6) ? 0 : differ(truth, noWater, p * 4, 1e-3) ? 2 : 1;
+      // Godot's output transfer, measured as the noise cross-check does: the canvas byte for each
+      // ALBEDO level of an unshaded grey ramp, drawn through the lake's own viewport and environment
+      // (lake_run.gd: level floor((x + ½)·256 / width) in column x; the median of each level).
+      const ramp = sceneCanvas(run, 'ramp');
+      const byLevel: number[][] = Array.from({ length: 256 }, () => []);
+      for (let y = 0; y < SIZE; y++) for (let x = 0; x < SIZE; x++) byLevel[Math.floor(((x + 0.5) * 256) / SIZE)]!.push(ramp.data[(y * SIZE + x) * 4]!);
+      transfer = Float64Array.from(byLevel, (values) => values.sort((a, b) => a - b)[values.length >> 1]!);
+    }, 120_000);
+
+    /** Per region, over pixels whose 3×3 neighbourhood is all that region (edges are antialiased differently): mean and 99th-percentile |canvas − expected| in output steps. */
+    function errors(frame: RGBA8Image, expected: FloatImage): Record<Region, { mean: number; p99: number; checked: number }> {
+      const out = {} as Record<Region, { mean: number; p99: number; checked: number }>;
+      REGIONS.forEach((region, r) => {
+        const e: number[] = [];
+        for (let y = 1; y < SIZE - 1; y++) {
+          for (let x = 1; x < SIZE - 1; x++) {
+            const p = y * SIZE + x;
+            if (label[p] !== r || [-SIZE - 1, -SIZE, -SIZE + 1, -1, 1, SIZE - 1, SIZE, SIZE + 1].some((d) => label[p + d] !== r)) continue;
+            for (let c = 0; c < 3; c++) {
+              // three's linear light, encoded as Godot's shaders encode it, through the measured transfer
+              const level = 255 * linearToSrgb(expected.data[p * 4 + c]!);
+              const k = Math.floor(level);
+              if (k < 0 || k >= 255 || transfer[k]! <= 2 || transfer[k + 1]! >= 253) continue; // crushed or saturated: unresolved
+              e.push(Math.abs(frame.data[p * 4 + c]! - (transfer[k]! + (transfer[k + 1]! - transfer[k]!) * (level - k))));
+            }
+          }
+        }
+        e.sort((a, b) => a - b);
+        out[region] = { mean: e.reduce((a, b) => a + b, 0) / e.length, p99: e[Math.floor(e.length * 0.99)]!, checked: e.length };
+      });
+      return out;
+    }
+
+    it('the transfer is measured: monotonic, black to white', () => {
+      expect(transfer[0]).toBeLessThanOrEqual(2);
+      expect(transfer[255]).toBeGreaterThanOrEqual(253);
+      for (let k = 1; k < 256; k++) expect(transfer[k]).toBeGreaterThanOrEqual(transfer[k - 1]!);
+    });
+
+    // Tolerances, in output steps over each region's interior pixels. Sky: the same function on
+    // the same rays, so only rounding (½ step each side and the transfer's ½; measured mean 0.27,
+    // p99 0.6). Terrain: Godot's own lights through terrain.gdshader's Phong against three's, on
+    // a mesh of the same resolution whose float32 heights and interpolated normals differ at the
+    // last bits; the fine noise bump makes single pixels differ more (measured 0.55, p99 4.0).
+    // Water: the same composite, but each engine's own mirror and refraction images (Godot's
+    // SubViewport at half resolution with the terrain's discard, three's oblique-clipped pass;
+    // Godot's screen texture with its mipmaps) under the ripples' distortion (measured 1.12,
+    // p99 6.6). Shading Compatibility's encoded values as they are, as the pack did before it
+    // decoded them, gives sky 10.0 and water 18.2; a black sun, terrain 33.
+    const TOLERANCE: Record<Region, { mean: number; p99: number }> = { sky: { mean: 1, p99: 2 }, terrain: { mean: 1.5, p99: 8 }, water: { mean: 2.5, p99: 12 } };
+
+    it('sky, terrain and water each within the stated tolerance', () => {
+      const found = errors(sceneCanvas(run, 'frame'), truth);
+      for (const region of REGIONS) {
+        expect(found[region].checked).toBeGreaterThan(region === 'water' ? 50_000 : 100_000);
+        expect(found[region].mean).toBeLessThanOrEqual(TOLERANCE[region].mean);
+        expect(found[region].p99).toBeLessThanOrEqual(TOLERANCE[region].p99);
+      }
+    });
+
+    it('and the comparison can fail: another terrain seed, or the ripples 0.3 s on, break it', () => {
+      const seed = errors(sceneCanvas(run, 'frame'), threeLake({ terrain: { seed: 2 } }));
+      expect(seed.terrain.mean).toBeGreaterThan(3 * TOLERANCE.terrain.mean);
+      const later = errors(sceneCanvas(run, 'frame'), threeLake({ time: CLOCK + 0.3 }));
+      expect(later.water.p99).toBeGreaterThan(TOLERANCE.water.p99);
+      expect(later.sky.mean).toBeLessThanOrEqual(TOLERANCE.sky.mean);
+    }, 120_000);
+  });
+});
+
+describe('bad values for the nodes\' properties', () => {
+  let run: GodotSceneResult;
+  beforeAll(async () => {
+    run = await runGodotScene({ files: project('bad_input'), timeoutMs: 120_000 });
+  }, 150_000);
+
+  it('are refused with an error naming the property and its range, and the property keeps its value', () => {
+    expect(run.done).toBe(true);
+    const refused = [
+      'ShoalWater.size must be > 0 on both axes', 'ShoalWater.ripple_scale must be > 0', 'ShoalWater.ripple_speed must be a finite number',
+      'ShoalWater.ripple_strength must be in [0, 0.5]', 'ShoalWater.normal_strength must be in [0, 10]', 'ShoalWater.ior must be in [1, 4]',
+      'ShoalWater.water_opacity must be in [0, 1]', 'ShoalWater.resolution_scale must be in (0, 1]', 'ShoalWater.clock must be a finite number of seconds',
+      'ShoalTerrain.size must be > 0', 'ShoalTerrain.segments must be in [1, 2048]', 'ShoalTerrain.noise_strength must be ≥ 0', 'ShoalTerrain.noise_scale must be > 0',
+    ];
+    for (const message of refused) expect(run.errors.filter((line) => line.includes(message))).toHaveLength(1);
+    const { water, terrain } = resultOf(run);
+    const defaults = (name: string): number => Number(new RegExp(`var ${name} := ([-0-9.e]+)`).exec(readFileSync(`${ADDON}/shoal_water.gd`, 'utf8'))![1]);
+    expect(water).toEqual([40, 40, defaults('ripple_scale'), defaults('ripple_speed'), defaults('ripple_strength'), defaults('normal_strength'), defaults('ior'), defaults('water_opacity'), 0.5, 5]);
+    expect(terrain).toEqual([160, 192, 0.45, 0.035]);
   });
 });
 

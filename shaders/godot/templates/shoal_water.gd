@@ -91,6 +91,22 @@ const MIRROR_CLIPPED_GROUP := &"shoal_mirror_clipped"
 	set(value):
 		reflection_layers = value
 
+@export_group("Clock")
+## Holds the ripples still: the clock stops (set `clock` to move it).
+@export var clock_paused := false
+
+## The ripples' clock in seconds, modulo their period. Set it to seek — a replay, a cut scene, a
+## still frame; it advances by the frame time unless clock_paused.
+var clock: float:
+	get:
+		return _clock
+	set(value):
+		if not is_finite(value):
+			push_error("ShoalWater.clock must be a finite number of seconds, got %s" % value)
+			return
+		_clock = fposmod(value, _period())
+		_set_parameter("clock_seconds", _clock)
+
 var _material: ShaderMaterial
 var _viewport: SubViewport
 var _mirror: Camera3D
@@ -139,14 +155,9 @@ func _ready() -> void:
 
 
 func _process(delta: float) -> void:
-	# the ripples' clock, modulo their period (the shader's loop: ripple_cycles_per_hour a rollover),
-	# so it never loses float32 resolution and the project's TIME rollover does not matter; a
-	# parameter left at its default reads as null: the shader's default then
-	var cycles: Variant = _material.get_shader_parameter("ripple_cycles_per_hour")
-	var rollover: Variant = _material.get_shader_parameter("time_rollover")
-	var period := float(rollover if rollover != null else 3600.0) / float(cycles if cycles != null and int(cycles) >= 1 else 1)
-	_clock = fposmod(_clock + delta, period)
-	_material.set_shader_parameter("clock_seconds", _clock)
+	# the ripples' clock, modulo their period, so it never loses float32 resolution and the
+	# project's TIME rollover does not matter
+	clock = _clock + (0.0 if clock_paused else delta)
 	if _viewport == null:
 		return
 	var camera := get_viewport().get_camera_3d()
@@ -214,6 +225,16 @@ func _in_view(camera: Camera3D) -> bool:
 		if outside:
 			return false
 	return true
+
+
+## The ripples' period: the shader's loop, ripple_cycles_per_hour a TIME rollover (a parameter
+## left at its default reads as null: the shader's default then).
+func _period() -> float:
+	if _material == null:
+		return 3600.0
+	var cycles: Variant = _material.get_shader_parameter("ripple_cycles_per_hour")
+	var rollover: Variant = _material.get_shader_parameter("time_rollover")
+	return float(rollover if rollover != null else 3600.0) / float(cycles if cycles != null and int(cycles) >= 1 else 1)
 
 
 func _build_mesh() -> void:

@@ -11,5 +11,12 @@ uniform vec3 sun_direction = {{sunDirection}};
 uniform vec3 sun_color : source_color = {{sunColor}};
 
 void sky() {
+#if CURRENT_RENDERER == RENDERER_COMPATIBILITY
+  // Compatibility hands over the colours encoded and shows COLOR as it is: mix in linear light,
+  // as Forward+, Mobile and three.js do, and encode the result
+  COLOR = shoal_linearToSrgb(shoal_skyColor(EYEDIR, normalize(sun_direction), shoal_srgbToLinear(sky_horizon),
+                                            shoal_srgbToLinear(sky_zenith), shoal_srgbToLinear(sun_color)));
+#else
   COLOR = shoal_skyColor(EYEDIR, normalize(sun_direction), sky_horizon, sky_zenith, sun_color);
+#endif
 }

@@ -37,6 +37,8 @@ export interface GodotSceneResult {
   errors: string[];
   /** What the scene handed over with shoalPut(name, text). */
   outputs: Record<string, string>;
+  /** Screenshots of the canvas (PNG) the scene asked for with shoalCanvas(name): what the page showed. */
+  canvases: Record<string, Buffer>;
   ms: number;
 }
 
@@ -45,6 +47,13 @@ export function sceneImage(result: GodotSceneResult, name: string): RGBA8Image {
   const text = result.outputs[name];
   if (text === undefined) throw new Error(`sceneImage: the scene handed over no '${name}' (it has: ${Object.keys(result.outputs).join(', ') || 'nothing'})`);
   return readPNG(Buffer.from(text, 'base64'));
+}
+
+/** A screenshot of the canvas the scene asked for with shoalCanvas(name): the pixels as displayed. */
+export function sceneCanvas(result: GodotSceneResult, name: string): RGBA8Image {
+  const png = result.canvases[name];
+  if (png === undefined) throw new Error(`sceneCanvas: the scene asked for no canvas '${name}' (it has: ${Object.keys(result.canvases).join(', ') || 'nothing'})`);
+  return readPNG(png);
 }
 
 /**
@@ -96,19 +105,37 @@ export async function runGodotScene(options: GodotSceneOptions): Promise<GodotSc
       const args = options.args?.length ? ['--', ...options.args] : [];
       const query = new URLSearchParams({ width: String(options.width ?? 256), height: String(options.height ?? 256), args: JSON.stringify(args) });
       await page.goto(`${server.url}shoal-scene.html?${query}`);
-      type SceneWindow = { shoalScene: { prints: string[]; errors: string[]; outputs: Record<string, string>; failed: string | null; exitCode: number | null } };
-      const finished = await page
-        .waitForFunction((m) => {
-          const s = (window as unknown as SceneWindow).shoalScene;
-          return s.failed !== null || s.exitCode !== null || s.prints.some((line) => line.includes(m));
-        }, marker, { timeout: timeoutMs, polling: 100 })
-        .then(() => true, (error: Error) => {
-          if (error.name === 'TimeoutError') return false;
-          throw error;
-        });
+      type SceneState = { prints: string[]; errors: string[]; outputs: Record<string, string>; canvasRequests: string[]; captured: string[]; failed: string | null; exitCode: number | null };
+      type SceneWindow = { shoalScene: SceneState };
+      const canvases: Record<string, Buffer> = {};
+      const deadline = started + timeoutMs;
+      let finished = false;
+      // until the scene is done: serve each canvas screenshot it asks for, then tell it (captured)
+      for (;;) {
+        const waiting = await page
+          .waitForFunction(({ m, served }) => {
+            const s = (window as unknown as SceneWindow).shoalScene;
+            return s.failed !== null || s.exitCode !== null || s.prints.some((line) => line.includes(m)) || s.canvasRequests.length > served;
+          }, { m: marker, served: Object.keys(canvases).length }, { timeout: Math.max(1, deadline - Date.now()), polling: 100 })
+          .then(() => true, (error: Error) => {
+            if (error.name === 'TimeoutError') return false;
+            throw error;
+          });
+        if (!waiting) break;
+        const requests = await page.evaluate(() => (window as unknown as SceneWindow).shoalScene.canvasRequests);
+        const fresh = requests.filter((name) => canvases[name] === undefined);
+        if (fresh.length === 0) {
+          finished = true;
+          break;
+        }
+        for (const name of fresh) {
+          canvases[name] = await page.locator('canvas').screenshot();
+          await page.evaluate((n) => (window as unknown as SceneWindow).shoalScene.captured.push(n), name);
+        }
+      }
       const state = await page.evaluate(() => (window as unknown as SceneWindow).shoalScene);
       if (state.failed) throw new Error(`runGodotScene: the engine did not start: ${state.failed}`);
-      return { done: finished && state.prints.some((line) => line.includes(marker)), prints: state.prints, errors: [...state.errors, ...pageErrors], outputs: state.outputs, ms: Date.now() - started };
+      return { done: finished && state.prints.some((line) => line.includes(marker)), prints: state.prints, errors: [...state.errors, ...pageErrors], outputs: state.outputs, canvases, ms: Date.now() - started };
     } finally {
       await browser.close();
     }

@@ -54,10 +54,6 @@ vec3 shoal_waterSky(vec3 dir) {
   return skyFlat > 0.5 ? skyFlatColor : shoal_skyColor(dir, normalize(sunDirection), skyHorizon, skyZenith, sunColor);
 }
 
-vec3 shoal_srgbToLinear(vec3 c) {
-  return mix(c / 12.92, pow((c + 0.055) / 1.055, vec3(2.4)), step(0.04045, c));
-}
-
 void main() {
   #include <clipping_planes_fragment>
   #include <logdepthbuf_fragment>

@@ -3,6 +3,22 @@
 #ifndef SHOAL_GODOT_LIGHTING
 #define SHOAL_GODOT_LIGHTING
 
+// ---- lighting/linear-to-srgb.glsl
+// shoal_linearToSrgb — encodes linear light as sRGB (IEC 61966-2-1, the exact piecewise curve):
+// the inverse of lighting/srgb-to-linear.glsl, for output a renderer shows as it is.
+// in:  c — linear channels, ≥ 0 (negative values are taken as 0)
+// out: encoded channels
+// precision: float32; pow() is good to a few ulp, far below an 8-bit step
+#ifndef SHOAL_LIGHTING_LINEAR_TO_SRGB
+#define SHOAL_LIGHTING_LINEAR_TO_SRGB
+
+vec3 shoal_linearToSrgb(vec3 c) {
+  c = max(c, vec3(0.0));
+  return mix(1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, 12.92 * c, vec3(lessThanEqual(c, vec3(0.0031308))));
+}
+
+#endif
+
 // ---- lighting/reflect.glsl
 // shoal_reflect — the perfect reflection of the light direction about the normal (Novén 2017, eq 15).
 // Unlike GLSL's reflect(I, N), which reflects an incoming direction, this takes L pointing from the
@@ -59,6 +75,25 @@ vec3 shoal_skyColor(vec3 dir, vec3 sunDir, vec3 horizon, vec3 zenith, vec3 sunCo
   vec3 base = up >= 0.0 ? sky : mix(horizon, ground, sqrt(-up));
   float toSun = max(dot(dir, sunDir), 0.0);
   return base + sunColor * (pow(toSun, 2000.0) + 0.04 * pow(toSun, 32.0));
+}
+
+#endif
+
+// ---- lighting/srgb-to-linear.glsl
+// shoal_srgbToLinear — decodes sRGB-encoded colour to linear light (IEC 61966-2-1, the exact
+// piecewise curve). For renderers that hand a shader encoded colours and show its output as it
+// is — Godot's Compatibility renderer, whose own lighting runs on encoded values: decode the
+// inputs, shade in linear light as the other engines do, and encode the result
+// (lighting/linear-to-srgb.glsl).
+// in:  c — encoded channels, ≥ 0 (negative values are taken as 0)
+// out: linear channels
+// precision: float32; pow() is good to a few ulp, far below an 8-bit step
+#ifndef SHOAL_LIGHTING_SRGB_TO_LINEAR
+#define SHOAL_LIGHTING_SRGB_TO_LINEAR
+
+vec3 shoal_srgbToLinear(vec3 c) {
+  c = max(c, vec3(0.0));
+  return mix(pow((c + 0.055) / 1.055, vec3(2.4)), c / 12.92, vec3(lessThanEqual(c, vec3(0.04045))));
 }
 
 #endif

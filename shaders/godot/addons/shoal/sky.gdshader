@@ -13,5 +13,12 @@ uniform vec3 sun_direction = vec3(0.45, 0.55, -0.7);
 uniform vec3 sun_color : source_color = vec3(1.0, 0.9529412, 0.8666667);
 
 void sky() {
+#if CURRENT_RENDERER == RENDERER_COMPATIBILITY
+  // Compatibility hands over the colours encoded and shows COLOR as it is: mix in linear light,
+  // as Forward+, Mobile and three.js do, and encode the result
+  COLOR = shoal_linearToSrgb(shoal_skyColor(EYEDIR, normalize(sun_direction), shoal_srgbToLinear(sky_horizon),
+                                            shoal_srgbToLinear(sky_zenith), shoal_srgbToLinear(sun_color)));
+#else
   COLOR = shoal_skyColor(EYEDIR, normalize(sun_direction), sky_horizon, sky_zenith, sun_color);
+#endif
 }

@@ -1,10 +1,12 @@
 // Shoal terrain for Godot 4 (spatial): Novén 2017, section 7. A subdivided PlaneMesh displaced by
 // the Gaussian of eq 9 with noise on its amplitude and spreads, its exact normal from the analytic
 // gradient, coloured grass/mud/sand by height and noise, with a fine bump (eqs 10–13). Lit by
-// Godot's own lights. One number — seed or noise_strength — changes the look.
+// Godot's own lights (and shadows) with the paper's Phong (eqs 14–15), as three.js's terrain is, so
+// a lake looks alike in both engines. One number — seed or noise_strength — changes the look.
 shader_type spatial;
 
 #include "res://addons/shoal/noise.gdshaderinc"
+#include "res://addons/shoal/lighting.gdshaderinc"
 #include "res://addons/shoal/surface.gdshaderinc"
 #include "res://addons/shoal/terrain.gdshaderinc"
 
@@ -57,6 +59,21 @@ void fragment() {
   vec3 gradient = detail_strength * color_noise_scale * vec3(detail.y, 0.0, detail.z);
   vec3 view_gradient = (VIEW_MATRIX * MODEL_MATRIX * vec4(gradient, 0.0)).xyz;
   NORMAL = shoal_perturbNormal(NORMAL, -view_gradient);
-  ROUGHNESS = 0.95;
-  SPECULAR = 0.2;
+  // no specular reflection of the environment: the terrain's only specular is Phong's, below
+  SPECULAR = 0.0;
+  ROUGHNESS = 1.0;
+}
+
+// Phong per light (eqs 14–15), the constants three.js's terrain uses: diffuse, and a faint
+// specular k_s = 0.03 with α = 24. Godot multiplies DIFFUSE_LIGHT by ALBEDO and adds the
+// environment's ambient light × ALBEDO itself (eq 14's k_a i_a with k_a = k_d); LIGHT_COLOR
+// carries a factor π for physically based models, divided out here.
+const float shoal_terrainSpecular = 0.03;
+const float shoal_terrainShininess = 24.0;
+
+void light() {
+  vec3 intensity = ATTENUATION * LIGHT_COLOR / PI;
+  DIFFUSE_LIGHT += shoal_phong(NORMAL, LIGHT, VIEW, vec3(0.0), vec3(1.0), vec3(0.0), 1.0, vec3(0.0), intensity, vec3(0.0));
+  SPECULAR_LIGHT += shoal_phong(NORMAL, LIGHT, VIEW, vec3(0.0), vec3(0.0), vec3(shoal_terrainSpecular), shoal_terrainShininess,
+                                vec3(0.0), vec3(0.0), intensity);
 }

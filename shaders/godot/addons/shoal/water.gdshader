@@ -68,6 +68,14 @@ uniform sampler2D depth_texture : hint_depth_texture, filter_nearest, repeat_dis
 
 varying vec3 v_world;
 
+// Godot's Compatibility renderer hands a shader sRGB-encoded colours — uniforms, the screen, the
+// mirror's texture — and shows its output as it is (OUTPUT_IS_SRGB); its own lighting runs on the
+// encoded values. The water decodes what it is given, shades in linear light as Forward+, Mobile
+// and three.js do, and encodes the result, so it looks the same in every renderer.
+vec3 shoal_godotLinear(vec3 c, bool encoded) {
+  return encoded ? shoal_srgbToLinear(c) : c;
+}
+
 void vertex() {
   v_world = (MODEL_MATRIX * vec4(VERTEX, 1.0)).xyz;
 }
@@ -92,6 +100,7 @@ void fragment() {
   vec3 plane_normal = mirrored * normalize(cross(MODEL_MATRIX[2].xyz, MODEL_MATRIX[0].xyz));
   mat3 plane_frame = mat3(along_x, plane_normal, cross(along_x, plane_normal));
   vec3 camera_world = INV_VIEW_MATRIX[3].xyz;
+  bool encoded = OUTPUT_IS_SRGB;
   vec3 to_eye = normalize(camera_world - v_world);
   bool below = dot(camera_world - v_world, plane_normal) < 0.0;
 
@@ -119,17 +128,20 @@ void fragment() {
       vec4 clip = reflection_view_projection * vec4(v_world, 1.0);
       uv = vec2(0.5, 0.5) + vec2(0.5, -0.5) * clip.xy / clip.w;
     }
-    reflected = texture(reflection_texture, shoal_edgeSafeUV(uv, offset, texel, margin)).rgb;
+    reflected = shoal_godotLinear(texture(reflection_texture, shoal_edgeSafeUV(uv, offset, texel, margin)).rgb, encoded);
   } else {
-    reflected = shoal_skyColor(shoal_waterReflectedRay(facing, to_eye, plane_normal, below), normalize(sun_direction), sky_horizon, sky_zenith, sun_color);
+    reflected = shoal_skyColor(shoal_waterReflectedRay(facing, to_eye, plane_normal, below), normalize(sun_direction),
+                               shoal_godotLinear(sky_horizon, encoded), shoal_godotLinear(sky_zenith, encoded), shoal_godotLinear(sun_color, encoded));
   }
 
   // Refraction: the opaque scene behind the surface, through the water over its thickness there.
   vec2 refract_uv = shoal_edgeSafeUV(SCREEN_UV, offset, texel, margin);
-  vec3 behind = texture(screen_texture, refract_uv).rgb;
+  vec3 behind = shoal_godotLinear(texture(screen_texture, refract_uv).rgb, encoded);
   float thickness = max(shoal_godotSceneDistance(refract_uv, INV_PROJECTION_MATRIX) + VERTEX.z, 0.0);
   float transmittance = (1.0 - water_opacity) * exp(-absorption * thickness);
 
-  ALBEDO = shoal_waterShade(facing, to_eye, plane_normal, below, ior, fresnel_exact, reflected, behind, transmittance,
-                            water_color, normalize(sun_direction), sun_color, specular_strength, shininess, ripple.w);
+  vec3 shaded = shoal_waterShade(facing, to_eye, plane_normal, below, ior, fresnel_exact, reflected, behind, transmittance,
+                                 shoal_godotLinear(water_color, encoded), normalize(sun_direction), shoal_godotLinear(sun_color, encoded),
+                                 specular_strength, shininess, ripple.w);
+  ALBEDO = encoded ? shoal_linearToSrgb(shaded) : shaded;
 }

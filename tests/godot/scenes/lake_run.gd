@@ -1,0 +1,55 @@
+extends Node
+## Runs the pack's lake with the ripples' clock held at --clock=S seconds (default 2), for
+## --frames=N frames (default 30), and hands over the frame (frame.png: the viewport's image; and
+## the canvas as shown, "frame"). Then Godot's output transfer through the same viewport and
+## environment: a screen-filling unshaded quad whose ALBEDO is a grey ramp, level
+## floor((x + ½)·256 / width) / 255 in column x (ramp.png and canvas "ramp").
+## Prints SHOAL_DONE.
+
+const HandOver := preload("res://hand_over.gd")
+const RAMP := """
+shader_type spatial;
+render_mode unshaded, depth_test_disabled;
+void fragment() { ALBEDO = vec3(floor(FRAGCOORD.x * 256.0 / VIEWPORT_SIZE.x) / 255.0); }
+"""
+
+var frames := 30
+var clock := 2.0
+var frame := 0
+
+
+func _ready() -> void:
+	for argument in OS.get_cmdline_user_args():
+		if argument.begins_with("--frames="):
+			frames = int(argument.get_slice("=", 1))
+		elif argument.begins_with("--clock="):
+			clock = float(argument.get_slice("=", 1))
+	$Lake/Water.clock = clock
+	$Lake/Water.clock_paused = true
+
+
+func _process(_delta: float) -> void:
+	frame += 1
+	if frame == frames:
+		_finish()
+
+
+func _finish() -> void:
+	await RenderingServer.frame_post_draw
+	HandOver.image("frame.png", get_viewport().get_texture().get_image())
+	await HandOver.canvas("frame")
+	var ramp := MeshInstance3D.new()
+	var quad := QuadMesh.new()
+	quad.size = Vector2(8.0, 8.0)
+	ramp.mesh = quad
+	var material := ShaderMaterial.new()
+	material.shader = Shader.new()
+	material.shader.code = RAMP
+	ramp.material_override = material
+	$Lake/Camera3D.add_child(ramp)
+	ramp.position = Vector3(0.0, 0.0, -1.0)
+	for i in 3:
+		await RenderingServer.frame_post_draw
+	HandOver.image("ramp.png", get_viewport().get_texture().get_image())
+	await HandOver.canvas("ramp")
+	print("SHOAL_DONE")
