@@ -4,7 +4,7 @@
 import { mkdirSync, readdirSync, readFileSync, statSync, writeFileSync } from 'node:fs';
 import { terrainHeight } from '@shoal/reference';
 import * as THREE from 'three';
-import { compareImages, createHeadlessRenderer, readPNG, runGodotScene, sceneCanvas, sceneImage, toPNG, type FloatImage, type GodotSceneResult, type PackFile, type RGBA8Image } from '@shoal/testkit';
+import { compareImages, createHeadlessRenderer, GodotHarness, readPNG, runGodotScene, sceneCanvas, sceneImage, toPNG, type FloatImage, type GodotSceneResult, type PackFile, type RGBA8Image } from '@shoal/testkit';
 import { createLakeScene, type LakeSceneOptions } from '@shoal/three';
 import { seededRandom } from '../helpers/random';
 
@@ -305,7 +305,7 @@ describe("the pack's lake scene (addons/shoal/demo/lake.tscn)", () => {
 describe('bad values for the nodes\' properties', () => {
   let run: GodotSceneResult;
   beforeAll(async () => {
-    run = await runGodotScene({ files: project('bad_input'), timeoutMs: 120_000 });
+    run = await GodotHarness.runScene({ files: project('bad_input'), timeoutMs: 120_000 });
   }, 150_000);
 
   it('are refused with an error naming the property and its range, and the property keeps its value', () => {

@@ -2,7 +2,7 @@
 // the Godot 4.6 web export's own index.pck.
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { defaultGodotExportDir, readPack, writePack } from '@shoal/testkit';
+import { buildGodotPack, defaultGodotExportDir, readPack, writePack } from '@shoal/testkit';
 
 const exported = readFileSync(join(defaultGodotExportDir(), 'index.pck'));
 
@@ -33,5 +33,21 @@ describe('Godot resource packs (format 3)', () => {
   it('refuses what is not a pack, and a file without a path', () => {
     expect(() => readPack(Buffer.alloc(200))).toThrow(/not a Godot pack/);
     expect(() => writePack([{ path: 'res://', data: 'x' }])).toThrow(/needs a path/);
+  });
+
+  it("buildGodotPack: the export's project settings and uid cache, the caller's files, and the class list their class_name scripts need", () => {
+    const script = Buffer.from('@tool\nclass_name ShoalThing\nextends Node3D\n');
+    const scene = Buffer.from('[gd_scene format=3]\n');
+    const pack = readPack(buildGodotPack([{ path: 'res://thing.gd', data: script }, { path: 'res://main.tscn', data: scene }]));
+    const byPath = new Map(pack.entries.map((entry) => [entry.path, entry.data]));
+    const exported = new Map(readPack(readFileSync(join(defaultGodotExportDir(), 'index.pck'))).entries.map((entry) => [entry.path, entry.data]));
+    expect(byPath.get('project.binary')).toEqual(exported.get('project.binary'));
+    expect(byPath.get('.godot/uid_cache.bin')).toEqual(exported.get('.godot/uid_cache.bin'));
+    expect(byPath.get('thing.gd')).toEqual(script);
+    expect(byPath.get('main.tscn')).toEqual(scene);
+    const classes = byPath.get('.godot/global_script_class_cache.cfg')!.toString('utf8');
+    expect(classes).toContain('"class": &"ShoalThing"');
+    expect(classes).toContain('"base": &"Node3D"');
+    expect(classes).toContain('"is_tool": true');
   });
 });

@@ -16,4 +16,4 @@ export { serveStatic, type StaticServer, type ServeOptions } from './browser/ser
 export { GodotHarness, compileGodotShader, defaultGodotExportDir, type GodotHarnessOptions, type GodotCompileResult, type GodotDisplayMode, type GodotParameterValue } from './godot/GodotHarness.js';
 export { inlineGodotIncludes } from './godot/inlineGodotIncludes.js';
 export { readPack, writePack, packPath, type Pack, type PackEntry, type PackFile } from './godot/pck.js';
-export { runGodotScene, godotScenePack, globalScriptClassCache, sceneImage, sceneCanvas, GODOT_MAIN_SCENE_UID, type GodotSceneOptions, type GodotSceneResult } from './godot/runGodotScene.js';
+export { runGodotScene, buildGodotPack, globalScriptClassCache, sceneImage, sceneCanvas, GODOT_MAIN_SCENE_UID, type GodotSceneOptions, type GodotSceneResult } from './godot/runGodotScene.js';

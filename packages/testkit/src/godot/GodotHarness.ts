@@ -7,6 +7,7 @@ import { serveStatic, type StaticServer } from '../browser/serveStatic.js';
 import { readPNG, toPNG, type RGBA8Image } from '../images.js';
 import { assertSize } from '../headlessContext.js';
 import { inlineGodotIncludes } from './inlineGodotIncludes.js';
+import { runGodotScene, type GodotSceneOptions, type GodotSceneResult } from './runGodotScene.js';
 
 export interface GodotHarnessOptions {
   /** Canvas size in pixels; default 256×256. */
@@ -69,6 +70,15 @@ export class GodotHarness {
     readonly height: number,
     private readonly resRoot: string,
   ) {}
+
+  /**
+   * Runs a whole project scene (res://main.tscn among `options.files`, with the addon, scripts and
+   * scenes it loads) in its own page of the same runtime; see runGodotScene. It needs no started
+   * harness: the shader preview's page stays free for compile().
+   */
+  static runScene(options: GodotSceneOptions): Promise<GodotSceneResult> {
+    return runGodotScene(options);
+  }
 
   static async start(options: GodotHarnessOptions = {}): Promise<GodotHarness> {
     const width = options.width ?? 256;

@@ -75,11 +75,11 @@ export function globalScriptClassCache(files: readonly PackFile[]): string {
 }
 
 /** The export's project settings and uid cache, the caller's files, and their global class list. */
-export function godotScenePack(files: readonly PackFile[], exportDir = defaultGodotExportDir()): Buffer {
+export function buildGodotPack(files: readonly PackFile[], exportDir = defaultGodotExportDir()): Buffer {
   const exported = readPack(readFileSync(join(exportDir, 'index.pck')));
   const reused = ['project.binary', '.godot/uid_cache.bin'].map((path) => {
     const entry = exported.entries.find((e) => e.path === path);
-    if (!entry) throw new Error(`godotScenePack: the export's index.pck has no ${path}`);
+    if (!entry) throw new Error(`buildGodotPack: the export's index.pck has no ${path}`);
     return { path, data: entry.data };
   });
   // without one the engine reports "Could not load global script cache"
@@ -94,7 +94,7 @@ export async function runGodotScene(options: GodotSceneOptions): Promise<GodotSc
   const timeoutMs = options.timeoutMs ?? 120_000;
   const server = await serveStatic(exportDir, {
     pages: { '/shoal-scene.html': readFileSync(new URL('./scene.html', import.meta.url), 'utf8') },
-    files: { '/shoal-scene.pck': godotScenePack(options.files, exportDir) },
+    files: { '/shoal-scene.pck': buildGodotPack(options.files, exportDir) },
   });
   try {
     const browser = await launchChromium();
