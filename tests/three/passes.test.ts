@@ -74,7 +74,7 @@ describe('the renderer state after a frame with water is what it was before', ()
     kit.renderer.clear();
     const before = snapshot(kit.renderer);
     kit.renderer.render(lake.scene, lake.camera);
-    expect(lake.water.lastFrame).toEqual({ reflection: true, refraction: refraction === 'separate', reusedOpaque: refraction === 'reuse' });
+    expect(lake.water.lastFrame).toMatchObject({ reflection: true, refraction: refraction === 'separate', reusedOpaque: refraction === 'reuse' });
     const after = snapshot(kit.renderer);
     expect(after).toEqual(before);
     expect(after.clippingPlanes).toBe(before.clippingPlanes); // the user's own array, not a copy
@@ -95,7 +95,7 @@ describe('the renderer state after a frame with water is what it was before', ()
     camera.updateProjectionMatrix();
     kit.renderer.render(lake.scene, camera);
     // an 8-bit, single-sampled target: reuse copies it
-    expect(lake.water.lastFrame).toEqual({ reflection: true, refraction: refraction === 'separate', reusedOpaque: refraction === 'reuse' });
+    expect(lake.water.lastFrame).toMatchObject({ reflection: true, refraction: refraction === 'separate', reusedOpaque: refraction === 'reuse' });
     expect(snapshot(kit.renderer)).toEqual(before);
     kit.renderer.setRenderTarget(null);
     cube.dispose();
@@ -134,7 +134,7 @@ describe('the renderer state after a frame with water is what it was before', ()
       camera.position.set(-20 + frame, 8, 22); // a moving camera
       camera.lookAt(0, 0, 0);
       kit.renderer.render(scene, camera);
-      expect(water.lastFrame).toEqual({ reflection: true, refraction: refraction === 'separate', reusedOpaque: refraction === 'reuse' });
+      expect(water.lastFrame).toMatchObject({ reflection: true, refraction: refraction === 'separate', reusedOpaque: refraction === 'reuse' });
       expect(snapshot(kit.renderer)).toEqual(before);
     }
     expect(gl.getError()).toBe(gl.NO_ERROR);
@@ -505,7 +505,7 @@ describe('the pass policy', () => {
     const lake = createLakeScene({ time: 2 });
     lake.water.passPolicy = { decide: (_, decision) => Object.assign(decision, { inView: true, reflection: false, refraction: false }) };
     kit.renderer.render(lake.scene, lake.camera);
-    expect(lake.water.lastFrame).toEqual({ reflection: false, refraction: false, reusedOpaque: false });
+    expect(lake.water.lastFrame).toMatchObject({ reflection: false, refraction: false, reusedOpaque: false });
     expect(() => (lake.water.skipEmptyPasses = false)).toThrow(/skipEmptyPasses belongs to the default pass policy/);
     lake.dispose();
   });

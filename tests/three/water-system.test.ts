@@ -40,8 +40,8 @@ describe('refraction by reuse of the opaque pass', () => {
     const reuse = createLakeScene({ time: 2, water: { refraction: 'reuse' } });
     const a = renderCounted(separate.scene, separate.camera);
     const b = renderCounted(reuse.scene, reuse.camera);
-    expect(separate.water.lastFrame).toEqual({ reflection: true, refraction: true, reusedOpaque: false });
-    expect(reuse.water.lastFrame).toEqual({ reflection: true, refraction: false, reusedOpaque: true });
+    expect(separate.water.lastFrame).toMatchObject({ reflection: true, refraction: true, reusedOpaque: false });
+    expect(reuse.water.lastFrame).toMatchObject({ reflection: true, refraction: false, reusedOpaque: true });
     expect(b.renders).toBe(a.renders - 1);
     expect(b.calls).toBeLessThan(a.calls);
     // The two differ where a ripple-distorted lookup reaches the banks: the paper's target holds

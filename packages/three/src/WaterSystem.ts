@@ -1,9 +1,9 @@
-import { Box3, Color, Mesh, Object3D, Plane, PlaneGeometry, Vector2, Vector3, type Camera, type Scene, type WebGLRenderer, type WebGLRenderTarget } from 'three';
-import { checkNumber } from './options.js';
+import { Box3, Color, Mesh, type Layers, Object3D, Plane, PlaneGeometry, Vector2, Vector3, type Camera, type Scene, type WebGLRenderer, type WebGLRenderTarget } from 'three';
+import { checkChoice, checkNumber } from './options.js';
 import { OpaqueCopy } from './passes/OpaqueCopy.js';
 import { beginPass, endPass, insidePasses } from './passes/passGuard.js';
 import { isAnalyticBackground, ScenePassPolicy, type PassDecision, type PassPolicy, type PassQuery } from './passes/PassPolicy.js';
-import { ReflectionPass, type ClipMode } from './passes/ReflectionPass.js';
+import { ReflectionPass, type ClipMode, type ReflectionUpdate } from './passes/ReflectionPass.js';
 import { RefractionPass } from './passes/RefractionPass.js';
 import { RendererState } from './passes/RendererState.js';
 import { viewTargetSize } from './passes/renderTargetSize.js';
@@ -12,7 +12,7 @@ import type { WaterEnvironment } from './WaterEnvironment.js';
 import { WaterMaterial } from './WaterMaterial.js';
 import { resolveWaterSystemOptions, type RefractionMode, type WaterSystemOptions } from './waterSystemOptions.js';
 
-export type { ClipMode } from './passes/ReflectionPass.js';
+export type { ClipMode, ReflectionUpdate } from './passes/ReflectionPass.js';
 export type { RefractionMode, WaterSystemOptions } from './waterSystemOptions.js';
 
 const OWNER = 'WaterSystem';
@@ -41,8 +41,12 @@ export class WaterSystem extends Object3D {
   passPolicy: PassPolicy;
   /** The measured profile quality 'auto' chose, or null. */
   readonly qualityProfile: string | null;
-  /** What the last frame did: which passes ran (for tests, benchmarks and debugging). */
-  readonly lastFrame = { reflection: false, refraction: false, reusedOpaque: false };
+  /**
+   * What the last frame did (for tests, benchmarks and debugging): which passes it used; whether
+   * the reflection was drawn anew (with reflectionUpdate 'onChange' it may keep its image), with
+   * how many draw calls, and how many objects each pass left out as wholly beyond the plane.
+   */
+  readonly lastFrame = { reflection: false, refraction: false, reusedOpaque: false, reflectionDrawn: false, reflectionDrawCalls: 0, reflectionCulled: 0, refractionCulled: 0 };
 
   private readonly state = new RendererState();
   private readonly plane = new Plane();
@@ -64,6 +68,8 @@ export class WaterSystem extends Object3D {
     this.reflection = new ReflectionPass();
     this.reflection.clipMode = o.clipMode;
     this.reflection.clipBias = o.clipBias;
+    this.reflection.update = o.reflectionUpdate;
+    this.reflection.layers.mask = o.reflectionLayers;
     this.refractionPass = new RefractionPass();
     this.refractionPass.clipBias = o.clipBias;
     const policy = new ScenePassPolicy();
@@ -119,6 +125,24 @@ export class WaterSystem extends Object3D {
     this.reflection.clipBias = this.refractionPass.clipBias = bias;
   }
 
+  /** 'always': the reflection is rendered every frame; 'onChange': only when what it shows changed. */
+  get reflectionUpdate(): ReflectionUpdate {
+    return this.reflection.update;
+  }
+  set reflectionUpdate(update: ReflectionUpdate) {
+    this.reflection.update = checkChoice(OWNER, 'reflectionUpdate', update, ['always', 'onChange'] as const);
+  }
+
+  /** The layers the reflection draws, with the camera's own (all by default): enable or disable layers on it. */
+  get reflectionLayers(): Layers {
+    return this.reflection.layers;
+  }
+
+  /** With reflectionUpdate 'onChange': the next frame renders the reflection anew (for a change it cannot see). */
+  invalidate(): void {
+    this.reflection.invalidate();
+  }
+
   /** With the default pass policy: whether passes that add nothing are skipped. */
   get skipEmptyPasses(): boolean {
     return this.passPolicy instanceof ScenePassPolicy ? this.passPolicy.skipEmptyPasses : false;
@@ -160,8 +184,11 @@ export class WaterSystem extends Object3D {
     this.describeSky(scene, skyInScene);
     if (insidePasses(renderer)) return; // inside a water pass (this one's or another's): draw with what we have
     const decision = this.decide(scene, camera, skyInScene);
+    const last = this.lastFrame;
+    last.reflectionDrawn = false;
+    last.reflectionDrawCalls = last.reflectionCulled = last.refractionCulled = 0;
     if (!decision.inView) {
-      this.lastFrame.reflection = this.lastFrame.refraction = this.lastFrame.reusedOpaque = false;
+      last.reflection = last.refraction = last.reusedOpaque = false;
       return;
     }
     const current = renderer.getRenderTarget();
@@ -178,12 +205,16 @@ export class WaterSystem extends Object3D {
       try {
         if (decision.reflection) {
           this.reflection.setSize(this.targetSize.x, this.targetSize.y);
-          this.reflection.render(renderer, scene, camera, this.plane, inFront, this.state);
+          this.reflection.render(renderer, scene, camera, this.plane, inFront, this.state, this.query.ignores);
+          last.reflectionDrawn = this.reflection.last.drawn;
+          last.reflectionDrawCalls = this.reflection.last.drawCalls;
+          last.reflectionCulled = this.reflection.last.culled;
           this.reflection.lookupMatrix(this.surface.matrixWorld, this.material.uniforms.shoalReflectionMatrix.value);
         }
         if (separate) {
           this.refractionPass.setSize(this.targetSize.x, this.targetSize.y);
-          this.refractionPass.render(renderer, scene, camera, this.plane, inFront, this.material.uniforms.waterColor.value, this.environment.sky, this.state);
+          this.refractionPass.render(renderer, scene, camera, this.plane, inFront, this.material.uniforms.waterColor.value, this.environment.sky, this.state, this.query.ignores);
+          last.refractionCulled = this.refractionPass.last.culled;
         }
       } finally {
         this.surface.visible = true;
@@ -195,9 +226,9 @@ export class WaterSystem extends Object3D {
     else this.opaqueCopy.release();
     if (!separate) this.refractionPass.release();
     this.bindSources(renderer, current, decision.reflection, reuse, separate);
-    this.lastFrame.reflection = decision.reflection;
-    this.lastFrame.refraction = separate;
-    this.lastFrame.reusedOpaque = reuse;
+    last.reflection = decision.reflection;
+    last.refraction = separate;
+    last.reusedOpaque = reuse;
   }
 
   /** The passes this frame needs (the plane was placed by placeForCamera). */

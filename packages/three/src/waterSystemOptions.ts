@@ -1,5 +1,6 @@
 import { checkBoolean, checkChoice, checkKnownKeys, checkNumber, checkOptionsObject } from './options.js';
-import type { ClipMode } from './passes/ReflectionPass.js';
+import { Layers } from 'three';
+import type { ClipMode, ReflectionUpdate } from './passes/ReflectionPass.js';
 import { chooseQualityProfile } from './quality.js';
 import { ENVIRONMENT_KEYS, environmentFrom } from './WaterEnvironment.js';
 import { WATER_MATERIAL_DEFAULTS, type WaterMaterialOptions } from './WaterMaterial.js';
@@ -26,6 +27,15 @@ export interface WaterSystemOptions extends WaterMaterialOptions {
   /** Skip passes that add nothing (no geometry on that side, or only sky). Default true. */
   skipEmptyPasses?: boolean;
   /**
+   * 'always' (default): the reflection is rendered every frame. 'onChange': only when the camera
+   * or anything the scene shows changed (matrices, geometry, materials and their uniforms, lights,
+   * background); call `invalidate()` for what it cannot see. The ripples' clock alone never
+   * re-renders it.
+   */
+  reflectionUpdate?: ReflectionUpdate;
+  /** The layers the reflection draws (with the camera's own): a THREE.Layers. Default: all. */
+  reflectionLayers?: Layers;
+  /**
    * 'auto' picks, from the configurations the benchmark measured (docs/bench), the cheapest whose
    * error against the ray-traced reference is within `errorBudget`; options given explicitly
    * still win. Default 'manual'.
@@ -48,6 +58,8 @@ export const SYSTEM_DEFAULTS = {
   // measured by the benchmark: the same error against the reference, ~1.6× cheaper (docs/bench)
   refraction: 'reuse' as RefractionMode,
   skipEmptyPasses: true,
+  reflectionUpdate: 'always' as ReflectionUpdate,
+  reflectionLayers: null as Layers | null,
   quality: 'manual' as 'manual' | 'auto',
   errorBudget: 4,
 };
@@ -63,6 +75,9 @@ export interface ResolvedWaterSystemOptions {
   clipBias: number;
   refraction: RefractionMode;
   skipEmptyPasses: boolean;
+  reflectionUpdate: ReflectionUpdate;
+  /** Mask of the layers the reflection draws. */
+  reflectionLayers: number;
   /** The measured profile quality 'auto' chose, or null. */
   qualityProfile: string | null;
   material: WaterMaterialOptions;
@@ -90,7 +105,18 @@ export function resolveWaterSystemOptions(options: unknown): ResolvedWaterSystem
     clipBias: checkNumber(OWNER, 'clipBias', o.clipBias, { min: 0, max: 1e3 }),
     refraction: checkChoice(OWNER, 'refraction', o.refraction, ['separate', 'reuse'] as const),
     skipEmptyPasses: checkBoolean(OWNER, 'skipEmptyPasses', o.skipEmptyPasses),
+    reflectionUpdate: checkChoice(OWNER, 'reflectionUpdate', o.reflectionUpdate, ['always', 'onChange'] as const),
+    reflectionLayers: checkLayers(o.reflectionLayers),
     qualityProfile: profile?.name ?? null,
     material: material as WaterMaterialOptions,
   };
+}
+
+/** A THREE.Layers (its mask), or null for all layers. */
+function checkLayers(value: unknown): number {
+  if (value === null || value === undefined) return 0xffffffff | 0;
+  if (!(value instanceof Layers) && !(typeof value === 'object' && Number.isInteger((value as { mask?: unknown }).mask))) {
+    throw new TypeError(`${OWNER}: reflectionLayers must be a THREE.Layers (e.g. new THREE.Layers() with .enable(n)), got ${typeof value === 'object' ? JSON.stringify(value) : String(value)}`);
+  }
+  return (value as Layers).mask;
 }

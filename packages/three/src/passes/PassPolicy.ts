@@ -59,7 +59,7 @@ export function worldBounds(object: Object3D, target: Box3): Box3 | null {
  * A sprite turns to face each camera: its bounds are the box around every way it can turn (a
  * sphere of its quad's half-diagonal at its world scale, around its world position).
  */
-function spriteBounds(object: Object3D, target: Box3): Box3 {
+export function spriteBounds(object: Object3D, target: Box3): Box3 {
   object.matrixWorld.decompose(_centre, _rotation, _extent);
   const reach = Math.SQRT1_2 * Math.max(Math.abs(_extent.x), Math.abs(_extent.y));
   return target.setFromCenterAndSize(_centre, _extent.setScalar(2 * reach));

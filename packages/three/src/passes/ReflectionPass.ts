@@ -1,10 +1,16 @@
-import { Matrix4, Plane, type Camera, type Scene, type WebGLRenderer } from 'three';
+import { Layers, Matrix4, Plane, type Camera, type Object3D, type Scene, type WebGLRenderer } from 'three';
 import { applyObliqueNearPlane, obliqueClipFits, reflectCamera, waterClipPlane } from '../mirrorCamera.js';
 import { CameraCopies } from './cameraCopies.js';
 import type { RendererState } from './RendererState.js';
+import { SceneSignature } from './SceneSignature.js';
+import { SideCull } from './SideCull.js';
 import { TargetPass } from './TargetPass.js';
 
 export type ClipMode = 'oblique' | 'clipPlane';
+/** 'always': the reflection is rendered every frame; 'onChange': only when what it shows changed. */
+export type ReflectionUpdate = 'always' | 'onChange';
+
+const isWaterSurface = (object: Object3D): boolean => object.userData.shoalWater === true;
 
 
 /**
@@ -18,20 +24,66 @@ export class ReflectionPass extends TargetPass {
   clipMode: ClipMode = 'oblique';
   /** Offset of the clip plane into the clipped side, world units: hides seams at the waterline. */
   clipBias = 0.01;
+  /**
+   * The layers the mirror draws, as well as the camera's own (all by default): leave out what a
+   * rippled reflection does not need — small props, particles, decals.
+   */
+  readonly layers = new Layers();
+  /**
+   * 'always' (default): every frame. 'onChange': only when the camera, the plane or anything the
+   * scene shows changed (see SceneSignature), or after invalidate(); the ripples' clock alone
+   * never needs a new reflection, since it only moves the lookups.
+   */
+  update: ReflectionUpdate = 'always';
+  /**
+   * What the last render() did: drew (or kept the image it had), with how many draw calls, and how
+   * many objects wholly beyond the plane it hid itself (clipping with a plane; with the oblique near
+   * plane three's frustum test leaves them out, uncounted).
+   */
+  readonly last = { drawn: false, culled: 0, drawCalls: 0 };
   private readonly mirrors = new CameraCopies();
   private readonly clipPlane = new Plane();
+  private readonly cull = new SideCull();
+  private readonly signature = new SceneSignature();
+  /** The camera (by id) and target size the image was drawn for; −1: none yet, or invalidated. */
+  private drawnFor = { camera: -1, width: 0, height: 0 };
 
   constructor(name = 'ShoalWater.reflection') {
     super(name);
+    this.layers.enableAll();
+  }
+
+  /** The next render() draws, whatever the update policy: for changes 'onChange' cannot see. */
+  invalidate(): void {
+    this.drawnFor.camera = -1;
   }
 
   /**
    * Renders `scene` from `camera` mirrored in `plane` (unit normal) into the target, keeping only
-   * the camera's side of the plane; the user's clipping planes still clip.
+   * the camera's side of the plane; the user's clipping planes still clip. Objects wholly on the
+   * other side are left out before any draw call — by three's frustum test against the oblique
+   * near plane, or, clipping with a plane, by SideCull (`ignores`: objects never to leave out). The
+   * update policy watches everything but the water surfaces (userData.shoalWater): their clock
+   * moves every frame and only moves the lookups.
    */
-  render(renderer: WebGLRenderer, scene: Scene, camera: Camera, plane: Plane, cameraInFront: boolean, state: RendererState): void {
+  render(renderer: WebGLRenderer, scene: Scene, camera: Camera, plane: Plane, cameraInFront: boolean, state: RendererState,
+         ignores: ((object: Object3D) => boolean) | null = null): void {
+    const drawn = this.drawnFor;
+    const same = drawn.camera === camera.id && drawn.width === this.target.width && drawn.height === this.target.height;
+    if (this.update === 'onChange') {
+      // the signature is written every frame, so the next frame compares with this one
+      const changed = this.signature.changed(scene, camera, plane, isWaterSurface);
+      if (same && !changed) {
+        this.last.drawn = false;
+        this.last.culled = this.last.drawCalls = 0;
+        return;
+      }
+    } else {
+      this.signature.reset();
+    }
     const mirror = this.mirrors.of(renderer, camera);
     reflectCamera(camera, plane, mirror);
+    mirror.layers.mask &= this.layers.mask;
     waterClipPlane(plane, cameraInFront, this.clipBias, this.clipPlane);
     // An eye on (or nearer than its near plane to) the water leaves no room for an oblique near
     // plane: its depth range collapses. Clip with a plane instead for such frames.
@@ -39,9 +91,23 @@ export class ReflectionPass extends TargetPass {
     if (oblique) applyObliqueNearPlane(mirror, this.clipPlane);
     else state.clipAlso(renderer, this.clipPlane);
     this.viewProjection.multiplyMatrices(mirror.projectionMatrix, mirror.matrixWorldInverse);
-    renderer.setRenderTarget(this.target);
-    renderer.render(scene, mirror);
-    state.clipAsUser(renderer);
+    // With the oblique near plane on the water, three's own frustum test already leaves out what
+    // lies wholly beyond it; a clip plane does not cull, so those objects are hidden here.
+    this.last.culled = oblique ? 0 : this.cull.hide(scene, plane, cameraInFront, this.clipBias, ignores);
+    const callsBefore = renderer.info.render.calls;
+    try {
+      renderer.setRenderTarget(this.target);
+      renderer.render(scene, mirror);
+    } finally {
+      this.cull.restore();
+      state.clipAsUser(renderer);
+    }
+    // three resets its counters at each render() unless told not to
+    this.last.drawCalls = renderer.info.autoReset ? renderer.info.render.calls : renderer.info.render.calls - callsBefore;
+    this.last.drawn = true;
+    drawn.camera = camera.id;
+    drawn.width = this.target.width;
+    drawn.height = this.target.height;
   }
 
   /** The reflection's clip-space matrix for a surface: viewProjection × model. */

@@ -2,6 +2,7 @@ import { Color, Plane, type Camera, type Object3D, type Scene, type WebGLRendere
 import { applyObliqueNearPlane, obliqueClipFits, waterClipPlane } from '../mirrorCamera.js';
 import { CameraCopies } from './cameraCopies.js';
 import type { RendererState } from './RendererState.js';
+import { SideCull } from './SideCull.js';
 import { TargetPass } from './TargetPass.js';
 
 
@@ -26,6 +27,9 @@ function placeAs(camera: Camera, view: Camera): void {
 
 export class RefractionPass extends TargetPass {
   clipBias = 0.01;
+  /** How many objects wholly on the camera's side of the plane the last render() hid itself (clipping with a plane; the oblique near plane's frustum test leaves them out uncounted). */
+  readonly last = { culled: 0 };
+  private readonly cull = new SideCull();
   private readonly clipPlane = new Plane();
   private readonly cameras = new CameraCopies();
   private readonly clearColor = new Color();
@@ -36,8 +40,12 @@ export class RefractionPass extends TargetPass {
     super(name);
   }
 
-  /** Renders what lies beyond `plane` as seen by `camera` (in front of the plane when cameraInFront). */
-  render(renderer: WebGLRenderer, scene: Scene, camera: Camera, plane: Plane, cameraInFront: boolean, waterColor: Color, sky: Object3D | null, state: RendererState): void {
+  /**
+   * Renders what lies beyond `plane` as seen by `camera` (in front of the plane when cameraInFront);
+   * objects wholly on the camera's side are left out before any draw call (`ignores`: never touched).
+   */
+  render(renderer: WebGLRenderer, scene: Scene, camera: Camera, plane: Plane, cameraInFront: boolean, waterColor: Color, sky: Object3D | null, state: RendererState,
+         ignores: ((object: Object3D) => boolean) | null = null): void {
     waterClipPlane(plane, !cameraInFront, this.clipBias, this.clipPlane);
     const view = this.cameras.of(renderer, camera);
     placeAs(camera, view);
@@ -54,10 +62,13 @@ export class RefractionPass extends TargetPass {
         if (sky) sky.visible = false;
         renderer.setClearColor(waterColor, 1);
       }
+      // the oblique near plane's frustum test leaves out what lies wholly on the camera's side; a clip plane does not cull
+      this.last.culled = oblique ? 0 : this.cull.hide(scene, plane, !cameraInFront, this.clipBias, ignores);
       renderer.setRenderTarget(this.target);
       renderer.render(scene, view);
       this.allocated = true;
     } finally {
+      this.cull.restore();
       scene.background = background;
       if (sky) sky.visible = skyVisible;
       renderer.setClearColor(this.clearColor, clearAlpha);
