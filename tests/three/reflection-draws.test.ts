@@ -267,3 +267,32 @@ describe("reflectionUpdate 'onChange'", () => {
     dispose(water, mover);
   });
 });
+
+describe('the tightened reflection frustum', () => {
+  /** A small pond right of centre, red and green markers above it, a blue one far to its left (outside what the pond can reflect). */
+  function pondFrame(tightFrustum: boolean) {
+    const water = new WaterSystem({ size: 6, resolutionScale: 1 });
+    water.position.set(5, 0, 2);
+    water.reflection.tightFrustum = tightFrustum;
+    const markers = [box(4, 1.5, 1, 0xff2020), box(6.5, 2.5, 1.2, 0x20ff20), box(-8, 2, 1.5, 0x2020ff)];
+    markers[1]!.position.z = 0;
+    const scene = sceneWith(water, ...markers);
+    const draws = watchDraws(markers);
+    kit.renderer.render(scene, camera);
+    const image = kit.readPixels();
+    const frame = { ...water.lastFrame };
+    const far = draws.get(markers[2]!)!.length;
+    dispose(water, ...markers);
+    return { image, frame, far };
+  }
+
+  it('leaves the frame within 1/255 of the whole-target reflection, drawing a fraction of its texels and not what lies outside', () => {
+    const whole = pondFrame(false);
+    const tight = pondFrame(true);
+    expect(whole.frame.reflectionTexels).toBe(SIZE * SIZE);
+    expect(tight.frame.reflectionTexels).toBeLessThan(0.5 * SIZE * SIZE);
+    expect(whole.far).toBe(2); // the view and the whole reflection
+    expect(tight.far).toBe(1); // the view only: outside the tightened frustum
+    expect(maxDiff(tight.image, whole.image)).toBeLessThanOrEqual(1);
+  });
+});

@@ -3,7 +3,7 @@ import { checkChoice, checkNumber } from './options.js';
 import { OpaqueCopy } from './passes/OpaqueCopy.js';
 import { beginPass, endPass, insidePasses } from './passes/passGuard.js';
 import { isAnalyticBackground, ScenePassPolicy, type PassDecision, type PassPolicy, type PassQuery } from './passes/PassPolicy.js';
-import { ReflectionPass, type ClipMode, type ReflectionUpdate } from './passes/ReflectionPass.js';
+import { ReflectionPass, type ClipMode, type ReflectedSurface, type ReflectionUpdate } from './passes/ReflectionPass.js';
 import { RefractionPass } from './passes/RefractionPass.js';
 import { RendererState } from './passes/RendererState.js';
 import { viewTargetSize } from './passes/renderTargetSize.js';
@@ -44,9 +44,10 @@ export class WaterSystem extends Object3D {
   /**
    * What the last frame did (for tests, benchmarks and debugging): which passes it used; whether
    * the reflection was drawn anew (with reflectionUpdate 'onChange' it may keep its image), with
-   * how many draw calls, and how many objects each pass left out as wholly beyond the plane.
+   * how many draw calls over how many texels of its target (the visible water's region), and how
+   * many objects each pass left out itself as wholly beyond the plane.
    */
-  readonly lastFrame = { reflection: false, refraction: false, reusedOpaque: false, reflectionDrawn: false, reflectionDrawCalls: 0, reflectionCulled: 0, refractionCulled: 0 };
+  readonly lastFrame = { reflection: false, refraction: false, reusedOpaque: false, reflectionDrawn: false, reflectionDrawCalls: 0, reflectionCulled: 0, refractionCulled: 0, reflectionTexels: 0 };
 
   private readonly state = new RendererState();
   private readonly plane = new Plane();
@@ -54,6 +55,8 @@ export class WaterSystem extends Object3D {
   private readonly targetSize = new Vector2();
   private readonly decision: PassDecision = { inView: false, reflection: false, refraction: false };
   private readonly query: PassQuery;
+  /** The surface's world corners and the ripples' reach, for the reflection's tightened frustum. */
+  private readonly reflected: ReflectedSurface & { corners: Vector3[] } = { corners: [new Vector3(), new Vector3(), new Vector3(), new Vector3()], margin: 0 };
   private targetTypeChecked = false;
 
   constructor(options: WaterSystemOptions = {}) {
@@ -186,7 +189,7 @@ export class WaterSystem extends Object3D {
     const decision = this.decide(scene, camera, skyInScene);
     const last = this.lastFrame;
     last.reflectionDrawn = false;
-    last.reflectionDrawCalls = last.reflectionCulled = last.refractionCulled = 0;
+    last.reflectionDrawCalls = last.reflectionCulled = last.refractionCulled = last.reflectionTexels = 0;
     if (!decision.inView) {
       last.reflection = last.refraction = last.reusedOpaque = false;
       return;
@@ -205,10 +208,11 @@ export class WaterSystem extends Object3D {
       try {
         if (decision.reflection) {
           this.reflection.setSize(this.targetSize.x, this.targetSize.y);
-          this.reflection.render(renderer, scene, camera, this.plane, inFront, this.state, this.query.ignores);
+          this.reflection.render(renderer, scene, camera, this.plane, inFront, this.state, this.query.ignores, this.reflectedSurface());
           last.reflectionDrawn = this.reflection.last.drawn;
           last.reflectionDrawCalls = this.reflection.last.drawCalls;
           last.reflectionCulled = this.reflection.last.culled;
+          last.reflectionTexels = last.reflectionDrawn ? this.reflection.last.region.z * this.reflection.last.region.w : 0;
           this.reflection.lookupMatrix(this.surface.matrixWorld, this.material.uniforms.shoalReflectionMatrix.value);
         }
         if (separate) {
@@ -229,6 +233,18 @@ export class WaterSystem extends Object3D {
     last.reflection = decision.reflection;
     last.refraction = separate;
     last.reusedOpaque = reuse;
+  }
+
+  /** The surface's world corners, in order around it, and how far its ripples move a lookup. */
+  private reflectedSurface(): ReflectedSurface {
+    const half = this.size / 2;
+    const [a, b, c, d] = this.reflected.corners as [Vector3, Vector3, Vector3, Vector3];
+    a.set(-half, 0, -half).applyMatrix4(this.surface.matrixWorld);
+    b.set(half, 0, -half).applyMatrix4(this.surface.matrixWorld);
+    c.set(half, 0, half).applyMatrix4(this.surface.matrixWorld);
+    d.set(-half, 0, half).applyMatrix4(this.surface.matrixWorld);
+    this.reflected.margin = this.material.uniforms.rippleStrength.value;
+    return this.reflected;
   }
 
   /** The passes this frame needs (the plane was placed by placeForCamera). */

@@ -1,16 +1,25 @@
-import { Layers, Matrix4, Plane, type Camera, type Object3D, type Scene, type WebGLRenderer } from 'three';
+import { Box2, Layers, Matrix4, Plane, Vector4, type Camera, type Object3D, type Scene, type Vector3, type WebGLRenderer } from 'three';
 import { applyObliqueNearPlane, obliqueClipFits, reflectCamera, waterClipPlane } from '../mirrorCamera.js';
 import { CameraCopies } from './cameraCopies.js';
 import type { RendererState } from './RendererState.js';
 import { SceneSignature } from './SceneSignature.js';
 import { SideCull } from './SideCull.js';
 import { TargetPass } from './TargetPass.js';
+import { visibleRegion } from './visibleRegion.js';
 
 export type ClipMode = 'oblique' | 'clipPlane';
 /** 'always': the reflection is rendered every frame; 'onChange': only when what it shows changed. */
 export type ReflectionUpdate = 'always' | 'onChange';
 
 const isWaterSurface = (object: Object3D): boolean => object.userData.shoalWater === true;
+const _ndc = new Box2();
+const _window = new Matrix4();
+
+/** The water the reflection is for: its four world corners in order, and how far (texture units) its ripples move a lookup. */
+export interface ReflectedSurface {
+  corners: readonly Vector3[];
+  margin: number;
+}
 
 
 /**
@@ -40,13 +49,20 @@ export class ReflectionPass extends TargetPass {
    * many objects wholly beyond the plane it hid itself (clipping with a plane; with the oblique near
    * plane three's frustum test leaves them out, uncounted).
    */
-  readonly last = { drawn: false, culled: 0, drawCalls: 0 };
+  readonly last = { drawn: false, culled: 0, drawCalls: 0, region: new Vector4() };
+  /**
+   * Draw only the part of the target the visible water can sample — its screen rectangle widened
+   * by the ripples' largest offset and a texel — through a frustum tightened to it (default true),
+   * so what lies outside is neither drawn nor processed.
+   */
+  tightFrustum = true;
   private readonly mirrors = new CameraCopies();
   private readonly clipPlane = new Plane();
   private readonly cull = new SideCull();
   private readonly signature = new SceneSignature();
-  /** The camera (by id) and target size the image was drawn for; −1: none yet, or invalidated. */
-  private drawnFor = { camera: -1, width: 0, height: 0 };
+  /** The camera (by id), target size and pixel region the image was drawn for; −1: none yet, or invalidated. */
+  private drawnFor = { camera: -1, width: 0, height: 0, region: new Vector4() };
+  private readonly region = new Vector4();
 
   constructor(name = 'ShoalWater.reflection') {
     super(name);
@@ -67,9 +83,13 @@ export class ReflectionPass extends TargetPass {
    * moves every frame and only moves the lookups.
    */
   render(renderer: WebGLRenderer, scene: Scene, camera: Camera, plane: Plane, cameraInFront: boolean, state: RendererState,
-         ignores: ((object: Object3D) => boolean) | null = null): void {
+         ignores: ((object: Object3D) => boolean) | null = null, surface: ReflectedSurface | null = null): void {
+    const mirror = this.mirrors.of(renderer, camera);
+    reflectCamera(camera, plane, mirror);
+    this.viewProjection.multiplyMatrices(mirror.projectionMatrix, mirror.matrixWorldInverse);
+    this.pixelRegion(camera, surface, this.region);
     const drawn = this.drawnFor;
-    const same = drawn.camera === camera.id && drawn.width === this.target.width && drawn.height === this.target.height;
+    const same = drawn.camera === camera.id && drawn.width === this.target.width && drawn.height === this.target.height && drawn.region.equals(this.region);
     if (this.update === 'onChange') {
       // the signature is written every frame, so the next frame compares with this one
       const changed = this.signature.changed(scene, camera, plane, isWaterSurface);
@@ -81,8 +101,6 @@ export class ReflectionPass extends TargetPass {
     } else {
       this.signature.reset();
     }
-    const mirror = this.mirrors.of(renderer, camera);
-    reflectCamera(camera, plane, mirror);
     mirror.layers.mask &= this.layers.mask;
     waterClipPlane(plane, cameraInFront, this.clipBias, this.clipPlane);
     // An eye on (or nearer than its near plane to) the water leaves no room for an oblique near
@@ -90,7 +108,22 @@ export class ReflectionPass extends TargetPass {
     const oblique = this.clipMode === 'oblique' && obliqueClipFits(camera, plane);
     if (oblique) applyObliqueNearPlane(mirror, this.clipPlane);
     else state.clipAlso(renderer, this.clipPlane);
-    this.viewProjection.multiplyMatrices(mirror.projectionMatrix, mirror.matrixWorldInverse);
+    // lookups use the whole view's clip space (viewProjection, above; the oblique row leaves x and
+    // y alone); the region is drawn through a window of it onto the same texels
+    const r = this.region;
+    const target = this.target;
+    const whole = r.x === 0 && r.y === 0 && r.z === target.width && r.w === target.height;
+    if (!whole) {
+      const [a, b] = [(2 * r.x) / target.width - 1, (2 * (r.x + r.z)) / target.width - 1];
+      const [c, d] = [(2 * r.y) / target.height - 1, (2 * (r.y + r.w)) / target.height - 1];
+      // x' = (2x − (a + b) w) / (b − a), y' likewise: [a, b] × [c, d] of NDC onto the whole viewport
+      _window.set(2 / (b - a), 0, 0, -(a + b) / (b - a), 0, 2 / (d - c), 0, -(c + d) / (d - c), 0, 0, 1, 0, 0, 0, 0, 1);
+      mirror.projectionMatrix.premultiply(_window);
+      mirror.projectionMatrixInverse.copy(mirror.projectionMatrix).invert();
+      target.viewport.copy(r);
+      target.scissor.copy(r);
+      target.scissorTest = true;
+    }
     // With the oblique near plane on the water, three's own frustum test already leaves out what
     // lies wholly beyond it; a clip plane does not cull, so those objects are hidden here.
     this.last.culled = oblique ? 0 : this.cull.hide(scene, plane, cameraInFront, this.clipBias, ignores);
@@ -101,13 +134,36 @@ export class ReflectionPass extends TargetPass {
     } finally {
       this.cull.restore();
       state.clipAsUser(renderer);
+      target.viewport.set(0, 0, target.width, target.height);
+      target.scissor.set(0, 0, target.width, target.height);
+      target.scissorTest = false;
     }
     // three resets its counters at each render() unless told not to
     this.last.drawCalls = renderer.info.autoReset ? renderer.info.render.calls : renderer.info.render.calls - callsBefore;
     this.last.drawn = true;
+    this.last.region.copy(r);
     drawn.camera = camera.id;
-    drawn.width = this.target.width;
-    drawn.height = this.target.height;
+    drawn.width = target.width;
+    drawn.height = target.height;
+    drawn.region.copy(r);
+  }
+
+  /** The target's pixels the visible surface can sample (x, y, width, height), or all of them. */
+  private pixelRegion(camera: Camera, surface: ReflectedSurface | null, out: Vector4): Vector4 {
+    const { width, height } = this.target;
+    out.set(0, 0, width, height);
+    if (!this.tightFrustum || !surface || !visibleRegion(surface.corners, camera, this.viewProjection, _ndc)) return out;
+    // NDC → texture units, widened by the ripples' reach, then to whole texels with one more for filtering
+    const u0 = (_ndc.min.x + 1) / 2 - surface.margin;
+    const u1 = (_ndc.max.x + 1) / 2 + surface.margin;
+    const v0 = (_ndc.min.y + 1) / 2 - surface.margin;
+    const v1 = (_ndc.max.y + 1) / 2 + surface.margin;
+    const x0 = Math.max(0, Math.floor(u0 * width) - 1);
+    const x1 = Math.min(width, Math.ceil(u1 * width) + 1);
+    const y0 = Math.max(0, Math.floor(v0 * height) - 1);
+    const y1 = Math.min(height, Math.ceil(v1 * height) + 1);
+    if (x1 <= x0 || y1 <= y0) return out;
+    return out.set(x0, y0, x1 - x0, y1 - y0);
   }
 
   /** The reflection's clip-space matrix for a surface: viewProjection × model. */
