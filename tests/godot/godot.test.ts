@@ -33,6 +33,16 @@ describe('the pack compiles in Godot 4.6', () => {
     expect(result.errors).toEqual([]);
   });
 
+  it("water.gdshader's Forward+/Mobile branches compile too (the Compatibility switches turned off here)", async () => {
+    const source = readFileSync(`${PACK}/water.gdshader`, 'utf8');
+    const forward = source.replaceAll('#if CURRENT_RENDERER == RENDERER_COMPATIBILITY', '#if 0').replace('bool encoded = OUTPUT_IS_SRGB;', 'bool encoded = false;');
+    expect(forward).not.toEqual(source);
+    expect(forward).not.toMatch(/=\s*OUTPUT_IS_SRGB/);
+    const result = await godot.compile(forward);
+    expect(result.errors).toEqual([]);
+    expect(result.ok).toBe(true);
+  });
+
   it('reports a broken shader (the check can fail)', async () => {
     // shoal_snoise takes a vec3: a vec2 argument has no matching function
     const result = await godot.compile('shader_type spatial;\n#include "res://addons/shoal/noise.gdshaderinc"\nvoid fragment() { ALBEDO = vec3(shoal_snoise(UV)); }\n');

@@ -120,6 +120,12 @@ describe('ShoalWater over 1,000 frames of a moving camera', () => {
     expect(drawsOutOfView![0]! - drawsOutOfView![1]!).toBe(0);
   });
 
+  it('gives the clipped materials no plane while no mirror renders (a stale one would cut them in the main view)', () => {
+    const { clipPlaneInView, clipPlaneOutOfView } = resultOf(run);
+    expect(Math.hypot(...clipPlaneInView!.slice(0, 3))).toBeCloseTo(1, 5);
+    expect(clipPlaneOutOfView).toEqual([0, 0, 0, 0]);
+  });
+
   it('grows no object, resource, node or video-memory counter between frame 100 and frame 1,000', () => {
     const { at100, atEnd } = resultOf(run);
     expect(atEnd).toEqual(at100);
@@ -136,8 +142,9 @@ describe('ShoalTerrain: height_at on the CPU, the shader on the GPU', () => {
     { name: 'moved', params: { seed: -3.7, noise_strength: 0.8, amplitude: 6.5, base: -1.25, sigma: [30.5, 12.25], center: [5.5, -3.25], noise_scale: 0.07 } },
   ];
   const random = seededRandom(12);
-  // the centre, corners, points off the mesh, and a scatter over ±100 (to 1e-4, float32-exact enough)
-  const points: Array<[number, number]> = [[0.5, -0.5], [80, 80], [-80, -80], [100, 0.25], [0.25, -100]];
+  // the centre (a triple tie of the noise: integer seed, q on the lattice), whole-number points,
+  // corners, points off the mesh, and a scatter over ±100 (to 1e-4, float32-exact enough)
+  const points: Array<[number, number]> = [[0, 0], [0.5, -0.5], [20, -60], [-20, -60], [80, 80], [-80, -80], [100, 0.25], [0.25, -100]];
   while (points.length < 200) points.push([Math.round((random() * 200 - 100) * 1e4) / 1e4, Math.round((random() * 200 - 100) * 1e4) / 1e4]);
   const json = JSON.stringify(cases.map((c) => ({ ...c, points })));
   let run: GodotSceneResult;

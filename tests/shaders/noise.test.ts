@@ -138,6 +138,27 @@ describe('seams along simplex boundaries', () => {
   });
 });
 
+describe('triple ties: d0.x = d0.y = d0.z exactly', () => {
+  // Inputs on a cell's main diagonal, p = (t, t, t) + an integer cell (integer coordinates and
+  // seeds land there): ranked with three non-strict comparisons the simplex is degenerate and the
+  // value jumps at that one point (webgl-noise's). One strict comparison picks a proper simplex.
+  const ties: Array<[number, number, number]> = [[0.2, 0.2, 0.2], [0.35, 0.35, 0.35], [3.125, 1.125, -0.875], [-1.75, 2.25, 5.25]];
+  const EPS = 1e-6;
+  const around = (p: [number, number, number]) => [[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0], [0, 0, 1], [0, 0, -1]].map((d) => p.map((v, c) => v + EPS * d[c]!) as [number, number, number]);
+
+  it('the float64 reference is continuous there (within |∇n|·1e-6 of its neighbours)', () => {
+    for (const p of ties) {
+      const [value] = simplexNoiseGrad(...p);
+      for (const q of around(p)) expect(Math.abs(simplexNoiseGrad(...q)[0] - value)).toBeLessThan(1e-4);
+    }
+  });
+
+  it('and so is the shader, which matches it at the tie', () => {
+    const out = gpu.evaluate({ source: simplex, expression: 'shoal_snoiseGrad(x.xyz)', inputs: ties });
+    ties.forEach((p, i) => expect(Math.abs(out[i * 4]! - simplexNoiseGrad(...p)[0])).toBeLessThan(VALUE_BOUND));
+  });
+});
+
 describe('through glslify', () => {
   const compile = (source: string): string => glslify.compile(source, { basedir: process.cwd() });
 

@@ -70,16 +70,18 @@ export function simplexNoiseGrad(x: number, y: number, z: number, kernel: Simple
   const y0 = y - j + unskew;
   const z0 = z - k + unskew;
 
-  // Corner order: step along the largest offset component first, then the middle one.
+  // Corner order: step along the largest offset component first, then the middle one, ranked by
+  // x ≥ y, y ≥ z, z > x as the shader ranks them (one comparison strict, so a triple tie still
+  // picks a proper simplex).
   const first: [number, number, number] = [
-    x0 >= y0 && x0 > z0 ? 1 : 0,
+    x0 >= y0 && x0 >= z0 ? 1 : 0,
     y0 >= z0 && y0 > x0 ? 1 : 0,
-    z0 >= x0 && z0 > y0 ? 1 : 0,
+    z0 > x0 && z0 > y0 ? 1 : 0,
   ];
   const second: [number, number, number] = [
-    x0 >= y0 || x0 > z0 ? 1 : 0,
+    x0 >= y0 || x0 >= z0 ? 1 : 0,
     y0 >= z0 || y0 > x0 ? 1 : 0,
-    z0 >= x0 || z0 > y0 ? 1 : 0,
+    z0 > x0 || z0 > y0 ? 1 : 0,
   ];
   const corners: Array<[number, number, number]> = [[0, 0, 0], first, second, [1, 1, 1]];
 

@@ -66,10 +66,10 @@ uniform sampler2D depth_texture : hint_depth_texture, filter_nearest, repeat_dis
 
 varying vec3 v_world;
 
-// Godot's Compatibility renderer hands a shader sRGB-encoded colours — uniforms, the screen, the
-// mirror's texture — and shows its output as it is (OUTPUT_IS_SRGB); its own lighting runs on the
-// encoded values. The water decodes what it is given, shades in linear light as Forward+, Mobile
-// and three.js do, and encodes the result, so it looks the same in every renderer.
+// Godot's Compatibility renderer hands an unshaded shader sRGB-encoded colours — uniforms, the
+// screen, the mirror's texture — and shows its output as it is (OUTPUT_IS_SRGB). The water
+// decodes what it is given, shades in linear light as Forward+, Mobile and three.js do, and
+// encodes the result, so it looks the same in every renderer.
 vec3 shoal_godotLinear(vec3 c, bool encoded) {
   return encoded ? shoal_srgbToLinear(c) : c;
 }

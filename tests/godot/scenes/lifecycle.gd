@@ -15,6 +15,7 @@ var water: MeshInstance3D
 var terrain: MeshInstance3D
 var frames := 1000
 var frame := 0
+var clip_in_view := []
 var counters := {}
 # the camera stands still while the terrain is reseeded, so only the seed changes the frame
 var camera_hold := false
@@ -54,23 +55,29 @@ func _process(_delta: float) -> void:
 	if not camera_hold:
 		var angle := 0.01 * frame
 		camera.look_at_from_position(Vector3(12.0 * sin(angle), 4.0 + sin(3.0 * angle), 12.0 * cos(angle)), Vector3.ZERO, Vector3.UP)
+	if frame == 18:
+		camera_hold = true  # the frames compared below differ by the properties alone
 	if frame == 20:
 		_capture("before.png")
 		water.water_color = Color(0.8, 0.1, 0.1)
 		water.water_opacity = 0.9
 	if frame == 24:
 		_capture("after.png")
-		camera_hold = true
 		terrain.seed = 9.0
 	if frame == 32:
 		_capture("reseeded.png")
 	if frame == 38:
 		counters["drawsInView"] = _draws()
+		var plane: Vector4 = terrain.terrain_material.get_shader_parameter("mirror_clip_plane")
+		clip_in_view = [plane.x, plane.y, plane.z, plane.w]
 		# the whole plane out of view, behind the camera, which looks out at a post beyond its
 		# edge: a running mirror would see the post too (from below the plane)
 		camera.look_at_from_position(Vector3(0.0, 3.0, 30.0), Vector3(0.0, 3.0, 60.0), Vector3.UP)
 	if frame == 44:
 		counters["drawsOutOfView"] = _draws()
+		var plane: Vector4 = terrain.terrain_material.get_shader_parameter("mirror_clip_plane")
+		counters["clipPlaneOutOfView"] = [plane.x, plane.y, plane.z, plane.w]
+		counters["clipPlaneInView"] = clip_in_view
 		camera_hold = false
 	if frame == 100:
 		counters["at100"] = _counters()

@@ -160,7 +160,6 @@ func _check_render(cases: Array) -> void:
 		var half: float = terrain.size / 2.0
 		# the image is the viewport's texture; project_ray_origin takes visible-rect coordinates
 		var to_rect := get_viewport().get_visible_rect().size / Vector2(view)
-		var ties := []
 		var worst := 0.0
 		var worst_at := Vector2()
 		var snap := 0.0
@@ -183,38 +182,16 @@ func _check_render(cases: Array) -> void:
 				var x := i * cell - half
 				var z := j * cell - half
 				var d := absf(gpu - terrain.height_at(x, z))
-				# where a lookup lands exactly on a triple tie, the float64 function jumps (see _at_tie)
-				if _at_tie(terrain, x, z):
-					ties.append([x, z, gpu - terrain.height_at(x, z)])
-					continue
 				sum2 += d * d
 				count += 1
 				if d > worst:
 					worst = d
 					worst_at = Vector2(i * cell - half, j * cell - half)
 		print("RENDER ", JSON.stringify({"name": case.name, "vertices": count, "worst": worst, "worst_at": [worst_at.x, worst_at.y],
-			"rms": sqrt(sum2 / maxf(count, 1)), "snap_cells": snap, "ties": ties}))
-
-
-# The noise's corner ranking (step(d0.yzx, d0.xyz), the reference's too) gives a degenerate
-# simplex when d0.x = d0.y = d0.z exactly: corners 0 and 3 count twice. Exact in float64 at e.g.
-# integer q with an integer seed; the GPU's float32 vertex positions miss the tie.
-func _at_tie(terrain: MeshInstance3D, x: float, z: float) -> bool:
-	for shift in [[0.0, 0.0], [5.31, 2.93], [-3.67, 6.21]]:
-		var qx: float = x * terrain.noise_scale + shift[0]
-		var qy: float = z * terrain.noise_scale + shift[1]
-		var qz: float = terrain.seed
-		var skew := (qx + qy + qz) / 3.0
-		var i := floorf(qx + skew)
-		var j := floorf(qy + skew)
-		var k := floorf(qz + skew)
-		if qx - i == qy - j and qy - j == qz - k:
-			return true
-	return false
+			"rms": sqrt(sum2 / maxf(count, 1)), "snap_cells": snap}))
 
 
 func _frame() -> Image:
 	await RenderingServer.frame_post_draw
 	await RenderingServer.frame_post_draw
 	return get_viewport().get_texture().get_image()
-

@@ -59,8 +59,11 @@ vec4 shoal_snoiseGrad(vec3 p) {
   vec3 cell = floor(p + dot(p, vec3(1.0 / 3.0)));
   vec3 d0 = p - cell + dot(cell, vec3(1.0 / 6.0));
 
-  // Which of the six simplices of the cell: rank the components of d0.
+  // Which of the six simplices of the cell: rank the components of d0 (x ≥ y, y ≥ z, z > x). One
+  // comparison strict: with all three ≥, a triple tie d0.x = d0.y = d0.z (integer inputs hit it)
+  // ranks cyclically and picks a degenerate simplex — webgl-noise's jump at such points.
   vec3 ge = step(d0.yzx, d0.xyz);
+  ge.z = 1.0 - step(d0.z, d0.x);
   vec3 lt = 1.0 - ge;
   vec3 o1 = min(ge, lt.zxy);
   vec3 o2 = max(ge, lt.zxy);

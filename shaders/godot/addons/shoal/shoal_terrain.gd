@@ -158,13 +158,12 @@ static func simplex_noise(x: float, y: float, z: float) -> float:
 	var x0 := x - i + unskew
 	var y0 := y - j + unskew
 	var z0 := z - k + unskew
-	# the simplex: ge = step(d0.yzx, d0.xyz), o1 = min(ge, lt.zxy), o2 = max(ge, lt.zxy), as the
-	# shader ranks them, ties included: where d0.x = d0.y = d0.z exactly (e.g. integer q and seed)
-	# that ranking is degenerate and the noise jumps at that one point, as in the float64 reference;
-	# the GPU's float32 vertices practically never land there
+	# the simplex as the shader ranks it: ge = (x ≥ y, y ≥ z, z > x), o1 = min(ge, lt.zxy),
+	# o2 = max(ge, lt.zxy) — one comparison strict, so a triple tie (integer q and seed) still
+	# picks a proper simplex and the height is continuous there
 	var ge_x := x0 >= y0
 	var ge_y := y0 >= z0
-	var ge_z := z0 >= x0
+	var ge_z := z0 > x0
 	var o1x := int(ge_x and not ge_z)
 	var o1y := int(ge_y and not ge_x)
 	var o1z := int(ge_z and not ge_y)

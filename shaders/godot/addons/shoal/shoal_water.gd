@@ -167,6 +167,9 @@ func _process(delta: float) -> void:
 	var visible_now := camera != null and is_visible_in_tree() and _in_view(camera)
 	_viewport.render_target_update_mode = SubViewport.UPDATE_ALWAYS if visible_now else SubViewport.UPDATE_DISABLED
 	if not visible_now:
+		# no mirror renders: a plane left set would cut the clipped materials in the main view
+		# wherever the camera goes below it
+		_set_clip_plane(Vector4.ZERO)
 		return
 	_follow(camera)
 
@@ -194,22 +197,28 @@ func _follow(camera: Camera3D) -> void:
 	_mirror.far = camera.far
 	_mirror.environment = camera.environment
 	_mirror.attributes = camera.attributes
-	_mirror.cull_mask = reflection_layers & camera.cull_mask & ~WATER_LAYER
+	# never this water's own layers: the water would hide (and sample) its own reflection
+	_mirror.cull_mask = reflection_layers & camera.cull_mask & ~layers & ~WATER_LAYER
 	# the view's rendered size (under content scaling its visible rect is the base size, not this)
 	var view_size := Vector2(get_viewport().get_texture().get_size())
 	_viewport.size = Vector2i(maxi(1, int(view_size.x * resolution_scale)), maxi(1, int(view_size.y * resolution_scale)))
 	# what lies below the water is cut from the mirror's view (no oblique near plane in Godot): the
 	# plane, facing the active camera, for the materials that discard on the mirror's side of it
 	var facing_camera := normal if normal.dot(eye - point) >= 0.0 else -normal
-	var clip_plane := Vector4(facing_camera.x, facing_camera.y, facing_camera.z, -facing_camera.dot(point))
-	for clipped in get_tree().get_nodes_in_group(MIRROR_CLIPPED_GROUP):
-		if clipped.has_method("set_mirror_clip_plane"):
-			clipped.set_mirror_clip_plane(clip_plane)
-		elif clipped is GeometryInstance3D and clipped.material_override is ShaderMaterial:
-			clipped.material_override.set_shader_parameter("mirror_clip_plane", clip_plane)
+	_set_clip_plane(Vector4(facing_camera.x, facing_camera.y, facing_camera.z, -facing_camera.dot(point)))
 	# world → the mirror's clip space, so the shader samples where the mirror sees each point
 	var view_projection := _mirror.get_camera_projection() * Projection(_mirror.global_transform.affine_inverse())
 	_material.set_shader_parameter("reflection_view_projection", view_projection)
+
+
+## The plane the group's materials discard beyond (Vector4.ZERO: nothing). One clipping water per
+## scene: with several, the last one processed sets it for all.
+func _set_clip_plane(plane: Vector4) -> void:
+	for clipped in get_tree().get_nodes_in_group(MIRROR_CLIPPED_GROUP):
+		if clipped.has_method("set_mirror_clip_plane"):
+			clipped.set_mirror_clip_plane(plane)
+		elif clipped is GeometryInstance3D and clipped.material_override is ShaderMaterial:
+			clipped.material_override.set_shader_parameter("mirror_clip_plane", plane)
 
 
 ## Whether any of the plane lies in the camera's view this frame: outside if all four corners are
