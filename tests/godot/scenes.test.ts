@@ -328,6 +328,8 @@ describe('bad values for the nodes\' properties', () => {
     const defaults = (name: string): number => Number(new RegExp(`var ${name} := ([-0-9.e]+)`).exec(readFileSync(`${ADDON}/shoal_water.gd`, 'utf8'))![1]);
     expect(water).toEqual([40, 40, defaults('ripple_scale'), defaults('ripple_speed'), defaults('ripple_strength'), defaults('normal_strength'), defaults('ior'), defaults('water_opacity'), 0.5, 5]);
     expect(terrain).toEqual([160, 192, 0.45, 0.035]);
+    // and a clock set past the ripples' period wraps into it
+    expect(resultOf(run).wrapped![0]).toBeCloseTo(1.5, 6);
   });
 });
 

@@ -12,6 +12,8 @@ func _ready() -> void:
 	var terrain := ShoalTerrain.new()
 	add_child(water)
 	add_child(terrain)
+	water.clock = 3601.5  # past the period (a 3600 s rollover, one cycle): wraps to 1.5
+	var wrapped := water.clock
 	water.clock = 5.0
 	water.size = Vector2(0.0, 10.0)
 	water.ripple_scale = -1.0
@@ -29,6 +31,7 @@ func _ready() -> void:
 	var result := {
 		"water": [water.size.x, water.size.y, water.ripple_scale, water.ripple_speed, water.ripple_strength, water.normal_strength,
 			water.ior, water.water_opacity, water.resolution_scale, water.clock],
+		"wrapped": [wrapped],
 		"terrain": [terrain.size, terrain.segments, terrain.noise_strength, terrain.noise_scale],
 	}
 	print("SHOAL_RESULT ", JSON.stringify(result))
