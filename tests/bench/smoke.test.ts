@@ -29,6 +29,13 @@ it('bench --quick writes well-formed results.json, chart (SVG and PNG) and table
   expect(results.pareto.length).toBeGreaterThan(0);
   // --quick scores the default view only: its water accuracy goal, and the three speed/error goals
   expect(Object.keys(results.goals).sort()).toEqual(['atLeast2_5xFasterThanWater2', 'defaultCostAtMost1_35xFloor', 'errorAtMostWater2s', 'waterAccuracyDefaultView']);
+  // the user-like scene (three's standard materials, a moving camera): its configurations, the breakdown and its goals
+  expect(results.userScene.results.map((r: { name: string }) => r.name)).toEqual(expect.arrayContaining(['floor (no water)', 'Shoal default', 'three Water2', "Shoal 'onChange', still camera"]));
+  for (const r of results.userScene.results) expect(Number.isFinite(r.medianMs) && r.medianMs > 0).toBe(true);
+  expect(Object.keys(results.userScene.breakdown).sort()).toEqual(['reflection', 'shadingAndCopy', 'total', 'waterPlane']);
+  expect(Object.keys(results.userScene.goals).sort()).toEqual(['shoalToFloorMoving', 'shoalToFloorStill', 'water2ToShoal']);
+  expect(readFileSync(join(out, 'user-scene.md'), 'utf8')).toMatch(/\| Shoal default \| [\d.]+ \|/);
+  expect(printed).toMatch(/user scene goal: ≤ 1\.35× the floor, moving camera: [\d.]+ (met|NOT met)/);
   const svg = readFileSync(join(out, 'speed-vs-accuracy.svg'), 'utf8');
   expect(svg).toMatch(/^<svg [^>]*xmlns="http:\/\/www.w3.org\/2000\/svg"/);
   expect(svg).toContain('three Water2');

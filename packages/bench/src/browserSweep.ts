@@ -34,7 +34,10 @@ interface PageResult {
   results: Array<{ name: string; cpuMedianMs: number; gpuMedianMs: number | null; png: string }>;
 }
 
-export async function runBrowserSweep(options: { size: number; quick: boolean; rounds: number; warmup: number; time: number; scorer: ImageScorer }): Promise<BrowserSweep> {
+type Page = Awaited<ReturnType<Awaited<ReturnType<typeof launchChromium>>['newPage']>>;
+
+/** Builds the bench page, serves it on 127.0.0.1 and runs `body` on it in Chromium; cleans up after. */
+async function withBenchPage<T>(size: number, body: (page: Page) => Promise<T>): Promise<T> {
   const out = mkdtempSync(join(tmpdir(), 'shoal-bench-page-'));
   try {
     const built = spawnSync(process.execPath, ['node_modules/vite/bin/vite.js', 'build', '--config', 'packages/bench/browser/vite.config.ts', '--outDir', out], { encoding: 'utf8', env: { ...process.env, VITE_CONFIG_NATIVE_IGNORE_WARNING: 'true' } });
@@ -42,31 +45,10 @@ export async function runBrowserSweep(options: { size: number; quick: boolean; r
     const server = await serveStatic(out);
     const browser = await launchChromium();
     try {
-      const page = await browser.newPage({ viewport: { width: options.size, height: options.size } });
+      const page = await browser.newPage({ viewport: { width: size, height: size } });
       await page.goto(server.url);
       await page.waitForFunction(() => 'runShoalBench' in window, undefined, { timeout: 60_000 });
-      const result = (await page.evaluate(
-        (o) => (window as unknown as { runShoalBench(o: unknown): Promise<unknown> }).runShoalBench(o),
-        { size: options.size, quick: options.quick, rounds: options.rounds, warmup: options.warmup, time: options.time },
-      )) as PageResult;
-      const floor = result.results[0]!;
-      return {
-        renderer: result.renderer,
-        vendor: result.vendor,
-        timerQueries: result.timerQueries,
-        userAgent: result.userAgent,
-        results: result.results.map((r) => {
-          const image = readPNG(Buffer.from(r.png.slice(r.png.indexOf(',') + 1), 'base64'));
-          return {
-            name: r.name,
-            cpuMedianMs: r.cpuMedianMs,
-            gpuMedianMs: r.gpuMedianMs,
-            ratioToFloor: r.cpuMedianMs / floor.cpuMedianMs,
-            gpuRatioToFloor: r.gpuMedianMs !== null && floor.gpuMedianMs ? r.gpuMedianMs / floor.gpuMedianMs : null,
-            score: options.scorer.score(image),
-          };
-        }),
-      };
+      return await body(page);
     } finally {
       await browser.close();
       await server.close();
@@ -74,4 +56,70 @@ export async function runBrowserSweep(options: { size: number; quick: boolean; r
   } finally {
     rmSync(out, { recursive: true, force: true });
   }
+}
+
+export async function runBrowserSweep(options: { size: number; quick: boolean; rounds: number; warmup: number; time: number; scorer: ImageScorer }): Promise<BrowserSweep> {
+  return withBenchPage(options.size, async (page) => {
+    const result = (await page.evaluate(
+      (o) => (window as unknown as { runShoalBench(o: unknown): Promise<unknown> }).runShoalBench(o),
+      { size: options.size, quick: options.quick, rounds: options.rounds, warmup: options.warmup, time: options.time },
+    )) as PageResult;
+    const floor = result.results[0]!;
+    return {
+      renderer: result.renderer,
+      vendor: result.vendor,
+      timerQueries: result.timerQueries,
+      userAgent: result.userAgent,
+      results: result.results.map((r) => {
+        const image = readPNG(Buffer.from(r.png.slice(r.png.indexOf(',') + 1), 'base64'));
+        return {
+          name: r.name,
+          cpuMedianMs: r.cpuMedianMs,
+          gpuMedianMs: r.gpuMedianMs,
+          ratioToFloor: r.cpuMedianMs / floor.cpuMedianMs,
+          gpuRatioToFloor: r.gpuMedianMs !== null && floor.gpuMedianMs ? r.gpuMedianMs / floor.gpuMedianMs : null,
+          score: options.scorer.score(image),
+        };
+      }),
+    };
+  });
+}
+
+export interface BrowserUserMeasurement {
+  name: string;
+  cpuMedianMs: number;
+  gpuMedianMs: number | null;
+  /** To the floor of the same camera (moving or still). */
+  ratioToFloor: number;
+  gpuRatioToFloor: number | null;
+}
+
+export type BrowserUserSweep = Omit<BrowserSweep, 'results'> & { results: BrowserUserMeasurement[] };
+
+/** The user-like scene (userScene.ts) in Chromium: CPU and GPU time per frame, ratios to the floor of the same camera. */
+export async function runBrowserUserSweep(options: { size: number; rounds: number; warmup: number; time: number }): Promise<BrowserUserSweep> {
+  return withBenchPage(options.size, async (page) => {
+    type UserPageResult = Omit<PageResult, 'results'> & { results: Array<{ name: string; still: boolean; cpuMedianMs: number; gpuMedianMs: number | null }> };
+    const result = (await page.evaluate(
+      (o) => (window as unknown as { runShoalUserBench(o: unknown): Promise<unknown> }).runShoalUserBench(o),
+      { size: options.size, quick: false, rounds: options.rounds, warmup: options.warmup, time: options.time },
+    )) as UserPageResult;
+    const floorOf = (still: boolean) => result.results.find((r) => r.still === still && r.name.startsWith('floor'))!;
+    return {
+      renderer: result.renderer,
+      vendor: result.vendor,
+      timerQueries: result.timerQueries,
+      userAgent: result.userAgent,
+      results: result.results.map((r) => {
+        const floor = floorOf(r.still);
+        return {
+          name: r.name,
+          cpuMedianMs: r.cpuMedianMs,
+          gpuMedianMs: r.gpuMedianMs,
+          ratioToFloor: r.cpuMedianMs / floor.cpuMedianMs,
+          gpuRatioToFloor: r.gpuMedianMs !== null && floor.gpuMedianMs ? r.gpuMedianMs / floor.gpuMedianMs : null,
+        };
+      }),
+    };
+  });
 }

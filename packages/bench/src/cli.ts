@@ -16,10 +16,12 @@ import { ImageScorer } from './metrics/ImageScorer.js';
 import { BENCH_VIEWS, type BenchView } from './views.js';
 import { referenceSceneFromLake } from './referenceScene.js';
 import { deviceRecord, runSweep, type Measurement } from './sweep.js';
-import { runBrowserSweep, type BrowserSweep } from './browserSweep.js';
+import { runBrowserSweep, runBrowserUserSweep, type BrowserSweep, type BrowserUserSweep } from './browserSweep.js';
 import { promote } from './promote.js';
+import { runUserSweep, type UserSweep } from './userSweep.js';
+import { userSceneMarkdown } from './userSceneReport.js';
 
-const { values } = parseArgs({ options: { quick: { type: 'boolean', default: false }, out: { type: 'string', default: 'docs/bench' }, size: { type: 'string' }, promote: { type: 'boolean', default: false }, from: { type: 'string', default: 'docs/bench/results.json' }, 'cache-dir': { type: 'string', default: 'node_modules/.cache/shoal-bench' } } });
+const { values } = parseArgs({ options: { quick: { type: 'boolean', default: false }, out: { type: 'string', default: 'docs/bench' }, size: { type: 'string' }, promote: { type: 'boolean', default: false }, from: { type: 'string', default: 'docs/bench/results.json' }, 'cache-dir': { type: 'string', default: 'node_modules/.cache/shoal-bench' }, 'user-scene-only': { type: 'boolean', default: false } } });
 if (values.promote) {
   const written = promote(values.from!, 'packages/three/src/qualityProfiles.generated.ts');
   console.log(`bench: promoted the profiles of ${values.from} to ${written}`);
@@ -34,6 +36,34 @@ if (!Number.isInteger(size) || size < 16 || size > 2048) {
 const out = values.out!;
 const time = 2;
 const started = Date.now();
+const log = (line: string): boolean => process.stderr.write(process.stderr.isTTY ? `\r${line}   ` : `${line}\n`);
+
+/** The user-like scene's sweep (needs no reference), in headless-gl and Chromium: user-scene.json and user-scene.md in `out`. */
+async function userScene(kit: ReturnType<typeof createHeadlessRenderer>): Promise<{ sweep: UserSweep; chromium: BrowserUserSweep | null; markdown: string }> {
+  const sweep = runUserSweep({ kit, size, time, rounds: quick ? 6 : 24, warmup: quick ? 2 : 4, log });
+  if (process.stderr.isTTY) process.stderr.write('\n');
+  const device = deviceRecord(kit);
+  let chromium: BrowserUserSweep | null = null;
+  try {
+    chromium = await runBrowserUserSweep({ size, rounds: quick ? 4 : 12, warmup: 2, time });
+  } catch (error) {
+    console.error(`bench: no Chromium run of the user scene (${(error as Error).message.split('\n')[0]})`);
+  }
+  const markdown = userSceneMarkdown(sweep, device, chromium);
+  mkdirSync(out, { recursive: true });
+  writeFileSync(join(out, 'user-scene.json'), `${JSON.stringify({ generated: new Date().toISOString(), quick, device, ...sweep, chromium }, null, 2)}\n`);
+  writeFileSync(join(out, 'user-scene.md'), markdown);
+  for (const r of sweep.results) console.log(`  user scene: ${r.name.padEnd(34)} ${r.medianMs.toFixed(2).padStart(8)} ms  ${r.ratioToFloor.toFixed(2)}×`);
+  for (const r of chromium?.results ?? []) console.log(`  user scene (Chromium): ${r.name.padEnd(34)} CPU ${r.ratioToFloor.toFixed(2)}×  GPU ${r.gpuRatioToFloor === null ? '—' : `${r.gpuRatioToFloor.toFixed(2)}×`}`);
+  for (const g of Object.values(sweep.goals)) console.log(`  user scene goal: ${g.goal}: ${g.value.toFixed(2)} ${g.met ? 'met' : 'NOT met'}`);
+  return { sweep, chromium, markdown };
+}
+if (values['user-scene-only']) {
+  const kit = createHeadlessRenderer({ width: size, height: size });
+  await userScene(kit);
+  kit.dispose();
+  process.exit(0);
+}
 
 // 1. The converged references, one per view, with a progress bar; cached by scene.
 const views: BenchView[] = quick ? BENCH_VIEWS.slice(0, 1) : [...BENCH_VIEWS];
@@ -70,6 +100,7 @@ const kit = createHeadlessRenderer({ width: size, height: size });
 const results: Measurement[] = runSweep({ kit, views: references.map(({ view, scorer }) => ({ view, scorer })), time, rounds: quick ? 5 : 15, warmup: quick ? 2 : 4, quick, log: (line) => process.stderr.write(process.stderr.isTTY ? `\r${line}   ` : `${line}\n`) });
 if (process.stderr.isTTY) process.stderr.write('\n');
 const device = deviceRecord(kit);
+const user = await userScene(kit);
 kit.dispose();
 
 // 2b. The same in Chromium, with GPU timer queries where they exist (skipped, and said, without Chromium).
@@ -99,7 +130,7 @@ const goals = {
   errorAtMostWater2s: { value: shoal.score.frame.deltaE - water2.score.frame.deltaE, met: shoal.score.frame.deltaE <= water2.score.frame.deltaE },
 };
 const referenceSummary = Object.fromEntries(references.map(({ view, image }) => [view.name, { residual: image.residual, seconds: image.seconds, cached: image.cached }]));
-const summary = { generated: new Date().toISOString(), quick, size, time, metric: 'whole-frame mean CIEDE2000, mean over the views', views: views.map((v) => v.name), references: referenceSummary, device, goals, results, pareto: points.filter((p) => p.pareto).map((p) => p.name), chromium: browserSweep };
+const summary = { generated: new Date().toISOString(), quick, size, time, metric: 'whole-frame mean CIEDE2000, mean over the views', views: views.map((v) => v.name), references: referenceSummary, device, goals, results, pareto: points.filter((p) => p.pareto).map((p) => p.name), chromium: browserSweep, userScene: { ...user.sweep, chromium: user.chromium } };
 writeFileSync(join(out, 'results.json'), `${JSON.stringify(summary, null, 2)}\n`);
 const svg = speedAccuracySVG(points, `Shoal: speed against accuracy (${size}², ${String(device.glRenderer)} / ${String(device.cpu)})`);
 writeFileSync(join(out, 'speed-vs-accuracy.svg'), svg);
@@ -165,6 +196,7 @@ const table = [
   `- Water2 takes ${(water2.medianMs / shoal.medianMs).toFixed(2)}× Shoal's default frame time (goal ≥ 2.5×): ${goals.atLeast2_5xFasterThanWater2.met ? 'met' : 'not met'}.`,
   `- Whole-frame ΔE00: Shoal ${shoal.score.frame.deltaE.toFixed(2)}, Water2 ${water2.score.frame.deltaE.toFixed(2)} (goal: equal or better): ${goals.errorAtMostWater2s.met ? 'met' : 'not met'}.`,
   '',
+  user.markdown,
 ].join('\n');
 writeFileSync(join(out, 'README.md'), table);
 
