@@ -56,8 +56,11 @@ describe('the pack is the GLSL chunks', () => {
     expect(readFileSync(`${PACK}/${family}.gdshaderinc`, 'utf8')).toBe(toGodotInclude(family));
   });
 
-  it('water.gdshader is what the build generates from its template and the shared defaults now', () => {
-    expect(readFileSync(`${PACK}/water.gdshader`, 'utf8')).toBe(godotPackFiles()['water.gdshader']);
+  it.each(Object.keys(godotPackFiles()))('%s in the pack is what the build generates now', (file) => {
+    expect(readFileSync(`${PACK}/${file}`, 'utf8')).toBe(godotPackFiles()[file]);
+  });
+
+  it('water.gdshader takes the shared defaults', () => {
     // the shared defaults reach the uniforms (one of each kind)
     expect(godotWaterShader()).toMatch(/uniform float ripple_scale : hint_range\([^)]*\) = 0\.35;/);
     expect(godotWaterShader()).toMatch(/uniform vec3 water_color : source_color = vec3\(0\.1058824, 0\.2901961, 0\.3215686\);/);

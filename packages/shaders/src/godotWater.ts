@@ -35,7 +35,7 @@ function godotWaterValues(language: 'shader' | 'script'): Record<string, string>
     ior: godotFloat(d.ior),
     waterColor: colour(d.waterColor),
     waterOpacity: godotFloat(d.waterOpacity),
-    sunDirection: godotVec3(d.sunDirection),
+    sunDirection: language === 'shader' ? godotVec3(d.sunDirection) : `Vector3(${d.sunDirection.map(godotFloat).join(', ')})`,
     sunColor: colour(d.sunColor),
     shininess: godotFloat(d.shininess),
     specularStrength: godotFloat(d.specularStrength),

@@ -78,6 +78,53 @@ const MIRROR_CLIPPED_GROUP := &"shoal_mirror_clipped"
 		water_opacity = value
 		_set_parameter("water_opacity", value)
 
+## Beer–Lambert absorption per metre of water behind the surface, towards water_color; 0 leaves
+## water_opacity alone, as three.js does.
+@export_range(0.0, 4.0, 0.01) var absorption := 0.0:
+	set(value):
+		if not (value >= 0.0 and value <= 100.0):
+			push_error("ShoalWater.absorption must be in [0, 100] per metre, got %s" % value)
+			return
+		absorption = value
+		_set_parameter("absorption", value)
+
+@export_group("Sun and sky")
+## Towards the sun (any length but zero): the glint's light, and the analytic sky's sun.
+@export var sun_direction := {{sunDirection}}:
+	set(value):
+		if not (value.is_finite() and value.length() > 0.0):
+			push_error("ShoalWater.sun_direction must be a finite, non-zero Vector3, got %s" % value)
+			return
+		sun_direction = value
+		_set_parameter("sun_direction", value)
+@export var sun_color := {{sunColor}}:
+	set(value):
+		sun_color = value
+		_set_parameter("sun_color", Vector3(value.r, value.g, value.b))
+@export_range(1.0, 2000.0, 1.0) var shininess := {{shininess}}:
+	set(value):
+		if not (value >= 1.0 and value <= 1e4):
+			push_error("ShoalWater.shininess must be in [1, 10000], got %s" % value)
+			return
+		shininess = value
+		_set_parameter("shininess", value)
+@export_range(0.0, 4.0, 0.01) var specular_strength := {{specularStrength}}:
+	set(value):
+		if not (value >= 0.0 and value <= 100.0):
+			push_error("ShoalWater.specular_strength must be in [0, 100], got %s" % value)
+			return
+		specular_strength = value
+		_set_parameter("specular_strength", value)
+## The analytic sky the water reflects where the mirror shows nothing (and in the editor).
+@export var sky_horizon := {{skyHorizon}}:
+	set(value):
+		sky_horizon = value
+		_set_parameter("sky_horizon", Vector3(value.r, value.g, value.b))
+@export var sky_zenith := {{skyZenith}}:
+	set(value):
+		sky_zenith = value
+		_set_parameter("sky_zenith", Vector3(value.r, value.g, value.b))
+
 @export_group("Reflection")
 ## The mirror's resolution as a share of the view's, in (0, 1].
 @export_range(0.05, 1.0, 0.05) var resolution_scale := 0.5:
@@ -136,9 +183,12 @@ func reflection_viewport() -> SubViewport:
 
 func _ready() -> void:
 	_build_mesh()
-	for property in ["ripple_scale", "ripple_speed", "ripple_strength", "normal_strength", "fresnel_exact", "ior", "water_opacity"]:
+	for property in ["ripple_scale", "ripple_speed", "ripple_strength", "normal_strength", "fresnel_exact", "ior", "water_opacity",
+			"absorption", "sun_direction", "shininess", "specular_strength"]:
 		_set_parameter(property, get(property))
-	_set_parameter("water_color", Vector3(water_color.r, water_color.g, water_color.b))
+	for property in ["water_color", "sun_color", "sky_horizon", "sky_zenith"]:
+		var c: Color = get(property)
+		_set_parameter(property, Vector3(c.r, c.g, c.b))
 	if Engine.is_editor_hint():
 		return  # in the editor the analytic sky is reflected: no mirror follows the editor's camera
 	_viewport = SubViewport.new()

@@ -24,13 +24,18 @@ func _ready() -> void:
 	water.water_opacity = 1.5
 	water.resolution_scale = 0.0
 	water.clock = INF
+	water.absorption = -1.0
+	water.sun_direction = Vector3.ZERO
+	water.shininess = 0.0
+	water.specular_strength = -1.0
 	terrain.size = -4.0
 	terrain.segments = 0
 	terrain.noise_strength = -1.0
 	terrain.noise_scale = 0.0
 	var result := {
 		"water": [water.size.x, water.size.y, water.ripple_scale, water.ripple_speed, water.ripple_strength, water.normal_strength,
-			water.ior, water.water_opacity, water.resolution_scale, water.clock],
+			water.ior, water.water_opacity, water.resolution_scale, water.clock,
+			water.absorption, water.sun_direction.x, water.sun_direction.y, water.sun_direction.z, water.shininess, water.specular_strength],
 		"wrapped": [wrapped],
 		"terrain": [terrain.size, terrain.segments, terrain.noise_strength, terrain.noise_scale],
 	}

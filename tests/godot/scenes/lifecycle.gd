@@ -16,6 +16,7 @@ var terrain: MeshInstance3D
 var frames := 1000
 var frame := 0
 var clip_in_view := []
+var series := []  # the counters every 100 frames
 var counters := {}
 # the camera stands still while the terrain is reseeded, so only the seed changes the frame
 var camera_hold := false
@@ -81,8 +82,11 @@ func _process(_delta: float) -> void:
 		camera_hold = false
 	if frame == 100:
 		counters["at100"] = _counters()
+	if frame % 100 == 0:
+		series.append(_counters())
 	if frame == frames:
 		counters["atEnd"] = _counters()
+		counters["series"] = series
 		print("SHOAL_RESULT ", JSON.stringify(counters))
 		print("SHOAL_DONE")
 

@@ -12,17 +12,6 @@ extends Node3D
 
 func _ready() -> void:
 	$Camera3D.look_at_from_position(eye, target, Vector3.UP)
-	# the water's sun (a parameter left at its default reads as null: ask the shader for that)
-	var water: ShaderMaterial = $Water.material_override
-	var sun_direction: Vector3 = _parameter(water, "sun_direction")
-	# a source_color default reads as a Color, a value set from a script as it was given
-	var sun_color: Variant = _parameter(water, "sun_color")
-	# a directional light shines along its −Z: away from the sun
-	$Sun.look_at_from_position(Vector3.ZERO, -sun_direction.normalized(), Vector3.UP)
-	$Sun.light_color = sun_color if sun_color is Color else Color(sun_color.x, sun_color.y, sun_color.z)
-
-
-# a parameter left at its default reads as null: ask the shader for that
-func _parameter(material: ShaderMaterial, name: String) -> Variant:
-	var value: Variant = material.get_shader_parameter(name)
-	return value if value != null else RenderingServer.shader_get_parameter_default(material.shader.get_rid(), name)
+	# a directional light shines along its −Z: away from the water's sun, in its colour
+	$Sun.look_at_from_position(Vector3.ZERO, -($Water.sun_direction as Vector3).normalized(), Vector3.UP)
+	$Sun.light_color = $Water.sun_color
