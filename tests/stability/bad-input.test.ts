@@ -3,7 +3,7 @@ import { recordStability } from '../helpers/stability';
 
 // Every public option fed wrong types, NaN, ±Infinity, negative and huge values: each must throw
 // an error that names the option (no option is silently clamped, so there is no clamp to document).
-type Kind = 'number' | 'color' | 'direction' | 'choice' | 'boolean' | 'pair' | 'count';
+type Kind = 'number' | 'color' | 'direction' | 'choice' | 'boolean' | 'pair' | 'count' | 'layers';
 const BAD: Record<Kind, unknown[]> = {
   number: [Number.NaN, Infinity, -Infinity, 1e30, -1e30, '1', null, {}, [1]],
   count: [0, -1, 2.5, 1e30, Number.NaN, '3'],
@@ -12,15 +12,16 @@ const BAD: Record<Kind, unknown[]> = {
   choice: ['bogus', 3, null, ''],
   boolean: ['yes', 1, null],
   pair: [[Number.NaN, 1], [1], 'a', [1, Infinity], [1e30, 1], null],
+  layers: [5, 'all', {}, [1], { mask: 1.5 }],
 };
 
-const SYSTEM_KINDS: Record<string, Kind> = { size: 'number', level: 'number', resolutionScale: 'number', clipMode: 'choice', clipBias: 'number', refraction: 'choice', skipEmptyPasses: 'boolean', quality: 'choice', errorBudget: 'number' };
+const SYSTEM_KINDS: Record<string, Kind> = { size: 'number', level: 'number', resolutionScale: 'number', clipMode: 'choice', clipBias: 'number', refraction: 'choice', skipEmptyPasses: 'boolean', reflectionUpdate: 'choice', reflectionLayers: 'layers', quality: 'choice', errorBudget: 'number' };
 const MATERIAL_KINDS: Record<string, Kind> = {
   fresnel: 'choice', octaves: 'count', rippleScale: 'number', rippleSpeed: 'number', rippleStrength: 'number', ripplePeriod: 'number', normalStrength: 'number', ior: 'number',
   waterColor: 'color', waterOpacity: 'number', sunDirection: 'direction', sunColor: 'color', shininess: 'number', specularStrength: 'number', skyHorizon: 'color', skyZenith: 'color',
 };
 const TERRAIN_KINDS: Record<string, Kind> = {
-  seed: 'number', noiseStrength: 'number', amplitude: 'number', sigma: 'pair', center: 'pair', base: 'number', noiseScale: 'number', size: 'number', segments: 'count',
+  seed: 'number', noiseStrength: 'number', amplitude: 'number', sigma: 'pair', center: 'pair', base: 'number', noiseScale: 'number', size: 'number', segments: 'count', reflectionSegments: 'count',
   shoreHeight: 'number', shoreBlend: 'number', colorNoiseScale: 'number', detailStrength: 'number', octaves: 'count', grassColor: 'color', mudColor: 'color', sandColor: 'color',
   sunDirection: 'direction', sunColor: 'color', ambientColor: 'color',
 };

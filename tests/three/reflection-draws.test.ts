@@ -3,8 +3,8 @@
 // separate refraction, reflectionLayers leaves out what a user names, and reflectionUpdate
 // 'onChange' renders the reflection again only when what it shows changed.
 import * as THREE from 'three';
-import { createHeadlessRenderer, type HeadlessRenderer, type RGBA8Image } from '@shoal/testkit';
-import { WaterSystem } from '@shoal/three';
+import { compareImages, createHeadlessRenderer, type HeadlessRenderer, type RGBA8Image } from '@shoal/testkit';
+import { createTerrain, WaterSystem } from '@shoal/three';
 
 const SIZE = 96;
 let kit: HeadlessRenderer;
@@ -294,5 +294,39 @@ describe('the tightened reflection frustum', () => {
     expect(whole.far).toBe(2); // the view and the whole reflection
     expect(tight.far).toBe(1); // the view only: outside the tightened frustum
     expect(maxDiff(tight.image, whole.image)).toBeLessThanOrEqual(1);
+  });
+});
+
+describe("a reflection proxy (Terrain's reflectionSegments)", () => {
+  function terrainFrame(reflectionSegments: number | null) {
+    const water = new WaterSystem({ size: 60, resolutionScale: 1 });
+    const terrain = createTerrain({ size: 60, segments: 96, reflectionSegments, amplitude: -4, sigma: [14, 12], base: 2 });
+    const scene = sceneWith(water, terrain);
+    const draws = watchDraws([terrain, ...(terrain.reflectionProxy ? [terrain.reflectionProxy] : [])]);
+    kit.renderer.render(scene, camera);
+    const reflection = kit.readPixels(water.reflectionTarget as THREE.WebGLRenderTarget);
+    const result = { reflection, terrainDraws: [...draws.get(terrain)!], proxyDraws: terrain.reflectionProxy ? [...draws.get(terrain.reflectionProxy)!] : [], masks: [terrain.layers.mask, terrain.reflectionProxy?.layers.mask] };
+    water.dispose();
+    terrain.dispose();
+    return result;
+  }
+
+  it('the mirror draws the coarse copy, the view the terrain itself; layers as they were', () => {
+    const proxied = terrainFrame(16);
+    expect(proxied.terrainDraws).toEqual([camera]);
+    expect(proxied.proxyDraws).toHaveLength(1);
+    expect(proxied.proxyDraws[0]).not.toBe(camera);
+    expect(proxied.masks).toEqual([1, 0]);
+    // the reflection is the same terrain, coarser: close to the full-detail one
+    const full = terrainFrame(null);
+    expect(full.terrainDraws).toHaveLength(2);
+    const similarity = compareImages(proxied.reflection, full.reflection, { threshold: 0.1 }).ssim;
+    expect(similarity).toBeGreaterThan(0.8);
+    expect(similarity).toBeLessThan(1); // and it is a different mesh
+  });
+
+  it('reflectionSegments is checked against segments', () => {
+    expect(() => createTerrain({ segments: 32, reflectionSegments: 64 })).toThrow(/reflectionSegments/);
+    expect(() => createTerrain({ segments: 32, reflectionSegments: 2.5 })).toThrow(/reflectionSegments/);
   });
 });

@@ -1,6 +1,6 @@
 // The benchmark's scenes, the same in node (headless-gl) and in the browser page (Chromium):
 // the lake with Shoal in each configuration, without water (the floor), or with three's peers.
-import { createLakeScene, type LakeScene, type WaterSystemOptions } from '@shoal/three';
+import { createLakeScene, type LakeScene, type TerrainOptions, type WaterSystemOptions } from '@shoal/three';
 import { createWater1, createWater2, type Peer } from './peers.js';
 
 export interface Configuration {
@@ -9,6 +9,8 @@ export interface Configuration {
   /** Shoal's options (water and terrain) or the peer to build. */
   water?: WaterSystemOptions;
   segments?: number;
+  /** Terrain options beyond its segments. */
+  terrain?: TerrainOptions;
   peer?: 'Water2' | 'Water';
 }
 
@@ -31,6 +33,7 @@ export function configurations(quick: boolean): Configuration[] {
     shoal('terrain 128', {}, 128),
     shoal('terrain 256', {}, 256),
     shoal('terrain 512', {}, 512),
+    { name: 'terrain 48 in the reflection', kind: 'shoal', water: {}, terrain: { reflectionSegments: 48 } },
   ];
   return quick ? full.filter((c) => ['floor (no water)', 'three Water2', 'three Water', 'Shoal default', 'separate refraction', 'targets 1/4', 'terrain 64'].includes(c.name)) : full;
 }
@@ -42,7 +45,7 @@ export interface Built {
 }
 
 export function build(config: Configuration, aspect: number, time: number): Built {
-  const lake = createLakeScene({ aspect, time, water: config.water ?? {}, terrain: config.segments ? { segments: config.segments } : {} });
+  const lake = createLakeScene({ aspect, time, water: config.water ?? {}, terrain: { ...(config.terrain ?? {}), ...(config.segments ? { segments: config.segments } : {}) } });
   let peer: Peer | null = null;
   if (config.kind !== 'shoal') lake.scene.remove(lake.water);
   if (config.peer === 'Water2') peer = createWater2(lake.terrain.size);

@@ -23,6 +23,12 @@ export interface TerrainOptions {
   size?: number;
   /** Grid cells per side, an integer in [1, 2048]. Default 192. */
   segments?: number;
+  /**
+   * Grid cells per side of a coarser copy that a water's reflection draws instead (a rippled,
+   * half-resolution mirror needs less detail), an integer in [1, segments]; null: the reflection
+   * draws the terrain itself. Default null.
+   */
+  reflectionSegments?: number | null;
   /** Height where mud turns to grass. Default 0.6. */
   shoreHeight?: number;
   /** Half-width of the mud/grass blend, > 0. Default 0.6. */
@@ -53,6 +59,7 @@ export const TERRAIN_DEFAULTS = {
   noiseScale: 0.035,
   size: 160,
   segments: 192,
+  reflectionSegments: null as number | null,
   shoreHeight: 0.6,
   shoreBlend: 0.6,
   colorNoiseScale: 0.15,
@@ -74,6 +81,8 @@ export class Terrain extends Mesh<PlaneGeometry, TerrainMaterial> {
   readonly segments: number;
   /** The sun it is lit by (shared when one was given). */
   readonly environment: WaterEnvironment;
+  /** The coarser copy a reflection draws instead (reflectionSegments), or null. */
+  readonly reflectionProxy: Mesh<PlaneGeometry, TerrainMaterial> | null = null;
 
   constructor(options: TerrainOptions = {}) {
     const given = checkOptionsObject(OWNER, options);
@@ -107,6 +116,15 @@ export class Terrain extends Mesh<PlaneGeometry, TerrainMaterial> {
     this.size = size;
     this.segments = segments;
     this.environment = environment;
+    if (o.reflectionSegments !== null && o.reflectionSegments !== undefined) {
+      const coarse = checkNumber(OWNER, 'reflectionSegments', o.reflectionSegments, { min: 1, max: segments, integer: true });
+      // the same material on a coarser grid, drawn by nothing but a reflection (ReflectionProxies)
+      this.reflectionProxy = new Mesh(new PlaneGeometry(size, size, coarse, coarse).rotateX(-Math.PI / 2), this.material);
+      this.reflectionProxy.name = 'ShoalTerrain.reflection';
+      this.reflectionProxy.layers.mask = 0;
+      this.add(this.reflectionProxy);
+      this.userData.shoalReflectionProxy = this.reflectionProxy;
+    }
     this.updateBounds();
   }
 
@@ -126,9 +144,14 @@ export class Terrain extends Mesh<PlaneGeometry, TerrainMaterial> {
     const box = new Box3(new Vector3(-half, low, -half), new Vector3(half, high, half));
     this.geometry.boundingBox = box;
     this.geometry.boundingSphere = box.getBoundingSphere(new Sphere());
+    if (this.reflectionProxy) {
+      this.reflectionProxy.geometry.boundingBox = box.clone();
+      this.reflectionProxy.geometry.boundingSphere = this.geometry.boundingSphere.clone();
+    }
   }
 
   override dispose(): void {
+    this.reflectionProxy?.geometry.dispose();
     this.geometry.dispose();
     this.material.dispose();
     this.removeFromParent();

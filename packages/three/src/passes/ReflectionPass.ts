@@ -2,6 +2,7 @@ import { Box2, Layers, Matrix4, Plane, Vector4, type Camera, type Object3D, type
 import { applyObliqueNearPlane, obliqueClipFits, reflectCamera, waterClipPlane } from '../mirrorCamera.js';
 import { CameraCopies } from './cameraCopies.js';
 import type { RendererState } from './RendererState.js';
+import { ReflectionProxies } from './ReflectionProxies.js';
 import { SceneSignature } from './SceneSignature.js';
 import { SideCull } from './SideCull.js';
 import { TargetPass } from './TargetPass.js';
@@ -59,6 +60,7 @@ export class ReflectionPass extends TargetPass {
   private readonly mirrors = new CameraCopies();
   private readonly clipPlane = new Plane();
   private readonly cull = new SideCull();
+  private readonly proxies = new ReflectionProxies();
   private readonly signature = new SceneSignature();
   /** The camera (by id), target size and pixel region the image was drawn for; −1: none yet, or invalidated. */
   private drawnFor = { camera: -1, width: 0, height: 0, region: new Vector4() };
@@ -126,6 +128,8 @@ export class ReflectionPass extends TargetPass {
     }
     // With the oblique near plane on the water, three's own frustum test already leaves out what
     // lies wholly beyond it; a clip plane does not cull, so those objects are hidden here.
+    // objects that name a coarser stand-in for the reflection (userData.shoalReflectionProxy) swap to it
+    this.proxies.swap(scene);
     this.last.culled = oblique ? 0 : this.cull.hide(scene, plane, cameraInFront, this.clipBias, ignores);
     const callsBefore = renderer.info.render.calls;
     try {
@@ -133,6 +137,7 @@ export class ReflectionPass extends TargetPass {
       renderer.render(scene, mirror);
     } finally {
       this.cull.restore();
+      this.proxies.restore();
       state.clipAsUser(renderer);
       target.viewport.set(0, 0, target.width, target.height);
       target.scissor.set(0, 0, target.width, target.height);

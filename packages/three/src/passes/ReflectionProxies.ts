@@ -1,0 +1,43 @@
+import type { Object3D, Scene } from 'three';
+
+/**
+ * Swaps, for one pass, each visible object that names a stand-in in
+ * `userData.shoalReflectionProxy` (an Object3D, usually its own child with layers.mask = 0) for
+ * that stand-in: a coarser copy for what a rippled reflection needs (Shoal's Terrain makes one
+ * with `reflectionSegments`). The object's layers go to the proxy and back after. Allocates
+ * nothing once its lists have grown.
+ */
+export class ReflectionProxies {
+  /** How many objects the last swap() replaced. */
+  count = 0;
+  private readonly objects: Object3D[] = [];
+  private readonly proxies: Object3D[] = [];
+  private readonly masks: number[] = [];
+  private readonly proxyMasks: number[] = [];
+  private readonly visit = (object: Object3D): void => {
+    const proxy = object.userData.shoalReflectionProxy as Object3D | undefined;
+    if (!proxy || object.layers.mask === 0) return;
+    const i = this.count++;
+    this.objects[i] = object;
+    this.proxies[i] = proxy;
+    this.masks[i] = object.layers.mask;
+    this.proxyMasks[i] = proxy.layers.mask;
+    proxy.layers.mask = object.layers.mask;
+    object.layers.mask = 0;
+  };
+
+  swap(scene: Scene): number {
+    this.restore();
+    scene.traverseVisible(this.visit);
+    return this.count;
+  }
+
+  restore(): void {
+    for (let i = this.count - 1; i >= 0; i--) {
+      this.objects[i]!.layers.mask = this.masks[i]!;
+      this.proxies[i]!.layers.mask = this.proxyMasks[i]!;
+      this.objects[i] = this.proxies[i] = null as unknown as Object3D; // hold no reference to the user's objects between frames
+    }
+    this.count = 0;
+  }
+}
