@@ -28,7 +28,18 @@ export function userSceneMarkdown(sweep: UserSweep, device: Record<string, unkno
           '|---|---|---|---|---|',
           ...chromium.results.map((r) => `| ${r.name} | ${r.cpuMedianMs.toFixed(2)} | ${r.ratioToFloor.toFixed(2)}× | ${r.gpuMedianMs === null ? '—' : r.gpuMedianMs.toFixed(2)} | ${r.gpuRatioToFloor === null ? '—' : `${r.gpuRatioToFloor.toFixed(2)}×`} |`),
           '',
+          ...chromiumBreakdown(chromium),
         ]
       : ['(No Chromium run of this scene: Chromium was not available.)', '']),
   ].join('\n');
+}
+
+/** Shoal default's GPU time beyond the floor in Chromium, split by the same differences (GPU timer queries per frame). */
+function chromiumBreakdown(chromium: BrowserUserSweep): string[] {
+  const gpu = (name: string): number | null => chromium.results.find((r) => r.name === name)?.gpuMedianMs ?? null;
+  const [floor, plane, skyOnly, shoal] = ['floor (no water)', 'unlit plane', 'Shoal, sky reflection only', 'Shoal default'].map(gpu);
+  if (floor == null || plane == null || skyOnly == null || shoal == null) return [];
+  const total = shoal - floor;
+  const share = (ms: number): string => `${ms.toFixed(2)} ms (${((100 * ms) / Math.max(total, 1e-9)).toFixed(0)}%)`;
+  return [`GPU time of Shoal's default beyond the floor (${total.toFixed(2)} ms), by the same differences: the water plane ${share(plane - floor)}, shading with the opaque copy ${share(skyOnly - plane)}, the reflection pass ${share(shoal - skyOnly)}.`, ''];
 }
