@@ -34,6 +34,16 @@ interface PageResult {
   results: Array<{ name: string; cpuMedianMs: number; gpuMedianMs: number | null; png: string }>;
 }
 
+/** A configuration's CPU and GPU ratios to its floor's (null where GPU time is missing). */
+function ratios(r: { cpuMedianMs: number; gpuMedianMs: number | null }, floor: { cpuMedianMs: number; gpuMedianMs: number | null }) {
+  return {
+    cpuMedianMs: r.cpuMedianMs,
+    gpuMedianMs: r.gpuMedianMs,
+    ratioToFloor: r.cpuMedianMs / floor.cpuMedianMs,
+    gpuRatioToFloor: r.gpuMedianMs !== null && floor.gpuMedianMs ? r.gpuMedianMs / floor.gpuMedianMs : null,
+  };
+}
+
 type Page = Awaited<ReturnType<Awaited<ReturnType<typeof launchChromium>>['newPage']>>;
 
 /** Builds the bench page, serves it on 127.0.0.1 and runs `body` on it in Chromium; cleans up after. */
@@ -72,14 +82,7 @@ export async function runBrowserSweep(options: { size: number; quick: boolean; r
       userAgent: result.userAgent,
       results: result.results.map((r) => {
         const image = readPNG(Buffer.from(r.png.slice(r.png.indexOf(',') + 1), 'base64'));
-        return {
-          name: r.name,
-          cpuMedianMs: r.cpuMedianMs,
-          gpuMedianMs: r.gpuMedianMs,
-          ratioToFloor: r.cpuMedianMs / floor.cpuMedianMs,
-          gpuRatioToFloor: r.gpuMedianMs !== null && floor.gpuMedianMs ? r.gpuMedianMs / floor.gpuMedianMs : null,
-          score: options.scorer.score(image),
-        };
+        return { name: r.name, ...ratios(r, floor), score: options.scorer.score(image) };
       }),
     };
   });
@@ -110,16 +113,7 @@ export async function runBrowserUserSweep(options: { size: number; rounds: numbe
       vendor: result.vendor,
       timerQueries: result.timerQueries,
       userAgent: result.userAgent,
-      results: result.results.map((r) => {
-        const floor = floorOf(r.still);
-        return {
-          name: r.name,
-          cpuMedianMs: r.cpuMedianMs,
-          gpuMedianMs: r.gpuMedianMs,
-          ratioToFloor: r.cpuMedianMs / floor.cpuMedianMs,
-          gpuRatioToFloor: r.gpuMedianMs !== null && floor.gpuMedianMs ? r.gpuMedianMs / floor.gpuMedianMs : null,
-        };
-      }),
+      results: result.results.map((r) => ({ name: r.name, ...ratios(r, floorOf(r.still)) })),
     };
   });
 }

@@ -3,7 +3,7 @@
 // InstancedMesh of trees, lights and a plain background — and a camera that moves along a path.
 import {
   AmbientLight, BoxGeometry, Color, ConeGeometry, DirectionalLight, InstancedMesh, Matrix4, Mesh, MeshBasicMaterial, MeshStandardMaterial,
-  PerspectiveCamera, PlaneGeometry, Scene, SphereGeometry, TorusKnotGeometry, type BufferGeometry, type Material, type Object3D,
+  PerspectiveCamera, PlaneGeometry, Scene, SphereGeometry, TorusKnotGeometry, type BufferGeometry, type Material,
 } from 'three';
 import { ScenePassPolicy, WaterSystem, type WaterSystemOptions } from '@shoal/three';
 import { createWater2, type Peer } from './peers.js';
@@ -137,7 +137,7 @@ export function buildUserScene(config: UserConfiguration, aspect: number, time: 
       water?.dispose();
       peer?.dispose();
       for (const resource of owned) resource.dispose();
-      (trees as Object3D as InstancedMesh).dispose();
+      trees.dispose();
     },
   };
 }

@@ -238,11 +238,12 @@ export class WaterSystem extends Object3D {
   /** The surface's world corners, in order around it, and how far its ripples move a lookup. */
   private reflectedSurface(): ReflectedSurface {
     const half = this.size / 2;
-    const [a, b, c, d] = this.reflected.corners as [Vector3, Vector3, Vector3, Vector3];
-    a.set(-half, 0, -half).applyMatrix4(this.surface.matrixWorld);
-    b.set(half, 0, -half).applyMatrix4(this.surface.matrixWorld);
-    c.set(half, 0, half).applyMatrix4(this.surface.matrixWorld);
-    d.set(-half, 0, half).applyMatrix4(this.surface.matrixWorld);
+    const corners = this.reflected.corners;
+    const model = this.surface.matrixWorld;
+    corners[0]!.set(-half, 0, -half).applyMatrix4(model);
+    corners[1]!.set(half, 0, -half).applyMatrix4(model);
+    corners[2]!.set(half, 0, half).applyMatrix4(model);
+    corners[3]!.set(-half, 0, half).applyMatrix4(model);
     this.reflected.margin = this.material.uniforms.rippleStrength.value;
     return this.reflected;
   }

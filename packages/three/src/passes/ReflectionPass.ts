@@ -116,8 +116,10 @@ export class ReflectionPass extends TargetPass {
     const target = this.target;
     const whole = r.x === 0 && r.y === 0 && r.z === target.width && r.w === target.height;
     if (!whole) {
-      const [a, b] = [(2 * r.x) / target.width - 1, (2 * (r.x + r.z)) / target.width - 1];
-      const [c, d] = [(2 * r.y) / target.height - 1, (2 * (r.y + r.w)) / target.height - 1];
+      const a = (2 * r.x) / target.width - 1;
+      const b = (2 * (r.x + r.z)) / target.width - 1;
+      const c = (2 * r.y) / target.height - 1;
+      const d = (2 * (r.y + r.w)) / target.height - 1;
       // x' = (2x − (a + b) w) / (b − a), y' likewise: [a, b] × [c, d] of NDC onto the whole viewport
       _window.set(2 / (b - a), 0, 0, -(a + b) / (b - a), 0, 2 / (d - c), 0, -(c + d) / (d - c), 0, 0, 1, 0, 0, 0, 0, 1);
       mirror.projectionMatrix.premultiply(_window);

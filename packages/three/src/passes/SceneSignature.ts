@@ -42,7 +42,10 @@ export class SceneSignature {
    * when it differs from the last one written.
    */
   changed(scene: Scene, camera: Camera, plane: Plane, ignores: ((object: Object3D) => boolean) | null = null): boolean {
-    [this.values, this.previous] = [this.previous, this.values];
+    // swap the two buffers (no array made per frame)
+    const last = this.values;
+    this.values = this.previous;
+    this.previous = last;
     const previousLength = this.length;
     this.length = 0;
     this.addArray(camera.matrixWorld.elements);
