@@ -33,7 +33,15 @@ it('bench --quick writes well-formed results.json, chart (SVG and PNG) and table
   expect(results.userScene.results.map((r: { name: string }) => r.name)).toEqual(expect.arrayContaining(['floor (no water)', 'Shoal default', 'three Water2', "Shoal 'onChange', still camera"]));
   for (const r of results.userScene.results) expect(Number.isFinite(r.medianMs) && r.medianMs > 0).toBe(true);
   expect(Object.keys(results.userScene.breakdown).sort()).toEqual(['reflection', 'shadingAndCopy', 'total', 'waterPlane']);
-  expect(Object.keys(results.userScene.goals).sort()).toEqual(['shoalToFloorMoving', 'shoalToFloorStill', 'water2ToShoal']);
+  expect(Object.keys(results.userScene.goals).sort()).toEqual(['screenSpaceToFloorMoving', 'shoalToFloorMoving', 'shoalToFloorStill', 'water2ToShoal']);
+  // the screen-space configuration measures the screen-space path, not a fallback to the planar pass
+  const source = (name: string) => results.userScene.results.find((r: { name: string }) => r.name === name)?.reflectionSource;
+  expect(source('Shoal, screen-space reflection')).toBe('screen space');
+  expect(source('Shoal default')).toBe('planar pass');
+  expect(source('Shoal, sky reflection only')).toBe('sky');
+  const d = results.userScene.differenceFromPlanar;
+  expect(d.screenSpace.water).toBeGreaterThan(0);
+  expect(d.screenSpace.water).toBeLessThan(d.skyOnly.water);
   expect(readFileSync(join(out, 'user-scene.md'), 'utf8')).toMatch(/\| Shoal default \| [\d.]+ \|/);
   expect(printed).toMatch(/user scene goal: ≤ 1\.35× the floor, moving camera: [\d.]+ (met|NOT met)/);
   const svg = readFileSync(join(out, 'speed-vs-accuracy.svg'), 'utf8');

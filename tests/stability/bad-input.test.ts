@@ -15,7 +15,7 @@ const BAD: Record<Kind, unknown[]> = {
   layers: [5, 'all', {}, [1], { mask: 1.5 }],
 };
 
-const SYSTEM_KINDS: Record<string, Kind> = { size: 'number', level: 'number', resolutionScale: 'number', clipMode: 'choice', clipBias: 'number', refraction: 'choice', skipEmptyPasses: 'boolean', reflectionUpdate: 'choice', reflectionLayers: 'layers', quality: 'choice', errorBudget: 'number' };
+const SYSTEM_KINDS: Record<string, Kind> = { size: 'number', level: 'number', resolutionScale: 'number', clipMode: 'choice', clipBias: 'number', refraction: 'choice', reflectionMethod: 'choice', skipEmptyPasses: 'boolean', reflectionUpdate: 'choice', reflectionLayers: 'layers', quality: 'choice', errorBudget: 'number' };
 const MATERIAL_KINDS: Record<string, Kind> = {
   fresnel: 'choice', octaves: 'count', rippleScale: 'number', rippleSpeed: 'number', rippleStrength: 'number', ripplePeriod: 'number', normalStrength: 'number', ior: 'number',
   waterColor: 'color', waterOpacity: 'number', sunDirection: 'direction', sunColor: 'color', shininess: 'number', specularStrength: 'number', skyHorizon: 'color', skyZenith: 'color',

@@ -102,7 +102,15 @@ async function runUser(options: RunOptions) {
   const built = userConfigurations().map((config) => buildUserScene(config, 1, options.time));
   try {
     const times = await timeFrames(setup, built, options.rounds, options.warmup);
-    return { ...setup.describe(), results: built.map((b, index) => ({ name: b.config.name, still: b.config.still === true, ...times[index]! })) };
+    // one frame of each at the first timed step: where its reflection came from, and its image
+    const results = built.map((b, index) => {
+      b.place(options.warmup);
+      setup.renderer.render(b.scene, b.camera);
+      const water = b.water?.lastFrame;
+      const reflectionSource = water ? (water.screenSpaceReflection ? 'screen space' : water.reflection ? 'planar pass' : 'sky') : null;
+      return { name: b.config.name, still: b.config.still === true, ...times[index]!, reflectionSource, png: b.config.still ? null : setup.canvas.toDataURL('image/png') };
+    });
+    return { ...setup.describe(), results };
   } finally {
     for (const b of built) b.dispose();
     setup.renderer.dispose();

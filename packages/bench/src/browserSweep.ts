@@ -7,6 +7,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { launchChromium, readPNG, serveStatic } from '@shoal/testkit';
 import type { ImageScore, ImageScorer } from './metrics/ImageScorer.js';
+import { differenceFromPlanar, type PlanarDifference, type ReflectionSource } from './userSweep.js';
 
 export interface BrowserMeasurement {
   name: string;
@@ -95,25 +96,32 @@ export interface BrowserUserMeasurement {
   /** To the floor of the same camera (moving or still). */
   ratioToFloor: number;
   gpuRatioToFloor: number | null;
+  /** Where the frame drawn after the timing took its reflection from (Shoal only). */
+  reflectionSource: ReflectionSource | null;
 }
 
-export type BrowserUserSweep = Omit<BrowserSweep, 'results'> & { results: BrowserUserMeasurement[] };
+export type BrowserUserSweep = Omit<BrowserSweep, 'results'> & { results: BrowserUserMeasurement[]; differenceFromPlanar: PlanarDifference };
 
 /** The user-like scene (userScene.ts) in Chromium: CPU and GPU time per frame, ratios to the floor of the same camera. */
 export async function runBrowserUserSweep(options: { size: number; rounds: number; warmup: number; time: number }): Promise<BrowserUserSweep> {
   return withBenchPage(options.size, async (page) => {
-    type UserPageResult = Omit<PageResult, 'results'> & { results: Array<{ name: string; still: boolean; cpuMedianMs: number; gpuMedianMs: number | null }> };
+    type UserPageResult = Omit<PageResult, 'results'> & { results: Array<{ name: string; still: boolean; cpuMedianMs: number; gpuMedianMs: number | null; reflectionSource: ReflectionSource | null; png: string | null }> };
     const result = (await page.evaluate(
       (o) => (window as unknown as { runShoalUserBench(o: unknown): Promise<unknown> }).runShoalUserBench(o),
       { size: options.size, quick: false, rounds: options.rounds, warmup: options.warmup, time: options.time },
     )) as UserPageResult;
     const floorOf = (still: boolean) => result.results.find((r) => r.still === still && r.name.startsWith('floor'))!;
+    const image = (name: string) => {
+      const png = result.results.find((r) => r.name === name)!.png!;
+      return readPNG(Buffer.from(png.slice(png.indexOf(',') + 1), 'base64'));
+    };
     return {
       renderer: result.renderer,
       vendor: result.vendor,
       timerQueries: result.timerQueries,
       userAgent: result.userAgent,
-      results: result.results.map((r) => ({ name: r.name, ...ratios(r, floorOf(r.still)) })),
+      results: result.results.map((r) => ({ name: r.name, ...ratios(r, floorOf(r.still)), reflectionSource: r.reflectionSource })),
+      differenceFromPlanar: differenceFromPlanar({ floor: image('floor (no water)'), planar: image('Shoal default'), screenSpace: image('Shoal, screen-space reflection'), skyOnly: image('Shoal, sky reflection only') }),
     };
   });
 }

@@ -27,6 +27,7 @@ export function userConfigurations(): UserConfiguration[] {
     { name: 'Shoal, sky reflection only', water: 'shoal sky only' },
     { name: 'Shoal default', water: 'shoal' },
     { name: 'Shoal, whole-target reflection', water: 'shoal', tightFrustum: false },
+    { name: 'Shoal, screen-space reflection', water: 'shoal', options: { reflectionMethod: 'screenSpace' } },
     { name: 'three Water2', water: 'Water2' },
     { name: 'floor, still camera', water: 'none', still: true },
     { name: 'Shoal default, still camera', water: 'shoal', still: true },

@@ -3,8 +3,12 @@
 // frame times; ratios to the same scene without water, and a breakdown of Shoal's cost by
 // measured differences (headless-gl has no timer queries): the water plane's own draw (an unlit
 // plane), the water's shading with the opaque copy (Shoal without a reflection pass), and the
-// reflection pass (the rest).
-import type { HeadlessRenderer } from '@shoal/testkit';
+// reflection pass (the rest). Every configuration draws into a render target of the frame's size,
+// as a post-processing chain does: headless-gl's emulated canvas cannot hand over its depth, which
+// the screen-space reflection needs.
+import { SRGBColorSpace, WebGLRenderTarget } from 'three';
+import type { HeadlessRenderer, RGBA8Image } from '@shoal/testkit';
+import { ImageScorer } from './metrics/ImageScorer.js';
 import { buildUserScene, userConfigurations, type UserScene } from './userScene.js';
 
 export interface UserMeasurement {
@@ -14,6 +18,41 @@ export interface UserMeasurement {
   ratioToFloor: number;
   /** Draw calls of the reflection pass in the first frame timed (Shoal only). */
   reflectionDrawCalls: number | null;
+  /** Where the first frame timed took its reflection from (Shoal only). */
+  reflectionSource: ReflectionSource | null;
+}
+
+export type ReflectionSource = 'planar pass' | 'screen space' | 'sky';
+
+/** Where a Shoal water's last frame took its reflection from. */
+export function reflectionSourceOf(frame: { reflection: boolean; screenSpaceReflection: boolean }): ReflectionSource {
+  return frame.screenSpaceReflection ? 'screen space' : frame.reflection ? 'planar pass' : 'sky';
+}
+
+/**
+ * How far the cheaper reflections' frames are from Shoal default's (the planar pass, the paper's
+ * method) at one camera: mean CIEDE2000 over the frame and over the pixels the water changes. Not
+ * an error against the truth (this scene has no converged reference): what leaving out the
+ * mirror pass changes.
+ */
+export interface PlanarDifference {
+  screenSpace: { frame: number; water: number };
+  skyOnly: { frame: number; water: number };
+}
+
+/** The difference of two configurations' frames from Shoal default's (see PlanarDifference). */
+export function differenceFromPlanar(images: { floor: RGBA8Image; planar: RGBA8Image; screenSpace: RGBA8Image; skyOnly: RGBA8Image }): PlanarDifference {
+  const { floor, planar } = images;
+  const water = new Uint8Array(planar.width * planar.height);
+  for (let k = 0; k < water.length; k++) {
+    for (let c = 0; c < 3; c++) if (planar.data[k * 4 + c] !== floor.data[k * 4 + c]) water[k] = 1;
+  }
+  const scorer = new ImageScorer(planar, water);
+  const of = (image: RGBA8Image) => {
+    const score = scorer.score(image);
+    return { frame: score.frame.deltaE, water: score.water.deltaE };
+  };
+  return { screenSpace: of(images.screenSpace), skyOnly: of(images.skyOnly) };
 }
 
 export interface UserSweep {
@@ -22,6 +61,7 @@ export interface UserSweep {
   results: UserMeasurement[];
   /** Shoal default's cost over the floor, by measured differences, in ms per frame. */
   breakdown: { waterPlane: number; shadingAndCopy: number; reflection: number; total: number };
+  differenceFromPlanar: PlanarDifference;
   goals: Record<string, { value: number; goal: string; met: boolean }>;
 }
 
@@ -32,10 +72,11 @@ const median = (values: number[]): number => {
 };
 
 /** One frame, waited for: a 1-pixel readback makes the GPU finish before the clock stops. */
-function frame(kit: HeadlessRenderer, built: UserScene): number {
+function frame(kit: HeadlessRenderer, built: UserScene, view: WebGLRenderTarget): number {
   const start = performance.now();
+  kit.renderer.setRenderTarget(view);
   kit.renderer.render(built.scene, built.camera);
-  kit.readPixels(null, 'rgba8', { x: 0, y: 0, width: 1, height: 1 });
+  kit.readPixels(view, 'rgba8', { x: 0, y: 0, width: 1, height: 1 });
   return performance.now() - start;
 }
 
@@ -44,23 +85,34 @@ export function runUserSweep(options: { kit: HeadlessRenderer; size: number; tim
   const built = userConfigurations().map((config) => buildUserScene(config, 1, options.time));
   const times = built.map(() => [] as number[]);
   const reflectionCalls = built.map(() => null as number | null);
+  const sources = built.map(() => null as ReflectionSource | null);
+  const images = new Map<string, RGBA8Image>();
+  // sRGB-encoded as the canvas is, so images and costs compare with a canvas frame's
+  const view = new WebGLRenderTarget(kit.width, kit.height, { depthBuffer: true });
+  view.texture.colorSpace = SRGBColorSpace;
   try {
     for (let round = 0; round < options.warmup + options.rounds; round++) {
       built.forEach((b, i) => {
         b.place(round);
-        const ms = frame(kit, b);
+        const ms = frame(kit, b, view);
         if (round >= options.warmup) times[i]!.push(ms);
-        if (round === options.warmup && b.water) reflectionCalls[i] = b.water.lastFrame.reflectionDrawCalls;
+        if (round === options.warmup) {
+          if (b.water) reflectionCalls[i] = b.water.lastFrame.reflectionDrawCalls;
+          if (b.water) sources[i] = reflectionSourceOf(b.water.lastFrame);
+          if (!b.config.still) images.set(b.config.name, kit.readPixels(view));
+        }
       });
       options.log?.(`user scene: round ${round + 1}/${options.warmup + options.rounds}`);
     }
   } finally {
     for (const b of built) b.dispose();
+    kit.renderer.setRenderTarget(null);
+    view.dispose();
   }
   const ms = (name: string): number => median(times[built.findIndex((b) => b.config.name === name)]!);
   const results = built.map((b, i): UserMeasurement => {
     const floor = ms(b.config.still ? 'floor, still camera' : 'floor (no water)');
-    return { name: b.config.name, medianMs: median(times[i]!), ratioToFloor: median(times[i]!) / floor, reflectionDrawCalls: reflectionCalls[i]! };
+    return { name: b.config.name, medianMs: median(times[i]!), ratioToFloor: median(times[i]!) / floor, reflectionDrawCalls: reflectionCalls[i]!, reflectionSource: sources[i]! };
   });
   const floor = ms('floor (no water)');
   const plane = ms('unlit plane');
@@ -73,9 +125,11 @@ export function runUserSweep(options: { kit: HeadlessRenderer; size: number; tim
     rounds: options.rounds,
     results,
     breakdown: { waterPlane: plane - floor, shadingAndCopy: skyOnly - plane, reflection: shoal - skyOnly, total: shoal - floor },
+    differenceFromPlanar: differenceFromPlanar({ floor: images.get('floor (no water)')!, planar: images.get('Shoal default')!, screenSpace: images.get('Shoal, screen-space reflection')!, skyOnly: images.get('Shoal, sky reflection only')! }),
     goals: {
       shoalToFloorMoving: goal(ratio('Shoal default'), '≤ 1.35× the floor, moving camera', ratio('Shoal default') <= 1.35),
       water2ToShoal: goal(ms('three Water2') / shoal, "≥ 2.5× faster than three's Water2", ms('three Water2') / shoal >= 2.5),
+      screenSpaceToFloorMoving: goal(ratio('Shoal, screen-space reflection'), '≤ 1.35× the floor, moving camera, screen-space reflection', ratio('Shoal, screen-space reflection') <= 1.35),
       shoalToFloorStill: goal(ratio("Shoal 'onChange', still camera"), "≤ 1.10× the floor, still camera ('onChange')", ratio("Shoal 'onChange', still camera") <= 1.1),
     },
   };

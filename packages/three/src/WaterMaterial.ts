@@ -52,6 +52,12 @@ export interface WaterUniforms {
   refractionTexel: IUniform<Vector2>;
   reflectionSource: IUniform<number>;
   refractionSource: IUniform<number>;
+  /** For the screen-space reflection: the opaque pass's colour and depth over the view, its texel, the camera's projection and far distance. */
+  screenColorMap: IUniform<Texture | null>;
+  screenDepthMap: IUniform<Texture | null>;
+  screenTexel: IUniform<Vector2>;
+  screenProjection: IUniform<Matrix4>;
+  screenRayReach: IUniform<number>;
   shoalReflectionMatrix: IUniform<Matrix4>;
   /** The plane's world axes (along x, normal, along z) as columns, orthonormal. */
   shoalPlaneFrame: IUniform<Matrix3>;
@@ -107,6 +113,11 @@ export class WaterMaterial extends ShaderMaterial {
       refractionTexel: { value: new Vector2(1 / 512, 1 / 512) },
       reflectionSource: { value: 0 },
       refractionSource: { value: 0 },
+      screenColorMap: { value: null },
+      screenDepthMap: { value: null },
+      screenTexel: { value: new Vector2(1 / 512, 1 / 512) },
+      screenProjection: { value: new Matrix4() },
+      screenRayReach: { value: 1000 },
       shoalReflectionMatrix: { value: new Matrix4() },
       shoalPlaneFrame: { value: new Matrix3() },
       rippleOrigin: { value: new Vector2() },
@@ -154,6 +165,21 @@ export class WaterMaterial extends ShaderMaterial {
     this.fresnelMode = next;
     if (next === 'exact') this.defines.SHOAL_FRESNEL_EXACT = '';
     else delete this.defines.SHOAL_FRESNEL_EXACT;
+    this.needsUpdate = true;
+  }
+
+  /**
+   * Whether the shader can find the reflection in the opaque pass's image (WaterSystem's
+   * reflectionMethod 'screenSpace' turns it on); a define: the planar-only shader has none of it.
+   */
+  get screenSpaceReflection(): boolean {
+    return this.defines.SHOAL_SCREEN_SPACE_REFLECTION !== undefined;
+  }
+  set screenSpaceReflection(on: boolean) {
+    if (typeof on !== 'boolean') throw new TypeError(`${OWNER}: screenSpaceReflection must be a boolean, got ${String(on)}`);
+    if (on === this.screenSpaceReflection) return;
+    if (on) this.defines.SHOAL_SCREEN_SPACE_REFLECTION = '';
+    else delete this.defines.SHOAL_SCREEN_SPACE_REFLECTION;
     this.needsUpdate = true;
   }
 

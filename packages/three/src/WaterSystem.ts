@@ -10,10 +10,10 @@ import { viewTargetSize } from './passes/renderTargetSize.js';
 import { surfacePlane } from './surfacePlane.js';
 import type { WaterEnvironment } from './WaterEnvironment.js';
 import { WaterMaterial } from './WaterMaterial.js';
-import { resolveWaterSystemOptions, type RefractionMode, type WaterSystemOptions } from './waterSystemOptions.js';
+import { resolveWaterSystemOptions, type ReflectionMethod, type RefractionMode, type WaterSystemOptions } from './waterSystemOptions.js';
 
 export type { ClipMode, ReflectionUpdate } from './passes/ReflectionPass.js';
-export type { RefractionMode, WaterSystemOptions } from './waterSystemOptions.js';
+export type { ReflectionMethod, RefractionMode, WaterSystemOptions } from './waterSystemOptions.js';
 
 const OWNER = 'WaterSystem';
 /** Simplex noise repeats exactly over 867 units along each axis (3 · 289: the hash's ring). */
@@ -45,9 +45,10 @@ export class WaterSystem extends Object3D {
    * What the last frame did (for tests, benchmarks and debugging): which passes it used; whether
    * the reflection was drawn anew (with reflectionUpdate 'onChange' it may keep its image), with
    * how many draw calls over how many texels of its target (the visible water's region), and how
-   * many objects each pass left out itself as wholly beyond the plane.
+   * many objects each pass left out itself as wholly beyond the plane; and whether the reflection
+   * was found in the opaque pass's image instead (reflectionMethod 'screenSpace': no pass drawn).
    */
-  readonly lastFrame = { reflection: false, refraction: false, reusedOpaque: false, reflectionDrawn: false, reflectionDrawCalls: 0, reflectionCulled: 0, refractionCulled: 0, reflectionTexels: 0 };
+  readonly lastFrame = { reflection: false, refraction: false, reusedOpaque: false, reflectionDrawn: false, reflectionDrawCalls: 0, reflectionCulled: 0, refractionCulled: 0, reflectionTexels: 0, screenSpaceReflection: false };
 
   private readonly state = new RendererState();
   private readonly plane = new Plane();
@@ -73,6 +74,7 @@ export class WaterSystem extends Object3D {
     this.reflection.clipBias = o.clipBias;
     this.reflection.update = o.reflectionUpdate;
     this.reflection.layers.mask = o.reflectionLayers;
+    this.material.screenSpaceReflection = o.reflectionMethod === 'screenSpace';
     this.refractionPass = new RefractionPass();
     this.refractionPass.clipBias = o.clipBias;
     const policy = new ScenePassPolicy();
@@ -136,6 +138,21 @@ export class WaterSystem extends Object3D {
     this.reflection.update = checkChoice(OWNER, 'reflectionUpdate', update, ['always', 'onChange'] as const);
   }
 
+  /**
+   * 'planar' (the paper's): the scene is drawn again from the mirrored camera. 'screenSpace': the
+   * reflection is found in the opaque pass's image by a ray march against its depth — no second
+   * drawing of the scene — and the sky is reflected where it finds nothing on screen. It needs what
+   * 'reuse' refraction needs (see OpaqueCopy.canReuse), a depth buffer it can copy (neither
+   * logarithmic nor reversed), an analytic sky and the camera above the water; frames without
+   * them use the planar pass.
+   */
+  get reflectionMethod(): ReflectionMethod {
+    return this.material.screenSpaceReflection ? 'screenSpace' : 'planar';
+  }
+  set reflectionMethod(method: ReflectionMethod) {
+    this.material.screenSpaceReflection = checkChoice(OWNER, 'reflectionMethod', method, ['planar', 'screenSpace'] as const) === 'screenSpace';
+  }
+
   /** The layers the reflection draws, with the camera's own (all by default): enable or disable layers on it. */
   get reflectionLayers(): Layers {
     return this.reflection.layers;
@@ -191,14 +208,18 @@ export class WaterSystem extends Object3D {
     last.reflectionDrawn = false;
     last.reflectionDrawCalls = last.reflectionCulled = last.refractionCulled = last.reflectionTexels = 0;
     if (!decision.inView) {
-      last.reflection = last.refraction = last.reusedOpaque = false;
+      last.reflection = last.refraction = last.reusedOpaque = last.screenSpaceReflection = false;
       return;
     }
     const current = renderer.getRenderTarget();
     const inFront = this.query.cameraInFront;
     const reuse = decision.refraction && this.refraction === 'reuse' && OpaqueCopy.canReuse(renderer, current);
     const separate = decision.refraction && !reuse;
-    if (decision.reflection || separate) {
+    // the opaque pass's colour and depth, before any pass binds a target of its own
+    const tryScreen = decision.reflection && this.canFindReflectionOnScreen(renderer, current);
+    const onScreen = tryScreen && this.opaqueCopy.copy(renderer, current, true);
+    const planar = decision.reflection && !onScreen;
+    if (planar || separate) {
       this.checkTargetType(renderer);
       // measured before any pass binds a target of its own
       viewTargetSize(renderer, this.resolutionScale, this.targetSize);
@@ -206,7 +227,7 @@ export class WaterSystem extends Object3D {
       beginPass(renderer);
       this.surface.visible = false;
       try {
-        if (decision.reflection) {
+        if (planar) {
           this.reflection.setSize(this.targetSize.x, this.targetSize.y);
           this.reflection.render(renderer, scene, camera, this.plane, inFront, this.state, this.query.ignores, this.reflectedSurface());
           last.reflectionDrawn = this.reflection.last.drawn;
@@ -226,13 +247,27 @@ export class WaterSystem extends Object3D {
         this.state.leavePasses(renderer, camera);
       }
     }
-    if (reuse) this.opaqueCopy.copy(renderer, current);
-    else this.opaqueCopy.release();
+    if (reuse && !tryScreen) this.opaqueCopy.copy(renderer, current);
+    else if (!reuse && !onScreen) this.opaqueCopy.release();
     if (!separate) this.refractionPass.release();
-    this.bindSources(renderer, current, decision.reflection, reuse, separate);
+    if (onScreen) this.reflection.release();
+    this.bindSources(renderer, current, camera, planar, onScreen, reuse, separate);
     last.reflection = decision.reflection;
     last.refraction = separate;
     last.reusedOpaque = reuse;
+    last.screenSpaceReflection = onScreen;
+  }
+
+  /**
+   * Whether this frame's reflection may be found in the opaque pass's image: asked for, the eye
+   * above the water (the march follows the mirror ray upward), the opaque pass copyable as 'reuse'
+   * copies it, its depth stored plainly (a logarithmic or reversed buffer is not), and a sky the
+   * shader can draw where the march finds nothing.
+   */
+  private canFindReflectionOnScreen(renderer: WebGLRenderer, current: WebGLRenderTarget | null): boolean {
+    const capabilities = renderer.capabilities as { logarithmicDepthBuffer: boolean; reversedDepthBuffer?: boolean };
+    return this.material.screenSpaceReflection && this.query.cameraInFront && this.query.skyIsAnalytic && OpaqueCopy.canReuse(renderer, current)
+      && !capabilities.logarithmicDepthBuffer && capabilities.reversedDepthBuffer !== true;
   }
 
   /** The surface's world corners, in order around it, and how far its ripples move a lookup. */
@@ -266,16 +301,25 @@ export class WaterSystem extends Object3D {
     }
   }
 
-  private bindSources(renderer: WebGLRenderer, current: WebGLRenderTarget | null, reflect: boolean, reuse: boolean, separate: boolean): void {
+  private bindSources(renderer: WebGLRenderer, current: WebGLRenderTarget | null, camera: Camera, planar: boolean, onScreen: boolean, reuse: boolean, separate: boolean): void {
     const uniforms = this.material.uniforms;
-    uniforms.reflectionSource.value = reflect ? 1 : 0;
-    uniforms.reflectionMap.value = reflect ? this.reflection.target.texture : null;
-    if (reflect) uniforms.reflectionTexel.value.set(1 / this.reflection.target.width, 1 / this.reflection.target.height);
+    uniforms.reflectionSource.value = onScreen ? (OpaqueCopy.isEncoded(renderer, current) ? 3 : 2) : planar ? 1 : 0;
+    uniforms.reflectionMap.value = planar ? this.reflection.target.texture : null;
+    if (planar) uniforms.reflectionTexel.value.set(1 / this.reflection.target.width, 1 / this.reflection.target.height);
+    uniforms.screenColorMap.value = onScreen ? this.opaqueCopy.texture : null;
+    uniforms.screenDepthMap.value = onScreen ? this.opaqueCopy.depthTexture : null;
+    if (onScreen) {
+      const size = this.opaqueCopy.size;
+      uniforms.screenTexel.value.set(1 / size.x, 1 / size.y);
+      uniforms.screenProjection.value.copy(camera.projectionMatrix);
+      const far = (camera as Camera & { far?: number }).far;
+      uniforms.screenRayReach.value = typeof far === 'number' && far > 0 ? far : 1e4;
+    }
     if (reuse) {
-      const copy = this.opaqueCopy.texture!;
-      uniforms.refractionMap.value = copy;
+      const size = this.opaqueCopy.size;
+      uniforms.refractionMap.value = this.opaqueCopy.texture;
       uniforms.refractionSource.value = OpaqueCopy.isEncoded(renderer, current) ? 2 : 1;
-      uniforms.refractionTexel.value.set(1 / copy.image.width, 1 / copy.image.height);
+      uniforms.refractionTexel.value.set(1 / size.x, 1 / size.y);
     } else if (separate) {
       uniforms.refractionMap.value = this.refractionPass.target.texture;
       uniforms.refractionSource.value = 1;

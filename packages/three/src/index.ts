@@ -4,7 +4,7 @@
  * @packageDocumentation
  * @module @shoal/three
  */
-export { WaterSystem, type WaterSystemOptions, type ClipMode, type RefractionMode, type ReflectionUpdate } from './WaterSystem.js';
+export { WaterSystem, type WaterSystemOptions, type ClipMode, type RefractionMode, type ReflectionMethod, type ReflectionUpdate } from './WaterSystem.js';
 export { WaterEnvironment, type WaterEnvironmentOptions } from './WaterEnvironment.js';
 export { ReflectionPass } from './passes/ReflectionPass.js';
 export { RefractionPass } from './passes/RefractionPass.js';

@@ -6,6 +6,7 @@ import { ENVIRONMENT_KEYS, environmentFrom } from './WaterEnvironment.js';
 import { WATER_MATERIAL_DEFAULTS, type WaterMaterialOptions } from './WaterMaterial.js';
 
 export type RefractionMode = 'separate' | 'reuse';
+export type ReflectionMethod = 'planar' | 'screenSpace';
 
 export interface WaterSystemOptions extends WaterMaterialOptions {
   /** Side of the square water plane in world units, > 0. Default 200. */
@@ -24,6 +25,13 @@ export interface WaterSystemOptions extends WaterMaterialOptions {
    * no second scene pass (the default; see README for when it falls back to 'separate').
    */
   refraction?: RefractionMode;
+  /**
+   * 'planar' (the paper's method, the default): the scene is drawn again from the mirrored camera.
+   * 'screenSpace': the reflection is found in the opaque pass's image by a ray march against its
+   * depth, with no second drawing of the scene; where it finds nothing on screen (off screen, or
+   * hidden in the view) the sky is reflected. Frames it cannot serve use the planar pass (README).
+   */
+  reflectionMethod?: ReflectionMethod;
   /** Skip passes that add nothing (no geometry on that side, or only sky). Default true. */
   skipEmptyPasses?: boolean;
   /**
@@ -57,6 +65,7 @@ export const SYSTEM_DEFAULTS = {
   clipBias: 0.01,
   // measured by the benchmark: the same error against the reference, ~1.6× cheaper (docs/bench)
   refraction: 'reuse' as RefractionMode,
+  reflectionMethod: 'planar' as ReflectionMethod,
   skipEmptyPasses: true,
   reflectionUpdate: 'always' as ReflectionUpdate,
   reflectionLayers: null as Layers | null,
@@ -74,6 +83,7 @@ export interface ResolvedWaterSystemOptions {
   clipMode: ClipMode;
   clipBias: number;
   refraction: RefractionMode;
+  reflectionMethod: ReflectionMethod;
   skipEmptyPasses: boolean;
   reflectionUpdate: ReflectionUpdate;
   /** Mask of the layers the reflection draws. */
@@ -104,6 +114,7 @@ export function resolveWaterSystemOptions(options: unknown): ResolvedWaterSystem
     clipMode: checkChoice(OWNER, 'clipMode', o.clipMode, ['oblique', 'clipPlane'] as const),
     clipBias: checkNumber(OWNER, 'clipBias', o.clipBias, { min: 0, max: 1e3 }),
     refraction: checkChoice(OWNER, 'refraction', o.refraction, ['separate', 'reuse'] as const),
+    reflectionMethod: checkChoice(OWNER, 'reflectionMethod', o.reflectionMethod, ['planar', 'screenSpace'] as const),
     skipEmptyPasses: checkBoolean(OWNER, 'skipEmptyPasses', o.skipEmptyPasses),
     reflectionUpdate: checkChoice(OWNER, 'reflectionUpdate', o.reflectionUpdate, ['always', 'onChange'] as const),
     reflectionLayers: checkLayers(o.reflectionLayers),

@@ -14,7 +14,7 @@ uniform sampler2D reflectionMap;
 uniform sampler2D refractionMap;
 uniform vec2 reflectionTexel;
 uniform vec2 refractionTexel;
-// 0: analytic sky, 1: the reflection target
+// 0: analytic sky, 1: the reflection target, 2: found in the opaque pass's image (screen space), 3: the same, sRGB-encoded
 uniform float reflectionSource;
 // 0: nothing behind the surface was rendered, 1: the refraction target, 2: the same, sRGB-encoded
 uniform float refractionSource;
@@ -38,6 +38,17 @@ uniform vec3 skyZenith;
 // 0: gradient sky with sun (shoal_skyColor), 1: flat skyFlatColor (a plain background colour)
 uniform float skyFlat;
 uniform vec3 skyFlatColor;
+
+#ifdef SHOAL_SCREEN_SPACE_REFLECTION
+// the opaque pass's colour (the copy 'reuse' refracts) and depth, over this view
+uniform sampler2D screenColorMap;
+uniform sampler2D screenDepthMap;
+uniform vec2 screenTexel;
+// the camera's projection (three declares projectionMatrix for the vertex shader only)
+uniform mat4 screenProjection;
+// the camera's far distance: the longest mirror ray marched
+uniform float screenRayReach;
+#endif
 
 varying vec2 vShoalGround;
 varying vec3 vShoalToEye;
@@ -82,6 +93,21 @@ void main() {
   float margin = max(rippleStrength, 1e-4);
 
   vec3 reflected;
+#ifdef SHOAL_SCREEN_SPACE_REFLECTION
+  if (reflectionSource > 1.5) {
+    // the flat plane's mirror ray, marched against the opaque pass's depth (water/screen-space-
+    // reflection.glsl); where it finds nothing on screen, the sky
+    vec3 found = shoal_screenSpaceReflection(-vShoalToEye, reflect(-toEye, planeNormal), mat3(viewMatrix), screenProjection, screenDepthMap,
+                                             vec2(2.0, -1.0), 1.0, screenRayReach, 0.05);
+    vec3 sky = shoal_waterSky(shoal_waterReflectedRay(facing, toEye, planeNormal, below));
+    reflected = sky;
+    if (found.z > 0.0) {
+      vec3 seen = shoal_sampleEdgeSafe(screenColorMap, found.xy, offset, screenTexel, margin).rgb;
+      if (reflectionSource > 2.5) seen = shoal_srgbToLinear(seen);
+      reflected = mix(sky, seen, found.z);
+    }
+  } else
+#endif
   if (reflectionSource > 0.5) {
     reflected = shoal_sampleEdgeSafe(reflectionMap, shoal_projectiveUV(vShoalReflectionClip), offset, reflectionTexel, margin).rgb;
   } else {

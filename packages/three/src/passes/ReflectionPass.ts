@@ -71,6 +71,17 @@ export class ReflectionPass extends TargetPass {
     this.layers.enableAll();
   }
 
+  /**
+   * Frees the target's GPU memory while the reflection comes from elsewhere (the opaque pass's
+   * image, or the sky); the next render() re-creates it and draws.
+   */
+  release(): void {
+    if (this.drawnFor.width === 0) return;
+    this.target.dispose();
+    this.drawnFor.width = this.drawnFor.height = 0;
+    this.invalidate();
+  }
+
   /** The next render() draws, whatever the update policy: for changes 'onChange' cannot see. */
   invalidate(): void {
     this.drawnFor.camera = -1;

@@ -159,6 +159,104 @@ vec4 shoal_sampleEdgeSafe(sampler2D tex, vec2 uv, vec2 offset, vec2 texel, float
 
 #endif
 
+// ---- water/screen-space-reflection.glsl
+// shoal_screenSpaceReflection — the water's mirror image found in the opaque image already drawn,
+// instead of drawing the scene again from a mirrored camera (Novén 2017, section 5, does the
+// latter). The flat plane's mirror ray from the water point is marched across the screen against
+// the opaque pass's depth buffer, perspective-correctly (McGuire & Mara 2014: equal steps on the
+// screen, depth interpolated as 1/w), then refined by bisection. It finds what the planar pass
+// would draw where that is on screen and not hidden; elsewhere it reports a miss, and the caller
+// looks up the sky.
+// in:  start — the water point relative to the eye, in world axes; dir — the unit mirror direction
+//      (the view ray reflected in the mean plane: the ripples offset the found coordinate, as they
+//      offset the planar lookup); viewRotation — world → view axes; projection — the camera's;
+//      depthMap — the opaque pass's depth over this view; ndcFromDepth — (scale, bias) taking a
+//      depth sample to NDC z (OpenGL: (2, −1); a [0, 1] clip depth: (1, 0)); clearDepth — the
+//      depth sample where nothing was drawn (1, or 0 for a reversed buffer); reach — the longest
+//      ray in world units (the camera's far distance); thickness — how far behind a depth sample
+//      an object is taken to extend, as a share of its distance from the eye
+// out: (uv, share): the screen coordinate of the reflected point, and how much of its colour to
+//      take — 1 for a hit, fading to 0 near the screen's edges where the image ends, 0 for a miss
+// precision: float32; depth as stored (24-bit: ~1e-7 of the depth range)
+#ifndef SHOAL_WATER_SCREEN_SPACE_REFLECTION
+#define SHOAL_WATER_SCREEN_SPACE_REFLECTION
+
+// steps across the screen, then bisections between the last two
+#ifndef SHOAL_SSR_STEPS
+#define SHOAL_SSR_STEPS 32
+#endif
+#define SHOAL_SSR_REFINE 5
+
+float shoal_ssrDepth(sampler2D depthMap, vec2 uv) {
+  return texture(depthMap, uv).x;
+}
+
+// The view-space z whose projection has NDC z `ndcZ` (perspective or orthographic alike): solves
+// ndcZ = (p[2][2] z + p[3][2]) / (p[2][3] z + p[3][3]).
+float shoal_ssrViewZ(float ndcZ, mat4 p) {
+  return (p[3][2] - ndcZ * p[3][3]) / (ndcZ * p[2][3] - p[2][2]);
+}
+
+vec3 shoal_screenSpaceReflection(vec3 start, vec3 dir, mat3 viewRotation, mat4 projection, sampler2D depthMap,
+                                 vec2 ndcFromDepth, float clearDepth, float reach, float thickness) {
+  vec3 v0 = viewRotation * start;
+  vec3 vd = viewRotation * dir;
+  vec4 c0 = projection * vec4(v0, 1.0);
+  vec4 cd = projection * vec4(vd, 0.0);
+  // a ray turning towards the eye stops before it reaches the eye's plane (w = 0)
+  float len = cd.w < 0.0 ? min(reach, 0.99 * c0.w / -cd.w) : reach;
+  vec4 c1 = c0 + cd * len;
+  vec2 p0 = c0.xy / c0.w;
+  vec2 p1 = c1.xy / c1.w;
+  // only the part of the segment on the screen (p0 is: the water point is visible)
+  vec2 d = p1 - p0;
+  float f = 1.0;
+  if (d.x > 0.0) f = min(f, (1.0 - p0.x) / d.x);
+  if (d.x < 0.0) f = min(f, (-1.0 - p0.x) / d.x);
+  if (d.y > 0.0) f = min(f, (1.0 - p0.y) / d.y);
+  if (d.y < 0.0) f = min(f, (-1.0 - p0.y) / d.y);
+  // view z interpolates as z/w over 1/w along the screen
+  vec2 zw0 = vec2(v0.z, 1.0) / c0.w;
+  vec2 zw1 = vec2(v0.z + vd.z * len, 1.0) / c1.w;
+
+  float before = 0.0;
+  float after = -1.0;
+  float lastZ = v0.z;
+  for (int k = 1; k <= SHOAL_SSR_STEPS; k++) {
+    float g = f * float(k) / float(SHOAL_SSR_STEPS);
+    vec2 zw = mix(zw0, zw1, g);
+    float rayZ = zw.x / zw.y;
+    vec2 uv = mix(p0, p1, g) * 0.5 + 0.5;
+    float depth = shoal_ssrDepth(depthMap, uv);
+    float sceneZ = shoal_ssrViewZ(depth * ndcFromDepth.x + ndcFromDepth.y, projection);
+    // behind what was drawn there, and not by more than that object's assumed thickness plus
+    // the step's own depth span (or the ray passed behind it)
+    float behind = sceneZ - rayZ;
+    if (abs(depth - clearDepth) > 1e-7 && behind > 0.0 && behind < thickness * -sceneZ + abs(rayZ - lastZ)) {
+      after = g;
+      break;
+    }
+    before = g;
+    lastZ = rayZ;
+  }
+  if (after < 0.0) return vec3(0.0);
+  for (int k = 0; k < SHOAL_SSR_REFINE; k++) {
+    float g = 0.5 * (before + after);
+    vec2 zw = mix(zw0, zw1, g);
+    vec2 uv = mix(p0, p1, g) * 0.5 + 0.5;
+    float depth = shoal_ssrDepth(depthMap, uv);
+    float sceneZ = shoal_ssrViewZ(depth * ndcFromDepth.x + ndcFromDepth.y, projection);
+    if (abs(depth - clearDepth) > 1e-7 && sceneZ > zw.x / zw.y) after = g;
+    else before = g;
+  }
+  vec2 uv = mix(p0, p1, after) * 0.5 + 0.5;
+  // the image ends at the screen's edges: fade the hit out over the last 4% of it
+  vec2 edge = min(uv, 1.0 - uv);
+  return vec3(uv, smoothstep(0.0, 0.04, min(edge.x, edge.y)));
+}
+
+#endif
+
 // ---- water/shade.glsl
 // shoal_waterShade — the water's colour from what it reflects and what lies behind it: the one
 // composite every engine calls (three.js's WaterMaterial, the Godot pack's water.gdshader) and the
