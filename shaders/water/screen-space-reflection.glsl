@@ -22,7 +22,7 @@
 
 // steps across the screen, then bisections between the last two
 #ifndef SHOAL_SSR_STEPS
-#define SHOAL_SSR_STEPS 32
+#define SHOAL_SSR_STEPS 24
 #endif
 #define SHOAL_SSR_REFINE 5
 
@@ -38,6 +38,11 @@ float shoal_ssrDepth(sampler2D depthMap, vec2 uv) {
 // ndcZ = (p[2][2] z + p[3][2]) / (p[2][3] z + p[3][3]).
 float shoal_ssrViewZ(float ndcZ, mat4 p) {
   return (p[3][2] - ndcZ * p[3][3]) / (ndcZ * p[2][3] - p[2][2]);
+}
+
+// The NDC z of view-space z.
+float shoal_ssrNdcZ(float z, mat4 p) {
+  return (p[2][2] * z + p[3][2]) / (p[2][3] * z + p[3][3]);
 }
 
 vec3 shoal_screenSpaceReflection(vec3 start, vec3 dir, mat3 viewRotation, mat4 projection, sampler2D depthMap,
@@ -58,38 +63,41 @@ vec3 shoal_screenSpaceReflection(vec3 start, vec3 dir, mat3 viewRotation, mat4 p
   if (d.x < 0.0) f = min(f, (-1.0 - p0.x) / d.x);
   if (d.y > 0.0) f = min(f, (1.0 - p0.y) / d.y);
   if (d.y < 0.0) f = min(f, (-1.0 - p0.y) / d.y);
-  // view z interpolates as z/w over 1/w along the screen
+  // NDC depth is affine along the screen, so the ray's is a mix of its ends'; view z (for the
+  // thickness test) interpolates as z/w over 1/w
+  float n0 = c0.z / c0.w;
+  float n1 = c1.z / c1.w;
   vec2 zw0 = vec2(v0.z, 1.0) / c0.w;
   vec2 zw1 = vec2(v0.z + vd.z * len, 1.0) / c1.w;
+  // +1 where NDC depth grows with distance (OpenGL's), −1 where it falls (a reversed buffer)
+  float order = sign(shoal_ssrNdcZ(-2.0, projection) - shoal_ssrNdcZ(-1.0, projection));
+  float stride = f / float(SHOAL_SSR_STEPS);
 
   float before = 0.0;
   float after = -1.0;
-  float lastZ = v0.z;
   for (int k = 1; k <= SHOAL_SSR_STEPS; k++) {
-    float g = f * float(k) / float(SHOAL_SSR_STEPS);
-    vec2 zw = mix(zw0, zw1, g);
-    float rayZ = zw.x / zw.y;
-    vec2 uv = mix(p0, p1, g) * 0.5 + 0.5;
-    float depth = shoal_ssrDepth(depthMap, uv);
-    float sceneZ = shoal_ssrViewZ(depth * ndcFromDepth.x + ndcFromDepth.y, projection);
-    // behind what was drawn there, and not by more than that object's assumed thickness plus
-    // the step's own depth span (or the ray passed behind it)
-    float behind = sceneZ - rayZ;
-    if (abs(depth - clearDepth) > 1e-7 && behind > 0.0 && behind < thickness * -sceneZ + abs(rayZ - lastZ)) {
-      after = g;
-      break;
+    float g = stride * float(k);
+    float depth = shoal_ssrDepth(depthMap, mix(p0, p1, g) * 0.5 + 0.5);
+    // behind what was drawn there (compared in NDC depth, one mix per step) …
+    if (abs(depth - clearDepth) > 1e-7 && order * (mix(n0, n1, g) - (depth * ndcFromDepth.x + ndcFromDepth.y)) > 0.0) {
+      // … and by no more than that object's assumed thickness plus the depth the step spans
+      // (else the ray passed behind it)
+      vec2 zw = mix(zw0, zw1, g);
+      vec2 zwLast = mix(zw0, zw1, g - stride);
+      float rayZ = zw.x / zw.y;
+      float sceneZ = shoal_ssrViewZ(depth * ndcFromDepth.x + ndcFromDepth.y, projection);
+      if (sceneZ - rayZ < thickness * -sceneZ + abs(rayZ - zwLast.x / zwLast.y)) {
+        after = g;
+        break;
+      }
     }
     before = g;
-    lastZ = rayZ;
   }
   if (after < 0.0) return vec3(0.0);
   for (int k = 0; k < SHOAL_SSR_REFINE; k++) {
     float g = 0.5 * (before + after);
-    vec2 zw = mix(zw0, zw1, g);
-    vec2 uv = mix(p0, p1, g) * 0.5 + 0.5;
-    float depth = shoal_ssrDepth(depthMap, uv);
-    float sceneZ = shoal_ssrViewZ(depth * ndcFromDepth.x + ndcFromDepth.y, projection);
-    if (abs(depth - clearDepth) > 1e-7 && sceneZ > zw.x / zw.y) after = g;
+    float depth = shoal_ssrDepth(depthMap, mix(p0, p1, g) * 0.5 + 0.5);
+    if (abs(depth - clearDepth) > 1e-7 && order * (mix(n0, n1, g) - (depth * ndcFromDepth.x + ndcFromDepth.y)) > 0.0) after = g;
     else before = g;
   }
   vec2 uv = mix(p0, p1, after) * 0.5 + 0.5;

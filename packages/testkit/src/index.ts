@@ -10,6 +10,7 @@ export { readCapabilities, type GLCapabilities } from './capabilities.js';
 export { GLSLEvaluator, evaluateGLSL, disposeSharedEvaluator, MAX_EVALUATIONS, type EvaluateOptions, type GLSLVersion } from './GLSLEvaluator.js';
 export { ShaderCompileError, linkProgram } from './ShaderCompileError.js';
 export { compareImages, type CompareOptions, type ImageComparison } from './compareImages.js';
+export { preprocessGLSL } from './preprocessGLSL.js';
 export { flipRows, readPNG, savePNG, toPNG, toRGBA8, type FloatImage, type Image, type RGBA8Image } from './images.js';
 export { launchChromium, chromiumPath, CHROMIUM_ARGS } from './browser/chromium.js';
 export { serveStatic, type StaticServer, type ServeOptions } from './browser/serveStatic.js';
