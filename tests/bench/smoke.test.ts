@@ -26,6 +26,12 @@ it('bench --quick writes well-formed results.json, chart (SVG and PNG) and table
   }
   expect(results.results[0]).toMatchObject({ name: 'floor (no water)', ratioToFloor: 1 });
   expect(results.results.map((r: { name: string }) => r.name)).toEqual(expect.arrayContaining(['three Water2', 'three Water', 'Shoal default']));
+  // each configuration measures the reflection it asked for, in both backends (not a fallback)
+  const lake = (list: Array<{ name: string; reflectionSource: string | null }>, name: string) => list.find((r) => r.name === name)?.reflectionSource;
+  expect(lake(results.results, 'screen-space reflection')).toBe('screen space');
+  expect(lake(results.results, 'Shoal default')).toBe('planar pass');
+  expect(lake(results.results, 'three Water2')).toBeNull();
+  if (results.chromium) expect(lake(results.chromium.results, 'screen-space reflection')).toBe('screen space');
   expect(results.pareto.length).toBeGreaterThan(0);
   // --quick scores the default view only: its water accuracy goal, and the three speed/error goals
   expect(Object.keys(results.goals).sort()).toEqual(['atLeast2_5xFasterThanWater2', 'defaultCostAtMost1_35xFloor', 'errorAtMostWater2s', 'waterAccuracyDefaultView']);

@@ -3,6 +3,7 @@
 // URLs for the node side to compare with the reference.
 import { WebGLRenderer, type Camera, type Scene } from 'three';
 import { build, configurations } from '../src/scenes';
+import { reflectionSourceOf } from '../src/reflectionSource';
 import { buildUserScene, userConfigurations } from '../src/userScene';
 
 interface RunOptions {
@@ -86,7 +87,8 @@ async function run(options: RunOptions) {
   const times = await timeFrames(setup, built.map((b) => ({ scene: b.lake.scene, camera: b.lake.camera })), options.rounds, options.warmup);
   const results = built.map((b, index) => {
     setup.renderer.render(b.lake.scene, b.lake.camera);
-    return { name: b.config.name, ...times[index]!, png: setup.canvas.toDataURL('image/png') };
+    const reflectionSource = b.config.kind === 'shoal' ? reflectionSourceOf(b.lake.water.lastFrame) : null;
+    return { name: b.config.name, ...times[index]!, reflectionSource, png: setup.canvas.toDataURL('image/png') };
   });
   for (const b of built) {
     b.peer?.dispose();
@@ -107,7 +109,7 @@ async function runUser(options: RunOptions) {
       b.place(options.warmup);
       setup.renderer.render(b.scene, b.camera);
       const water = b.water?.lastFrame;
-      const reflectionSource = water ? (water.screenSpaceReflection ? 'screen space' : water.reflection ? 'planar pass' : 'sky') : null;
+      const reflectionSource = water ? reflectionSourceOf(water) : null;
       return { name: b.config.name, still: b.config.still === true, ...times[index]!, reflectionSource, png: b.config.still ? null : setup.canvas.toDataURL('image/png') };
     });
     return { ...setup.describe(), results };

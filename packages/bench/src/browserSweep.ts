@@ -7,7 +7,8 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { launchChromium, readPNG, serveStatic } from '@shoal/testkit';
 import type { ImageScore, ImageScorer } from './metrics/ImageScorer.js';
-import { differenceFromPlanar, type PlanarDifference, type ReflectionSource } from './userSweep.js';
+import type { ReflectionSource } from './reflectionSource.js';
+import { differenceFromPlanar, type PlanarDifference } from './userSweep.js';
 
 export interface BrowserMeasurement {
   name: string;
@@ -17,6 +18,8 @@ export interface BrowserMeasurement {
   gpuRatioToFloor: number | null;
   /** Against the default view's converged reference (the page draws that view). */
   score: ImageScore;
+  /** Where Shoal's reflection came from (null for the floor and the peers). */
+  reflectionSource: ReflectionSource | null;
 }
 
 export interface BrowserSweep {
@@ -32,7 +35,7 @@ interface PageResult {
   vendor: string;
   timerQueries: boolean;
   userAgent: string;
-  results: Array<{ name: string; cpuMedianMs: number; gpuMedianMs: number | null; png: string }>;
+  results: Array<{ name: string; cpuMedianMs: number; gpuMedianMs: number | null; reflectionSource: ReflectionSource | null; png: string }>;
 }
 
 /** A configuration's CPU and GPU ratios to its floor's (null where GPU time is missing). */
@@ -83,7 +86,7 @@ export async function runBrowserSweep(options: { size: number; quick: boolean; r
       userAgent: result.userAgent,
       results: result.results.map((r) => {
         const image = readPNG(Buffer.from(r.png.slice(r.png.indexOf(',') + 1), 'base64'));
-        return { name: r.name, ...ratios(r, floor), score: options.scorer.score(image) };
+        return { name: r.name, ...ratios(r, floor), score: options.scorer.score(image), reflectionSource: r.reflectionSource };
       }),
     };
   });

@@ -134,7 +134,7 @@ const summary = { generated: new Date().toISOString(), quick, size, time, metric
 writeFileSync(join(out, 'results.json'), `${JSON.stringify(summary, null, 2)}\n`);
 const svg = speedAccuracySVG(points, `Shoal: speed against accuracy (${size}², ${String(device.glRenderer)} / ${String(device.cpu)})`);
 writeFileSync(join(out, 'speed-vs-accuracy.svg'), svg);
-const row = (r: Measurement): string => `| ${r.name} | ${r.medianMs.toFixed(2)} | ${r.ratioToFloor.toFixed(2)}× | ${r.drawCalls} | ${r.score.frame.deltaE.toFixed(2)} | ${r.score.frame.deltaE95.toFixed(2)} | ${r.score.water.deltaE.toFixed(2)} | ${r.score.water.mae.toFixed(4)} | ${r.score.waterSSIM.toFixed(3)} | ${points.find((p) => p.name === r.name)?.pareto ? '✓' : ''} |`;
+const row = (r: Measurement): string => `| ${r.name} | ${r.medianMs.toFixed(2)} | ${r.ratioToFloor.toFixed(2)}× | ${r.drawCalls} | ${r.score.frame.deltaE.toFixed(2)} | ${r.score.frame.deltaE95.toFixed(2)} | ${r.score.water.deltaE.toFixed(2)} | ${r.score.water.mae.toFixed(4)} | ${r.score.waterSSIM.toFixed(3)} | ${r.reflectionSource ?? '—'} | ${points.find((p) => p.name === r.name)?.pareto ? '✓' : ''} |`;
 const pct = (v: number): string => `${(255 * v).toFixed(2)}/255`;
 const front = points.filter((p) => p.pareto).sort((p, q) => p.ratio - q.ratio);
 const table = [
@@ -158,8 +158,8 @@ const table = [
   '',
   '![speed against accuracy](speed-vs-accuracy.svg)',
   '',
-  '| configuration | median ms | × floor | draw calls | ΔE00 frame | ΔE00 frame p95 | ΔE00 water | MAE water | SSIM water (secondary) | Pareto |',
-  '|---|---|---|---|---|---|---|---|---|---|',
+  '| configuration | median ms | × floor | draw calls | ΔE00 frame | ΔE00 frame p95 | ΔE00 water | MAE water | SSIM water (secondary) | reflection from | Pareto |',
+  '|---|---|---|---|---|---|---|---|---|---|---|',
   ...results.map(row),
   '',
   `On the Pareto front (no configuration both faster and more accurate): ${front.map((p) => `${p.name} (${p.ratio.toFixed(2)}×, ΔE00 ${p.error.toFixed(2)})`).join(', ')}. \`npm run bench -- --promote\` turns the Shoal water configurations among them into \`quality: 'auto'\` profiles.`,
@@ -170,9 +170,9 @@ const table = [
         '',
         `The same scenes in ${browserSweep.userAgent.match(/Chrome\/[\d.]+/)?.[0] ?? 'Chromium'}; CPU time per frame (the page waits for each frame)${browserSweep.timerQueries ? ' and GPU time from EXT_disjoint_timer_query_webgl2' : ' (no timer queries here)'}, errors against the default view's reference. Ratios are never mixed with the headless-gl ones above.`,
         '',
-        '| configuration | CPU ms | × floor | GPU ms | GPU × floor | ΔE00 frame | ΔE00 water |',
-        '|---|---|---|---|---|---|---|',
-        ...browserSweep.results.map((r) => `| ${r.name} | ${r.cpuMedianMs.toFixed(2)} | ${r.ratioToFloor.toFixed(2)}× | ${r.gpuMedianMs === null ? '—' : r.gpuMedianMs.toFixed(2)} | ${r.gpuRatioToFloor === null ? '—' : `${r.gpuRatioToFloor.toFixed(2)}×`} | ${r.score.frame.deltaE.toFixed(2)} | ${r.score.water.deltaE.toFixed(2)} |`),
+        '| configuration | CPU ms | × floor | GPU ms | GPU × floor | ΔE00 frame | ΔE00 water | reflection from |',
+        '|---|---|---|---|---|---|---|---|',
+        ...browserSweep.results.map((r) => `| ${r.name} | ${r.cpuMedianMs.toFixed(2)} | ${r.ratioToFloor.toFixed(2)}× | ${r.gpuMedianMs === null ? '—' : r.gpuMedianMs.toFixed(2)} | ${r.gpuRatioToFloor === null ? '—' : `${r.gpuRatioToFloor.toFixed(2)}×`} | ${r.score.frame.deltaE.toFixed(2)} | ${r.score.water.deltaE.toFixed(2)} | ${r.reflectionSource ?? '—'} |`),
         '',
       ]
     : []),

@@ -34,8 +34,9 @@ export function configurations(quick: boolean): Configuration[] {
     shoal('terrain 256', {}, 256),
     shoal('terrain 512', {}, 512),
     { name: 'terrain 48 in the reflection', kind: 'shoal', water: {}, terrain: { reflectionSegments: 48 } },
+    shoal('screen-space reflection', { reflectionMethod: 'screenSpace' }),
   ];
-  return quick ? full.filter((c) => ['floor (no water)', 'three Water2', 'three Water', 'Shoal default', 'separate refraction', 'targets 1/4', 'terrain 64'].includes(c.name)) : full;
+  return quick ? full.filter((c) => ['floor (no water)', 'three Water2', 'three Water', 'Shoal default', 'separate refraction', 'targets 1/4', 'terrain 64', 'screen-space reflection'].includes(c.name)) : full;
 }
 
 export interface Built {

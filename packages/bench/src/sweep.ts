@@ -1,10 +1,14 @@
 // The sweep: every configuration renders the same lake, camera and resolution in one process;
 // timings are interleaved (A B C … A B C …, after warm-up rounds) and reduced to medians, and each
-// configuration's image in every view is scored against that view's converged reference.
+// configuration's image in every view is scored against that view's converged reference. Every
+// configuration draws into the view target (viewTarget.ts).
 import { cpus } from 'node:os';
+import type { WebGLRenderTarget } from 'three';
 import type { HeadlessRenderer } from '@shoal/testkit';
 import type { ImageScore, ImageScorer } from './metrics/ImageScorer.js';
 import { build, configurations, type Built, type Configuration } from './scenes.js';
+import { reflectionSourceOf, type ReflectionSource } from './reflectionSource.js';
+import { createViewTarget } from './viewTarget.js';
 import { enterView, type BenchView } from './views.js';
 
 export interface Measurement {
@@ -14,6 +18,8 @@ export interface Measurement {
   medianMs: number;
   ratioToFloor: number;
   drawCalls: number;
+  /** Where Shoal's reflection came from in the timed view (null for the floor and the peers). */
+  reflectionSource: ReflectionSource | null;
   /** Against the converged references, the mean over the views: whole-frame mean CIEDE2000 ranks. */
   score: ImageScore;
   /** The same per view. */
@@ -21,10 +27,11 @@ export interface Measurement {
 }
 
 /** One frame, waited for: a 1-pixel readback makes the GPU finish before the clock stops. */
-function frame(kit: HeadlessRenderer, built: Built): number {
+function frame(kit: HeadlessRenderer, built: Built, view: WebGLRenderTarget): number {
   const start = performance.now();
+  kit.renderer.setRenderTarget(view);
   kit.renderer.render(built.lake.scene, built.lake.camera);
-  kit.readPixels(null, 'rgba8', { x: 0, y: 0, width: 1, height: 1 });
+  kit.readPixels(view, 'rgba8', { x: 0, y: 0, width: 1, height: 1 });
   return performance.now() - start;
 }
 
@@ -63,9 +70,10 @@ export function runSweep(options: SweepOptions): Measurement[] {
   const timedView = options.views[0]!.view;
   const leave = built.map((b) => enterView(b.lake, timedView));
   const times = built.map(() => [] as number[]);
+  const target = createViewTarget(kit);
   for (let round = 0; round < options.warmup + options.rounds; round++) {
     built.forEach((b, i) => {
-      const ms = frame(kit, b);
+      const ms = frame(kit, b, target);
       if (round >= options.warmup) times[i]!.push(ms);
     });
     options.log?.(`round ${round + 1}/${options.warmup + options.rounds}`);
@@ -76,15 +84,18 @@ export function runSweep(options: SweepOptions): Measurement[] {
     const undoTimed = enterView(b.lake, timedView);
     kit.renderer.info.autoReset = false;
     kit.renderer.info.reset();
+    kit.renderer.setRenderTarget(target);
     kit.renderer.render(b.lake.scene, b.lake.camera);
     const drawCalls = kit.renderer.info.render.calls;
+    const reflectionSource = b.config.kind === 'shoal' ? reflectionSourceOf(b.lake.water.lastFrame) : null;
     kit.renderer.info.autoReset = true;
     undoTimed();
     const perView = options.views.map(({ view, scorer }) => {
       const undo = enterView(b.lake, view);
+      kit.renderer.setRenderTarget(target);
       kit.renderer.render(b.lake.scene, b.lake.camera);
       undo();
-      return { view: view.name, score: scorer.score(kit.readPixels()) };
+      return { view: view.name, score: scorer.score(kit.readPixels(target)) };
     });
     return {
       name: b.config.name,
@@ -93,6 +104,7 @@ export function runSweep(options: SweepOptions): Measurement[] {
       medianMs: median(times[i]!),
       ratioToFloor: median(times[i]!) / floor,
       drawCalls,
+      reflectionSource,
       score: meanScore(perView.map((v) => v.score)),
       views: Object.fromEntries(perView.map((v) => [v.view, v.score])),
     };
@@ -101,6 +113,8 @@ export function runSweep(options: SweepOptions): Measurement[] {
     b.peer?.dispose();
     b.lake.dispose();
   }
+  kit.renderer.setRenderTarget(null);
+  target.dispose();
   return results;
 }
 

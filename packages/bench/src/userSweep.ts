@@ -3,13 +3,13 @@
 // frame times; ratios to the same scene without water, and a breakdown of Shoal's cost by
 // measured differences (headless-gl has no timer queries): the water plane's own draw (an unlit
 // plane), the water's shading with the opaque copy (Shoal without a reflection pass), and the
-// reflection pass (the rest). Every configuration draws into a render target of the frame's size,
-// as a post-processing chain does: headless-gl's emulated canvas cannot hand over its depth, which
-// the screen-space reflection needs.
-import { SRGBColorSpace, WebGLRenderTarget } from 'three';
+// reflection pass (the rest). Every configuration draws into the view target (viewTarget.ts).
+import type { WebGLRenderTarget } from 'three';
 import type { HeadlessRenderer, RGBA8Image } from '@shoal/testkit';
 import { ImageScorer } from './metrics/ImageScorer.js';
+import { reflectionSourceOf, type ReflectionSource } from './reflectionSource.js';
 import { buildUserScene, userConfigurations, type UserScene } from './userScene.js';
+import { createViewTarget } from './viewTarget.js';
 
 export interface UserMeasurement {
   name: string;
@@ -20,13 +20,6 @@ export interface UserMeasurement {
   reflectionDrawCalls: number | null;
   /** Where the first frame timed took its reflection from (Shoal only). */
   reflectionSource: ReflectionSource | null;
-}
-
-export type ReflectionSource = 'planar pass' | 'screen space' | 'sky';
-
-/** Where a Shoal water's last frame took its reflection from. */
-export function reflectionSourceOf(frame: { reflection: boolean; screenSpaceReflection: boolean }): ReflectionSource {
-  return frame.screenSpaceReflection ? 'screen space' : frame.reflection ? 'planar pass' : 'sky';
 }
 
 /**
@@ -87,9 +80,7 @@ export function runUserSweep(options: { kit: HeadlessRenderer; size: number; tim
   const reflectionCalls = built.map(() => null as number | null);
   const sources = built.map(() => null as ReflectionSource | null);
   const images = new Map<string, RGBA8Image>();
-  // sRGB-encoded as the canvas is, so images and costs compare with a canvas frame's
-  const view = new WebGLRenderTarget(kit.width, kit.height, { depthBuffer: true });
-  view.texture.colorSpace = SRGBColorSpace;
+  const view = createViewTarget(kit);
   try {
     for (let round = 0; round < options.warmup + options.rounds; round++) {
       built.forEach((b, i) => {
