@@ -21,7 +21,7 @@ const MATERIAL_KINDS: Record<string, Kind> = {
   waterColor: 'color', waterOpacity: 'number', sunDirection: 'direction', sunColor: 'color', shininess: 'number', specularStrength: 'number', skyHorizon: 'color', skyZenith: 'color',
 };
 const TERRAIN_KINDS: Record<string, Kind> = {
-  seed: 'number', noiseStrength: 'number', amplitude: 'number', sigma: 'pair', center: 'pair', base: 'number', noiseScale: 'number', size: 'number', segments: 'count', reflectionSegments: 'count',
+  seed: 'number', noiseStrength: 'number', amplitude: 'number', sigma: 'pair', center: 'pair', base: 'number', noiseScale: 'number', size: 'number', segments: 'count', reflectionSegments: 'count', bakeHeights: 'boolean',
   shoreHeight: 'number', shoreBlend: 'number', colorNoiseScale: 'number', detailStrength: 'number', octaves: 'count', grassColor: 'color', mudColor: 'color', sandColor: 'color',
   sunDirection: 'direction', sunColor: 'color', ambientColor: 'color',
 };

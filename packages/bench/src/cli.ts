@@ -134,6 +134,26 @@ const summary = { generated: new Date().toISOString(), quick, size, time, metric
 writeFileSync(join(out, 'results.json'), `${JSON.stringify(summary, null, 2)}\n`);
 const svg = speedAccuracySVG(points, `Shoal: speed against accuracy (${size}², ${String(device.glRenderer)} / ${String(device.cpu)})`);
 writeFileSync(join(out, 'speed-vs-accuracy.svg'), svg);
+/** Where the screen-space reflection is accurate enough: its error beside the planar pass's, per view. */
+function screenSpaceSection(): string[] {
+  const screen = find('screen-space reflection');
+  if (!screen) return [];
+  const chromiumOf = (name: string) => browserSweep?.results.find((r) => r.name === name);
+  const [cs, cd] = [chromiumOf('screen-space reflection'), chromiumOf('Shoal default')];
+  return [
+    '## The reflection without a second drawing of the scene',
+    '',
+    `\`reflectionMethod: 'screenSpace'\` marches the plane's mirror ray against the opaque pass's depth instead of drawing the scene again from the mirrored camera; where the reflected point is off screen or hidden from the camera it reflects the sky. Frames it cannot serve use the planar pass (the underwater view is one: the camera is below the surface). Here: ${screen.ratioToFloor.toFixed(2)}× the floor against the planar pass's ${shoal.ratioToFloor.toFixed(2)}× in headless-gl${cs && cd && cs.gpuRatioToFloor !== null && cd.gpuRatioToFloor !== null ? `, ${cs.gpuRatioToFloor.toFixed(2)}× against ${cd.gpuRatioToFloor.toFixed(2)}× of GPU time in Chromium` : ''}; the lake's terrain is back-face culled in the mirror and cheap to draw again, so the gain is larger on a user's scene (below).`,
+    '',
+    '| view | reflection from | ΔE00 water, screen space | ΔE00 water, planar | ΔE00 frame, screen space | ΔE00 frame, planar |',
+    '|---|---|---|---|---|---|',
+    ...Object.entries(screen.views).map(([view, v]) => `| ${view} | ${screen.viewSources[view] ?? '—'} | ${v.water.deltaE.toFixed(2)} | ${shoal.views[view]!.water.deltaE.toFixed(2)} | ${v.frame.deltaE.toFixed(2)} | ${shoal.views[view]!.frame.deltaE.toFixed(2)} |`),
+    '',
+    'Accurate enough where the error is no worse than the planar pass\'s by more than about one just-noticeable difference (1 ΔE00); the planar pass remains the reference method where objects the camera cannot see would show in the water.',
+    '',
+  ];
+}
+
 const row = (r: Measurement): string => `| ${r.name} | ${r.medianMs.toFixed(2)} | ${r.ratioToFloor.toFixed(2)}× | ${r.drawCalls} | ${r.score.frame.deltaE.toFixed(2)} | ${r.score.frame.deltaE95.toFixed(2)} | ${r.score.water.deltaE.toFixed(2)} | ${r.score.water.mae.toFixed(4)} | ${r.score.waterSSIM.toFixed(3)} | ${r.reflectionSource ?? '—'} | ${points.find((p) => p.name === r.name)?.pareto ? '✓' : ''} |`;
 const pct = (v: number): string => `${(255 * v).toFixed(2)}/255`;
 const front = points.filter((p) => p.pareto).sort((p, q) => p.ratio - q.ratio);
@@ -164,6 +184,7 @@ const table = [
   '',
   `On the Pareto front (no configuration both faster and more accurate): ${front.map((p) => `${p.name} (${p.ratio.toFixed(2)}×, ΔE00 ${p.error.toFixed(2)})`).join(', ')}. \`npm run bench -- --promote\` turns the Shoal water configurations among them into \`quality: 'auto'\` profiles.`,
   '',
+  ...screenSpaceSection(),
   ...(browserSweep
     ? [
         `## In Chromium: ${browserSweep.renderer}`,

@@ -22,11 +22,11 @@ interface BenchSummary {
   pareto: string[];
 }
 
-/** The profiles of a run: Shoal's configurations on the Pareto front that are WaterSystem options (terrain segments and terrain LODs are not). */
+/** The profiles of a run: Shoal's configurations on the Pareto front that are WaterSystem options (terrain segments, LODs and bakes are not). */
 export function profilesFromResults(summary: BenchSummary): PromotedProfile[] {
   if (summary.quick) throw new Error('bench --promote: these results come from a --quick run; promote a full run only');
   return summary.results
-    .filter((r) => r.kind === 'shoal' && !('segments' in r.options) && !('reflectionSegments' in r.options) && summary.pareto.includes(r.name))
+    .filter((r) => r.kind === 'shoal' && !('segments' in r.options) && !('reflectionSegments' in r.options) && !('bakeHeights' in r.options) && summary.pareto.includes(r.name))
     .map((r) => ({ name: r.name, error: Number(r.score.frame.deltaE.toFixed(3)), ratio: Number(r.ratioToFloor.toFixed(3)), options: r.options }));
 }
 

@@ -35,6 +35,8 @@ export function configurations(quick: boolean): Configuration[] {
     shoal('terrain 512', {}, 512),
     { name: 'terrain 48 in the reflection', kind: 'shoal', water: {}, terrain: { reflectionSegments: 48 } },
     shoal('screen-space reflection', { reflectionMethod: 'screenSpace' }),
+    // what baking the terrain's heights once buys (the default bakes them)
+    { name: 'terrain heights per vertex', kind: 'shoal', water: {}, terrain: { bakeHeights: false } },
   ];
   return quick ? full.filter((c) => ['floor (no water)', 'three Water2', 'three Water', 'Shoal default', 'separate refraction', 'targets 1/4', 'terrain 64', 'screen-space reflection'].includes(c.name)) : full;
 }

@@ -24,6 +24,8 @@ export interface Measurement {
   score: ImageScore;
   /** The same per view. */
   views: Record<string, ImageScore>;
+  /** Where the reflection came from in each view (null for the floor and the peers). */
+  viewSources: Record<string, ReflectionSource | null>;
 }
 
 /** One frame, waited for: a 1-pixel readback makes the GPU finish before the clock stops. */
@@ -94,8 +96,9 @@ export function runSweep(options: SweepOptions): Measurement[] {
       const undo = enterView(b.lake, view);
       kit.renderer.setRenderTarget(target);
       kit.renderer.render(b.lake.scene, b.lake.camera);
+      const source = b.config.kind === 'shoal' ? reflectionSourceOf(b.lake.water.lastFrame) : null;
       undo();
-      return { view: view.name, score: scorer.score(kit.readPixels(target)) };
+      return { view: view.name, score: scorer.score(kit.readPixels(target)), source };
     });
     return {
       name: b.config.name,
@@ -107,6 +110,7 @@ export function runSweep(options: SweepOptions): Measurement[] {
       reflectionSource,
       score: meanScore(perView.map((v) => v.score)),
       views: Object.fromEntries(perView.map((v) => [v.view, v.score])),
+      viewSources: Object.fromEntries(perView.map((v) => [v.view, v.source])),
     };
   });
   for (const b of built) {

@@ -1,6 +1,7 @@
-import { Box3, Color, Mesh, PlaneGeometry, Sphere, Vector2, Vector3 } from 'three';
+import { Box3, Color, Mesh, PlaneGeometry, Sphere, Vector2, Vector3, type WebGLRenderer } from 'three';
 import { WATER_DEFAULTS } from '@shoal/shaders';
-import { checkColor, checkKnownKeys, checkNumber, checkOptionsObject, checkVector2 } from './options.js';
+import { checkBoolean, checkColor, checkKnownKeys, checkNumber, checkOptionsObject, checkVector2 } from './options.js';
+import { TerrainHeightBake } from './passes/TerrainHeightBake.js';
 import { TerrainMaterial, type TerrainUniforms } from './TerrainMaterial.js';
 import { environmentFrom, type WaterEnvironment } from './WaterEnvironment.js';
 
@@ -29,6 +30,14 @@ export interface TerrainOptions {
    * draws the terrain itself. Default null.
    */
   reflectionSegments?: number | null;
+  /**
+   * Compute the heights once, on the GPU, and fetch them per vertex instead of evaluating the noise
+   * in every vertex of every pass; baked again when a shape uniform (seed, amplitude, base,
+   * noiseStrength, noiseScale, center, sigma) changes. The same float32 heights either way. Needs
+   * float render targets (EXT_color_buffer_float); without them the terrain computes per vertex.
+   * Default true.
+   */
+  bakeHeights?: boolean;
   /** Height where mud turns to grass. Default 0.6. */
   shoreHeight?: number;
   /** Half-width of the mud/grass blend, > 0. Default 0.6. */
@@ -60,6 +69,7 @@ export const TERRAIN_DEFAULTS = {
   size: 160,
   segments: 192,
   reflectionSegments: null as number | null,
+  bakeHeights: true,
   shoreHeight: 0.6,
   shoreBlend: 0.6,
   colorNoiseScale: 0.15,
@@ -83,6 +93,8 @@ export class Terrain extends Mesh<PlaneGeometry, TerrainMaterial> {
   readonly environment: WaterEnvironment;
   /** The coarser copy a reflection draws instead (reflectionSegments), or null. */
   readonly reflectionProxy: Mesh<PlaneGeometry, TerrainMaterial> | null = null;
+  /** The baked heights (bakeHeights), or null: not asked for, or the renderer cannot render to float targets. */
+  heightBake: TerrainHeightBake | null = null;
 
   constructor(options: TerrainOptions = {}) {
     const given = checkOptionsObject(OWNER, options);
@@ -109,6 +121,8 @@ export class Terrain extends Mesh<PlaneGeometry, TerrainMaterial> {
       sunDirection: { value: environment.sunDirection },
       sunColor: { value: environment.sunColor },
       ambientColor: { value: checkColor(OWNER, 'ambientColor', o.ambientColor) },
+      shoalHeights: { value: null },
+      shoalGridColumns: { value: segments + 1 },
     };
     const octaves = checkNumber(OWNER, 'octaves', o.octaves, { min: 1, max: 6, integer: true });
     super(new PlaneGeometry(size, size, segments, segments).rotateX(-Math.PI / 2), new TerrainMaterial(uniforms, octaves));
@@ -116,16 +130,42 @@ export class Terrain extends Mesh<PlaneGeometry, TerrainMaterial> {
     this.size = size;
     this.segments = segments;
     this.environment = environment;
+    const bake = checkBoolean(OWNER, 'bakeHeights', o.bakeHeights);
     if (o.reflectionSegments !== null && o.reflectionSegments !== undefined) {
       const coarse = checkNumber(OWNER, 'reflectionSegments', o.reflectionSegments, { min: 1, max: segments, integer: true });
-      // the same material on a coarser grid, drawn by nothing but a reflection (ReflectionProxies)
-      this.reflectionProxy = new Mesh(new PlaneGeometry(size, size, coarse, coarse).rotateX(-Math.PI / 2), this.material);
+      // the same uniforms on a coarser grid, drawn by nothing but a reflection (ReflectionProxies);
+      // its own material: a grid of its own computes its heights (the bake's texels are the fine grid's)
+      const material = bake ? new TerrainMaterial(uniforms, octaves) : this.material;
+      this.reflectionProxy = new Mesh(new PlaneGeometry(size, size, coarse, coarse).rotateX(-Math.PI / 2), material);
       this.reflectionProxy.name = 'ShoalTerrain.reflection';
       this.reflectionProxy.layers.mask = 0;
       this.add(this.reflectionProxy);
       this.userData.shoalReflectionProxy = this.reflectionProxy;
     }
+    if (bake) {
+      this.heightBake = new TerrainHeightBake(this.geometry, segments + 1, segments + 1, uniforms);
+      this.onBeforeRender = (renderer) => this.useBakedHeights(renderer);
+    }
     this.updateBounds();
+  }
+
+  /** Before each draw: the heights baked for the current shape (once, and again after a change). */
+  private useBakedHeights(renderer: WebGLRenderer): void {
+    const bake = this.heightBake;
+    if (!bake) return;
+    if (!TerrainHeightBake.supported(renderer)) {
+      // per-vertex noise from here on: this renderer cannot render to a float target
+      bake.dispose();
+      this.heightBake = null;
+      return;
+    }
+    bake.update(renderer);
+    const u = this.material.uniforms;
+    if (u.shoalHeights.value !== bake.target.texture) {
+      u.shoalHeights.value = bake.target.texture;
+      this.material.defines.SHOAL_TERRAIN_BAKED = '';
+      this.material.needsUpdate = true;
+    }
   }
 
   /**
@@ -151,7 +191,10 @@ export class Terrain extends Mesh<PlaneGeometry, TerrainMaterial> {
   }
 
   override dispose(): void {
+    this.heightBake?.dispose();
+    this.heightBake = null;
     this.reflectionProxy?.geometry.dispose();
+    if (this.reflectionProxy && this.reflectionProxy.material !== this.material) this.reflectionProxy.material.dispose();
     this.geometry.dispose();
     this.material.dispose();
     this.removeFromParent();

@@ -1,4 +1,4 @@
-import { Color, ShaderChunk, ShaderMaterial, Vector2, Vector3, type IUniform } from 'three';
+import { Color, ShaderChunk, ShaderMaterial, Vector2, Vector3, type IUniform, type Texture } from 'three';
 import { registerShaderChunks } from '@shoal/shaders';
 import { glsl } from './glsl.generated.js';
 
@@ -21,6 +21,9 @@ export interface TerrainUniforms {
   sunDirection: IUniform<Vector3>;
   sunColor: IUniform<Color>;
   ambientColor: IUniform<Color>;
+  /** With baked heights (createTerrain's bakeHeights): the bake's texture and the grid's vertex columns. */
+  shoalHeights: IUniform<Texture | null>;
+  shoalGridColumns: IUniform<number>;
 }
 
 /**

@@ -1,7 +1,8 @@
 // Terrain: a flat grid displaced by shoal_terrainHeight (Novén 2017, eq 9 with noise on amplitude
 // and spreads); the normal is the heightfield's exact one, from the analytic gradient. The shape
 // is defined in the terrain's own frame (move the mesh, and the valley moves with it), which also
-// keeps float32 inputs small however far from the world origin the terrain stands.
+// keeps float32 inputs small however far from the world origin the terrain stands. A static
+// terrain fetches its heights, baked once, instead of three noise evaluations per vertex per pass.
 #include <common>
 #include <logdepthbuf_pars_vertex>
 #include <clipping_planes_pars_vertex>
@@ -14,6 +15,11 @@ uniform float base;
 uniform float noiseStrength;
 uniform float noiseScale;
 uniform float seed;
+#ifdef SHOAL_TERRAIN_BAKED
+// the heights of this grid, baked once (TerrainHeightBake): one texel per vertex, by vertex index
+uniform highp sampler2D shoalHeights;
+uniform int shoalGridColumns;
+#endif
 
 varying vec3 vShoalLocal;       // displaced position in the terrain's frame
 varying float vShoalHeight;     // world height, for the shore line
@@ -24,7 +30,11 @@ varying vec3 vShoalViewAxisZ;
 
 void main() {
   // The grid lies in the xz plane (y up); the chunk's 2D ground coordinate is (x, z).
+#ifdef SHOAL_TERRAIN_BAKED
+  vec3 h = texelFetch(shoalHeights, ivec2(gl_VertexID % shoalGridColumns, gl_VertexID / shoalGridColumns), 0).xyz;
+#else
   vec3 h = shoal_terrainHeight(position.xz, center, sigma, amplitude, base, noiseStrength, noiseScale, seed);
+#endif
   vec3 displaced = vec3(position.x, position.y + h.x, position.z);
   vShoalLocal = displaced;
   vShoalHeight = (modelMatrix * vec4(displaced, 1.0)).y;

@@ -1,0 +1,24 @@
+// Terrain heights baked once (TerrainHeightBake): the terrain's own grid drawn as points, one per
+// vertex, each landing on its texel (column = vertex index mod the grid's columns); the height and
+// gradient are computed exactly as terrain.vert.glsl computes them per frame, in a vertex shader
+// with the same inputs, so what the terrain later fetches is the same float32 value.
+#include <shoal_terrain>
+
+uniform vec2 center;
+uniform vec2 sigma;
+uniform float amplitude;
+uniform float base;
+uniform float noiseStrength;
+uniform float noiseScale;
+uniform float seed;
+uniform int shoalGridColumns;
+uniform vec2 shoalGridTexel; // 1 / the target's size
+
+flat out vec3 vShoalBakedHeight;
+
+void main() {
+  vShoalBakedHeight = shoal_terrainHeight(position.xz, center, sigma, amplitude, base, noiseStrength, noiseScale, seed);
+  ivec2 cell = ivec2(gl_VertexID % shoalGridColumns, gl_VertexID / shoalGridColumns);
+  gl_Position = vec4((vec2(cell) + 0.5) * shoalGridTexel * 2.0 - 1.0, 0.0, 1.0);
+  gl_PointSize = 1.0;
+}
