@@ -38,6 +38,12 @@ describe('preprocessGLSL', () => {
     expect(preprocessGLSL(source).split('\n')).toEqual(['#version 300 es', 'a;', 'c;', 'g;', 'h;']);
   });
 
+  it('predefines GL_ES and __VERSION__ as the compiler does', () => {
+    const branch = '#if __VERSION__ >= 300 && defined(GL_ES)\nes3;\n#else\nes1;\n#endif';
+    expect(preprocessGLSL(`#version 300 es\n${branch}`)).toBe('#version 300 es\nes3;');
+    expect(preprocessGLSL(branch)).toBe('es1;');
+  });
+
   it('takes defines from outside, and a dead block keeps its #defines out', () => {
     expect(preprocessGLSL('#ifdef X\n#define Y\n#endif\n#ifdef Y\nyes;\n#endif', { X: '' })).toBe('yes;');
     expect(preprocessGLSL('#ifdef X\n#define Y\n#endif\n#ifdef Y\nyes;\n#endif')).toBe('');

@@ -5,7 +5,7 @@
 // planar pass.
 import * as THREE from 'three';
 import { createHeadlessRenderer, type HeadlessRenderer, type RGBA8Image } from '@shoal/testkit';
-import { WaterSystem, type WaterSystemOptions } from '@shoal/three';
+import { OpaqueCopy, WaterSystem, type WaterSystemOptions } from '@shoal/three';
 
 const W = 128;
 const H = 96;
@@ -273,6 +273,118 @@ describe("reflectionMethod 'screenSpace'", () => {
     late.material.dispose();
   });
 
+  describe('views, and what a steady frame costs', () => {
+    /** Counts calls to some of the context's methods while `body` runs. */
+    function counting<T>(names: string[], body: () => T): { result: T; calls: Record<string, number> } {
+      const gl = kit.renderer.getContext() as unknown as Record<string, (...args: unknown[]) => unknown>;
+      const calls: Record<string, number> = {};
+      const originals = names.map((name) => gl[name]!);
+      names.forEach((name, i) => {
+        calls[name] = 0;
+        gl[name] = (...args: unknown[]) => {
+          calls[name]!++;
+          return originals[i]!.apply(gl, args);
+        };
+      });
+      try {
+        return { result: body(), calls };
+      } finally {
+        names.forEach((name, i) => (gl[name] = originals[i]!));
+      }
+    }
+
+    it('each view of a scissored, split target finds its own reflection, as that view drawn alone does', () => {
+      const half = lookingAt([0, 3, 14], [0, 0.5, -4]);
+      half.aspect = W / 2 / H;
+      half.updateProjectionMatrix();
+      const water = new WaterSystem({ size: 60, reflectionMethod: 'screenSpace' });
+      const scene = new THREE.Scene();
+      scene.background = BACKGROUND;
+      scene.add(water, standing);
+      const split = new THREE.WebGLRenderTarget(W, H, { depthBuffer: true });
+      split.scissorTest = true;
+      kit.renderer.setRenderTarget(split);
+      kit.renderer.setClearColor(0x000000);
+      kit.renderer.clear();
+      // the left view looks elsewhere: its depth is not the right view's
+      const other = lookingAt([10, 6, 10], [-8, 0, -12]);
+      other.aspect = W / 2 / H;
+      other.updateProjectionMatrix();
+      for (const [x, eye] of [[0, other], [W / 2, half]] as const) {
+        split.viewport.set(x, 0, W / 2, H);
+        split.scissor.set(x, 0, W / 2, H);
+        kit.renderer.setRenderTarget(split);
+        kit.renderer.render(scene, eye);
+        expect(water.lastFrame.screenSpaceReflection).toBe(true);
+      }
+      kit.renderer.setRenderTarget(null);
+      const right = kit.readPixels(split, 'rgba8', { x: W / 2, y: 0, width: W / 2, height: H });
+      const alone = new THREE.WebGLRenderTarget(W / 2, H, { depthBuffer: true });
+      kit.renderer.setRenderTarget(alone);
+      kit.renderer.render(scene, half);
+      kit.renderer.setRenderTarget(null);
+      expect(maxDiff(right, kit.readPixels(alone))).toBeLessThanOrEqual(1);
+      scene.remove(standing);
+      water.dispose();
+      split.dispose();
+      alone.dispose();
+    });
+
+    it('a steady frame stalls on no query and allocates nothing: one blit a view where depth can be had, none where it cannot', () => {
+      const water = new WaterSystem({ size: 60, reflectionMethod: 'screenSpace' });
+      const scene = new THREE.Scene();
+      scene.background = BACKGROUND;
+      scene.add(water, standing);
+      const frame = (target: THREE.WebGLRenderTarget | null) => {
+        kit.renderer.setRenderTarget(target);
+        kit.renderer.render(scene, camera);
+        kit.renderer.setRenderTarget(null);
+      };
+      const watched = ['getError', 'getFramebufferAttachmentParameter', 'blitFramebuffer', 'createTexture', 'createFramebuffer'];
+      for (const target of [view, null]) {
+        frame(target); // the first frame learns the framebuffer's layout (or that it has none to give)
+        frame(target);
+        const { calls } = counting(watched, () => frame(target));
+        expect(water.lastFrame.screenSpaceReflection).toBe(target !== null);
+        expect(calls).toEqual({ getError: 0, getFramebufferAttachmentParameter: 0, blitFramebuffer: target ? 1 : 0, createTexture: 0, createFramebuffer: 0 });
+      }
+      scene.remove(standing);
+      water.dispose();
+    });
+
+    it('allocating the copy, and a frame, leave the canvas viewport and scissor as setViewport and setScissor made them (pixel ratio 1.5)', () => {
+      const ratioKit = createHeadlessRenderer({ width: 64, height: 64 });
+      try {
+        const r = ratioKit.renderer;
+        r.setPixelRatio(1.5);
+        r.setSize(42, 42, false);
+        r.setViewport(1, 1, 41, 41);
+        r.setScissor(1, 1, 41, 41);
+        r.setScissorTest(true);
+        const gl = r.getContext();
+        const state = () => ({ viewport: Array.from(gl.getParameter(gl.VIEWPORT) as Int32Array), scissor: Array.from(gl.getParameter(gl.SCISSOR_BOX) as Int32Array), current: r.getCurrentViewport(new THREE.Vector4()).toArray() });
+        const before = state();
+        // the copy alone: it allocates its target (three binds it to set it up) and tries the canvas's depth
+        const copy = new OpaqueCopy();
+        copy.copyWithDepth(r, null);
+        expect(state()).toEqual(before);
+        copy.dispose();
+        // a whole frame (here the planar pass follows: headless-gl's canvas has no depth to give)
+        const water = new WaterSystem({ size: 60, reflectionMethod: 'screenSpace' });
+        const scene = new THREE.Scene();
+        scene.background = BACKGROUND;
+        scene.add(water, standing);
+        r.render(scene, camera);
+        expect(water.lastFrame.reflectionDrawn).toBe(true);
+        expect(state()).toEqual(before);
+        scene.remove(standing);
+        water.dispose();
+      } finally {
+        ratioKit.dispose();
+      }
+    });
+  });
+
   describe('frames it cannot serve use the planar pass', () => {
     const planarAlso = (frame: Frame): void => expect(frame.frame).toMatchObject({ reflection: true, reflectionDrawn: true, screenSpaceReflection: false });
 
@@ -327,11 +439,11 @@ describe("reflectionMethod 'screenSpace'", () => {
     scene.background = BACKGROUND;
     scene.add(water, standing);
     kit.renderer.setRenderTarget(view);
-    kit.renderer.render(scene, camera); // the planar pass first …
+    kit.renderer.render(scene, camera); // the screen-space reflection first …
     water.reflectionMethod = 'planar';
     kit.renderer.render(scene, camera);
     water.reflectionMethod = 'screenSpace';
-    kit.renderer.render(scene, camera); // … then the screen: the mirror's target is freed
+    kit.renderer.render(scene, camera); // … then the screen again: the mirror's target is freed
     kit.renderer.setRenderTarget(null);
     expect(water.lastFrame.screenSpaceReflection).toBe(true);
     // the copy's colour and depth textures, nothing of the mirror's

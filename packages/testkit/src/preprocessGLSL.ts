@@ -3,11 +3,14 @@
  * #elif, #else, #endif) resolved with the #defines met on the way, for tests that ask what a
  * compiled program contains (a discard, a depth write) rather than what its source mentions.
  * Object-like macros only; an #if expression may use integers, defined(NAME), macros that expand
- * to integers, and C's arithmetic, comparison and logical operators. Directive lines and skipped
+ * to integers, and C's arithmetic, comparison and logical operators; GL_ES and __VERSION__ are
+ * predefined, as the compiler does. Directive lines and skipped
  * blocks are dropped; macros are not expanded in the code kept.
  */
 export function preprocessGLSL(source: string, defines: Record<string, string> = {}): string {
-  const macros = new Map(Object.entries(defines));
+  // what every GLSL ES compiler predefines (__VERSION__ from the #version line, or 100)
+  const version = /^\s*#\s*version\s+(\d+)/m.exec(source)?.[1] ?? '100';
+  const macros = new Map([['GL_ES', '1'], ['__VERSION__', version], ...Object.entries(defines)]);
   // one frame per open conditional: whether its enclosing block is live, whether a branch was taken, whether this branch is live
   const stack: Array<{ outer: boolean; taken: boolean; live: boolean }> = [];
   const live = (): boolean => stack.length === 0 || stack[stack.length - 1]!.live;

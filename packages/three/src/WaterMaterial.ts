@@ -170,7 +170,7 @@ export class WaterMaterial extends ShaderMaterial {
 
   /**
    * Whether the shader can find the reflection in the opaque pass's image (WaterSystem's
-   * reflectionMethod 'screenSpace' turns it on); a define: the planar-only shader has none of it.
+   * reflectionMethod 'screenSpace' turns it on); a define: the planar-only shader never runs any of it.
    */
   get screenSpaceReflection(): boolean {
     return this.defines.SHOAL_SCREEN_SPACE_REFLECTION !== undefined;

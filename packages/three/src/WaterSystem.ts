@@ -42,11 +42,14 @@ export class WaterSystem extends Object3D {
   /** The measured profile quality 'auto' chose, or null. */
   readonly qualityProfile: string | null;
   /**
-   * What the last frame did (for tests, benchmarks and debugging): which passes it used; whether
-   * the reflection was drawn anew (with reflectionUpdate 'onChange' it may keep its image), with
-   * how many draw calls over how many texels of its target (the visible water's region), and how
-   * many objects each pass left out itself as wholly beyond the plane; and whether the reflection
-   * was found in the opaque pass's image instead (reflectionMethod 'screenSpace': no pass drawn).
+   * What the last render of the water did (for tests, benchmarks and debugging; a frame that
+   * renders the scene more than once, as three's transmission pre-pass does, reports its last):
+   * whether it needed a reflection (`reflection`: by the pass, or found on screen) and which
+   * refraction source it used; whether the reflection pass drew anew (with reflectionUpdate
+   * 'onChange' it may keep its image), with how many draw calls over how many texels of its target
+   * (the visible water's region), and how many objects each pass left out itself as wholly beyond
+   * the plane; and whether the reflection was found in the opaque pass's image instead
+   * (`screenSpaceReflection`: reflectionMethod 'screenSpace', no pass drawn).
    */
   readonly lastFrame = { reflection: false, refraction: false, reusedOpaque: false, reflectionDrawn: false, reflectionDrawCalls: 0, reflectionCulled: 0, refractionCulled: 0, reflectionTexels: 0, screenSpaceReflection: false };
 
@@ -216,8 +219,7 @@ export class WaterSystem extends Object3D {
     const reuse = decision.refraction && this.refraction === 'reuse' && OpaqueCopy.canReuse(renderer, current);
     const separate = decision.refraction && !reuse;
     // the opaque pass's colour and depth, before any pass binds a target of its own
-    const tryScreen = decision.reflection && this.canFindReflectionOnScreen(renderer, current);
-    const onScreen = tryScreen && this.opaqueCopy.copy(renderer, current, true);
+    const onScreen = decision.reflection && this.canFindReflectionOnScreen(renderer, current) && this.opaqueCopy.copyWithDepth(renderer, current);
     const planar = decision.reflection && !onScreen;
     if (planar || separate) {
       this.checkTargetType(renderer);
@@ -247,7 +249,7 @@ export class WaterSystem extends Object3D {
         this.state.leavePasses(renderer, camera);
       }
     }
-    if (reuse && !tryScreen) this.opaqueCopy.copy(renderer, current);
+    if (reuse && !onScreen) this.opaqueCopy.copy(renderer, current);
     else if (!reuse && !onScreen) this.opaqueCopy.release();
     if (!separate) this.refractionPass.release();
     if (onScreen) this.reflection.release();

@@ -1,39 +1,47 @@
 import {
-  DepthFormat, DepthStencilFormat, DepthTexture, FloatType, FramebufferTexture, LinearFilter, NearestFilter, NoColorSpace, NoToneMapping, SRGBColorSpace,
-  UnsignedByteType, UnsignedInt248Type, UnsignedIntType, UnsignedShortType, Vector2, Vector4, WebGLRenderTarget,
-  type ColorSpace, type DepthTexturePixelFormat, type Texture, type TextureDataType, type WebGLRenderer,
+  DepthStencilFormat, DepthTexture, FramebufferTexture, LinearFilter, NearestFilter, NoColorSpace, NoToneMapping, SRGBColorSpace, UnsignedByteType,
+  Vector2, Vector4, WebGLRenderTarget, type ColorSpace, type Texture, type TextureDataType, type WebGLRenderer,
 } from 'three';
+import { drawnDepthLayouts, type DepthLayout } from './depthLayouts.js';
 
 const _viewport = new Vector4();
 const _position = new Vector2();
+const _logical = new Vector4();
+/** Views of one framebuffer whose depth layout is remembered (a split screen has a few). */
+const VIEWS_REMEMBERED = 8;
+/** Colour-and-depth targets kept, one per view size (a split screen's views may differ). */
+const TARGETS_KEPT = 4;
 
-interface DepthLayout {
-  type: TextureDataType;
-  format: DepthTexturePixelFormat;
+/** What blitting one framebuffer's view worked with: a layout, or null (refused). */
+interface ViewLayout {
+  x: number;
+  y: number;
+  width: number;
+  height: number;
+  layout: DepthLayout | null;
 }
 
 /**
  * Refraction by reuse ('reuse'): the opaque scene already drawn before the water (every opaque
  * object but the water, which draws last), copied out of the framebuffer for the refraction
  * lookup — no second scene pass. Copies the current view's viewport only, so each view of a
- * split screen refracts its own image. With its depth too (for the screen-space reflection):
- * colour and depth go to one render target of the viewport's size, the depth by a blit
- * (copyTexSubImage2D cannot copy depth) into a depth texture of the framebuffer's own layout.
+ * split screen refracts its own image. With its depth too (copyWithDepth, for the screen-space
+ * reflection): colour and depth go to one render target of the viewport's size, the depth by a
+ * blit (copyTexSubImage2D cannot copy depth) into a depth texture of the framebuffer's own layout,
+ * which is found once per framebuffer and view (the queries and getError it takes stall).
  */
 export class OpaqueCopy {
   /** The colour copy (null before the first copy or after release). */
   texture: Texture | null = null;
-  /** The depth copy, when the last copy asked for it and the framebuffer allowed it. */
+  /** The depth copy, after a copyWithDepth that succeeded (null otherwise). */
   depthTexture: DepthTexture | null = null;
   /** The copy's size in pixels (the viewport's). */
   readonly size = new Vector2(1, 1);
   private colourOnly: FramebufferTexture | null = null;
-  private withDepth: WebGLRenderTarget | null = null;
-  /**
-   * The depth layout found for a framebuffer and region (null: none blits), so the layout is
-   * looked for — with queries and getError, which stall — only when they change.
-   */
-  private readonly found = { framebuffer: undefined as WebGLFramebuffer | null | undefined, where: '', layout: null as DepthLayout | null };
+  /** Most recently used last. */
+  private readonly targets: WebGLRenderTarget[] = [];
+  /** Per framebuffer (the context itself standing for the canvas), its views' layouts; held weakly. */
+  private readonly layouts = new WeakMap<object, ViewLayout[]>();
 
   /**
    * Whether the framebuffer being drawn can be reused: not a multisampled target (it cannot be
@@ -54,49 +62,14 @@ export class OpaqueCopy {
     return current === null && renderer.outputColorSpace === SRGBColorSpace;
   }
 
-  /**
-   * Copies the current viewport of the bound framebuffer (and, with `depth`, its depth); returns
-   * whether the depth was copied (false: the framebuffer has none, or its layout cannot be blitted).
-   */
-  copy(renderer: WebGLRenderer, current: WebGLRenderTarget | null, depth = false): boolean {
-    renderer.getCurrentViewport(_viewport);
-    const width = Math.max(1, _viewport.z);
-    const height = Math.max(1, _viewport.w);
-    this.size.set(width, height);
-    // copyTexSubImage2D needs the copy's component type to match the framebuffer's.
-    const type = current ? current.texture.type : UnsignedByteType;
-    const colorSpace = (current ? current.texture.colorSpace : NoColorSpace) as ColorSpace;
-    _position.set(_viewport.x, _viewport.y);
-    const gl = renderer.getContext() as WebGL2RenderingContext;
-    if (depth) {
-      // the framebuffer being drawn (preparing a new target binds another)
-      const drawn = gl.getParameter(gl.DRAW_FRAMEBUFFER_BINDING) as WebGLFramebuffer | null;
-      const where = `${_viewport.x},${_viewport.y},${width},${height}:${gl.drawingBufferWidth}x${gl.drawingBufferHeight}`;
-      const found = this.found;
-      const known = found.framebuffer === drawn && found.where === where;
-      if (!known) {
-        found.framebuffer = drawn;
-        found.where = where;
-        found.layout = null;
-      }
-      for (const layout of known ? (found.layout ? [found.layout] : []) : drawnDepthLayouts(gl)) {
-        const target = this.depthTarget(renderer, current, width, height, type, colorSpace, layout);
-        renderer.copyFramebufferToTexture(target.texture, _position);
-        if (!known) while (gl.getError() !== gl.NO_ERROR) { /* the queries' (or an earlier call's) errors: not this blit's */ }
-        this.blitDepth(renderer, gl, drawn, target);
-        if (known || gl.getError() === gl.NO_ERROR) {
-          found.layout = layout;
-          this.texture = target.texture;
-          this.depthTexture = target.depthTexture;
-          return true;
-        }
-      }
-    }
-    this.releaseDepth();
+  /** Copies the colour of the bound framebuffer's current viewport; returns the texture. */
+  copy(renderer: WebGLRenderer, current: WebGLRenderTarget | null): Texture {
+    const { type, colorSpace } = this.measure(renderer, current);
+    this.depthTexture = null;
     let texture = this.colourOnly;
-    if (!texture || texture.image.width !== width || texture.image.height !== height || texture.type !== type || texture.colorSpace !== colorSpace) {
+    if (!texture || texture.image.width !== this.size.x || texture.image.height !== this.size.y || texture.type !== type || texture.colorSpace !== colorSpace) {
       texture?.dispose();
-      texture = new FramebufferTexture(width, height);
+      texture = new FramebufferTexture(this.size.x, this.size.y);
       texture.type = type;
       texture.colorSpace = colorSpace;
       texture.name = 'ShoalWater.opaqueCopy';
@@ -106,91 +79,128 @@ export class OpaqueCopy {
     }
     renderer.copyFramebufferToTexture(texture, _position);
     this.texture = texture;
+    return texture;
+  }
+
+  /**
+   * Copies colour and depth of the bound framebuffer's current viewport; returns false, copying
+   * nothing more, where its depth cannot be had (none, or a layout no blit accepts: known after
+   * the first try, which costs one copy).
+   */
+  copyWithDepth(renderer: WebGLRenderer, current: WebGLRenderTarget | null): boolean {
+    const { type, colorSpace } = this.measure(renderer, current);
+    const gl = renderer.getContext() as WebGL2RenderingContext;
+    // the framebuffer being drawn (preparing a new target binds another)
+    const drawn = gl.getParameter(gl.DRAW_FRAMEBUFFER_BINDING) as WebGLFramebuffer | null;
+    const known = this.knownLayout(drawn ?? gl);
+    if (known && known.layout === null) return false;
+    for (const layout of known ? [known.layout!] : drawnDepthLayouts(gl)) {
+      const target = this.targetFor(renderer, current, type, colorSpace, layout);
+      renderer.copyFramebufferToTexture(target.texture, _position);
+      if (!known) while (gl.getError() !== gl.NO_ERROR) { /* the queries' errors (or an earlier call's): not this blit's */ }
+      blitDepth(renderer, gl, drawn, target);
+      if (known || gl.getError() === gl.NO_ERROR) {
+        if (!known) this.remember(drawn ?? gl, layout);
+        this.texture = target.texture;
+        this.depthTexture = target.depthTexture;
+        return true;
+      }
+      this.dropTarget(target);
+    }
+    this.remember(drawn ?? gl, null);
     return false;
   }
 
-  /** Frees the copy while another refraction source is in use. */
+  /** Frees the copies while another refraction source is in use (what was learnt of the framebuffers is kept). */
   release(): void {
-    this.found.framebuffer = undefined;
     this.colourOnly?.dispose();
     this.colourOnly = null;
-    this.releaseDepth();
+    for (const target of this.targets.splice(0)) disposeTarget(target);
     this.texture = null;
+    this.depthTexture = null;
   }
 
   dispose(): void {
     this.release();
   }
 
-  private releaseDepth(): void {
-    if (!this.withDepth) return;
-    this.withDepth.depthTexture?.dispose();
-    this.withDepth.dispose();
-    this.withDepth = null;
-    this.depthTexture = null;
+  /** The current viewport (into size and _position) and the component type and colour space a copy of it needs. */
+  private measure(renderer: WebGLRenderer, current: WebGLRenderTarget | null): { type: TextureDataType; colorSpace: ColorSpace } {
+    renderer.getCurrentViewport(_viewport);
+    this.size.set(Math.max(1, _viewport.z), Math.max(1, _viewport.w));
+    _position.set(_viewport.x, _viewport.y);
+    // copyTexSubImage2D needs the copy's component type (and encoding) to match the framebuffer's
+    return { type: current ? current.texture.type : UnsignedByteType, colorSpace: (current ? current.texture.colorSpace : NoColorSpace) as ColorSpace };
   }
 
-  /** The colour-and-depth target for this layout, allocated now if it is new (three binds it to set it up: the frame's target is bound again). */
-  private depthTarget(renderer: WebGLRenderer, current: WebGLRenderTarget | null, width: number, height: number, type: TextureDataType, colorSpace: ColorSpace, layout: DepthLayout): WebGLRenderTarget {
-    const held = this.withDepth;
-    if (held && held.width === width && held.height === height && held.texture.type === type && held.texture.colorSpace === colorSpace && held.depthTexture?.type === layout.type && held.depthTexture.format === layout.format) return held;
-    this.releaseDepth();
-    this.colourOnly?.dispose();
-    this.colourOnly = null;
+  private knownLayout(framebuffer: object): ViewLayout | undefined {
+    return this.layouts.get(framebuffer)?.find((v) => v.x === _viewport.x && v.y === _viewport.y && v.width === this.size.x && v.height === this.size.y);
+  }
+
+  private remember(framebuffer: object, layout: DepthLayout | null): void {
+    let views = this.layouts.get(framebuffer);
+    if (!views) this.layouts.set(framebuffer, (views = []));
+    if (views.length >= VIEWS_REMEMBERED) views.shift();
+    views.push({ x: _viewport.x, y: _viewport.y, width: this.size.x, height: this.size.y, layout });
+  }
+
+  /**
+   * The colour-and-depth target for this view size and layout: a kept one, or a new one (three
+   * binds a new target to set it up: the frame's target, viewport and scissor are put back).
+   */
+  private targetFor(renderer: WebGLRenderer, current: WebGLRenderTarget | null, type: TextureDataType, colorSpace: ColorSpace, layout: DepthLayout): WebGLRenderTarget {
+    const { x: width, y: height } = this.size;
+    const index = this.targets.findIndex((t) => t.width === width && t.height === height && t.texture.type === type && t.texture.colorSpace === colorSpace && t.depthTexture?.type === layout.type && t.depthTexture.format === layout.format);
+    if (index >= 0) {
+      const [kept] = this.targets.splice(index, 1);
+      this.targets.push(kept!);
+      return kept!;
+    }
+    if (this.targets.length >= TARGETS_KEPT) disposeTarget(this.targets.shift()!);
     const depthTexture = new DepthTexture(width, height, layout.type);
     depthTexture.format = layout.format;
     depthTexture.minFilter = depthTexture.magFilter = NearestFilter;
+    depthTexture.name = 'ShoalWater.opaqueDepth';
     const target = new WebGLRenderTarget(width, height, { type, colorSpace, depthBuffer: true, stencilBuffer: layout.format === DepthStencilFormat, depthTexture, minFilter: LinearFilter, magFilter: LinearFilter, generateMipmaps: false });
     target.texture.name = 'ShoalWater.opaqueCopy';
-    depthTexture.name = 'ShoalWater.opaqueDepth';
-    this.withDepth = target;
+    this.targets.push(target);
     renderer.initRenderTarget(target);
     renderer.setRenderTarget(current, renderer.getActiveCubeFace(), renderer.getActiveMipmapLevel());
+    if (!current) {
+      // the canvas's viewport and scissor as setViewport/setScissor made them (setRenderTarget rounds otherwise)
+      renderer.setViewport(renderer.getViewport(_logical));
+      renderer.setScissor(renderer.getScissor(_logical));
+    }
     renderer.state.viewport(_viewport);
     return target;
   }
 
-  /**
-   * Blits the bound framebuffer's depth over the viewport into the target's depth texture, and
-   * puts the read and draw bindings back as they were (three caches them). A driver may refuse a
-   * layout (formats that do not match, a multisampled source at another position): the caller
-   * checks the first blit of each for a GL error.
-   */
-  private blitDepth(renderer: WebGLRenderer, gl: WebGL2RenderingContext, drawn: WebGLFramebuffer | null, target: WebGLRenderTarget): void {
-    const read = gl.getParameter(gl.READ_FRAMEBUFFER_BINDING) as WebGLFramebuffer | null;
-    const destination = (renderer.properties.get(target) as { __webglFramebuffer?: WebGLFramebuffer }).__webglFramebuffer ?? null;
-    // a blit is scissored: the copy lands at the target's origin, outside the view's scissor box
-    const scissor = renderer.getScissorTest();
-    if (scissor) renderer.state.setScissorTest(false);
-    gl.bindFramebuffer(gl.READ_FRAMEBUFFER, drawn);
-    gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, destination);
-    const x = _viewport.x;
-    const y = _viewport.y;
-    gl.blitFramebuffer(x, y, x + target.width, y + target.height, 0, 0, target.width, target.height, gl.DEPTH_BUFFER_BIT, gl.NEAREST);
-    gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, drawn);
-    gl.bindFramebuffer(gl.READ_FRAMEBUFFER, read);
-    if (scissor) renderer.state.setScissorTest(true);
+  private dropTarget(target: WebGLRenderTarget): void {
+    const index = this.targets.indexOf(target);
+    if (index >= 0) this.targets.splice(index, 1);
+    disposeTarget(target);
   }
 }
 
+function disposeTarget(target: WebGLRenderTarget): void {
+  target.depthTexture?.dispose();
+  target.dispose();
+}
+
 /**
- * The depth layouts a three depth texture could copy the framebuffer being drawn into (a blit
- * needs formats that match), likeliest first: a target's, as it reports it; for the canvas, the
- * packed depth-stencil browsers give it even without a stencil (Chromium's is), then what it
- * reports, then the rest (headless-gl's emulated canvas cannot be asked). None without depth.
+ * Blits the bound framebuffer's depth over the viewport into the target's depth texture, and
+ * puts back exactly what it changed in GL (three caches these): the read and draw bindings and
+ * the scissor test (a blit is scissored, and the copy lands at the target's origin).
  */
-function drawnDepthLayouts(gl: WebGL2RenderingContext): DepthLayout[] {
-  const fbo = gl.getParameter(gl.DRAW_FRAMEBUFFER_BINDING) !== null;
-  const layout = (type: TextureDataType, stencil: boolean): DepthLayout => ({ type, format: stencil ? DepthStencilFormat : DepthFormat });
-  const all = [layout(UnsignedInt248Type, true), layout(UnsignedIntType, false), layout(FloatType, false), layout(UnsignedShortType, false), layout(FloatType, true)];
-  const depthPoint = fbo ? gl.DEPTH_ATTACHMENT : gl.DEPTH;
-  const stencilPoint = fbo ? gl.STENCIL_ATTACHMENT : gl.STENCIL;
-  const ask = (point: number, name: number): number | null => gl.getFramebufferAttachmentParameter(gl.DRAW_FRAMEBUFFER, point, name) as number | null;
-  if (!fbo) return gl.getContextAttributes()?.depth ? all : [];
-  if (ask(depthPoint, gl.FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE) === gl.NONE) return [];
-  const bits = ask(depthPoint, gl.FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE) ?? 0;
-  if (!bits) return [];
-  const float = ask(depthPoint, gl.FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE) === gl.FLOAT;
-  const stencil = ask(stencilPoint, gl.FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE) !== gl.NONE && (ask(stencilPoint, gl.FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE) ?? 0) > 0;
-  return [layout(float ? FloatType : bits <= 16 ? UnsignedShortType : stencil ? UnsignedInt248Type : UnsignedIntType, stencil)];
+function blitDepth(renderer: WebGLRenderer, gl: WebGL2RenderingContext, drawn: WebGLFramebuffer | null, target: WebGLRenderTarget): void {
+  const read = gl.getParameter(gl.READ_FRAMEBUFFER_BINDING) as WebGLFramebuffer | null;
+  const destination = (renderer.properties.get(target) as { __webglFramebuffer?: WebGLFramebuffer }).__webglFramebuffer ?? null;
+  const scissor = gl.isEnabled(gl.SCISSOR_TEST);
+  if (scissor) gl.disable(gl.SCISSOR_TEST);
+  gl.bindFramebuffer(gl.READ_FRAMEBUFFER, drawn);
+  gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, destination);
+  gl.blitFramebuffer(_viewport.x, _viewport.y, _viewport.x + target.width, _viewport.y + target.height, 0, 0, target.width, target.height, gl.DEPTH_BUFFER_BIT, gl.NEAREST);
+  gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, drawn);
+  gl.bindFramebuffer(gl.READ_FRAMEBUFFER, read);
+  if (scissor) gl.enable(gl.SCISSOR_TEST);
 }

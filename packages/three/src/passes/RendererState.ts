@@ -73,6 +73,12 @@ export class RendererState {
     renderer.setScissor(this.scissor);
     renderer.setScissorTest(this.scissorTest);
     renderer.setRenderTarget(this.target, this.activeCubeFace, this.activeMipmapLevel);
+    if (this.target === null) {
+      // setRenderTarget(null) floors the canvas's viewport and scissor × pixel ratio, where
+      // setViewport and setScissor round them: as the user's calls made them
+      renderer.setViewport(this.viewport);
+      renderer.setScissor(this.scissor);
+    }
     if (this.waterPlaneUsed) {
       renderer.autoClear = false;
       renderer.render(this.empty, camera);

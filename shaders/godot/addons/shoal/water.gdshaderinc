@@ -251,10 +251,18 @@ vec3 shoal_screenSpaceReflection(vec3 start, vec3 dir, mat3 viewRotation, mat4 p
     before = g;
   }
   if (after < 0.0) return vec3(0.0);
+  // the crossing lies between `before` (in front of the depth, or behind an object the ray passed
+  // behind) and `after` (on the surface): bisect with the same test, so a thin object the ray
+  // passed behind just before is not what it finds
   for (int k = 0; k < SHOAL_SSR_REFINE; k++) {
     float g = 0.5 * (before + after);
     float depth = shoal_ssrDepth(depthMap, mix(p0, p1, g) * 0.5 + 0.5);
-    if (abs(depth - clearDepth) > 1e-7 && order * (mix(n0, n1, g) - (depth * ndcFromDepth.x + ndcFromDepth.y)) > 0.0) after = g;
+    vec2 zw = mix(zw0, zw1, g);
+    vec2 zwBefore = mix(zw0, zw1, before);
+    float rayZ = zw.x / zw.y;
+    float sceneZ = shoal_ssrViewZ(depth * ndcFromDepth.x + ndcFromDepth.y, projection);
+    float behind = sceneZ - rayZ;
+    if (abs(depth - clearDepth) > 1e-7 && behind > 0.0 && behind < thickness * -sceneZ + abs(rayZ - zwBefore.x / zwBefore.y)) after = g;
     else before = g;
   }
   vec2 uv = mix(p0, p1, after) * 0.5 + 0.5;
