@@ -101,6 +101,118 @@ describe("the terrain's heights, baked once", () => {
     terrain.dispose();
   });
 
+  describe('where the bake would not hold', () => {
+    const camera = new THREE.PerspectiveCamera(50, 1, 0.1, 500);
+    camera.position.set(0, 50, 70);
+    camera.lookAt(0, -2, 0);
+    camera.updateMatrixWorld();
+    const options = { seed: 7, segments: 24, size: 80, amplitude: -12 };
+    const draw = (on: HeadlessRenderer, ...objects: THREE.Object3D[]): RGBA8Image => {
+      const scene = new THREE.Scene().add(...objects);
+      on.renderer.render(scene, camera);
+      return on.readPixels();
+    };
+    const perVertex = (o: object = options): RGBA8Image => {
+      const terrain = createTerrain({ ...o, bakeHeights: false });
+      const image = draw(kit, terrain);
+      terrain.dispose();
+      return image;
+    };
+
+    it('a clone draws as its source, and its source as before, baking or not', () => {
+      for (const bakeHeights of [true, false]) {
+        const source = createTerrain({ ...options, bakeHeights });
+        const before = draw(kit, source);
+        const clone = source.clone();
+        expect(clone.heightBake).toBe(source.heightBake);
+        expect(maxDiff(draw(kit, clone), before)).toBe(0);
+        expect(maxDiff(draw(kit, source), before)).toBe(0);
+        source.dispose();
+      }
+    });
+
+    it('moved vertices bake again; a replaced geometry draws per vertex', () => {
+      const terrain = createTerrain(options);
+      draw(kit, terrain);
+      const position = terrain.geometry.attributes.position!;
+      for (let v = 0; v < position.count; v++) position.setX(v, position.getX(v) * 0.8);
+      position.needsUpdate = true;
+      const moved = draw(kit, terrain);
+      expect(terrain.heightBake!.bakes).toBe(2);
+      const reference = createTerrain({ ...options, bakeHeights: false });
+      const refPosition = reference.geometry.attributes.position!;
+      for (let v = 0; v < refPosition.count; v++) refPosition.setX(v, refPosition.getX(v) * 0.8);
+      refPosition.needsUpdate = true;
+      expect(maxDiff(moved, draw(kit, reference))).toBe(0);
+      reference.dispose();
+      terrain.geometry = new THREE.PlaneGeometry(80, 80, 48, 48).rotateX(-Math.PI / 2);
+      const replaced = draw(kit, terrain);
+      expect(terrain.heightBake).toBeNull();
+      expect(maxDiff(replaced, perVertex({ ...options, segments: 48 }))).toBe(0);
+      terrain.dispose();
+    });
+
+    it('after a lost context is restored the heights are baked again', () => {
+      const restoring = createHeadlessRenderer({ width: SIZE, height: SIZE });
+      try {
+        const terrain = createTerrain(options);
+        const before = draw(restoring, terrain);
+        restoring.simulateContextLoss();
+        expect(maxDiff(draw(restoring, terrain), before)).toBe(0);
+        expect(terrain.heightBake!.bakes).toBe(2);
+        terrain.dispose();
+      } finally {
+        restoring.dispose();
+      }
+    });
+
+    it('a second renderer without float targets makes the terrain compute per vertex, for both', () => {
+      const second = createHeadlessRenderer({ width: SIZE, height: SIZE });
+      try {
+        const terrain = createTerrain(options);
+        draw(kit, terrain);
+        const has = second.renderer.extensions.has.bind(second.renderer.extensions);
+        second.renderer.extensions.has = (name: string) => name !== 'EXT_color_buffer_float' && has(name);
+        const onSecond = draw(second, terrain);
+        expect(terrain.heightBake).toBeNull();
+        expect(maxDiff(draw(kit, terrain), perVertex())).toBe(0);
+        expect(maxDiff(onSecond, perVertex())).toBe(0);
+        terrain.dispose();
+      } finally {
+        second.dispose();
+      }
+    });
+
+    it("on a bake frame, an ArrayCamera's second view draws in its own viewport", () => {
+      const views = [0, 1].map((i) => {
+        const view = camera.clone();
+        view.viewport = new THREE.Vector4(i * (SIZE / 2), 0, SIZE / 2, SIZE);
+        view.aspect = 0.5;
+        view.updateProjectionMatrix();
+        return view;
+      });
+      const pair = new THREE.ArrayCamera(views);
+      pair.position.copy(camera.position);
+      pair.quaternion.copy(camera.quaternion);
+      pair.updateMatrixWorld();
+      const frame = () => {
+        const terrain = createTerrain(options);
+        const late = new THREE.Mesh(new THREE.BoxGeometry(6, 6, 6), new THREE.MeshBasicMaterial({ color: 0xff00ff }));
+        late.renderOrder = 10; // drawn after the terrain: after the bake, on the first frame
+        const scene = new THREE.Scene().add(terrain, late);
+        kit.renderer.render(scene, pair);
+        const first = kit.readPixels();
+        kit.renderer.render(scene, pair);
+        terrain.dispose();
+        late.geometry.dispose();
+        late.material.dispose();
+        return { first, second: kit.readPixels() };
+      };
+      const { first, second } = frame();
+      expect(maxDiff(first, second)).toBe(0);
+    });
+  });
+
   it('free their target with the terrain; a reflection proxy computes its own coarser grid; bad input is refused', () => {
     const before = kit.renderer.info.memory.textures;
     const terrain = createTerrain({ segments: 16, reflectionSegments: 8 });

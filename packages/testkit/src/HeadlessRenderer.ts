@@ -104,6 +104,17 @@ export class HeadlessRenderer {
     return { width, height, data: bytes };
   }
 
+  /**
+   * Plays a lost and restored context to the renderer (three's webglcontextlost and
+   * webglcontextrestored handlers): three forgets every GPU resource it made and starts over,
+   * while headless-gl's context stays whole — to test that what was on the GPU is made again.
+   */
+  simulateContextLoss(): void {
+    this.assertAlive();
+    this.canvas.dispatch('webglcontextlost');
+    this.canvas.dispatch('webglcontextrestored');
+  }
+
   /** Resizes the canvas and the drawing buffer. */
   setSize(width: number, height: number): void {
     this.assertAlive();

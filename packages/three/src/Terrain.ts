@@ -153,10 +153,10 @@ export class Terrain extends Mesh<PlaneGeometry, TerrainMaterial> {
   private useBakedHeights(renderer: WebGLRenderer): void {
     const bake = this.heightBake;
     if (!bake) return;
-    if (!TerrainHeightBake.supported(renderer)) {
-      // per-vertex noise from here on: this renderer cannot render to a float target
-      bake.dispose();
-      this.heightBake = null;
+    if (!bake.supportedBy(renderer) || !bake.serves(this.geometry)) {
+      // per-vertex noise from here on, for every renderer (the define is the material's): this one
+      // cannot render to a float target of the grid's size, or the geometry is not the baked grid
+      this.stopBaking();
       return;
     }
     bake.update(renderer);
@@ -166,6 +166,31 @@ export class Terrain extends Mesh<PlaneGeometry, TerrainMaterial> {
       this.material.defines.SHOAL_TERRAIN_BAKED = '';
       this.material.needsUpdate = true;
     }
+  }
+
+  private stopBaking(): void {
+    this.heightBake?.dispose();
+    this.heightBake = null;
+    if (this.material.defines.SHOAL_TERRAIN_BAKED !== undefined) {
+      delete this.material.defines.SHOAL_TERRAIN_BAKED;
+      this.material.needsUpdate = true;
+    }
+    this.material.uniforms.shoalHeights.value = null;
+  }
+
+  /**
+   * A clone draws as its source: the same geometry and material (three's clone shares them), so
+   * the source's bake, or none; not the default terrain its constructor began as.
+   */
+  override copy(source: this, recursive?: boolean): this {
+    super.copy(source, recursive);
+    if (this.heightBake !== source.heightBake) this.heightBake?.dispose();
+    this.heightBake = source.heightBake;
+    const self = this as { size: number; segments: number; environment: WaterEnvironment };
+    self.size = source.size;
+    self.segments = source.segments;
+    self.environment = source.environment;
+    return this;
   }
 
   /**

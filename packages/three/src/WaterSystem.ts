@@ -1,4 +1,4 @@
-import { Box3, Color, Mesh, type Layers, Object3D, Plane, PlaneGeometry, Vector2, Vector3, type Camera, type Scene, type WebGLRenderer, type WebGLRenderTarget } from 'three';
+import { Box3, Color, Mesh, type Layers, Object3D, Plane, PlaneGeometry, Vector2, Vector3, Vector4, type Camera, type Scene, type WebGLRenderer, type WebGLRenderTarget } from 'three';
 import { checkChoice, checkNumber } from './options.js';
 import { OpaqueCopy } from './passes/OpaqueCopy.js';
 import { beginPass, endPass, insidePasses } from './passes/passGuard.js';
@@ -57,6 +57,8 @@ export class WaterSystem extends Object3D {
   private readonly plane = new Plane();
   private readonly surfaceBounds = new Box3();
   private readonly targetSize = new Vector2();
+  /** The viewport being drawn, in pixels, measured before any pass (a pass's setRenderTarget changes three's). */
+  private readonly frameViewport = new Vector4();
   private readonly decision: PassDecision = { inView: false, reflection: false, refraction: false };
   private readonly query: PassQuery;
   /** The surface's world corners and the ripples' reach, for the reflection's tightened frustum. */
@@ -215,11 +217,12 @@ export class WaterSystem extends Object3D {
       return;
     }
     const current = renderer.getRenderTarget();
+    renderer.getCurrentViewport(this.frameViewport);
     const inFront = this.query.cameraInFront;
     const reuse = decision.refraction && this.refraction === 'reuse' && OpaqueCopy.canReuse(renderer, current);
     const separate = decision.refraction && !reuse;
     // the opaque pass's colour and depth, before any pass binds a target of its own
-    const onScreen = decision.reflection && this.canFindReflectionOnScreen(renderer, current) && this.opaqueCopy.copyWithDepth(renderer, current);
+    const onScreen = decision.reflection && this.canFindReflectionOnScreen(renderer, current) && this.opaqueCopy.copyWithDepth(renderer, current, this.frameViewport);
     const planar = decision.reflection && !onScreen;
     if (planar || separate) {
       this.checkTargetType(renderer);
@@ -249,7 +252,7 @@ export class WaterSystem extends Object3D {
         this.state.leavePasses(renderer, camera);
       }
     }
-    if (reuse && !onScreen) this.opaqueCopy.copy(renderer, current);
+    if (reuse && !onScreen) this.opaqueCopy.copy(renderer, current, this.frameViewport);
     else if (!reuse && !onScreen) this.opaqueCopy.release();
     if (!separate) this.refractionPass.release();
     if (onScreen) this.reflection.release();

@@ -1,5 +1,5 @@
 // Terrain heights baked once: writes the vertex's (height, ∂h/∂x, ∂h/∂z) to its texel.
-flat in vec3 vShoalBakedHeight;
+flat in highp vec3 vShoalBakedHeight;
 
 void main() {
   gl_FragColor = vec4(vShoalBakedHeight, 1.0);

@@ -14,7 +14,7 @@ uniform float seed;
 uniform int shoalGridColumns;
 uniform vec2 shoalGridTexel; // 1 / the target's size
 
-flat out vec3 vShoalBakedHeight;
+flat out highp vec3 vShoalBakedHeight;
 
 void main() {
   vShoalBakedHeight = shoal_terrainHeight(position.xz, center, sigma, amplitude, base, noiseStrength, noiseScale, seed);

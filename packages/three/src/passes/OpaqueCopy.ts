@@ -3,10 +3,10 @@ import {
   Vector2, Vector4, WebGLRenderTarget, type ColorSpace, type Texture, type TextureDataType, type WebGLRenderer,
 } from 'three';
 import { drawnDepthLayouts, type DepthLayout } from './depthLayouts.js';
+import { ViewBoxes } from './ViewBoxes.js';
 
 const _viewport = new Vector4();
 const _position = new Vector2();
-const _logical = new Vector4();
 /** Views of one framebuffer whose depth layout is remembered (a split screen has a few). */
 const VIEWS_REMEMBERED = 8;
 /** Colour-and-depth targets kept, one per view size (a split screen's views may differ). */
@@ -42,6 +42,7 @@ export class OpaqueCopy {
   private readonly targets: WebGLRenderTarget[] = [];
   /** Per framebuffer (the context itself standing for the canvas), its views' layouts; held weakly. */
   private readonly layouts = new WeakMap<object, ViewLayout[]>();
+  private readonly boxes = new ViewBoxes();
 
   /**
    * Whether the framebuffer being drawn can be reused: not a multisampled target (it cannot be
@@ -62,9 +63,12 @@ export class OpaqueCopy {
     return current === null && renderer.outputColorSpace === SRGBColorSpace;
   }
 
-  /** Copies the colour of the bound framebuffer's current viewport; returns the texture. */
-  copy(renderer: WebGLRenderer, current: WebGLRenderTarget | null): Texture {
-    const { type, colorSpace } = this.measure(renderer, current);
+  /**
+   * Copies the colour of the bound framebuffer's current viewport (or of `viewport`, in pixels:
+   * the caller's, measured before its passes); returns the texture.
+   */
+  copy(renderer: WebGLRenderer, current: WebGLRenderTarget | null, viewport?: Vector4): Texture {
+    const { type, colorSpace } = this.measure(renderer, current, viewport);
     this.depthTexture = null;
     let texture = this.colourOnly;
     if (!texture || texture.image.width !== this.size.x || texture.image.height !== this.size.y || texture.type !== type || texture.colorSpace !== colorSpace) {
@@ -87,8 +91,8 @@ export class OpaqueCopy {
    * nothing more, where its depth cannot be had (none, or a layout no blit accepts: known after
    * the first try, which costs one copy).
    */
-  copyWithDepth(renderer: WebGLRenderer, current: WebGLRenderTarget | null): boolean {
-    const { type, colorSpace } = this.measure(renderer, current);
+  copyWithDepth(renderer: WebGLRenderer, current: WebGLRenderTarget | null, viewport?: Vector4): boolean {
+    const { type, colorSpace } = this.measure(renderer, current, viewport);
     const gl = renderer.getContext() as WebGL2RenderingContext;
     // the framebuffer being drawn (preparing a new target binds another)
     const drawn = gl.getParameter(gl.DRAW_FRAMEBUFFER_BINDING) as WebGLFramebuffer | null;
@@ -125,8 +129,9 @@ export class OpaqueCopy {
   }
 
   /** The current viewport (into size and _position) and the component type and colour space a copy of it needs. */
-  private measure(renderer: WebGLRenderer, current: WebGLRenderTarget | null): { type: TextureDataType; colorSpace: ColorSpace } {
-    renderer.getCurrentViewport(_viewport);
+  private measure(renderer: WebGLRenderer, current: WebGLRenderTarget | null, viewport?: Vector4): { type: TextureDataType; colorSpace: ColorSpace } {
+    if (viewport) _viewport.copy(viewport);
+    else renderer.getCurrentViewport(_viewport);
     this.size.set(Math.max(1, _viewport.z), Math.max(1, _viewport.w));
     _position.set(_viewport.x, _viewport.y);
     // copyTexSubImage2D needs the copy's component type (and encoding) to match the framebuffer's
@@ -164,14 +169,10 @@ export class OpaqueCopy {
     const target = new WebGLRenderTarget(width, height, { type, colorSpace, depthBuffer: true, stencilBuffer: layout.format === DepthStencilFormat, depthTexture, minFilter: LinearFilter, magFilter: LinearFilter, generateMipmaps: false });
     target.texture.name = 'ShoalWater.opaqueCopy';
     this.targets.push(target);
+    this.boxes.save(renderer);
     renderer.initRenderTarget(target);
     renderer.setRenderTarget(current, renderer.getActiveCubeFace(), renderer.getActiveMipmapLevel());
-    if (!current) {
-      // the canvas's viewport and scissor as setViewport/setScissor made them (setRenderTarget rounds otherwise)
-      renderer.setViewport(renderer.getViewport(_logical));
-      renderer.setScissor(renderer.getScissor(_logical));
-    }
-    renderer.state.viewport(_viewport);
+    this.boxes.restore(renderer);
     return target;
   }
 

@@ -1,4 +1,5 @@
 import { Color, Scene, Vector4, type Camera, type Plane, type WebGLRenderer, type WebGLRenderTarget } from 'three';
+import { ViewBoxes } from './ViewBoxes.js';
 
 /**
  * Everything a water pass may change on a renderer, saved before the passes and put back after
@@ -11,6 +12,7 @@ export class RendererState {
   private activeMipmapLevel = 0;
   private readonly viewport = new Vector4();
   private readonly scissor = new Vector4();
+  private readonly boxes = new ViewBoxes();
   private scissorTest = false;
   private readonly clearColor = new Color();
   private clearAlpha = 1;
@@ -31,6 +33,7 @@ export class RendererState {
     this.activeMipmapLevel = renderer.getActiveMipmapLevel();
     renderer.getViewport(this.viewport);
     renderer.getScissor(this.scissor);
+    this.boxes.save(renderer);
     this.scissorTest = renderer.getScissorTest();
     renderer.getClearColor(this.clearColor);
     this.clearAlpha = renderer.getClearAlpha();
@@ -73,17 +76,13 @@ export class RendererState {
     renderer.setScissor(this.scissor);
     renderer.setScissorTest(this.scissorTest);
     renderer.setRenderTarget(this.target, this.activeCubeFace, this.activeMipmapLevel);
-    if (this.target === null) {
-      // setRenderTarget(null) floors the canvas's viewport and scissor × pixel ratio, where
-      // setViewport and setScissor round them: as the user's calls made them
-      renderer.setViewport(this.viewport);
-      renderer.setScissor(this.scissor);
-    }
     if (this.waterPlaneUsed) {
       renderer.autoClear = false;
       renderer.render(this.empty, camera);
       this.waterPlaneUsed = false;
     }
+    // setRenderTarget set the whole viewport: the boxes as they were, for what the frame draws next
+    this.boxes.restore(renderer);
     renderer.autoClear = this.autoClear;
     renderer.xr.enabled = this.xrEnabled;
     renderer.shadowMap.autoUpdate = this.shadowAutoUpdate;
