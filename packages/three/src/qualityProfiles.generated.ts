@@ -8,8 +8,8 @@ export const QUALITY_PROFILES_MEASURED = {"date":"2026-12-13","device":"ANGLE on
 export const QUALITY_PROFILES: readonly QualityProfile[] = [
   {
     "name": "targets 1/4",
-    "error": 1.816,
-    "ratio": 0.939,
+    "error": 1.823,
+    "ratio": 1.288,
     "options": {
       "resolutionScale": 0.25
     }
