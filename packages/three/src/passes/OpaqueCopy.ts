@@ -94,6 +94,8 @@ export class OpaqueCopy {
   copyWithDepth(renderer: WebGLRenderer, current: WebGLRenderTarget | null, viewport?: Vector4): boolean {
     const { type, colorSpace } = this.measure(renderer, current, viewport);
     const gl = renderer.getContext() as WebGL2RenderingContext;
+    // a lost context answers every query with null or an error: learn nothing from it
+    if (gl.isContextLost()) return false;
     // the framebuffer being drawn (preparing a new target binds another)
     const drawn = gl.getParameter(gl.DRAW_FRAMEBUFFER_BINDING) as WebGLFramebuffer | null;
     const known = this.knownLayout(drawn ?? gl);

@@ -15,10 +15,18 @@ export class ViewBoxes {
   private readonly viewport = new Vector4();
   private readonly scissor = new Vector4();
 
+  /** Whether the GL boxes were read (a lost context answers null, and draws nothing anyway). */
+  private glKnown = false;
+
   save(renderer: WebGLRenderer): void {
     const gl = renderer.getContext();
-    this.glViewport.fromArray(gl.getParameter(gl.VIEWPORT) as Int32Array);
-    this.glScissor.fromArray(gl.getParameter(gl.SCISSOR_BOX) as Int32Array);
+    const viewport = gl.getParameter(gl.VIEWPORT) as Int32Array | null;
+    const scissor = gl.getParameter(gl.SCISSOR_BOX) as Int32Array | null;
+    this.glKnown = viewport !== null && scissor !== null;
+    if (viewport && scissor) {
+      this.glViewport.fromArray(viewport);
+      this.glScissor.fromArray(scissor);
+    }
     renderer.getCurrentViewport(this.current);
     renderer.getViewport(this.viewport);
     renderer.getScissor(this.scissor);
@@ -31,6 +39,7 @@ export class ViewBoxes {
       renderer.setViewport(this.viewport);
       renderer.setScissor(this.scissor);
     }
+    if (!this.glKnown) return;
     renderer.state.viewport(this.glViewport);
     renderer.state.scissor(this.glScissor);
   }
