@@ -3,23 +3,15 @@
 // depth, so the GPU's early depth test rejects a hidden fragment before its shader runs — the
 // noise, the lookups and the march are never evaluated there.
 import * as THREE from 'three';
-import { createHeadlessRenderer, preprocessGLSL, type HeadlessRenderer } from '@shoal/testkit';
+import { createHeadlessRenderer, type HeadlessRenderer } from '@shoal/testkit';
 import { createLakeScene, WaterSystem } from '@shoal/three';
+import { compiledCode } from '../helpers/images';
 
 let kit: HeadlessRenderer;
 beforeAll(() => {
   kit = createHeadlessRenderer({ width: 64, height: 64 });
 });
 afterAll(() => kit.dispose());
-
-/** The source of the fragment shader three compiled for a material (after a render). */
-function fragmentSource(material: THREE.Material): string {
-  const program = (kit.renderer.properties.get(material) as { currentProgram?: { program: WebGLProgram } }).currentProgram!;
-  const gl = kit.renderer.getContext();
-  const shaders = gl.getAttachedShaders(program.program)!;
-  const fragment = shaders.find((s) => gl.getShaderParameter(s, gl.SHADER_TYPE) === gl.FRAGMENT_SHADER)!;
-  return gl.getShaderSource(fragment)!;
-}
 
 describe.each(['planar', 'screenSpace'] as const)('hidden water costs nothing to shade (reflectionMethod %s)', (reflectionMethod) => {
   it('the surface draws after every opaque object of the main view, depth-tested', () => {
@@ -51,8 +43,8 @@ describe.each(['planar', 'screenSpace'] as const)('hidden water costs nothing to
     camera.position.set(0, 4, 10);
     camera.lookAt(0, 0, 0);
     kit.renderer.render(scene, camera);
-    // what the compiler keeps (three's chunks hold a discard behind #if NUM_CLIPPING_PLANES > 0), comments stripped
-    const code = preprocessGLSL(fragmentSource(water.material)).replace(/\/\/[^\n]*/g, '').replace(/\/\*[\s\S]*?\*\//g, '');
+    // what the compiler keeps (three's chunks hold a discard behind #if NUM_CLIPPING_PLANES > 0)
+    const code = compiledCode(kit, water.material, 'fragment');
     expect(code).toMatch(/void\s+main/);
     expect(code).not.toMatch(/\bdiscard\b/);
     expect(code).not.toMatch(/gl_FragDepth/);

@@ -5,6 +5,7 @@
 import * as THREE from 'three';
 import { compareImages, createHeadlessRenderer, type HeadlessRenderer, type RGBA8Image } from '@shoal/testkit';
 import { createTerrain, WaterSystem } from '@shoal/three';
+import { maxDiff } from '../helpers/images';
 
 const SIZE = 96;
 let kit: HeadlessRenderer;
@@ -33,13 +34,6 @@ function watchDraws(meshes: THREE.Mesh[]): Map<THREE.Mesh, THREE.Camera[]> {
     mesh.onBeforeRender = (_renderer, _scene, drawnFor) => seen.get(mesh)!.push(drawnFor);
   }
   return seen;
-}
-
-/** The largest channel difference between two images, 0–255. */
-function maxDiff(a: RGBA8Image, b: RGBA8Image): number {
-  let worst = 0;
-  for (let i = 0; i < a.data.length; i++) worst = Math.max(worst, Math.abs(a.data[i]! - b.data[i]!));
-  return worst;
 }
 
 function sceneWith(water: WaterSystem, ...objects: THREE.Object3D[]): THREE.Scene {

@@ -6,6 +6,7 @@
 import * as THREE from 'three';
 import { createHeadlessRenderer, type HeadlessRenderer, type RGBA8Image } from '@shoal/testkit';
 import { OpaqueCopy, WaterSystem, type WaterSystemOptions } from '@shoal/three';
+import { maxDiff } from '../helpers/images';
 
 const W = 128;
 const H = 96;
@@ -99,13 +100,6 @@ function differing(a: RGBA8Image, b: RGBA8Image, threshold: number): number[] {
 function diffOver(a: RGBA8Image, b: RGBA8Image, pixels: number[]): { mean: number; p95: number } {
   const d = pixels.map((p) => Math.max(...[0, 1, 2].map((c) => Math.abs(a.data[p * 4 + c]! - b.data[p * 4 + c]!)))).sort((x, y) => x - y);
   return { mean: d.reduce((s, v) => s + v, 0) / d.length, p95: d[Math.floor(0.95 * (d.length - 1))]! };
-}
-
-/** The largest channel difference between two images, 0–255. */
-function maxDiff(a: RGBA8Image, b: RGBA8Image): number {
-  let worst = 0;
-  for (let i = 0; i < a.data.length; i++) worst = Math.max(worst, Math.abs(a.data[i]! - b.data[i]!));
-  return worst;
 }
 
 /** The pixels of a region whose four neighbours are in it too (the region less its outline). */

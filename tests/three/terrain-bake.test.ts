@@ -2,9 +2,10 @@
 // of three noise evaluations per vertex in every pass: the same image as per-vertex noise, baked
 // values that agree with the float64 oracle at their own vertices, baked again after a change.
 import * as THREE from 'three';
-import { createHeadlessRenderer, preprocessGLSL, type HeadlessRenderer, type RGBA8Image } from '@shoal/testkit';
+import { createHeadlessRenderer, type HeadlessRenderer, type RGBA8Image } from '@shoal/testkit';
 import { createLakeScene, createTerrain } from '@shoal/three';
 import { terrainGradient, terrainHeight, type TerrainParameters } from '@shoal/reference';
+import { compiledCode, maxDiff } from '../helpers/images';
 
 const SIZE = 96;
 let kit: HeadlessRenderer;
@@ -12,12 +13,6 @@ beforeAll(() => {
   kit = createHeadlessRenderer({ width: SIZE, height: SIZE });
 });
 afterAll(() => kit.dispose());
-
-function maxDiff(a: RGBA8Image, b: RGBA8Image): number {
-  let worst = 0;
-  for (let i = 0; i < a.data.length; i++) worst = Math.max(worst, Math.abs(a.data[i]! - b.data[i]!));
-  return worst;
-}
 
 /** The lake drawn `frames` times (water, reflection and all), then its image. */
 function lakeImage(bakeHeights: boolean, frames = 1, seed = 1) {
@@ -28,10 +23,7 @@ function lakeImage(bakeHeights: boolean, frames = 1, seed = 1) {
 
 /** The main() of the vertex shader three compiled for a material, as the compiler keeps it. */
 function vertexMain(material: THREE.Material): string {
-  const program = (kit.renderer.properties.get(material) as { currentProgram: { program: WebGLProgram } }).currentProgram.program;
-  const gl = kit.renderer.getContext();
-  const vertex = gl.getAttachedShaders(program)!.find((s) => gl.getShaderParameter(s, gl.SHADER_TYPE) === gl.VERTEX_SHADER)!;
-  const code = preprocessGLSL(gl.getShaderSource(vertex)!);
+  const code = compiledCode(kit, material, 'vertex');
   return code.slice(code.lastIndexOf('void main'));
 }
 

@@ -43,6 +43,9 @@ export class OpaqueCopy {
   /** Per framebuffer (the context itself standing for the canvas), its views' layouts; held weakly. */
   private readonly layouts = new WeakMap<object, ViewLayout[]>();
   private readonly boxes = new ViewBoxes();
+  /** The copy's component type and colour space, as measure() found them for this view. */
+  private type: TextureDataType = UnsignedByteType;
+  private colorSpace: ColorSpace = NoColorSpace as ColorSpace;
 
   /**
    * Whether the framebuffer being drawn can be reused: not a multisampled target (it cannot be
@@ -68,7 +71,8 @@ export class OpaqueCopy {
    * the caller's, measured before its passes); returns the texture.
    */
   copy(renderer: WebGLRenderer, current: WebGLRenderTarget | null, viewport?: Vector4): Texture {
-    const { type, colorSpace } = this.measure(renderer, current, viewport);
+    this.measure(renderer, current, viewport);
+    const { type, colorSpace } = this;
     this.depthTexture = null;
     let texture = this.colourOnly;
     if (!texture || texture.image.width !== this.size.x || texture.image.height !== this.size.y || texture.type !== type || texture.colorSpace !== colorSpace) {
@@ -92,29 +96,40 @@ export class OpaqueCopy {
    * the first try, which costs one copy).
    */
   copyWithDepth(renderer: WebGLRenderer, current: WebGLRenderTarget | null, viewport?: Vector4): boolean {
-    const { type, colorSpace } = this.measure(renderer, current, viewport);
+    this.measure(renderer, current, viewport);
     const gl = renderer.getContext() as WebGL2RenderingContext;
     // a lost context answers every query with null or an error: learn nothing from it
     if (gl.isContextLost()) return false;
     // the framebuffer being drawn (preparing a new target binds another)
     const drawn = gl.getParameter(gl.DRAW_FRAMEBUFFER_BINDING) as WebGLFramebuffer | null;
     const known = this.knownLayout(drawn ?? gl);
-    if (known && known.layout === null) return false;
-    for (const layout of known ? [known.layout!] : drawnDepthLayouts(gl)) {
-      const target = this.targetFor(renderer, current, type, colorSpace, layout);
-      renderer.copyFramebufferToTexture(target.texture, _position);
-      if (!known) while (gl.getError() !== gl.NO_ERROR) { /* the queries' errors (or an earlier call's): not this blit's */ }
-      blitDepth(renderer, gl, drawn, target);
-      if (known || gl.getError() === gl.NO_ERROR) {
-        if (!known) this.remember(drawn ?? gl, layout);
-        this.texture = target.texture;
-        this.depthTexture = target.depthTexture;
+    // a steady frame: the layout this view took before (or none to be had)
+    if (known) {
+      if (!known.layout) return false;
+      this.copyInto(renderer, gl, drawn, current, known.layout);
+      return true;
+    }
+    for (const layout of drawnDepthLayouts(gl)) {
+      while (gl.getError() !== gl.NO_ERROR) { /* the queries' errors (or an earlier call's): not this blit's */ }
+      this.copyInto(renderer, gl, drawn, current, layout);
+      if (gl.getError() === gl.NO_ERROR) {
+        this.remember(drawn ?? gl, layout);
         return true;
       }
-      this.dropTarget(target);
+      this.dropTarget(this.targets[this.targets.length - 1]!); // copyInto's: the one used last
+      this.texture = this.depthTexture = null;
     }
     this.remember(drawn ?? gl, null);
     return false;
+  }
+
+  /** Colour and depth into the kept target of this size and layout (a refused blit shows as a GL error). */
+  private copyInto(renderer: WebGLRenderer, gl: WebGL2RenderingContext, drawn: WebGLFramebuffer | null, current: WebGLRenderTarget | null, layout: DepthLayout): void {
+    const target = this.targetFor(renderer, current, this.type, this.colorSpace, layout);
+    renderer.copyFramebufferToTexture(target.texture, _position);
+    blitDepth(renderer, gl, drawn, target);
+    this.texture = target.texture;
+    this.depthTexture = target.depthTexture;
   }
 
   /** Frees the copies while another refraction source is in use (what was learnt of the framebuffers is kept). */
@@ -130,18 +145,22 @@ export class OpaqueCopy {
     this.release();
   }
 
-  /** The current viewport (into size and _position) and the component type and colour space a copy of it needs. */
-  private measure(renderer: WebGLRenderer, current: WebGLRenderTarget | null, viewport?: Vector4): { type: TextureDataType; colorSpace: ColorSpace } {
+  /** The current viewport (into size and _position), and the component type and colour space a copy of it needs. */
+  private measure(renderer: WebGLRenderer, current: WebGLRenderTarget | null, viewport?: Vector4): void {
     if (viewport) _viewport.copy(viewport);
     else renderer.getCurrentViewport(_viewport);
     this.size.set(Math.max(1, _viewport.z), Math.max(1, _viewport.w));
     _position.set(_viewport.x, _viewport.y);
     // copyTexSubImage2D needs the copy's component type (and encoding) to match the framebuffer's
-    return { type: current ? current.texture.type : UnsignedByteType, colorSpace: (current ? current.texture.colorSpace : NoColorSpace) as ColorSpace };
+    this.type = current ? current.texture.type : UnsignedByteType;
+    this.colorSpace = (current ? current.texture.colorSpace : NoColorSpace) as ColorSpace;
   }
 
   private knownLayout(framebuffer: object): ViewLayout | undefined {
-    return this.layouts.get(framebuffer)?.find((v) => v.x === _viewport.x && v.y === _viewport.y && v.width === this.size.x && v.height === this.size.y);
+    const views = this.layouts.get(framebuffer);
+    if (!views) return undefined;
+    for (const v of views) if (v.x === _viewport.x && v.y === _viewport.y && v.width === this.size.x && v.height === this.size.y) return v;
+    return undefined;
   }
 
   private remember(framebuffer: object, layout: DepthLayout | null): void {

@@ -4,32 +4,34 @@ const _now = new Vector4();
 
 /**
  * The viewport and scissor a frame is drawing with, saved before something binds another target
- * and put back after setRenderTarget returns to the frame's: the GL boxes exactly (an
- * ArrayCamera's or XR eye's view, a split screen's), and three's own current viewport, which
- * setRenderTarget(null) floors × pixel ratio where setViewport rounds it.
+ * and put back after setRenderTarget returns to the frame's: three's current viewport (which is
+ * the GL one, an ArrayCamera's or XR eye's view included) and, where the scissor test is on, the GL
+ * scissor box — and three's own boxes, which setRenderTarget(null) floors × pixel ratio where
+ * setViewport and setScissor round them. Queries GL only for a scissored frame.
  */
 export class ViewBoxes {
-  private readonly glViewport = new Vector4();
-  private readonly glScissor = new Vector4();
   private readonly current = new Vector4();
+  private readonly glScissor = new Vector4();
+  /** Whether the scissor box was read (the test is on, and the context not lost). */
+  private scissorKnown = false;
   private readonly viewport = new Vector4();
   private readonly scissor = new Vector4();
 
-  /** Whether the GL boxes were read (a lost context answers null, and draws nothing anyway). */
-  private glKnown = false;
-
   save(renderer: WebGLRenderer): void {
-    const gl = renderer.getContext();
-    const viewport = gl.getParameter(gl.VIEWPORT) as Int32Array | null;
-    const scissor = gl.getParameter(gl.SCISSOR_BOX) as Int32Array | null;
-    this.glKnown = viewport !== null && scissor !== null;
-    if (viewport && scissor) {
-      this.glViewport.fromArray(viewport);
-      this.glScissor.fromArray(scissor);
-    }
     renderer.getCurrentViewport(this.current);
     renderer.getViewport(this.viewport);
     renderer.getScissor(this.scissor);
+    const target = renderer.getRenderTarget();
+    this.scissorKnown = false;
+    if (target ? target.scissorTest : renderer.getScissorTest()) {
+      const gl = renderer.getContext();
+      // null while the context is lost (which draws nothing anyway)
+      const box = gl.getParameter(gl.SCISSOR_BOX) as Int32Array | null;
+      if (box) {
+        this.glScissor.fromArray(box);
+        this.scissorKnown = true;
+      }
+    }
   }
 
   /** After setRenderTarget back to the frame's target (null: the canvas). */
@@ -39,8 +41,7 @@ export class ViewBoxes {
       renderer.setViewport(this.viewport);
       renderer.setScissor(this.scissor);
     }
-    if (!this.glKnown) return;
-    renderer.state.viewport(this.glViewport);
-    renderer.state.scissor(this.glScissor);
+    renderer.state.viewport(this.current);
+    if (this.scissorKnown) renderer.state.scissor(this.glScissor);
   }
 }

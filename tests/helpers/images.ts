@@ -1,0 +1,22 @@
+// Image comparisons and compiled-program lookups several suites share.
+import type * as THREE from 'three';
+import { preprocessGLSL, type HeadlessRenderer, type RGBA8Image } from '@shoal/testkit';
+
+/** The largest channel difference between two images, 0–255. */
+export function maxDiff(a: RGBA8Image, b: RGBA8Image): number {
+  let worst = 0;
+  for (let i = 0; i < a.data.length; i++) worst = Math.max(worst, Math.abs(a.data[i]! - b.data[i]!));
+  return worst;
+}
+
+/**
+ * The code three compiled for a material's vertex or fragment shader (after a render), as the
+ * compiler keeps it (preprocessor resolved), comments stripped.
+ */
+export function compiledCode(kit: HeadlessRenderer, material: THREE.Material, stage: 'vertex' | 'fragment'): string {
+  const program = (kit.renderer.properties.get(material) as { currentProgram: { program: WebGLProgram } }).currentProgram.program;
+  const gl = kit.renderer.getContext();
+  const type = stage === 'vertex' ? gl.VERTEX_SHADER : gl.FRAGMENT_SHADER;
+  const shader = gl.getAttachedShaders(program)!.find((s) => gl.getShaderParameter(s, gl.SHADER_TYPE) === type)!;
+  return preprocessGLSL(gl.getShaderSource(shader)!).replace(/\/\/[^\n]*/g, '').replace(/\/\*[\s\S]*?\*\//g, '');
+}
