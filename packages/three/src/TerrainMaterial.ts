@@ -1,4 +1,4 @@
-import { Color, ShaderChunk, ShaderMaterial, Vector2, Vector3, type IUniform, type Texture } from 'three';
+import { Color, ShaderChunk, ShaderMaterial, UniformsLib, UniformsUtils, Vector2, Vector3, type IUniform, type Texture } from 'three';
 import { registerShaderChunks } from '@shoal/shaders';
 import { glsl } from './glsl.generated.js';
 
@@ -38,11 +38,14 @@ export class TerrainMaterial extends ShaderMaterial {
     registerShaderChunks(ShaderChunk as unknown as Record<string, string>);
     super({
       name: 'ShoalTerrainMaterial',
-      uniforms,
+      // scene.fog's uniforms beside the shape's (shared by a reflection proxy's material: the same values)
+      uniforms: 'fogColor' in uniforms ? uniforms : Object.assign(uniforms, UniformsUtils.clone(UniformsLib.fog)),
       vertexShader: glsl['terrain.vert.glsl'],
       fragmentShader: glsl['terrain.frag.glsl'],
       defines: { SHOAL_FBM_OCTAVES: octaves },
       clipping: true,
+      // faded by scene.fog as three's own materials are (set .fog = false to opt out)
+      fog: true,
     });
   }
 }

@@ -1,4 +1,4 @@
-import { Color, DoubleSide, Matrix3, Matrix4, ShaderChunk, ShaderMaterial, Vector2, Vector3, type IUniform, type Texture } from 'three';
+import { Color, DoubleSide, Matrix3, Matrix4, ShaderChunk, ShaderMaterial, UniformsLib, UniformsUtils, Vector2, Vector3, type IUniform, type Texture } from 'three';
 import { registerShaderChunks, WATER_DEFAULTS } from '@shoal/shaders';
 import { glsl } from './glsl.generated.js';
 import { environmentFrom, type WaterEnvironment } from './WaterEnvironment.js';
@@ -139,6 +139,8 @@ export class WaterMaterial extends ShaderMaterial {
       skyZenith: { value: environment.skyZenith },
       skyFlat: { value: 0 },
       skyFlatColor: { value: new Color() },
+      // scene.fog's, set by three each draw (material.fog)
+      ...UniformsUtils.clone(UniformsLib.fog),
     };
     super({
       name: 'ShoalWaterMaterial',
@@ -147,6 +149,8 @@ export class WaterMaterial extends ShaderMaterial {
       fragmentShader: glsl['water.frag.glsl'],
       defines: { SHOAL_FBM_OCTAVES: octaves, ...(fresnel === 'exact' ? { SHOAL_FRESNEL_EXACT: '' } : {}) },
       clipping: true,
+      // faded by scene.fog at the surface's distance, as three's own materials are (set .fog = false to opt out)
+      fog: true,
       // seen from below too (the shader knows which side the camera is on)
       side: DoubleSide,
     });

@@ -4,6 +4,7 @@
 #include <common>
 #include <logdepthbuf_pars_fragment>
 #include <clipping_planes_pars_fragment>
+#include <fog_pars_fragment>
 #include <shoal_noise>
 #include <shoal_surface>
 #include <shoal_terrain>
@@ -44,4 +45,5 @@ void main() {
   gl_FragColor = vec4(lit, 1.0);
   #include <tonemapping_fragment>
   #include <colorspace_fragment>
+  #include <fog_fragment>
 }

@@ -6,6 +6,7 @@
 #include <common>
 #include <logdepthbuf_pars_vertex>
 #include <clipping_planes_pars_vertex>
+#include <fog_pars_vertex>
 #include <shoal_terrain>
 
 uniform vec2 center;
@@ -47,4 +48,5 @@ void main() {
   gl_Position = projectionMatrix * mvPosition;
   #include <logdepthbuf_vertex>
   #include <clipping_planes_vertex>
+  #include <fog_vertex>
 }

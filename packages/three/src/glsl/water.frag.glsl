@@ -6,6 +6,7 @@
 #include <common>
 #include <logdepthbuf_pars_fragment>
 #include <clipping_planes_pars_fragment>
+#include <fog_pars_fragment>
 #include <shoal_lighting>
 #include <shoal_surface>
 #include <shoal_water>
@@ -129,4 +130,5 @@ void main() {
                                        waterColor, sun, sunColor, specularStrength, shininess, ripple.w), 1.0);
   #include <tonemapping_fragment>
   #include <colorspace_fragment>
+  #include <fog_fragment>
 }

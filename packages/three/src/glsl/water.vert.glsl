@@ -5,6 +5,7 @@
 #include <common>
 #include <logdepthbuf_pars_vertex>
 #include <clipping_planes_pars_vertex>
+#include <fog_pars_vertex>
 
 uniform mat4 shoalReflectionMatrix; // mirror camera's projection × view × this model: local → its clip space
 uniform mat3 shoalPlaneFrame;       // the plane's world axes, orthonormal: (along x, normal, along z)
@@ -27,4 +28,5 @@ void main() {
   vShoalRefractionClip = gl_Position;
   #include <logdepthbuf_vertex>
   #include <clipping_planes_vertex>
+  #include <fog_vertex>
 }
