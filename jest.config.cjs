@@ -11,6 +11,7 @@ module.exports = {
   },
   moduleNameMapper: {
     '^@shoal/(shaders|testkit|three|reference|bench)$': '<rootDir>/packages/$1/src/index.ts',
+    '^@shoal/reference/terrain$': '<rootDir>/packages/reference/src/terrain.ts',
     '^(\\.{1,2}/.*)\\.js$': '$1',
   },
   reporters: ['default', '<rootDir>/scripts/jest-summary-reporter.cjs'],

@@ -1,3 +1,5 @@
+import { terrainHeight, type TerrainParameters } from '@shoal/reference';
+
 /** float32 machine epsilon, 2^-23: the unit every GPU tolerance below is stated in. */
 export const EPS32 = 2 ** -23;
 
@@ -44,3 +46,22 @@ export function deviation(
 
 /** `abs + rel·|expected|`, the usual mixed bound. */
 export const mixedBound = (abs: number, rel: number) => (_: number, expected: number) => abs + rel * Math.abs(expected);
+
+/**
+ * How far shoal_terrainHeight in float32 may be from the float64 height at (x, y). The noise
+ * lookups carry shoal_snoiseGrad's float32 error, which grows with the size of their coordinates q
+ * (noise.test.ts: 3·8·EPS32·|q| + 4e-7): the bound is the float64 height's own change when each
+ * noise value is off by that much, plus the Gaussian's arithmetic: exp(−u) with u carrying ~4 ulp
+ * relative error moves A·G by |A|·G·u·4·EPS32 ≤ |A|/e·4·EPS32, and the sum base + A·G adds ulps of
+ * |h| (8 of each, to spare), and 1e-7 absolute.
+ */
+export function terrainHeightBound(x: number, y: number, t: TerrainParameters): number {
+  const q = Math.max(Math.abs(x * t.noiseScale), Math.abs(y * t.noiseScale)) + 7 + Math.abs(t.seed);
+  const dn = 24 * EPS32 * q + 4e-7;
+  const h = terrainHeight(x, y, t);
+  let spread = 0;
+  for (const error of [[dn, 0, 0], [0, dn, 0], [0, 0, dn]] as const) {
+    spread += Math.max(Math.abs(terrainHeight(x, y, t, [...error]) - h), Math.abs(terrainHeight(x, y, t, [-error[0], -error[1], -error[2]]) - h));
+  }
+  return spread + 8 * EPS32 * (Math.abs(h) + (Math.abs(t.amplitude) * (1 + t.noiseStrength)) / Math.E) + 1e-7;
+}

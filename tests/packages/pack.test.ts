@@ -6,7 +6,7 @@ import { join, resolve } from 'node:path';
 
 // Each package builds with its own scripts and dependencies, and `npm pack` ships a complete
 // package: prepack builds dist/ (gitignored), and every entry point it declares is in the tarball.
-const PUBLIC = ['shaders', 'testkit', 'three'];
+const PUBLIC = ['reference', 'shaders', 'testkit', 'three'];
 const ALL = readdirSync('packages');
 const manifest = (name: string) => JSON.parse(readFileSync(join('packages', name, 'package.json'), 'utf8'));
 

@@ -1,7 +1,7 @@
 import { resolveChunks } from '@shoal/shaders';
 import { useEvaluator } from '../helpers/gpu';
 import { randomInputs } from '../helpers/random';
-import { deviation, EPS32 } from '../helpers/tolerance';
+import { deviation, EPS32, terrainHeightBound } from '../helpers/tolerance';
 import { gaussian2, terrainColor, type Vec3, terrainGradient, terrainHeight, type TerrainParameters } from '@shoal/reference';
 
 const gpu = useEvaluator();
@@ -42,12 +42,8 @@ describe('shoal_terrainHeight (eq 9 with noise on amplitude and spreads)', () =>
       const [px, py] = [x[i * 4]!, x[i * 4 + 1]!];
       expected.set([terrainHeight(px, py, t), ...terrainGradient(px, py, t)], i * 4);
     }
-    // The noise lookups carry shoal_snoiseGrad's float32 error, which grows with the size of their
-    // coordinates q (see noise.test.ts: value 3·8·EPS32·|q| + 4e-7, gradient 40·8·EPS32·|q| + 4e-6).
-    // Height bound: the float64 height's own change when each noise value is off by that much,
-    // plus the Gaussian's arithmetic: exp(−u) with u carrying ~4 ulp relative error moves A·G by
-    // |A|·G·u·4·EPS32 ≤ |A|/e·4·EPS32, and the sum base + A·G adds ulps of |h| (8 of each, to spare).
-    // Gradient bound: the noise-gradient error enters scaled by noiseScale·s·|A|(1+s)·G·(1 + 2u)
+    // Height bound: tests/helpers/tolerance.ts (terrainHeightBound). Gradient bound: the noise-gradient
+    // error (noise.test.ts: 40·8·EPS32·|q| + 4e-6) enters scaled by noiseScale·s·|A|(1+s)·G·(1 + 2u)
     // ≤ noiseScale·s·|A|(1+s)·(1 + 2/e); the finite-difference reference (h = 1e-5) is good to
     // ~1e-9, and float32 rounding of terms of size |A|/σ adds ≤ 2e-6.
     const valueBound = new Float64Array(N);
@@ -55,18 +51,12 @@ describe('shoal_terrainHeight (eq 9 with noise on amplitude and spreads)', () =>
     for (let i = 0; i < N; i++) {
       const [px, py] = [x[i * 4]!, x[i * 4 + 1]!];
       const q = Math.max(Math.abs(px * t.noiseScale), Math.abs(py * t.noiseScale)) + 7 + Math.abs(t.seed);
-      const dn = 24 * EPS32 * q + 4e-7;
       const dg = 320 * EPS32 * q + 4e-6;
-      const h = expected[i * 4]!;
-      let spread = 0;
-      for (const error of [[dn, 0, 0], [0, dn, 0], [0, 0, dn]] as const) {
-        spread += Math.max(Math.abs(terrainHeight(px, py, t, [...error]) - h), Math.abs(terrainHeight(px, py, t, [-error[0], -error[1], -error[2]]) - h));
-      }
-      valueBound[i] = spread + 8 * EPS32 * (Math.abs(h) + Math.abs(t.amplitude) * (1 + t.noiseStrength) / Math.E);
+      valueBound[i] = terrainHeightBound(px, py, t);
       const s = t.noiseStrength;
       gradientBound[i] = 2e-6 + dg * t.noiseScale * s * Math.abs(t.amplitude) * (1 + s) * (1 + 2 / Math.E) + 8 * EPS32 * Math.hypot(expected[i * 4 + 1]!, expected[i * 4 + 2]!);
     }
-    expect(deviation(out, expected, (i) => valueBound[Math.floor(i / 4)]! + 1e-7, (i) => i % 4 === 0)).toMatchObject({ failures: 0 });
+    expect(deviation(out, expected, (i) => valueBound[Math.floor(i / 4)]!, (i) => i % 4 === 0)).toMatchObject({ failures: 0 });
     expect(deviation(out, expected, (i) => gradientBound[Math.floor(i / 4)]!, (i) => i % 4 === 1 || i % 4 === 2)).toMatchObject({ failures: 0 });
   });
 

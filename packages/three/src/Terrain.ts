@@ -1,8 +1,10 @@
-import { Box3, Color, Mesh, PlaneGeometry, Sphere, Vector2, Vector3, type WebGLRenderer } from 'three';
+import { Box3, Color, DoubleSide, BackSide, Matrix3, Matrix4, Mesh, PlaneGeometry, Ray, Sphere, Vector2, Vector3, type Intersection, type Raycaster, type WebGLRenderer } from 'three';
+import { terrainGradient, terrainHeight } from '@shoal/reference/terrain';
 import { WATER_DEFAULTS } from '@shoal/shaders';
 import { checkBoolean, checkColor, checkKnownKeys, checkNumber, checkOptionsObject, checkVector2 } from './options.js';
 import { TerrainHeightBake } from './passes/TerrainHeightBake.js';
 import { TerrainMaterial, type TerrainUniforms } from './TerrainMaterial.js';
+import { firstCrossing, terrainParameters } from './terrainSurface.js';
 import { environmentFrom, type WaterEnvironment } from './WaterEnvironment.js';
 
 export interface TerrainOptions {
@@ -215,6 +217,61 @@ export class Terrain extends Mesh<PlaneGeometry, TerrainMaterial> {
     }
   }
 
+  /**
+   * The world height of the surface above the world point (x, z): the function the vertex shader
+   * displaces the grid to, in float64 (at the grid's vertices within float32 rounding of what the
+   * GPU draws; between them the drawn triangles interpolate it). For placement, physics and
+   * raycasts; it follows live shape changes and the terrain's transform (moved, scaled, turned
+   * about the vertical). NaN outside the terrain's square. Throws where the terrain is tilted,
+   * since its heights are then not vertical.
+   */
+  heightAt(x: number, z: number): number {
+    if (!Number.isFinite(x) || !Number.isFinite(z)) throw new RangeError(`${OWNER}.heightAt: x and z must be finite numbers, got (${String(x)}, ${String(z)})`);
+    this.updateWorldMatrix(true, false);
+    const m = this.matrixWorld.elements;
+    // the local y axis in the world: vertical, or a height is not along it
+    const up = _up.set(m[4]!, m[5]!, m[6]!);
+    if (Math.hypot(up.x, up.z) > 1e-9 * Math.abs(up.y) || up.y <= 0) {
+      throw new RangeError(`${OWNER}.heightAt: the terrain is tilted or upside down (its up axis is (${up.x.toFixed(3)}, ${up.y.toFixed(3)}, ${up.z.toFixed(3)})); heights are defined for a terrain turned only about the vertical`);
+    }
+    const local = _point.set(x, 0, z).applyMatrix4(_inverse.copy(this.matrixWorld).invert());
+    const half = this.size / 2;
+    if (Math.abs(local.x) > half || Math.abs(local.z) > half) return NaN;
+    local.y = terrainHeight(local.x, local.z, terrainParameters(this.material.uniforms));
+    return local.applyMatrix4(this.matrixWorld).y;
+  }
+
+  /**
+   * Rays meet the displaced surface the terrain draws (the grid itself is flat until the vertex
+   * shader moves it): the first crossing of y = h(x, z), found by marching in half-cell steps and
+   * bisecting; with the surface's normal and uv. Faces as the material's side says (front: from above).
+   */
+  override raycast(raycaster: Raycaster, intersects: Intersection[]): void {
+    if (this.material.visible === false) return;
+    const inverse = _inverse.copy(this.matrixWorld).invert();
+    // the local ray keeps the world ray's parameter: t is the world distance along it
+    const ray = _ray;
+    ray.origin.copy(raycaster.ray.origin).applyMatrix4(inverse);
+    ray.direction.copy(raycaster.ray.direction).applyMatrix3(_linear.setFromMatrix4(inverse));
+    const shape = terrainParameters(this.material.uniforms);
+    const box = this.geometry.boundingBox!; // every height the shader can give (updateBounds)
+    const hit = firstCrossing(ray, shape, box, raycaster.near, raycaster.far, (0.5 * this.size) / this.segments);
+    if (!hit) return;
+    const side = this.material.side;
+    if (side !== DoubleSide && hit.fromAbove !== (side !== BackSide)) return;
+    const local = ray.at(hit.t, new Vector3());
+    const [gx, gz] = terrainGradient(local.x, local.z, shape);
+    const normal = new Vector3(-gx, 1, -gz).applyMatrix3(_normalMatrix.getNormalMatrix(this.matrixWorld)).normalize();
+    intersects.push({
+      distance: hit.t,
+      point: local.clone().applyMatrix4(this.matrixWorld),
+      object: this,
+      face: null,
+      normal,
+      uv: new Vector2(local.x / this.size + 0.5, 0.5 - local.z / this.size),
+    });
+  }
+
   override dispose(): void {
     this.heightBake?.dispose();
     this.heightBake = null;
@@ -225,6 +282,13 @@ export class Terrain extends Mesh<PlaneGeometry, TerrainMaterial> {
     this.removeFromParent();
   }
 }
+
+const _up = new Vector3();
+const _point = new Vector3();
+const _inverse = new Matrix4();
+const _normalMatrix = new Matrix3();
+const _linear = new Matrix3();
+const _ray = new Ray();
 
 /** The paper's terrain (section 7): a subdivided plane displaced by the noisy Gaussian of eq 9. */
 export function createTerrain(options: TerrainOptions = {}): Terrain {

@@ -1,0 +1,75 @@
+// The terrain's surface on the CPU: the height the vertex shader displaces to (shoal_terrainHeight,
+// Novén 2017 eq 9 with noise), in float64 from @shoal/reference, and the first crossing of a ray
+// with it, for raycasts, physics and placement.
+import type { Box3, Ray } from 'three';
+import { terrainHeight, type TerrainParameters } from '@shoal/reference/terrain';
+import type { TerrainUniforms } from './TerrainMaterial.js';
+
+/** The shape the uniforms hold now (so live changes are seen). */
+export function terrainParameters(u: TerrainUniforms): TerrainParameters {
+  return {
+    center: [u.center.value.x, u.center.value.y],
+    sigma: [u.sigma.value.x, u.sigma.value.y],
+    amplitude: u.amplitude.value,
+    base: u.base.value,
+    noiseStrength: u.noiseStrength.value,
+    noiseScale: u.noiseScale.value,
+    seed: u.seed.value,
+  };
+}
+
+export interface SurfaceCrossing {
+  /** Along the ray, in its direction's units. */
+  t: number;
+  /** The surface was met from above (true) or from below. */
+  fromAbove: boolean;
+}
+
+/**
+ * The first crossing of a ray (in the terrain's own frame; t along its direction as given) with
+ * y = h(x, z) inside `box` (the terrain's square and every height it can have), within
+ * t ∈ [near, far]: marched in steps of `step` (the surface bends little within one), then bisected.
+ */
+export function firstCrossing(ray: Ray, shape: TerrainParameters, box: Box3, near: number, far: number, step: number): SurfaceCrossing | null {
+  const { origin: o, direction: d } = ray;
+  // the box's slabs clip the interval: outside it there is no surface
+  let t0 = near;
+  let t1 = far;
+  for (const axis of ['x', 'y', 'z'] as const) {
+    const p = o[axis];
+    const v = d[axis];
+    const [low, high] = [box.min[axis], box.max[axis]];
+    if (v === 0) {
+      if (p < low || p > high) return null;
+      continue;
+    }
+    const a = (low - p) / v;
+    const b = (high - p) / v;
+    t0 = Math.max(t0, Math.min(a, b));
+    t1 = Math.min(t1, Math.max(a, b));
+  }
+  if (!(t0 <= t1)) return null;
+  const above = (t: number): number => o.y + d.y * t - terrainHeight(o.x + d.x * t, o.z + d.z * t, shape);
+  const length = Math.hypot(d.x, d.y, d.z);
+  const dt = step / length;
+  let ta = t0;
+  let fa = above(ta);
+  while (ta < t1) {
+    const tb = Math.min(ta + dt, t1);
+    const fb = above(tb);
+    if (fa === 0) return { t: ta, fromAbove: d.y < 0 };
+    if (fb === 0 || Math.sign(fa) !== Math.sign(fb)) {
+      let lo = ta;
+      let hi = tb;
+      for (let i = 0; i < 60 && hi - lo > 1e-12 * Math.max(1, hi); i++) {
+        const mid = 0.5 * (lo + hi);
+        if (Math.sign(above(mid)) === Math.sign(fa)) lo = mid;
+        else hi = mid;
+      }
+      return { t: 0.5 * (lo + hi), fromAbove: fa > 0 };
+    }
+    ta = tb;
+    fa = fb;
+  }
+  return null;
+}
