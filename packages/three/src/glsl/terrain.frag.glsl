@@ -39,7 +39,8 @@ void main() {
   vec2 gradient = detailStrength * colorNoiseScale * detail.yz;
   vec3 viewGradient = gradient.x * vShoalViewAxisX + gradient.y * vShoalViewAxisZ;
   vec3 normal = shoal_perturbNormal(vShoalViewNormal, -viewGradient);
-  vec3 toEye = normalize(-vShoalViewPosition);
+  // an orthographic camera (three's isOrthographic) looks along its −z everywhere
+  vec3 toEye = isOrthographic ? vec3(0.0, 0.0, 1.0) : normalize(-vShoalViewPosition);
   vec3 sun = normalize((viewMatrix * vec4(sunDirection, 0.0)).xyz);
   vec3 lit = shoal_phong(normal, sun, toEye, albedo, albedo, vec3(0.03), 24.0, ambientColor, sunColor, sunColor);
   gl_FragColor = vec4(lit, 1.0);

@@ -82,7 +82,9 @@ void main() {
   float footprint = length(fwidth(vShoalGround)) * rippleScale;
   vec4 ripple = shoal_rippleNormal(q, clock.y, normalStrength * rippleScale, footprint);
   vec3 normal = shoalPlaneFrame * ripple.xyz;
-  vec3 toEye = normalize(vShoalToEye);
+  // towards the eye: from the point to the camera, or for an orthographic camera (three's
+  // isOrthographic) its one view direction, the camera's +z axis (row 2 of the view rotation)
+  vec3 toEye = isOrthographic ? normalize(vec3(viewMatrix[0][2], viewMatrix[1][2], viewMatrix[2][2])) : normalize(vShoalToEye);
   // A strong bump can tilt the normal away from the viewer (n·v < 0, a facet we could not see):
   // keep it on the viewer's side, nearly edge-on at worst (surface/face-viewer.glsl; the 1e-3
   // margin absorbs float32 rounding, and leaves flat water seen 0.06° above it untouched).
