@@ -1,10 +1,12 @@
 // Jest runs the TypeScript sources directly as ES modules (three ≥ r163 ships ESM only), through
 // ts-jest in transpile-only mode; `npm test` type-checks everything first with tsc.
-/** @type {import('jest').Config} */
-module.exports = {
+// Two projects: every suite with the latest three the peer range allows (the workspace's), and the
+// three.js suite again with the lowest (three-lowest, an npm alias of three@0.163.0), so the range
+// @shoal/three declares is the range CI tests.
+const common = {
   testEnvironment: 'node',
+  rootDir: __dirname,
   roots: ['<rootDir>/tests'],
-  testMatch: ['**/*.test.ts'],
   extensionsToTreatAsEsm: ['.ts'],
   transform: {
     '^.+\\.ts$': ['ts-jest', { tsconfig: '<rootDir>/tests/tsconfig.json', useESM: true }],
@@ -14,6 +16,24 @@ module.exports = {
     '^@shoal/reference/terrain$': '<rootDir>/packages/reference/src/terrain.ts',
     '^(\\.{1,2}/.*)\\.js$': '$1',
   },
+};
+
+/** @type {import('jest').Config} */
+module.exports = {
+  projects: [
+    { ...common, displayName: 'three latest', testMatch: ['**/*.test.ts'], globals: { shoalThreeUnderTest: 'latest' } },
+    {
+      ...common,
+      displayName: 'three 0.163 (lowest)',
+      testMatch: ['<rootDir>/tests/three/**/*.test.ts'],
+      globals: { shoalThreeUnderTest: 'lowest' },
+      moduleNameMapper: {
+        '^three$': '<rootDir>/node_modules/three-lowest/build/three.module.js',
+        '^three/(.*)$': '<rootDir>/node_modules/three-lowest/$1',
+        ...common.moduleNameMapper,
+      },
+    },
+  ],
   reporters: ['default', '<rootDir>/scripts/jest-summary-reporter.cjs'],
   // GPU work on llvmpipe is slow on 2 cores; no test here measures time.
   testTimeout: 120000,

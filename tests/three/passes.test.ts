@@ -472,7 +472,9 @@ describe('the pass policy', () => {
   it("counts a BatchedMesh by its instances' bounds", () => {
     const batched = new THREE.BatchedMesh(2, 100, 100, new THREE.MeshBasicMaterial({ color: 0x00ff00 }));
     const box = batched.addGeometry(new THREE.BoxGeometry(1, 1, 1));
-    batched.setMatrixAt(batched.addInstance(box), new THREE.Matrix4().makeTranslation(0, 8, 0));
+    // three r166 split instances from geometries (addInstance); before it, each geometry is one instance of the same id
+    const instance = typeof batched.addInstance === 'function' ? batched.addInstance(box) : box;
+    batched.setMatrixAt(instance, new THREE.Matrix4().makeTranslation(0, 8, 0));
     batched.position.y = -5; // the object below the water, its one instance above it
     batched.updateMatrixWorld();
     expect(policyFrame([batched])).toMatchObject({ reflection: true, refraction: false });

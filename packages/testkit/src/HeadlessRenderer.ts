@@ -126,7 +126,13 @@ export class HeadlessRenderer {
   dispose(): void {
     if (this.disposed) return;
     this.disposed = true;
-    this.renderer.dispose();
+    try {
+      this.renderer.dispose();
+    } catch (error) {
+      // three r163 (the oldest in the peer range) ends dispose() by stopping its animation loop on
+      // `self`, which node lacks: everything else was freed by then
+      if (!(error instanceof TypeError && /cancelAnimationFrame/.test(error.message))) throw error;
+    }
     destroyHeadlessContext(this.gl);
   }
 

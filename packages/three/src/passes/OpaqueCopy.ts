@@ -2,6 +2,7 @@ import {
   DepthStencilFormat, DepthTexture, FramebufferTexture, LinearFilter, NearestFilter, NoColorSpace, NoToneMapping, SRGBColorSpace, UnsignedByteType,
   Vector2, Vector4, WebGLRenderTarget, type ColorSpace, type Texture, type TextureDataType, type WebGLRenderer,
 } from 'three';
+import { copyFramebufferToTexture } from './copyFramebuffer.js';
 import { drawnDepthLayouts, type DepthLayout } from './depthLayouts.js';
 import { ViewBoxes } from './ViewBoxes.js';
 
@@ -85,7 +86,7 @@ export class OpaqueCopy {
       texture.magFilter = LinearFilter;
       this.colourOnly = texture;
     }
-    renderer.copyFramebufferToTexture(texture, _position);
+    copyFramebufferToTexture(renderer, texture, _position);
     this.texture = texture;
     return texture;
   }
@@ -126,7 +127,7 @@ export class OpaqueCopy {
   /** Colour and depth into the kept target of this size and layout (a refused blit shows as a GL error). */
   private copyInto(renderer: WebGLRenderer, gl: WebGL2RenderingContext, drawn: WebGLFramebuffer | null, current: WebGLRenderTarget | null, layout: DepthLayout): void {
     const target = this.targetFor(renderer, current, this.type, this.colorSpace, layout);
-    renderer.copyFramebufferToTexture(target.texture, _position);
+    copyFramebufferToTexture(renderer, target.texture, _position);
     blitDepth(renderer, gl, drawn, target);
     this.texture = target.texture;
     this.depthTexture = target.depthTexture;
@@ -191,7 +192,9 @@ export class OpaqueCopy {
     target.texture.name = 'ShoalWater.opaqueCopy';
     this.targets.push(target);
     this.boxes.save(renderer);
-    renderer.initRenderTarget(target);
+    // allocates its framebuffer (three before r165 has no initRenderTarget: binding it does the same)
+    if (typeof renderer.initRenderTarget === 'function') renderer.initRenderTarget(target);
+    else renderer.setRenderTarget(target);
     renderer.setRenderTarget(current, renderer.getActiveCubeFace(), renderer.getActiveMipmapLevel());
     this.boxes.restore(renderer);
     return target;
