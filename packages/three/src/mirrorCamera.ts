@@ -42,6 +42,14 @@ export function reflectCamera(camera: Camera, plane: Plane, mirror: Camera): voi
   mirror.projectionMatrix.copy(camera.projectionMatrix);
   mirror.projectionMatrixInverse.copy(camera.projectionMatrixInverse);
   mirror.layers.mask = camera.layers.mask;
+  // what three reads beside the matrix: far for a logarithmic depth buffer's scale, and the
+  // reversed-depth flag (a mirror without it would have its projection rebuilt by three on its first
+  // draw, oblique near plane and all lost)
+  const from = camera as Camera & { near?: number; far?: number };
+  const to = mirror as Camera & { near?: number; far?: number; _reversedDepth?: boolean };
+  if (typeof from.near === 'number') to.near = from.near;
+  if (typeof from.far === 'number') to.far = from.far;
+  to._reversedDepth = camera.reversedDepth === true;
 }
 
 /**
