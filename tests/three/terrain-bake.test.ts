@@ -21,10 +21,11 @@ function lakeImage(bakeHeights: boolean, frames = 1, seed = 1) {
   return { lake, image: kit.readPixels() };
 }
 
-/** The main() of the vertex shader three compiled for a material, as the compiler keeps it. */
-function vertexMain(material: THREE.Material): string {
+/** How the vertex shader three compiled for a material gets a vertex's height (its shoal_terrainAtVertex, preprocessed). */
+function vertexHeight(material: THREE.Material): string {
   const code = compiledCode(kit, material, 'vertex');
-  return code.slice(code.lastIndexOf('void main'));
+  const start = code.indexOf('shoal_terrainAtVertex(vec2');
+  return code.slice(start, code.indexOf('}', start));
 }
 
 describe("the terrain's heights, baked once", () => {
@@ -36,9 +37,9 @@ describe("the terrain's heights, baked once", () => {
     expect(baked.lake.water.lastFrame.reflection).toBe(true);
     expect(maxDiff(baked.image, perVertex.image)).toBe(0);
     // the baked program fetches; the per-vertex one evaluates the noise
-    expect(vertexMain(baked.lake.terrain.material)).not.toMatch(/shoal_terrainHeight/);
-    expect(vertexMain(baked.lake.terrain.material)).toMatch(/texelFetch\(\s*shoalHeights/);
-    expect(vertexMain(perVertex.lake.terrain.material)).toMatch(/shoal_terrainHeight/);
+    expect(vertexHeight(baked.lake.terrain.material)).not.toMatch(/shoal_terrainHeight/);
+    expect(vertexHeight(baked.lake.terrain.material)).toMatch(/texelFetch\(\s*shoalHeights/);
+    expect(vertexHeight(perVertex.lake.terrain.material)).toMatch(/shoal_terrainHeight/);
     baked.lake.dispose();
     perVertex.lake.dispose();
   });

@@ -45,4 +45,11 @@ export function createHeadlessContext(width: number, height: number, attributes:
 /** Frees a headless-gl context now rather than at garbage collection. */
 export function destroyHeadlessContext(gl: HeadlessGL): void {
   gl.getExtension('STACKGL_destroy_context')?.destroy();
+  // A browser's dead context ignores calls; headless-gl's throws. three before r165 leaves a
+  // disposed renderer listening to the geometries, textures and targets it drew, and frees them in
+  // it when they are disposed later: let those frees do nothing, as they would in a browser.
+  const dead = gl as unknown as Record<string, unknown>;
+  for (const name of ['deleteBuffer', 'deleteTexture', 'deleteFramebuffer', 'deleteRenderbuffer', 'deleteVertexArray', 'deleteProgram', 'deleteShader', 'bindFramebuffer', 'bindRenderbuffer', 'bindVertexArray', 'bindBuffer', 'bindTexture']) {
+    if (typeof dead[name] === 'function') dead[name] = () => undefined;
+  }
 }

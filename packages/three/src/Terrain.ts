@@ -5,6 +5,7 @@ import { checkBoolean, checkColor, checkKnownKeys, checkNumber, checkOptionsObje
 import { TerrainHeightBake } from './passes/TerrainHeightBake.js';
 import { TerrainMaterial, type TerrainUniforms } from './TerrainMaterial.js';
 import { firstCrossing, terrainParameters } from './terrainSurface.js';
+import { createTerrainShadowMaterials } from './TerrainShadowMaterials.js';
 import { environmentFrom, type WaterEnvironment } from './WaterEnvironment.js';
 
 export interface TerrainOptions {
@@ -144,6 +145,10 @@ export class Terrain extends Mesh<PlaneGeometry, TerrainMaterial> {
       this.add(this.reflectionProxy);
       this.userData.shoalReflectionProxy = this.reflectionProxy;
     }
+    // shadows of the displaced shape, not of the flat grid
+    const shadows = createTerrainShadowMaterials(uniforms);
+    this.customDepthMaterial = shadows.depth;
+    this.customDistanceMaterial = shadows.distance;
     if (bake) {
       this.heightBake = new TerrainHeightBake(this.geometry, segments + 1, segments + 1, uniforms);
       this.onBeforeRender = (renderer) => this.useBakedHeights(renderer);
@@ -165,18 +170,25 @@ export class Terrain extends Mesh<PlaneGeometry, TerrainMaterial> {
     const u = this.material.uniforms;
     if (u.shoalHeights.value !== bake.target.texture) {
       u.shoalHeights.value = bake.target.texture;
-      this.material.defines.SHOAL_TERRAIN_BAKED = '';
-      this.material.needsUpdate = true;
+      this.fetchBakedHeights(true);
+    }
+  }
+
+  /** Turns the fetch of baked heights on or off in every program that draws this grid (a define). */
+  private fetchBakedHeights(on: boolean): void {
+    for (const material of [this.material, this.customDepthMaterial, this.customDistanceMaterial]) {
+      if (!material || (material.defines?.SHOAL_TERRAIN_BAKED !== undefined) === on) continue;
+      material.defines ??= {};
+      if (on) material.defines.SHOAL_TERRAIN_BAKED = '';
+      else delete material.defines.SHOAL_TERRAIN_BAKED;
+      material.needsUpdate = true;
     }
   }
 
   private stopBaking(): void {
     this.heightBake?.dispose();
     this.heightBake = null;
-    if (this.material.defines.SHOAL_TERRAIN_BAKED !== undefined) {
-      delete this.material.defines.SHOAL_TERRAIN_BAKED;
-      this.material.needsUpdate = true;
-    }
+    this.fetchBakedHeights(false);
     this.material.uniforms.shoalHeights.value = null;
   }
 
@@ -188,6 +200,8 @@ export class Terrain extends Mesh<PlaneGeometry, TerrainMaterial> {
     super.copy(source, recursive);
     if (this.heightBake !== source.heightBake) this.heightBake?.dispose();
     this.heightBake = source.heightBake;
+    this.customDepthMaterial = source.customDepthMaterial;
+    this.customDistanceMaterial = source.customDistanceMaterial;
     const self = this as { size: number; segments: number; environment: WaterEnvironment };
     self.size = source.size;
     self.segments = source.segments;
@@ -279,6 +293,8 @@ export class Terrain extends Mesh<PlaneGeometry, TerrainMaterial> {
     if (this.reflectionProxy && this.reflectionProxy.material !== this.material) this.reflectionProxy.material.dispose();
     this.geometry.dispose();
     this.material.dispose();
+    this.customDepthMaterial?.dispose();
+    this.customDistanceMaterial?.dispose();
     this.removeFromParent();
   }
 }

@@ -27,6 +27,14 @@ export interface TerrainUniforms {
 }
 
 /**
+ * A vertex shader source with the terrain's displacement (glsl/terrain-displacement.glsl) in place
+ * of its `#include <shoal_terrain_displacement>`: one definition for every program that draws the grid.
+ */
+export function withTerrainDisplacement(source: string): string {
+  return source.replace('#include <shoal_terrain_displacement>', glsl['terrain-displacement.glsl']);
+}
+
+/**
  * The terrain's material: displacement, colour and light from the @shoal/shaders chunks. Built by
  * createTerrain, which validates the values; every one is a uniform, so a GUI can change the
  * seed or the noise strength live without recompiling.
@@ -38,14 +46,17 @@ export class TerrainMaterial extends ShaderMaterial {
     registerShaderChunks(ShaderChunk as unknown as Record<string, string>);
     super({
       name: 'ShoalTerrainMaterial',
-      // scene.fog's uniforms beside the shape's (shared by a reflection proxy's material: the same values)
-      uniforms: 'fogColor' in uniforms ? uniforms : Object.assign(uniforms, UniformsUtils.clone(UniformsLib.fog)),
-      vertexShader: glsl['terrain.vert.glsl'],
+      // scene.fog's and the lights' uniforms (for their shadows) beside the shape's; shared by a
+      // reflection proxy's material: the same values
+      uniforms: 'fogColor' in uniforms ? uniforms : Object.assign(uniforms, UniformsUtils.clone(UniformsLib.fog), UniformsUtils.clone(UniformsLib.lights)),
+      vertexShader: withTerrainDisplacement(glsl['terrain.vert.glsl']),
       fragmentShader: glsl['terrain.frag.glsl'],
       defines: { SHOAL_FBM_OCTAVES: octaves },
       clipping: true,
       // faded by scene.fog as three's own materials are (set .fog = false to opt out)
       fog: true,
+      // three's lights, for their shadows only (receiveShadow): the light itself is the shared sun's
+      lights: true,
     });
   }
 }

@@ -2,22 +2,15 @@
 // vertex, each landing on its texel (column = vertex index mod the grid's columns); the height and
 // gradient are computed exactly as terrain.vert.glsl computes them per frame, in a vertex shader
 // with the same inputs, so what the terrain later fetches is the same float32 value.
-#include <shoal_terrain>
+#include <shoal_terrain_displacement>
 
-uniform vec2 center;
-uniform vec2 sigma;
-uniform float amplitude;
-uniform float base;
-uniform float noiseStrength;
-uniform float noiseScale;
-uniform float seed;
 uniform int shoalGridColumns;
 uniform vec2 shoalGridTexel; // 1 / the target's size
 
 flat out highp vec3 vShoalBakedHeight;
 
 void main() {
-  vShoalBakedHeight = shoal_terrainHeight(position.xz, center, sigma, amplitude, base, noiseStrength, noiseScale, seed);
+  vShoalBakedHeight = shoal_terrainAtVertex(position.xz); // SHOAL_TERRAIN_BAKED is never defined here
   ivec2 cell = ivec2(gl_VertexID % shoalGridColumns, gl_VertexID / shoalGridColumns);
   gl_Position = vec4((vec2(cell) + 0.5) * shoalGridTexel * 2.0 - 1.0, 0.0, 1.0);
   gl_PointSize = 1.0;

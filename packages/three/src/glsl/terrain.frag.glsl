@@ -1,10 +1,16 @@
 // Terrain colour: grass/mud/sand by height and noise (section 7), a fine bump from the noise
-// gradient (eqs 10–13), Phong-lit by the sun (eqs 14–15). Lit in view space, where every vector
-// is small.
+// gradient (eqs 10–13), Phong-lit by the sun (eqs 14–15), in the shadows of three's lights. Lit in
+// view space, where every vector is small.
 #include <common>
 #include <logdepthbuf_pars_fragment>
 #include <clipping_planes_pars_fragment>
 #include <fog_pars_fragment>
+// three's shadows (receiveShadow): the lights' shadow maps and getShadowMask(), as its ShadowMaterial has them
+#include <packing>
+#include <bsdfs>
+#include <lights_pars_begin>
+#include <shadowmap_pars_fragment>
+#include <shadowmask_pars_fragment>
 #include <shoal_noise>
 #include <shoal_surface>
 #include <shoal_terrain>
@@ -42,7 +48,9 @@ void main() {
   // an orthographic camera (three's isOrthographic) looks along its −z everywhere
   vec3 toEye = isOrthographic ? vec3(0.0, 0.0, 1.0) : normalize(-vShoalViewPosition);
   vec3 sun = normalize((viewMatrix * vec4(sunDirection, 0.0)).xyz);
-  vec3 lit = shoal_phong(normal, sun, toEye, albedo, albedo, vec3(0.03), 24.0, ambientColor, sunColor, sunColor);
+  // the sun's light where no shadow-casting light of the scene is blocked (1 without shadows)
+  vec3 direct = sunColor * getShadowMask();
+  vec3 lit = shoal_phong(normal, sun, toEye, albedo, albedo, vec3(0.03), 24.0, ambientColor, direct, direct);
   gl_FragColor = vec4(lit, 1.0);
   #include <tonemapping_fragment>
   #include <colorspace_fragment>

@@ -3,24 +3,13 @@
 // is defined in the terrain's own frame (move the mesh, and the valley moves with it), which also
 // keeps float32 inputs small however far from the world origin the terrain stands. A static
 // terrain fetches its heights, baked once, instead of three noise evaluations per vertex per pass.
+// three's shadow chunks give the fragment shader its shadow coordinates (receiveShadow).
 #include <common>
 #include <logdepthbuf_pars_vertex>
 #include <clipping_planes_pars_vertex>
 #include <fog_pars_vertex>
-#include <shoal_terrain>
-
-uniform vec2 center;
-uniform vec2 sigma;
-uniform float amplitude;
-uniform float base;
-uniform float noiseStrength;
-uniform float noiseScale;
-uniform float seed;
-#ifdef SHOAL_TERRAIN_BAKED
-// the heights of this grid, baked once (TerrainHeightBake): one texel per vertex, by vertex index
-uniform highp sampler2D shoalHeights;
-uniform int shoalGridColumns;
-#endif
+#include <shoal_terrain_displacement>
+#include <shadowmap_pars_vertex>
 
 varying vec3 vShoalLocal;       // displaced position in the terrain's frame
 varying float vShoalHeight;     // world height, for the shore line
@@ -31,21 +20,20 @@ varying vec3 vShoalViewAxisZ;
 
 void main() {
   // The grid lies in the xz plane (y up); the chunk's 2D ground coordinate is (x, z).
-#ifdef SHOAL_TERRAIN_BAKED
-  vec3 h = texelFetch(shoalHeights, ivec2(gl_VertexID % shoalGridColumns, gl_VertexID / shoalGridColumns), 0).xyz;
-#else
-  vec3 h = shoal_terrainHeight(position.xz, center, sigma, amplitude, base, noiseStrength, noiseScale, seed);
-#endif
+  vec3 h = shoal_terrainAtVertex(position.xz);
   vec3 displaced = vec3(position.x, position.y + h.x, position.z);
   vShoalLocal = displaced;
-  vShoalHeight = (modelMatrix * vec4(displaced, 1.0)).y;
+  vec4 worldPosition = modelMatrix * vec4(displaced, 1.0); // (and transformedNormal, below) the names three's shadowmap_vertex reads
+  vShoalHeight = worldPosition.y;
   // the surface y = h(x, z) has the normal (−∂h/∂x, 1, −∂h/∂z)
-  vShoalViewNormal = normalize(normalMatrix * vec3(-h.y, 1.0, -h.z));
+  vec3 transformedNormal = normalMatrix * vec3(-h.y, 1.0, -h.z);
+  vShoalViewNormal = normalize(transformedNormal);
   vShoalViewAxisX = mat3(modelViewMatrix) * vec3(1.0, 0.0, 0.0);
   vShoalViewAxisZ = mat3(modelViewMatrix) * vec3(0.0, 0.0, 1.0);
   vec4 mvPosition = modelViewMatrix * vec4(displaced, 1.0);
   vShoalViewPosition = mvPosition.xyz;
   gl_Position = projectionMatrix * mvPosition;
+  #include <shadowmap_vertex>
   #include <logdepthbuf_vertex>
   #include <clipping_planes_vertex>
   #include <fog_vertex>
