@@ -556,3 +556,65 @@ describe('the shared environment', () => {
     expect(() => new WaterSystem({ environment: {} as WaterEnvironment })).toThrow(/environment must be a WaterEnvironment/);
   });
 });
+
+describe('an ArrayCamera (split views; WebXR draws its eyes through one)', () => {
+  afterEach(() => {
+    resetState(kit.renderer);
+    kit.renderer.setSize(SIZE, SIZE, false);
+  });
+
+  /** Two eyes `separation` apart, side by side on the canvas, as WebXR sets them up. */
+  function eyes(base: THREE.PerspectiveCamera, separation: number): THREE.ArrayCamera {
+    const w = SIZE / 2;
+    const views = [-1, 1].map((side, i) => {
+      const eye = base.clone();
+      eye.aspect = 0.5;
+      eye.updateProjectionMatrix();
+      eye.position.add(new THREE.Vector3(side * separation * 0.5, 0, 0).applyQuaternion(base.quaternion));
+      eye.updateMatrixWorld();
+      (eye as THREE.PerspectiveCamera & { viewport: THREE.Vector4 }).viewport = new THREE.Vector4(i * w, 0, w, SIZE);
+      return eye;
+    });
+    const pair = new THREE.ArrayCamera(views);
+    pair.position.copy(base.position);
+    pair.quaternion.copy(base.quaternion);
+    pair.updateMatrixWorld();
+    return pair;
+  }
+
+  it.each(['separate', 'reuse'] as const)('each eye gets its own mirror and viewport: each half equals that eye drawn alone, with the reflection\'s parallax (%s refraction)', (refraction: RefractionMode) => {
+    const scene = new THREE.Scene();
+    scene.background = new THREE.Color(0x6080a0);
+    const water = new WaterSystem({ size: 80, refraction, rippleStrength: 0, normalStrength: 0, waterColor: 0x000000 });
+    const ball = marker([0, 3, -12], [2, 2, 2], 0xff2020);
+    scene.add(water, ball);
+    const base = new THREE.PerspectiveCamera(60, 1, 0.1, 200);
+    base.position.set(0, 1.6, 0);
+    base.lookAt(0, 0, -12);
+    base.updateMatrixWorld();
+    const pair = eyes(base, 0.8);
+    const w = SIZE / 2;
+    kit.renderer.setSize(w, SIZE, false);
+    const alone = pair.cameras.map((eye) => (kit.renderer.render(scene, eye), kit.readPixels()));
+    kit.renderer.setSize(SIZE, SIZE, false);
+    kit.renderer.render(scene, pair);
+    const both = kit.readPixels();
+    expect(water.lastFrame.reflection).toBe(true);
+    const reflectionCentroids = (['left', 'right'] as const).map((side, i) => {
+      const comparison = compareImages(half(both, side), alone[i]!, { threshold: 0.1 });
+      expect(comparison.ssim).toBeGreaterThan(0.995);
+      expect(comparison.ratio).toBeLessThan(0.002);
+      // the marker's reflection in this eye: red below the waterline, where the mirrored marker projects
+      const waterline = projectToPixel(new THREE.Vector3(0, 0, -12), pair.cameras[i]!, w, SIZE)[1];
+      const seen = centroidWhere({ ...half(both, side), data: half(both, side).data.map((v, k) => (Math.floor(k / 4 / w) < waterline ? 0 : v)) }, (r, g, b) => r > g + 30 && r > b + 30);
+      const predicted = projectToPixel(new THREE.Vector3(0, -3, -12), pair.cameras[i]!, w, SIZE);
+      expect(seen.count).toBeGreaterThan(5);
+      expect(Math.abs(seen.x - predicted[0])).toBeLessThan(1);
+      return seen.x;
+    });
+    // the eyes see the reflection from 0.8 apart: it sits at different columns in the two halves
+    expect(reflectionCentroids[0]! - reflectionCentroids[1]!).toBeGreaterThan(1.5);
+    water.dispose();
+    disposeMeshes(scene);
+  });
+});
