@@ -219,10 +219,12 @@ export class WaterSystem extends Object3D {
     const current = renderer.getRenderTarget();
     renderer.getCurrentViewport(this.frameViewport);
     const inFront = this.query.cameraInFront;
-    const reuse = decision.refraction && this.refraction === 'reuse' && OpaqueCopy.canReuse(renderer, current);
+    // the opaque pass's copy lacks transparent objects (three draws them after the water): where one
+    // would show in it, this frame draws the pass that has it
+    const reuse = decision.refraction && this.refraction === 'reuse' && OpaqueCopy.canReuse(renderer, current) && decision.transparentBeyond !== true;
     const separate = decision.refraction && !reuse;
     // the opaque pass's colour and depth, before any pass binds a target of its own
-    const onScreen = decision.reflection && this.canFindReflectionOnScreen(renderer, current) && this.opaqueCopy.copyWithDepth(renderer, current, this.frameViewport);
+    const onScreen = decision.reflection && decision.transparentNear !== true && this.canFindReflectionOnScreen(renderer, current) && this.opaqueCopy.copyWithDepth(renderer, current, this.frameViewport);
     const planar = decision.reflection && !onScreen;
     if (planar || separate) {
       this.checkTargetType(renderer);
@@ -298,6 +300,8 @@ export class WaterSystem extends Object3D {
     query.camera = camera;
     query.cameraInFront = this.plane.distanceToPoint(_eye.setFromMatrixPosition(camera.matrixWorld)) >= 0;
     query.skyIsAnalytic = skyInScene || isAnalyticBackground(scene.background);
+    // a policy that does not look for transparent objects leaves these unset: none
+    this.decision.transparentNear = this.decision.transparentBeyond = undefined;
     try {
       return this.passPolicy.decide(query, this.decision);
     } finally {

@@ -1,4 +1,4 @@
-import { Box3, Color, Frustum, Matrix4, Quaternion, Vector3, type BufferGeometry, type Camera, type Object3D, type Plane, type Scene } from 'three';
+import { Box3, Color, Frustum, Matrix4, Quaternion, Vector3, type BufferGeometry, type Camera, type Material, type Object3D, type Plane, type Scene } from 'three';
 
 /** What a frame shows of the water, for deciding which passes it needs. */
 export interface PassQuery {
@@ -22,6 +22,14 @@ export interface PassDecision {
   reflection: boolean;
   /** The view beyond the surface (a separate pass or the copy of the opaque pass). */
   refraction: boolean;
+  /**
+   * A transparent object lies on the camera's side (near) or beyond the surface (beyond). The copy
+   * of the opaque pass is taken before three draws transparent objects, so it lacks them: a
+   * reflection found in it ('screenSpace') or a refraction reusing it ('reuse') would not show
+   * them, and the planar or the separate pass is drawn instead for that frame. Unset: none.
+   */
+  transparentNear?: boolean;
+  transparentBeyond?: boolean;
 }
 
 /** Decides, each frame, which of the water's passes the frame needs. Replace it on a WaterSystem (`water.passPolicy`) to decide otherwise. */
@@ -87,19 +95,33 @@ export class ScenePassPolicy implements PassPolicy {
   skipEmptyPasses = true;
   private front = false;
   private back = false;
+  private frontTransparent = false;
+  private backTransparent = false;
   private query: PassQuery | null = null;
   private readonly span = { min: 0, max: 0 };
   /** The traversal callback, made once (a closure per frame would allocate). */
   private readonly visit = (object: Object3D): void => {
     const query = this.query!;
-    if ((this.front && this.back) || query.ignores(object)) return;
-    const drawable = object as Object3D & { isMesh?: boolean; isPoints?: boolean; isLine?: boolean; isSprite?: boolean };
+    if (this.settled() || query.ignores(object)) return;
+    const drawable = object as Object3D & { isMesh?: boolean; isPoints?: boolean; isLine?: boolean; isSprite?: boolean; material?: Material | Material[] };
     if (drawable.isSprite) spriteBounds(object, _box);
     else if (!(drawable.isMesh || drawable.isPoints || drawable.isLine) || !worldBounds(object, _box)) return;
     planeSpan(_box, query.plane, this.span);
-    if (this.span.max > 0) this.front = true;
-    if (this.span.min < 0) this.back = true;
+    const transparent = isTransparent(drawable.material);
+    if (this.span.max > 0) {
+      this.front = true;
+      this.frontTransparent ||= transparent;
+    }
+    if (this.span.min < 0) {
+      this.back = true;
+      this.backTransparent ||= transparent;
+    }
   };
+
+  /** Nothing more the traversal could find: both sides drawn, and transparent objects on both. */
+  private settled(): boolean {
+    return this.front && this.back && this.frontTransparent && this.backTransparent;
+  }
 
   decide(query: PassQuery, decision: PassDecision): PassDecision {
     const camera = query.camera;
@@ -109,16 +131,18 @@ export class ScenePassPolicy implements PassPolicy {
       decision.reflection = decision.refraction = false;
       return decision;
     }
-    if (!this.skipEmptyPasses) {
-      decision.reflection = decision.refraction = true;
-      return decision;
-    }
-    this.front = this.back = false;
+    this.front = this.back = this.frontTransparent = this.backTransparent = false;
     this.query = query;
     try {
       query.scene.traverseVisible(this.visit);
     } finally {
       this.query = null;
+    }
+    decision.transparentNear = query.cameraInFront ? this.frontTransparent : this.backTransparent;
+    decision.transparentBeyond = query.cameraInFront ? this.backTransparent : this.frontTransparent;
+    if (!this.skipEmptyPasses) {
+      decision.reflection = decision.refraction = true;
+      return decision;
     }
     const near = query.cameraInFront ? this.front : this.back;
     const far = query.cameraInFront ? this.back : this.front;
@@ -128,6 +152,14 @@ export class ScenePassPolicy implements PassPolicy {
     decision.refraction = far || (!query.cameraInFront && !query.skyIsAnalytic);
     return decision;
   }
+}
+
+/** Whether an object draws in three's transparent list (any of its materials). */
+function isTransparent(material: Material | Material[] | undefined): boolean {
+  if (!material) return false;
+  if (!Array.isArray(material)) return material.visible && material.transparent;
+  for (const m of material) if (m.visible && m.transparent) return true;
+  return false;
 }
 
 /** Whether a background can be shaded analytically: none, or a plain colour. */
