@@ -93,6 +93,31 @@ it('changing the seed in the GUI changes the picture', async () => {
   expect(compareImages(before, after, { threshold: 0.1 }).ratio).toBeGreaterThan(0.01);
 });
 
+it('the fog toggle and the tone-mapping choice change the picture, and undo cleanly', async () => {
+  type Demo = { shoalDemo: { lake: { scene: { fog: unknown }; water: { material: { uniforms: { rippleSpeed: { value: number } } } } }; renderer: { toneMapping: number } } };
+  // frozen ripples: two frames without a change are identical
+  await page.evaluate(() => void ((window as unknown as Demo).shoalDemo.lake.water.material.uniforms.rippleSpeed.value = 0));
+  const controller = (name: string) => page.locator('.lil-gui .lil-controller', { has: page.locator('.lil-name', { hasText: new RegExp(`^${name}$`) }) });
+  await waitFrames(2);
+  const before = await canvasImage();
+  await controller('fog').locator('input[type=checkbox]').check();
+  expect(await page.evaluate(() => (window as unknown as Demo).shoalDemo.lake.scene.fog !== null)).toBe(true);
+  await waitFrames(3);
+  const fogged = await canvasImage();
+  expect(compareImages(before, fogged, { threshold: 0.05 }).ratio).toBeGreaterThan(0.05);
+  await controller('fog').locator('input[type=checkbox]').uncheck();
+  await waitFrames(3);
+  expect(compareImages(before, await canvasImage(), { threshold: 0 }).mismatched).toBe(0);
+  await controller('tone mapping').locator('select').selectOption('AgX');
+  expect(await page.evaluate(() => (window as unknown as Demo).shoalDemo.renderer.toneMapping)).not.toBe(0);
+  await waitFrames(3);
+  expect(compareImages(before, await canvasImage(), { threshold: 0.05 }).ratio).toBeGreaterThan(0.05);
+  await controller('tone mapping').locator('select').selectOption('none');
+  await waitFrames(3);
+  expect(compareImages(before, await canvasImage(), { threshold: 0 }).mismatched).toBe(0);
+  expect([...messages]).toEqual([]);
+});
+
 it('updates the frame-time readout', async () => {
   const first = await page.textContent('#stats');
   await waitFrames(3);

@@ -1,5 +1,5 @@
 import GUI from 'lil-gui';
-import { Vector3 } from 'three';
+import { ACESFilmicToneMapping, AgXToneMapping, FogExp2, NeutralToneMapping, NoToneMapping, Vector3, type ToneMapping, type WebGLRenderer } from 'three';
 import { LAKE_PRESETS, TERRAIN_DEFAULTS, type LakePreset, type LakeScene } from '@shoal/three';
 
 /** Sun placement for the panel, in degrees. */
@@ -19,7 +19,9 @@ export function sunDirection({ elevation, azimuth }: SunAngles, target = new Vec
  * what the shader reads), so every change shows at the next frame without a recompile — except
  * the Fresnel form, a define, which recompiles once.
  */
-export function createControls(lake: LakeScene): GUI {
+const TONE_MAPPINGS: Record<string, ToneMapping> = { none: NoToneMapping, ACES: ACESFilmicToneMapping, AgX: AgXToneMapping, Neutral: NeutralToneMapping };
+
+export function createControls(lake: LakeScene, renderer: WebGLRenderer): GUI {
   const gui = new GUI({ title: 'Shoal' });
   const terrain = lake.terrain.material.uniforms;
   const water = lake.water.material.uniforms;
@@ -68,5 +70,20 @@ export function createControls(lake: LakeScene): GUI {
   light.add(state.sun, 'elevation', 2, 89, 1).name('elevation °').onChange(applySun);
   light.add(state.sun, 'azimuth', -180, 180, 1).name('azimuth °').onChange(applySun);
   applySun();
+
+  // what a three.js scene around the water often has: fog, a tone-mapped output
+  const view = gui.addFolder('View');
+  const look = { fog: false, toneMapping: 'none' };
+  // the fog fades to the sky's horizon, so far banks melt into it (the sky itself is not fogged)
+  const fog = new FogExp2(lake.sky.environment.skyHorizon.getHex(), 0.015);
+  view.add(look, 'fog').name('fog').onChange((on: boolean) => {
+    fog.color.copy(lake.sky.environment.skyHorizon);
+    lake.scene.fog = on ? fog : null;
+  });
+  view.add(fog, 'density', 0.001, 0.04, 0.001).name('fog density');
+  // three recompiles the materials for a new tone mapping by itself
+  view.add(look, 'toneMapping', Object.keys(TONE_MAPPINGS)).name('tone mapping').onChange((name: string) => {
+    renderer.toneMapping = TONE_MAPPINGS[name]!;
+  });
   return gui;
 }

@@ -13,7 +13,7 @@ const orbit = new OrbitControls(lake.camera, canvas);
 orbit.target.set(0, -1, 0);
 orbit.maxPolarAngle = Math.PI * 0.495; // stay above the water (the demo's choice, not a limit)
 orbit.update();
-const gui = createControls(lake);
+const gui = createControls(lake, renderer);
 const timer = new FrameTimer(renderer.getContext() as WebGL2RenderingContext);
 
 function resize(): void {

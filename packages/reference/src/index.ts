@@ -1,5 +1,5 @@
 /**
- * Shoal's float64 oracles (private): the scalar functions every shader chunk is checked against,
+ * Shoal's float64 oracles: the scalar functions every shader chunk is checked against,
  * written from the equations rather than ported from the GLSL, and the ray tracer of the lake
  * that the benchmark treats as ground truth.
  *
