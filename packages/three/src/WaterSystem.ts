@@ -1,9 +1,10 @@
-import { Box3, Color, Mesh, type Layers, Object3D, Plane, PlaneGeometry, Vector2, Vector3, Vector4, type Camera, type Scene, type WebGLRenderer, type WebGLRenderTarget } from 'three';
+import { Box3, Color, Frustum, Matrix3, Matrix4, Mesh, type Layers, Object3D, Plane, PlaneGeometry, Vector2, Vector3, Vector4, type Camera, type Scene, type WebGLRenderer, type WebGLRenderTarget } from 'three';
 import { checkChoice, checkNumber } from './options.js';
 import { OpaqueCopy } from './passes/OpaqueCopy.js';
 import { beginPass, endPass, insidePasses } from './passes/passGuard.js';
 import { isAnalyticBackground, ScenePassPolicy, type PassDecision, type PassPolicy, type PassQuery } from './passes/PassPolicy.js';
 import { ReflectionPass, type ClipMode, type ReflectedSurface, type ReflectionUpdate } from './passes/ReflectionPass.js';
+import { reflectionShare, type ReflectionSharer } from './passes/ReflectionShare.js';
 import { RefractionPass } from './passes/RefractionPass.js';
 import { RendererState } from './passes/RendererState.js';
 import { viewTargetSize } from './passes/renderTargetSize.js';
@@ -19,6 +20,10 @@ const OWNER = 'WaterSystem';
 /** Simplex noise repeats exactly over 867 units along each axis (3 · 289: the hash's ring). */
 const NOISE_PERIOD = 867;
 const _eye = new Vector3();
+const _frame = new Matrix3();
+const _frustum = new Frustum();
+const _viewProjection = new Matrix4();
+const _bounds = new Box3();
 
 /**
  * A water surface that renders its own reflection and refraction: add it to a scene and render as
@@ -28,7 +33,7 @@ const _eye = new Vector3();
  * {@link OpaqueCopy} of what was drawn before the water ('reuse'). The surface's material,
  * {@link WaterMaterial}, shades with the one composite every engine calls (shoal_waterShade).
  */
-export class WaterSystem extends Object3D {
+export class WaterSystem extends Object3D implements ReflectionSharer {
   readonly material: WaterMaterial;
   readonly surface: Mesh<PlaneGeometry, WaterMaterial>;
   readonly reflection: ReflectionPass;
@@ -49,9 +54,10 @@ export class WaterSystem extends Object3D {
    * 'onChange' it may keep its image), with how many draw calls over how many texels of its target
    * (the visible water's region), and how many objects each pass left out itself as wholly beyond
    * the plane; and whether the reflection was found in the opaque pass's image instead
-   * (`screenSpaceReflection`: reflectionMethod 'screenSpace', no pass drawn).
+   * (`screenSpaceReflection`: reflectionMethod 'screenSpace', no pass drawn), or sampled from a
+   * coplanar water's pass drawn earlier in the same frame (`reflectionShared`: none of its own).
    */
-  readonly lastFrame = { reflection: false, refraction: false, reusedOpaque: false, reflectionDrawn: false, reflectionDrawCalls: 0, reflectionCulled: 0, refractionCulled: 0, reflectionTexels: 0, screenSpaceReflection: false };
+  readonly lastFrame = { reflection: false, refraction: false, reusedOpaque: false, reflectionDrawn: false, reflectionDrawCalls: 0, reflectionCulled: 0, refractionCulled: 0, reflectionTexels: 0, screenSpaceReflection: false, reflectionShared: false };
 
   private readonly state = new RendererState();
   private readonly plane = new Plane();
@@ -64,6 +70,12 @@ export class WaterSystem extends Object3D {
   /** The surface's world corners and the ripples' reach, for the reflection's tightened frustum. */
   private readonly reflected: ReflectedSurface & { corners: Vector3[] } = { corners: [new Vector3(), new Vector3(), new Vector3(), new Vector3()], margin: 0 };
   private targetTypeChecked = false;
+  /** The surfaces this water's reflection serves (its own, and coplanar waters' that share it). */
+  private readonly servedSurfaces: ReflectedSurface[] = [];
+  /** The other waters in this one's plane, hidden during its passes (they lie in the plane). */
+  private readonly coplanarWaters: ReflectionSharer[] = [];
+  /** The pass whose target this frame's reflection is sampled from: this water's, or a coplanar one's. */
+  private reflectionSource: ReflectionPass;
 
   constructor(options: WaterSystemOptions = {}) {
     const o = resolveWaterSystemOptions(options);
@@ -79,6 +91,7 @@ export class WaterSystem extends Object3D {
     this.reflection.clipBias = o.clipBias;
     this.reflection.update = o.reflectionUpdate;
     this.reflection.layers.mask = o.reflectionLayers;
+    this.reflectionSource = this.reflection;
     this.material.screenSpaceReflection = o.reflectionMethod === 'screenSpace';
     this.refractionPass = new RefractionPass();
     this.refractionPass.clipBias = o.clipBias;
@@ -94,6 +107,7 @@ export class WaterSystem extends Object3D {
     this.surface.userData.shoalWater = true;
     this.surface.onBeforeRender = (renderer, scene, camera) => this.beforeSurfaceRender(renderer, scene, camera);
     this.add(this.surface);
+    reflectionShare.join(this);
     const environment = this.environment;
     this.query = {
       scene: null as unknown as Scene,
@@ -195,6 +209,7 @@ export class WaterSystem extends Object3D {
 
   /** Frees every GPU resource this system created. */
   override dispose(): void {
+    reflectionShare.withdraw(this);
     this.reflection.dispose();
     this.refractionPass.dispose();
     this.opaqueCopy.dispose();
@@ -226,22 +241,29 @@ export class WaterSystem extends Object3D {
     // the opaque pass's colour and depth, before any pass binds a target of its own
     const onScreen = decision.reflection && decision.transparentNear !== true && this.canFindReflectionOnScreen(renderer, current) && this.opaqueCopy.copyWithDepth(renderer, current, this.frameViewport);
     const planar = decision.reflection && !onScreen;
-    if (planar || separate) {
+    // a coplanar water drawn earlier this frame may have rendered this reflection already (ReflectionShare)
+    const shared = planar ? reflectionShare.find(renderer, camera, this.plane, this) : null;
+    this.reflectionSource = shared ?? this.reflection;
+    if ((planar && !shared) || separate) {
+      const framesBefore = renderer.info.render.frame;
       this.checkTargetType(renderer);
       // measured before any pass binds a target of its own
       viewTargetSize(renderer, this.resolutionScale, this.targetSize);
       this.state.enterPasses(renderer);
       beginPass(renderer);
+      // this water and every other in its plane lie in the plane: none shows in its passes
+      reflectionShare.coplanarWith(this, this.reflectedSurface(), this.plane, scene, camera, this.coplanarWaters, this.servedSurfaces);
       this.surface.visible = false;
+      for (const water of this.coplanarWaters) water.showSurface(false);
       try {
-        if (planar) {
+        if (planar && !shared) {
           this.reflection.setSize(this.targetSize.x, this.targetSize.y);
-          this.reflection.render(renderer, scene, camera, this.plane, inFront, this.state, this.query.ignores, this.reflectedSurface());
+          // drawn once for every coplanar water alike that draws this frame: over all their regions
+          this.reflection.render(renderer, scene, camera, this.plane, inFront, this.state, this.query.ignores, this.servedSurfaces);
           last.reflectionDrawn = this.reflection.last.drawn;
           last.reflectionDrawCalls = this.reflection.last.drawCalls;
           last.reflectionCulled = this.reflection.last.culled;
           last.reflectionTexels = last.reflectionDrawn ? this.reflection.last.region.z * this.reflection.last.region.w : 0;
-          this.reflection.lookupMatrix(this.surface.matrixWorld, this.material.uniforms.shoalReflectionMatrix.value);
         }
         if (separate) {
           this.refractionPass.setSize(this.targetSize.x, this.targetSize.y);
@@ -250,19 +272,25 @@ export class WaterSystem extends Object3D {
         }
       } finally {
         this.surface.visible = true;
+        for (const water of this.coplanarWaters) water.showSurface(true);
         endPass(renderer);
         this.state.leavePasses(renderer, camera);
       }
+      // what coplanar waters published this frame stays this frame's across these passes' renders
+      reflectionShare.carry(renderer, framesBefore, renderer.info.render.frame);
+      if (planar && !shared) reflectionShare.publish(renderer, camera, this.plane, this, this.reflection);
     }
     if (reuse && !onScreen) this.opaqueCopy.copy(renderer, current, this.frameViewport);
     else if (!reuse && !onScreen) this.opaqueCopy.release();
     if (!separate) this.refractionPass.release();
-    if (onScreen) this.reflection.release();
+    if (onScreen || shared) this.reflection.release();
+    if (planar) this.reflectionSource.lookupMatrix(this.surface.matrixWorld, this.material.uniforms.shoalReflectionMatrix.value);
     this.bindSources(renderer, current, camera, planar, onScreen, reuse, separate);
     last.reflection = decision.reflection;
     last.refraction = separate;
     last.reusedOpaque = reuse;
     last.screenSpaceReflection = onScreen;
+    last.reflectionShared = shared !== null;
   }
 
   /**
@@ -275,6 +303,43 @@ export class WaterSystem extends Object3D {
     const capabilities = renderer.capabilities as { logarithmicDepthBuffer: boolean; reversedDepthBuffer?: boolean };
     return this.material.screenSpaceReflection && this.query.cameraInFront && this.query.skyIsAnalytic && OpaqueCopy.canReuse(renderer, current)
       && !capabilities.logarithmicDepthBuffer && capabilities.reversedDepthBuffer !== true;
+  }
+
+  /** Its plane in the world now (ReflectionSharer). */
+  worldPlane(target: Plane): Plane {
+    surfacePlane(this.surface.matrixWorld, target, _frame);
+    return target;
+  }
+
+  /** ReflectionSharer: a coplanar water's passes hide this one's surface. */
+  showSurface(visible: boolean): void {
+    this.surface.visible = visible;
+  }
+
+  /** What a water must have alike to sample this one's reflection target (ReflectionSharer). */
+  shareKey(): string {
+    const r = this.reflection;
+    return `${this.resolutionScale}|${r.clipMode}|${r.clipBias}|${r.layers.mask}|${r.tightFrustum}|${r.update}`;
+  }
+
+  /** Whether it is drawn in `scene`: in it, and visible with every ancestor (ReflectionSharer). */
+  drawsIn(scene: Scene): boolean {
+    let root: Object3D = this;
+    for (let o: Object3D | null = this; o; o = o.parent) {
+      if (!o.visible) return false;
+      root = o;
+    }
+    return root === scene;
+  }
+
+  /** Its surface, where `camera` sees it in `scene` (in it, visible, in the view), for a coplanar water's shared reflection (ReflectionSharer). */
+  sharedSurface(scene: Scene, camera: Camera): ReflectedSurface | null {
+    if (!this.drawsIn(scene)) return null;
+    const geometry = this.surface.geometry;
+    if (!geometry.boundingBox) geometry.computeBoundingBox();
+    _viewProjection.multiplyMatrices(camera.projectionMatrix, camera.matrixWorldInverse);
+    if (!_frustum.setFromProjectionMatrix(_viewProjection).intersectsBox(_bounds.copy(geometry.boundingBox!).applyMatrix4(this.surface.matrixWorld))) return null;
+    return this.reflectedSurface();
   }
 
   /** The surface's world corners, in order around it, and how far its ripples move a lookup. */
@@ -313,8 +378,9 @@ export class WaterSystem extends Object3D {
   private bindSources(renderer: WebGLRenderer, current: WebGLRenderTarget | null, camera: Camera, planar: boolean, onScreen: boolean, reuse: boolean, separate: boolean): void {
     const uniforms = this.material.uniforms;
     uniforms.reflectionSource.value = onScreen ? (OpaqueCopy.isEncoded(renderer, current) ? 3 : 2) : planar ? 1 : 0;
-    uniforms.reflectionMap.value = planar ? this.reflection.target.texture : null;
-    if (planar) uniforms.reflectionTexel.value.set(1 / this.reflection.target.width, 1 / this.reflection.target.height);
+    const mirror = this.reflectionSource;
+    uniforms.reflectionMap.value = planar ? mirror.target.texture : null;
+    if (planar) uniforms.reflectionTexel.value.set(1 / mirror.target.width, 1 / mirror.target.height);
     uniforms.screenColorMap.value = onScreen ? this.opaqueCopy.texture : null;
     uniforms.screenDepthMap.value = onScreen ? this.opaqueCopy.depthTexture : null;
     if (onScreen) {

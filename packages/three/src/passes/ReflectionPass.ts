@@ -15,6 +15,7 @@ export type ReflectionUpdate = 'always' | 'onChange';
 const isWaterSurface = (object: Object3D): boolean => object.userData.shoalWater === true;
 const _ndc = new Box2();
 const _window = new Matrix4();
+const _one: ReflectedSurface[] = [];
 
 /** The water the reflection is for: its four world corners in order, and how far (texture units) its ripples move a lookup. */
 export interface ReflectedSurface {
@@ -96,7 +97,7 @@ export class ReflectionPass extends TargetPass {
    * moves every frame and only moves the lookups.
    */
   render(renderer: WebGLRenderer, scene: Scene, camera: Camera, plane: Plane, cameraInFront: boolean, state: RendererState,
-         ignores: ((object: Object3D) => boolean) | null = null, surface: ReflectedSurface | null = null): void {
+         ignores: ((object: Object3D) => boolean) | null = null, surface: ReflectedSurface | readonly ReflectedSurface[] | null = null): void {
     const mirror = this.mirrors.of(renderer, camera);
     reflectCamera(camera, plane, mirror);
     this.viewProjection.multiplyMatrices(mirror.projectionMatrix, mirror.matrixWorldInverse);
@@ -166,20 +167,27 @@ export class ReflectionPass extends TargetPass {
     drawn.region.copy(r);
   }
 
-  /** The target's pixels the visible surface can sample (x, y, width, height), or all of them. */
-  private pixelRegion(camera: Camera, surface: ReflectedSurface | null, out: Vector4): Vector4 {
+  /**
+   * The target's pixels the visible surfaces can sample (x, y, width, height; the bounds of each
+   * one's), or all of them. Several surfaces: coplanar waters sharing this reflection.
+   */
+  private pixelRegion(camera: Camera, surfaces: ReflectedSurface | readonly ReflectedSurface[] | null, out: Vector4): Vector4 {
     const { width, height } = this.target;
     out.set(0, 0, width, height);
-    if (!this.tightFrustum || !surface || !visibleRegion(surface.corners, camera, this.viewProjection, _ndc)) return out;
-    // NDC → texture units, widened by the ripples' reach, then to whole texels with one more for filtering
-    const u0 = (_ndc.min.x + 1) / 2 - surface.margin;
-    const u1 = (_ndc.max.x + 1) / 2 + surface.margin;
-    const v0 = (_ndc.min.y + 1) / 2 - surface.margin;
-    const v1 = (_ndc.max.y + 1) / 2 + surface.margin;
-    const x0 = Math.max(0, Math.floor(u0 * width) - 1);
-    const x1 = Math.min(width, Math.ceil(u1 * width) + 1);
-    const y0 = Math.max(0, Math.floor(v0 * height) - 1);
-    const y1 = Math.min(height, Math.ceil(v1 * height) + 1);
+    if (!this.tightFrustum || !surfaces) return out;
+    let x0 = width;
+    let y0 = height;
+    let x1 = 0;
+    let y1 = 0;
+    const list = 'corners' in surfaces ? ((_one[0] = surfaces), _one) : surfaces;
+    for (const surface of list) {
+      if (!visibleRegion(surface.corners, camera, this.viewProjection, _ndc)) continue;
+      // NDC → texture units, widened by the ripples' reach, then to whole texels with one more for filtering
+      x0 = Math.min(x0, Math.max(0, Math.floor(((_ndc.min.x + 1) / 2 - surface.margin) * width) - 1));
+      x1 = Math.max(x1, Math.min(width, Math.ceil(((_ndc.max.x + 1) / 2 + surface.margin) * width) + 1));
+      y0 = Math.min(y0, Math.max(0, Math.floor(((_ndc.min.y + 1) / 2 - surface.margin) * height) - 1));
+      y1 = Math.max(y1, Math.min(height, Math.ceil(((_ndc.max.y + 1) / 2 + surface.margin) * height) + 1));
+    }
     if (x1 <= x0 || y1 <= y0) return out;
     return out.set(x0, y0, x1 - x0, y1 - y0);
   }
