@@ -7,7 +7,7 @@
 import * as THREE from 'three';
 import { createHeadlessRenderer, type HeadlessRenderer, type RGBA8Image } from '@shoal/testkit';
 import { WaterSystem } from '@shoal/three';
-import { reflectCamera } from '../../packages/three/src/mirrorCamera';
+import { applyObliqueNearPlane, reflectCamera } from '../../packages/three/src/mirrorCamera';
 
 const W = 96;
 let kit: HeadlessRenderer;
@@ -89,5 +89,89 @@ describe('the mirror camera', () => {
     expect([mirror.near, mirror.far]).toEqual([0.1, 5000]);
     expect(mirror.reversedDepth).toBe(camera.reversedDepth); // three r163 has no reversed depth: undefined on both
     expect(mirror.projectionMatrix.equals(camera.projectionMatrix)).toBe(true);
+  });
+});
+
+describe('logarithmic depth after the camera reaches farther', () => {
+  // Two boxes overlap beyond the camera's first far; with a pass view whose far stayed behind,
+  // their depths all clamp to 1 and the one drawn last wins. The same frame drawn by a fresh water
+  // and a fresh camera that always had the far is the reference.
+  function overlapping(y: number): THREE.Mesh[] {
+    return [[0xff2020, -300], [0x20ff20, -340]].map(([color, z]) => {
+      const box = new THREE.Mesh(new THREE.BoxGeometry(60, 30, 4), new THREE.MeshBasicMaterial({ color }));
+      box.position.set(0, y, z!);
+      return box;
+    });
+  }
+  it.each([['reflection', 30, 'reuse'], ['separate refraction', -30, 'separate']] as const)('the %s keeps the order of things beyond the old far', (_name, y, refraction) => {
+    const boxes = overlapping(y);
+    // the near box drawn last, so a lost order shows the far one in front
+    boxes[0]!.renderOrder = 0;
+    boxes[1]!.renderOrder = 1;
+    const image = (water: WaterSystem, camera: THREE.PerspectiveCamera): RGBA8Image => {
+      const scene = new THREE.Scene().add(water, ...boxes);
+      kit.renderer.render(scene, camera);
+      return kit.readPixels();
+    };
+    const look = (far: number): THREE.PerspectiveCamera => {
+      const c = new THREE.PerspectiveCamera(50, 1, 0.5, far);
+      c.position.set(0, 3, 20);
+      c.lookAt(0, 0, -300);
+      c.updateMatrixWorld();
+      return c;
+    };
+    const water = new WaterSystem({ size: 2000, ...FLAT, refraction, waterOpacity: 0 });
+    const camera = look(100);
+    image(water, camera); // the passes' views are made with far 100
+    camera.far = 1000;
+    camera.updateProjectionMatrix();
+    const grown = image(water, camera);
+    const fresh = new WaterSystem({ size: 2000, ...FLAT, refraction, waterOpacity: 0 });
+    const reference = image(fresh, look(1000));
+    expect(Array.from(grown.data)).toEqual(Array.from(reference.data));
+    // and the reference does show the near (red) box in the water, in front of the green one
+    let red = 0;
+    for (let k = 0; k < W * W; k++) if (reference.data[k * 4]! > reference.data[k * 4 + 1]! + 20 && k > (W * W) / 2) red++;
+    expect(red).toBeGreaterThan(20);
+    water.dispose();
+    fresh.dispose();
+    for (const box of boxes) {
+      box.geometry.dispose();
+      (box.material as THREE.Material).dispose();
+    }
+  });
+});
+
+describe('the oblique near plane', () => {
+  // Lengyel 2005 by its defining property, for OpenGL and three's reversed depth: points on the
+  // water plane land on the near plane, points on the kept side inside the depth range, points
+  // beyond the water outside it; x and y of the projection stay the camera's.
+  it.each([false, true])('puts the water plane at the near plane (reversed depth: %s)', (reversed) => {
+    const camera = new THREE.PerspectiveCamera(50, 1, 0.5, 200);
+    camera.position.set(0, 5, 10);
+    camera.lookAt(0, 0, -10);
+    camera.updateMatrixWorld();
+    if (reversed) {
+      // z/w from 1 at near to 0 at far, as three builds it for a reversed depth buffer
+      const [n, f] = [camera.near, camera.far];
+      const e = camera.projectionMatrix.elements;
+      e[10] = n / (f - n);
+      e[14] = (f * n) / (f - n);
+      camera.projectionMatrixInverse.copy(camera.projectionMatrix).invert();
+      Object.defineProperty(camera, 'reversedDepth', { value: true });
+    }
+    const before = camera.projectionMatrix.clone();
+    const nearDepth = reversed ? 1 : -1;
+    const farDepth = reversed ? 0 : 1;
+    applyObliqueNearPlane(camera, new THREE.Plane(new THREE.Vector3(0, 1, 0), 0));
+    const depth = (x: number, y: number, z: number) => new THREE.Vector3(x, y, z).applyMatrix4(camera.matrixWorldInverse).applyMatrix4(camera.projectionMatrix).z;
+    for (const [x, z] of [[0, -8], [3, -20], [-4, -40]] as const) {
+      expect(depth(x, 0, z)).toBeCloseTo(nearDepth, 6);
+      const kept = depth(x, 1, z);
+      expect(Math.min(nearDepth, farDepth) < kept && kept < Math.max(nearDepth, farDepth)).toBe(true);
+      const beyond = depth(x, -1, z);
+      expect(reversed ? beyond > 1 : beyond < -1).toBe(true);
+    }
+    for (const i of [0, 1, 4, 5, 8, 9, 12, 13, 3, 7, 11, 15]) expect(camera.projectionMatrix.elements[i]).toBe(before.elements[i]);
   });
 });

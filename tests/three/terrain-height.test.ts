@@ -107,6 +107,33 @@ describe('Terrain.raycast', () => {
     terrain.dispose();
   });
 
+  it('marches on past a crossing from the wrong side, sees live shape changes, and steps over no feature of a coarse grid', () => {
+    const terrain = createTerrain({ size: 160, segments: 64 });
+    const raycaster = new THREE.Raycaster();
+    // from inside the west bank, level at y = 1: out of the ground into the valley (from below:
+    // not a front face), then into the east bank from above
+    raycaster.set(new THREE.Vector3(-75, 1, 0), new THREE.Vector3(1, 0, 0));
+    const hits = raycaster.intersectObject(terrain);
+    expect(hits).toHaveLength(1);
+    expect(hits[0]!.point.x).toBeGreaterThan(0);
+    expect(hits[0]!.point.y).toBeCloseTo(terrain.heightAt(hits[0]!.point.x, 0), 6);
+    // a deeper valley, set live (the geometry's bounds not updated): the ray finds its new floor
+    terrain.material.uniforms.amplitude.value = -25;
+    raycaster.set(new THREE.Vector3(0, 40, 0), new THREE.Vector3(0, -1, 0));
+    const floor = raycaster.intersectObject(terrain)[0]!;
+    expect(floor.point.y).toBeCloseTo(terrain.heightAt(0, 0), 6);
+    expect(floor.point.y).toBeLessThan(-10);
+    terrain.dispose();
+    // a narrow hill on a two-cell grid: the level ray at half its height still meets it
+    // (centred between where half-cell steps from x = −39 would sample: −19 and 1)
+    const hill = createTerrain({ size: 80, segments: 2, amplitude: 9, base: 0, sigma: [3, 3], center: [-9, 0], noiseStrength: 0 });
+    raycaster.set(new THREE.Vector3(-39, 4.5, 0), new THREE.Vector3(1, 0, 0));
+    const side = raycaster.intersectObject(hill)[0]!;
+    expect(side.point.x).toBeLessThan(0);
+    expect(side.point.y).toBeCloseTo(hill.heightAt(side.point.x, 0), 6);
+    hill.dispose();
+  });
+
   it("keeps to the raycaster's near and far, the square's edges and the material's side", () => {
     const terrain = createTerrain({ size: 100, segments: 16 });
     const raycaster = new THREE.Raycaster(new THREE.Vector3(0, 30, 0), new THREE.Vector3(0, -1, 0));

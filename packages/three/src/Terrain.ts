@@ -4,7 +4,7 @@ import { WATER_DEFAULTS } from '@shoal/shaders';
 import { checkBoolean, checkColor, checkKnownKeys, checkNumber, checkOptionsObject, checkVector2 } from './options.js';
 import { TerrainHeightBake } from './passes/TerrainHeightBake.js';
 import { TerrainMaterial, type TerrainUniforms } from './TerrainMaterial.js';
-import { firstCrossing, terrainParameters } from './terrainSurface.js';
+import { firstCrossing, marchStep, shapeBounds, terrainParameters } from './terrainSurface.js';
 import { createTerrainShadowMaterials } from './TerrainShadowMaterials.js';
 import { environmentFrom, type WaterEnvironment } from './WaterEnvironment.js';
 
@@ -216,13 +216,7 @@ export class Terrain extends Mesh<PlaneGeometry, TerrainMaterial> {
    * amplitude, base or noiseStrength.
    */
   updateBounds(): void {
-    const u = this.material.uniforms;
-    const a = u.amplitude.value;
-    const s = u.noiseStrength.value;
-    const low = u.base.value + Math.min(0, a * (1 - s), a * (1 + s));
-    const high = u.base.value + Math.max(0, a * (1 - s), a * (1 + s));
-    const half = this.size / 2;
-    const box = new Box3(new Vector3(-half, low, -half), new Vector3(half, high, half));
+    const box = shapeBounds(terrainParameters(this.material.uniforms), this.size, new Box3());
     this.geometry.boundingBox = box;
     this.geometry.boundingSphere = box.getBoundingSphere(new Sphere());
     if (this.reflectionProxy) {
@@ -245,7 +239,7 @@ export class Terrain extends Mesh<PlaneGeometry, TerrainMaterial> {
     const m = this.matrixWorld.elements;
     // the local y axis in the world: vertical, or a height is not along it
     const up = _up.set(m[4]!, m[5]!, m[6]!);
-    if (Math.hypot(up.x, up.z) > 1e-9 * Math.abs(up.y) || up.y <= 0) {
+    if (Math.hypot(up.x, up.z) > 1e-6 * Math.abs(up.y) || up.y <= 0) {
       throw new RangeError(`${OWNER}.heightAt: the terrain is tilted or upside down (its up axis is (${up.x.toFixed(3)}, ${up.y.toFixed(3)}, ${up.z.toFixed(3)})); heights are defined for a terrain turned only about the vertical`);
     }
     const local = _point.set(x, 0, z).applyMatrix4(_inverse.copy(this.matrixWorld).invert());
@@ -268,11 +262,11 @@ export class Terrain extends Mesh<PlaneGeometry, TerrainMaterial> {
     ray.origin.copy(raycaster.ray.origin).applyMatrix4(inverse);
     ray.direction.copy(raycaster.ray.direction).applyMatrix3(_linear.setFromMatrix4(inverse));
     const shape = terrainParameters(this.material.uniforms);
-    const box = this.geometry.boundingBox!; // every height the shader can give (updateBounds)
-    const hit = firstCrossing(ray, shape, box, raycaster.near, raycaster.far, (0.5 * this.size) / this.segments);
-    if (!hit) return;
+    // every height the shape has now (the geometry's bounds may predate a live change)
+    const box = shapeBounds(shape, this.size, _box);
     const side = this.material.side;
-    if (side !== DoubleSide && hit.fromAbove !== (side !== BackSide)) return;
+    const hit = firstCrossing(ray, shape, box, raycaster.near, raycaster.far, marchStep(shape, this.size, this.segments), (fromAbove) => side === DoubleSide || fromAbove === (side !== BackSide));
+    if (!hit) return;
     const local = ray.at(hit.t, new Vector3());
     const [gx, gz] = terrainGradient(local.x, local.z, shape);
     const normal = new Vector3(-gx, 1, -gz).applyMatrix3(_normalMatrix.getNormalMatrix(this.matrixWorld)).normalize();
@@ -305,6 +299,7 @@ const _inverse = new Matrix4();
 const _normalMatrix = new Matrix3();
 const _linear = new Matrix3();
 const _ray = new Ray();
+const _box = new Box3();
 
 /** The paper's terrain (section 7): a subdivided plane displaced by the noisy Gaussian of eq 9. */
 export function createTerrain(options: TerrainOptions = {}): Terrain {

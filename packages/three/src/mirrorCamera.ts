@@ -41,12 +41,19 @@ export function reflectCamera(camera: Camera, plane: Plane, mirror: Camera): voi
   mirror.updateMatrixWorld(true);
   mirror.projectionMatrix.copy(camera.projectionMatrix);
   mirror.projectionMatrixInverse.copy(camera.projectionMatrixInverse);
-  mirror.layers.mask = camera.layers.mask;
-  // what three reads beside the matrix: far for a logarithmic depth buffer's scale, and the
-  // reversed-depth flag (a mirror without it would have its projection rebuilt by three on its first
-  // draw, oblique near plane and all lost)
+  copyDrawingProperties(camera, mirror);
+}
+
+/**
+ * What three reads from a camera beside its matrices, copied to a pass's own view of it: the
+ * layers, near and far (a logarithmic depth buffer is scaled by far) and the reversed-depth flag
+ * (a view without it would have its projection rebuilt by three on its first draw, an oblique near
+ * plane and all).
+ */
+export function copyDrawingProperties(camera: Camera, view: Camera): void {
+  view.layers.mask = camera.layers.mask;
   const from = camera as Camera & { near?: number; far?: number };
-  const to = mirror as Camera & { near?: number; far?: number; _reversedDepth?: boolean };
+  const to = view as Camera & { near?: number; far?: number; _reversedDepth?: boolean };
   if (typeof from.near === 'number') to.near = from.near;
   if (typeof from.far === 'number') to.far = from.far;
   to._reversedDepth = camera.reversedDepth === true;
@@ -77,7 +84,10 @@ export function obliqueClipFits(camera: Camera, plane: Plane): boolean {
 /**
  * Replaces the near plane of `camera`'s projection by `worldPlane` (whose kept side faces away
  * from the camera). Lengyel 2005: with C the plane in view space and q the view-space corner of
- * the frustum opposite it, q = P⁻¹(sgn Cx, sgn Cy, 1, 1), the third row becomes 2C/(C·q) − row 4.
+ * the frustum opposite it, the third row is rebuilt so the near plane is C and q stays on the far
+ * plane. OpenGL depth (z/w from −1 at near to 1 at far): q = P⁻¹(sgn Cx, sgn Cy, 1, 1) and the
+ * third row becomes 2C/(C·q) − row 4. three's reversed depth (z/w from 1 at near to 0 at far, kept
+ * where w − z ≥ 0): q = P⁻¹(sgn Cx, sgn Cy, 0, 1) and the third row becomes row 4 − C/(C·q).
  * Works for perspective and orthographic projections; x and y of the projection are unchanged,
  * so projective texture lookups may use either matrix.
  */
@@ -86,11 +96,20 @@ export function applyObliqueNearPlane(camera: Camera, worldPlane: Plane): void {
   _clip.set(_plane.normal.x, _plane.normal.y, _plane.normal.z, _plane.constant);
   const e = camera.projectionMatrix.elements;
   _inverse.copy(camera.projectionMatrix).invert();
-  _corner.set(Math.sign(_clip.x), Math.sign(_clip.y), 1, 1).applyMatrix4(_inverse);
-  const scale = 2 / _clip.dot(_corner);
-  e[2] = _clip.x * scale - e[3]!;
-  e[6] = _clip.y * scale - e[7]!;
-  e[10] = _clip.z * scale - e[11]!;
-  e[14] = _clip.w * scale - e[15]!;
+  if (camera.reversedDepth === true) {
+    _corner.set(Math.sign(_clip.x), Math.sign(_clip.y), 0, 1).applyMatrix4(_inverse);
+    const scale = 1 / _clip.dot(_corner);
+    e[2] = e[3]! - _clip.x * scale;
+    e[6] = e[7]! - _clip.y * scale;
+    e[10] = e[11]! - _clip.z * scale;
+    e[14] = e[15]! - _clip.w * scale;
+  } else {
+    _corner.set(Math.sign(_clip.x), Math.sign(_clip.y), 1, 1).applyMatrix4(_inverse);
+    const scale = 2 / _clip.dot(_corner);
+    e[2] = _clip.x * scale - e[3]!;
+    e[6] = _clip.y * scale - e[7]!;
+    e[10] = _clip.z * scale - e[11]!;
+    e[14] = _clip.w * scale - e[15]!;
+  }
   camera.projectionMatrixInverse.copy(camera.projectionMatrix).invert();
 }

@@ -28,9 +28,10 @@ export interface SurfaceCrossing {
 /**
  * The first crossing of a ray (in the terrain's own frame; t along its direction as given) with
  * y = h(x, z) inside `box` (the terrain's square and every height it can have), within
- * t ∈ [near, far]: marched in steps of `step` (the surface bends little within one), then bisected.
+ * t ∈ [near, far], met from the side `facing` accepts: marched in steps of `step` (shorter than
+ * the surface's features, so none is stepped over), then bisected.
  */
-export function firstCrossing(ray: Ray, shape: TerrainParameters, box: Box3, near: number, far: number, step: number): SurfaceCrossing | null {
+export function firstCrossing(ray: Ray, shape: TerrainParameters, box: Box3, near: number, far: number, step: number, facing: (fromAbove: boolean) => boolean): SurfaceCrossing | null {
   const { origin: o, direction: d } = ray;
   // the box's slabs clip the interval: outside it there is no surface
   let t0 = near;
@@ -50,15 +51,13 @@ export function firstCrossing(ray: Ray, shape: TerrainParameters, box: Box3, nea
   }
   if (!(t0 <= t1)) return null;
   const above = (t: number): number => o.y + d.y * t - terrainHeight(o.x + d.x * t, o.z + d.z * t, shape);
-  const length = Math.hypot(d.x, d.y, d.z);
-  const dt = step / length;
+  const dt = step / Math.hypot(d.x, d.y, d.z);
   let ta = t0;
   let fa = above(ta);
   while (ta < t1) {
     const tb = Math.min(ta + dt, t1);
     const fb = above(tb);
-    if (fa === 0) return { t: ta, fromAbove: d.y < 0 };
-    if (fb === 0 || Math.sign(fa) !== Math.sign(fb)) {
+    if (fa !== 0 && (fb === 0 || Math.sign(fa) !== Math.sign(fb)) && facing(fa > 0)) {
       let lo = ta;
       let hi = tb;
       for (let i = 0; i < 60 && hi - lo > 1e-12 * Math.max(1, hi); i++) {
@@ -72,4 +71,25 @@ export function firstCrossing(ray: Ray, shape: TerrainParameters, box: Box3, nea
     fa = fb;
   }
   return null;
+}
+
+/**
+ * Every height the shape can take (|n| ≤ 1: the amplitude A(1 + s·n) lies between A(1 − s) and
+ * A(1 + s), the Gaussian factor in [0, 1]) over the square of side `size`, into `target`.
+ */
+export function shapeBounds(shape: TerrainParameters, size: number, target: Box3): Box3 {
+  const { amplitude: a, noiseStrength: s, base } = shape;
+  const half = size / 2;
+  target.min.set(-half, base + Math.min(0, a * (1 - s), a * (1 + s)), -half);
+  target.max.set(half, base + Math.max(0, a * (1 - s), a * (1 + s)), half);
+  return target;
+}
+
+/**
+ * A march step no feature of the shape fits between: half a grid cell, a quarter of the
+ * narrowest the Gaussian's spread can become (exp(−s) of it), and a quarter of the noise's period.
+ */
+export function marchStep(shape: TerrainParameters, size: number, segments: number): number {
+  const narrowest = Math.min(shape.sigma[0], shape.sigma[1]) * Math.exp(-shape.noiseStrength);
+  return Math.min((0.5 * size) / segments, 0.25 * narrowest, 0.25 / shape.noiseScale);
 }

@@ -1,5 +1,5 @@
 import { Color, Plane, type Camera, type Object3D, type Scene, type WebGLRenderer } from 'three';
-import { applyObliqueNearPlane, obliqueClipFits, waterClipPlane } from '../mirrorCamera.js';
+import { applyObliqueNearPlane, copyDrawingProperties, obliqueClipFits, waterClipPlane } from '../mirrorCamera.js';
 import { CameraCopies } from './cameraCopies.js';
 import type { RendererState } from './RendererState.js';
 import { SideCull } from './SideCull.js';
@@ -22,7 +22,7 @@ function placeAs(camera: Camera, view: Camera): void {
   view.updateMatrixWorld(true);
   view.projectionMatrix.copy(camera.projectionMatrix);
   view.projectionMatrixInverse.copy(camera.projectionMatrixInverse);
-  view.layers.mask = camera.layers.mask;
+  copyDrawingProperties(camera, view);
 }
 
 export class RefractionPass extends TargetPass {
