@@ -19,9 +19,9 @@ const SUN = new THREE.Vector3(Math.cos(ELEVATION), Math.sin(ELEVATION), 0);
 // one colour everywhere, no fine bump: brightness is light and shadow alone
 const PLAIN: TerrainOptions = { grassColor: 0x808080, mudColor: 0x808080, sandColor: 0x808080, detailStrength: 0, noiseStrength: 0, sunDirection: [SUN.x, SUN.y, SUN.z], ambientColor: 0x202020 };
 
-function light(kind: 'directional' | 'point'): THREE.DirectionalLight | THREE.PointLight {
-  const l = kind === 'directional' ? new THREE.DirectionalLight(0xffffff, 1) : new THREE.PointLight(0xffffff, 1, 0, 0);
-  l.position.copy(SUN).multiplyScalar(kind === 'directional' ? 60 : 45);
+function light(kind: 'directional' | 'point' | 'spot'): THREE.DirectionalLight | THREE.PointLight | THREE.SpotLight {
+  const l = kind === 'directional' ? new THREE.DirectionalLight(0xffffff, 1) : kind === 'point' ? new THREE.PointLight(0xffffff, 1, 0, 0) : new THREE.SpotLight(0xffffff, 1, 0, 0.7, 0, 0);
+  l.position.copy(SUN).multiplyScalar(kind === 'point' ? 45 : 60);
   l.castShadow = true;
   l.shadow.mapSize.set(512, 512);
   if (l instanceof THREE.DirectionalLight) Object.assign(l.shadow.camera, { left: -40, right: 40, top: 40, bottom: -40, near: 1, far: 150 });
@@ -55,7 +55,7 @@ function draw(objects: THREE.Object3D[], camera = view()): RGBA8Image {
 }
 
 describe("the terrain's shadows", () => {
-  describe.each(['directional', 'point'] as const)('from a %s light', (kind) => {
+  describe.each(['directional', 'point', 'spot'] as const)('from a %s light', (kind) => {
     it.each([true, false])('the hill shades its own lee foot: cast with the displaced shape (baked heights: %s)', (bakeHeights) => {
       const hill: Terrain = createTerrain({ ...PLAIN, size: 80, segments: 96, amplitude: 9, base: 0, sigma: [5, 5], bakeHeights });
       hill.castShadow = hill.receiveShadow = true;

@@ -28,16 +28,17 @@ function ghost(y: number): THREE.Mesh<THREE.BoxGeometry, THREE.MeshBasicMaterial
   return box;
 }
 
+const camera = new THREE.PerspectiveCamera(55, 1, 0.1, 100);
+camera.position.set(0, 5, 6);
+camera.lookAt(0, -1, -8);
+camera.updateMatrixWorld();
+
 function frame(options: WaterSystemOptions, objects: THREE.Object3D[]): { image: RGBA8Image; water: WaterSystem } {
   const water = new WaterSystem({ size: 60, ...FLAT, ...options });
   const floor = new THREE.Mesh(new THREE.PlaneGeometry(60, 60).rotateX(-Math.PI / 2), new THREE.MeshBasicMaterial({ color: 0x406040 }));
   floor.position.y = -4; // the lake bed: the refraction has something opaque behind the ghost
   const scene = new THREE.Scene().add(water, floor, ...objects);
   scene.background = new THREE.Color(0x6080a0);
-  const camera = new THREE.PerspectiveCamera(55, 1, 0.1, 100);
-  camera.position.set(0, 5, 6);
-  camera.lookAt(0, -1, -8);
-  camera.updateMatrixWorld();
   kit.renderer.setRenderTarget(view);
   kit.renderer.render(scene, camera);
   const image = kit.readPixels(view);
@@ -75,6 +76,13 @@ describe('transparent objects', () => {
     const planar = frame({ reflectionMethod: 'planar' }, [above]);
     expect(screen.water.lastFrame.screenSpaceReflection).toBe(false);
     expect(Array.from(screen.image.data)).toEqual(Array.from(planar.image.data));
+    // the ghost shows in the water: where its mirror image's centre projects, the water is redder than without it
+    const without = frame({ reflectionMethod: 'screenSpace' }, []);
+    const ndc = new THREE.Vector3(0, -2.5, -8).project(camera);
+    const k = Math.floor((0.5 - ndc.y * 0.5) * W) * W + Math.floor((ndc.x * 0.5 + 0.5) * W);
+    const excess = (image: RGBA8Image) => image.data[k * 4]! - image.data[k * 4 + 1]!;
+    expect(excess(screen.image) - excess(without.image)).toBeGreaterThan(10);
+    without.water.dispose();
     // an opaque object there is found on screen (the fallback is for transparent ones only)
     above.material.transparent = false;
     const opaque = frame({ reflectionMethod: 'screenSpace' }, [above]);
@@ -82,6 +90,29 @@ describe('transparent objects', () => {
     for (const f of [screen, planar, opaque]) f.water.dispose();
     above.geometry.dispose();
     above.material.dispose();
+  });
+
+  it("counts only what the camera draws after the opaque pass: another layer or outside the view does not matter, transmission does", () => {
+    const reuses = (object: THREE.Object3D): boolean => {
+      const { water } = frame({ refraction: 'reuse' }, [object]);
+      const reused = water.lastFrame.reusedOpaque;
+      water.dispose();
+      return reused;
+    };
+    const below = ghost(-2);
+    below.layers.set(3); // the camera sees layer 0 only
+    expect(reuses(below)).toBe(true);
+    below.layers.set(0);
+    below.position.x = 500; // far outside the view
+    expect(reuses(below)).toBe(true);
+    below.position.x = 0;
+    expect(reuses(below)).toBe(false);
+    const glass = new THREE.Mesh(below.geometry, new THREE.MeshPhysicalMaterial({ color: 0xff2020, transmission: 1 }));
+    glass.position.copy(below.position);
+    expect(reuses(glass)).toBe(false);
+    below.geometry.dispose();
+    below.material.dispose();
+    glass.material.dispose();
   });
 
   it('above the water: blends over it in both refraction modes, and keeps the copy in use', () => {

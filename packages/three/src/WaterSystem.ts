@@ -365,6 +365,7 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
     query.camera = camera;
     query.cameraInFront = this.plane.distanceToPoint(_eye.setFromMatrixPosition(camera.matrixWorld)) >= 0;
     query.skyIsAnalytic = skyInScene || isAnalyticBackground(scene.background);
+    query.opaqueCopyInUse = this.refraction === 'reuse' || this.material.screenSpaceReflection;
     // a policy that does not look for transparent objects leaves these unset: none
     this.decision.transparentNear = this.decision.transparentBeyond = undefined;
     try {

@@ -13,6 +13,11 @@ export interface PassQuery {
   ignores(object: Object3D): boolean;
   /** Whether the sky can be shaded analytically where nothing is rendered (a Shoal sky, or a plain background). */
   skyIsAnalytic: boolean;
+  /**
+   * Whether the frame may use the copy of the opaque pass ('reuse' refraction, 'screenSpace'
+   * reflection): only then do transparent objects matter (PassDecision.transparentNear/Beyond).
+   */
+  opaqueCopyInUse?: boolean;
 }
 
 export interface PassDecision {
@@ -97,31 +102,33 @@ export class ScenePassPolicy implements PassPolicy {
   private back = false;
   private frontTransparent = false;
   private backTransparent = false;
+  /** This frame looks for transparent objects (the query's opaqueCopyInUse). */
+  private transparency = false;
   private query: PassQuery | null = null;
   private readonly span = { min: 0, max: 0 };
   /** The traversal callback, made once (a closure per frame would allocate). */
   private readonly visit = (object: Object3D): void => {
     const query = this.query!;
-    if (this.settled() || query.ignores(object)) return;
+    const sidesKnown = this.front && this.back;
+    if ((sidesKnown && (!this.transparency || (this.frontTransparent && this.backTransparent))) || query.ignores(object)) return;
     const drawable = object as Object3D & { isMesh?: boolean; isPoints?: boolean; isLine?: boolean; isSprite?: boolean; material?: Material | Material[] };
+    // a transparent object the camera draws: on its layers (its frustum is tested below)
+    const transparent = this.transparency && isTransparent(drawable.material) && object.layers.test(query.camera.layers);
+    // with both sides known, only a transparent object can tell more: the others' bounds are not needed
+    if (sidesKnown && !transparent) return;
     if (drawable.isSprite) spriteBounds(object, _box);
     else if (!(drawable.isMesh || drawable.isPoints || drawable.isLine) || !worldBounds(object, _box)) return;
     planeSpan(_box, query.plane, this.span);
-    const transparent = isTransparent(drawable.material);
+    const seen = transparent && _frustum.intersectsBox(_box);
     if (this.span.max > 0) {
       this.front = true;
-      this.frontTransparent ||= transparent;
+      this.frontTransparent ||= seen;
     }
     if (this.span.min < 0) {
       this.back = true;
-      this.backTransparent ||= transparent;
+      this.backTransparent ||= seen;
     }
   };
-
-  /** Nothing more the traversal could find: both sides drawn, and transparent objects on both. */
-  private settled(): boolean {
-    return this.front && this.back && this.frontTransparent && this.backTransparent;
-  }
 
   decide(query: PassQuery, decision: PassDecision): PassDecision {
     const camera = query.camera;
@@ -132,11 +139,15 @@ export class ScenePassPolicy implements PassPolicy {
       return decision;
     }
     this.front = this.back = this.frontTransparent = this.backTransparent = false;
-    this.query = query;
-    try {
-      query.scene.traverseVisible(this.visit);
-    } finally {
-      this.query = null;
+    this.transparency = query.opaqueCopyInUse === true;
+    // with every pass drawn anyway, the walk is needed only to find transparent objects
+    if (this.skipEmptyPasses || this.transparency) {
+      this.query = query;
+      try {
+        query.scene.traverseVisible(this.visit);
+      } finally {
+        this.query = null;
+      }
     }
     decision.transparentNear = query.cameraInFront ? this.frontTransparent : this.backTransparent;
     decision.transparentBeyond = query.cameraInFront ? this.backTransparent : this.frontTransparent;
@@ -154,11 +165,16 @@ export class ScenePassPolicy implements PassPolicy {
   }
 }
 
-/** Whether an object draws in three's transparent list (any of its materials). */
+/** Whether a material draws after the opaque objects: in three's transparent or transmissive list. */
+function drawsLate(m: Material): boolean {
+  return m.visible && (m.transparent || ((m as Material & { transmission?: number }).transmission ?? 0) > 0);
+}
+
+/** Whether an object draws after the opaque objects (any of its materials). */
 function isTransparent(material: Material | Material[] | undefined): boolean {
   if (!material) return false;
-  if (!Array.isArray(material)) return material.visible && material.transparent;
-  for (const m of material) if (m.visible && m.transparent) return true;
+  if (!Array.isArray(material)) return drawsLate(material);
+  for (const m of material) if (drawsLate(m)) return true;
   return false;
 }
 
