@@ -303,7 +303,7 @@ describe("a pass's own clip plane ends with the pass", () => {
     expect(transparentBoxPixels({ refraction: 'separate' }, 0.05)).toEqual(without);
   });
 
-  it('on a tone-mapped canvas, where reuse falls back to the separate pass', () => {
+  it('on a tone-mapped canvas (the box beyond the water makes reuse draw the separate pass)', () => {
     kit.renderer.toneMapping = THREE.ACESFilmicToneMapping;
     expect(transparentBoxPixels({ refraction: 'reuse' })).toEqual(transparentBoxPixels(null));
   });

@@ -6,8 +6,14 @@
 // tone mapping and output colour space.
 import * as THREE from 'three';
 import { createHeadlessRenderer, type HeadlessRenderer } from '@shoal/testkit';
-import { WaterSystem } from '@shoal/three';
+import { createLakeScene, WaterSystem } from '@shoal/three';
 import { fresnelExact } from '@shoal/reference';
+import { compareImages } from '@shoal/testkit';
+import { useEvaluator } from '../helpers/gpu';
+import { randomInputs } from '../helpers/random';
+import { glsl } from '../../packages/three/src/glsl.generated';
+
+const gpu = useEvaluator();
 
 const W = 96;
 let kit: HeadlessRenderer;
@@ -77,5 +83,74 @@ describe('tone mapping and output colour space', () => {
     panel.material.dispose();
     quad.geometry.dispose();
     quad.material.dispose();
+  });
+});
+
+// three's curves the water undoes on a copy of a tone-mapped canvas ('reuse', 'screenSpace')
+// [name, three's constant, its GLSL function, the light range sampled, the round trip's bound]:
+// float32 through the curve and back, relative to the value plus 0.05 (measured on llvmpipe: Linear
+// 7e-8, Reinhard 5e-7, Cineon 7e-6, ACES 5e-5, AgX 1.5e-3 (its bisection and three Newton steps),
+// Neutral 6e-3 (undoing its desaturation subtracts nearly equal numbers)), allowed 2–3 times that
+const invertible: Array<[string, THREE.ToneMapping, string, number, number]> = [
+  ['Linear', THREE.LinearToneMapping, 'LinearToneMapping', 0.7, 2e-7],
+  ['Reinhard', THREE.ReinhardToneMapping, 'ReinhardToneMapping', 3, 1.5e-6],
+  ['Cineon', THREE.CineonToneMapping, THREE.REVISION === '163' ? 'OptimizedCineonToneMapping' : 'CineonToneMapping', 3, 2e-5],
+  ['ACES filmic', THREE.ACESFilmicToneMapping, 'ACESFilmicToneMapping', 3, 1.5e-4],
+  ['AgX', THREE.AgXToneMapping, 'AgXToneMapping', 3, 4e-3],
+  ['Neutral', THREE.NeutralToneMapping, 'NeutralToneMapping', 3, 1.5e-2],
+];
+
+describe('the inverse tone mappings (glsl/inverse-tone-mapping.glsl)', () => {
+  it.each(invertible)("%s: undoes three's own curve, on the GPU, wherever the curve does not clip", (_name, toneMapping, forward, range, bound) => {
+    const exposure = 1.3;
+    const source = ['#define TONE_MAPPING', `#define SHOAL_INVERSE_TONE_MAPPING ${toneMapping}`,
+      THREE.ShaderChunk.tonemapping_pars_fragment.replace('uniform float toneMappingExposure;', `const float toneMappingExposure = ${exposure.toFixed(2)};`),
+      glsl['inverse-tone-mapping.glsl']].join('\n');
+    const x = randomInputs(4000, [[0, range], [0, range], [0, range], [0, 0]], 7);
+    const mapped = gpu.evaluate({ source, expression: `${forward}(x.rgb)`, inputs: x });
+    const back = gpu.evaluate({ source, expression: `shoal_inverseToneMapping(${forward}(x.rgb))`, inputs: x });
+    let worst = 0;
+    let compared = 0;
+    for (let i = 0; i < 4000; i++) {
+      const y = [0, 1, 2].map((c) => mapped[i * 4 + c]!);
+      // where the curve clips (or flattens into black) the light it had is gone: not compared
+      if (Math.max(...y) > 0.98 || Math.min(...y) < 0.02) continue;
+      compared++;
+      for (let c = 0; c < 3; c++) worst = Math.max(worst, Math.abs(back[i * 4 + c]! - x[i * 4 + c]!) / (x[i * 4 + c]! + 0.05));
+    }
+    expect(compared).toBeGreaterThan(300);
+    expect(worst).toBeLessThan(bound);
+  });
+
+  it.each(invertible)("%s: 'reuse' works on a tone-mapped canvas, as the separate pass draws it", (_name, toneMapping) => {
+    kit.renderer.toneMapping = toneMapping;
+    kit.renderer.toneMappingExposure = 1.6; // well into each curve's bend (Linear: a scale)
+    kit.renderer.outputColorSpace = THREE.SRGBColorSpace;
+    const images = (['separate', 'reuse', 'dry'] as const).map((refraction) => {
+      const lake = createLakeScene({ time: 2, water: { refraction: refraction === 'dry' ? 'separate' : refraction } });
+      lake.water.visible = refraction !== 'dry';
+      kit.renderer.render(lake.scene, lake.camera);
+      const frame = { image: kit.readPixels(), reused: lake.water.lastFrame.reusedOpaque };
+      lake.dispose();
+      return frame;
+    });
+    kit.renderer.toneMappingExposure = 1;
+    expect(images[1]!.reused).toBe(true);
+    // as on an untone-mapped canvas (water-system.test.ts): the copy's 8 bits, and the banks a ripple reaches
+    const comparison = compareImages(images[0]!.image, images[1]!.image, { threshold: 0.1 });
+    expect(comparison.ssim).toBeGreaterThan(0.97);
+    expect(comparison.ratio).toBeLessThan(0.01);
+    // and on the water itself: the mean difference where the water is drawn (measured on llvmpipe
+    // 1.1–1.6 levels, the 8-bit copy's rounding blown up where the curve is flat; a copy refracted
+    // without undoing its curve is 4.0–8.8 levels off)
+    const [a, b, dry] = [images[0]!.image.data, images[1]!.image.data, images[2]!.image.data];
+    let sum = 0;
+    let count = 0;
+    for (let k = 0; k < a.length; k += 4) {
+      if (a[k] === dry[k] && a[k + 1] === dry[k + 1] && a[k + 2] === dry[k + 2]) continue;
+      for (let c = 0; c < 3; c++) sum += Math.abs(a[k + c]! - b[k + c]!);
+      count += 3;
+    }
+    expect(sum / count).toBeLessThan(2.5);
   });
 });

@@ -55,9 +55,9 @@ describe('refraction by reuse of the opaque pass', () => {
     reuse.dispose();
   });
 
-  it('falls back to the separate pass where a copy cannot be reused (tone-mapped canvas)', () => {
+  it('falls back to the separate pass where a copy cannot be reused (a custom tone mapping the shader cannot undo)', () => {
     const lake = createLakeScene({ water: { refraction: 'reuse' } });
-    kit.renderer.toneMapping = THREE.ACESFilmicToneMapping;
+    kit.renderer.toneMapping = THREE.CustomToneMapping;
     try {
       kit.renderer.render(lake.scene, lake.camera);
       expect(lake.water.lastFrame).toMatchObject({ refraction: true, reusedOpaque: false });

@@ -52,6 +52,8 @@ export interface WaterUniforms {
   refractionTexel: IUniform<Vector2>;
   reflectionSource: IUniform<number>;
   refractionSource: IUniform<number>;
+  /** 1 where the copy of the opaque pass holds a tone-mapped canvas's colours (undone in the shader). */
+  copyToneMapped: IUniform<number>;
   /** For the screen-space reflection: the opaque pass's colour and depth over the view, its texel, the camera's projection and far distance. */
   screenColorMap: IUniform<Texture | null>;
   screenDepthMap: IUniform<Texture | null>;
@@ -113,6 +115,7 @@ export class WaterMaterial extends ShaderMaterial {
       refractionTexel: { value: new Vector2(1 / 512, 1 / 512) },
       reflectionSource: { value: 0 },
       refractionSource: { value: 0 },
+      copyToneMapped: { value: 0 },
       screenColorMap: { value: null },
       screenDepthMap: { value: null },
       screenTexel: { value: new Vector2(1 / 512, 1 / 512) },
@@ -146,7 +149,7 @@ export class WaterMaterial extends ShaderMaterial {
       name: 'ShoalWaterMaterial',
       uniforms,
       vertexShader: glsl['water.vert.glsl'],
-      fragmentShader: glsl['water.frag.glsl'],
+      fragmentShader: glsl['water.frag.glsl'].replace('#include <shoal_inverse_tone_mapping>', glsl['inverse-tone-mapping.glsl']),
       defines: { SHOAL_FBM_OCTAVES: octaves, ...(fresnel === 'exact' ? { SHOAL_FRESNEL_EXACT: '' } : {}) },
       clipping: true,
       // faded by scene.fog at the surface's distance, as three's own materials are (set .fog = false to opt out)
@@ -184,6 +187,21 @@ export class WaterMaterial extends ShaderMaterial {
     if (on === this.screenSpaceReflection) return;
     if (on) this.defines.SHOAL_SCREEN_SPACE_REFLECTION = '';
     else delete this.defines.SHOAL_SCREEN_SPACE_REFLECTION;
+    this.needsUpdate = true;
+  }
+
+  /**
+   * Which of three's tone mappings the shader undoes on a copy of a tone-mapped canvas (its
+   * constant; NoToneMapping: none). WaterSystem sets it from renderer.toneMapping; a define, so it
+   * recompiles only when the tone mapping changes, as three's own materials do.
+   */
+  get inverseToneMapping(): number {
+    return (this.defines.SHOAL_INVERSE_TONE_MAPPING as number | undefined) ?? 0;
+  }
+  set inverseToneMapping(toneMapping: number) {
+    if (toneMapping === this.inverseToneMapping) return;
+    if (toneMapping === 0) delete this.defines.SHOAL_INVERSE_TONE_MAPPING;
+    else this.defines.SHOAL_INVERSE_TONE_MAPPING = toneMapping;
     this.needsUpdate = true;
   }
 

@@ -378,6 +378,10 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
 
   private bindSources(renderer: WebGLRenderer, current: WebGLRenderTarget | null, camera: Camera, planar: boolean, onScreen: boolean, reuse: boolean, separate: boolean): void {
     const uniforms = this.material.uniforms;
+    // a copy of a tone-mapped canvas is undone in the shader (its curve a define, set while it is in use)
+    const toneMapped = (reuse || onScreen) && OpaqueCopy.isToneMapped(renderer, current);
+    uniforms.copyToneMapped.value = toneMapped ? 1 : 0;
+    if (toneMapped) this.material.inverseToneMapping = renderer.toneMapping;
     uniforms.reflectionSource.value = onScreen ? (OpaqueCopy.isEncoded(renderer, current) ? 3 : 2) : planar ? 1 : 0;
     const mirror = this.reflectionSource;
     uniforms.reflectionMap.value = planar ? mirror.target.texture : null;

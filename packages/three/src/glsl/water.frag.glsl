@@ -10,6 +10,7 @@
 #include <shoal_lighting>
 #include <shoal_surface>
 #include <shoal_water>
+#include <shoal_inverse_tone_mapping>
 
 uniform sampler2D reflectionMap;
 uniform sampler2D refractionMap;
@@ -19,6 +20,8 @@ uniform vec2 refractionTexel;
 uniform float reflectionSource;
 // 0: nothing behind the surface was rendered, 1: the refraction target, 2: the same, sRGB-encoded
 uniform float refractionSource;
+// 1: the copy of the opaque pass holds tone-mapped colours (a tone-mapped canvas), undone after decoding
+uniform float copyToneMapped;
 uniform mat3 shoalPlaneFrame;
 uniform vec3 eyeOffset;
 uniform float time;
@@ -107,6 +110,7 @@ void main() {
     if (found.z > 0.0) {
       vec3 seen = shoal_sampleEdgeSafe(screenColorMap, found.xy, offset, screenTexel, margin).rgb;
       if (reflectionSource > 2.5) seen = shoal_srgbToLinear(seen);
+      if (copyToneMapped > 0.5) seen = shoal_inverseToneMapping(seen);
       reflected = mix(sky, seen, found.z);
     }
   } else
@@ -125,6 +129,7 @@ void main() {
   if (refractionSource > 0.5) {
     behind = shoal_sampleEdgeSafe(refractionMap, shoal_projectiveUV(vShoalRefractionClip), offset, refractionTexel, margin).rgb;
     if (refractionSource > 1.5) behind = shoal_srgbToLinear(behind);
+    if (copyToneMapped > 0.5) behind = shoal_inverseToneMapping(behind);
     transmittance = 1.0 - waterOpacity;
   }
 

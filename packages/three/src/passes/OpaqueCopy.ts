@@ -1,5 +1,5 @@
 import {
-  DepthStencilFormat, DepthTexture, FramebufferTexture, LinearFilter, NearestFilter, NoColorSpace, NoToneMapping, SRGBColorSpace, UnsignedByteType,
+  ACESFilmicToneMapping, AgXToneMapping, CineonToneMapping, DepthStencilFormat, DepthTexture, FramebufferTexture, LinearFilter, LinearToneMapping, NearestFilter, NeutralToneMapping, NoColorSpace, NoToneMapping, ReinhardToneMapping, SRGBColorSpace, UnsignedByteType, type ToneMapping,
   Vector2, Vector4, WebGLRenderTarget, type ColorSpace, type Texture, type TextureDataType, type WebGLRenderer,
 } from 'three';
 import { copyFramebufferToTexture } from './copyFramebuffer.js';
@@ -8,6 +8,8 @@ import { ViewBoxes } from './ViewBoxes.js';
 
 const _viewport = new Vector4();
 const _position = new Vector2();
+/** three's tone mappings the water's shader undoes (glsl/inverse-tone-mapping.glsl). */
+const INVERTIBLE_TONE_MAPPINGS: readonly ToneMapping[] = [LinearToneMapping, ReinhardToneMapping, CineonToneMapping, ACESFilmicToneMapping, AgXToneMapping, NeutralToneMapping];
 /** Views of one framebuffer whose depth layout is remembered (a split screen has a few). */
 const VIEWS_REMEMBERED = 8;
 /** Colour-and-depth targets kept, one per view size (a split screen's views may differ). */
@@ -50,12 +52,23 @@ export class OpaqueCopy {
 
   /**
    * Whether the framebuffer being drawn can be reused: not a multisampled target (it cannot be
-   * copied from), and on the canvas not tone-mapped (the copy would hold output colours; sRGB can be
-   * decoded, tone mapping cannot be undone). Otherwise the caller renders the separate pass.
+   * copied from), and on the canvas not tone-mapped, or tone-mapped by one of three's curves the
+   * water's shader undoes (glsl/inverse-tone-mapping.glsl; a custom curve cannot be). Otherwise the
+   * caller renders the separate pass.
    */
   static canReuse(renderer: WebGLRenderer, current: WebGLRenderTarget | null): boolean {
     if (current) return current.samples === 0;
-    return renderer.toneMapping === NoToneMapping;
+    return renderer.toneMapping === NoToneMapping || OpaqueCopy.undoesToneMapping(renderer.toneMapping);
+  }
+
+  /** Whether the water's shader undoes this tone mapping of three's (all but none and custom). */
+  static undoesToneMapping(toneMapping: ToneMapping): boolean {
+    return INVERTIBLE_TONE_MAPPINGS.includes(toneMapping);
+  }
+
+  /** Whether the copy holds tone-mapped colours: a copy of a tone-mapped canvas. */
+  static isToneMapped(renderer: WebGLRenderer, current: WebGLRenderTarget | null): boolean {
+    return current === null && renderer.toneMapping !== NoToneMapping;
   }
 
   /**
