@@ -79,3 +79,59 @@ describe('from a clean checkout (no dist anywhere)', () => {
     expect(files).toEqual(expect.arrayContaining(['dist/index.js', 'dist/index.d.ts', 'dist/WaterSystem.js', 'dist/passes/ReflectionPass.js', 'README.md']));
   }, 180_000);
 });
+
+describe('what a user installs: complete and honest packages', () => {
+  const list = (name: string): string[] => {
+    const printed = execFileSync('npm', ['pack', '--dry-run', '--json', '--ignore-scripts', '-w', `packages/${name}`], { encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] });
+    return JSON.parse(printed.slice(printed.indexOf('[')))[0].files.map((file: { path: string }) => file.path);
+  };
+  const license = readFileSync('LICENSE', 'utf8');
+
+  it.each(PUBLIC)('@shoal/%s ships the MIT LICENSE its manifest names (the root one, unchanged)', (name) => {
+    expect(manifest(name).license).toBe('MIT');
+    expect(license).toMatch(/^MIT License/);
+    expect(list(name)).toContain('LICENSE');
+    expect(readFileSync(join('packages', name, 'LICENSE'), 'utf8')).toBe(license);
+  });
+
+  it('the Godot pack carries the same LICENSE into res://addons/shoal', () => {
+    expect(readFileSync('shaders/godot/addons/shoal/LICENSE', 'utf8')).toBe(license);
+  });
+
+  it.each(ALL)('packages/%s names its @shoal dependencies by caret ranges of their versions', (name) => {
+    const pkg = manifest(name);
+    for (const field of ['dependencies', 'devDependencies', 'peerDependencies'] as const) {
+      for (const [dependency, range] of Object.entries((pkg[field] ?? {}) as Record<string, string>)) {
+        if (!dependency.startsWith('@shoal/')) continue;
+        expect({ dependency, range }).toEqual({ dependency, range: `^${manifest(dependency.slice('@shoal/'.length)).version}` });
+      }
+    }
+  });
+
+  it.each(['three', 'testkit'])('@shoal/%s asks for @types/three as an optional peer over the range it tests three on', (name) => {
+    const pkg = manifest(name);
+    expect(pkg.peerDependencies['@types/three']).toBe(pkg.peerDependencies.three);
+    expect(pkg.peerDependenciesMeta['@types/three']).toEqual({ optional: true });
+  });
+
+  it.each(PUBLIC)('@shoal/%s ships source maps that carry their sources, and no declaration maps into unshipped code', (name) => {
+    const files = list(name);
+    const maps = files.filter((file) => file.endsWith('.js.map'));
+    expect(maps.length).toBeGreaterThan(0);
+    expect(files.filter((file) => file.endsWith('.d.ts.map'))).toEqual([]);
+    for (const file of maps) {
+      const map = JSON.parse(readFileSync(join('packages', name, file), 'utf8'));
+      expect(map.sourcesContent?.length).toBe(map.sources.length);
+      for (const content of map.sourcesContent) expect(content.length).toBeGreaterThan(0);
+    }
+  });
+
+  it.each(PUBLIC)('@shoal/%s states its Node floor (require() of an ES module: Node 20.19), and require() loads it there', (name) => {
+    expect(manifest(name).engines).toEqual({ node: '>=20.19' });
+    const [major, minor] = process.versions.node.split('.').map(Number);
+    expect(major! > 20 || (major === 20 && minor! >= 19)).toBe(true);
+    if (name === 'testkit') return; // needs a display and the browser: loaded by the suites that use it
+    const loaded = execFileSync(process.execPath, ['-e', `const m = require('@shoal/${name}'); console.log(Object.keys(m).length)`], { encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] });
+    expect(Number(loaded.trim())).toBeGreaterThan(0);
+  });
+});
