@@ -5,15 +5,15 @@
 // must show (the frame differs from the same app with the water left out of the scene), with no
 // console or page errors.
 import { execFileSync, spawnSync } from 'node:child_process';
-import { mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { mkdirSync, mkdtempSync, readdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
-import { join, resolve } from 'node:path';
+import { join } from 'node:path';
+import { gzipSync } from 'node:zlib';
 import type { Browser } from 'playwright-core';
 import { compareImages, readPNG, type RGBA8Image } from '@shoal/testkit';
 import { launchChromium, serveFolder } from '../helpers/browser';
 
 const PUBLIC = ['reference', 'shaders', 'testkit', 'three'];
-const root = resolve('.');
 const work = mkdtempSync(join(tmpdir(), 'shoal-fresh-app-'));
 const manifest = (path: string) => JSON.parse(readFileSync(path, 'utf8'));
 const range = manifest('packages/three/package.json').peerDependencies.three as string;
@@ -106,4 +106,31 @@ describe.each(Object.entries(versions))('a fresh app with the %s three in the ra
     // and it is the version asked for that was installed
     expect(manifest(join(work, `${which}-water`, 'node_modules/three/package.json')).version).toBe(version);
   }, 600_000);
+});
+
+/** Minified + gzip bytes of the JavaScript a Vite library build of `entry` (with `external` left out) emits. */
+function bundledSize(dir: string, name: string, entry: string, external: string[]): { bytes: number; code: string } {
+  writeFileSync(join(dir, 'src', `${name}.ts`), entry);
+  writeFileSync(join(dir, `${name}.config.js`), `export default { logLevel: 'warn', build: { outDir: 'size-${name}', emptyOutDir: true, minify: true, lib: { entry: 'src/${name}.ts', formats: ['es'], fileName: '${name}' }, rollupOptions: { external: ${JSON.stringify(external)} } } };\n`);
+  run(dir, process.execPath, ['node_modules/vite/bin/vite.js', 'build', '--config', `${name}.config.js`]);
+  const out = join(dir, `size-${name}`);
+  const code = readdirSync(out).filter((file) => file.endsWith('.js')).map((file) => readFileSync(join(out, file), 'utf8')).join('\n');
+  return { bytes: gzipSync(code, { level: 9 }).length, code };
+}
+
+describe('the size budget (docs/bundle-size.md)', () => {
+  const budget = JSON.parse(/```json\n([\s\S]*?)```/.exec(readFileSync('docs/bundle-size.md', 'utf8'))![1]!) as Record<string, number>;
+
+  it('@shoal/three (three left out) and one chunk from @shoal/shaders stay within their budgets; a chunk pulls in no three', () => {
+    const dir = join(work, 'latest-water'); // installed by the latest app's test above
+    const three = bundledSize(dir, 'shoal-three', "import * as shoal from '@shoal/three';\nconsole.log(shoal);\n", ['three']);
+    const chunk = bundledSize(dir, 'one-chunk', "import { resolveChunks } from '@shoal/shaders';\nconsole.log(resolveChunks(['noise/simplex3d.glsl']));\n", []);
+    // recorded for docs/bundle-size.md
+    process.stdout.write(`bundle sizes (min + gzip): @shoal/three ${three.bytes} B, one chunk of @shoal/shaders ${chunk.bytes} B\n`);
+    expect(three.bytes).toBeLessThanOrEqual(budget['@shoal/three']!);
+    expect(chunk.bytes).toBeLessThanOrEqual(budget['@shoal/shaders, one chunk']!);
+    // three's own code is not in the chunk's bundle (its renderer and its revision string)
+    expect(chunk.code).not.toMatch(/WebGLRenderer|REVISION/);
+    expect(three.code).toMatch(/shoal_/);
+  }, 300_000);
 });
