@@ -1,6 +1,7 @@
-import { BackSide, BoxGeometry, Color, Mesh, ShaderChunk, ShaderMaterial, Vector3, type IUniform } from 'three';
-import { registerShaderChunks, WATER_DEFAULTS } from '@shoal/shaders';
+import { BackSide, BoxGeometry, Color, Mesh, ShaderMaterial, Vector3, type IUniform } from 'three';
+import { WATER_DEFAULTS } from '@shoal/shaders';
 import { glsl } from './glsl.generated.js';
+import { resolveShoalIncludes } from './shaderSource.js';
 import { checkKnownKeys, checkOptionsObject } from './options.js';
 import { environmentFrom, type WaterEnvironment } from './WaterEnvironment.js';
 
@@ -47,7 +48,6 @@ export class Sky extends Mesh<BoxGeometry, ShaderMaterial> {
     const given = checkOptionsObject(OWNER, options);
     checkKnownKeys(OWNER, given, [...Object.keys(SKY_DEFAULTS), 'environment']);
     const environment = environmentFrom(OWNER, given, { sunDirection: 'sunDirection', sunColor: 'sunColor', skyHorizon: 'horizon', skyZenith: 'zenith' });
-    registerShaderChunks(ShaderChunk as unknown as Record<string, string>);
     // the environment's own objects: a change to it is a change to the sky, with no copy to sync
     const uniforms: SkyUniforms = {
       horizon: { value: environment.skyHorizon },
@@ -58,8 +58,8 @@ export class Sky extends Mesh<BoxGeometry, ShaderMaterial> {
     const material = new ShaderMaterial({
       name: 'ShoalSkyMaterial',
       uniforms,
-      vertexShader: glsl['sky.vert.glsl'],
-      fragmentShader: glsl['sky.frag.glsl'],
+      vertexShader: resolveShoalIncludes(glsl['sky.vert.glsl']),
+      fragmentShader: resolveShoalIncludes(glsl['sky.frag.glsl']),
       side: BackSide,
       depthWrite: false,
     });

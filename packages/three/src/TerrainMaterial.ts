@@ -1,6 +1,6 @@
-import { Color, ShaderChunk, ShaderMaterial, UniformsLib, UniformsUtils, Vector2, Vector3, type IUniform, type Texture } from 'three';
-import { registerShaderChunks } from '@shoal/shaders';
+import { Color, ShaderMaterial, UniformsLib, UniformsUtils, Vector2, Vector3, type IUniform, type Texture } from 'three';
 import { glsl } from './glsl.generated.js';
+import { resolveShoalIncludes } from './shaderSource.js';
 
 export interface TerrainUniforms {
   [name: string]: IUniform;
@@ -27,14 +27,6 @@ export interface TerrainUniforms {
 }
 
 /**
- * A vertex shader source with the terrain's displacement (glsl/terrain-displacement.glsl) in place
- * of its `#include <shoal_terrain_displacement>`: one definition for every program that draws the grid.
- */
-export function withTerrainDisplacement(source: string): string {
-  return source.replace('#include <shoal_terrain_displacement>', glsl['terrain-displacement.glsl']);
-}
-
-/**
  * The terrain's material: displacement, colour and light from the @shoal/shaders chunks. Built by
  * createTerrain, which validates the values; every one is a uniform, so a GUI can change the
  * seed or the noise strength live without recompiling.
@@ -43,14 +35,13 @@ export class TerrainMaterial extends ShaderMaterial {
   declare uniforms: TerrainUniforms;
 
   constructor(uniforms: TerrainUniforms, octaves: number) {
-    registerShaderChunks(ShaderChunk as unknown as Record<string, string>);
     super({
       name: 'ShoalTerrainMaterial',
       // scene.fog's and the lights' uniforms (for their shadows) beside the shape's; shared by a
       // reflection proxy's material: the same values
       uniforms: 'fogColor' in uniforms ? uniforms : Object.assign(uniforms, UniformsUtils.clone(UniformsLib.fog), UniformsUtils.clone(UniformsLib.lights)),
-      vertexShader: withTerrainDisplacement(glsl['terrain.vert.glsl']),
-      fragmentShader: glsl['terrain.frag.glsl'],
+      vertexShader: resolveShoalIncludes(glsl['terrain.vert.glsl']),
+      fragmentShader: resolveShoalIncludes(glsl['terrain.frag.glsl']),
       defines: { SHOAL_FBM_OCTAVES: octaves },
       clipping: true,
       // faded by scene.fog as three's own materials are (set .fog = false to opt out)

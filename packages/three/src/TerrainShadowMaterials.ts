@@ -2,7 +2,8 @@
 // distance (point lights) materials, with the terrain's displacement put in where they place the
 // vertex, so the shadows have the terrain's shape and not its flat grid's.
 import { BasicDepthPacking, MeshDepthMaterial, MeshDistanceMaterial, REVISION, RGBADepthPacking, type IUniform } from 'three';
-import { withTerrainDisplacement, type TerrainUniforms } from './TerrainMaterial.js';
+import type { TerrainUniforms } from './TerrainMaterial.js';
+import { resolveShoalIncludes } from './shaderSource.js';
 
 // three r182 turned shadow maps into depth textures; before it they held depth packed into RGBA
 const DEPTH_PACKING = Number.parseInt(REVISION, 10) >= 182 ? BasicDepthPacking : RGBADepthPacking;
@@ -17,7 +18,7 @@ function shapeUniforms(u: TerrainUniforms): Record<string, IUniform> {
 function displace(material: MeshDepthMaterial | MeshDistanceMaterial, uniforms: TerrainUniforms): void {
   material.onBeforeCompile = (shader) => {
     Object.assign(shader.uniforms, shapeUniforms(uniforms));
-    shader.vertexShader = withTerrainDisplacement(`#include <shoal_terrain_displacement>\n${shader.vertexShader}`).replace(
+    shader.vertexShader = resolveShoalIncludes(`#include <shoal_terrain_displacement>\n${shader.vertexShader}`).replace(
       '#include <begin_vertex>',
       'vec3 transformed = vec3(position.x, position.y + shoal_terrainAtVertex(position.xz).x, position.z);',
     );

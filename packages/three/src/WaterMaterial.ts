@@ -1,6 +1,7 @@
-import { Color, DoubleSide, Matrix3, Matrix4, ShaderChunk, ShaderMaterial, UniformsLib, UniformsUtils, Vector2, Vector3, type IUniform, type Texture } from 'three';
-import { registerShaderChunks, WATER_DEFAULTS } from '@shoal/shaders';
+import { Color, DoubleSide, Matrix3, Matrix4, ShaderMaterial, UniformsLib, UniformsUtils, Vector2, Vector3, type IUniform, type Texture } from 'three';
+import { WATER_DEFAULTS } from '@shoal/shaders';
 import { glsl } from './glsl.generated.js';
+import { resolveShoalIncludes } from './shaderSource.js';
 import { environmentFrom, type WaterEnvironment } from './WaterEnvironment.js';
 import { checkChoice, checkColor, checkKnownKeys, checkNumber, checkOptionsObject } from './options.js';
 
@@ -107,7 +108,6 @@ export class WaterMaterial extends ShaderMaterial {
     const fresnel = checkChoice(OWNER, 'fresnel', o.fresnel, ['exact', 'schlick'] as const);
     const octaves = checkNumber(OWNER, 'octaves', o.octaves, { min: 1, max: 6, integer: true });
     const environment = environmentFrom(OWNER, given, { sunDirection: 'sunDirection', sunColor: 'sunColor', skyHorizon: 'skyHorizon', skyZenith: 'skyZenith' });
-    registerShaderChunks(ShaderChunk as unknown as Record<string, string>);
     const uniforms: WaterUniforms = {
       reflectionMap: { value: null },
       refractionMap: { value: null },
@@ -148,8 +148,8 @@ export class WaterMaterial extends ShaderMaterial {
     super({
       name: 'ShoalWaterMaterial',
       uniforms,
-      vertexShader: glsl['water.vert.glsl'],
-      fragmentShader: glsl['water.frag.glsl'].replace('#include <shoal_inverse_tone_mapping>', glsl['inverse-tone-mapping.glsl']),
+      vertexShader: resolveShoalIncludes(glsl['water.vert.glsl']),
+      fragmentShader: resolveShoalIncludes(glsl['water.frag.glsl']),
       defines: { SHOAL_FBM_OCTAVES: octaves, ...(fresnel === 'exact' ? { SHOAL_FRESNEL_EXACT: '' } : {}) },
       clipping: true,
       // faded by scene.fog at the surface's distance, as three's own materials are (set .fog = false to opt out)

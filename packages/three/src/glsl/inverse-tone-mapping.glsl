@@ -5,7 +5,7 @@
 // 4 ACES filmic, 6 AgX, 7 Neutral); the water sets it from renderer.toneMapping. The curves are
 // three's (tonemapping_pars_fragment, r163–r187 alike); each inverse is solved from its formula:
 // the matrices' inverses were computed in float64 from three's constants.
-// Included as #include <shoal_inverse_tone_mapping> (WaterMaterial.ts resolves it).
+// Included as #include <shoal_inverse_tone_mapping> (shaderSource.ts resolves it).
 #if defined(TONE_MAPPING) && defined(SHOAL_INVERSE_TONE_MAPPING)
 
 // Linear: y = e·x; Reinhard: y = e·x / (1 + e·x)

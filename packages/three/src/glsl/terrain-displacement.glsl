@@ -2,7 +2,7 @@
 // program that draws its grid: the terrain, its shadow depth and distance materials, and the bake
 // that computes the heights once. With SHOAL_TERRAIN_BAKED a vertex fetches its baked heights
 // instead: one texel per vertex, by vertex index. Included as #include <shoal_terrain_displacement>
-// (TerrainMaterial.ts resolves it).
+// (shaderSource.ts resolves it).
 #include <shoal_terrain>
 
 uniform vec2 center;

@@ -1,6 +1,7 @@
 import { Camera, FloatType, NearestFilter, Points, RGBAFormat, Scene, ShaderMaterial, Vector2, WebGLRenderTarget, type BufferGeometry, type WebGLRenderer } from 'three';
 import { glsl } from '../glsl.generated.js';
-import { withTerrainDisplacement, type TerrainUniforms } from '../TerrainMaterial.js';
+import type { TerrainUniforms } from '../TerrainMaterial.js';
+import { resolveShoalIncludes } from '../shaderSource.js';
 import { RendererState } from './RendererState.js';
 
 /** The uniforms that shape the terrain (its colours and light do not move a vertex). */
@@ -45,7 +46,7 @@ export class TerrainHeightBake {
       name: 'ShoalTerrainHeightBake',
       // the terrain's own uniform objects: a live change is seen here too
       uniforms: { ...this.shape, shoalGridColumns: { value: columns }, shoalGridTexel: { value: new Vector2(1 / columns, 1 / rows) } },
-      vertexShader: withTerrainDisplacement(glsl['terrain-bake.vert.glsl']),
+      vertexShader: resolveShoalIncludes(glsl['terrain-bake.vert.glsl']),
       fragmentShader: glsl['terrain-bake.frag.glsl'],
       depthTest: false,
       depthWrite: false,
