@@ -94,6 +94,14 @@ describe('what a user installs: complete and honest packages', () => {
     expect(readFileSync(join('packages', name, 'LICENSE'), 'utf8')).toBe(license);
   });
 
+  it('CHANGELOG.md states the version policy and lists the version every public package is at', () => {
+    const changelog = readFileSync('CHANGELOG.md', 'utf8');
+    expect(changelog).toMatch(/## Version policy/);
+    const versions = new Set(PUBLIC.map((name) => manifest(name).version as string));
+    expect(versions.size).toBe(1); // one version for all
+    expect(changelog).toMatch(new RegExp(`^## ${[...versions][0]!.replace(/\./g, '\\.')}$`, 'm'));
+  });
+
   it('the Godot pack carries the same LICENSE into res://addons/shoal', () => {
     expect(readFileSync('shaders/godot/addons/shoal/LICENSE', 'utf8')).toBe(license);
   });
