@@ -53,9 +53,12 @@ function makeApp(name: string, version: string, main: string): string {
     private: true,
     type: 'module',
     dependencies: { ...Object.fromEntries(Object.entries(tarballs).map(([pkg, file]) => [pkg, `file:${file}`])), three: version, '@types/three': version },
-    devDependencies: { typescript: tooling.typescript, vite: tooling.vite },
+    devDependencies: { typescript: tooling.typescript, vite: tooling.vite, '@types/node': tooling['@types/node'] },
   }, null, 2));
-  writeFileSync(join(dir, 'tsconfig.json'), JSON.stringify({ compilerOptions: { target: 'ES2022', module: 'ESNext', moduleResolution: 'Bundler', strict: true, noEmit: true, skipLibCheck: false, lib: ['ES2022', 'DOM'], types: [] }, include: ['src'] }, null, 2));
+  // node's types for the kit (its Buffer, playwright's): a user of @shoal/testkit has them
+  writeFileSync(join(dir, 'tsconfig.json'), JSON.stringify({ compilerOptions: { target: 'ES2022', module: 'ESNext', moduleResolution: 'Bundler', strict: true, noEmit: true, skipLibCheck: false, lib: ['ES2022', 'DOM'], types: ['node'] }, include: ['src'] }, null, 2));
+  // every public package's types, checked with the app's (the build bundles main.ts only)
+  writeFileSync(join(dir, 'src', 'packages.ts'), `${PUBLIC.map((p) => `import type * as ${p} from '@shoal/${p}';`).join('\n')}\nexport type Everything = [${PUBLIC.map((p) => `typeof ${p}`).join(', ')}];\n`);
   writeFileSync(join(dir, 'index.html'), '<!doctype html><html><head><meta charset="utf-8"><link rel="icon" href="data:,"><style>body{margin:0}</style></head><body><script type="module" src="./src/main.ts"></script></body></html>\n');
   writeFileSync(join(dir, 'src', 'main.ts'), main);
   return dir;
@@ -121,16 +124,19 @@ function bundledSize(dir: string, name: string, entry: string, external: string[
 describe('the size budget (docs/bundle-size.md)', () => {
   const budget = JSON.parse(/```json\n([\s\S]*?)```/.exec(readFileSync('docs/bundle-size.md', 'utf8'))![1]!) as Record<string, number>;
 
-  it('@shoal/three (three left out) and one chunk from @shoal/shaders stay within their budgets; a chunk pulls in no three', () => {
+  it('@shoal/three (three left out) and one chunk from @shoal/shaders stay within their budgets; a chunk imports no three', () => {
     const dir = join(work, 'latest-water'); // installed by the latest app's test above
     const three = bundledSize(dir, 'shoal-three', "import * as shoal from '@shoal/three';\nconsole.log(shoal);\n", ['three']);
-    const chunk = bundledSize(dir, 'one-chunk', "import { resolveChunks } from '@shoal/shaders';\nconsole.log(resolveChunks(['noise/simplex3d.glsl']));\n", []);
+    // three left out of this build too: any import of it stays an import in the output, which is looked for below
+    const chunk = bundledSize(dir, 'one-chunk', "import { resolveChunks } from '@shoal/shaders';\nconsole.log(resolveChunks(['noise/simplex3d.glsl']));\n", ['three']);
     // recorded for docs/bundle-size.md
     process.stdout.write(`bundle sizes (min + gzip): @shoal/three ${three.bytes} B, one chunk of @shoal/shaders ${chunk.bytes} B\n`);
     expect(three.bytes).toBeLessThanOrEqual(budget['@shoal/three']!);
     expect(chunk.bytes).toBeLessThanOrEqual(budget['@shoal/shaders, one chunk']!);
-    // three's own code is not in the chunk's bundle (its renderer and its revision string)
-    expect(chunk.code).not.toMatch(/WebGLRenderer|REVISION/);
-    expect(three.code).toMatch(/shoal_/);
+    // the chunk's bundle is there and imports nothing from three; @shoal/three's does (the check can fail)
+    expect(chunk.code).toMatch(/shoal_snoiseGrad/);
+    const importsThree = /(?:from|import)\s*["']three["']/;
+    expect(chunk.code).not.toMatch(importsThree);
+    expect(three.code).toMatch(importsThree);
   }, 300_000);
 });

@@ -13,6 +13,7 @@ it(`runs on the three it names (${shoalThreeUnderTest}), the ends of the peer ra
   const latest = manifest('node_modules/three/package.json').version as string;
   const oldest = manifest('node_modules/three-lowest/package.json').version as string;
   expect(oldest).toBe(`0.${lowest}.0`);
-  expect(Number(latest.split('.')[1])).toBeLessThan(Number(below));
+  // the range ends right after the latest tested release: nothing newer installs untested
+  expect(Number(below)).toBe(Number(latest.split('.')[1]) + 1);
   expect(`0.${REVISION}.0`).toBe(shoalThreeUnderTest === 'lowest' ? oldest : latest);
 });
