@@ -129,6 +129,8 @@ describe('the inverse tone mappings (glsl/inverse-tone-mapping.glsl)', () => {
     const images = (['separate', 'reuse', 'dry'] as const).map((refraction) => {
       const lake = createLakeScene({ time: 2, water: { refraction: refraction === 'dry' ? 'separate' : refraction } });
       lake.water.visible = refraction !== 'dry';
+      // the steady frame (the second): the first also makes the copy and the programs
+      kit.renderer.render(lake.scene, lake.camera);
       kit.renderer.render(lake.scene, lake.camera);
       const frame = { image: kit.readPixels(), reused: lake.water.lastFrame.reusedOpaque };
       lake.dispose();
