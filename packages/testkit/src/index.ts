@@ -12,7 +12,7 @@ export { ShaderCompileError, linkProgram } from './ShaderCompileError.js';
 export { compareImages, type CompareOptions, type ImageComparison } from './compareImages.js';
 export { preprocessGLSL } from './preprocessGLSL.js';
 export { flipRows, readPNG, savePNG, toPNG, toRGBA8, type FloatImage, type Image, type RGBA8Image } from './images.js';
-export { launchChromium, chromiumPath, CHROMIUM_ARGS } from './browser/chromium.js';
+export { launchChromium, chromiumPath, CHROMIUM_ARGS, CHROMIUM_WEBGPU_ARGS } from './browser/chromium.js';
 export { serveStatic, type StaticServer, type ServeOptions } from './browser/serveStatic.js';
 export { GodotHarness, compileGodotShader, defaultGodotExportDir, type GodotHarnessOptions, type GodotCompileResult, type GodotDisplayMode, type GodotParameterValue } from './godot/GodotHarness.js';
 export { inlineGodotIncludes } from './godot/inlineGodotIncludes.js';

@@ -18,14 +18,18 @@ export const CHROMIUM_ARGS: readonly string[] = [
   '--disable-quic',
 ];
 
+/** Adds WebGPU (SwiftShader's adapter, with timestamp queries) to CHROMIUM_ARGS: pages served from http://127.0.0.1 get navigator.gpu. */
+export const CHROMIUM_WEBGPU_ARGS: readonly string[] = [...CHROMIUM_ARGS, '--enable-unsafe-webgpu'];
+
 /** Debian's Chromium by default; SHOAL_CHROMIUM overrides. */
 export function chromiumPath(): string {
   return process.env.SHOAL_CHROMIUM ?? '/usr/bin/chromium';
 }
 
-export async function launchChromium(executablePath = chromiumPath()): Promise<Browser> {
+/** Debian's Chromium, headless, with WebGL2 on SwiftShader; `webgpu: true` adds WebGPU (serve the page from http://127.0.0.1). */
+export async function launchChromium(executablePath = chromiumPath(), options: { webgpu?: boolean } = {}): Promise<Browser> {
   if (!existsSync(executablePath)) {
     throw new Error(`No Chromium at ${executablePath}: install Debian's chromium (apt-get install chromium; Shoal's scripts/setup.sh does) or set SHOAL_CHROMIUM`);
   }
-  return chromium.launch({ executablePath, args: [...CHROMIUM_ARGS] });
+  return chromium.launch({ executablePath, args: [...(options.webgpu ? CHROMIUM_WEBGPU_ARGS : CHROMIUM_ARGS)] });
 }
