@@ -68,7 +68,7 @@ export function preprocessGlsl(source, defines = {}, version = 300) {
   if (stack.length) throw new Error('glsl-preprocess: #if without #endif');
   let out = lines.filter((line, k, all) => line !== '' || (all[k - 1] ?? '') !== '').join('\n');
   for (const [name, value] of defined) {
-    if (value !== '' && !(name in defines)) out = out.replace(new RegExp(`\\b${name}\\b`, 'g'), value);
+    if (value !== '') out = out.replace(new RegExp(`\\b${name}\\b`, 'g'), value);
   }
   return out;
 }

@@ -8,7 +8,7 @@ import { DataTexture, FloatType, Mesh, MeshBasicNodeMaterial, NearestFilter, Ort
 import { int, ivec2, positionGeometry, screenCoordinate, textureLoad, vec4 } from 'three/tsl';
 import { preprocessGlsl } from '@shoal/build-tools/glsl-preprocess';
 import { resolveChunks } from '@shoal/shaders';
-import { SHOAL_TSL_CHUNKS, shoalNodes } from '../../../../packages/three/src/webgpu/nodes.generated';
+import { SHOAL_TSL_CHUNKS, shoalNodes, shoalNodesByOctaves } from '../../../../packages/three/src/webgpu/nodes.generated';
 import { inputsFor, type GlslType } from './inputs';
 
 const COUNT = 4096;
@@ -32,7 +32,7 @@ function packed(sig: Signature): Float32Array {
   return data;
 }
 
-function glslOutputs(renderer: THREE.WebGLRenderer, sig: Signature, data: Float32Array): Float32Array {
+function glslOutputs(renderer: THREE.WebGLRenderer, sig: Signature, data: Float32Array, glsl: string): Float32Array {
   const inputs = new THREE.DataTexture(data, COUNT, sig.params.length, THREE.RGBAFormat, THREE.FloatType);
   inputs.minFilter = inputs.magFilter = THREE.NearestFilter;
   inputs.needsUpdate = true;
@@ -61,7 +61,7 @@ function glslOutputs(renderer: THREE.WebGLRenderer, sig: Signature, data: Float3
   return out;
 }
 
-async function tslOutputs(renderer: WebGPURenderer, sig: Signature, data: Float32Array): Promise<Float32Array> {
+async function tslOutputs(renderer: WebGPURenderer, sig: Signature, data: Float32Array, fn: (...a: unknown[]) => any): Promise<Float32Array> {
   const inputs = new DataTexture(data, COUNT, sig.params.length, RGBAFormat, FloatType);
   inputs.minFilter = inputs.magFilter = NearestFilter;
   inputs.needsUpdate = true;
@@ -70,7 +70,6 @@ async function tslOutputs(renderer: WebGPURenderer, sig: Signature, data: Float3
     const fetched = textureLoad(inputs, ivec2(i, row));
     return p.type === 'bool' ? fetched.x.greaterThan(0.5) : (fetched as unknown as Record<string, unknown>)[swizzle(p.type)];
   });
-  const fn = (shoalNodes as Record<string, (...a: unknown[]) => any>)[sig.name]!;
   const r = fn(...args);
   const n = width(sig.returns);
   const material = new MeshBasicNodeMaterial();
@@ -118,15 +117,25 @@ async function run() {
     await renderer.init();
     backends.push({ name: (renderer.backend as { isWebGPUBackend?: boolean }).isWebGPUBackend ? 'WebGPU' : name === 'WebGPU' ? 'WebGPU (fell back to WebGL2)' : name, renderer });
   }
+  // every function at the default octave count, and the octave-dependent ones at each count
+  type NodeFunction = (...a: unknown[]) => any;
+  const cases: Array<{ label: string; sig: Signature; glsl: string; fn: NodeFunction }> = signatures.map((sig) => ({ label: sig.name, sig, glsl, fn: (shoalNodes as Record<string, NodeFunction>)[sig.name]! }));
+  for (const [octaves, nodes] of Object.entries(shoalNodesByOctaves)) {
+    const glslN = preprocessGlsl(resolveChunks(SHOAL_TSL_CHUNKS), { SHOAL_FBM_OCTAVES: octaves });
+    for (const [name, fn] of Object.entries(nodes as Record<string, NodeFunction>)) {
+      const sig = signatures.find((s) => s.name === name);
+      if (sig) cases.push({ label: `${name} (${octaves} octaves)`, sig, glsl: glslN, fn });
+    }
+  }
   const differences: Difference[] = [];
-  for (const sig of signatures) {
-    const data = packed(sig);
-    const reference = glslOutputs(gl, sig, data);
-    for (const { name, renderer } of backends) differences.push(compare(sig.name, name, reference, await tslOutputs(renderer, sig, data), sig.returns));
+  for (const c of cases) {
+    const data = packed(c.sig);
+    const reference = glslOutputs(gl, c.sig, data, c.glsl);
+    for (const { name, renderer } of backends) differences.push(compare(c.label, name, reference, await tslOutputs(renderer, c.sig, data, c.fn), c.sig.returns));
   }
   gl.dispose();
   for (const { renderer } of backends) renderer.dispose();
-  return { functions: signatures.map((s) => s.name), generated: Object.keys(shoalNodes), differences };
+  return { functions: signatures.map((s) => s.name), generated: Object.keys(shoalNodes), octaveCases: cases.filter((c) => c.label.includes('octaves')).map((c) => c.label), differences };
 }
 
 run().then(
