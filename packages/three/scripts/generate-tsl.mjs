@@ -24,6 +24,7 @@ export const TSL_CHUNKS = [
   'optics/fresnel-schlick.glsl',
   'terrain/height.glsl',
   'terrain/color.glsl',
+  'noise/fbm.glsl',
 ];
 
 const packageDir = join(dirname(fileURLToPath(import.meta.url)), '..');

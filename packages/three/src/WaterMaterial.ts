@@ -1,9 +1,9 @@
 import { Color, DoubleSide, Matrix3, Matrix4, ShaderMaterial, UniformsLib, UniformsUtils, Vector2, Vector3, type IUniform, type Texture } from 'three';
-import { WATER_DEFAULTS } from '@shoal/shaders';
 import { glsl } from './glsl.generated.js';
 import { resolveShoalIncludes } from './shaderSource.js';
-import { environmentFrom, type WaterEnvironment } from './WaterEnvironment.js';
-import { checkChoice, checkColor, checkKnownKeys, checkNumber, checkOptionsObject } from './options.js';
+import type { WaterEnvironment } from './WaterEnvironment.js';
+import { checkChoice, checkNumber } from './options.js';
+import { resolveWaterMaterialOptions, WATER_MATERIAL_OWNER } from './waterMaterialOptions.js';
 
 export type FresnelMode = 'exact' | 'schlick';
 
@@ -42,8 +42,7 @@ export interface WaterMaterialOptions {
   environment?: WaterEnvironment;
 }
 
-/** The shared water defaults (@shoal/shaders' WATER_DEFAULTS: the Godot pack is generated with the same). */
-export const WATER_MATERIAL_DEFAULTS = { ...WATER_DEFAULTS, fresnel: WATER_DEFAULTS.fresnel as FresnelMode };
+export { WATER_MATERIAL_DEFAULTS } from './waterMaterialOptions.js';
 
 export interface WaterUniforms {
   [name: string]: IUniform;
@@ -86,8 +85,7 @@ export interface WaterUniforms {
   skyFlatColor: IUniform<Color>;
 }
 
-const KNOWN = [...Object.keys(WATER_MATERIAL_DEFAULTS), 'environment'];
-const OWNER = 'WaterMaterial';
+const OWNER = WATER_MATERIAL_OWNER;
 
 /**
  * The water surface's material, built from the @shoal/shaders chunks. Every look parameter is a
@@ -102,12 +100,8 @@ export class WaterMaterial extends ShaderMaterial {
   private octaveCount: number;
 
   constructor(options: WaterMaterialOptions = {}) {
-    const given = checkOptionsObject(OWNER, options);
-    checkKnownKeys(OWNER, given, KNOWN);
-    const o = { ...WATER_MATERIAL_DEFAULTS, ...given } as typeof WATER_MATERIAL_DEFAULTS;
-    const fresnel = checkChoice(OWNER, 'fresnel', o.fresnel, ['exact', 'schlick'] as const);
-    const octaves = checkNumber(OWNER, 'octaves', o.octaves, { min: 1, max: 6, integer: true });
-    const environment = environmentFrom(OWNER, given, { sunDirection: 'sunDirection', sunColor: 'sunColor', skyHorizon: 'skyHorizon', skyZenith: 'skyZenith' });
+    const o = resolveWaterMaterialOptions(options);
+    const { fresnel, octaves, environment } = o;
     const uniforms: WaterUniforms = {
       reflectionMap: { value: null },
       refractionMap: { value: null },
@@ -126,18 +120,18 @@ export class WaterMaterial extends ShaderMaterial {
       rippleOrigin: { value: new Vector2() },
       eyeOffset: { value: new Vector3(0, 1, 0) },
       time: { value: 0 },
-      rippleScale: { value: checkNumber(OWNER, 'rippleScale', o.rippleScale, { min: 0, minExclusive: true, max: 1e3 }) },
-      rippleSpeed: { value: checkNumber(OWNER, 'rippleSpeed', o.rippleSpeed, { min: 0, max: 1e3 }) },
-      rippleStrength: { value: checkNumber(OWNER, 'rippleStrength', o.rippleStrength, { min: 0, max: 0.2 }) },
-      ripplePeriod: { value: checkNumber(OWNER, 'ripplePeriod', o.ripplePeriod, { min: 0, minExclusive: true, max: 1e6 }) },
-      normalStrength: { value: checkNumber(OWNER, 'normalStrength', o.normalStrength, { min: 0, max: 10 }) },
-      ior: { value: checkNumber(OWNER, 'ior', o.ior, { min: 1, max: 3 }) },
-      waterColor: { value: checkColor(OWNER, 'waterColor', o.waterColor) },
-      waterOpacity: { value: checkNumber(OWNER, 'waterOpacity', o.waterOpacity, { min: 0, max: 1 }) },
+      rippleScale: { value: o.rippleScale },
+      rippleSpeed: { value: o.rippleSpeed },
+      rippleStrength: { value: o.rippleStrength },
+      ripplePeriod: { value: o.ripplePeriod },
+      normalStrength: { value: o.normalStrength },
+      ior: { value: o.ior },
+      waterColor: { value: o.waterColor },
+      waterOpacity: { value: o.waterOpacity },
       sunDirection: { value: environment.sunDirection },
       sunColor: { value: environment.sunColor },
-      shininess: { value: checkNumber(OWNER, 'shininess', o.shininess, { min: 0, minExclusive: true, max: 1e4 }) },
-      specularStrength: { value: checkNumber(OWNER, 'specularStrength', o.specularStrength, { min: 0, max: 100 }) },
+      shininess: { value: o.shininess },
+      specularStrength: { value: o.specularStrength },
       skyHorizon: { value: environment.skyHorizon },
       skyZenith: { value: environment.skyZenith },
       skyFlat: { value: 0 },

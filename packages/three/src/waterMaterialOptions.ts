@@ -1,0 +1,51 @@
+// The water material's options, checked once for both renderers' materials (WaterMaterial for
+// WebGLRenderer, WaterNodeMaterial for WebGPURenderer): the same option gets the same error.
+import { Color } from 'three';
+import { WATER_DEFAULTS } from '@shoal/shaders';
+import { environmentFrom, type WaterEnvironment } from './WaterEnvironment.js';
+import { checkChoice, checkColor, checkKnownKeys, checkNumber, checkOptionsObject } from './options.js';
+import type { FresnelMode, WaterMaterialOptions } from './WaterMaterial.js';
+
+/** The shared water defaults (@shoal/shaders' WATER_DEFAULTS: the Godot pack is generated with the same). */
+export const WATER_MATERIAL_DEFAULTS = { ...WATER_DEFAULTS, fresnel: WATER_DEFAULTS.fresnel as FresnelMode };
+
+const KNOWN = [...Object.keys(WATER_MATERIAL_DEFAULTS), 'environment'];
+export const WATER_MATERIAL_OWNER = 'WaterMaterial';
+
+export interface ResolvedWaterMaterialOptions {
+  fresnel: FresnelMode;
+  octaves: number;
+  rippleScale: number;
+  rippleSpeed: number;
+  rippleStrength: number;
+  ripplePeriod: number;
+  normalStrength: number;
+  ior: number;
+  waterColor: Color;
+  waterOpacity: number;
+  shininess: number;
+  specularStrength: number;
+  environment: WaterEnvironment;
+}
+
+export function resolveWaterMaterialOptions(options: unknown): ResolvedWaterMaterialOptions {
+  const OWNER = WATER_MATERIAL_OWNER;
+  const given = checkOptionsObject(OWNER, options);
+  checkKnownKeys(OWNER, given, KNOWN);
+  const o = { ...WATER_MATERIAL_DEFAULTS, ...given } as typeof WATER_MATERIAL_DEFAULTS;
+  return {
+    fresnel: checkChoice(OWNER, 'fresnel', o.fresnel, ['exact', 'schlick'] as const),
+    octaves: checkNumber(OWNER, 'octaves', o.octaves, { min: 1, max: 6, integer: true }),
+    environment: environmentFrom(OWNER, given, { sunDirection: 'sunDirection', sunColor: 'sunColor', skyHorizon: 'skyHorizon', skyZenith: 'skyZenith' }),
+    rippleScale: checkNumber(OWNER, 'rippleScale', o.rippleScale, { min: 0, minExclusive: true, max: 1e3 }),
+    rippleSpeed: checkNumber(OWNER, 'rippleSpeed', o.rippleSpeed, { min: 0, max: 1e3 }),
+    rippleStrength: checkNumber(OWNER, 'rippleStrength', o.rippleStrength, { min: 0, max: 0.2 }),
+    ripplePeriod: checkNumber(OWNER, 'ripplePeriod', o.ripplePeriod, { min: 0, minExclusive: true, max: 1e6 }),
+    normalStrength: checkNumber(OWNER, 'normalStrength', o.normalStrength, { min: 0, max: 10 }),
+    ior: checkNumber(OWNER, 'ior', o.ior, { min: 1, max: 3 }),
+    waterColor: checkColor(OWNER, 'waterColor', o.waterColor),
+    waterOpacity: checkNumber(OWNER, 'waterOpacity', o.waterOpacity, { min: 0, max: 1 }),
+    shininess: checkNumber(OWNER, 'shininess', o.shininess, { min: 0, minExclusive: true, max: 1e4 }),
+    specularStrength: checkNumber(OWNER, 'specularStrength', o.specularStrength, { min: 0, max: 100 }),
+  };
+}

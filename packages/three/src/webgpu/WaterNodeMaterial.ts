@@ -1,0 +1,211 @@
+// The water surface's material for WebGPURenderer (WebGPU, or its WebGL2 fallback): the same
+// shading as WaterMaterial (Novén 2017; see glsl/water.frag.glsl), composed from the TSL functions
+// generated from the GLSL chunks (nodes.generated.ts), never written again by hand. This file is
+// only the plumbing water.frag.glsl does for WebGLRenderer: uniforms in, the two lookups, the
+// composite out.
+import { Color, DoubleSide, Matrix3, MeshBasicNodeMaterial, Vector2, Vector3 } from 'three/webgpu';
+import { dot, float, fwidth, length, max, normalize, refract, screenUV, select, uniform, varying, vec2, vec3, vec4, viewportTexture, modelWorldMatrix, positionLocal } from 'three/tsl';
+import type { WaterEnvironment } from '../WaterEnvironment.js';
+import type { FresnelMode, WaterMaterialOptions } from '../WaterMaterial.js';
+import { checkChoice, checkNumber } from '../options.js';
+import { resolveWaterMaterialOptions, WATER_MATERIAL_OWNER } from '../waterMaterialOptions.js';
+import { shoalNodes, shoalNodesByOctaves } from './nodes.generated.js';
+
+/** A TSL uniform: a node whose `.value` is read each frame (the WebGL uniforms' `{ value }`, so a GUI binds either the same way). */
+export interface UniformValue<T> {
+  value: T;
+}
+
+/** The water's uniforms, by the same names as WaterMaterial's where the two share a meaning. */
+export interface WaterNodeUniforms {
+  time: UniformValue<number>;
+  rippleScale: UniformValue<number>;
+  rippleSpeed: UniformValue<number>;
+  rippleStrength: UniformValue<number>;
+  ripplePeriod: UniformValue<number>;
+  normalStrength: UniformValue<number>;
+  ior: UniformValue<number>;
+  waterColor: UniformValue<Color>;
+  waterOpacity: UniformValue<number>;
+  sunDirection: UniformValue<Vector3>;
+  sunColor: UniformValue<Color>;
+  shininess: UniformValue<number>;
+  specularStrength: UniformValue<number>;
+  skyHorizon: UniformValue<Color>;
+  skyZenith: UniformValue<Color>;
+  /** The plane's world axes (along x, normal, along z) as columns, orthonormal. */
+  shoalPlaneFrame: UniformValue<Matrix3>;
+  /** The surface origin in the plane's (x, z), modulo the ripples' period. */
+  rippleOrigin: UniformValue<Vector2>;
+  /** Camera position − surface origin (world units, formed on the CPU in double precision). */
+  eyeOffset: UniformValue<Vector3>;
+  /** 1 for an orthographic camera, whose one view direction is `viewDirection`. */
+  orthographic: UniformValue<number>;
+  viewDirection: UniformValue<Vector3>;
+  /** 1: sample the reflection's texture; 0: reflect the analytic sky. */
+  reflectionSource: UniformValue<number>;
+  /** 1: refract the opaque pass's image; 0: nothing behind (deep water, or the sky from below). */
+  refractionSource: UniformValue<number>;
+  /** One texel of the reflection's target and of the drawing buffer, for the edge-safe lookups. */
+  reflectionTexel: UniformValue<Vector2>;
+  refractionTexel: UniformValue<Vector2>;
+}
+
+/** Where the water's reflection comes from: a texture node sampled at a uv (three's reflector()), or none. */
+export interface ReflectionSampler {
+  /** The mirrored image's uv at this fragment (before the ripples' offset). */
+  readonly uvNode: unknown;
+  /** A texture node of the mirrored image at `uv`. */
+  sample(uv: unknown): unknown;
+}
+
+type NodeValue = any;
+
+export class WaterNodeMaterial extends MeshBasicNodeMaterial {
+  readonly uniforms: WaterNodeUniforms;
+  /** The sun and sky its uniforms hold (shared when one was given). */
+  readonly environment: WaterEnvironment;
+  private fresnelMode: FresnelMode;
+  private octaveCount: number;
+  private reflectionSampler: ReflectionSampler | null = null;
+  /** The nodes that copy the opaque pass, and the textures they were seen to copy into (one per target drawn into). */
+  private readonly viewportCopies = new Set<{ value: { dispose(): void }; defaultFramebuffer?: { dispose(): void } }>();
+  private readonly copyTextures = new Set<{ dispose(): void }>();
+
+  constructor(options: WaterMaterialOptions = {}) {
+    const o = resolveWaterMaterialOptions(options);
+    super();
+    this.name = 'ShoalWaterNodeMaterial';
+    this.environment = o.environment;
+    this.fresnelMode = o.fresnel;
+    this.octaveCount = o.octaves;
+    const env = o.environment;
+    this.uniforms = {
+      time: uniform(0),
+      rippleScale: uniform(o.rippleScale),
+      rippleSpeed: uniform(o.rippleSpeed),
+      rippleStrength: uniform(o.rippleStrength),
+      ripplePeriod: uniform(o.ripplePeriod),
+      normalStrength: uniform(o.normalStrength),
+      ior: uniform(o.ior),
+      waterColor: uniform(o.waterColor),
+      waterOpacity: uniform(o.waterOpacity),
+      sunDirection: uniform(env.sunDirection),
+      sunColor: uniform(env.sunColor),
+      shininess: uniform(o.shininess),
+      specularStrength: uniform(o.specularStrength),
+      skyHorizon: uniform(env.skyHorizon),
+      skyZenith: uniform(env.skyZenith),
+      shoalPlaneFrame: uniform(new Matrix3()),
+      rippleOrigin: uniform(new Vector2()),
+      eyeOffset: uniform(new Vector3(0, 1, 0)),
+      orthographic: uniform(0),
+      viewDirection: uniform(new Vector3(0, 0, 1)),
+      reflectionSource: uniform(0),
+      refractionSource: uniform(1),
+      reflectionTexel: uniform(new Vector2(1 / 512, 1 / 512)),
+      refractionTexel: uniform(new Vector2(1 / 512, 1 / 512)),
+    } as unknown as WaterNodeUniforms;
+    // seen from below too (the shading knows which side the camera is on); faded by scene.fog
+    this.side = DoubleSide;
+    this.fog = true;
+    this.compose();
+  }
+
+  /** The Fresnel form (eqs 2–4 or 5–6); changing it rebuilds the shading once. */
+  get fresnel(): FresnelMode {
+    return this.fresnelMode;
+  }
+  set fresnel(mode: FresnelMode) {
+    const next = checkChoice(WATER_MATERIAL_OWNER, 'fresnel', mode, ['exact', 'schlick'] as const);
+    if (next === this.fresnelMode) return;
+    this.fresnelMode = next;
+    this.compose();
+  }
+
+  /** Octaves of the ripple normals' noise (1–6); changing it rebuilds the shading once. */
+  get octaves(): number {
+    return this.octaveCount;
+  }
+  set octaves(count: number) {
+    const next = checkNumber(WATER_MATERIAL_OWNER, 'octaves', count, { min: 1, max: 6, integer: true });
+    if (next === this.octaveCount) return;
+    this.octaveCount = next;
+    this.compose();
+  }
+
+  /** Samples the reflection from `sampler` (WaterSystem hands over its reflector), or the analytic sky (null). */
+  setReflection(sampler: ReflectionSampler | null): void {
+    this.reflectionSampler = sampler;
+    this.compose();
+  }
+
+  /** The shading, built from the generated functions as water.frag.glsl calls the GLSL ones. */
+  private compose(): void {
+    const u = this.uniforms as unknown as Record<keyof WaterNodeUniforms, NodeValue>;
+    const n = shoalNodes as Record<string, (...args: unknown[]) => NodeValue>;
+    const rippleNormal = (shoalNodesByOctaves as Record<number, Record<string, (...args: unknown[]) => NodeValue>>)[this.octaveCount]!.shoal_rippleNormal!;
+    // vertex: the plane's own coordinates (small for float32 anywhere) and the view vector
+    const offsetWorld = (modelWorldMatrix as NodeValue).mul(vec4(positionLocal, 0)).xyz;
+    const frame = u.shoalPlaneFrame;
+    const ground: NodeValue = varying(vec2(dot(offsetWorld, frame.mul(vec3(1, 0, 0))), dot(offsetWorld, frame.mul(vec3(0, 0, 1)))).add(u.rippleOrigin));
+    const toEyeVarying: NodeValue = varying(u.eyeOffset.sub(offsetWorld));
+
+    const planeNormal = frame.mul(vec3(0, 1, 0));
+    const sun = normalize(u.sunDirection);
+    const below = dot(u.eyeOffset, planeNormal).lessThan(0);
+    const clock = n.shoal_rippleClock!(u.time, u.rippleSpeed, u.ripplePeriod);
+    const q = ground.mul(u.rippleScale).add(vec2(clock.x, 0));
+    const footprint = length(fwidth(ground)).mul(u.rippleScale);
+    const ripple = rippleNormal(q, clock.y, u.normalStrength.mul(u.rippleScale), footprint);
+    const normal = frame.mul(ripple.xyz);
+    const toEye = select(u.orthographic.greaterThan(0.5), u.viewDirection, normalize(toEyeVarying as NodeValue));
+    const facing = n.shoal_faceViewer!(select(below, normal.negate(), normal), toEye, 1e-3);
+    const offset = n.shoal_rippleOffsetAt!(q, clock.y, u.rippleStrength.mul(n.shoal_octaveWeight!(footprint)));
+    const margin = max(u.rippleStrength, 1e-4);
+    const skyAlong = (dir: NodeValue): NodeValue => n.shoal_skyColor!(dir, sun, u.skyHorizon, u.skyZenith, u.sunColor);
+
+    // What lies beyond the surface: the opaque pass's image (three copies the target being drawn, per
+    // water). Built before the reflection, so three copies the image before the reflector draws: its
+    // WebGL2 backend (r187) would otherwise copy from the reflector's framebuffer, still bound.
+    const copy = viewportTexture(n.shoal_edgeSafeUV!(screenUV, offset, u.refractionTexel, margin)) as NodeValue;
+    this.viewportCopies.add(copy);
+    const seen = copy.rgb;
+    const refracting = u.refractionSource.greaterThan(0.5);
+    // (from below, nothing rendered: the sky along the refracted ray; past the critical angle the reflectance is 1)
+    const nothingBehind = select(below, skyAlong(refract(toEye.negate(), facing, u.ior)), u.waterColor);
+    const behind = select(refracting, seen, nothingBehind);
+    const transmittance = select(refracting, float(1).sub(u.waterOpacity), select(below, float(1), float(0)));
+    const sky = skyAlong(n.shoal_waterReflectedRay!(facing, toEye, planeNormal, below));
+    let reflected: NodeValue = sky;
+    if (this.reflectionSampler) {
+      const sampler = this.reflectionSampler;
+      const mirrored = sampler.sample(n.shoal_edgeSafeUV!(sampler.uvNode, offset, u.reflectionTexel, margin)) as NodeValue;
+      reflected = select(u.reflectionSource.greaterThan(0.5), mirrored.rgb, sky);
+    }
+    const exact = this.fresnelMode === 'exact';
+    this.colorNode = n.shoal_waterShade!(facing, toEye, planeNormal, below, u.ior, exact, reflected, behind, transmittance, u.waterColor, sun, u.sunColor, u.specularStrength, u.shininess, ripple.w);
+    this.needsUpdate = true;
+  }
+
+  /**
+   * Frees the material and the copies of the opaque pass its refraction made: three's
+   * ViewportTextureNode (r187) has no dispose of its own and keeps its textures (the default one
+   * and one per render target drawn into) out of reach, so the ones seen in use are disposed here.
+   */
+  override dispose(): void {
+    for (const node of this.viewportCopies) {
+      node.defaultFramebuffer?.dispose();
+      node.value.dispose();
+    }
+    for (const texture of this.copyTextures) texture.dispose();
+    this.viewportCopies.clear();
+    this.copyTextures.clear();
+    super.dispose();
+  }
+
+  /** Notes the textures the copies of the opaque pass drew into this frame (WaterSystem calls it after each draw), for dispose(). */
+  noteCopies(): void {
+    for (const node of this.viewportCopies) this.copyTextures.add(node.value);
+  }
+}

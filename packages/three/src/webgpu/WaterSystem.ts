@@ -1,0 +1,146 @@
+// WaterSystem for three's WebGPURenderer (its WebGPU backend or its WebGL2 fallback): the same
+// options, errors, update(dt) and dispose() as the WebGL WaterSystem, and the same shading
+// (WaterNodeMaterial). Its passes are three's own nodes, which know WebGPU's clip space (depth
+// 0..1, render targets' y) and run inside the renderer's frame:
+// - the reflection is three's reflector(): the scene drawn from the camera mirrored in the
+//   water's plane, near plane made oblique at the plane (Lengyel 2005), at resolutionScale of
+//   the drawing buffer — the paper's projective reflection (Novén 2017, section 5);
+// - the refraction is the opaque pass's image (viewportTexture: a copy of what was drawn before the water), as
+//   the WebGL path's default 'reuse'.
+import { Box3, Matrix3, Mesh, Object3D, PlaneGeometry, Plane, Vector2, type Camera, type Renderer } from 'three/webgpu';
+import { reflector } from 'three/tsl';
+import { checkNumber } from '../options.js';
+import { surfacePlane } from '../surfacePlane.js';
+import type { WaterEnvironment } from '../WaterEnvironment.js';
+import { resolveWaterSystemOptions, type RefractionMode, type WaterSystemOptions } from '../waterSystemOptions.js';
+import { WaterNodeMaterial } from './WaterNodeMaterial.js';
+
+const OWNER = 'WaterSystem';
+/** Simplex noise repeats exactly over 867 units along each axis (3 · 289: the hash's ring). */
+const NOISE_PERIOD = 867;
+const _size = new Vector2();
+
+/** The option values the WebGPU path does not have yet, each with what to use instead. */
+const NOT_ON_WEBGPU: Array<[keyof WaterSystemOptions, unknown, string]> = [
+  ['refraction', 'separate', "refraction 'separate' is not available on WebGPURenderer yet: use 'reuse' (the default)"],
+  ['reflectionMethod', 'screenSpace', "reflectionMethod 'screenSpace' is not available on WebGPURenderer yet: use 'planar' (the default)"],
+  ['clipMode', 'clipPlane', "clipMode 'clipPlane' is not available on WebGPURenderer: its reflection clips with an oblique near plane ('oblique', the default)"],
+  ['reflectionUpdate', 'onChange', "reflectionUpdate 'onChange' is not available on WebGPURenderer yet: use 'always' (the default)"],
+];
+
+type ReflectorNode = ReturnType<typeof reflector>;
+
+/**
+ * A water surface for WebGPURenderer that renders its own reflection and refraction: add it to a
+ * scene and render as usual. Import it from `@shoal/three/webgpu`.
+ */
+export class WaterSystem extends Object3D {
+  readonly material: WaterNodeMaterial;
+  readonly surface: Mesh<PlaneGeometry, WaterNodeMaterial>;
+  /** three's reflector node: its `target` lies in the surface, facing up. */
+  readonly reflection: ReflectorNode;
+  readonly size: number;
+  readonly refraction: RefractionMode = 'reuse';
+  /** The measured profile quality 'auto' chose, or null. */
+  readonly qualityProfile: string | null;
+  /** What the last render of the water did (see the WebGL WaterSystem's): here, whether it sampled a reflection and the opaque pass's image. */
+  readonly lastFrame = { reflection: false, refraction: false, reusedOpaque: false };
+
+  private readonly plane = new Plane();
+  private readonly bounds = new Box3();
+  private reflectionScale = 0.5;
+
+  constructor(options: WaterSystemOptions = {}) {
+    const o = resolveWaterSystemOptions(options);
+    for (const [key, value, message] of NOT_ON_WEBGPU) {
+      if ((options as Record<string, unknown>)[key] === value || (o as unknown as Record<string, unknown>)[key] === value) throw new RangeError(`${OWNER}: ${message}`);
+    }
+    super();
+    this.size = o.size;
+    this.position.y = o.level;
+    this.qualityProfile = o.qualityProfile;
+    this.material = new WaterNodeMaterial(o.material);
+    this.reflection = reflector({ resolutionScale: o.resolutionScale, bounces: false });
+    this.reflectionScale = o.resolutionScale;
+    // three's reflector mirrors in its target's xy plane (normal +z): turned to face up in the surface
+    this.reflection.target.rotateX(-Math.PI / 2);
+    this.material.setReflection({ uvNode: this.reflection.uvNode, sample: (uv) => {
+      const node = this.reflection;
+      node.uvNode = uv as never;
+      return node;
+    } });
+    this.material.uniforms.reflectionSource.value = 1;
+
+    this.surface = new Mesh(new PlaneGeometry(this.size, this.size).rotateX(-Math.PI / 2), this.material);
+    this.surface.name = 'ShoalWater.surface';
+    // drawn after the other opaque objects, so the copy of the opaque pass holds what is behind it
+    this.surface.renderOrder = 1e6;
+    this.surface.userData.shoalWater = true;
+    this.surface.add(this.reflection.target);
+    this.surface.onBeforeRender = (renderer, _scene, camera) => this.beforeSurfaceRender(renderer as unknown as Renderer, camera);
+    this.surface.onAfterRender = () => this.material.noteCopies();
+    this.add(this.surface);
+  }
+
+  /** The sun and sky the water reflects and glints with (shared when one was given). */
+  get environment(): WaterEnvironment {
+    return this.material.environment;
+  }
+
+  /** The reflection's resolution, a share (0, 1] of the drawing buffer's. */
+  get resolutionScale(): number {
+    return this.reflectionScale;
+  }
+  set resolutionScale(scale: number) {
+    this.reflectionScale = checkNumber(OWNER, 'resolutionScale', scale, { min: 0, minExclusive: true, max: 1 });
+    (this.reflection.reflector as unknown as { resolutionScale: number }).resolutionScale = this.reflectionScale;
+  }
+
+  /** The water level (world y of the surface when it has no parent transform). */
+  get level(): number {
+    return this.position.y;
+  }
+  set level(y: number) {
+    this.position.y = checkNumber(OWNER, 'level', y, { min: -1e7, max: 1e7 });
+  }
+
+  /** Advances the ripples by `deltaSeconds` (their clock runs round ripplePeriod). */
+  update(deltaSeconds: number): void {
+    checkNumber(OWNER, 'update(deltaSeconds)', deltaSeconds, { min: 0, max: 1e6 });
+    const uniforms = this.material.uniforms;
+    uniforms.time.value = (uniforms.time.value + deltaSeconds) % uniforms.ripplePeriod.value;
+  }
+
+  /** Frees every GPU resource this system created (its reflection's targets, geometry and material). */
+  override dispose(): void {
+    this.reflection.dispose();
+    this.surface.geometry.dispose();
+    this.material.dispose();
+    this.removeFromParent();
+  }
+
+  private beforeSurfaceRender(renderer: Renderer, camera: Camera): void {
+    const uniforms = this.material.uniforms;
+    surfacePlane(this.surface.matrixWorld, this.plane, uniforms.shoalPlaneFrame.value as Matrix3);
+    const e = this.surface.matrixWorld.elements;
+    const m = camera.matrixWorld.elements;
+    uniforms.eyeOffset.value.set(m[12]! - e[12]!, m[13]! - e[13]!, m[14]! - e[14]!);
+    const f = uniforms.shoalPlaneFrame.value.elements;
+    const u = e[12]! * f[0]! + e[13]! * f[1]! + e[14]! * f[2]!;
+    const v = e[12]! * f[6]! + e[13]! * f[7]! + e[14]! * f[8]!;
+    const period = NOISE_PERIOD / uniforms.rippleScale.value;
+    uniforms.rippleOrigin.value.set(u - Math.floor(u / period) * period, v - Math.floor(v / period) * period);
+    const orthographic = (camera as { isOrthographicCamera?: boolean }).isOrthographicCamera === true;
+    uniforms.orthographic.value = orthographic ? 1 : 0;
+    uniforms.viewDirection.value.set(m[8]!, m[9]!, m[10]!).normalize();
+    renderer.getDrawingBufferSize(_size);
+    uniforms.refractionTexel.value.set(1 / _size.x, 1 / _size.y);
+    uniforms.reflectionTexel.value.set(1 / Math.max(1, Math.round(_size.x * this.reflectionScale)), 1 / Math.max(1, Math.round(_size.y * this.reflectionScale)));
+    // three's reflector leaves its image empty while the camera is behind the plane (under the water)
+    const below = this.plane.distanceToPoint(camera.getWorldPosition(this.bounds.min)) < 0;
+    uniforms.reflectionSource.value = below ? 0 : 1;
+    this.lastFrame.reflection = !below;
+    this.lastFrame.refraction = false;
+    this.lastFrame.reusedOpaque = true;
+  }
+}

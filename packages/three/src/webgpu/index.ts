@@ -1,0 +1,16 @@
+/**
+ * Shoal's water, sky and terrain for three's WebGPURenderer (WebGPU, or its WebGL2 fallback): the
+ * same options and shading as `@shoal/three`'s, as node materials whose shading is generated from
+ * the GLSL chunks at build time. Needs three r187 or later.
+ *
+ * @packageDocumentation
+ * @module @shoal/three/webgpu
+ */
+export { WaterSystem } from './WaterSystem.js';
+export { WaterNodeMaterial, type WaterNodeUniforms, type UniformValue, type ReflectionSampler } from './WaterNodeMaterial.js';
+export { Sky } from './Sky.js';
+export { shoalNodes, shoalNodesByOctaves, SHOAL_TSL_CHUNKS } from './nodes.generated.js';
+export { WaterEnvironment, type WaterEnvironmentOptions } from '../WaterEnvironment.js';
+export type { WaterSystemOptions, RefractionMode } from '../waterSystemOptions.js';
+export type { WaterMaterialOptions, FresnelMode } from '../WaterMaterial.js';
+export type { SkyOptions } from '../Sky.js';

@@ -1,0 +1,133 @@
+// The same water scene drawn by the WebGL WaterSystem (WebGLRenderer) and by @shoal/three/webgpu's
+// (WebGPURenderer, on its WebGPU backend and on its WebGL2 fallback), into render targets read
+// back for tests/chromium/webgpu-water.test.ts; with the renderers' memory counts around a
+// water's life, and the errors both WaterSystems give for the same bad options.
+import * as THREE from 'three';
+import { RenderTarget, WebGPURenderer } from 'three/webgpu';
+import { WaterSystem as GLWaterSystem } from '@shoal/three';
+import { WaterSystem as GPUWaterSystem } from '@shoal/three/webgpu';
+
+const SIZE = 96;
+const water = { size: 80, rippleStrength: 0, normalStrength: 0, waterOpacity: 0.2 };
+
+/** A red ball above flat water (its reflection below the horizon), a green box below it, a dark bed. */
+function buildScene() {
+  const scene = new THREE.Scene();
+  scene.background = new THREE.Color(0x6080a0);
+  const above = new THREE.Mesh(new THREE.SphereGeometry(1.5, 32, 16), new THREE.MeshBasicMaterial({ color: 0xff2020 }));
+  above.position.set(-3, 4, -10);
+  const below = new THREE.Mesh(new THREE.BoxGeometry(3, 3, 3), new THREE.MeshBasicMaterial({ color: 0x20ff20 }));
+  below.position.set(4, -2.5, -8);
+  const bed = new THREE.Mesh(new THREE.PlaneGeometry(80, 80).rotateX(-Math.PI / 2), new THREE.MeshBasicMaterial({ color: 0x202020 }));
+  bed.position.y = -6;
+  scene.add(above, below, bed);
+  const camera = new THREE.PerspectiveCamera(55, 1, 0.1, 200);
+  camera.position.set(0, 1.5, 8);
+  camera.lookAt(0, -1, -10);
+  camera.updateMatrixWorld();
+  const mirrored = new THREE.Vector3(-3, -4, -10).project(camera);
+  return { scene, camera, mirrored: [(mirrored.x * 0.5 + 0.5) * SIZE, (0.5 - mirrored.y * 0.5) * SIZE] as [number, number] };
+}
+
+/** Rows top-down, RGBA8. */
+function flipRows(pixels: Uint8Array): number[] {
+  const out: number[] = [];
+  for (let y = SIZE - 1; y >= 0; y--) out.push(...pixels.subarray(y * SIZE * 4, (y + 1) * SIZE * 4));
+  return out;
+}
+
+function drawWebGL() {
+  const renderer = new THREE.WebGLRenderer();
+  renderer.setSize(SIZE, SIZE, false);
+  const target = new THREE.WebGLRenderTarget(SIZE, SIZE);
+  target.texture.colorSpace = THREE.SRGBColorSpace;
+  const { scene, camera, mirrored } = buildScene();
+  const w = new GLWaterSystem(water);
+  scene.add(w);
+  renderer.setRenderTarget(target);
+  renderer.render(scene, camera);
+  renderer.render(scene, camera);
+  const pixels = new Uint8Array(SIZE * SIZE * 4);
+  renderer.readRenderTargetPixels(target, 0, 0, SIZE, SIZE, pixels);
+  w.dispose();
+  target.dispose();
+  renderer.dispose();
+  return { backend: 'WebGLRenderer', pixels: flipRows(pixels), mirrored };
+}
+
+/**
+ * On the WebGPU backend the frame is drawn into a render target and read back (a screenshot of a
+ * WebGPU canvas can come back blank here). On the WebGL2 fallback it is drawn on the canvas and
+ * read through a 2D canvas: in three r187 that backend's copy of a render target's opaque pass
+ * comes out empty (measured; the canvas's is right), so a render target there refracts nothing.
+ */
+async function drawWebGPU(forceWebGL: boolean) {
+  const renderer = new WebGPURenderer({ forceWebGL });
+  await renderer.init();
+  renderer.setSize(SIZE, SIZE, false);
+  const isWebGPU = (renderer.backend as { isWebGPUBackend?: boolean }).isWebGPUBackend === true;
+  const target = isWebGPU ? new RenderTarget(SIZE, SIZE) : null;
+  if (target) target.texture.colorSpace = THREE.SRGBColorSpace;
+  const { scene, camera, mirrored } = buildScene();
+  const settle = async () => {
+    if (target) await renderer.readRenderTargetPixelsAsync(target, 0, 0, 1, 1);
+  };
+  renderer.setRenderTarget(target);
+  renderer.render(scene, camera);
+  await settle();
+  const memoryBefore = { ...renderer.info.memory };
+  const w = new GPUWaterSystem(water);
+  scene.add(w);
+  renderer.render(scene, camera);
+  renderer.render(scene, camera);
+  let pixels: number[];
+  if (target) {
+    pixels = Array.from((await renderer.readRenderTargetPixelsAsync(target, 0, 0, SIZE, SIZE)) as Uint8Array);
+  } else {
+    const copy = document.createElement('canvas');
+    copy.width = copy.height = SIZE;
+    const context = copy.getContext('2d')!;
+    context.drawImage(renderer.domElement, 0, 0);
+    pixels = Array.from(context.getImageData(0, 0, SIZE, SIZE).data);
+  }
+  const memoryWith = { ...renderer.info.memory };
+  // ten frames more: nothing grows per frame
+  for (let k = 0; k < 10; k++) renderer.render(scene, camera);
+  await settle();
+  const memoryLater = { ...renderer.info.memory };
+  const lastFrame = { ...w.lastFrame };
+  w.dispose();
+  renderer.render(scene, camera);
+  await settle();
+  const memoryAfter = { ...renderer.info.memory };
+  target?.dispose();
+  renderer.dispose();
+  return { backend: isWebGPU ? 'WebGPU' : 'WebGL2 fallback', pixels, mirrored, lastFrame, memoryBefore, memoryWith, memoryLater, memoryAfter };
+}
+
+const BAD_OPTIONS: Array<Record<string, unknown>> = [
+  { size: -1 }, { size: 'big' }, { level: Number.NaN }, { resolutionScale: 2 }, { rippleStrength: 0.5 }, { ior: 0.5 }, { waterOpacity: 1.5 },
+  { fresnel: 'wrong' }, { octaves: 7 }, { waterColor: 'not a colour' }, { sunDirection: [0, 0, 0] }, { shininess: 0 }, { unknownOption: 1 },
+  { quality: 'best' }, { errorBudget: -1 }, { refraction: 'none' }, { reflectionLayers: 3 },
+];
+
+function errorOf(make: () => unknown): string {
+  try {
+    make();
+    return 'no error';
+  } catch (error) {
+    return `${(error as Error).name}: ${(error as Error).message}`;
+  }
+}
+
+async function run() {
+  const frames = [drawWebGL(), await drawWebGPU(false), await drawWebGPU(true)];
+  const errors = BAD_OPTIONS.map((options) => ({ options: JSON.stringify(options), webgl: errorOf(() => new GLWaterSystem(options)), webgpu: errorOf(() => new GPUWaterSystem(options)) }));
+  const unsupported = [{ refraction: 'separate' }, { reflectionMethod: 'screenSpace' }].map((options) => errorOf(() => new GPUWaterSystem(options as never)));
+  return { size: SIZE, frames, errors, unsupported };
+}
+
+run().then(
+  (result) => Object.assign(window, { shoalWebGPUWater: result }),
+  (error: Error) => Object.assign(window, { shoalWebGPUWater: { error: `${error.message}\n${error.stack}` } }),
+);

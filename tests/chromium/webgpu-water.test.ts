@@ -1,0 +1,117 @@
+// @shoal/three/webgpu's WaterSystem on WebGPURenderer, on its WebGPU backend and its WebGL2
+// fallback (pages/webgpu-water): the reflection obeys the mirror law, the image matches the WebGL
+// WaterSystem's on the same scene and camera, dispose() frees what the water made, and bad options
+// get the WebGL path's errors.
+import { spawnSync } from 'node:child_process';
+import { mkdtempSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import type { Browser } from 'playwright-core';
+import { launchChromium, serveFolder } from '../helpers/browser';
+
+interface Frame { backend: string; pixels: number[]; mirrored: [number, number]; lastFrame?: Record<string, unknown>; memoryBefore?: Record<string, number>; memoryWith?: Record<string, number>; memoryLater?: Record<string, number>; memoryAfter?: Record<string, number> }
+interface Result { size: number; frames: Frame[]; errors: Array<{ options: string; webgl: string; webgpu: string }>; unsupported: string[]; error?: string }
+let result: Result;
+let browser: Browser;
+let server: Awaited<ReturnType<typeof serveFolder>>;
+
+beforeAll(async () => {
+  const out = mkdtempSync(join(tmpdir(), 'shoal-webgpu-water-'));
+  const built = spawnSync(process.execPath, ['node_modules/vite/bin/vite.js', 'build', '--config', 'tests/chromium/pages/webgpu-water/vite.config.ts', '--outDir', out, '--logLevel', 'warn'], { encoding: 'utf8' });
+  if (built.status !== 0) throw new Error(`vite build failed:\n${built.stdout}\n${built.stderr}`);
+  server = await serveFolder(out);
+  browser = await launchChromium(undefined, { webgpu: true });
+  const page = await browser.newPage();
+  const errors: string[] = [];
+  page.on('pageerror', (error) => errors.push(error.message));
+  page.on('console', (message) => {
+    if (message.type() === 'error') errors.push(message.text());
+  });
+  await page.goto(server.url);
+  await page.waitForFunction(() => (window as unknown as { shoalWebGPUWater?: unknown }).shoalWebGPUWater !== undefined, undefined, { timeout: 240_000 });
+  result = await page.evaluate(() => (window as unknown as { shoalWebGPUWater: Result }).shoalWebGPUWater);
+  if (result.error) throw new Error(result.error);
+  expect(errors).toEqual([]);
+}, 300_000);
+
+afterAll(async () => {
+  await browser?.close();
+  await server?.close();
+});
+
+const frame = (backend: string): Frame => result.frames.find((f) => f.backend === backend)!;
+const BACKENDS = ['WebGPU', 'WebGL2 fallback'];
+
+/** The centroid of the red ball's pixels in rows [fromRow, size), top-down. */
+function redCentroid(f: Frame, fromRow: number): [number, number, number] {
+  let x = 0;
+  let y = 0;
+  let n = 0;
+  for (let row = fromRow; row < result.size; row++) {
+    for (let column = 0; column < result.size; column++) {
+      const k = (row * result.size + column) * 4;
+      const [r, g, b] = [f.pixels[k]!, f.pixels[k + 1]!, f.pixels[k + 2]!];
+      if (r > g + 40 && r > b + 40) {
+        x += column + 0.5;
+        y += row + 0.5;
+        n++;
+      }
+    }
+  }
+  return [x / n, y / n, n];
+}
+
+it('draws on both of WebGPURenderer\'s backends, with its reflection and the opaque pass', () => {
+  expect(result.frames.map((f) => f.backend)).toEqual(['WebGLRenderer', ...BACKENDS]);
+  for (const backend of BACKENDS) expect(frame(backend).lastFrame).toEqual({ reflection: true, refraction: false, reusedOpaque: true });
+});
+
+it.each(BACKENDS)('on %s, the reflected ball lands where the mirror law puts it', (backend) => {
+  // below the horizon (row 45 and down) only the reflection shows; its centre is where the ball's mirror image projects
+  const [x, y, n] = redCentroid(frame(backend), 45);
+  const [mx, my] = frame(backend).mirrored;
+  expect(n).toBeGreaterThan(20);
+  expect(Math.hypot(x - mx, y - my)).toBeLessThan(1.5);
+});
+
+it.each(BACKENDS)('on %s, the image matches the WebGL WaterSystem\'s on the same scene and camera', (backend) => {
+  const [a, b] = [frame('WebGLRenderer').pixels, frame(backend).pixels];
+  let sum = 0;
+  let worst = 0;
+  let off = 0;
+  for (let k = 0; k < a.length; k++) {
+    if (k % 4 === 3) continue;
+    const d = Math.abs(a[k]! - b[k]!);
+    sum += d;
+    worst = Math.max(worst, d);
+    if (d > 3) off++;
+  }
+  // measured: 0.06 levels mean on both backends, 0.19% of the channels more than 3 levels off (the
+  // edges of the ball and box, rasterised apart; at most 27); with the refraction off and the mirror
+  // 0.5 below the plane, 11 levels mean (tried)
+  expect(sum / (a.length * 0.75)).toBeLessThan(0.5);
+  expect(off / (a.length * 0.75)).toBeLessThan(0.01);
+  expect(worst).toBeGreaterThan(0);
+});
+
+it.each(BACKENDS)('on %s, dispose() frees what the water made, and nothing grows per frame', (backend) => {
+  const { memoryBefore: before, memoryWith: drawing, memoryLater: later, memoryAfter: after } = frame(backend);
+  // the water's geometry, programs, its reflection's target and the copies of the opaque pass
+  expect(drawing!.textures).toBeGreaterThan(before!.textures!);
+  expect(drawing!.renderTargets).toBeGreaterThan(before!.renderTargets!);
+  expect(later).toEqual(drawing);
+  for (const key of ['geometries', 'attributes', 'indexAttributes', 'programs', 'renderTargets', 'textures', 'texturesSize']) expect([key, after![key]]).toEqual([key, before![key]]);
+  // three keeps the bindings it made to draw the scene's own objects from the mirrored camera
+  // (its RenderObject cache, one uniform buffer per object drawn there) until those objects are disposed
+  expect(after!.uniformBuffers! - before!.uniformBuffers!).toBeLessThanOrEqual(4);
+});
+
+it('bad options get the WebGL WaterSystem\'s errors, and the options the WebGPU path lacks say so', () => {
+  expect(result.errors.length).toBeGreaterThan(15);
+  for (const { options, webgl, webgpu } of result.errors) expect([options, webgpu]).toEqual([options, webgl]);
+  expect(result.errors.every((e) => e.webgl !== 'no error')).toBe(true);
+  expect(result.unsupported).toEqual([
+    "RangeError: WaterSystem: refraction 'separate' is not available on WebGPURenderer yet: use 'reuse' (the default)",
+    "RangeError: WaterSystem: reflectionMethod 'screenSpace' is not available on WebGPURenderer yet: use 'planar' (the default)",
+  ]);
+});
