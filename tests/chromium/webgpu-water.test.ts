@@ -10,7 +10,7 @@ import type { Browser } from 'playwright-core';
 import { launchChromium, serveFolder } from '../helpers/browser';
 
 interface Frame { backend: string; pixels: number[]; mirrored: [number, number]; lastFrame?: Record<string, unknown>; memoryBefore?: Record<string, number>; memoryWith?: Record<string, number>; memoryLater?: Record<string, number>; memoryAfter?: Record<string, number> }
-interface Result { size: number; frames: Frame[]; errors: Array<{ options: string; webgl: string; webgpu: string }>; unsupported: string[]; error?: string }
+interface Result { size: number; frames: Frame[]; errors: Array<{ options: string; webgl: string; webgpu: string }>; unsupported: string[]; lakes: { size: number; webgl: number[]; webgpu: number[]; fallback: number[] }; error?: string }
 let result: Result;
 let browser: Browser;
 let server: Awaited<ReturnType<typeof serveFolder>>;
@@ -114,4 +114,23 @@ it('bad options get the WebGL WaterSystem\'s errors, and the options the WebGPU 
     "RangeError: WaterSystem: refraction 'separate' is not available on WebGPURenderer yet: use 'reuse' (the default)",
     "RangeError: WaterSystem: reflectionMethod 'screenSpace' is not available on WebGPURenderer yet: use 'planar' (the default)",
   ]);
+});
+
+it.each([['WebGPU', 'webgpu'], ['WebGL2 fallback', 'fallback']] as const)('on %s, the lake (water, terrain and sky) matches the WebGL lake on the same camera', (_backend, key) => {
+  const { webgl } = result.lakes;
+  const drawn = result.lakes[key];
+  let sum = 0;
+  let off = 0;
+  for (let k = 0; k < drawn.length; k++) {
+    if (k % 4 === 3) continue;
+    const d = Math.abs(drawn[k]! - webgl[k]!);
+    sum += d;
+    if (d > 8) off++;
+  }
+  const channels = drawn.length * 0.75;
+  // measured at 128²: 0.08 (WebGPU) and 0.06 (fallback) levels mean, 0.09% and 0.02% of the channels
+  // more than 8 off (glint pixels: a glint is a steep function of the normal); the terrain's
+  // specular at 0.3 instead of 0.03 puts it at 13 levels mean (tried)
+  expect(sum / channels).toBeLessThan(0.5);
+  expect(off / channels).toBeLessThan(0.005);
 });

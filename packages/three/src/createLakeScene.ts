@@ -1,8 +1,8 @@
-import { PerspectiveCamera, Scene, Vector3 } from 'three';
+import { PerspectiveCamera, Scene, Vector3, type Object3D } from 'three';
 import { checkChoice, checkKnownKeys, checkNumber, checkOptionsObject } from './options.js';
 import { Sky } from './Sky.js';
 import { Terrain, type TerrainOptions } from './Terrain.js';
-import { ENVIRONMENT_KEYS } from './WaterEnvironment.js';
+import { ENVIRONMENT_KEYS, type WaterEnvironment } from './WaterEnvironment.js';
 import { WaterSystem, type WaterSystemOptions } from './WaterSystem.js';
 
 export type LakePreset = 'calm' | 'rugged';
@@ -22,12 +22,12 @@ export interface LakeSceneOptions {
   water?: WaterSystemOptions;
 }
 
-export interface LakeScene {
+export interface LakeScene<W = WaterSystem, T = Terrain, S = Sky> {
   scene: Scene;
   camera: PerspectiveCamera;
-  water: WaterSystem;
-  terrain: Terrain;
-  sky: Sky;
+  water: W;
+  terrain: T;
+  sky: S;
   /** Moves the camera to one of the named views. */
   setView(view: LakeView): void;
   dispose(): void;
@@ -60,6 +60,19 @@ function ownsSun(options: object): boolean {
  * headless render and the benchmark, so all three show the same thing.
  */
 export function createLakeScene(options: LakeSceneOptions = {}): LakeScene {
+  return composeLakeScene({ Sky, Terrain, WaterSystem }, options);
+}
+
+/** The classes a lake is built from: WebGLRenderer's (above) or WebGPURenderer's (@shoal/three/webgpu). */
+export interface LakeParts<W, T, S> {
+  Sky: new () => S & { environment: WaterEnvironment; dispose(): void } & Object3D;
+  Terrain: new (options: TerrainOptions) => T & { size: number; dispose(): void } & Object3D;
+  WaterSystem: new (options: WaterSystemOptions) => W & { update(deltaSeconds: number): void; dispose(): void } & Object3D;
+}
+
+/** The lake built from `parts`: one scene, views and checks for both renderers. */
+export function composeLakeScene<W, T, S>(parts: LakeParts<W, T, S>, options: LakeSceneOptions = {}): LakeScene<W, T, S> {
+  const { Sky, Terrain, WaterSystem } = parts;
   const given = checkOptionsObject(OWNER, options);
   checkKnownKeys(OWNER, given, ['preset', 'view', 'aspect', 'time', 'terrain', 'water']);
   const preset = checkChoice(OWNER, 'preset', (given.preset === undefined ? 'calm' : given.preset), ['calm', 'rugged'] as const);

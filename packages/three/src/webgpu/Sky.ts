@@ -1,7 +1,7 @@
 // Sky for WebGPURenderer: the WebGL Sky's options, errors and environment, drawn with the
 // generated shoal_skyColor (the function the water uses for reflected sky).
 import { BackSide, BoxGeometry, Mesh, MeshBasicNodeMaterial } from 'three/webgpu';
-import { cameraProjectionMatrix, cameraViewMatrix, mat3, normalize, positionLocal, uniform, varying, vec4 } from 'three/tsl';
+import { cameraProjectionMatrix, cameraViewMatrix, mat3, normalize, positionLocal, uniform, vec4 } from 'three/tsl';
 import { checkKnownKeys, checkOptionsObject } from '../options.js';
 import { SKY_DEFAULTS, type SkyOptions } from '../Sky.js';
 import { environmentFrom, type WaterEnvironment } from '../WaterEnvironment.js';
@@ -22,9 +22,8 @@ export class Sky extends Mesh<BoxGeometry, MeshBasicNodeMaterial> {
     material.name = 'ShoalSkyNodeMaterial';
     // a unit box around the camera at the far plane (z = w): it never occludes anything and no
     // near or far plane (an oblique one included) cuts it
-    const direction = varying(positionLocal);
     material.vertexNode = (cameraProjectionMatrix as NodeValue).mul(vec4(mat3(cameraViewMatrix).mul(positionLocal), 1)).xyww;
-    material.colorNode = (shoalNodes.shoal_skyColor as (...a: unknown[]) => NodeValue)(normalize(direction as NodeValue), normalize(uniform(environment.sunDirection)), uniform(environment.skyHorizon), uniform(environment.skyZenith), uniform(environment.sunColor));
+    material.colorNode = (shoalNodes.shoal_skyColor as (...a: unknown[]) => NodeValue)(normalize(positionLocal), normalize(uniform(environment.sunDirection)), uniform(environment.skyHorizon), uniform(environment.skyZenith), uniform(environment.sunColor));
     material.fog = false;
     super(new BoxGeometry(2, 2, 2), material);
     this.name = 'ShoalSky';

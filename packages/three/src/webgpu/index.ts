@@ -9,6 +9,10 @@
 export { WaterSystem } from './WaterSystem.js';
 export { WaterNodeMaterial, type WaterNodeUniforms, type UniformValue, type ReflectionSampler } from './WaterNodeMaterial.js';
 export { Sky } from './Sky.js';
+export { Terrain, TerrainNodeMaterial, createTerrain, type TerrainNodeUniforms } from './Terrain.js';
+export { createLakeScene } from './createLakeScene.js';
+export { LAKE_PRESETS, type LakeScene, type LakeSceneOptions, type LakePreset, type LakeView } from '../createLakeScene.js';
+export { TERRAIN_DEFAULTS, type TerrainOptions } from '../terrainOptions.js';
 export { shoalNodes, shoalNodesByOctaves, SHOAL_TSL_CHUNKS } from './nodes.generated.js';
 export { WaterEnvironment, type WaterEnvironmentOptions } from '../WaterEnvironment.js';
 export type { WaterSystemOptions, RefractionMode } from '../waterSystemOptions.js';

@@ -4,8 +4,8 @@
 // water's life, and the errors both WaterSystems give for the same bad options.
 import * as THREE from 'three';
 import { RenderTarget, WebGPURenderer } from 'three/webgpu';
-import { WaterSystem as GLWaterSystem } from '@shoal/three';
-import { WaterSystem as GPUWaterSystem } from '@shoal/three/webgpu';
+import { createLakeScene as createGLLake, WaterSystem as GLWaterSystem } from '@shoal/three';
+import { createLakeScene as createGPULake, WaterSystem as GPUWaterSystem } from '@shoal/three/webgpu';
 
 const SIZE = 96;
 const water = { size: 80, rippleStrength: 0, normalStrength: 0, waterOpacity: 0.2 };
@@ -105,6 +105,55 @@ async function drawWebGPU(forceWebGL: boolean) {
   return { backend: isWebGPU ? 'WebGPU' : 'WebGL2 fallback', pixels, mirrored, lastFrame, memoryBefore, memoryWith, memoryLater, memoryAfter };
 }
 
+const LAKE = 128;
+
+/** The paper's lake at t = 2 s in the default view, by each path; rows top-down. */
+function lakeWebGL(): number[] {
+  const renderer = new THREE.WebGLRenderer();
+  renderer.setSize(LAKE, LAKE, false);
+  const target = new THREE.WebGLRenderTarget(LAKE, LAKE);
+  target.texture.colorSpace = THREE.SRGBColorSpace;
+  const lake = createGLLake({ time: 2 });
+  renderer.setRenderTarget(target);
+  renderer.render(lake.scene, lake.camera);
+  renderer.render(lake.scene, lake.camera);
+  const pixels = new Uint8Array(LAKE * LAKE * 4);
+  renderer.readRenderTargetPixels(target, 0, 0, LAKE, LAKE, pixels);
+  lake.dispose();
+  target.dispose();
+  renderer.dispose();
+  const out: number[] = [];
+  for (let y = LAKE - 1; y >= 0; y--) out.push(...pixels.subarray(y * LAKE * 4, (y + 1) * LAKE * 4));
+  return out;
+}
+
+async function lakeWebGPU(forceWebGL: boolean): Promise<number[]> {
+  const renderer = new WebGPURenderer({ forceWebGL });
+  await renderer.init();
+  renderer.setSize(LAKE, LAKE, false);
+  const isWebGPU = (renderer.backend as { isWebGPUBackend?: boolean }).isWebGPUBackend === true;
+  const target = isWebGPU ? new RenderTarget(LAKE, LAKE) : null;
+  if (target) target.texture.colorSpace = THREE.SRGBColorSpace;
+  const lake = createGPULake({ time: 2 });
+  renderer.setRenderTarget(target);
+  renderer.render(lake.scene, lake.camera);
+  renderer.render(lake.scene, lake.camera);
+  let pixels: number[];
+  if (target) {
+    pixels = Array.from((await renderer.readRenderTargetPixelsAsync(target, 0, 0, LAKE, LAKE)) as Uint8Array);
+  } else {
+    const copy = document.createElement('canvas');
+    copy.width = copy.height = LAKE;
+    const context = copy.getContext('2d')!;
+    context.drawImage(renderer.domElement, 0, 0);
+    pixels = Array.from(context.getImageData(0, 0, LAKE, LAKE).data);
+  }
+  lake.dispose();
+  target?.dispose();
+  renderer.dispose();
+  return pixels;
+}
+
 const BAD_OPTIONS: Array<Record<string, unknown>> = [
   { size: -1 }, { size: 'big' }, { level: Number.NaN }, { resolutionScale: 2 }, { rippleStrength: 0.5 }, { ior: 0.5 }, { waterOpacity: 1.5 },
   { fresnel: 'wrong' }, { octaves: 7 }, { waterColor: 'not a colour' }, { sunDirection: [0, 0, 0] }, { shininess: 0 }, { unknownOption: 1 },
@@ -124,7 +173,8 @@ async function run() {
   const frames = [drawWebGL(), await drawWebGPU(false), await drawWebGPU(true)];
   const errors = BAD_OPTIONS.map((options) => ({ options: JSON.stringify(options), webgl: errorOf(() => new GLWaterSystem(options)), webgpu: errorOf(() => new GPUWaterSystem(options)) }));
   const unsupported = [{ refraction: 'separate' }, { reflectionMethod: 'screenSpace' }].map((options) => errorOf(() => new GPUWaterSystem(options as never)));
-  return { size: SIZE, frames, errors, unsupported };
+  const lakes = { size: LAKE, webgl: lakeWebGL(), webgpu: await lakeWebGPU(false), fallback: await lakeWebGPU(true) };
+  return { size: SIZE, frames, errors, unsupported, lakes };
 }
 
 run().then(

@@ -1,0 +1,92 @@
+// The procedural terrain for WebGPURenderer: createTerrain's options, errors and shape (Novén
+// 2017, eq 9: a Gaussian whose amplitude and spreads the noise varies), displaced and shaded with
+// the TSL generated from the GLSL chunks as glsl/terrain.vert.glsl and terrain.frag.glsl do for
+// WebGLRenderer: the grid moved to shoal_terrainHeight, its normal from the height's gradient,
+// the fine bump and colour from shoal_fbmGrad, lit by the paper's Phong (eqs 14–15) under the
+// shared sun. Heights are computed per vertex (no bake), and three's shadows are not used.
+import { Box3, Mesh, MeshBasicNodeMaterial, PlaneGeometry, Sphere } from 'three/webgpu';
+import { cameraPosition, float, modelWorldMatrix, normalize, positionGeometry, uniform, varying, vec3, vec4 } from 'three/tsl';
+import { resolveTerrainOptions, type TerrainOptions } from '../terrainOptions.js';
+import type { TerrainUniforms } from '../TerrainMaterial.js';
+import { shapeBounds, terrainParameters } from '../terrainSurface.js';
+import type { WaterEnvironment } from '../WaterEnvironment.js';
+import { shoalNodes, shoalNodesByOctaves } from './nodes.generated.js';
+import type { UniformValue } from './WaterNodeMaterial.js';
+
+type NodeValue = any;
+type NodeFunction = (...args: unknown[]) => NodeValue;
+
+/** The terrain's uniforms (TSL uniform nodes; `.value` as WebGL TerrainMaterial's), by the same names. */
+export type TerrainNodeUniforms = { [K in Exclude<keyof TerrainUniforms, 'shoalHeights' | 'shoalGridColumns' | number>]: UniformValue<TerrainUniforms[K]['value']> };
+
+/** The terrain's material for WebGPURenderer: every shape and look value a live uniform. */
+export class TerrainNodeMaterial extends MeshBasicNodeMaterial {
+  readonly uniforms: TerrainNodeUniforms;
+
+  constructor(values: TerrainUniforms, octaves: number) {
+    super();
+    this.name = 'ShoalTerrainNodeMaterial';
+    const u: Record<string, NodeValue> = {};
+    for (const [name, { value }] of Object.entries(values)) if (name !== 'shoalHeights' && name !== 'shoalGridColumns') u[name] = uniform(value as never);
+    this.uniforms = u as TerrainNodeUniforms;
+    const n = shoalNodes as Record<string, NodeFunction>;
+    const fbmGrad = (shoalNodesByOctaves as Record<number, Record<string, NodeFunction>>)[octaves]!.shoal_fbmGrad!;
+
+    // vertex: the grid displaced to the height, its normal from the gradient (h = (height, ∂x, ∂z))
+    const h = n.shoal_terrainHeight!(positionGeometry.xz, u.center, u.sigma, u.amplitude, u.base, u.noiseStrength, u.noiseScale, u.seed);
+    const displaced = vec3(positionGeometry.x, positionGeometry.y.add(h.x), positionGeometry.z);
+    this.positionNode = displaced;
+    const world = (modelWorldMatrix as NodeValue).mul(vec4(displaced, 1));
+    const local: NodeValue = varying(displaced);
+    const worldPosition: NodeValue = varying(world.xyz);
+    const worldNormal: NodeValue = varying((modelWorldMatrix as NodeValue).mul(vec4(h.y.negate(), 1, h.z.negate(), 0)).xyz);
+    const axisX: NodeValue = varying((modelWorldMatrix as NodeValue).mul(vec4(1, 0, 0, 0)).xyz);
+    const axisZ: NodeValue = varying((modelWorldMatrix as NodeValue).mul(vec4(0, 0, 1, 0)).xyz);
+
+    // fragment: colour by height with noise, the fine bump, Phong under the sun
+    const detail = fbmGrad(vec3(local.xz.mul(u.colorNoiseScale), u.seed), 2, 0.5);
+    const albedo = n.shoal_terrainColor!(worldPosition.y, u.shoreHeight, u.shoreBlend, float(0.45).mul(detail.x), u.grassColor, u.mudColor, u.sandColor);
+    const gradient = detail.yz.mul(u.detailStrength.mul(u.colorNoiseScale));
+    const bump = axisX.mul(gradient.x).add(axisZ.mul(gradient.y));
+    const normal = n.shoal_perturbNormal!(normalize(worldNormal), bump.negate());
+    const toEye = normalize((cameraPosition as NodeValue).sub(worldPosition));
+    this.colorNode = n.shoal_phong!(normal, normalize(u.sunDirection), toEye, albedo, albedo, vec3(0.03), 24, u.ambientColor, u.sunColor, u.sunColor);
+    this.fog = true;
+  }
+}
+
+/** The procedural terrain mesh for WebGPURenderer, with bounds that cover every displacement. */
+export class Terrain extends Mesh<PlaneGeometry, TerrainNodeMaterial> {
+  readonly size: number;
+  readonly segments: number;
+  /** The sun it is lit by (shared when one was given). */
+  readonly environment: WaterEnvironment;
+
+  constructor(options: TerrainOptions = {}) {
+    const { uniforms, size, segments, octaves, environment } = resolveTerrainOptions(options);
+    super(new PlaneGeometry(size, size, segments, segments).rotateX(-Math.PI / 2), new TerrainNodeMaterial(uniforms, octaves));
+    this.name = 'ShoalTerrain';
+    this.size = size;
+    this.segments = segments;
+    this.environment = environment;
+    this.updateBounds();
+  }
+
+  /** Sets the geometry's bounds to cover every height the shape can reach (call again after changing amplitude, base or noiseStrength). */
+  updateBounds(): void {
+    const box = shapeBounds(terrainParameters(this.material.uniforms as unknown as TerrainUniforms), this.size, new Box3());
+    this.geometry.boundingBox = box;
+    this.geometry.boundingSphere = box.getBoundingSphere(new Sphere());
+  }
+
+  override dispose(): void {
+    this.geometry.dispose();
+    this.material.dispose();
+    this.removeFromParent();
+  }
+}
+
+/** A Terrain for WebGPURenderer (createTerrain's options). */
+export function createTerrain(options: TerrainOptions = {}): Terrain {
+  return new Terrain(options);
+}
