@@ -47,8 +47,8 @@ it('runs on both of WebGPURenderer\'s backends', () => {
 it('checks every generated function (the one with an out parameter through its caller)', () => {
   expect(result.functions.length).toBeGreaterThan(20);
   expect(result.generated.filter((name) => !result.functions.includes(name))).toEqual(['shoal_fbmGradFiltered']);
-  // the ripple normal at every octave count WaterMaterial allows (1–6), each its own generated copy
-  expect(result.octaveCases).toEqual([1, 2, 3, 4, 5, 6].map((n) => `shoal_rippleNormal (${n} octaves)`));
+  // the terrain's fBm and the ripple normal at every octave count the materials allow (1–6), each its own generated copy
+  expect(result.octaveCases).toEqual([1, 2, 3, 4, 5, 6].flatMap((n) => [`shoal_fbmGrad (${n} octaves)`, `shoal_rippleNormal (${n} octaves)`]));
 });
 
 // Measured here (SwiftShader on both sides): bit-identical but for 1.2e-7 in the terrain colour on
