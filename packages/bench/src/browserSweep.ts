@@ -39,7 +39,7 @@ interface PageResult {
 }
 
 /** A configuration's CPU and GPU ratios to its floor's (null where GPU time is missing). */
-function ratios(r: { cpuMedianMs: number; gpuMedianMs: number | null }, floor: { cpuMedianMs: number; gpuMedianMs: number | null }) {
+export function ratios(r: { cpuMedianMs: number; gpuMedianMs: number | null }, floor: { cpuMedianMs: number; gpuMedianMs: number | null }) {
   return {
     cpuMedianMs: r.cpuMedianMs,
     gpuMedianMs: r.gpuMedianMs,
@@ -50,18 +50,22 @@ function ratios(r: { cpuMedianMs: number; gpuMedianMs: number | null }, floor: {
 
 type Page = Awaited<ReturnType<Awaited<ReturnType<typeof launchChromium>>['newPage']>>;
 
-/** Builds the bench page, serves it on 127.0.0.1 and runs `body` on it in Chromium; cleans up after. */
-async function withBenchPage<T>(size: number, body: (page: Page) => Promise<T>): Promise<T> {
+/**
+ * Builds a bench page (`folder`: browser for WebGLRenderer, browser-webgpu for WebGPURenderer),
+ * serves it on 127.0.0.1 (a secure context: WebGPU needs one) and runs `body` on it in Chromium
+ * once the page defines `entry`; cleans up after.
+ */
+export async function withBenchPage<T>(size: number, body: (page: Page) => Promise<T>, folder = 'browser', entry = 'runShoalBench'): Promise<T> {
   const out = mkdtempSync(join(tmpdir(), 'shoal-bench-page-'));
   try {
-    const built = spawnSync(process.execPath, ['node_modules/vite/bin/vite.js', 'build', '--config', 'packages/bench/browser/vite.config.ts', '--outDir', out], { encoding: 'utf8', env: { ...process.env, VITE_CONFIG_NATIVE_IGNORE_WARNING: 'true' } });
+    const built = spawnSync(process.execPath, ['node_modules/vite/bin/vite.js', 'build', '--config', `packages/bench/${folder}/vite.config.ts`, '--outDir', out], { encoding: 'utf8', env: { ...process.env, VITE_CONFIG_NATIVE_IGNORE_WARNING: 'true' } });
     if (built.status !== 0) throw new Error(`vite build of the bench page failed:\n${built.stderr}`);
     const server = await serveStatic(out);
-    const browser = await launchChromium();
+    const browser = await launchChromium(undefined, { webgpu: folder === 'browser-webgpu' });
     try {
       const page = await browser.newPage({ viewport: { width: size, height: size } });
       await page.goto(server.url);
-      await page.waitForFunction(() => 'runShoalBench' in window, undefined, { timeout: 60_000 });
+      await page.waitForFunction((name) => name in window, entry, { timeout: 60_000 });
       return await body(page);
     } finally {
       await browser.close();

@@ -19,6 +19,7 @@ import { deviceRecord, runSweep, type Measurement } from './sweep.js';
 import { runBrowserSweep, runBrowserUserSweep, type BrowserSweep, type BrowserUserSweep } from './browserSweep.js';
 import { promote } from './promote.js';
 import { runUserSweep, type UserSweep } from './userSweep.js';
+import { runWebGPUSweep } from './webgpuSweep.js';
 import { userSceneMarkdown } from './userSceneReport.js';
 
 const { values } = parseArgs({ options: { quick: { type: 'boolean', default: false }, out: { type: 'string', default: 'docs/bench' }, size: { type: 'string' }, promote: { type: 'boolean', default: false }, from: { type: 'string', default: 'docs/bench/results.json' }, 'cache-dir': { type: 'string', default: 'node_modules/.cache/shoal-bench' }, 'user-scene-only': { type: 'boolean', default: false } } });
@@ -111,6 +112,14 @@ try {
   console.error(`bench: no Chromium sweep (${(error as Error).message.split('\n')[0]})`);
 }
 
+// 2c. The WebGPU path in Chromium, beside three's TSL waters (skipped, and said, without WebGPU there).
+let webgpuSweep: BrowserSweep | null = null;
+try {
+  webgpuSweep = await runWebGPUSweep({ size, rounds: quick ? 3 : 8, warmup: 2, time, scorer: references[0]!.scorer });
+} catch (error) {
+  console.error(`bench: no WebGPU sweep (${(error as Error).message.split('\n')[0]})`);
+}
+
 // 3. Outputs.
 const points = markPareto(results.map((r): ChartPoint => ({ name: r.name, ratio: r.ratioToFloor, error: r.score.frame.deltaE, kind: r.kind, pareto: false })));
 const find = (name: string): Measurement | undefined => results.find((r) => r.name === name);
@@ -130,10 +139,14 @@ const goals = {
   errorAtMostWater2s: { value: shoal.score.frame.deltaE - water2.score.frame.deltaE, met: shoal.score.frame.deltaE <= water2.score.frame.deltaE },
 };
 const referenceSummary = Object.fromEntries(references.map(({ view, image }) => [view.name, { residual: image.residual, seconds: image.seconds, cached: image.cached }]));
-const summary = { generated: new Date().toISOString(), quick, size, time, metric: 'whole-frame mean CIEDE2000, mean over the views', views: views.map((v) => v.name), references: referenceSummary, device, goals, results, pareto: points.filter((p) => p.pareto).map((p) => p.name), chromium: browserSweep, userScene: { ...user.sweep, chromium: user.chromium } };
+const summary = { generated: new Date().toISOString(), quick, size, time, metric: 'whole-frame mean CIEDE2000, mean over the views', views: views.map((v) => v.name), references: referenceSummary, device, goals, results, pareto: points.filter((p) => p.pareto).map((p) => p.name), chromium: browserSweep, webgpu: webgpuSweep, userScene: { ...user.sweep, chromium: user.chromium } };
 writeFileSync(join(out, 'results.json'), `${JSON.stringify(summary, null, 2)}\n`);
 const svg = speedAccuracySVG(points, `Shoal: speed against accuracy (${size}², ${String(device.glRenderer)} / ${String(device.cpu)})`);
 writeFileSync(join(out, 'speed-vs-accuracy.svg'), svg);
+// the WebGPU page's chart: CPU time per frame (each waited for: the whole frame; the timestamp
+// queries give the main pass only), against the same metric
+const webgpuPoints = webgpuSweep ? markPareto(webgpuSweep.results.map((r): ChartPoint => ({ name: r.name, ratio: r.ratioToFloor, error: r.score.frame.deltaE, kind: r.name.startsWith('floor') ? 'floor' : r.name.startsWith('Shoal') ? 'shoal' : 'peer', pareto: false }))) : [];
+if (webgpuSweep) writeFileSync(join(out, 'speed-vs-accuracy-webgpu.svg'), speedAccuracySVG(webgpuPoints, `WebGPURenderer: speed against accuracy (${size}², ${webgpuSweep.renderer}; default view)`));
 /** Where the screen-space reflection is accurate enough: its error beside the planar pass's, per view. */
 function screenSpaceSection(): string[] {
   const screen = find('screen-space reflection');
@@ -197,6 +210,20 @@ const table = [
         '',
       ]
     : []),
+  ...(webgpuSweep
+    ? [
+        `## On WebGPURenderer: ${webgpuSweep.renderer}`,
+        '',
+        `@shoal/three/webgpu's water (the TSL generated from the same GLSL chunks; three's reflector() for the reflection, the opaque pass's image for the refraction) on the same lake and camera, beside three's own TSL waters WaterMesh and Water2Mesh, in ${webgpuSweep.userAgent.match(/Chrome\/[\d.]+/)?.[0] ?? 'Chromium'} with --enable-unsafe-webgpu; CPU time per frame (each frame waited for: the whole frame, charted)${webgpuSweep.timerQueries ? " and the main pass's GPU time from timestamp queries (three r187 reports the last pass of a frame only: a reflection drawn in a nested render is not in it)" : ' (no timestamp queries here)'}, errors against the default view's reference. Ratios are to this page's own floor and never mixed with the tables above.`,
+        '',
+        '![speed against accuracy on WebGPU](speed-vs-accuracy-webgpu.svg)',
+        '',
+        '| configuration | CPU ms | × floor | GPU ms, main pass | × floor | ΔE00 frame | ΔE00 water | MAE water |',
+        '|---|---|---|---|---|---|---|---|',
+        ...webgpuSweep.results.map((r) => `| ${r.name} | ${r.cpuMedianMs.toFixed(2)} | ${r.ratioToFloor.toFixed(2)}× | ${r.gpuMedianMs === null ? '—' : r.gpuMedianMs.toFixed(2)} | ${r.gpuRatioToFloor === null ? '—' : `${r.gpuRatioToFloor.toFixed(2)}×`} | ${r.score.frame.deltaE.toFixed(2)} | ${r.score.water.deltaE.toFixed(2)} | ${r.score.water.mae.toFixed(4)} |`),
+        '',
+      ]
+    : []),
   '## The water, filtered to its pixel',
   '',
   "Ripples finer than a pixel cannot be drawn one by one; what a pixel should show is their average. Shoal's water (shaders/noise/fbm-filtered.glsl, water/ripple-normal.glsl, water/shade.glsl) weighs each octave of the ripple noise by how well the pixel resolves it, skips the ones it cannot resolve at all, and moves the slope variance they carried into the glint's lobe (Toksvig 2005; LEAN mapping, Olano & Baker 2010), so the sun's glitter keeps its energy instead of vanishing with the bumps; a facet tilted so far that its reflected ray crosses the mean plane is closed by a second reflection there, as the reference does. The reference keeps the unfiltered model and integrates it over each pixel: it is what the filter has to converge to.",
@@ -233,3 +260,4 @@ try {
 }
 console.log(`bench: ${results.length} configurations in ${((Date.now() - started) / 1000).toFixed(0)} s; wrote ${join(out, 'results.json')}, speed-vs-accuracy.svg/.png, README.md${quick ? '' : ' (npm run bench -- --promote turns them into quality profiles)'}`);
 for (const r of results) console.log(`  ${r.name.padEnd(22)} ${r.medianMs.toFixed(2).padStart(8)} ms  ${r.ratioToFloor.toFixed(2)}×  ΔE00 ${r.score.frame.deltaE.toFixed(2)}`);
+for (const r of webgpuSweep?.results ?? []) console.log(`  WebGPU: ${r.name.padEnd(22)} CPU ${r.ratioToFloor.toFixed(2)}×  GPU ${r.gpuRatioToFloor === null ? '—' : `${r.gpuRatioToFloor.toFixed(2)}×`}  ΔE00 ${r.score.frame.deltaE.toFixed(2)}`);
