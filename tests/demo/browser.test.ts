@@ -123,8 +123,9 @@ it('updates the frame-time readout', async () => {
   await waitFrames(3);
   await page.waitForTimeout(300);
   const second = await page.textContent('#stats');
-  expect(first).toMatch(/^frame \d+\.\d ms/);
-  expect(second).toMatch(/^frame \d+\.\d ms/);
+  // the readout names the renderer first (the demo's renderer switch)
+  expect(first).toMatch(/^WebGL2 · frame \d+\.\d ms/);
+  expect(second).toMatch(/^WebGL2 · frame \d+\.\d ms/);
   expect(second).not.toBe(first);
 });
 

@@ -12,8 +12,9 @@ export class FrameTimer {
   private readonly pending: WebGLQuery[] = [];
   private active: WebGLQuery | null = null;
 
-  constructor(private readonly gl: WebGL2RenderingContext) {
-    this.timer = gl.getExtension('EXT_disjoint_timer_query_webgl2');
+  /** `gl`: the WebGL2 context whose GPU time to measure; null (WebGPURenderer): CPU time only. */
+  constructor(private readonly gl: WebGL2RenderingContext | null) {
+    this.timer = gl ? gl.getExtension('EXT_disjoint_timer_query_webgl2') : null;
   }
 
   /** After a context loss the queries and the extension object are gone: start again. */
@@ -21,7 +22,7 @@ export class FrameTimer {
     this.pending.length = 0;
     this.active = null;
     this.gpuMs = null;
-    this.timer = this.gl.isContextLost() ? null : this.gl.getExtension('EXT_disjoint_timer_query_webgl2');
+    this.timer = !this.gl || this.gl.isContextLost() ? null : this.gl.getExtension('EXT_disjoint_timer_query_webgl2');
   }
 
   get hasGpuTimer(): boolean {
@@ -29,7 +30,7 @@ export class FrameTimer {
   }
 
   begin(now: number): void {
-    if (this.gl.isContextLost()) return;
+    if (this.gl?.isContextLost()) return;
     if (this.last > 0) {
       const dt = now - this.last;
       this.frameMs = this.frames < 2 ? dt : this.frameMs * 0.9 + dt * 0.1;
@@ -37,7 +38,7 @@ export class FrameTimer {
     this.last = now;
     this.frames++;
     if (this.active) this.end(); // a frame that threw before end(): close its query
-    if (this.timer && this.pending.length < 4) {
+    if (this.gl && this.timer && this.pending.length < 4) {
       this.active = this.gl.createQuery();
       if (this.active) this.gl.beginQuery(this.timer.TIME_ELAPSED_EXT, this.active);
     }
@@ -45,7 +46,7 @@ export class FrameTimer {
 
   end(): void {
     const gl = this.gl;
-    if (gl.isContextLost()) return;
+    if (!gl || gl.isContextLost()) return;
     if (this.timer && this.active) {
       gl.endQuery(this.timer.TIME_ELAPSED_EXT);
       this.pending.push(this.active);

@@ -1,6 +1,13 @@
 import GUI from 'lil-gui';
 import { ACESFilmicToneMapping, AgXToneMapping, FogExp2, NeutralToneMapping, NoToneMapping, Vector3, type ToneMapping, type WebGLRenderer } from 'three';
+import type { WebGPURenderer } from 'three/webgpu';
 import { LAKE_PRESETS, TERRAIN_DEFAULTS, type LakePreset, type LakeScene } from '@shoal/three';
+import type { LakeScene as WebGPULakeScene } from '@shoal/three/webgpu';
+import type { Sky as WebGPUSky, Terrain as WebGPUTerrain, WaterSystem as WebGPUWaterSystem } from '@shoal/three/webgpu';
+
+/** The lake on either renderer: the same uniforms by the same names. */
+export type DemoLake = LakeScene | WebGPULakeScene<WebGPUWaterSystem, WebGPUTerrain, WebGPUSky>;
+export type DemoRenderer = WebGLRenderer | WebGPURenderer;
 
 /** Sun placement for the panel, in degrees. */
 export interface SunAngles {
@@ -21,7 +28,7 @@ export function sunDirection({ elevation, azimuth }: SunAngles, target = new Vec
  */
 const TONE_MAPPINGS: Record<string, ToneMapping> = { none: NoToneMapping, ACES: ACESFilmicToneMapping, AgX: AgXToneMapping, Neutral: NeutralToneMapping };
 
-export function createControls(lake: LakeScene, renderer: WebGLRenderer): GUI {
+export function createControls(lake: DemoLake, renderer: DemoRenderer): GUI {
   const gui = new GUI({ title: 'Shoal' });
   const terrain = lake.terrain.material.uniforms;
   const water = lake.water.material.uniforms;
@@ -58,7 +65,8 @@ export function createControls(lake: LakeScene, renderer: WebGLRenderer): GUI {
   ripples.add(water.normalStrength, 'value', 0, 1, 0.01).name('normal strength');
   ripples.add(lake.water.material, 'fresnel', ['schlick', 'exact']).name('Fresnel');
   ripples.add(lake.water, 'resolutionScale', 0.125, 1, 0.125).name('target resolution');
-  ripples.add(lake.water, 'refraction', ['separate', 'reuse']).name('refraction');
+  // (the WebGPU path refracts the opaque pass's image only)
+  if ('refractionPass' in lake.water) ripples.add(lake.water, 'refraction', ['separate', 'reuse']).name('refraction');
   ripples.addColor(state, 'waterColor').name('water colour').onChange((hex: string) => water.waterColor.value.set(hex));
   ripples.add(water.waterOpacity, 'value', 0, 1, 0.01).name('water opacity');
 
