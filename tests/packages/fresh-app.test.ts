@@ -58,7 +58,9 @@ function makeApp(name: string, version: string, main: string): string {
   // node's types for the kit (its Buffer, playwright's): a user of @shoal/testkit has them
   writeFileSync(join(dir, 'tsconfig.json'), JSON.stringify({ compilerOptions: { target: 'ES2022', module: 'ESNext', moduleResolution: 'Bundler', strict: true, noEmit: true, skipLibCheck: false, lib: ['ES2022', 'DOM'], types: ['node'] }, include: ['src'] }, null, 2));
   // every public package's types, checked with the app's (the build bundles main.ts only)
-  writeFileSync(join(dir, 'src', 'packages.ts'), `${PUBLIC.map((p) => `import type * as ${p} from '@shoal/${p}';`).join('\n')}\nexport type Everything = [${PUBLIC.map((p) => `typeof ${p}`).join(', ')}];\n`);
+  // (and @shoal/three/webgpu's, which needs three r187 or later: its three/webgpu and three/tsl)
+  const entries = [...PUBLIC.map((p) => [p, `@shoal/${p}`]), ...(Number(version.split('.')[1]) >= 187 ? [['threeWebgpu', '@shoal/three/webgpu']] : [])];
+  writeFileSync(join(dir, 'src', 'packages.ts'), `${entries.map(([alias, entry]) => `import type * as ${alias} from '${entry}';`).join('\n')}\nexport type Everything = [${entries.map(([alias]) => `typeof ${alias}`).join(', ')}];\n`);
   writeFileSync(join(dir, 'index.html'), '<!doctype html><html><head><meta charset="utf-8"><link rel="icon" href="data:,"><style>body{margin:0}</style></head><body><script type="module" src="./src/main.ts"></script></body></html>\n');
   writeFileSync(join(dir, 'src', 'main.ts'), main);
   return dir;
