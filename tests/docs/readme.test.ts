@@ -88,7 +88,7 @@ it('the committed API reference (docs/api) is what typedoc generates now', () =>
 
 it('docs/stability.md has a row for every case the stability tests record, and no other', () => {
   const documented = [...readFileSync('docs/stability.md', 'utf8').matchAll(/^\| (\d+[a-z]?) \|/gm)].map((m) => m[1]!).sort();
-  const sources = ['tests/stability', 'tests/demo'].flatMap((dir) => readdirSync(dir).map((file) => readFileSync(join(dir, file), 'utf8')));
+  const sources = ['tests/stability', 'tests/demo'].flatMap((dir) => readdirSync(dir).filter((file) => file.endsWith('.ts')).map((file) => readFileSync(join(dir, file), 'utf8')));
   const recorded = sources.flatMap((text) => [...text.matchAll(/recordStability\(\{\s*id: '([^']+)'/g)].map((m) => m[1]!)).sort();
   expect(documented).toEqual(recorded);
   expect(documented.length).toBeGreaterThanOrEqual(13);
