@@ -14,6 +14,7 @@ const common = {
   moduleNameMapper: {
     '^@shoal/(shaders|testkit|three|reference|bench)$': '<rootDir>/packages/$1/src/index.ts',
     '^@shoal/reference/terrain$': '<rootDir>/packages/reference/src/terrain.ts',
+    '^@shoal/three/webgpu$': '<rootDir>/packages/three/src/webgpu/index.ts',
     '^(\\.{1,2}/.*)\\.js$': '$1',
   },
 };

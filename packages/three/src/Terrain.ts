@@ -1,14 +1,13 @@
-import { Box3, DoubleSide, BackSide, Matrix3, Matrix4, Mesh, PlaneGeometry, Ray, Sphere, Vector2, Vector3, type Intersection, type Raycaster, type WebGLRenderer } from 'three';
-import { terrainGradient, terrainHeight } from '@shoal/reference/terrain';
+import { Box3, Mesh, PlaneGeometry, Sphere, type Intersection, type Raycaster, type WebGLRenderer } from 'three';
 import { TerrainHeightBake } from './passes/TerrainHeightBake.js';
 import { TerrainMaterial } from './TerrainMaterial.js';
-import { firstCrossing, marchStep, shapeBounds, terrainParameters } from './terrainSurface.js';
+import { shapeBounds, terrainParameters } from './terrainSurface.js';
+import { raycastTerrain, terrainHeightAt } from './terrainQueries.js';
 import { createTerrainShadowMaterials } from './TerrainShadowMaterials.js';
 import type { WaterEnvironment } from './WaterEnvironment.js';
 import { resolveTerrainOptions, type TerrainOptions } from './terrainOptions.js';
 export { TERRAIN_DEFAULTS, resolveTerrainOptions, type TerrainOptions } from './terrainOptions.js';
 
-const OWNER = 'createTerrain';
 
 /** The procedural terrain mesh: displaced on the GPU, with bounds that cover every displacement. */
 export class Terrain extends Mesh<PlaneGeometry, TerrainMaterial> {
@@ -128,19 +127,7 @@ export class Terrain extends Mesh<PlaneGeometry, TerrainMaterial> {
    * since its heights are then not vertical.
    */
   heightAt(x: number, z: number): number {
-    if (!Number.isFinite(x) || !Number.isFinite(z)) throw new RangeError(`${OWNER}.heightAt: x and z must be finite numbers, got (${String(x)}, ${String(z)})`);
-    this.updateWorldMatrix(true, false);
-    const m = this.matrixWorld.elements;
-    // the local y axis in the world: vertical, or a height is not along it
-    const up = _up.set(m[4]!, m[5]!, m[6]!);
-    if (Math.hypot(up.x, up.z) > 1e-6 * Math.abs(up.y) || up.y <= 0) {
-      throw new RangeError(`${OWNER}.heightAt: the terrain is tilted or upside down (its up axis is (${up.x.toFixed(3)}, ${up.y.toFixed(3)}, ${up.z.toFixed(3)})); heights are defined for a terrain turned only about the vertical`);
-    }
-    const local = _point.set(x, 0, z).applyMatrix4(_inverse.copy(this.matrixWorld).invert());
-    const half = this.size / 2;
-    if (Math.abs(local.x) > half || Math.abs(local.z) > half) return NaN;
-    local.y = terrainHeight(local.x, local.z, terrainParameters(this.material.uniforms));
-    return local.applyMatrix4(this.matrixWorld).y;
+    return terrainHeightAt(this, x, z);
   }
 
   /**
@@ -149,29 +136,7 @@ export class Terrain extends Mesh<PlaneGeometry, TerrainMaterial> {
    * bisecting; with the surface's normal and uv. Faces as the material's side says (front: from above).
    */
   override raycast(raycaster: Raycaster, intersects: Intersection[]): void {
-    if (this.material.visible === false) return;
-    const inverse = _inverse.copy(this.matrixWorld).invert();
-    // the local ray keeps the world ray's parameter: t is the world distance along it
-    const ray = _ray;
-    ray.origin.copy(raycaster.ray.origin).applyMatrix4(inverse);
-    ray.direction.copy(raycaster.ray.direction).applyMatrix3(_linear.setFromMatrix4(inverse));
-    const shape = terrainParameters(this.material.uniforms);
-    // every height the shape has now (the geometry's bounds may predate a live change)
-    const box = shapeBounds(shape, this.size, _box);
-    const side = this.material.side;
-    const hit = firstCrossing(ray, shape, box, raycaster.near, raycaster.far, marchStep(shape, this.size, this.segments), (fromAbove) => side === DoubleSide || fromAbove === (side !== BackSide));
-    if (!hit) return;
-    const local = ray.at(hit.t, new Vector3());
-    const [gx, gz] = terrainGradient(local.x, local.z, shape);
-    const normal = new Vector3(-gx, 1, -gz).applyMatrix3(_normalMatrix.getNormalMatrix(this.matrixWorld)).normalize();
-    intersects.push({
-      distance: hit.t,
-      point: local.clone().applyMatrix4(this.matrixWorld),
-      object: this,
-      face: null,
-      normal,
-      uv: new Vector2(local.x / this.size + 0.5, 0.5 - local.z / this.size),
-    });
+    raycastTerrain(this, raycaster, intersects);
   }
 
   override dispose(): void {
@@ -186,14 +151,6 @@ export class Terrain extends Mesh<PlaneGeometry, TerrainMaterial> {
     this.removeFromParent();
   }
 }
-
-const _up = new Vector3();
-const _point = new Vector3();
-const _inverse = new Matrix4();
-const _normalMatrix = new Matrix3();
-const _linear = new Matrix3();
-const _ray = new Ray();
-const _box = new Box3();
 
 /** The paper's terrain (section 7): a subdivided plane displaced by the noisy Gaussian of eq 9. */
 export function createTerrain(options: TerrainOptions = {}): Terrain {

@@ -3,11 +3,13 @@
 // the TSL generated from the GLSL chunks as glsl/terrain.vert.glsl and terrain.frag.glsl do for
 // WebGLRenderer: the grid moved to shoal_terrainHeight, its normal from the height's gradient,
 // the fine bump and colour from shoal_fbmGrad, lit by the paper's Phong (eqs 14–15) under the
-// shared sun. Heights are computed per vertex (no bake), and three's shadows are not used.
-import { Box3, Mesh, MeshBasicNodeMaterial, PlaneGeometry, Sphere } from 'three/webgpu';
+// shared sun. Heights are computed per vertex (no bake), and three's shadows are not used;
+// heightAt and raycasts are the WebGL terrain's (terrainQueries.ts).
+import { Box3, Mesh, MeshBasicNodeMaterial, PlaneGeometry, Sphere, type Intersection, type Raycaster } from 'three/webgpu';
 import { cameraPosition, float, modelWorldMatrix, normalize, positionGeometry, uniform, varying, vec3, vec4 } from 'three/tsl';
 import { resolveTerrainOptions, type TerrainOptions } from '../terrainOptions.js';
 import type { TerrainUniforms } from '../TerrainMaterial.js';
+import { raycastTerrain, terrainHeightAt } from '../terrainQueries.js';
 import { shapeBounds, terrainParameters } from '../terrainSurface.js';
 import type { WaterEnvironment } from '../WaterEnvironment.js';
 import { shoalNodes, shoalNodesByOctaves } from './nodes.generated.js';
@@ -17,7 +19,8 @@ type NodeValue = any;
 type NodeFunction = (...args: unknown[]) => NodeValue;
 
 /** The terrain's uniforms (TSL uniform nodes; `.value` as WebGL TerrainMaterial's), by the same names. */
-export type TerrainNodeUniforms = { [K in Exclude<keyof TerrainUniforms, 'shoalHeights' | 'shoalGridColumns' | number>]: UniformValue<TerrainUniforms[K]['value']> };
+type NamedKeys<T> = keyof { [K in keyof T as string extends K ? never : number extends K ? never : K]: T[K] };
+export type TerrainNodeUniforms = { [K in Exclude<NamedKeys<TerrainUniforms>, 'shoalHeights' | 'shoalGridColumns'>]: UniformValue<TerrainUniforms[K]['value']> };
 
 /** The terrain's material for WebGPURenderer: every shape and look value a live uniform. */
 export class TerrainNodeMaterial extends MeshBasicNodeMaterial {
@@ -77,6 +80,16 @@ export class Terrain extends Mesh<PlaneGeometry, TerrainNodeMaterial> {
     const box = shapeBounds(terrainParameters(this.material.uniforms as unknown as TerrainUniforms), this.size, new Box3());
     this.geometry.boundingBox = box;
     this.geometry.boundingSphere = box.getBoundingSphere(new Sphere());
+  }
+
+  /** The world height of the surface above the world point (x, z), in float64 (see the WebGL Terrain's heightAt). */
+  heightAt(x: number, z: number): number {
+    return terrainHeightAt(this, x, z);
+  }
+
+  /** Rays meet the displaced surface (see the WebGL Terrain's raycast). */
+  override raycast(raycaster: Raycaster, intersects: Intersection[]): void {
+    raycastTerrain(this, raycaster, intersects);
   }
 
   override dispose(): void {

@@ -1,0 +1,72 @@
+// @shoal/three/webgpu's objects in node, without a GPU: the same option errors as the WebGL
+// classes (terrain, sky, lake), the same ripple clock, and the terrain's height and ray queries,
+// which are the WebGL terrain's own (terrainQueries.ts) on uniforms of the same names.
+import * as THREE from 'three';
+import * as webgl from '@shoal/three';
+import * as webgpu from '@shoal/three/webgpu';
+
+const errorOf = (make: () => unknown): string => {
+  try {
+    make();
+    return 'no error';
+  } catch (error) {
+    return `${(error as Error).name}: ${(error as Error).message}`;
+  }
+};
+
+it.each([
+  ['createTerrain', { seed: 5000 }], ['createTerrain', { segments: 0.5 }], ['createTerrain', { sigma: [0, 1] }], ['createTerrain', { grassColor: 'green-ish' }],
+  ['createTerrain', { octaves: 9 }], ['createTerrain', { reflectionSegments: 4096 }], ['createTerrain', { environment: new webgl.WaterEnvironment(), sunColor: 0xffffff }], ['createTerrain', { colour: 1 }],
+  ['Sky', { horizon: 'nope' }], ['Sky', { sunDirection: [0, 0, 0] }], ['Sky', { zenith: 1, extra: true }],
+  ['createLakeScene', { preset: 'stormy' }], ['createLakeScene', { view: 'sideways' }], ['createLakeScene', { aspect: 0 }], ['createLakeScene', { water: { ior: 9 } }], ['createLakeScene', { terrain: { size: -1 } }],
+] as const)('%s(%j) throws what the WebGL path throws', (name, options) => {
+  const make = (api: Record<string, unknown>) => () => {
+    const f = api[name] as (o: unknown) => unknown;
+    return name === 'Sky' ? new (f as unknown as new (o: unknown) => unknown)(options) : f(options);
+  };
+  const expected = errorOf(make(webgl as unknown as Record<string, unknown>));
+  expect(expected).not.toBe('no error');
+  expect(errorOf(make(webgpu as unknown as Record<string, unknown>))).toBe(expected);
+});
+
+it('the terrain\'s heights and raycasts are the WebGL terrain\'s, following live shape changes', () => {
+  const gpu = webgpu.createTerrain({ seed: 3, noiseStrength: 0.8 });
+  const gl = webgl.createTerrain({ seed: 3, noiseStrength: 0.8, bakeHeights: false });
+  for (const [x, z] of [[0, 0], [3.3, -7.1], [-40, 22.5], [79, -79]] as const) expect(gpu.heightAt(x, z)).toBe(gl.heightAt(x, z));
+  expect(gpu.heightAt(0, 81)).toBeNaN();
+  gpu.material.uniforms.seed.value = 9;
+  gl.material.uniforms.seed.value = 9;
+  expect(gpu.heightAt(3.3, -7.1)).toBe(gl.heightAt(3.3, -7.1));
+  expect(gpu.heightAt(3.3, -7.1)).not.toBe(webgl.createTerrain({ seed: 3, noiseStrength: 0.8, bakeHeights: false }).heightAt(3.3, -7.1));
+  const ray = new THREE.Raycaster(new THREE.Vector3(0, 30, 0), new THREE.Vector3(0.2, -1, 0.1).normalize());
+  const [a, b] = [ray.intersectObject(gpu)[0]!, ray.intersectObject(gl)[0]!];
+  expect(a.distance).toBeCloseTo(b.distance, 9);
+  expect(a.point.y).toBeCloseTo(gpu.heightAt(a.point.x, a.point.z), 4);
+  expect(() => gpu.heightAt(Number.NaN, 0)).toThrow(/heightAt: x and z must be finite numbers/);
+});
+
+it('the water keeps the WebGL water\'s ripple clock, and checks update()', () => {
+  const [gpu, gl] = [new webgpu.WaterSystem({ ripplePeriod: 10 }), new webgl.WaterSystem({ ripplePeriod: 10 })];
+  for (const dt of [3, 4.5, 6]) {
+    gpu.update(dt);
+    gl.update(dt);
+  }
+  expect(gpu.material.uniforms.time.value).toBeCloseTo(gl.material.uniforms.time.value, 12);
+  expect(gpu.material.uniforms.time.value).toBeCloseTo(3.5, 12);
+  expect(errorOf(() => gpu.update(-1))).toBe(errorOf(() => gl.update(-1)));
+  gpu.dispose();
+  gl.dispose();
+});
+
+it('the lake is the WebGL lake: the same views, terrain and water placement', () => {
+  const [gpu, gl] = [webgpu.createLakeScene({ view: 'grazing', time: 2 }), webgl.createLakeScene({ view: 'grazing', time: 2 })];
+  expect(gpu.camera.position.toArray()).toEqual(gl.camera.position.toArray());
+  expect(gpu.terrain.size).toBe(gl.terrain.size);
+  expect(gpu.water.size).toBe(gl.water.size);
+  expect(gpu.water.material.uniforms.time.value).toBe(gl.water.material.uniforms.time.value);
+  // one sun for the three, as in the WebGL lake
+  expect(gpu.water.environment).toBe(gpu.sky.environment);
+  expect(gpu.terrain.environment).toBe(gpu.sky.environment);
+  gpu.dispose();
+  gl.dispose();
+});
