@@ -9,7 +9,7 @@ import { join } from 'node:path';
 import type { Browser } from 'playwright-core';
 import { launchChromium, serveFolder } from '../helpers/browser';
 
-interface Frame { backend: string; pixels: number[]; mirrored: [number, number]; lastFrame?: Record<string, unknown>; memoryBefore?: Record<string, number>; memoryWith?: Record<string, number>; memoryLater?: Record<string, number>; memoryAfter?: Record<string, number> }
+interface Frame { backend: string; refraction: string; pixels: number[]; mirrored: [number, number]; lastFrame?: Record<string, unknown>; memoryBefore?: Record<string, number>; memoryWith?: Record<string, number>; memoryLater?: Record<string, number>; memoryAfter?: Record<string, number> }
 interface Result { size: number; frames: Frame[]; errors: Array<{ options: string; webgl: string; webgpu: string }>; unsupported: string[]; lakes: { size: number; webgl: number[]; webgpu: number[]; fallback: number[] }; error?: string }
 let result: Result;
 let browser: Browser;
@@ -39,8 +39,10 @@ afterAll(async () => {
   await server?.close();
 });
 
-const frame = (backend: string): Frame => result.frames.find((f) => f.backend === backend)!;
+const frame = (backend: string, refraction = 'reuse'): Frame => result.frames.find((f) => f.backend === backend && f.refraction === refraction)!;
 const BACKENDS = ['WebGPU', 'WebGL2 fallback'];
+/** Each backend with each refraction mode. */
+const CASES = BACKENDS.flatMap((backend) => ['reuse', 'separate'].map((refraction) => [backend, refraction] as const));
 
 /** The centroid of the red ball's pixels in rows [fromRow, size), top-down. */
 function redCentroid(f: Frame, fromRow: number): [number, number, number] {
@@ -61,21 +63,24 @@ function redCentroid(f: Frame, fromRow: number): [number, number, number] {
   return [x / n, y / n, n];
 }
 
-it('draws on both of WebGPURenderer\'s backends, with its reflection and the opaque pass', () => {
-  expect(result.frames.map((f) => f.backend)).toEqual(['WebGLRenderer', ...BACKENDS]);
-  for (const backend of BACKENDS) expect(frame(backend).lastFrame).toEqual({ reflection: true, refraction: false, reusedOpaque: true });
+it('draws on both of WebGPURenderer\'s backends, with its reflection and either refraction', () => {
+  expect(result.frames.map((f) => `${f.backend} ${f.refraction}`)).toEqual(['reuse', 'separate'].flatMap((r) => ['WebGLRenderer', ...BACKENDS].map((b) => `${b} ${r}`)));
+  for (const backend of BACKENDS) {
+    expect(frame(backend).lastFrame).toEqual({ reflection: true, refraction: false, reusedOpaque: true });
+    expect(frame(backend, 'separate').lastFrame).toEqual({ reflection: true, refraction: true, reusedOpaque: false });
+  }
 });
 
-it.each(BACKENDS)('on %s, the reflected ball lands where the mirror law puts it', (backend) => {
+it.each(CASES)('on %s (%s refraction), the reflected ball lands where the mirror law puts it', (backend, refraction) => {
   // below the horizon (row 45 and down) only the reflection shows; its centre is where the ball's mirror image projects
-  const [x, y, n] = redCentroid(frame(backend), 45);
-  const [mx, my] = frame(backend).mirrored;
+  const [x, y, n] = redCentroid(frame(backend, refraction), 45);
+  const [mx, my] = frame(backend, refraction).mirrored;
   expect(n).toBeGreaterThan(20);
   expect(Math.hypot(x - mx, y - my)).toBeLessThan(1.5);
 });
 
-it.each(BACKENDS)('on %s, the image matches the WebGL WaterSystem\'s on the same scene and camera', (backend) => {
-  const [a, b] = [frame('WebGLRenderer').pixels, frame(backend).pixels];
+it.each(CASES)('on %s (%s refraction), the image matches the WebGL WaterSystem\'s on the same scene and camera', (backend, refraction) => {
+  const [a, b] = [frame('WebGLRenderer', refraction).pixels, frame(backend, refraction).pixels];
   let sum = 0;
   let worst = 0;
   let off = 0;
@@ -86,16 +91,17 @@ it.each(BACKENDS)('on %s, the image matches the WebGL WaterSystem\'s on the same
     worst = Math.max(worst, d);
     if (d > 3) off++;
   }
-  // measured: 0.06 levels mean on both backends, 0.19% of the channels more than 3 levels off (the
-  // edges of the ball and box, rasterised apart; at most 27); with the refraction off and the mirror
-  // 0.5 below the plane, 11 levels mean (tried)
+  // measured: 'reuse' 0.06 levels mean on both backends, 0.19% of the channels more than 3 levels
+  // off (the edges of the ball and box, rasterised apart; at most 27); 'separate' 0.24 (WebGPU) and
+  // 0.03 (fallback), at most 0.33% off; with the refraction off and the mirror 0.5 below the plane,
+  // 11 levels mean, and 'separate' with OpenGL's oblique formula on WebGPU fails too (tried)
   expect(sum / (a.length * 0.75)).toBeLessThan(0.5);
   expect(off / (a.length * 0.75)).toBeLessThan(0.01);
   expect(worst).toBeGreaterThan(0);
 });
 
-it.each(BACKENDS)('on %s, dispose() frees what the water made, and nothing grows per frame', (backend) => {
-  const { memoryBefore: before, memoryWith: drawing, memoryLater: later, memoryAfter: after } = frame(backend);
+it.each(CASES)('on %s (%s refraction), dispose() frees what the water made, and nothing grows per frame', (backend, refraction) => {
+  const { memoryBefore: before, memoryWith: drawing, memoryLater: later, memoryAfter: after } = frame(backend, refraction);
   // the water's geometry, programs, its reflection's target and the copies of the opaque pass
   expect(drawing!.textures).toBeGreaterThan(before!.textures!);
   expect(drawing!.renderTargets).toBeGreaterThan(before!.renderTargets!);
@@ -111,8 +117,9 @@ it('bad options get the WebGL WaterSystem\'s errors, and the options the WebGPU 
   for (const { options, webgl, webgpu } of result.errors) expect([options, webgpu]).toEqual([options, webgl]);
   expect(result.errors.every((e) => e.webgl !== 'no error')).toBe(true);
   expect(result.unsupported).toEqual([
-    "RangeError: WaterSystem: refraction 'separate' is not available on WebGPURenderer yet: use 'reuse' (the default)",
     "RangeError: WaterSystem: reflectionMethod 'screenSpace' is not available on WebGPURenderer yet: use 'planar' (the default)",
+    "RangeError: WaterSystem: clipMode 'clipPlane' is not available on WebGPURenderer: its reflection clips with an oblique near plane ('oblique', the default)",
+    "RangeError: WaterSystem: reflectionUpdate 'onChange' is not available on WebGPURenderer yet: use 'always' (the default)",
   ]);
 });
 

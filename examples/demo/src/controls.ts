@@ -65,8 +65,7 @@ export function createControls(lake: DemoLake, renderer: DemoRenderer): GUI {
   ripples.add(water.normalStrength, 'value', 0, 1, 0.01).name('normal strength');
   ripples.add(lake.water.material, 'fresnel', ['schlick', 'exact']).name('Fresnel');
   ripples.add(lake.water, 'resolutionScale', 0.125, 1, 0.125).name('target resolution');
-  // (the WebGPU path refracts the opaque pass's image only)
-  if ('refractionPass' in lake.water) ripples.add(lake.water, 'refraction', ['separate', 'reuse']).name('refraction');
+  ripples.add(lake.water, 'refraction', ['separate', 'reuse']).name('refraction');
   ripples.addColor(state, 'waterColor').name('water colour').onChange((hex: string) => water.waterColor.value.set(hex));
   ripples.add(water.waterOpacity, 'value', 0, 1, 0.01).name('water opacity');
 

@@ -2,7 +2,7 @@
 // Lengyel's oblique near-plane clipping ("Oblique View Frustum Depth Projection and Clipping",
 // Journal of Game Development 1(2), 2005): the near plane is moved onto the water plane, so the
 // mirrored view keeps only what is on the reflected side, without clip-plane shader variants.
-import { Matrix4, Plane, Vector3, Vector4, type Camera, type PerspectiveCamera } from 'three';
+import { Matrix4, Plane, Vector3, Vector4, WebGPUCoordinateSystem, type Camera, type PerspectiveCamera } from 'three';
 
 const _position = new Vector3();
 const _target = new Vector3();
@@ -88,6 +88,8 @@ export function obliqueClipFits(camera: Camera, plane: Plane): boolean {
  * plane. OpenGL depth (z/w from −1 at near to 1 at far): q = P⁻¹(sgn Cx, sgn Cy, 1, 1) and the
  * third row becomes 2C/(C·q) − row 4. three's reversed depth (z/w from 1 at near to 0 at far, kept
  * where w − z ≥ 0): q = P⁻¹(sgn Cx, sgn Cy, 0, 1) and the third row becomes row 4 − C/(C·q).
+ * WebGPU's depth (a camera in WebGPUCoordinateSystem: z/w from 0 at near to 1 at far):
+ * q = P⁻¹(sgn Cx, sgn Cy, 1, 1) and the third row becomes C/(C·q).
  * Works for perspective and orthographic projections; x and y of the projection are unchanged,
  * so projective texture lookups may use either matrix.
  */
@@ -103,6 +105,13 @@ export function applyObliqueNearPlane(camera: Camera, worldPlane: Plane): void {
     e[6] = e[7]! - _clip.y * scale;
     e[10] = e[11]! - _clip.z * scale;
     e[14] = e[15]! - _clip.w * scale;
+  } else if (camera.coordinateSystem === WebGPUCoordinateSystem) {
+    _corner.set(Math.sign(_clip.x), Math.sign(_clip.y), 1, 1).applyMatrix4(_inverse);
+    const scale = 1 / _clip.dot(_corner);
+    e[2] = _clip.x * scale;
+    e[6] = _clip.y * scale;
+    e[10] = _clip.z * scale;
+    e[14] = _clip.w * scale;
   } else {
     _corner.set(Math.sign(_clip.x), Math.sign(_clip.y), 1, 1).applyMatrix4(_inverse);
     const scale = 2 / _clip.dot(_corner);

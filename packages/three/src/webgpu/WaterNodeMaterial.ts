@@ -68,6 +68,8 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
   private fresnelMode: FresnelMode;
   private octaveCount: number;
   private reflectionSampler: ReflectionSampler | null = null;
+  /** 'separate': the refraction's own image (a RefractionNode); else the copy of the opaque pass. */
+  private refractionSampler: ReflectionSampler | null = null;
   /** The nodes that copy the opaque pass, and the textures they were seen to copy into (one per target drawn into). */
   private readonly viewportCopies = new Set<{ value: { dispose(): void }; defaultFramebuffer?: { dispose(): void } }>();
   private readonly copyTextures = new Set<{ dispose(): void }>();
@@ -140,6 +142,12 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
     this.compose();
   }
 
+  /** Refracts the image `sampler` gives (WaterSystem's 'separate' RefractionNode), or the copy of the opaque pass (null: 'reuse'). */
+  setRefraction(sampler: ReflectionSampler | null): void {
+    this.refractionSampler = sampler;
+    this.compose();
+  }
+
   /** The shading, built from the generated functions as water.frag.glsl calls the GLSL ones. */
   private compose(): void {
     const u = this.uniforms as unknown as Record<keyof WaterNodeUniforms, NodeValue>;
@@ -168,9 +176,15 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
     // What lies beyond the surface: the opaque pass's image (three copies the target being drawn, per
     // water). Built before the reflection, so three copies the image before the reflector draws: its
     // WebGL2 backend (r187) would otherwise copy from the reflector's framebuffer, still bound.
-    const copy = viewportTexture(n.shoal_edgeSafeUV!(screenUV, offset, u.refractionTexel, margin)) as NodeValue;
-    this.viewportCopies.add(copy);
-    const seen = copy.rgb;
+    let seen: NodeValue;
+    if (this.refractionSampler) {
+      const sampler = this.refractionSampler;
+      seen = (sampler.sample(n.shoal_edgeSafeUV!(sampler.uvNode, offset, u.refractionTexel, margin)) as NodeValue).rgb;
+    } else {
+      const copy = viewportTexture(n.shoal_edgeSafeUV!(screenUV, offset, u.refractionTexel, margin)) as NodeValue;
+      this.viewportCopies.add(copy);
+      seen = copy.rgb;
+    }
     const refracting = u.refractionSource.greaterThan(0.5);
     // (from below, nothing rendered: the sky along the refracted ray; past the critical angle the reflectance is 1)
     const nothingBehind = select(below, skyAlong(refract(toEye.negate(), facing, u.ior)), u.waterColor);

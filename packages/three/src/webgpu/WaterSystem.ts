@@ -5,14 +5,16 @@
 // - the reflection is three's reflector(): the scene drawn from the camera mirrored in the
 //   water's plane, near plane made oblique at the plane (Lengyel 2005), at resolutionScale of
 //   the drawing buffer — the paper's projective reflection (Novén 2017, section 5);
-// - the refraction is the opaque pass's image (viewportTexture: a copy of what was drawn before the water), as
-//   the WebGL path's default 'reuse'.
+// - the refraction is the opaque pass's image (viewportTexture: a copy of what was drawn before
+//   the water; 'reuse', the default), or what lies beyond the plane drawn into a target of its own
+//   with an oblique near plane (RefractionNode; 'separate').
 import { Box3, Matrix3, Mesh, Object3D, PlaneGeometry, Plane, Vector2, type Camera, type Renderer } from 'three/webgpu';
 import { reflector } from 'three/tsl';
-import { checkNumber } from '../options.js';
+import { checkChoice, checkNumber } from '../options.js';
 import { surfacePlane } from '../surfacePlane.js';
 import type { WaterEnvironment } from '../WaterEnvironment.js';
 import { resolveWaterSystemOptions, type RefractionMode, type WaterSystemOptions } from '../waterSystemOptions.js';
+import { RefractionNode } from './RefractionNode.js';
 import { WaterNodeMaterial } from './WaterNodeMaterial.js';
 
 const OWNER = 'WaterSystem';
@@ -22,7 +24,6 @@ const _size = new Vector2();
 
 /** The option values the WebGPU path does not have yet, each with what to use instead. */
 const NOT_ON_WEBGPU: Array<[keyof WaterSystemOptions, unknown, string]> = [
-  ['refraction', 'separate', "refraction 'separate' is not available on WebGPURenderer yet: use 'reuse' (the default)"],
   ['reflectionMethod', 'screenSpace', "reflectionMethod 'screenSpace' is not available on WebGPURenderer yet: use 'planar' (the default)"],
   ['clipMode', 'clipPlane', "clipMode 'clipPlane' is not available on WebGPURenderer: its reflection clips with an oblique near plane ('oblique', the default)"],
   ['reflectionUpdate', 'onChange', "reflectionUpdate 'onChange' is not available on WebGPURenderer yet: use 'always' (the default)"],
@@ -40,13 +41,17 @@ export class WaterSystem extends Object3D {
   /** three's reflector node: its `target` lies in the surface, facing up. */
   readonly reflection: ReflectorNode;
   readonly size: number;
-  readonly refraction: RefractionMode = 'reuse';
   /** The measured profile quality 'auto' chose, or null. */
   readonly qualityProfile: string | null;
-  /** What the last render of the water did (see the WebGL WaterSystem's): here, whether it sampled a reflection and the opaque pass's image. */
+  /** What the last render of the water did (see the WebGL WaterSystem's): whether it sampled a reflection, the separate refraction, or the opaque pass's image. */
   readonly lastFrame = { reflection: false, refraction: false, reusedOpaque: false };
 
   private readonly plane = new Plane();
+  private readonly worldPlane = new Plane();
+  private readonly planeFrame = new Matrix3();
+  private refractionMode: RefractionMode;
+  private refractionNode: RefractionNode | null = null;
+  private readonly clipBias: number;
   private readonly bounds = new Box3();
   private reflectionScale = 0.5;
 
@@ -70,6 +75,9 @@ export class WaterSystem extends Object3D {
       return node;
     } });
     this.material.uniforms.reflectionSource.value = 1;
+    this.clipBias = o.clipBias;
+    this.refractionMode = o.refraction;
+    this.useRefraction(o.refraction);
 
     this.surface = new Mesh(new PlaneGeometry(this.size, this.size).rotateX(-Math.PI / 2), this.material);
     this.surface.name = 'ShoalWater.surface';
@@ -96,6 +104,48 @@ export class WaterSystem extends Object3D {
     (this.reflection.reflector as unknown as { resolutionScale: number }).resolutionScale = this.reflectionScale;
   }
 
+  /**
+   * What the water refracts: 'reuse' (the default) the copy of the opaque pass drawn before it;
+   * 'separate' the scene beyond the plane drawn into a target of its own (the paper's method).
+   */
+  get refraction(): RefractionMode {
+    return this.refractionMode;
+  }
+  set refraction(mode: RefractionMode) {
+    const next = checkChoice(OWNER, 'refraction', mode, ['separate', 'reuse'] as const);
+    if (next === this.refractionMode) return;
+    this.refractionMode = next;
+    this.useRefraction(next);
+  }
+
+  private useRefraction(mode: RefractionMode): void {
+    if (mode === 'separate' && !this.refractionNode) {
+      const water = this;
+      this.refractionNode = new RefractionNode({
+        // the plane from this frame's world matrix (the pass may run before the surface's onBeforeRender)
+        get plane() {
+          surfacePlane(water.surface.matrixWorld, water.worldPlane, water.planeFrame);
+          return water.worldPlane;
+        },
+        get waterColor() {
+          return water.material.uniforms.waterColor.value;
+        },
+        get sky() {
+          return water.environment.sky;
+        },
+        get resolutionScale() {
+          return water.reflectionScale;
+        },
+        clipBias: this.clipBias,
+      });
+    }
+    const node = this.refractionNode;
+    this.material.setRefraction(mode === 'separate' && node ? { uvNode: node.uvNode, sample: (uv) => {
+      node.uvNode = uv as never;
+      return node;
+    } } : null);
+  }
+
   /** The water level (world y of the surface when it has no parent transform). */
   get level(): number {
     return this.position.y;
@@ -114,6 +164,7 @@ export class WaterSystem extends Object3D {
   /** Frees every GPU resource this system created (its reflection's targets, geometry and material). */
   override dispose(): void {
     this.reflection.dispose();
+    this.refractionNode?.dispose();
     this.surface.geometry.dispose();
     this.material.dispose();
     this.removeFromParent();
@@ -134,13 +185,14 @@ export class WaterSystem extends Object3D {
     uniforms.orthographic.value = orthographic ? 1 : 0;
     uniforms.viewDirection.value.set(m[8]!, m[9]!, m[10]!).normalize();
     renderer.getDrawingBufferSize(_size);
-    uniforms.refractionTexel.value.set(1 / _size.x, 1 / _size.y);
+    const refractionScale = this.refractionMode === 'separate' ? this.reflectionScale : 1;
+    uniforms.refractionTexel.value.set(1 / Math.max(1, Math.round(_size.x * refractionScale)), 1 / Math.max(1, Math.round(_size.y * refractionScale)));
     uniforms.reflectionTexel.value.set(1 / Math.max(1, Math.round(_size.x * this.reflectionScale)), 1 / Math.max(1, Math.round(_size.y * this.reflectionScale)));
     // three's reflector leaves its image empty while the camera is behind the plane (under the water)
     const below = this.plane.distanceToPoint(camera.getWorldPosition(this.bounds.min)) < 0;
     uniforms.reflectionSource.value = below ? 0 : 1;
     this.lastFrame.reflection = !below;
-    this.lastFrame.refraction = false;
-    this.lastFrame.reusedOpaque = true;
+    this.lastFrame.refraction = this.refractionMode === 'separate';
+    this.lastFrame.reusedOpaque = this.refractionMode === 'reuse';
   }
 }

@@ -9,6 +9,7 @@ import { createLakeScene as createGPULake, WaterSystem as GPUWaterSystem } from 
 
 const SIZE = 96;
 const water = { size: 80, rippleStrength: 0, normalStrength: 0, waterOpacity: 0.2 };
+type Refraction = 'reuse' | 'separate';
 
 /** A red ball above flat water (its reflection below the horizon), a green box below it, a dark bed. */
 function buildScene() {
@@ -36,13 +37,13 @@ function flipRows(pixels: Uint8Array): number[] {
   return out;
 }
 
-function drawWebGL() {
+function drawWebGL(refraction: Refraction) {
   const renderer = new THREE.WebGLRenderer();
   renderer.setSize(SIZE, SIZE, false);
   const target = new THREE.WebGLRenderTarget(SIZE, SIZE);
   target.texture.colorSpace = THREE.SRGBColorSpace;
   const { scene, camera, mirrored } = buildScene();
-  const w = new GLWaterSystem(water);
+  const w = new GLWaterSystem({ ...water, refraction });
   scene.add(w);
   renderer.setRenderTarget(target);
   renderer.render(scene, camera);
@@ -52,7 +53,7 @@ function drawWebGL() {
   w.dispose();
   target.dispose();
   renderer.dispose();
-  return { backend: 'WebGLRenderer', pixels: flipRows(pixels), mirrored };
+  return { backend: 'WebGLRenderer', refraction, pixels: flipRows(pixels), mirrored };
 }
 
 /**
@@ -61,7 +62,7 @@ function drawWebGL() {
  * read through a 2D canvas: in three r187 that backend's copy of a render target's opaque pass
  * comes out empty (measured; the canvas's is right), so a render target there refracts nothing.
  */
-async function drawWebGPU(forceWebGL: boolean) {
+async function drawWebGPU(forceWebGL: boolean, refraction: Refraction) {
   const renderer = new WebGPURenderer({ forceWebGL });
   await renderer.init();
   renderer.setSize(SIZE, SIZE, false);
@@ -76,7 +77,7 @@ async function drawWebGPU(forceWebGL: boolean) {
   renderer.render(scene, camera);
   await settle();
   const memoryBefore = { ...renderer.info.memory };
-  const w = new GPUWaterSystem(water);
+  const w = new GPUWaterSystem({ ...water, refraction });
   scene.add(w);
   renderer.render(scene, camera);
   renderer.render(scene, camera);
@@ -102,7 +103,7 @@ async function drawWebGPU(forceWebGL: boolean) {
   const memoryAfter = { ...renderer.info.memory };
   target?.dispose();
   renderer.dispose();
-  return { backend: isWebGPU ? 'WebGPU' : 'WebGL2 fallback', pixels, mirrored, lastFrame, memoryBefore, memoryWith, memoryLater, memoryAfter };
+  return { backend: isWebGPU ? 'WebGPU' : 'WebGL2 fallback', refraction, pixels, mirrored, lastFrame, memoryBefore, memoryWith, memoryLater, memoryAfter };
 }
 
 const LAKE = 128;
@@ -170,9 +171,10 @@ function errorOf(make: () => unknown): string {
 }
 
 async function run() {
-  const frames = [drawWebGL(), await drawWebGPU(false), await drawWebGPU(true)];
+  const frames = [];
+  for (const refraction of ['reuse', 'separate'] as const) frames.push(drawWebGL(refraction), await drawWebGPU(false, refraction), await drawWebGPU(true, refraction));
   const errors = BAD_OPTIONS.map((options) => ({ options: JSON.stringify(options), webgl: errorOf(() => new GLWaterSystem(options)), webgpu: errorOf(() => new GPUWaterSystem(options)) }));
-  const unsupported = [{ refraction: 'separate' }, { reflectionMethod: 'screenSpace' }].map((options) => errorOf(() => new GPUWaterSystem(options as never)));
+  const unsupported = [{ reflectionMethod: 'screenSpace' }, { clipMode: 'clipPlane' }, { reflectionUpdate: 'onChange' }].map((options) => errorOf(() => new GPUWaterSystem(options as never)));
   const lakes = { size: LAKE, webgl: lakeWebGL(), webgpu: await lakeWebGPU(false), fallback: await lakeWebGPU(true) };
   return { size: SIZE, frames, errors, unsupported, lakes };
 }

@@ -1,0 +1,120 @@
+// The 'separate' refraction for WebGPURenderer: what lies beyond the water's plane, drawn from the
+// camera into a target of its own, its near plane made oblique at the plane (Lengyel 2005, as
+// three's Refractor and the WebGL RefractionPass do; mirrorCamera.ts handles WebGPU's depth range),
+// sampled at the fragment's screen position like the opaque pass's image. A texture node (as
+// three's ReflectorNode is) whose pass runs before each render that draws the water.
+import { Color, HalfFloatType, Node, NodeUpdateType, Plane, RenderTarget, TextureNode, Vector2, Vector3, type Camera, type Material, type NodeBuilder, type NodeFrame, type Object3D, type Renderer, type Scene } from 'three/webgpu';
+import { screenUV } from 'three/tsl';
+import { applyObliqueNearPlane, copyDrawingProperties, obliqueClipFits, waterClipPlane } from '../mirrorCamera.js';
+
+const _size = new Vector2();
+const _clear = new Color();
+const _eye = new Vector3();
+
+/** What the pass needs of its water: the plane, the colour of deep water, the sky to hide, the target scale, the clip bias. */
+export interface RefractedSurface {
+  /** The water's plane in world space, up this frame. */
+  readonly plane: Plane;
+  readonly waterColor: Color;
+  readonly sky: Object3D | null;
+  readonly resolutionScale: number;
+  readonly clipBias: number;
+}
+
+/** Renders the scene beyond the plane into a target per camera (the pass half of RefractionNode). */
+class RefractionPassNode extends Node {
+  readonly targets = new Map<Camera, RenderTarget>();
+  private readonly views = new Map<Camera, Camera>();
+  private readonly clip = new Plane();
+
+  constructor(private readonly output: RefractionNode, private readonly surface: RefractedSurface) {
+    super('void');
+    this.updateBeforeType = NodeUpdateType.RENDER;
+  }
+
+  override updateBefore(frame: NodeFrame): boolean | undefined {
+    const { renderer, scene, camera, material } = frame as unknown as { renderer: Renderer; scene: Scene; camera: Camera; material: Material };
+    const plane = this.surface.plane;
+    const cameraInFront = plane.distanceToPoint(_eye.setFromMatrixPosition(camera.matrixWorld)) >= 0;
+    let view = this.views.get(camera);
+    if (!view) {
+      view = camera.clone();
+      this.views.set(camera, view);
+    }
+    view.matrixWorld.copy(camera.matrixWorld);
+    view.matrixWorldInverse.copy(camera.matrixWorldInverse);
+    view.projectionMatrix.copy(camera.projectionMatrix);
+    view.coordinateSystem = camera.coordinateSystem;
+    copyDrawingProperties(camera, view);
+    // what lies beyond the plane only (an eye on the plane leaves the oblique projection no depth: drawn whole)
+    waterClipPlane(plane, !cameraInFront, this.surface.clipBias, this.clip);
+    if (obliqueClipFits(camera, plane)) applyObliqueNearPlane(view, this.clip);
+
+    let target = this.targets.get(camera);
+    if (!target) {
+      target = new RenderTarget(1, 1, { type: HalfFloatType });
+      this.targets.set(camera, target);
+    }
+    renderer.getDrawingBufferSize(_size);
+    const scale = this.surface.resolutionScale;
+    target.setSize(Math.max(1, Math.round(_size.x * scale)), Math.max(1, Math.round(_size.y * scale)));
+
+    const previousTarget = renderer.getRenderTarget();
+    const previousAutoClear = renderer.autoClear;
+    const background = scene.background;
+    const sky = this.surface.sky;
+    const skyVisible = sky?.visible ?? false;
+    renderer.getClearColor(_clear);
+    const clearAlpha = renderer.getClearAlpha();
+    const clearColor = _clear.clone();
+    material.visible = false;
+    try {
+      // from above, nothing beyond the surface is sky: what the pass meets nowhere is deep water
+      if (cameraInFront) {
+        scene.background = null;
+        if (sky) sky.visible = false;
+        renderer.setClearColor(this.surface.waterColor, 1);
+      }
+      renderer.autoClear = true;
+      renderer.setRenderTarget(target);
+      renderer.render(scene, view);
+    } finally {
+      scene.background = background;
+      if (sky) sky.visible = skyVisible;
+      renderer.setClearColor(clearColor, clearAlpha);
+      renderer.setRenderTarget(previousTarget);
+      renderer.autoClear = previousAutoClear;
+      material.visible = true;
+    }
+    this.output.value = target.texture;
+    return undefined;
+  }
+
+  override dispose(): void {
+    for (const target of this.targets.values()) target.dispose();
+    this.targets.clear();
+    this.views.clear();
+    super.dispose();
+  }
+}
+
+/** The refraction's image as a texture node, sampled at the screen position (set `uvNode` to offset it). */
+export class RefractionNode extends TextureNode {
+  private readonly pass: RefractionPassNode;
+
+  constructor(surface: RefractedSurface) {
+    super(new RenderTarget(1, 1).texture, screenUV);
+    this.pass = new RefractionPassNode(this, surface);
+  }
+
+  override setup(builder: NodeBuilder) {
+    this.pass.build(builder);
+    return super.setup(builder);
+  }
+
+  override dispose(): void {
+    this.pass.dispose();
+    this.value.dispose();
+    super.dispose();
+  }
+}
