@@ -1,7 +1,7 @@
 // The benchmark's WebGPU side: the paper's lake drawn by WebGPURenderer on its WebGPU backend —
 // without water (the floor), with @shoal/three/webgpu's water, and with three's own TSL waters
 // (WaterMesh, Water2Mesh) in its place — timed in interleaved rounds with CPU time per frame
-// (each frame waited for) and the main pass's GPU time from timestamp queries; images returned as PNG data URLs
+// (each frame waited for) and the last render pass's GPU time from timestamp queries; images returned as PNG data URLs
 // for the node side to score against the reference.
 import { RenderTarget, SRGBColorSpace, Vector2, Vector3, WebGPURenderer, PlaneGeometry, type Object3D } from 'three/webgpu';
 import { WaterMesh } from 'three/examples/jsm/objects/WaterMesh.js';
@@ -75,8 +75,8 @@ async function runShoalWebGPUBench(options: RunOptions) {
       renderer.render(lake.scene, lake.camera);
       await renderer.readRenderTargetPixelsAsync(target, 0, 0, 1, 1);
       const ms = performance.now() - start;
-      // three r187 returns the last pass's time only (each nested render, a reflection's, counts as
-      // a frame of its own): the main pass, not the frame; CPU time (each frame waited for) is the whole
+      // three r187 returns the time of the frame's last render pass only (a copy of the opaque pass
+      // ends one): not the frame; CPU time (each frame waited for) is the whole
       const gpuMs = await renderer.resolveTimestampsAsync('render');
       if (round >= options.warmup) {
         cpu[index]!.push(ms);

@@ -144,7 +144,7 @@ writeFileSync(join(out, 'results.json'), `${JSON.stringify(summary, null, 2)}\n`
 const svg = speedAccuracySVG(points, `Shoal: speed against accuracy (${size}², ${String(device.glRenderer)} / ${String(device.cpu)})`);
 writeFileSync(join(out, 'speed-vs-accuracy.svg'), svg);
 // the WebGPU page's chart: CPU time per frame (each waited for: the whole frame; the timestamp
-// queries give the main pass only), against the same metric
+// queries give the frame's last render pass only), against the same metric
 const webgpuPoints = webgpuSweep ? markPareto(webgpuSweep.results.map((r): ChartPoint => ({ name: r.name, ratio: r.ratioToFloor, error: r.score.frame.deltaE, kind: r.name.startsWith('floor') ? 'floor' : r.name.startsWith('Shoal') ? 'shoal' : 'peer', pareto: false }))) : [];
 if (webgpuSweep) writeFileSync(join(out, 'speed-vs-accuracy-webgpu.svg'), speedAccuracySVG(webgpuPoints, `WebGPURenderer: speed against accuracy (${size}², ${webgpuSweep.renderer}; default view)`));
 /** Where the screen-space reflection is accurate enough: its error beside the planar pass's, per view. */
@@ -214,11 +214,11 @@ const table = [
     ? [
         `## On WebGPURenderer: ${webgpuSweep.renderer}`,
         '',
-        `@shoal/three/webgpu's water (the TSL generated from the same GLSL chunks; three's reflector() for the reflection, the opaque pass's image for the refraction) on the same lake and camera, beside three's own TSL waters WaterMesh and Water2Mesh, in ${webgpuSweep.userAgent.match(/Chrome\/[\d.]+/)?.[0] ?? 'Chromium'} with --enable-unsafe-webgpu; CPU time per frame (each frame waited for: the whole frame, charted)${webgpuSweep.timerQueries ? " and the main pass's GPU time from timestamp queries (three r187 reports the last pass of a frame only: a reflection drawn in a nested render is not in it)" : ' (no timestamp queries here)'}, errors against the default view's reference. Ratios are to this page's own floor and never mixed with the tables above.`,
+        `@shoal/three/webgpu's water (the TSL generated from the same GLSL chunks; three's reflector() for the reflection, the opaque pass's image for the refraction) on the same lake and camera, beside three's own TSL waters WaterMesh and Water2Mesh, in ${webgpuSweep.userAgent.match(/Chrome\/[\d.]+/)?.[0] ?? 'Chromium'} with --enable-unsafe-webgpu; CPU time per frame (each frame waited for: the whole frame, charted)${webgpuSweep.timerQueries ? " and GPU time from timestamp queries, of the frame's last render pass only (three r187 reports that one): a copy of the opaque pass (Shoal's 'reuse' refraction, Water2Mesh's refraction) ends a pass, so their figure is what is drawn after the copy, not the frame" : ' (no timestamp queries here)'}, errors against the default view's reference. Ratios are to this page's own floor and never mixed with the tables above.`,
         '',
         '![speed against accuracy on WebGPU](speed-vs-accuracy-webgpu.svg)',
         '',
-        '| configuration | CPU ms | × floor | GPU ms, main pass | × floor | ΔE00 frame | ΔE00 water | MAE water |',
+        '| configuration | CPU ms | × floor | GPU ms, last pass | × floor | ΔE00 frame | ΔE00 water | MAE water |',
         '|---|---|---|---|---|---|---|---|',
         ...webgpuSweep.results.map((r) => `| ${r.name} | ${r.cpuMedianMs.toFixed(2)} | ${r.ratioToFloor.toFixed(2)}× | ${r.gpuMedianMs === null ? '—' : r.gpuMedianMs.toFixed(2)} | ${r.gpuRatioToFloor === null ? '—' : `${r.gpuRatioToFloor.toFixed(2)}×`} | ${r.score.frame.deltaE.toFixed(2)} | ${r.score.water.deltaE.toFixed(2)} | ${r.score.water.mae.toFixed(4)} |`),
         '',
