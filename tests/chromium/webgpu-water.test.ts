@@ -10,7 +10,7 @@ import type { Browser } from 'playwright-core';
 import { launchChromium, serveFolder } from '../helpers/browser';
 
 interface Frame { backend: string; refraction: string; pixels: number[]; mirrored: [number, number]; lastFrame?: Record<string, unknown>; memoryBefore?: Record<string, number>; memoryWith?: Record<string, number>; memoryLater?: Record<string, number>; memoryAfter?: Record<string, number> }
-interface Result { size: number; frames: Frame[]; errors: Array<{ options: string; webgl: string; webgpu: string }>; unsupported: string[]; lakes: { size: number; webgl: number[]; webgpu: number[]; fallback: number[] }; error?: string }
+interface Result { size: number; frames: Frame[]; errors: Array<{ options: string; webgl: string; webgpu: string }>; unsupported: string[]; lakes: { size: number; webgl: number[]; webgpu: number[]; fallback: number[] }; onChange: Array<[string, boolean]>; error?: string }
 let result: Result;
 let browser: Browser;
 let server: Awaited<ReturnType<typeof serveFolder>>;
@@ -66,8 +66,8 @@ function redCentroid(f: Frame, fromRow: number): [number, number, number] {
 it('draws on both of WebGPURenderer\'s backends, with its reflection and either refraction', () => {
   expect(result.frames.map((f) => `${f.backend} ${f.refraction}`)).toEqual(['reuse', 'separate'].flatMap((r) => ['WebGLRenderer', ...BACKENDS].map((b) => `${b} ${r}`)));
   for (const backend of BACKENDS) {
-    expect(frame(backend).lastFrame).toEqual({ reflection: true, refraction: false, reusedOpaque: true });
-    expect(frame(backend, 'separate').lastFrame).toEqual({ reflection: true, refraction: true, reusedOpaque: false });
+    expect(frame(backend).lastFrame).toEqual({ reflection: true, refraction: false, reusedOpaque: true, reflectionDrawn: true });
+    expect(frame(backend, 'separate').lastFrame).toEqual({ reflection: true, refraction: true, reusedOpaque: false, reflectionDrawn: true });
   }
 });
 
@@ -119,7 +119,6 @@ it('bad options get the WebGL WaterSystem\'s errors, and the options the WebGPU 
   expect(result.unsupported).toEqual([
     "RangeError: WaterSystem: reflectionMethod 'screenSpace' is not available on WebGPURenderer yet: use 'planar' (the default)",
     "RangeError: WaterSystem: clipMode 'clipPlane' is not available on WebGPURenderer: its reflection clips with an oblique near plane ('oblique', the default)",
-    "RangeError: WaterSystem: reflectionUpdate 'onChange' is not available on WebGPURenderer yet: use 'always' (the default)",
   ]);
 });
 
@@ -140,4 +139,16 @@ it.each([['WebGPU', 'webgpu'], ['WebGL2 fallback', 'fallback']] as const)('on %s
   // specular at 0.3 instead of 0.03 puts it at 13 levels mean (tried)
   expect(sum / channels).toBeLessThan(0.5);
   expect(off / channels).toBeLessThan(0.005);
+});
+
+it("with reflectionUpdate 'onChange', the reflection is drawn again after a moved object, a moved camera and invalidate(), never on the clock alone", () => {
+  expect(result.onChange).toEqual([
+    ['first frame', true],
+    ['nothing changed', false],
+    ['the ripple clock advanced', false],
+    ['the ball moved', true],
+    ['nothing changed again', false],
+    ['invalidate()', true],
+    ['the camera moved', true],
+  ]);
 });

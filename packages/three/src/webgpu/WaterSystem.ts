@@ -8,12 +8,14 @@
 // - the refraction is the opaque pass's image (viewportTexture: a copy of what was drawn before
 //   the water; 'reuse', the default), or what lies beyond the plane drawn into a target of its own
 //   with an oblique near plane (RefractionNode; 'separate').
-import { Box3, Matrix3, Mesh, Object3D, PlaneGeometry, Plane, Vector2, type Camera, type Renderer } from 'three/webgpu';
+import { Box3, Matrix3, Mesh, Object3D, PlaneGeometry, Plane, Vector2, type Camera, type NodeFrame, type Renderer, type Scene } from 'three/webgpu';
 import { reflector } from 'three/tsl';
 import { checkChoice, checkNumber } from '../options.js';
 import { surfacePlane } from '../surfacePlane.js';
 import type { WaterEnvironment } from '../WaterEnvironment.js';
 import { resolveWaterSystemOptions, type RefractionMode, type WaterSystemOptions } from '../waterSystemOptions.js';
+import { SceneSignature } from '../passes/SceneSignature.js';
+import type { ReflectionUpdate } from '../passes/ReflectionPass.js';
 import { RefractionNode } from './RefractionNode.js';
 import { WaterNodeMaterial } from './WaterNodeMaterial.js';
 
@@ -21,12 +23,12 @@ const OWNER = 'WaterSystem';
 /** Simplex noise repeats exactly over 867 units along each axis (3 · 289: the hash's ring). */
 const NOISE_PERIOD = 867;
 const _size = new Vector2();
+const isWaterSurface = (object: Object3D): boolean => object.userData.shoalWater === true;
 
 /** The option values the WebGPU path does not have yet, each with what to use instead. */
 const NOT_ON_WEBGPU: Array<[keyof WaterSystemOptions, unknown, string]> = [
   ['reflectionMethod', 'screenSpace', "reflectionMethod 'screenSpace' is not available on WebGPURenderer yet: use 'planar' (the default)"],
   ['clipMode', 'clipPlane', "clipMode 'clipPlane' is not available on WebGPURenderer: its reflection clips with an oblique near plane ('oblique', the default)"],
-  ['reflectionUpdate', 'onChange', "reflectionUpdate 'onChange' is not available on WebGPURenderer yet: use 'always' (the default)"],
 ];
 
 type ReflectorNode = ReturnType<typeof reflector>;
@@ -44,7 +46,7 @@ export class WaterSystem extends Object3D {
   /** The measured profile quality 'auto' chose, or null. */
   readonly qualityProfile: string | null;
   /** What the last render of the water did (see the WebGL WaterSystem's): whether it sampled a reflection, the separate refraction, or the opaque pass's image. */
-  readonly lastFrame = { reflection: false, refraction: false, reusedOpaque: false };
+  readonly lastFrame = { reflection: false, refraction: false, reusedOpaque: false, reflectionDrawn: false };
 
   private readonly plane = new Plane();
   private readonly worldPlane = new Plane();
@@ -52,6 +54,10 @@ export class WaterSystem extends Object3D {
   private refractionMode: RefractionMode;
   private refractionNode: RefractionNode | null = null;
   private readonly clipBias: number;
+  private updateMode: ReflectionUpdate;
+  private readonly signature = new SceneSignature();
+  /** What the reflection's image was last drawn for: camera, drawing-buffer size (-1: draw anew). */
+  private readonly drawnFor = { camera: -1, width: 0, height: 0 };
   private readonly bounds = new Box3();
   private reflectionScale = 0.5;
 
@@ -76,6 +82,8 @@ export class WaterSystem extends Object3D {
     } });
     this.material.uniforms.reflectionSource.value = 1;
     this.clipBias = o.clipBias;
+    this.updateMode = o.reflectionUpdate;
+    this.gateReflection();
     this.refractionMode = o.refraction;
     this.useRefraction(o.refraction);
 
@@ -116,6 +124,52 @@ export class WaterSystem extends Object3D {
     if (next === this.refractionMode) return;
     this.refractionMode = next;
     this.useRefraction(next);
+  }
+
+  /**
+   * When the reflection is drawn: 'always' (the default) every frame; 'onChange' only when the
+   * camera, the drawing buffer or anything the scene shows changed (SceneSignature, as the WebGL
+   * pass), or after invalidate() — the ripples' clock alone never needs a new image. Values it
+   * cannot see (a node material's own TSL uniforms among them) need invalidate().
+   */
+  get reflectionUpdate(): ReflectionUpdate {
+    return this.updateMode;
+  }
+  set reflectionUpdate(update: ReflectionUpdate) {
+    this.updateMode = checkChoice(OWNER, 'reflectionUpdate', update, ['always', 'onChange'] as const);
+    this.invalidate();
+  }
+
+  /** With reflectionUpdate 'onChange': the next frame draws the reflection anew (for a change it cannot see). */
+  invalidate(): void {
+    this.drawnFor.camera = -1;
+  }
+
+  /** three's reflector draws in its updateBefore: with 'onChange' it runs only when the image would differ. */
+  private gateReflection(): void {
+    const base = this.reflection.reflector as unknown as { updateBefore(frame: NodeFrame): unknown; hasOutput: boolean };
+    const draw = base.updateBefore.bind(base);
+    base.updateBefore = (frame: NodeFrame): unknown => {
+      const { renderer, scene, camera } = frame as unknown as { renderer: Renderer; scene: Scene; camera: Camera };
+      renderer.getDrawingBufferSize(_size);
+      const drawn = this.drawnFor;
+      if (this.updateMode === 'onChange') {
+        surfacePlane(this.surface.matrixWorld, this.worldPlane, this.planeFrame);
+        // the signature is written every frame, so the next frame compares with this one
+        const changed = this.signature.changed(scene, camera, this.worldPlane, isWaterSurface);
+        if (!changed && base.hasOutput && drawn.camera === camera.id && drawn.width === _size.x && drawn.height === _size.y) {
+          this.lastFrame.reflectionDrawn = false;
+          return undefined;
+        }
+      } else {
+        this.signature.reset();
+      }
+      drawn.camera = camera.id;
+      drawn.width = _size.x;
+      drawn.height = _size.y;
+      this.lastFrame.reflectionDrawn = true;
+      return draw(frame);
+    };
   }
 
   private useRefraction(mode: RefractionMode): void {

@@ -106,6 +106,41 @@ async function drawWebGPU(forceWebGL: boolean, refraction: Refraction) {
   return { backend: isWebGPU ? 'WebGPU' : 'WebGL2 fallback', refraction, pixels, mirrored, lastFrame, memoryBefore, memoryWith, memoryLater, memoryAfter };
 }
 
+/** reflectionUpdate 'onChange' on the WebGPU backend: which frames draw the reflection anew. */
+async function onChangeFrames(): Promise<Array<[string, boolean]>> {
+  const renderer = new WebGPURenderer();
+  await renderer.init();
+  renderer.setSize(SIZE, SIZE, false);
+  const target = new RenderTarget(SIZE, SIZE);
+  const { scene, camera } = buildScene();
+  const w = new GPUWaterSystem({ ...water, reflectionUpdate: 'onChange' });
+  scene.add(w);
+  renderer.setRenderTarget(target);
+  const ball = scene.children[0]!;
+  const steps: Array<[string, () => void]> = [
+    ['first frame', () => {}],
+    ['nothing changed', () => {}],
+    ['the ripple clock advanced', () => w.update(1.5)],
+    ['the ball moved', () => ball.position.x += 0.5],
+    ['nothing changed again', () => {}],
+    ['invalidate()', () => w.invalidate()],
+    ['the camera moved', () => { camera.position.y += 0.2; camera.updateMatrixWorld(); }],
+  ];
+  const drawn: Array<[string, boolean]> = [];
+  for (const [label, change] of steps) {
+    // one render per animation frame, as an app draws (three runs the reflector once a frame)
+    await new Promise(requestAnimationFrame);
+    change();
+    renderer.render(scene, camera);
+    drawn.push([label, w.lastFrame.reflectionDrawn]);
+  }
+  await renderer.readRenderTargetPixelsAsync(target, 0, 0, 1, 1);
+  w.dispose();
+  target.dispose();
+  renderer.dispose();
+  return drawn;
+}
+
 const LAKE = 128;
 
 /** The paper's lake at t = 2 s in the default view, by each path; rows top-down. */
@@ -174,9 +209,10 @@ async function run() {
   const frames = [];
   for (const refraction of ['reuse', 'separate'] as const) frames.push(drawWebGL(refraction), await drawWebGPU(false, refraction), await drawWebGPU(true, refraction));
   const errors = BAD_OPTIONS.map((options) => ({ options: JSON.stringify(options), webgl: errorOf(() => new GLWaterSystem(options)), webgpu: errorOf(() => new GPUWaterSystem(options)) }));
-  const unsupported = [{ reflectionMethod: 'screenSpace' }, { clipMode: 'clipPlane' }, { reflectionUpdate: 'onChange' }].map((options) => errorOf(() => new GPUWaterSystem(options as never)));
+  const onChange = await onChangeFrames();
+  const unsupported = [{ reflectionMethod: 'screenSpace' }, { clipMode: 'clipPlane' }].map((options) => errorOf(() => new GPUWaterSystem(options as never)));
   const lakes = { size: LAKE, webgl: lakeWebGL(), webgpu: await lakeWebGPU(false), fallback: await lakeWebGPU(true) };
-  return { size: SIZE, frames, errors, unsupported, lakes };
+  return { size: SIZE, frames, errors, unsupported, lakes, onChange };
 }
 
 run().then(
