@@ -1,6 +1,6 @@
 // GLSL → TSL at build time, through three's own transpiler (three/examples/jsm/transpiler:
 // GLSLDecoder → TSLEncoder), so the chunks in shaders/ stay the one source of the shading and the
-// WebGPU path never holds a second, hand-written copy. Two repairs to its output:
+// WebGPU path never holds a second, hand-written copy. Repairs to its output:
 // - a local that is assigned after its declaration must be a TSL variable (.toVar()), or the
 //   assignment writes to a shared expression node;
 // - an `out` or `inout` parameter must be the caller's node, not the transpiler's local copy of it

@@ -10,7 +10,9 @@ import type { Browser } from 'playwright-core';
 import { launchChromium, serveFolder } from '../helpers/browser';
 
 interface Frame { backend: string; refraction: string; pixels: number[]; mirrored: [number, number]; lastFrame?: Record<string, unknown>; memoryBefore?: Record<string, number>; memoryWith?: Record<string, number>; memoryLater?: Record<string, number>; memoryAfter?: Record<string, number> }
-interface Result { size: number; frames: Frame[]; errors: Array<{ options: string; webgl: string; webgpu: string }>; unsupported: string[]; lakes: { size: number; webgl: number[]; webgpu: number[]; fallback: number[] }; onChange: Array<[string, boolean]>; error?: string }
+interface Result { size: number; frames: Frame[]; errors: Array<{ options: string; webgl: string; webgpu: string }>; unsupported: string[]; lakeSize: number; lakes: Record<string, { webgl: number[]; webgpu: number[]; fallback: number[] }>; onChange: Array<[string, boolean]>; policy: Policy; error?: string }
+interface Policy { skipped: Drawn; drawn: Drawn; flat: Drawn; texturesBefore: number; texturesAfter: number }
+interface Drawn { pixels: number[]; lastFrame: Record<string, boolean> }
 let result: Result;
 let browser: Browser;
 let server: Awaited<ReturnType<typeof serveFolder>>;
@@ -122,9 +124,17 @@ it('bad options get the WebGL WaterSystem\'s errors, and the options the WebGPU 
   ]);
 });
 
-it.each([['WebGPU', 'webgpu'], ['WebGL2 fallback', 'fallback']] as const)('on %s, the lake (water, terrain and sky) matches the WebGL lake on the same camera', (_backend, key) => {
-  const { webgl } = result.lakes;
-  const drawn = result.lakes[key];
+// Bounds per view, from what was measured at 128² (mean levels, share of channels more than 8 off),
+// WebGPU / fallback: default 0.08 / 0.06, 0.09% / 0.02%; topDown 0.33 / 0.35, 0.11%; underwater
+// 0.77 / 0.78, 0.45% (these two: the glints and the sky seen through the surface differ in the last
+// bit of the pixel footprint, fwidth); grazing 0.91 / 0.46, 1.3% / 0.74%: its near glints (a Phong
+// lobe of exponent 200, on normals filtered by that footprint) are the steepest function drawn.
+// Before the second, downward reflector, the underwater view was 80 levels off: it reflected the sky.
+const LAKE_BOUNDS: Record<string, [number, number]> = { default: [0.5, 0.005], topDown: [0.6, 0.005], underwater: [1.2, 0.01], grazing: [1.5, 0.025] };
+const LAKE_CASES = Object.keys(LAKE_BOUNDS).flatMap((view) => [['WebGPU', 'webgpu', view], ['WebGL2 fallback', 'fallback', view]] as const);
+it.each(LAKE_CASES)('on %s, the lake (water, terrain and sky) matches the WebGL lake on the same camera (%s, %s view)', (_backend, key, view) => {
+  const { webgl } = result.lakes[view]!;
+  const drawn = result.lakes[view]![key];
   let sum = 0;
   let off = 0;
   for (let k = 0; k < drawn.length; k++) {
@@ -134,11 +144,9 @@ it.each([['WebGPU', 'webgpu'], ['WebGL2 fallback', 'fallback']] as const)('on %s
     if (d > 8) off++;
   }
   const channels = drawn.length * 0.75;
-  // measured at 128²: 0.08 (WebGPU) and 0.06 (fallback) levels mean, 0.09% and 0.02% of the channels
-  // more than 8 off (glint pixels: a glint is a steep function of the normal); the terrain's
-  // specular at 0.3 instead of 0.03 puts it at 13 levels mean (tried)
-  expect(sum / channels).toBeLessThan(0.5);
-  expect(off / channels).toBeLessThan(0.005);
+  const [meanBound, offBound] = LAKE_BOUNDS[view]!;
+  expect(sum / channels).toBeLessThan(meanBound);
+  expect(off / channels).toBeLessThan(offBound);
 });
 
 it("with reflectionUpdate 'onChange', the reflection is drawn again after a moved object, a moved camera and invalidate(), never on the clock alone", () => {
@@ -151,4 +159,28 @@ it("with reflectionUpdate 'onChange', the reflection is drawn again after a move
     ['invalidate()', true],
     ['the camera moved', true],
   ]);
+});
+
+it('with only the sky above the water, no reflection is drawn and the analytic sky looks as the drawn one', () => {
+  const { skipped, drawn } = result.policy;
+  expect(skipped.lastFrame).toMatchObject({ reflection: false, reflectionDrawn: false });
+  expect(drawn.lastFrame).toMatchObject({ reflection: true, reflectionDrawn: true });
+  let sum = 0;
+  for (let k = 0; k < skipped.pixels.length; k++) if (k % 4 !== 3) sum += Math.abs(skipped.pixels[k]! - drawn.pixels[k]!);
+  // measured: the shaded sky and the drawn sky's reflection agree within 0.01 levels mean (at most 1)
+  expect(sum / (skipped.pixels.length * 0.75)).toBeLessThan(0.25);
+});
+
+it('under a plain background colour with nothing above, the water reflects that colour', () => {
+  const { flat } = result.policy;
+  expect(flat.lastFrame).toMatchObject({ reflection: false, reflectionDrawn: false });
+  // the lowest row (nearly straight down: the reflectance is about 2%) and the horizon's (nearly 100%): red from the background
+  const row = (y: number) => flat.pixels.slice(y * result.size * 4, y * result.size * 4 + 4);
+  const [r, g, b] = row(Math.round(result.size * 0.5));
+  expect(r).toBeGreaterThan(g! + 40);
+  expect(r).toBeGreaterThan(b! + 40);
+});
+
+it('rebuilding the shading (the octaves, twenty times) keeps one copy of the opaque pass', () => {
+  expect(result.policy.texturesAfter).toBe(result.policy.texturesBefore);
 });

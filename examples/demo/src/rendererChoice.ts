@@ -8,7 +8,7 @@ export type RendererKind = keyof typeof RENDERERS;
 export function rendererFromQuery(search: string): RendererKind {
   const asked = new URLSearchParams(search).get('renderer');
   if (asked === null) return 'webgl2';
-  if (asked in RENDERERS) return asked as RendererKind;
+  if (Object.hasOwn(RENDERERS, asked)) return asked as RendererKind;
   throw new RangeError(`demo: ?renderer must be one of ${Object.keys(RENDERERS).map((k) => `'${k}'`).join(', ')}, got '${asked}'`);
 }
 

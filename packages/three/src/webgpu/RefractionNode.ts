@@ -19,6 +19,8 @@ export interface RefractedSurface {
   readonly sky: Object3D | null;
   readonly resolutionScale: number;
   readonly clipBias: number;
+  /** Whether this render needs the refraction (the water's pass policy: something lies beyond the plane). */
+  needed(frame: NodeFrame): boolean;
 }
 
 /** Renders the scene beyond the plane into a target per camera (the pass half of RefractionNode). */
@@ -33,6 +35,7 @@ class RefractionPassNode extends Node {
   }
 
   override updateBefore(frame: NodeFrame): boolean | undefined {
+    if (!this.surface.needed(frame)) return undefined;
     const { renderer, scene, camera, material } = frame as unknown as { renderer: Renderer; scene: Scene; camera: Camera; material: Material };
     const plane = this.surface.plane;
     const cameraInFront = plane.distanceToPoint(_eye.setFromMatrixPosition(camera.matrixWorld)) >= 0;
@@ -101,9 +104,13 @@ class RefractionPassNode extends Node {
 /** The refraction's image as a texture node, sampled at the screen position (set `uvNode` to offset it). */
 export class RefractionNode extends TextureNode {
   private readonly pass: RefractionPassNode;
+  /** What it samples before its first pass has drawn. */
+  private readonly placeholder: RenderTarget;
 
   constructor(surface: RefractedSurface) {
-    super(new RenderTarget(1, 1).texture, screenUV);
+    const placeholder = new RenderTarget(1, 1);
+    super(placeholder.texture, screenUV);
+    this.placeholder = placeholder;
     this.pass = new RefractionPassNode(this, surface);
   }
 
@@ -114,7 +121,7 @@ export class RefractionNode extends TextureNode {
 
   override dispose(): void {
     this.pass.dispose();
-    this.value.dispose();
+    this.placeholder.dispose();
     super.dispose();
   }
 }

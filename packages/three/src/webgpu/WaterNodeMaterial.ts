@@ -33,6 +33,9 @@ export interface WaterNodeUniforms {
   specularStrength: UniformValue<number>;
   skyHorizon: UniformValue<Color>;
   skyZenith: UniformValue<Color>;
+  /** 1: reflect the flat skyFlatColor (a plain background colour) instead of the environment's sky. */
+  skyFlat: UniformValue<number>;
+  skyFlatColor: UniformValue<Color>;
   /** The plane's world axes (along x, normal, along z) as columns, orthonormal. */
   shoalPlaneFrame: UniformValue<Matrix3>;
   /** The surface origin in the plane's (x, z), modulo the ripples' period. */
@@ -55,8 +58,8 @@ export interface WaterNodeUniforms {
 export interface ReflectionSampler {
   /** The mirrored image's uv at this fragment (before the ripples' offset). */
   readonly uvNode: unknown;
-  /** A texture node of the mirrored image at `uv`. */
-  sample(uv: unknown): unknown;
+  /** A texture node of the image at `uv` (`below`: the camera is under the water, a TSL bool). */
+  sample(uv: unknown, below: unknown): unknown;
 }
 
 type NodeValue = any;
@@ -70,8 +73,8 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
   private reflectionSampler: ReflectionSampler | null = null;
   /** 'separate': the refraction's own image (a RefractionNode); else the copy of the opaque pass. */
   private refractionSampler: ReflectionSampler | null = null;
-  /** The nodes that copy the opaque pass, and the textures they were seen to copy into (one per target drawn into). */
-  private readonly viewportCopies = new Set<{ value: { dispose(): void }; defaultFramebuffer?: { dispose(): void } }>();
+  /** The node that copies the opaque pass, and the textures it was seen to copy into (one per target drawn into). */
+  private viewportCopy: { value: { dispose(): void }; defaultFramebuffer?: { dispose(): void } } | null = null;
   private readonly copyTextures = new Set<{ dispose(): void }>();
 
   constructor(options: WaterMaterialOptions = {}) {
@@ -98,6 +101,8 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
       specularStrength: uniform(o.specularStrength),
       skyHorizon: uniform(env.skyHorizon),
       skyZenith: uniform(env.skyZenith),
+      skyFlat: uniform(0),
+      skyFlatColor: uniform(new Color()),
       shoalPlaneFrame: uniform(new Matrix3()),
       rippleOrigin: uniform(new Vector2()),
       eyeOffset: uniform(new Vector3(0, 1, 0)),
@@ -171,7 +176,8 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
     const facing = n.shoal_faceViewer!(select(below, normal.negate(), normal), toEye, 1e-3);
     const offset = n.shoal_rippleOffsetAt!(q, clock.y, u.rippleStrength.mul(n.shoal_octaveWeight!(footprint)));
     const margin = max(u.rippleStrength, 1e-4);
-    const skyAlong = (dir: NodeValue): NodeValue => n.shoal_skyColor!(dir, sun, u.skyHorizon, u.skyZenith, u.sunColor);
+    // the environment's sky, or a plain background colour (water.frag.glsl's shoal_waterSky)
+    const skyAlong = (dir: NodeValue): NodeValue => select(u.skyFlat.greaterThan(0.5), u.skyFlatColor, n.shoal_skyColor!(dir, sun, u.skyHorizon, u.skyZenith, u.sunColor));
 
     // What lies beyond the surface: the opaque pass's image (three copies the target being drawn, per
     // water). Built before the reflection, so three copies the image before the reflector draws: its
@@ -179,10 +185,12 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
     let seen: NodeValue;
     if (this.refractionSampler) {
       const sampler = this.refractionSampler;
-      seen = (sampler.sample(n.shoal_edgeSafeUV!(sampler.uvNode, offset, u.refractionTexel, margin)) as NodeValue).rgb;
+      seen = (sampler.sample(n.shoal_edgeSafeUV!(sampler.uvNode, offset, u.refractionTexel, margin), below) as NodeValue).rgb;
     } else {
-      const copy = viewportTexture(n.shoal_edgeSafeUV!(screenUV, offset, u.refractionTexel, margin)) as NodeValue;
-      this.viewportCopies.add(copy);
+      // one copy node for the material's life (a new one per rebuild would keep a texture each)
+      this.viewportCopy ??= viewportTexture(screenUV) as NodeValue;
+      const copy = this.viewportCopy as NodeValue;
+      copy.uvNode = n.shoal_edgeSafeUV!(screenUV, offset, u.refractionTexel, margin);
       seen = copy.rgb;
     }
     const refracting = u.refractionSource.greaterThan(0.5);
@@ -194,7 +202,7 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
     let reflected: NodeValue = sky;
     if (this.reflectionSampler) {
       const sampler = this.reflectionSampler;
-      const mirrored = sampler.sample(n.shoal_edgeSafeUV!(sampler.uvNode, offset, u.reflectionTexel, margin)) as NodeValue;
+      const mirrored = sampler.sample(n.shoal_edgeSafeUV!(sampler.uvNode, offset, u.reflectionTexel, margin), below) as NodeValue;
       reflected = select(u.reflectionSource.greaterThan(0.5), mirrored.rgb, sky);
     }
     const exact = this.fresnelMode === 'exact';
@@ -208,18 +216,16 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
    * and one per render target drawn into) out of reach, so the ones seen in use are disposed here.
    */
   override dispose(): void {
-    for (const node of this.viewportCopies) {
-      node.defaultFramebuffer?.dispose();
-      node.value.dispose();
-    }
+    this.viewportCopy?.defaultFramebuffer?.dispose();
+    this.viewportCopy?.value.dispose();
     for (const texture of this.copyTextures) texture.dispose();
-    this.viewportCopies.clear();
+    this.viewportCopy = null;
     this.copyTextures.clear();
     super.dispose();
   }
 
   /** Notes the textures the copies of the opaque pass drew into this frame (WaterSystem calls it after each draw), for dispose(). */
   noteCopies(): void {
-    for (const node of this.viewportCopies) this.copyTextures.add(node.value);
+    if (this.viewportCopy) this.copyTextures.add(this.viewportCopy.value);
   }
 }

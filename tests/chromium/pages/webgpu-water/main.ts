@@ -4,8 +4,8 @@
 // water's life, and the errors both WaterSystems give for the same bad options.
 import * as THREE from 'three';
 import { RenderTarget, WebGPURenderer } from 'three/webgpu';
-import { createLakeScene as createGLLake, WaterSystem as GLWaterSystem } from '@shoal/three';
-import { createLakeScene as createGPULake, WaterSystem as GPUWaterSystem } from '@shoal/three/webgpu';
+import { createLakeScene as createGLLake, WaterSystem as GLWaterSystem, type LakeView } from '@shoal/three';
+import { createLakeScene as createGPULake, Sky as GPUSky, WaterSystem as GPUWaterSystem } from '@shoal/three/webgpu';
 
 const SIZE = 96;
 const water = { size: 80, rippleStrength: 0, normalStrength: 0, waterOpacity: 0.2 };
@@ -80,6 +80,8 @@ async function drawWebGPU(forceWebGL: boolean, refraction: Refraction) {
   const w = new GPUWaterSystem({ ...water, refraction });
   scene.add(w);
   renderer.render(scene, camera);
+  // the second frame, a frame later (three draws its reflector once an animation frame)
+  await new Promise(requestAnimationFrame);
   renderer.render(scene, camera);
   let pixels: number[];
   if (target) {
@@ -141,15 +143,75 @@ async function onChangeFrames(): Promise<Array<[string, boolean]>> {
   return drawn;
 }
 
+/**
+ * The pass policy and the material's life on the WebGPU backend: water under a sky with nothing
+ * else above it (no reflection needed), the same with skipEmptyPasses off, water under a plain
+ * background colour; and the textures after twenty octave changes.
+ */
+async function policyAndLife() {
+  const renderer = new WebGPURenderer();
+  await renderer.init();
+  renderer.setSize(SIZE, SIZE, false);
+  const target = new RenderTarget(SIZE, SIZE);
+  target.texture.colorSpace = THREE.SRGBColorSpace;
+  const camera = new THREE.PerspectiveCamera(55, 1, 0.1, 200);
+  camera.position.set(0, 2, 8);
+  camera.lookAt(0, -1, -10);
+  camera.updateMatrixWorld();
+  const draw = async (scene: THREE.Scene, w: GPUWaterSystem) => {
+    renderer.setRenderTarget(target);
+    renderer.render(scene, camera);
+    await new Promise(requestAnimationFrame);
+    renderer.render(scene, camera);
+    const pixels = Array.from((await renderer.readRenderTargetPixelsAsync(target, 0, 0, SIZE, SIZE)) as Uint8Array);
+    return { pixels, lastFrame: { ...w.lastFrame } };
+  };
+  const skyScene = (skipEmptyPasses: boolean) => {
+    const scene = new THREE.Scene();
+    const sky = new GPUSky();
+    // (the separate refraction: from above it draws no sky beyond the surface, so skipping it changes nothing either)
+    const w = new GPUWaterSystem({ ...water, refraction: 'separate', skipEmptyPasses, environment: sky.environment });
+    scene.add(sky, w);
+    return { scene, w, dispose: () => { w.dispose(); sky.dispose(); } };
+  };
+  const skipped = skyScene(true);
+  const skippedFrame = await draw(skipped.scene, skipped.w);
+  skipped.dispose();
+  const drawnAnyway = skyScene(false);
+  const drawnFrame = await draw(drawnAnyway.scene, drawnAnyway.w);
+  drawnAnyway.dispose();
+  const flat = new THREE.Scene();
+  flat.background = new THREE.Color(0xd04020);
+  const flatWater = new GPUWaterSystem(water);
+  flat.add(flatWater);
+  const flatFrame = await draw(flat, flatWater);
+  // twenty rebuilds of the shading (octaves), each drawn: the copy of the opaque pass is one texture throughout
+  const scene = buildScene().scene;
+  const w = new GPUWaterSystem(water);
+  scene.add(w);
+  await draw(scene, w);
+  const texturesBefore = renderer.info.memory.textures;
+  for (let k = 0; k < 20; k++) {
+    w.material.octaves = 1 + (k % 6);
+    await draw(scene, w);
+  }
+  const texturesAfter = renderer.info.memory.textures;
+  flatWater.dispose();
+  w.dispose();
+  target.dispose();
+  renderer.dispose();
+  return { skipped: skippedFrame, drawn: drawnFrame, flat: flatFrame, texturesBefore, texturesAfter };
+}
+
 const LAKE = 128;
 
 /** The paper's lake at t = 2 s in the default view, by each path; rows top-down. */
-function lakeWebGL(): number[] {
+function lakeWebGL(view: LakeView): number[] {
   const renderer = new THREE.WebGLRenderer();
   renderer.setSize(LAKE, LAKE, false);
   const target = new THREE.WebGLRenderTarget(LAKE, LAKE);
   target.texture.colorSpace = THREE.SRGBColorSpace;
-  const lake = createGLLake({ time: 2 });
+  const lake = createGLLake({ time: 2, view });
   renderer.setRenderTarget(target);
   renderer.render(lake.scene, lake.camera);
   renderer.render(lake.scene, lake.camera);
@@ -163,16 +225,17 @@ function lakeWebGL(): number[] {
   return out;
 }
 
-async function lakeWebGPU(forceWebGL: boolean): Promise<number[]> {
+async function lakeWebGPU(forceWebGL: boolean, view: LakeView): Promise<number[]> {
   const renderer = new WebGPURenderer({ forceWebGL });
   await renderer.init();
   renderer.setSize(LAKE, LAKE, false);
   const isWebGPU = (renderer.backend as { isWebGPUBackend?: boolean }).isWebGPUBackend === true;
   const target = isWebGPU ? new RenderTarget(LAKE, LAKE) : null;
   if (target) target.texture.colorSpace = THREE.SRGBColorSpace;
-  const lake = createGPULake({ time: 2 });
+  const lake = createGPULake({ time: 2, view });
   renderer.setRenderTarget(target);
   renderer.render(lake.scene, lake.camera);
+  await new Promise(requestAnimationFrame);
   renderer.render(lake.scene, lake.camera);
   let pixels: number[];
   if (target) {
@@ -210,9 +273,11 @@ async function run() {
   for (const refraction of ['reuse', 'separate'] as const) frames.push(drawWebGL(refraction), await drawWebGPU(false, refraction), await drawWebGPU(true, refraction));
   const errors = BAD_OPTIONS.map((options) => ({ options: JSON.stringify(options), webgl: errorOf(() => new GLWaterSystem(options)), webgpu: errorOf(() => new GPUWaterSystem(options)) }));
   const onChange = await onChangeFrames();
+  const policy = await policyAndLife();
   const unsupported = [{ reflectionMethod: 'screenSpace' }, { clipMode: 'clipPlane' }].map((options) => errorOf(() => new GPUWaterSystem(options as never)));
-  const lakes = { size: LAKE, webgl: lakeWebGL(), webgpu: await lakeWebGPU(false), fallback: await lakeWebGPU(true) };
-  return { size: SIZE, frames, errors, unsupported, lakes, onChange };
+  const lakes: Record<string, { webgl: number[]; webgpu: number[]; fallback: number[] }> = {};
+  for (const view of ['default', 'grazing', 'topDown', 'underwater'] as const) lakes[view] = { webgl: lakeWebGL(view), webgpu: await lakeWebGPU(false, view), fallback: await lakeWebGPU(true, view) };
+  return { size: SIZE, lakeSize: LAKE, frames, errors, unsupported, lakes, onChange, policy };
 }
 
 run().then(
