@@ -130,7 +130,9 @@ it('bad options get the WebGL WaterSystem\'s errors, and the options the WebGPU 
 // bit of the pixel footprint, fwidth); grazing 0.91 / 0.46, 1.3% / 0.74%: its near glints (a Phong
 // lobe of exponent 200, on normals filtered by that footprint) are the steepest function drawn.
 // Before the second, downward reflector, the underwater view was 80 levels off: it reflected the sky.
-const LAKE_BOUNDS: Record<string, [number, number]> = { default: [0.5, 0.005], topDown: [0.6, 0.005], underwater: [1.2, 0.01], grazing: [1.5, 0.025] };
+// 'stretched': the default view with the terrain scaled (1.6, 1, 0.7); its normals through the model
+// matrix instead of the normal matrix put it at 1.02 levels mean (tried).
+const LAKE_BOUNDS: Record<string, [number, number]> = { default: [0.5, 0.005], stretched: [0.5, 0.005], topDown: [0.6, 0.005], underwater: [1.2, 0.01], grazing: [1.5, 0.025] };
 const LAKE_CASES = Object.keys(LAKE_BOUNDS).flatMap((view) => [['WebGPU', 'webgpu', view], ['WebGL2 fallback', 'fallback', view]] as const);
 it.each(LAKE_CASES)('on %s, the lake (water, terrain and sky) matches the WebGL lake on the same camera (%s, %s view)', (_backend, key, view) => {
   const { webgl } = result.lakes[view]!;

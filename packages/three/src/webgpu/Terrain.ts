@@ -6,7 +6,7 @@
 // shared sun. Heights are computed per vertex (no bake), and three's shadows are not used;
 // heightAt and raycasts are the WebGL terrain's (terrainQueries.ts).
 import { Box3, Mesh, MeshBasicNodeMaterial, PlaneGeometry, Sphere, type Intersection, type Raycaster } from 'three/webgpu';
-import { cameraPosition, float, modelWorldMatrix, normalize, positionGeometry, uniform, varying, vec3, vec4 } from 'three/tsl';
+import { cameraPosition, float, modelNormalMatrix, modelWorldMatrix, normalize, positionGeometry, uniform, varying, vec3, vec4 } from 'three/tsl';
 import { resolveTerrainOptions, type TerrainOptions } from '../terrainOptions.js';
 import type { TerrainUniforms } from '../TerrainMaterial.js';
 import { raycastTerrain, terrainHeightAt } from '../terrainQueries.js';
@@ -42,7 +42,8 @@ export class TerrainNodeMaterial extends MeshBasicNodeMaterial {
     const world = (modelWorldMatrix as NodeValue).mul(vec4(displaced, 1));
     const local: NodeValue = varying(displaced);
     const worldPosition: NodeValue = varying(world.xyz);
-    const worldNormal: NodeValue = varying((modelWorldMatrix as NodeValue).mul(vec4(h.y.negate(), 1, h.z.negate(), 0)).xyz);
+    // the normal matrix (inverse transpose), so a non-uniformly scaled terrain keeps its normals
+    const worldNormal: NodeValue = varying((modelNormalMatrix as NodeValue).mul(vec3(h.y.negate(), 1, h.z.negate())));
     const axisX: NodeValue = varying((modelWorldMatrix as NodeValue).mul(vec4(1, 0, 0, 0)).xyz);
     const axisZ: NodeValue = varying((modelWorldMatrix as NodeValue).mul(vec4(0, 0, 1, 0)).xyz);
 

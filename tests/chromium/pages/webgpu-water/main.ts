@@ -206,12 +206,13 @@ async function policyAndLife() {
 const LAKE = 128;
 
 /** The paper's lake at t = 2 s in the default view, by each path; rows top-down. */
-function lakeWebGL(view: LakeView): number[] {
+function lakeWebGL(view: LakeView, stretched = false): number[] {
   const renderer = new THREE.WebGLRenderer();
   renderer.setSize(LAKE, LAKE, false);
   const target = new THREE.WebGLRenderTarget(LAKE, LAKE);
   target.texture.colorSpace = THREE.SRGBColorSpace;
   const lake = createGLLake({ time: 2, view });
+  if (stretched) lake.terrain.scale.set(1.6, 1, 0.7);
   renderer.setRenderTarget(target);
   renderer.render(lake.scene, lake.camera);
   renderer.render(lake.scene, lake.camera);
@@ -225,7 +226,7 @@ function lakeWebGL(view: LakeView): number[] {
   return out;
 }
 
-async function lakeWebGPU(forceWebGL: boolean, view: LakeView): Promise<number[]> {
+async function lakeWebGPU(forceWebGL: boolean, view: LakeView, stretched = false): Promise<number[]> {
   const renderer = new WebGPURenderer({ forceWebGL });
   await renderer.init();
   renderer.setSize(LAKE, LAKE, false);
@@ -233,6 +234,7 @@ async function lakeWebGPU(forceWebGL: boolean, view: LakeView): Promise<number[]
   const target = isWebGPU ? new RenderTarget(LAKE, LAKE) : null;
   if (target) target.texture.colorSpace = THREE.SRGBColorSpace;
   const lake = createGPULake({ time: 2, view });
+  if (stretched) lake.terrain.scale.set(1.6, 1, 0.7);
   renderer.setRenderTarget(target);
   renderer.render(lake.scene, lake.camera);
   await new Promise(requestAnimationFrame);
@@ -276,6 +278,8 @@ async function run() {
   const policy = await policyAndLife();
   const unsupported = [{ reflectionMethod: 'screenSpace' }, { clipMode: 'clipPlane' }].map((options) => errorOf(() => new GPUWaterSystem(options as never)));
   const lakes: Record<string, { webgl: number[]; webgpu: number[]; fallback: number[] }> = {};
+  // and the default view with the terrain stretched unevenly (its normals through the normal matrix)
+  lakes.stretched = { webgl: lakeWebGL('default', true), webgpu: await lakeWebGPU(false, 'default', true), fallback: await lakeWebGPU(true, 'default', true) };
   for (const view of ['default', 'grazing', 'topDown', 'underwater'] as const) lakes[view] = { webgl: lakeWebGL(view), webgpu: await lakeWebGPU(false, view), fallback: await lakeWebGPU(true, view) };
   return { size: SIZE, lakeSize: LAKE, frames, errors, unsupported, lakes, onChange, policy };
 }
