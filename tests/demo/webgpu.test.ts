@@ -17,7 +17,13 @@ let bareServer: Awaited<ReturnType<typeof serveFolder>>;
 let browser: Browser;
 /** What the browser says on a page of three's WebGPURenderer alone (its device lost), once per line. */
 let bareMessages: Set<string>;
-const demoOwn = (messages: string[]): string[] => messages.filter((m) => !bareMessages.has(m));
+/**
+ * The lines of that device loss: which of them a page prints, and when, varies from run to run
+ * (seen: the bare page printing only the first while the demo printed all three), so they are
+ * matched by what they say; anything else in the demo's console is the demo's own.
+ */
+const DEVICE_LOST = /Instance dropped in popErrorScope|A valid external Instance reference no longer exists|WebGPU Device Lost/;
+const demoOwn = (messages: string[]): string[] => messages.filter((m) => !bareMessages.has(m) && !DEVICE_LOST.test(m));
 
 interface DemoState { kind: string; backend: string; frames: number; webgpuRenderer: boolean; waterUniforms: string[] }
 const state = (page: Page): Promise<DemoState> =>
@@ -71,7 +77,7 @@ afterAll(async () => {
 });
 
 it('(the browser, not Shoal: three\'s WebGPURenderer alone loses its canvas\'s device here)', () => {
-  expect([...bareMessages].join('\n')).toMatch(/Instance (dropped|reference no longer exists)/);
+  expect([...bareMessages].join('\n')).toMatch(DEVICE_LOST);
 });
 
 it('?renderer=webgpu runs the lake on WebGPURenderer (its WebGPU backend), with no console errors of its own', async () => {
