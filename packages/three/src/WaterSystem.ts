@@ -8,7 +8,7 @@ import { reflectionShare, type ReflectionSharer } from './passes/ReflectionShare
 import { RefractionPass } from './passes/RefractionPass.js';
 import { RendererState } from './passes/RendererState.js';
 import { viewTargetSize } from './passes/renderTargetSize.js';
-import { surfacePlane } from './surfacePlane.js';
+import { placeSurface, surfacePlane } from './surfacePlane.js';
 import type { WaterEnvironment } from './WaterEnvironment.js';
 import { WaterMaterial } from './WaterMaterial.js';
 import { resolveWaterSystemOptions, type ReflectionMethod, type RefractionMode, type WaterSystemOptions } from './waterSystemOptions.js';
@@ -17,8 +17,6 @@ export type { ClipMode, ReflectionUpdate } from './passes/ReflectionPass.js';
 export type { ReflectionMethod, RefractionMode, WaterSystemOptions } from './waterSystemOptions.js';
 
 const OWNER = 'WaterSystem';
-/** Simplex noise repeats exactly over 867 units along each axis (3 · 289: the hash's ring). */
-const NOISE_PERIOD = 867;
 const _eye = new Vector3();
 const _frame = new Matrix3();
 const _frustum = new Frustum();
@@ -428,15 +426,7 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
    */
   private placeForCamera(camera: Camera): void {
     const uniforms = this.material.uniforms;
-    surfacePlane(this.surface.matrixWorld, this.plane, uniforms.shoalPlaneFrame.value);
-    const e = this.surface.matrixWorld.elements;
-    const m = camera.matrixWorld.elements;
-    uniforms.eyeOffset.value.set(m[12]! - e[12]!, m[13]! - e[13]!, m[14]! - e[14]!);
-    const f = uniforms.shoalPlaneFrame.value.elements;
-    const u = e[12]! * f[0]! + e[13]! * f[1]! + e[14]! * f[2]!;
-    const v = e[12]! * f[6]! + e[13]! * f[7]! + e[14]! * f[8]!;
-    const period = NOISE_PERIOD / uniforms.rippleScale.value;
-    uniforms.rippleOrigin.value.set(u - Math.floor(u / period) * period, v - Math.floor(v / period) * period);
+    placeSurface(this.surface.matrixWorld, camera, uniforms.rippleScale.value, this.plane, uniforms.shoalPlaneFrame.value, uniforms.eyeOffset.value, uniforms.rippleOrigin.value);
   }
 
   /** Whether the environment's sky is drawn in this scene. */

@@ -26,3 +26,25 @@ export function surfacePlane(matrixWorld: Matrix4, plane: Plane, frame: Matrix3)
   _alongZ.crossVectors(_alongX, _normal);
   frame.set(_alongX.x, _normal.x, _alongZ.x, _alongX.y, _normal.y, _alongZ.y, _alongX.z, _normal.z, _alongZ.z);
 }
+
+/** Simplex noise repeats exactly over 867 units along each axis (3 · 289: the hash's ring). */
+const NOISE_PERIOD = 867;
+
+/**
+ * The water's per-camera placement, the same for both renderers' materials: its plane and frame
+ * (surfacePlane), the camera's offset from the surface origin (formed here in double precision),
+ * and the surface origin in the plane's (x, z) reduced modulo the ripples' period, so float32
+ * positions stay small wherever the water is.
+ */
+export function placeSurface(matrixWorld: Matrix4, camera: { matrixWorld: Matrix4 }, rippleScale: number, plane: Plane, frame: Matrix3,
+                             eyeOffset: Vector3, rippleOrigin: { set(x: number, y: number): unknown }): void {
+  surfacePlane(matrixWorld, plane, frame);
+  const e = matrixWorld.elements;
+  const m = camera.matrixWorld.elements;
+  eyeOffset.set(m[12]! - e[12]!, m[13]! - e[13]!, m[14]! - e[14]!);
+  const f = frame.elements;
+  const u = e[12]! * f[0]! + e[13]! * f[1]! + e[14]! * f[2]!;
+  const v = e[12]! * f[6]! + e[13]! * f[7]! + e[14]! * f[8]!;
+  const period = NOISE_PERIOD / rippleScale;
+  rippleOrigin.set(u - Math.floor(u / period) * period, v - Math.floor(v / period) * period);
+}

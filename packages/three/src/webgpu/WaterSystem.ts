@@ -13,7 +13,7 @@
 import { Box3, Matrix3, Mesh, Object3D, PlaneGeometry, Plane, RenderTarget, Vector2, Vector3, type Camera, type Color, type NodeFrame, type Renderer, type Scene } from 'three/webgpu';
 import { reflector, select } from 'three/tsl';
 import { checkChoice, checkNumber } from '../options.js';
-import { surfacePlane } from '../surfacePlane.js';
+import { placeSurface, surfacePlane } from '../surfacePlane.js';
 import type { WaterEnvironment } from '../WaterEnvironment.js';
 import { resolveWaterSystemOptions, type RefractionMode, type WaterSystemOptions } from '../waterSystemOptions.js';
 import { isAnalyticBackground, ScenePassPolicy, type PassDecision, type PassPolicy, type PassQuery } from '../passes/PassPolicy.js';
@@ -23,8 +23,6 @@ import { RefractionNode } from './RefractionNode.js';
 import { WaterNodeMaterial } from './WaterNodeMaterial.js';
 
 const OWNER = 'WaterSystem';
-/** Simplex noise repeats exactly over 867 units along each axis (3 · 289: the hash's ring). */
-const NOISE_PERIOD = 867;
 const _size = new Vector2();
 const _eye = new Vector3();
 const isWaterSurface = (object: Object3D): boolean => object.userData.shoalWater === true;
@@ -326,17 +324,10 @@ export class WaterSystem extends Object3D {
 
   private beforeSurfaceRender(renderer: Renderer, camera: Camera): void {
     const uniforms = this.material.uniforms;
-    surfacePlane(this.surface.matrixWorld, this.plane, uniforms.shoalPlaneFrame.value as Matrix3);
-    const e = this.surface.matrixWorld.elements;
-    const m = camera.matrixWorld.elements;
-    uniforms.eyeOffset.value.set(m[12]! - e[12]!, m[13]! - e[13]!, m[14]! - e[14]!);
-    const f = uniforms.shoalPlaneFrame.value.elements;
-    const u = e[12]! * f[0]! + e[13]! * f[1]! + e[14]! * f[2]!;
-    const v = e[12]! * f[6]! + e[13]! * f[7]! + e[14]! * f[8]!;
-    const period = NOISE_PERIOD / uniforms.rippleScale.value;
-    uniforms.rippleOrigin.value.set(u - Math.floor(u / period) * period, v - Math.floor(v / period) * period);
+    placeSurface(this.surface.matrixWorld, camera, uniforms.rippleScale.value, this.plane, uniforms.shoalPlaneFrame.value as Matrix3, uniforms.eyeOffset.value, uniforms.rippleOrigin.value);
     const orthographic = (camera as { isOrthographicCamera?: boolean }).isOrthographicCamera === true;
     uniforms.orthographic.value = orthographic ? 1 : 0;
+    const m = camera.matrixWorld.elements;
     uniforms.viewDirection.value.set(m[8]!, m[9]!, m[10]!).normalize();
     renderer.getDrawingBufferSize(_size);
     const refractionScale = this.refractionMode === 'separate' ? this.reflectionScale : 1;
