@@ -13,6 +13,9 @@ const cases: Case[] = [
   ['WaterSystem clipMode', () => new WaterSystem({ clipMode: 'stencil' as never }), RangeError, /clipMode must be one of 'oblique', 'clipPlane', got "stencil"/],
   ['WaterSystem refraction', () => new WaterSystem({ refraction: 2 as never }), TypeError, /refraction must be one of 'separate', 'reuse'/],
   ['WaterSystem clipBias', () => new WaterSystem({ clipBias: -0.1 }), RangeError, /clipBias must be a finite number in \[0, 1000\]/],
+  // the setters check as the options do (they used to take any value)
+  ['WaterSystem clipBias setter', () => { new WaterSystem().clipBias = Number.NaN; }, RangeError, /clipBias must be a finite number in \[0, 1000\], got NaN/],
+  ['WaterSystem clipMode setter', () => { new WaterSystem().clipMode = 'plane' as never; }, RangeError, /clipMode must be one of 'oblique', 'clipPlane'/],
   ['WaterSystem skipEmptyPasses', () => new WaterSystem({ skipEmptyPasses: 'yes' as never }), TypeError, /skipEmptyPasses must be a boolean/],
   ['WaterSystem unknown option', () => new WaterSystem({ sizee: 3 } as never), TypeError, /unknown option 'sizee'/],
   ['WaterSystem options null', () => new WaterSystem(null as never), TypeError, /options must be an object, got null/],

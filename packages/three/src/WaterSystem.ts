@@ -8,7 +8,7 @@ import { reflectionShare, type ReflectionSharer } from './passes/ReflectionShare
 import { RefractionPass } from './passes/RefractionPass.js';
 import { RendererState } from './passes/RendererState.js';
 import { viewTargetSize } from './passes/renderTargetSize.js';
-import { placeSurface, surfacePlane } from './surfacePlane.js';
+import { placeSurface, surfaceCorners, surfacePlane } from './surfacePlane.js';
 import type { WaterEnvironment } from './WaterEnvironment.js';
 import { WaterMaterial } from './WaterMaterial.js';
 import { resolveWaterSystemOptions, type ReflectionMethod, type RefractionMode, type WaterSystemOptions } from './waterSystemOptions.js';
@@ -137,14 +137,14 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
     return this.reflection.clipMode;
   }
   set clipMode(mode: ClipMode) {
-    this.reflection.clipMode = mode;
+    this.reflection.clipMode = checkChoice(OWNER, 'clipMode', mode, ['oblique', 'clipPlane'] as const);
   }
 
   get clipBias(): number {
     return this.reflection.clipBias;
   }
   set clipBias(bias: number) {
-    this.reflection.clipBias = this.refractionPass.clipBias = bias;
+    this.reflection.clipBias = this.refractionPass.clipBias = checkNumber(OWNER, 'clipBias', bias, { min: 0, max: 1e3 });
   }
 
   /** 'always': the reflection is rendered every frame; 'onChange': only when what it shows changed. */
@@ -342,13 +342,7 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
 
   /** The surface's world corners, in order around it, and how far its ripples move a lookup. */
   private reflectedSurface(): ReflectedSurface {
-    const half = this.size / 2;
-    const corners = this.reflected.corners;
-    const model = this.surface.matrixWorld;
-    corners[0]!.set(-half, 0, -half).applyMatrix4(model);
-    corners[1]!.set(half, 0, -half).applyMatrix4(model);
-    corners[2]!.set(half, 0, half).applyMatrix4(model);
-    corners[3]!.set(-half, 0, half).applyMatrix4(model);
+    surfaceCorners(this.surface.matrixWorld, this.size, this.reflected.corners);
     this.reflected.margin = this.material.uniforms.rippleStrength.value;
     return this.reflected;
   }
