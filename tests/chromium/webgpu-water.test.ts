@@ -9,8 +9,10 @@ import { join } from 'node:path';
 import type { Browser } from 'playwright-core';
 import { launchChromium, serveFolder } from '../helpers/browser';
 
-interface Frame { backend: string; refraction: string; pixels: number[]; mirrored: [number, number]; lastFrame?: Record<string, unknown>; memoryBefore?: Record<string, number>; memoryWith?: Record<string, number>; memoryLater?: Record<string, number>; memoryAfter?: Record<string, number> }
-interface Result { size: number; frames: Frame[]; errors: Array<{ options: string; webgl: string; webgpu: string }>; unsupported: string[]; lakeSize: number; lakes: Record<string, { webgl: number[]; webgpu: number[]; fallback: number[] }>; onChange: Array<[string, boolean]>; policy: Policy; error?: string }
+interface Frame { backend: string; refraction: string; reflectionPass?: string; pixels: number[]; mirrored: [number, number]; lastFrame?: Record<string, unknown>; memoryBefore?: Record<string, number>; memoryWith?: Record<string, number>; memoryLater?: Record<string, number>; memoryAfter?: Record<string, number> }
+interface Result { size: number; frames: Frame[]; errors: Errors; unsupported: string[]; webgpuOnly: Errors; setterErrors: string[]; lakeSize: number; lakes: Record<string, { webgl: number[]; webgpu: number[]; fallback: number[] }>; onChange: Record<string, Array<[string, boolean]>>; policy: Policy; mirror: Mirror[]; error?: string }
+type Errors = Array<{ options: string; webgl: string; webgpu: string }>;
+interface Mirror { backend: string; counts: Record<string, Record<string, number | boolean>>; images: Record<string, Drawn> }
 interface Policy { skipped: Drawn; drawn: Drawn; flat: Drawn; texturesBefore: number; texturesAfter: number }
 interface Drawn { pixels: number[]; lastFrame: Record<string, boolean> }
 let result: Result;
@@ -41,10 +43,11 @@ afterAll(async () => {
   await server?.close();
 });
 
-const frame = (backend: string, refraction = 'reuse'): Frame => result.frames.find((f) => f.backend === backend && f.refraction === refraction)!;
+const frame = (backend: string, refraction = 'reuse', pass = 'mirror'): Frame => result.frames.find((f) => f.backend === backend && f.refraction === refraction && (f.reflectionPass ?? 'mirror') === pass)!;
 const BACKENDS = ['WebGPU', 'WebGL2 fallback'];
-/** Each backend with each refraction mode. */
-const CASES = BACKENDS.flatMap((backend) => ['reuse', 'separate'].map((refraction) => [backend, refraction] as const));
+const PASSES = ['mirror', 'reflector'];
+/** Each backend with each refraction mode and each reflection pass (Shoal's mirror, three's reflector()). */
+const CASES = BACKENDS.flatMap((backend) => ['reuse', 'separate'].flatMap((refraction) => PASSES.map((pass) => [backend, refraction, pass] as const)));
 
 /** The centroid of the red ball's pixels in rows [fromRow, size), top-down. */
 function redCentroid(f: Frame, fromRow: number): [number, number, number] {
@@ -65,24 +68,33 @@ function redCentroid(f: Frame, fromRow: number): [number, number, number] {
   return [x / n, y / n, n];
 }
 
-it('draws on both of WebGPURenderer\'s backends, with its reflection and either refraction', () => {
-  expect(result.frames.map((f) => `${f.backend} ${f.refraction}`)).toEqual(['reuse', 'separate'].flatMap((r) => ['WebGLRenderer', ...BACKENDS].map((b) => `${b} ${r}`)));
+it('draws on both of WebGPURenderer\'s backends, with either reflection pass and either refraction', () => {
+  const label = (f: Frame) => `${f.backend} ${f.refraction}${f.reflectionPass ? ` ${f.reflectionPass}` : ''}`;
+  expect(result.frames.map(label)).toEqual([
+    ...['reuse', 'separate'].flatMap((r) => [`WebGLRenderer ${r}`, ...BACKENDS.map((b) => `${b} ${r} mirror`)]),
+    ...['reuse', 'separate'].flatMap((r) => BACKENDS.map((b) => `${b} ${r} reflector`)),
+  ]);
   for (const backend of BACKENDS) {
-    expect(frame(backend).lastFrame).toEqual({ reflection: true, refraction: false, reusedOpaque: true, reflectionDrawn: true });
-    expect(frame(backend, 'separate').lastFrame).toEqual({ reflection: true, refraction: true, reusedOpaque: false, reflectionDrawn: true });
+    for (const pass of PASSES) {
+      expect(frame(backend, 'reuse', pass).lastFrame).toMatchObject({ reflection: true, refraction: false, reusedOpaque: true, reflectionDrawn: true });
+      expect(frame(backend, 'separate', pass).lastFrame).toMatchObject({ reflection: true, refraction: true, reusedOpaque: false, reflectionDrawn: true });
+    }
+    // Shoal's mirror reports its pass (the reflector's is three's own)
+    expect(frame(backend, 'reuse', 'mirror').lastFrame!.reflectionDrawCalls).toBeGreaterThan(0);
+    expect(frame(backend, 'reuse', 'reflector').lastFrame!.reflectionDrawCalls).toBe(0);
   }
 });
 
-it.each(CASES)('on %s (%s refraction), the reflected ball lands where the mirror law puts it', (backend, refraction) => {
+it.each(CASES)('on %s (%s refraction, %s), the reflected ball lands where the mirror law puts it', (backend, refraction, pass) => {
   // below the horizon (row 45 and down) only the reflection shows; its centre is where the ball's mirror image projects
-  const [x, y, n] = redCentroid(frame(backend, refraction), 45);
-  const [mx, my] = frame(backend, refraction).mirrored;
+  const [x, y, n] = redCentroid(frame(backend, refraction, pass), 45);
+  const [mx, my] = frame(backend, refraction, pass).mirrored;
   expect(n).toBeGreaterThan(20);
   expect(Math.hypot(x - mx, y - my)).toBeLessThan(1.5);
 });
 
-it.each(CASES)('on %s (%s refraction), the image matches the WebGL WaterSystem\'s on the same scene and camera', (backend, refraction) => {
-  const [a, b] = [frame('WebGLRenderer', refraction).pixels, frame(backend, refraction).pixels];
+it.each(CASES)('on %s (%s refraction, %s), the image matches the WebGL WaterSystem\'s on the same scene and camera', (backend, refraction, pass) => {
+  const [a, b] = [frame('WebGLRenderer', refraction).pixels, frame(backend, refraction, pass).pixels];
   let sum = 0;
   let worst = 0;
   let off = 0;
@@ -102,8 +114,8 @@ it.each(CASES)('on %s (%s refraction), the image matches the WebGL WaterSystem\'
   expect(worst).toBeGreaterThan(0);
 });
 
-it.each(CASES)('on %s (%s refraction), dispose() frees what the water made, and nothing grows per frame', (backend, refraction) => {
-  const { memoryBefore: before, memoryWith: drawing, memoryLater: later, memoryAfter: after } = frame(backend, refraction);
+it.each(CASES)('on %s (%s refraction, %s), dispose() frees what the water made, and nothing grows per frame', (backend, refraction, pass) => {
+  const { memoryBefore: before, memoryWith: drawing, memoryLater: later, memoryAfter: after } = frame(backend, refraction, pass);
   // the water's geometry, programs, its reflection's target and the copies of the opaque pass
   expect(drawing!.textures).toBeGreaterThan(before!.textures!);
   expect(drawing!.renderTargets).toBeGreaterThan(before!.renderTargets!);
@@ -122,6 +134,59 @@ it('bad options get the WebGL WaterSystem\'s errors, and the options the WebGPU 
     "RangeError: WaterSystem: reflectionMethod 'screenSpace' is not available on WebGPURenderer yet: use 'planar' (the default)",
     "RangeError: WaterSystem: clipMode 'clipPlane' is not available on WebGPURenderer: its reflection clips with an oblique near plane ('oblique', the default)",
   ]);
+});
+
+it('the WebGPU path\'s own option, and its setters, name what they accept', () => {
+  // the WebGL path has no such option; the WebGPU path names the choices
+  for (const { webgl } of result.webgpuOnly) expect(webgl).toMatch(/^TypeError: WaterSystem: unknown option 'reflectionPass'/);
+  expect(result.webgpuOnly.map((e) => e.webgpu)).toEqual([
+    "RangeError: WaterSystem: reflectionPass must be one of 'mirror', 'reflector', got \"cubemap\"",
+    "TypeError: WaterSystem: reflectionPass must be one of 'mirror', 'reflector', got 1",
+  ]);
+  expect(result.setterErrors).toEqual(['RangeError: WaterSystem: clipBias must be a finite number in [0, 1000], got -1']);
+});
+
+const mirror = (backend: string): Mirror => result.mirror.find((m) => m.backend === backend)!;
+
+it.each(BACKENDS)('on %s, Shoal\'s mirror leaves out what lies wholly below the plane (draw counts)', (backend) => {
+  const { counts } = mirror(backend);
+  const calls = (label: string) => counts[label]!.reflectionDrawCalls as number;
+  expect(counts.scene!.reflectionDrawn).toBe(true);
+  // five boxes below the water add no draw call to the reflection; one above adds one
+  expect(calls('five boxes below')).toBe(calls('scene'));
+  expect(calls('one box above')).toBe(calls('scene') + 1);
+  // with the eye on the plane the oblique near plane has no room: the mirror leaves them out itself
+  // (the box and the bed below the water, and the five boxes)
+  expect(counts['eye on the plane']!.reflectionCulled).toBe(7);
+  expect(calls('eye on the plane')).toBeGreaterThan(0);
+});
+
+const maxDifference = (a: number[], b: number[]): number => {
+  let worst = 0;
+  for (let k = 0; k < a.length; k++) if (k % 4 !== 3) worst = Math.max(worst, Math.abs(a[k]! - b[k]!));
+  return worst;
+};
+
+it('the mirror\'s narrowed frustum draws fewer texels and leaves the visible reflection unchanged', () => {
+  const { tight, whole } = mirror('WebGPU').images;
+  expect(whole!.lastFrame.reflectionTexels).toBe((result.size / 2) ** 2);
+  expect(tight!.lastFrame.reflectionTexels as unknown as number).toBeLessThan(0.8 * (result.size / 2) ** 2);
+  expect(maxDifference(tight!.pixels, whole!.pixels)).toBeLessThanOrEqual(1);
+  expect(redCentroid({ pixels: tight!.pixels } as Frame, 45)[2]).toBeGreaterThan(20);
+});
+
+it('reflectionLayers leaves a layer out of the mirror, and only there', () => {
+  const { ballOnLayer1: shown, layer1LeftOut: hidden } = mirror('WebGPU').images;
+  const reflected = (d: Drawn) => redCentroid({ pixels: d.pixels } as Frame, 45)[2];
+  const seen = (d: Drawn) => {
+    let n = 0;
+    for (let k = 0; k < 45 * result.size * 4; k += 4) if (d.pixels[k]! > d.pixels[k + 1]! + 40 && d.pixels[k]! > d.pixels[k + 2]! + 40) n++;
+    return n;
+  };
+  expect(reflected(shown!)).toBeGreaterThan(20);
+  expect(reflected(hidden!)).toBe(0);
+  expect(seen(hidden!)).toBe(seen(shown!));
+  expect(seen(shown!)).toBeGreaterThan(20);
 });
 
 // Bounds per view, from what was measured at 128² (mean levels, share of channels more than 8 off),
@@ -151,8 +216,8 @@ it.each(LAKE_CASES)('on %s, the lake (water, terrain and sky) matches the WebGL 
   expect(off / channels).toBeLessThan(offBound);
 });
 
-it("with reflectionUpdate 'onChange', the reflection is drawn again after a moved object, a moved camera and invalidate(), never on the clock alone", () => {
-  expect(result.onChange).toEqual([
+it.each(PASSES)("with reflectionUpdate 'onChange' (%s), the reflection is drawn again after a moved object, a moved camera and invalidate(), never on the clock alone", (pass) => {
+  expect(result.onChange[pass]).toEqual([
     ['first frame', true],
     ['nothing changed', false],
     ['the ripple clock advanced', false],

@@ -20,11 +20,11 @@ const median = (values: number[]): number | null => {
 
 /** Each configuration: the lake, and what stands in for its water (nothing, Shoal's, or a peer). */
 function configurations(time: number) {
-  const lake = (stand: 'none' | 'shoal' | 'WaterMesh' | 'Water2Mesh') => {
-    const built = createLakeScene({ time });
+  const lake = (stand: 'none' | 'shoal' | 'shoal reflector' | 'WaterMesh' | 'Water2Mesh') => {
+    const built = createLakeScene({ time, water: stand === 'shoal reflector' ? { reflectionPass: 'reflector' } : {} });
     let peer: (Object3D & { dispose?(): void }) | null = null;
     const textures: Array<{ dispose(): void }> = [];
-    if (stand !== 'shoal') built.water.visible = false;
+    if (!stand.startsWith('shoal')) built.water.visible = false;
     if (stand === 'WaterMesh') {
       const normals = proceduralNormalMap(3);
       textures.push(normals);
@@ -50,6 +50,8 @@ function configurations(time: number) {
   return [
     { name: 'floor (no water)', kind: 'floor', build: () => lake('none') },
     { name: 'Shoal (WebGPU)', kind: 'shoal', build: () => lake('shoal') },
+    // the same water with three's reflector() node drawing its reflection instead of Shoal's own mirror
+    { name: "Shoal (WebGPU), three's reflector()", kind: 'shoal', build: () => lake('shoal reflector') },
     { name: 'three WaterMesh', kind: 'peer', build: () => lake('WaterMesh') },
     { name: 'three Water2Mesh', kind: 'peer', build: () => lake('Water2Mesh') },
   ] as const;
@@ -71,6 +73,8 @@ async function runShoalWebGPUBench(options: RunOptions) {
   renderer.setRenderTarget(target);
   for (let round = 0; round < options.warmup + options.rounds; round++) {
     for (const [index, { lake }] of built.entries()) {
+      // each frame its own animation frame, as an app draws: three's reflector() draws once per animation frame
+      await new Promise(requestAnimationFrame);
       const start = performance.now();
       renderer.render(lake.scene, lake.camera);
       await renderer.readRenderTargetPixelsAsync(target, 0, 0, 1, 1);

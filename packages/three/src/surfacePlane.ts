@@ -27,6 +27,15 @@ export function surfacePlane(matrixWorld: Matrix4, plane: Plane, frame: Matrix3)
   frame.set(_alongX.x, _normal.x, _alongZ.x, _alongX.y, _normal.y, _alongZ.y, _alongX.z, _normal.z, _alongZ.z);
 }
 
+/** The four world corners, in order around it, of a square water surface of side `size` (local plane y = 0). */
+export function surfaceCorners(matrixWorld: Matrix4, size: number, corners: readonly Vector3[]): void {
+  const half = size / 2;
+  corners[0]!.set(-half, 0, -half).applyMatrix4(matrixWorld);
+  corners[1]!.set(half, 0, -half).applyMatrix4(matrixWorld);
+  corners[2]!.set(half, 0, half).applyMatrix4(matrixWorld);
+  corners[3]!.set(-half, 0, half).applyMatrix4(matrixWorld);
+}
+
 /** Simplex noise repeats exactly over 867 units along each axis (3 · 289: the hash's ring). */
 const NOISE_PERIOD = 867;
 

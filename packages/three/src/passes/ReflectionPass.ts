@@ -1,4 +1,4 @@
-import { Box2, Layers, Matrix4, Plane, Vector4, type Camera, type Object3D, type Scene, type Vector3, type WebGLRenderer } from 'three';
+import { Layers, Matrix4, Plane, Vector4, type Camera, type Object3D, type Scene, type WebGLRenderer } from 'three';
 import { applyObliqueNearPlane, obliqueClipFits, reflectCamera, waterClipPlane } from '../mirrorCamera.js';
 import { CameraCopies } from './cameraCopies.js';
 import type { RendererState } from './RendererState.js';
@@ -6,23 +6,15 @@ import { ReflectionProxies } from './ReflectionProxies.js';
 import { SceneSignature } from './SceneSignature.js';
 import { SideCull } from './SideCull.js';
 import { TargetPass } from './TargetPass.js';
-import { visibleRegion } from './visibleRegion.js';
+import { narrowProjection, reflectionRegion, type ReflectedSurface } from './visibleRegion.js';
 
 export type ClipMode = 'oblique' | 'clipPlane';
 /** 'always': the reflection is rendered every frame; 'onChange': only when what it shows changed. */
 export type ReflectionUpdate = 'always' | 'onChange';
 
 const isWaterSurface = (object: Object3D): boolean => object.userData.shoalWater === true;
-const _ndc = new Box2();
-const _window = new Matrix4();
-const _one: ReflectedSurface[] = [];
 
-/** The water the reflection is for: its four world corners in order, and how far (texture units) its ripples move a lookup. */
-export interface ReflectedSurface {
-  corners: readonly Vector3[];
-  margin: number;
-}
-
+export type { ReflectedSurface };
 
 /**
  * The planar reflection (Novén 2017, section 5): the scene seen by the camera mirrored in the
@@ -128,14 +120,7 @@ export class ReflectionPass extends TargetPass {
     const target = this.target;
     const whole = r.x === 0 && r.y === 0 && r.z === target.width && r.w === target.height;
     if (!whole) {
-      const a = (2 * r.x) / target.width - 1;
-      const b = (2 * (r.x + r.z)) / target.width - 1;
-      const c = (2 * r.y) / target.height - 1;
-      const d = (2 * (r.y + r.w)) / target.height - 1;
-      // x' = (2x − (a + b) w) / (b − a), y' likewise: [a, b] × [c, d] of NDC onto the whole viewport
-      _window.set(2 / (b - a), 0, 0, -(a + b) / (b - a), 0, 2 / (d - c), 0, -(c + d) / (d - c), 0, 0, 1, 0, 0, 0, 0, 1);
-      mirror.projectionMatrix.premultiply(_window);
-      mirror.projectionMatrixInverse.copy(mirror.projectionMatrix).invert();
+      narrowProjection(mirror, r, target.width, target.height);
       target.viewport.copy(r);
       target.scissor.copy(r);
       target.scissorTest = true;
@@ -167,29 +152,11 @@ export class ReflectionPass extends TargetPass {
     drawn.region.copy(r);
   }
 
-  /**
-   * The target's pixels the visible surfaces can sample (x, y, width, height; the bounds of each
-   * one's), or all of them. Several surfaces: coplanar waters sharing this reflection.
-   */
+  /** The target's pixels the visible surfaces can sample, or all of them (see reflectionRegion). */
   private pixelRegion(camera: Camera, surfaces: ReflectedSurface | readonly ReflectedSurface[] | null, out: Vector4): Vector4 {
     const { width, height } = this.target;
-    out.set(0, 0, width, height);
-    if (!this.tightFrustum || !surfaces) return out;
-    let x0 = width;
-    let y0 = height;
-    let x1 = 0;
-    let y1 = 0;
-    const list = 'corners' in surfaces ? ((_one[0] = surfaces), _one) : surfaces;
-    for (const surface of list) {
-      if (!visibleRegion(surface.corners, camera, this.viewProjection, _ndc)) continue;
-      // NDC → texture units, widened by the ripples' reach, then to whole texels with one more for filtering
-      x0 = Math.min(x0, Math.max(0, Math.floor(((_ndc.min.x + 1) / 2 - surface.margin) * width) - 1));
-      x1 = Math.max(x1, Math.min(width, Math.ceil(((_ndc.max.x + 1) / 2 + surface.margin) * width) + 1));
-      y0 = Math.min(y0, Math.max(0, Math.floor(((_ndc.min.y + 1) / 2 - surface.margin) * height) - 1));
-      y1 = Math.max(y1, Math.min(height, Math.ceil(((_ndc.max.y + 1) / 2 + surface.margin) * height) + 1));
-    }
-    if (x1 <= x0 || y1 <= y0) return out;
-    return out.set(x0, y0, x1 - x0, y1 - y0);
+    if (!this.tightFrustum || !surfaces) return out.set(0, 0, width, height);
+    return reflectionRegion(camera, surfaces, this.viewProjection, width, height, out);
   }
 
   /** The reflection's clip-space matrix for a surface: viewProjection × model. */

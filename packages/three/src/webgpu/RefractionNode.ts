@@ -6,6 +6,7 @@
 import { Color, HalfFloatType, Node, NodeUpdateType, Plane, RenderTarget, TextureNode, Vector2, Vector3, type Camera, type Material, type NodeBuilder, type NodeFrame, type Object3D, type Renderer, type Scene } from 'three/webgpu';
 import { screenUV } from 'three/tsl';
 import { applyObliqueNearPlane, copyDrawingProperties, obliqueClipFits, waterClipPlane } from '../mirrorCamera.js';
+import { SideCull } from '../passes/SideCull.js';
 
 const _size = new Vector2();
 const _clear = new Color();
@@ -21,6 +22,8 @@ export interface RefractedSurface {
   readonly clipBias: number;
   /** Whether this render needs the refraction (the water's pass policy: something lies beyond the plane). */
   needed(frame: NodeFrame): boolean;
+  /** Objects the pass never leaves out (the water surfaces, the sky). */
+  ignores(object: Object3D): boolean;
 }
 
 /** Renders the scene beyond the plane into a target per camera (the pass half of RefractionNode). */
@@ -28,6 +31,8 @@ class RefractionPassNode extends Node {
   readonly targets = new Map<Camera, RenderTarget>();
   private readonly views = new Map<Camera, Camera>();
   private readonly clip = new Plane();
+  private readonly cull = new SideCull();
+  private readonly ignores = (object: Object3D): boolean => this.surface.ignores(object);
 
   constructor(private readonly output: RefractionNode, private readonly surface: RefractedSurface) {
     super('void');
@@ -49,9 +54,11 @@ class RefractionPassNode extends Node {
     view.projectionMatrix.copy(camera.projectionMatrix);
     view.coordinateSystem = camera.coordinateSystem;
     copyDrawingProperties(camera, view);
-    // what lies beyond the plane only (an eye on the plane leaves the oblique projection no depth: drawn whole)
+    // what lies beyond the plane only (an eye on the plane leaves the oblique projection no depth:
+    // then what lies wholly on the camera's side is left out here, and the rest drawn whole)
     waterClipPlane(plane, !cameraInFront, this.surface.clipBias, this.clip);
-    if (obliqueClipFits(camera, plane)) applyObliqueNearPlane(view, this.clip);
+    const oblique = obliqueClipFits(camera, plane);
+    if (oblique) applyObliqueNearPlane(view, this.clip);
 
     let target = this.targets.get(camera);
     if (!target) {
@@ -78,10 +85,12 @@ class RefractionPassNode extends Node {
         if (sky) sky.visible = false;
         renderer.setClearColor(this.surface.waterColor, 1);
       }
+      if (!oblique) this.cull.hide(scene, plane, !cameraInFront, this.surface.clipBias, this.ignores);
       renderer.autoClear = true;
       renderer.setRenderTarget(target);
       renderer.render(scene, view);
     } finally {
+      this.cull.restore();
       scene.background = background;
       if (sky) sky.visible = skyVisible;
       renderer.setClearColor(clearColor, clearAlpha);

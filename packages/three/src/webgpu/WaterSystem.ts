@@ -2,23 +2,27 @@
 // options, errors, update(dt) and dispose() as the WebGL WaterSystem, and the same shading
 // (WaterNodeMaterial). Its passes are three's own nodes, which know WebGPU's clip space (depth
 // 0..1, render targets' y) and run inside the renderer's frame:
-// - the reflection is three's reflector(): the scene drawn from the camera mirrored in the
-//   water's plane, near plane made oblique at the plane (Lengyel 2005), at resolutionScale of
-//   the drawing buffer — the paper's projective reflection (Novén 2017, section 5). One faces up
-//   and one down (a reflector draws nothing for a camera behind its plane): seen from under the
-//   water, the surface mirrors the scene below it, as the WebGL pass does;
+// - the reflection is the scene drawn from the camera mirrored in the water's plane, near plane
+//   made oblique at the plane (Lengyel 2005), at resolutionScale of the drawing buffer — the
+//   paper's projective reflection (Novén 2017, section 5): by Shoal's own mirrored camera
+//   (MirrorReflectionNode, the default: the WebGL pass's culling, narrowed frustum and layers), or
+//   by three's reflector(), twice — one faces up and one down, since a reflector draws nothing for
+//   a camera behind its plane — so that seen from under the water the surface mirrors the scene
+//   below it, as the WebGL pass does;
 // - the refraction is the opaque pass's image (viewportTexture: a copy of what was drawn before
 //   the water; 'reuse', the default), or what lies beyond the plane drawn into a target of its own
 //   with an oblique near plane (RefractionNode; 'separate').
-import { Box3, Matrix3, Mesh, Object3D, PlaneGeometry, Plane, RenderTarget, Vector2, Vector3, type Camera, type Color, type NodeFrame, type Renderer, type Scene } from 'three/webgpu';
+import { Box3, Layers, Matrix3, Mesh, Object3D, PlaneGeometry, Plane, RenderTarget, Vector2, Vector3, Vector4, type Camera, type Color, type NodeFrame, type Renderer, type Scene } from 'three/webgpu';
 import { reflector, select } from 'three/tsl';
-import { checkChoice, checkNumber } from '../options.js';
-import { placeSurface, surfacePlane } from '../surfacePlane.js';
+import { checkChoice, checkNumber, checkOptionsObject } from '../options.js';
+import { placeSurface, surfaceCorners, surfacePlane } from '../surfacePlane.js';
 import type { WaterEnvironment } from '../WaterEnvironment.js';
 import { resolveWaterSystemOptions, type RefractionMode, type WaterSystemOptions } from '../waterSystemOptions.js';
 import { isAnalyticBackground, ScenePassPolicy, type PassDecision, type PassPolicy, type PassQuery } from '../passes/PassPolicy.js';
 import { SceneSignature } from '../passes/SceneSignature.js';
 import type { ReflectionUpdate } from '../passes/ReflectionPass.js';
+import type { ReflectedSurface } from '../passes/visibleRegion.js';
+import { MirrorReflectionNode } from './MirrorReflectionNode.js';
 import { RefractionNode } from './RefractionNode.js';
 import { WaterNodeMaterial } from './WaterNodeMaterial.js';
 
@@ -35,6 +39,21 @@ const NOT_ON_WEBGPU: Array<[keyof WaterSystemOptions, unknown, string]> = [
 
 type ReflectorNode = ReturnType<typeof reflector>;
 
+/** How the WebGPU water draws its planar reflection: Shoal's own mirrored camera, or three's reflector() node. */
+export type ReflectionPassKind = 'mirror' | 'reflector';
+
+/** The WebGL WaterSystem's options, and one of the WebGPU path's own. */
+export interface WebGPUWaterSystemOptions extends WaterSystemOptions {
+  /**
+   * 'mirror' (the default): Shoal's own mirrored camera (MirrorReflectionNode), which draws what
+   * the WebGL pass draws — the camera's side of the plane, objects wholly beyond it left out, only
+   * the texels the visible water samples, `reflectionLayers`. 'reflector': three's reflector()
+   * node, one facing up and one down (it has no layers, culling or clip bias of its own; three
+   * draws it once per animation frame and camera). The bench measures both (docs/bench).
+   */
+  reflectionPass?: ReflectionPassKind;
+}
+
 /**
  * A water surface for WebGPURenderer that renders its own reflection and refraction: add it to a
  * scene and render as usual. Import it from `@shoal/three/webgpu`.
@@ -42,17 +61,22 @@ type ReflectorNode = ReturnType<typeof reflector>;
 export class WaterSystem extends Object3D {
   readonly material: WaterNodeMaterial;
   readonly surface: Mesh<PlaneGeometry, WaterNodeMaterial>;
-  /** three's reflector node for a camera above the water: its `target` lies in the surface, facing up. */
-  readonly reflection: ReflectorNode;
-  /** The same for a camera below the water: its `target` faces down. */
-  readonly reflectionBelow: ReflectorNode;
+  /** How the reflection is drawn (fixed at construction). */
+  readonly reflectionPass: ReflectionPassKind;
+  /** With reflectionPass 'mirror': the reflection's node (its `tightFrustum`, its `last` pass). */
+  readonly mirror: MirrorReflectionNode | null;
+  /**
+   * With reflectionPass 'reflector': three's reflector nodes, for a camera above the water (its
+   * `target` lies in the surface, facing up) and below it (facing down).
+   */
+  readonly reflectors: { readonly above: ReflectorNode; readonly below: ReflectorNode } | null;
   readonly size: number;
   /** The measured profile quality 'auto' chose, or null. */
   readonly qualityProfile: string | null;
   /** Decides which passes each frame needs (as the WebGL water's); replace it to decide otherwise. */
   passPolicy: PassPolicy;
   /** What the last render of the water did (see the WebGL WaterSystem's): whether it sampled a reflection, the separate refraction, or the opaque pass's image. */
-  readonly lastFrame = { reflection: false, refraction: false, reusedOpaque: false, reflectionDrawn: false };
+  readonly lastFrame = { reflection: false, refraction: false, reusedOpaque: false, reflectionDrawn: false, reflectionDrawCalls: 0, reflectionCulled: 0, reflectionTexels: 0 };
 
   private readonly plane = new Plane();
   private readonly worldPlane = new Plane();
@@ -60,11 +84,14 @@ export class WaterSystem extends Object3D {
   private readonly planeFrame = new Matrix3();
   private refractionMode: RefractionMode;
   private refractionNode: RefractionNode | null = null;
-  private readonly clipBias: number;
+  private bias: number;
   private updateMode: ReflectionUpdate;
   private readonly signature = new SceneSignature();
-  /** What the reflection's image was last drawn for: camera, side, drawing-buffer size (camera -1: draw anew). */
-  private readonly drawnFor = { camera: -1, above: true, width: 0, height: 0 };
+  /** What the reflection's image was last drawn for: camera, side, drawing-buffer size, target region (camera -1: draw anew). */
+  private readonly drawnFor = { camera: -1, above: true, width: 0, height: 0, region: new Vector4() };
+  private readonly mirrorLayers = new Layers();
+  /** The surface's world corners and its ripples' reach, for the mirror's narrowed frustum. */
+  private readonly reflected: ReflectedSurface & { corners: Vector3[] } = { corners: [new Vector3(), new Vector3(), new Vector3(), new Vector3()], margin: 0 };
   private readonly decision: PassDecision = { inView: false, reflection: false, refraction: false };
   /**
    * The animation frame (NodeFrame.frameId) and camera the decision was made for: both passes ask,
@@ -75,30 +102,49 @@ export class WaterSystem extends Object3D {
   private readonly surfaceBounds = new Box3();
   private reflectionScale = 0.5;
 
-  constructor(options: WaterSystemOptions = {}) {
-    const o = resolveWaterSystemOptions(options);
+  constructor(options: WebGPUWaterSystemOptions = {}) {
+    const { reflectionPass = 'mirror', ...shared } = checkOptionsObject(OWNER, options) as WebGPUWaterSystemOptions;
+    const pass = checkChoice(OWNER, 'reflectionPass', reflectionPass, ['mirror', 'reflector'] as const);
+    const o = resolveWaterSystemOptions(shared);
     for (const [key, value, message] of NOT_ON_WEBGPU) {
-      if ((options as Record<string, unknown>)[key] === value || (o as unknown as Record<string, unknown>)[key] === value) throw new RangeError(`${OWNER}: ${message}`);
+      if ((shared as Record<string, unknown>)[key] === value || (o as unknown as Record<string, unknown>)[key] === value) throw new RangeError(`${OWNER}: ${message}`);
     }
     super();
     this.size = o.size;
     this.position.y = o.level;
     this.qualityProfile = o.qualityProfile;
     this.material = new WaterNodeMaterial(o.material);
-    // each with a placeholder image of its own: three binds texture nodes by their texture, and the
-    // shared default would make the two one binding (the side not drawn would hide the other)
-    this.reflection = reflector({ resolutionScale: o.resolutionScale, bounces: false, defaultTexture: this.placeholders[0].texture } as never);
-    this.reflectionBelow = reflector({ resolutionScale: o.resolutionScale, bounces: false, defaultTexture: this.placeholders[1].texture } as never);
     this.reflectionScale = o.resolutionScale;
-    // three's reflector mirrors in its target's xy plane (normal +z): turned to face up (and down) in the surface
-    this.reflection.target.rotateX(-Math.PI / 2);
-    this.reflectionBelow.target.rotateX(Math.PI / 2);
-    const [up, down] = [this.reflection, this.reflectionBelow];
-    this.material.setReflection({ uvNode: up.uvNode, sample: (uv, below) => {
-      up.uvNode = uv as never;
-      down.uvNode = uv as never;
-      return select(below as never, down, up);
-    } });
+    this.mirrorLayers.mask = o.reflectionLayers;
+    this.bias = o.clipBias;
+    this.updateMode = o.reflectionUpdate;
+    this.reflectionPass = pass;
+    if (pass === 'mirror') {
+      this.mirror = this.createMirror();
+      this.reflectors = null;
+      const mirror = this.mirror;
+      this.material.setReflection({ uvNode: mirror.uvNode, sample: (uv) => {
+        mirror.uvNode = uv as never;
+        return mirror;
+      } });
+    } else {
+      this.mirror = null;
+      // each with a placeholder image of its own: three binds texture nodes by their texture, and the
+      // shared default would make the two one binding (the side not drawn would hide the other)
+      const up = reflector({ resolutionScale: o.resolutionScale, bounces: false, defaultTexture: this.placeholders[0].texture } as never);
+      const down = reflector({ resolutionScale: o.resolutionScale, bounces: false, defaultTexture: this.placeholders[1].texture } as never);
+      this.reflectors = { above: up, below: down };
+      // three's reflector mirrors in its target's xy plane (normal +z): turned to face up (and down) in the surface
+      up.target.rotateX(-Math.PI / 2);
+      down.target.rotateX(Math.PI / 2);
+      this.material.setReflection({ uvNode: up.uvNode, sample: (uv, below) => {
+        up.uvNode = uv as never;
+        down.uvNode = uv as never;
+        return select(below as never, down, up);
+      } });
+      this.gateReflection(up, true);
+      this.gateReflection(down, false);
+    }
     const policy = new ScenePassPolicy();
     policy.skipEmptyPasses = o.skipEmptyPasses;
     this.passPolicy = policy;
@@ -112,10 +158,6 @@ export class WaterSystem extends Object3D {
       ignores: (object) => object.userData.shoalWater === true || object === environment.sky,
       skyIsAnalytic: true,
     };
-    this.clipBias = o.clipBias;
-    this.updateMode = o.reflectionUpdate;
-    this.gateReflection(this.reflection, true);
-    this.gateReflection(this.reflectionBelow, false);
     this.refractionMode = o.refraction;
     this.useRefraction(o.refraction);
 
@@ -124,7 +166,7 @@ export class WaterSystem extends Object3D {
     // drawn after the other opaque objects, so the copy of the opaque pass holds what is behind it
     this.surface.renderOrder = 1e6;
     this.surface.userData.shoalWater = true;
-    this.surface.add(this.reflection.target, this.reflectionBelow.target);
+    if (this.reflectors) this.surface.add(this.reflectors.above.target, this.reflectors.below.target);
     this.surface.onBeforeRender = (renderer, _scene, camera) => this.beforeSurfaceRender(renderer as unknown as Renderer, camera);
     this.surface.onAfterRender = () => this.material.noteCopies();
     this.add(this.surface);
@@ -141,7 +183,20 @@ export class WaterSystem extends Object3D {
   }
   set resolutionScale(scale: number) {
     this.reflectionScale = checkNumber(OWNER, 'resolutionScale', scale, { min: 0, minExclusive: true, max: 1 });
-    for (const node of [this.reflection, this.reflectionBelow]) (node.reflector as unknown as { resolutionScale: number }).resolutionScale = this.reflectionScale;
+    if (this.reflectors) for (const node of [this.reflectors.above, this.reflectors.below]) (node.reflector as unknown as { resolutionScale: number }).resolutionScale = this.reflectionScale;
+  }
+
+  /** Offset of the clip planes into the clipped side, ≥ 0 world units: hides seams at the waterline (three's reflector has none). */
+  get clipBias(): number {
+    return this.bias;
+  }
+  set clipBias(bias: number) {
+    this.bias = checkNumber(OWNER, 'clipBias', bias, { min: 0, max: 1e3 });
+  }
+
+  /** The layers the reflection draws, with the camera's own (all by default): enable or disable layers on it. With reflectionPass 'reflector', three's reflector draws the camera's layers. */
+  get reflectionLayers(): Layers {
+    return this.mirrorLayers;
   }
 
   /**
@@ -222,6 +277,7 @@ export class WaterSystem extends Object3D {
     this.lastFrame.refraction = this.decision.refraction && this.refractionMode === 'separate';
     this.lastFrame.reusedOpaque = this.decision.refraction && this.refractionMode === 'reuse';
     this.lastFrame.reflectionDrawn = false;
+    this.lastFrame.reflectionDrawCalls = this.lastFrame.reflectionCulled = this.lastFrame.reflectionTexels = 0;
     return this.decision;
   }
 
@@ -237,29 +293,73 @@ export class WaterSystem extends Object3D {
   }
 
   /**
-   * three's reflector draws in its updateBefore: here it runs only for the side the camera is on,
-   * when the pass policy wants a reflection, and with 'onChange' only when the image would differ.
+   * Whether this render draws the reflection anew, for the pass on the `above` side: the camera is
+   * on that side, the pass policy wants a reflection, and with 'onChange' the image would differ
+   * (`region`: the part of the target it would draw, or null). Notes it in lastFrame.
    */
+  private reflectionWanted(frame: NodeFrame, above: boolean, region: Vector4 | null, hasImage: boolean): boolean {
+    const decision = this.decide(frame);
+    if (!decision.reflection || this.query.cameraInFront !== above) return false;
+    const { renderer, scene, camera } = frame as unknown as { renderer: Renderer; scene: Scene; camera: Camera };
+    renderer.getDrawingBufferSize(_size);
+    const drawn = this.drawnFor;
+    if (this.updateMode === 'onChange') {
+      // the signature is written every frame, so the next frame compares with this one
+      const changed = this.signature.changed(scene, camera, this.worldPlane, isWaterSurface);
+      const same = drawn.camera === camera.id && drawn.above === above && drawn.width === _size.x && drawn.height === _size.y && (region === null || drawn.region.equals(region));
+      if (!changed && hasImage && same) return false;
+    } else {
+      this.signature.reset();
+    }
+    Object.assign(drawn, { camera: camera.id, above, width: _size.x, height: _size.y });
+    if (region) drawn.region.copy(region);
+    this.lastFrame.reflectionDrawn = true;
+    return true;
+  }
+
+  /** three's reflector draws in its updateBefore: here only when reflectionWanted says so. */
   private gateReflection(node: ReflectorNode, above: boolean): void {
     const base = node.reflector as unknown as { updateBefore(frame: NodeFrame): unknown; hasOutput: boolean };
     const draw = base.updateBefore.bind(base);
-    base.updateBefore = (frame: NodeFrame): unknown => {
-      const decision = this.decide(frame);
-      if (!decision.reflection || this.query.cameraInFront !== above) return undefined;
-      const { renderer, scene, camera } = frame as unknown as { renderer: Renderer; scene: Scene; camera: Camera };
-      renderer.getDrawingBufferSize(_size);
-      const drawn = this.drawnFor;
-      if (this.updateMode === 'onChange') {
-        // the signature is written every frame, so the next frame compares with this one
-        const changed = this.signature.changed(scene, camera, this.worldPlane, isWaterSurface);
-        if (!changed && base.hasOutput && drawn.camera === camera.id && drawn.above === above && drawn.width === _size.x && drawn.height === _size.y) return undefined;
-      } else {
-        this.signature.reset();
-      }
-      Object.assign(drawn, { camera: camera.id, above, width: _size.x, height: _size.y });
-      this.lastFrame.reflectionDrawn = true;
-      return draw(frame);
-    };
+    base.updateBefore = (frame: NodeFrame): unknown => (this.reflectionWanted(frame, above, null, base.hasOutput) ? draw(frame) : undefined);
+  }
+
+  /** Shoal's own mirrored reflection, reading the water's plane, scale, bias, layers and policies as it draws. */
+  private createMirror(): MirrorReflectionNode {
+    const water = this;
+    let drawnOnce = false;
+    const mirror: MirrorReflectionNode = new MirrorReflectionNode({
+      // the plane from this frame's world matrix (the pass may run before the surface's onBeforeRender)
+      get plane() {
+        surfacePlane(water.surface.matrixWorld, water.worldPlane, water.planeFrame);
+        return water.worldPlane;
+      },
+      get resolutionScale() {
+        return water.reflectionScale;
+      },
+      get clipBias() {
+        return water.bias;
+      },
+      layers: this.mirrorLayers,
+      reflected: () => {
+        surfaceCorners(this.surface.matrixWorld, this.size, this.reflected.corners);
+        this.reflected.margin = this.material.uniforms.rippleStrength.value;
+        return this.reflected;
+      },
+      ignores: (object) => this.query.ignores(object),
+      wanted: (frame, cameraInFront, region) => {
+        const wanted = this.reflectionWanted(frame, cameraInFront, mirror.tightFrustum ? region : null, drawnOnce);
+        drawnOnce ||= wanted;
+        return wanted;
+      },
+      reported: (report) => {
+        const last = this.lastFrame;
+        last.reflectionDrawCalls = report.drawCalls;
+        last.reflectionCulled = report.culled;
+        last.reflectionTexels = report.texels;
+      },
+    });
+    return mirror;
   }
 
   private useRefraction(mode: RefractionMode): void {
@@ -280,8 +380,11 @@ export class WaterSystem extends Object3D {
         get resolutionScale() {
           return water.reflectionScale;
         },
-        clipBias: this.clipBias,
+        get clipBias() {
+          return water.bias;
+        },
         needed: (frame) => this.decide(frame).refraction,
+        ignores: (object) => this.query.ignores(object),
       });
     }
     if (mode === 'reuse' && this.refractionNode) {
@@ -313,8 +416,9 @@ export class WaterSystem extends Object3D {
 
   /** Frees every GPU resource this system created (its reflection's targets, geometry and material). */
   override dispose(): void {
-    this.reflection.dispose();
-    this.reflectionBelow.dispose();
+    this.mirror?.dispose();
+    this.reflectors?.above.dispose();
+    this.reflectors?.below.dispose();
     for (const placeholder of this.placeholders) placeholder.dispose();
     this.refractionNode?.dispose();
     this.surface.geometry.dispose();

@@ -6,11 +6,12 @@
  * @packageDocumentation
  * @module @shoal/three/webgpu
  */
-export { WaterSystem } from './WaterSystem.js';
+export { WaterSystem, type ReflectionPassKind, type WebGPUWaterSystemOptions } from './WaterSystem.js';
+export { MirrorReflectionNode, type MirroredSurface, type MirrorPassReport } from './MirrorReflectionNode.js';
 export { WaterNodeMaterial, type WaterNodeUniforms, type UniformValue, type ReflectionSampler } from './WaterNodeMaterial.js';
 export { Sky } from './Sky.js';
 export { Terrain, TerrainNodeMaterial, createTerrain, type TerrainNodeUniforms } from './Terrain.js';
-export { createLakeScene } from './createLakeScene.js';
+export { createLakeScene, type WebGPULakeSceneOptions } from './createLakeScene.js';
 export { LAKE_PRESETS, type LakeScene, type LakeSceneOptions, type LakePreset, type LakeView } from '../createLakeScene.js';
 export { TERRAIN_DEFAULTS, type TerrainOptions } from '../terrainOptions.js';
 export { shoalNodes, shoalNodesByOctaves, SHOAL_TSL_CHUNKS } from './nodes.generated.js';

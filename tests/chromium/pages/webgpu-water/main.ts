@@ -10,6 +10,7 @@ import { createLakeScene as createGPULake, Sky as GPUSky, WaterSystem as GPUWate
 const SIZE = 96;
 const water = { size: 80, rippleStrength: 0, normalStrength: 0, waterOpacity: 0.2 };
 type Refraction = 'reuse' | 'separate';
+type Pass = 'mirror' | 'reflector';
 
 /** A red ball above flat water (its reflection below the horizon), a green box below it, a dark bed. */
 function buildScene() {
@@ -62,7 +63,7 @@ function drawWebGL(refraction: Refraction) {
  * read through a 2D canvas: in three r187 that backend's copy of a render target's opaque pass
  * comes out empty (measured; the canvas's is right), so a render target there refracts nothing.
  */
-async function drawWebGPU(forceWebGL: boolean, refraction: Refraction) {
+async function drawWebGPU(forceWebGL: boolean, refraction: Refraction, reflectionPass: Pass = 'mirror') {
   const renderer = new WebGPURenderer({ forceWebGL });
   await renderer.init();
   renderer.setSize(SIZE, SIZE, false);
@@ -77,7 +78,7 @@ async function drawWebGPU(forceWebGL: boolean, refraction: Refraction) {
   renderer.render(scene, camera);
   await settle();
   const memoryBefore = { ...renderer.info.memory };
-  const w = new GPUWaterSystem({ ...water, refraction });
+  const w = new GPUWaterSystem({ ...water, refraction, reflectionPass });
   scene.add(w);
   renderer.render(scene, camera);
   // the second frame, a frame later (three draws its reflector once an animation frame)
@@ -105,17 +106,80 @@ async function drawWebGPU(forceWebGL: boolean, refraction: Refraction) {
   const memoryAfter = { ...renderer.info.memory };
   target?.dispose();
   renderer.dispose();
-  return { backend: isWebGPU ? 'WebGPU' : 'WebGL2 fallback', refraction, pixels, mirrored, lastFrame, memoryBefore, memoryWith, memoryLater, memoryAfter };
+  return { backend: isWebGPU ? 'WebGPU' : 'WebGL2 fallback', refraction, reflectionPass, pixels, mirrored, lastFrame, memoryBefore, memoryWith, memoryLater, memoryAfter };
+}
+
+/**
+ * What Shoal's mirror draws, on either backend: its draw calls as objects are added below and
+ * above the plane (and with the eye on the plane, where it leaves them out itself); on the WebGPU
+ * backend, the frame with the narrowed frustum and with the whole target, and with the ball's
+ * layer left out of reflectionLayers.
+ */
+async function mirrorPass(forceWebGL: boolean) {
+  const renderer = new WebGPURenderer({ forceWebGL });
+  await renderer.init();
+  renderer.setSize(SIZE, SIZE, false);
+  const isWebGPU = (renderer.backend as { isWebGPUBackend?: boolean }).isWebGPUBackend === true;
+  const target = new RenderTarget(SIZE, SIZE);
+  target.texture.colorSpace = THREE.SRGBColorSpace;
+  renderer.setRenderTarget(target);
+  const { scene, camera } = buildScene();
+  const w = new GPUWaterSystem({ ...water, refraction: 'separate' });
+  scene.add(w);
+  const frame = async (view: THREE.Camera = camera) => {
+    renderer.render(scene, view);
+    const pixels = isWebGPU ? Array.from((await renderer.readRenderTargetPixelsAsync(target, 0, 0, SIZE, SIZE)) as Uint8Array) : [];
+    return { pixels, lastFrame: { ...w.lastFrame } };
+  };
+  const counts: Record<string, Record<string, unknown>> = {};
+  counts.scene = (await frame()).lastFrame;
+  const box = new THREE.BoxGeometry(1, 1, 1);
+  const grey = new THREE.MeshBasicMaterial({ color: 0x808080 });
+  for (let k = 0; k < 5; k++) {
+    const under = new THREE.Mesh(box, grey);
+    under.position.set(-6 + 3 * k, -1.5, -6);
+    scene.add(under);
+  }
+  counts['five boxes below'] = (await frame()).lastFrame;
+  const over = new THREE.Mesh(box, grey);
+  over.position.set(2, 2, -6);
+  scene.add(over);
+  counts['one box above'] = (await frame()).lastFrame;
+  // an eye nearer the plane than its near distance: no room for the oblique plane, so the mirror leaves out what lies beyond
+  const low = camera.clone();
+  low.position.y = 0.05;
+  low.updateMatrixWorld();
+  counts['eye on the plane'] = (await frame(low)).lastFrame;
+  scene.remove(over);
+  const images: Record<string, { pixels: number[]; lastFrame: Record<string, unknown> }> = {};
+  if (isWebGPU) {
+    images.tight = await frame();
+    w.mirror!.tightFrustum = false;
+    images.whole = await frame();
+    w.mirror!.tightFrustum = true;
+    const ball = scene.children[0]!;
+    ball.layers.set(1);
+    camera.layers.enable(1);
+    images.ballOnLayer1 = await frame();
+    w.reflectionLayers.disable(1);
+    images.layer1LeftOut = await frame();
+  }
+  w.dispose();
+  box.dispose();
+  grey.dispose();
+  target.dispose();
+  renderer.dispose();
+  return { backend: isWebGPU ? 'WebGPU' : 'WebGL2 fallback', counts, images };
 }
 
 /** reflectionUpdate 'onChange' on the WebGPU backend: which frames draw the reflection anew. */
-async function onChangeFrames(): Promise<Array<[string, boolean]>> {
+async function onChangeFrames(reflectionPass: Pass): Promise<Array<[string, boolean]>> {
   const renderer = new WebGPURenderer();
   await renderer.init();
   renderer.setSize(SIZE, SIZE, false);
   const target = new RenderTarget(SIZE, SIZE);
   const { scene, camera } = buildScene();
-  const w = new GPUWaterSystem({ ...water, reflectionUpdate: 'onChange' });
+  const w = new GPUWaterSystem({ ...water, reflectionUpdate: 'onChange', reflectionPass });
   scene.add(w);
   renderer.setRenderTarget(target);
   const ball = scene.children[0]!;
@@ -260,6 +324,8 @@ const BAD_OPTIONS: Array<Record<string, unknown>> = [
   { fresnel: 'wrong' }, { octaves: 7 }, { waterColor: 'not a colour' }, { sunDirection: [0, 0, 0] }, { shininess: 0 }, { unknownOption: 1 },
   { quality: 'best' }, { errorBudget: -1 }, { refraction: 'none' }, { reflectionLayers: 3 },
 ];
+/** The WebGPU path's own option, with what it accepts. */
+const BAD_WEBGPU_OPTIONS: Array<Record<string, unknown>> = [{ reflectionPass: 'cubemap' }, { reflectionPass: 1 }];
 
 function errorOf(make: () => unknown): string {
   try {
@@ -273,15 +339,20 @@ function errorOf(make: () => unknown): string {
 async function run() {
   const frames = [];
   for (const refraction of ['reuse', 'separate'] as const) frames.push(drawWebGL(refraction), await drawWebGPU(false, refraction), await drawWebGPU(true, refraction));
+  // and with three's reflector() drawing the reflection
+  for (const refraction of ['reuse', 'separate'] as const) frames.push(await drawWebGPU(false, refraction, 'reflector'), await drawWebGPU(true, refraction, 'reflector'));
+  const mirror = [await mirrorPass(false), await mirrorPass(true)];
   const errors = BAD_OPTIONS.map((options) => ({ options: JSON.stringify(options), webgl: errorOf(() => new GLWaterSystem(options)), webgpu: errorOf(() => new GPUWaterSystem(options)) }));
-  const onChange = await onChangeFrames();
+  const onChange = { mirror: await onChangeFrames('mirror'), reflector: await onChangeFrames('reflector') };
   const policy = await policyAndLife();
   const unsupported = [{ reflectionMethod: 'screenSpace' }, { clipMode: 'clipPlane' }].map((options) => errorOf(() => new GPUWaterSystem(options as never)));
+  const webgpuOnly = BAD_WEBGPU_OPTIONS.map((options) => ({ options: JSON.stringify(options), webgl: errorOf(() => new GLWaterSystem(options)), webgpu: errorOf(() => new GPUWaterSystem(options as never)) }));
+  const setterErrors = [errorOf(() => { new GPUWaterSystem().clipBias = -1; })];
   const lakes: Record<string, { webgl: number[]; webgpu: number[]; fallback: number[] }> = {};
   // and the default view with the terrain stretched unevenly (its normals through the normal matrix)
   lakes.stretched = { webgl: lakeWebGL('default', true), webgpu: await lakeWebGPU(false, 'default', true), fallback: await lakeWebGPU(true, 'default', true) };
   for (const view of ['default', 'grazing', 'topDown', 'underwater'] as const) lakes[view] = { webgl: lakeWebGL(view), webgpu: await lakeWebGPU(false, view), fallback: await lakeWebGPU(true, view) };
-  return { size: SIZE, lakeSize: LAKE, frames, errors, unsupported, lakes, onChange, policy };
+  return { size: SIZE, lakeSize: LAKE, frames, errors, unsupported, webgpuOnly, setterErrors, lakes, onChange, policy, mirror };
 }
 
 run().then(

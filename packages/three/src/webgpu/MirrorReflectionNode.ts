@@ -1,0 +1,189 @@
+// The planar reflection for WebGPURenderer with Shoal's own mirrored camera (Novén 2017, section
+// 5; Lengyel 2005 for the oblique near plane, in WebGPU's depth range: mirrorCamera.ts): the WebGL
+// ReflectionPass's behaviour on the node renderer — the camera's side of the plane only, for a
+// camera above or below it; objects wholly beyond the plane left out before any draw; only the
+// target's texels the visible water can sample drawn, through a frustum narrowed to them; the
+// reflection's own layers; stand-ins named by userData.shoalReflectionProxy. A texture node (as
+// three's ReflectorNode is) sampled at the mirrored screen position, whose pass runs before each
+// render that draws the water.
+import { Camera, Color, HalfFloatType, Layers, Matrix4, Node, NodeUpdateType, Plane, RenderTarget, TextureNode, Vector2, Vector3, Vector4, type Material, type NodeBuilder, type NodeFrame, type Object3D, type Renderer, type Scene } from 'three/webgpu';
+import { screenUV } from 'three/tsl';
+import { applyObliqueNearPlane, obliqueClipFits, reflectCamera, waterClipPlane } from '../mirrorCamera.js';
+import { ReflectionProxies } from '../passes/ReflectionProxies.js';
+import { SideCull } from '../passes/SideCull.js';
+import { narrowProjection, reflectionRegion, type ReflectedSurface } from '../passes/visibleRegion.js';
+
+const _size = new Vector2();
+const _eye = new Vector3();
+const _clear = new Color();
+const _viewProjection = new Matrix4();
+
+/** What the pass needs of its water, read as it draws. */
+export interface MirroredSurface {
+  /** The water's plane in world space, up, this frame. */
+  readonly plane: Plane;
+  readonly resolutionScale: number;
+  readonly clipBias: number;
+  /** The layers the mirror draws, as well as the camera's own. */
+  readonly layers: Layers;
+  /** The surface's corners and its ripples' reach, this frame. */
+  reflected(): ReflectedSurface;
+  /** Objects the pass never leaves out or swaps (the water surfaces, the sky). */
+  ignores(object: Object3D): boolean;
+  /**
+   * Whether this render draws the reflection anew (the pass policy, the update policy): `region`
+   * is the part of the target it would draw, for 'onChange' to compare.
+   */
+  wanted(frame: NodeFrame, cameraInFront: boolean, region: Vector4): boolean;
+  /** Told what each pass that drew did. */
+  reported(report: Readonly<MirrorPassReport>): void;
+}
+
+/** What the last pass did: drawn or not, its draw calls, the objects it left out itself, and the target's texels drawn. */
+export interface MirrorPassReport {
+  drawn: boolean;
+  drawCalls: number;
+  culled: number;
+  texels: number;
+}
+
+/** Renders the mirrored scene into a target per camera (the pass half of MirrorReflectionNode). */
+class MirrorPassNode extends Node {
+  readonly targets = new Map<Camera, RenderTarget>();
+  readonly last: MirrorPassReport = { drawn: false, drawCalls: 0, culled: 0, texels: 0 };
+  private readonly mirrors = new Map<Camera, Camera>();
+  private readonly clip = new Plane();
+  private readonly region = new Vector4();
+  private readonly cull = new SideCull();
+  private readonly proxies = new ReflectionProxies();
+  private readonly ignores = (object: Object3D): boolean => this.surface.ignores(object);
+
+  constructor(private readonly output: MirrorReflectionNode, private readonly surface: MirroredSurface) {
+    super('void');
+    this.updateBeforeType = NodeUpdateType.RENDER;
+  }
+
+  override updateBefore(frame: NodeFrame): boolean | undefined {
+    const { renderer, scene, camera, material } = frame as unknown as { renderer: Renderer; scene: Scene; camera: Camera; material: Material };
+    const last = this.last;
+    last.drawn = false;
+    last.drawCalls = last.culled = last.texels = 0;
+    const { plane, clipBias } = this.surface;
+    const cameraInFront = plane.distanceToPoint(_eye.setFromMatrixPosition(camera.matrixWorld)) >= 0;
+    renderer.getDrawingBufferSize(_size);
+    const scale = this.surface.resolutionScale;
+    const width = Math.max(1, Math.round(_size.x * scale));
+    const height = Math.max(1, Math.round(_size.y * scale));
+
+    let mirror = this.mirrors.get(camera);
+    if (!mirror) {
+      mirror = camera.clone();
+      this.mirrors.set(camera, mirror);
+    }
+    // the renderer rebuilds a camera's projection when its coordinate system differs, losing the oblique row
+    mirror.coordinateSystem = camera.coordinateSystem;
+    reflectCamera(camera, plane, mirror);
+    _viewProjection.multiplyMatrices(mirror.projectionMatrix, mirror.matrixWorldInverse);
+    const region = this.region.set(0, 0, width, height);
+    if (this.output.tightFrustum) reflectionRegion(camera, this.surface.reflected(), _viewProjection, width, height, region);
+    const kept = this.targets.get(camera);
+    if (kept) this.output.value = kept.texture;
+    if (!this.surface.wanted(frame, cameraInFront, region)) return undefined;
+    let target = kept;
+    if (!target) {
+      target = new RenderTarget(width, height, { type: HalfFloatType });
+      this.targets.set(camera, target);
+      this.output.value = target.texture;
+    }
+    if (target.width !== width || target.height !== height) target.setSize(width, height);
+
+    mirror.layers.mask &= this.surface.layers.mask;
+    waterClipPlane(plane, cameraInFront, clipBias, this.clip);
+    // an eye on the plane (within its near distance) leaves the oblique projection no depth range:
+    // then the objects wholly beyond the plane are left out here, and the rest drawn whole
+    const oblique = obliqueClipFits(camera, plane);
+    if (oblique) applyObliqueNearPlane(mirror, this.clip);
+    const whole = region.x === 0 && region.y === 0 && region.z === width && region.w === height;
+    if (!whole) {
+      narrowProjection(mirror, region, width, height);
+      // three's viewports count rows from the top on both of its backends; the region, from the bottom
+      target.viewport.set(region.x, height - region.y - region.w, region.z, region.w);
+      target.scissor.copy(target.viewport);
+      target.scissorTest = true;
+    }
+
+    const previousTarget = renderer.getRenderTarget();
+    const previousAutoClear = renderer.autoClear;
+    renderer.getClearColor(_clear);
+    const clearAlpha = renderer.getClearAlpha();
+    const clearColor = _clear.clone();
+    const drawCallsBefore = renderer.info.render.drawCalls;
+    material.visible = false;
+    this.proxies.swap(scene);
+    try {
+      // with the oblique near plane three's frustum test leaves out what lies wholly beyond the plane
+      last.culled = oblique ? 0 : this.cull.hide(scene, plane, cameraInFront, clipBias, this.ignores);
+      renderer.autoClear = true;
+      renderer.setRenderTarget(target);
+      renderer.render(scene, mirror);
+    } finally {
+      this.cull.restore();
+      this.proxies.restore();
+      renderer.setClearColor(clearColor, clearAlpha);
+      renderer.setRenderTarget(previousTarget);
+      renderer.autoClear = previousAutoClear;
+      material.visible = true;
+      target.viewport.set(0, 0, width, height);
+      target.scissor.set(0, 0, width, height);
+      target.scissorTest = false;
+    }
+    last.drawn = true;
+    last.drawCalls = renderer.info.render.drawCalls - drawCallsBefore;
+    last.texels = region.z * region.w;
+    this.surface.reported(last);
+    return undefined;
+  }
+
+  override dispose(): void {
+    for (const target of this.targets.values()) target.dispose();
+    this.targets.clear();
+    this.mirrors.clear();
+    super.dispose();
+  }
+}
+
+/** The reflection's image as a texture node at the mirrored screen position (set `uvNode` to offset it). */
+export class MirrorReflectionNode extends TextureNode {
+  /**
+   * Draw only the part of the target the visible water can sample — its screen rectangle widened
+   * by the ripples' largest offset and a texel — through a frustum narrowed to it (default true).
+   */
+  tightFrustum = true;
+  private readonly pass: MirrorPassNode;
+  /** What it samples before its first pass has drawn. */
+  private readonly placeholder: RenderTarget;
+
+  constructor(surface: MirroredSurface) {
+    const placeholder = new RenderTarget(1, 1);
+    // the mirrored camera's image is mirrored left-right: a point of the plane lands at x → 1 − x
+    super(placeholder.texture, screenUV.flipX());
+    this.placeholder = placeholder;
+    this.pass = new MirrorPassNode(this, surface);
+  }
+
+  /** What the last pass did (see MirrorPassReport). */
+  get last(): Readonly<MirrorPassReport> {
+    return this.pass.last;
+  }
+
+  override setup(builder: NodeBuilder) {
+    this.pass.build(builder);
+    return super.setup(builder);
+  }
+
+  override dispose(): void {
+    this.pass.dispose();
+    this.placeholder.dispose();
+    super.dispose();
+  }
+}
