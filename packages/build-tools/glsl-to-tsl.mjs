@@ -9,6 +9,9 @@
 //   given (a JS number, say), so each is made a node first;
 // - a negated literal that is then operated on comes out as `- 0.5.mul( x )` (not JS): for a
 //   product or quotient it is `float( - 0.5 ).mul( x )`; any other such case stops the build;
+// - a function that takes a sampler2D is emitted without a layout too (inlined: a texture node
+//   is not a value a TSL function layout can pass), and the sampler arrives as given — any
+//   object with a sample(uv) that returns a texture node, so a caller may adapt the lookup;
 // - the import line goes: the generated module imports from 'three/tsl' itself, once.
 import GLSLDecoder from 'three/examples/jsm/transpiler/GLSLDecoder.js';
 import TSLEncoder from 'three/examples/jsm/transpiler/TSLEncoder.js';
@@ -22,12 +25,14 @@ export function glslToTsl(glsl) {
   const importLine = emitted.match(/^import \{([^}]*)\} from 'three\/tsl';$/m);
   const imports = new Set((importLine?.[1] ?? '').split(',').map((name) => name.trim()).filter(Boolean));
   const outParameters = new Set([...glsl.matchAll(/\b(?:out|inout)\s+\w+\s+(\w+)\s*[,)]/g)].map((match) => match[1]));
+  const samplers = new Set([...glsl.matchAll(/\bsampler2D\s+(\w+)\s*[,)]/g)].map((match) => match[1]));
   let body = emitted.replace(/^\/\/ Three\.js Transpiler.*$/m, '').replace(/^import .*$/gm, '').trim();
   body = body.replace(/- (\d+(?:\.\d*)?(?:e-?\d+)?)\.(\w+)\(/g, (whole, literal, method) => {
     if (method !== 'mul' && method !== 'div') throw new Error(`glsl-to-tsl: cannot repair '${whole}' (a negated literal, then ${method})`);
     imports.add('float');
     return `float( - ${literal} ).${method}(`;
   });
+  body = body.replace(/\n\}, \{ [^\n]*'sampler2D'[^\n]* \} \);/g, '\n} );');
   // each Fn body, with or without a layout
   body = body.replace(/Fn\( \( \[([^\]]*)\] \) => \{([\s\S]*?)\n\}(, \{| \);)/g, (whole, parameters, inner, after) => {
     let params = parameters;
@@ -38,7 +43,7 @@ export function glslToTsl(glsl) {
       code = code.replace(new RegExp(`^\\t+const ${name} = ${name}_immutable\\.toVar\\(\\);\\n`, 'm'), '');
     }
     if (after === ' );') {
-      const names = params.split(',').map((name) => name.trim()).filter((name) => name && !outParameters.has(name));
+      const names = params.split(',').map((name) => name.trim()).filter((name) => name && !outParameters.has(name) && !samplers.has(name));
       for (const name of names) params = params.replace(new RegExp(`\\b${name}\\b`), `${name}_given`);
       code = `\n${names.map((name) => `\tconst ${name} = nodeObject( ${name}_given );`).join('\n')}${code}`;
       imports.add('nodeObject');

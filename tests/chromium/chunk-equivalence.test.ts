@@ -11,7 +11,7 @@ import type { Browser } from 'playwright-core';
 import { launchChromium, serveFolder } from '../helpers/browser';
 
 interface Difference { name: string; backend: string; maxAbs: number; maxRelative: number; worstReference: number; worstGot: number; nanMismatches: number; peak: number }
-interface Result { functions: string[]; generated: string[]; octaveCases: string[]; differences: Difference[]; error?: string }
+interface Result { functions: string[]; generated: string[]; octaveCases: string[]; differences: Difference[]; screenSpaceHits: number; error?: string }
 let result: Result;
 let browser: Browser;
 let server: Awaited<ReturnType<typeof serveFolder>>;
@@ -48,6 +48,10 @@ it('checks every generated function (the one with an out parameter through its c
   expect(result.functions.length).toBeGreaterThan(20);
   expect(result.generated.filter((name) => !result.functions.includes(name))).toEqual(['shoal_fbmGradFiltered']);
   // the terrain's fBm and the ripple normal at every octave count the materials allow (1–6), each its own generated copy
+  // the screen-space reflection's march (its inputs a camera over water and a depth map) both hits and misses
+  expect(result.functions).toContain('shoal_screenSpaceReflection');
+  expect(result.screenSpaceHits).toBeGreaterThan(0.1);
+  expect(result.screenSpaceHits).toBeLessThan(0.9);
   expect(result.octaveCases).toEqual([1, 2, 3, 4, 5, 6].flatMap((n) => [`shoal_fbmGrad (${n} octaves)`, `shoal_rippleNormal (${n} octaves)`]));
 });
 

@@ -10,7 +10,7 @@ import type { Browser } from 'playwright-core';
 import { launchChromium, serveFolder } from '../helpers/browser';
 
 interface Frame { backend: string; refraction: string; reflectionPass?: string; pixels: number[]; mirrored: [number, number]; lastFrame?: Record<string, unknown>; memoryBefore?: Record<string, number>; memoryWith?: Record<string, number>; memoryLater?: Record<string, number>; memoryAfter?: Record<string, number> }
-interface Result { size: number; frames: Frame[]; errors: Errors; unsupported: string[]; webgpuOnly: Errors; setterErrors: string[]; lakeSize: number; lakes: Record<string, { webgl: number[]; webgpu: number[]; fallback: number[] }>; onChange: Record<string, Array<[string, boolean]>>; policy: Policy; mirror: Mirror[]; error?: string }
+interface Result { size: number; frames: Frame[]; errors: Errors; unsupported: string[]; webgpuOnly: Errors; setterErrors: string[]; lakeSize: number; lakes: Record<string, { webgl: number[]; webgpu: number[]; fallback: number[] }>; onChange: Record<string, Array<[string, boolean]>>; policy: Policy; mirror: Mirror[]; rippledFrames: Frame[]; error?: string }
 type Errors = Array<{ options: string; webgl: string; webgpu: string }>;
 interface Mirror { backend: string; counts: Record<string, Record<string, number | boolean>>; images: Record<string, Drawn> }
 interface Policy { skipped: Drawn; drawn: Drawn; flat: Drawn; texturesBefore: number; texturesAfter: number }
@@ -114,6 +114,24 @@ it.each(CASES)('on %s (%s refraction, %s), the image matches the WebGL WaterSyst
   expect(worst).toBeGreaterThan(0);
 });
 
+// The ripples move both lookups (eqs 7–8) by an offset in the image's own coordinates. WebGPU's
+// screen and render-target coordinates run down where OpenGL's run up, so the path turns the
+// offset's y to match; without that turn (tried) the rippled ball's reflection and the refracted box
+// shift the other way and the frames are further apart than the rippled frame is from the flat one.
+it.each([['WebGPU', 'reuse'], ['WebGL2 fallback', 'separate']])('on %s (%s refraction), the ripples offset the lookups as the WebGL water\'s do', (backend, refraction) => {
+  const [a, b] = [result.rippledFrames.find((f) => f.backend === 'WebGLRenderer' && f.refraction === refraction)!.pixels, result.rippledFrames.find((f) => f.backend === backend)!.pixels];
+  let sum = 0;
+  for (let k = 0; k < a.length; k++) if (k % 4 !== 3) sum += Math.abs(a[k]! - b[k]!);
+  // and the offset is strong enough to move the image: the rippled WebGL frame against the flat one
+  const flat = frame('WebGLRenderer', refraction).pixels;
+  let moved = 0;
+  for (let k = 0; k < a.length; k++) if (k % 4 !== 3) moved += Math.abs(a[k]! - flat[k]!);
+  const channels = a.length * 0.75;
+  // measured: moved 1.25 (WebGPU) and 0.97 (fallback) levels mean; apart 0.05 and 0.04 (1.72 and 1.09 without the turn)
+  expect(moved / channels).toBeGreaterThan(0.5);
+  expect(sum / channels).toBeLessThan(0.3);
+});
+
 it.each(CASES)('on %s (%s refraction, %s), dispose() frees what the water made, and nothing grows per frame', (backend, refraction, pass) => {
   const { memoryBefore: before, memoryWith: drawing, memoryLater: later, memoryAfter: after } = frame(backend, refraction, pass);
   // the water's geometry, programs, its reflection's target and the copies of the opaque pass
@@ -190,14 +208,15 @@ it('reflectionLayers leaves a layer out of the mirror, and only there', () => {
 });
 
 // Bounds per view, from what was measured at 128² (mean levels, share of channels more than 8 off),
-// WebGPU / fallback: default 0.08 / 0.06, 0.09% / 0.02%; topDown 0.33 / 0.35, 0.11%; underwater
-// 0.77 / 0.78, 0.45% (these two: the glints and the sky seen through the surface differ in the last
-// bit of the pixel footprint, fwidth); grazing 0.91 / 0.46, 1.3% / 0.74%: its near glints (a Phong
-// lobe of exponent 200, on normals filtered by that footprint) are the steepest function drawn.
-// Before the second, downward reflector, the underwater view was 80 levels off: it reflected the sky.
-// 'stretched': the default view with the terrain scaled (1.6, 1, 0.7); its normals through the model
-// matrix instead of the normal matrix put it at 1.02 levels mean (tried).
-const LAKE_BOUNDS: Record<string, [number, number]> = { default: [0.5, 0.005], stretched: [0.5, 0.005], topDown: [0.6, 0.005], underwater: [1.2, 0.01], grazing: [1.5, 0.025] };
+// WebGPU / fallback: default 0.04 / 0.03, 0.07% / 0.002%; stretched 0.01 / 0.03; topDown 0.06 /
+// 0.11, 0.02%; underwater 0.12 / 0.13, none; grazing 0.77 / 0.15, 0.84% / none: its near glints (a
+// Phong lobe of exponent 200, on normals filtered by the pixel footprint) are the steepest function
+// drawn. Before the ripples' offset had its y turned to WebGPU's image coordinates, topDown was
+// 0.33 and underwater 0.77 (the distortion ran the other way); before the second, downward
+// reflector, the underwater view was 80 levels off (it reflected the sky). 'stretched': the default
+// view with the terrain scaled (1.6, 1, 0.7); its normals through the model matrix instead of the
+// normal matrix put it at 1.02 levels mean (tried).
+const LAKE_BOUNDS: Record<string, [number, number]> = { default: [0.25, 0.003], stretched: [0.25, 0.003], topDown: [0.3, 0.003], underwater: [0.4, 0.003], grazing: [1.2, 0.02] };
 const LAKE_CASES = Object.keys(LAKE_BOUNDS).flatMap((view) => [['WebGPU', 'webgpu', view], ['WebGL2 fallback', 'fallback', view]] as const);
 it.each(LAKE_CASES)('on %s, the lake (water, terrain and sky) matches the WebGL lake on the same camera (%s, %s view)', (_backend, key, view) => {
   const { webgl } = result.lakes[view]!;

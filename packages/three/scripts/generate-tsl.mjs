@@ -25,6 +25,7 @@ export const TSL_CHUNKS = [
   'terrain/height.glsl',
   'terrain/color.glsl',
   'noise/fbm.glsl',
+  'water/screen-space-reflection.glsl',
 ];
 
 const packageDir = join(dirname(fileURLToPath(import.meta.url)), '..');

@@ -174,7 +174,10 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
     const normal = frame.mul(ripple.xyz);
     const toEye = select(u.orthographic.greaterThan(0.5), u.viewDirection, normalize(toEyeVarying as NodeValue));
     const facing = n.shoal_faceViewer!(select(below, normal.negate(), normal), toEye, 1e-3);
-    const offset = n.shoal_rippleOffsetAt!(q, clock.y, u.rippleStrength.mul(n.shoal_octaveWeight!(footprint)));
+    const rippleOffset = n.shoal_rippleOffsetAt!(q, clock.y, u.rippleStrength.mul(n.shoal_octaveWeight!(footprint)));
+    // the lookups' coordinates (screenUV, render targets) run down the image here, up in OpenGL's:
+    // the offset's y is turned so the ripples move the images as the WebGL water's do
+    const offset = vec2(rippleOffset.x, rippleOffset.y.negate());
     const margin = max(u.rippleStrength, 1e-4);
     // the environment's sky, or a plain background colour (water.frag.glsl's shoal_waterSky)
     const skyAlong = (dir: NodeValue): NodeValue => select(u.skyFlat.greaterThan(0.5), u.skyFlatColor, n.shoal_skyColor!(dir, sun, u.skyHorizon, u.skyZenith, u.sunColor));

@@ -217,9 +217,9 @@ vec3 shoal_screenSpaceReflection(vec3 start, vec3 dir, mat3 viewRotation, mat4 p
   vec2 d = p1 - p0;
   float f = 1.0;
   if (d.x > 0.0) f = min(f, (1.0 - p0.x) / d.x);
-  if (d.x < 0.0) f = min(f, (-1.0 - p0.x) / d.x);
+  if (d.x < 0.0) f = min(f, (p0.x + 1.0) / -d.x);
   if (d.y > 0.0) f = min(f, (1.0 - p0.y) / d.y);
-  if (d.y < 0.0) f = min(f, (-1.0 - p0.y) / d.y);
+  if (d.y < 0.0) f = min(f, (p0.y + 1.0) / -d.y);
   // NDC depth is affine along the screen, so the ray's is a mix of its ends'; view z (for the
   // thickness test) interpolates as z/w over 1/w
   float n0 = c0.z / c0.w;
@@ -250,25 +250,28 @@ vec3 shoal_screenSpaceReflection(vec3 start, vec3 dir, mat3 viewRotation, mat4 p
     }
     before = g;
   }
-  if (after < 0.0) return vec3(0.0);
+  // (no early return on a miss: one exit, as TSL, which this chunk is translated to, needs)
+  bool hit = after >= 0.0;
   // the crossing lies between `before` (in front of the depth, or behind an object the ray passed
   // behind) and `after` (on the surface): bisect with the same test, so a thin object the ray
   // passed behind just before is not what it finds
-  for (int k = 0; k < SHOAL_SSR_REFINE; k++) {
-    float g = 0.5 * (before + after);
-    float depth = shoal_ssrDepth(depthMap, mix(p0, p1, g) * 0.5 + 0.5);
-    vec2 zw = mix(zw0, zw1, g);
-    vec2 zwBefore = mix(zw0, zw1, before);
-    float rayZ = zw.x / zw.y;
-    float sceneZ = shoal_ssrViewZ(depth * ndcFromDepth.x + ndcFromDepth.y, projection);
-    float behind = sceneZ - rayZ;
-    if (abs(depth - clearDepth) > 1e-7 && behind > 0.0 && behind < thickness * -sceneZ + abs(rayZ - zwBefore.x / zwBefore.y)) after = g;
-    else before = g;
+  if (hit) {
+    for (int k = 0; k < SHOAL_SSR_REFINE; k++) {
+      float g = 0.5 * (before + after);
+      float depth = shoal_ssrDepth(depthMap, mix(p0, p1, g) * 0.5 + 0.5);
+      vec2 zw = mix(zw0, zw1, g);
+      vec2 zwBefore = mix(zw0, zw1, before);
+      float rayZ = zw.x / zw.y;
+      float sceneZ = shoal_ssrViewZ(depth * ndcFromDepth.x + ndcFromDepth.y, projection);
+      float behind = sceneZ - rayZ;
+      if (abs(depth - clearDepth) > 1e-7 && behind > 0.0 && behind < thickness * -sceneZ + abs(rayZ - zwBefore.x / zwBefore.y)) after = g;
+      else before = g;
+    }
   }
   vec2 uv = mix(p0, p1, after) * 0.5 + 0.5;
   // the image ends at the screen's edges: fade the hit out over the last 4% of it
   vec2 edge = min(uv, 1.0 - uv);
-  return vec3(uv, smoothstep(0.0, 0.04, min(edge.x, edge.y)));
+  return hit ? vec3(uv, smoothstep(0.0, 0.04, min(edge.x, edge.y))) : vec3(0.0);
 }
 
 #endif

@@ -5,11 +5,11 @@
 // from a float target one texel per sample.
 import * as THREE from 'three';
 import { DataTexture, FloatType, Mesh, MeshBasicNodeMaterial, NearestFilter, OrthographicCamera, PlaneGeometry, RGBAFormat, RenderTarget, Scene, WebGPURenderer } from 'three/webgpu';
-import { int, ivec2, positionGeometry, screenCoordinate, textureLoad, vec4 } from 'three/tsl';
+import { int, ivec2, mat3, mat4, positionGeometry, screenCoordinate, texture, textureLoad, vec4 } from 'three/tsl';
 import { preprocessGlsl } from '@shoal/build-tools/glsl-preprocess';
 import { resolveChunks } from '@shoal/shaders';
 import { SHOAL_TSL_CHUNKS, shoalNodes, shoalNodesByOctaves } from '../../../../packages/three/src/webgpu/nodes.generated';
-import { inputsFor, type GlslType } from './inputs';
+import { depthField, inputsFor, rowsOf, screenSpaceInputs, type GlslType } from './inputs';
 
 const COUNT = 4096;
 const glsl = preprocessGlsl(resolveChunks(SHOAL_TSL_CHUNKS));
@@ -24,28 +24,60 @@ const signatures: Signature[] = [...glsl.matchAll(/^(\w+)\s+(shoal_\w+)\s*\(([^)
   }));
 
 const width = (type: GlslType): number => (type === 'float' || type === 'bool' ? 1 : Number(type.slice(3)));
+const DEPTH_SIZE = 64;
+/** The depth map handed to every sampler2D parameter, on both paths. */
+const depthData = depthField(DEPTH_SIZE);
+/** Each parameter's first row in the input texture (a matrix takes a row per column, a sampler none). */
+function rowsFor(sig: Signature): number[] {
+  let row = 0;
+  return sig.params.map((p) => {
+    const first = row;
+    row += rowsOf(p.type);
+    return first;
+  });
+}
+const rowCount = (sig: Signature): number => sig.params.reduce((n, p) => n + rowsOf(p.type), 0);
+/** Functions whose inputs must be drawn together (a ray and the camera that sees it), by name. */
+const CORRELATED: Record<string, (count: number) => Float32Array> = { shoal_screenSpaceReflection: screenSpaceInputs };
 const swizzle = (type: GlslType): string => ['x', 'x', 'xy', 'xyz', 'xyzw'][width(type)]!;
 
 function packed(sig: Signature): Float32Array {
-  const data = new Float32Array(COUNT * 4 * sig.params.length);
-  sig.params.forEach((p, row) => data.set(inputsFor(sig.name, p.name, p.type, COUNT, 7919 * (row + 1) + sig.name.length), row * COUNT * 4));
+  const correlated = CORRELATED[sig.name];
+  if (correlated) return correlated(COUNT);
+  const data = new Float32Array(COUNT * 4 * Math.max(1, rowCount(sig)));
+  const rows = rowsFor(sig);
+  sig.params.forEach((p, k) => {
+    if (rowsOf(p.type) > 0) data.set(inputsFor(sig.name, p.name, p.type, COUNT, 7919 * (k + 1) + sig.name.length), rows[k]! * COUNT * 4);
+  });
   return data;
 }
 
+function depthTexture(Texture: typeof THREE.DataTexture | typeof DataTexture): THREE.DataTexture {
+  const map = new Texture(depthData, DEPTH_SIZE, DEPTH_SIZE, RGBAFormat, FloatType) as THREE.DataTexture;
+  map.minFilter = map.magFilter = NearestFilter;
+  map.needsUpdate = true;
+  return map;
+}
+
 function glslOutputs(renderer: THREE.WebGLRenderer, sig: Signature, data: Float32Array, glsl: string): Float32Array {
-  const inputs = new THREE.DataTexture(data, COUNT, sig.params.length, THREE.RGBAFormat, THREE.FloatType);
+  const inputs = new THREE.DataTexture(data, COUNT, data.length / (COUNT * 4), THREE.RGBAFormat, THREE.FloatType);
   inputs.minFilter = inputs.magFilter = THREE.NearestFilter;
   inputs.needsUpdate = true;
-  const args = sig.params.map((p, row) => {
-    const fetch = `texelFetch(shoalInputs, ivec2(i, ${row}), 0)`;
-    return p.type === 'bool' ? `${fetch}.x > 0.5` : `${fetch}.${swizzle(p.type)}`;
+  const depth = depthTexture(THREE.DataTexture);
+  const rows = rowsFor(sig);
+  const args = sig.params.map((p, k) => {
+    const fetch = (row: number) => `texelFetch(shoalInputs, ivec2(i, ${row}), 0)`;
+    if (p.type === 'sampler2D') return 'shoalDepth';
+    if (p.type === 'mat4') return `mat4(${[0, 1, 2, 3].map((j) => fetch(rows[k]! + j)).join(', ')})`;
+    if (p.type === 'mat3') return `mat3(${[0, 1, 2].map((j) => `${fetch(rows[k]! + j)}.xyz`).join(', ')})`;
+    return p.type === 'bool' ? `${fetch(rows[k]!)}.x > 0.5` : `${fetch(rows[k]!)}.${swizzle(p.type)}`;
   });
   const pad = ['', 'vec4(r, 0.0, 0.0, 0.0)', 'vec4(r, 0.0, 0.0)', 'vec4(r, 0.0)', 'r'][width(sig.returns)];
   const material = new THREE.RawShaderMaterial({
     glslVersion: THREE.GLSL3,
-    uniforms: { shoalInputs: { value: inputs } },
+    uniforms: { shoalInputs: { value: inputs }, shoalDepth: { value: depth } },
     vertexShader: 'in vec3 position;\nvoid main() { gl_Position = vec4(position.xy, 0.0, 1.0); }',
-    fragmentShader: `precision highp float;\nprecision highp int;\nuniform highp sampler2D shoalInputs;\nout vec4 shoalOut;\n${glsl}\nvoid main() {\n  int i = int(gl_FragCoord.x);\n  ${sig.returns} r = ${sig.name}(${args.join(', ')});\n  shoalOut = ${pad};\n}\n`,
+    fragmentShader: `precision highp float;\nprecision highp int;\nuniform highp sampler2D shoalInputs;\nuniform highp sampler2D shoalDepth;\nout vec4 shoalOut;\n${glsl}\nvoid main() {\n  int i = int(gl_FragCoord.x);\n  ${sig.returns} r = ${sig.name}(${args.join(', ')});\n  shoalOut = ${pad};\n}\n`,
   });
   const scene = new THREE.Scene();
   scene.add(new THREE.Mesh(new THREE.PlaneGeometry(2, 2), material));
@@ -58,17 +90,25 @@ function glslOutputs(renderer: THREE.WebGLRenderer, sig: Signature, data: Float3
   target.dispose();
   material.dispose();
   inputs.dispose();
+  depth.dispose();
   return out;
 }
 
 async function tslOutputs(renderer: WebGPURenderer, sig: Signature, data: Float32Array, fn: (...a: unknown[]) => any): Promise<Float32Array> {
-  const inputs = new DataTexture(data, COUNT, sig.params.length, RGBAFormat, FloatType);
+  const inputs = new DataTexture(data, COUNT, data.length / (COUNT * 4), RGBAFormat, FloatType);
   inputs.minFilter = inputs.magFilter = NearestFilter;
   inputs.needsUpdate = true;
+  const depth = depthTexture(DataTexture);
   const i = int(screenCoordinate.x);
-  const args = sig.params.map((p, row) => {
-    const fetched = textureLoad(inputs, ivec2(i, row));
-    return p.type === 'bool' ? fetched.x.greaterThan(0.5) : (fetched as unknown as Record<string, unknown>)[swizzle(p.type)];
+  const rows = rowsFor(sig);
+  const args = sig.params.map((p, k) => {
+    const fetch = (row: number) => textureLoad(inputs, ivec2(i, row)) as any;
+    if (p.type === 'sampler2D') return texture(depth);
+    const r = rows[k]!;
+    if (p.type === 'mat4') return mat4(fetch(r), fetch(r + 1), fetch(r + 2), fetch(r + 3));
+    if (p.type === 'mat3') return mat3(fetch(r).xyz, fetch(r + 1).xyz, fetch(r + 2).xyz);
+    const fetched = fetch(rows[k]!);
+    return p.type === 'bool' ? fetched.x.greaterThan(0.5) : fetched[swizzle(p.type)];
   });
   const r = fn(...args);
   const n = width(sig.returns);
@@ -85,6 +125,7 @@ async function tslOutputs(renderer: WebGPURenderer, sig: Signature, data: Float3
   target.dispose();
   material.dispose();
   inputs.dispose();
+  depth.dispose();
   return new Float32Array(out);
 }
 
@@ -128,14 +169,17 @@ async function run() {
     }
   }
   const differences: Difference[] = [];
+  /** Of the screen-space march's samples, the share that found a hit (so both of its branches are compared). */
+  let screenSpaceHits = 0;
   for (const c of cases) {
     const data = packed(c.sig);
     const reference = glslOutputs(gl, c.sig, data, c.glsl);
+    if (c.sig.name === 'shoal_screenSpaceReflection') for (let k = 0; k < COUNT; k++) if (reference[k * 4 + 2]! > 0) screenSpaceHits += 1 / COUNT;
     for (const { name, renderer } of backends) differences.push(compare(c.label, name, reference, await tslOutputs(renderer, c.sig, data, c.fn), c.sig.returns));
   }
   gl.dispose();
   for (const { renderer } of backends) renderer.dispose();
-  return { functions: signatures.map((s) => s.name), generated: Object.keys(shoalNodes), octaveCases: cases.filter((c) => c.label.includes('octaves')).map((c) => c.label), differences };
+  return { functions: signatures.map((s) => s.name), generated: Object.keys(shoalNodes), octaveCases: cases.filter((c) => c.label.includes('octaves')).map((c) => c.label), differences, screenSpaceHits };
 }
 
 run().then(

@@ -9,6 +9,8 @@ import { createLakeScene as createGPULake, Sky as GPUSky, WaterSystem as GPUWate
 
 const SIZE = 96;
 const water = { size: 80, rippleStrength: 0, normalStrength: 0, waterOpacity: 0.2 };
+/** The same flat water with the ripples' offset of the lookups (eqs 7–8) strong, and still (time 0): the two paths must offset alike. */
+const rippled = { ...water, rippleStrength: 0.06 };
 type Refraction = 'reuse' | 'separate';
 type Pass = 'mirror' | 'reflector';
 
@@ -38,13 +40,13 @@ function flipRows(pixels: Uint8Array): number[] {
   return out;
 }
 
-function drawWebGL(refraction: Refraction) {
+function drawWebGL(refraction: Refraction, options: Record<string, unknown> = water) {
   const renderer = new THREE.WebGLRenderer();
   renderer.setSize(SIZE, SIZE, false);
   const target = new THREE.WebGLRenderTarget(SIZE, SIZE);
   target.texture.colorSpace = THREE.SRGBColorSpace;
   const { scene, camera, mirrored } = buildScene();
-  const w = new GLWaterSystem({ ...water, refraction });
+  const w = new GLWaterSystem({ ...options, refraction });
   scene.add(w);
   renderer.setRenderTarget(target);
   renderer.render(scene, camera);
@@ -54,7 +56,7 @@ function drawWebGL(refraction: Refraction) {
   w.dispose();
   target.dispose();
   renderer.dispose();
-  return { backend: 'WebGLRenderer', refraction, pixels: flipRows(pixels), mirrored };
+  return { backend: 'WebGLRenderer', refraction, rippled: options === rippled, pixels: flipRows(pixels), mirrored };
 }
 
 /**
@@ -63,7 +65,7 @@ function drawWebGL(refraction: Refraction) {
  * read through a 2D canvas: in three r187 that backend's copy of a render target's opaque pass
  * comes out empty (measured; the canvas's is right), so a render target there refracts nothing.
  */
-async function drawWebGPU(forceWebGL: boolean, refraction: Refraction, reflectionPass: Pass = 'mirror') {
+async function drawWebGPU(forceWebGL: boolean, refraction: Refraction, reflectionPass: Pass = 'mirror', options: Record<string, unknown> = water) {
   const renderer = new WebGPURenderer({ forceWebGL });
   await renderer.init();
   renderer.setSize(SIZE, SIZE, false);
@@ -78,7 +80,7 @@ async function drawWebGPU(forceWebGL: boolean, refraction: Refraction, reflectio
   renderer.render(scene, camera);
   await settle();
   const memoryBefore = { ...renderer.info.memory };
-  const w = new GPUWaterSystem({ ...water, refraction, reflectionPass });
+  const w = new GPUWaterSystem({ ...options, refraction, reflectionPass });
   scene.add(w);
   renderer.render(scene, camera);
   // the second frame, a frame later (three draws its reflector once an animation frame)
@@ -106,7 +108,7 @@ async function drawWebGPU(forceWebGL: boolean, refraction: Refraction, reflectio
   const memoryAfter = { ...renderer.info.memory };
   target?.dispose();
   renderer.dispose();
-  return { backend: isWebGPU ? 'WebGPU' : 'WebGL2 fallback', refraction, reflectionPass, pixels, mirrored, lastFrame, memoryBefore, memoryWith, memoryLater, memoryAfter };
+  return { backend: isWebGPU ? 'WebGPU' : 'WebGL2 fallback', refraction, reflectionPass, rippled: options === rippled, pixels, mirrored, lastFrame, memoryBefore, memoryWith, memoryLater, memoryAfter };
 }
 
 /**
@@ -342,6 +344,8 @@ async function run() {
   // and with three's reflector() drawing the reflection
   for (const refraction of ['reuse', 'separate'] as const) frames.push(await drawWebGPU(false, refraction, 'reflector'), await drawWebGPU(true, refraction, 'reflector'));
   const mirror = [await mirrorPass(false), await mirrorPass(true)];
+  // the ripples' offset strong: the WebGL water, then the WebGPU one on each backend ('separate' on the fallback, which cannot copy a target)
+  const rippledFrames = [drawWebGL('reuse', rippled), drawWebGL('separate', rippled), await drawWebGPU(false, 'reuse', 'mirror', rippled), await drawWebGPU(true, 'separate', 'mirror', rippled)];
   const errors = BAD_OPTIONS.map((options) => ({ options: JSON.stringify(options), webgl: errorOf(() => new GLWaterSystem(options)), webgpu: errorOf(() => new GPUWaterSystem(options)) }));
   const onChange = { mirror: await onChangeFrames('mirror'), reflector: await onChangeFrames('reflector') };
   const policy = await policyAndLife();
@@ -352,7 +356,7 @@ async function run() {
   // and the default view with the terrain stretched unevenly (its normals through the normal matrix)
   lakes.stretched = { webgl: lakeWebGL('default', true), webgpu: await lakeWebGPU(false, 'default', true), fallback: await lakeWebGPU(true, 'default', true) };
   for (const view of ['default', 'grazing', 'topDown', 'underwater'] as const) lakes[view] = { webgl: lakeWebGL(view), webgpu: await lakeWebGPU(false, view), fallback: await lakeWebGPU(true, view) };
-  return { size: SIZE, lakeSize: LAKE, frames, errors, unsupported, webgpuOnly, setterErrors, lakes, onChange, policy, mirror };
+  return { size: SIZE, lakeSize: LAKE, frames, errors, unsupported, webgpuOnly, setterErrors, lakes, onChange, policy, mirror, rippledFrames };
 }
 
 run().then(
