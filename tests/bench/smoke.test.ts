@@ -52,7 +52,10 @@ it('bench --quick writes well-formed results.json, chart (SVG and PNG) and table
   expect(printed).toMatch(/user scene goal: ≤ 1\.35× the floor, moving camera: [\d.]+ (met|NOT met)/);
   // the WebGPU path on WebGPURenderer in Chromium, beside three's TSL waters, scored with the same metric
   expect(results.webgpu.renderer).toMatch(/^WebGPU: /);
-  expect(results.webgpu.results.map((r: { name: string }) => r.name)).toEqual(['floor (no water)', 'Shoal (WebGPU)', "Shoal (WebGPU), three's reflector()", 'three WaterMesh', 'three Water2Mesh']);
+  expect(results.webgpu.results.map((r: { name: string }) => r.name)).toEqual(['floor (no water)', 'Shoal (WebGPU)', "Shoal (WebGPU), three's reflector()", 'Shoal (WebGPU), screen-space reflection', 'three WaterMesh', 'three Water2Mesh']);
+  // the WebGPU screen-space configuration measures the screen-space path, not the mirror
+  expect(results.webgpu.results.find((r: { name: string }) => r.name === 'Shoal (WebGPU), screen-space reflection').reflectionSource).toBe('screen space');
+  expect(results.webgpu.results.find((r: { name: string }) => r.name === 'Shoal (WebGPU)').reflectionSource).toBe('planar pass');
   for (const r of results.webgpu.results) expect(Number.isFinite(r.cpuMedianMs) && r.cpuMedianMs > 0 && r.score.frame.deltaE >= 0).toBe(true);
   expect(readFileSync(join(out, 'speed-vs-accuracy-webgpu.svg'), 'utf8')).toContain('three Water2Mesh');
   expect(readFileSync(join(out, 'README.md'), 'utf8')).toMatch(/\| Shoal \(WebGPU\) \| [\d.]+ \|/);

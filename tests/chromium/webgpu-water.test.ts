@@ -10,7 +10,7 @@ import type { Browser } from 'playwright-core';
 import { launchChromium, serveFolder } from '../helpers/browser';
 
 interface Frame { backend: string; refraction: string; reflectionPass?: string; pixels: number[]; mirrored: [number, number]; lastFrame?: Record<string, unknown>; memoryBefore?: Record<string, number>; memoryWith?: Record<string, number>; memoryLater?: Record<string, number>; memoryAfter?: Record<string, number> }
-interface Result { size: number; frames: Frame[]; errors: Errors; unsupported: string[]; webgpuOnly: Errors; setterErrors: string[]; lakeSize: number; lakes: Record<string, { webgl: number[]; webgpu: number[]; fallback: number[] }>; onChange: Record<string, Array<[string, boolean]>>; policy: Policy; mirror: Mirror[]; rippledFrames: Frame[]; error?: string }
+interface Result { size: number; frames: Frame[]; errors: Errors; unsupported: string[]; webgpuOnly: Errors; setterErrors: string[]; lakeSize: number; lakes: Record<string, { webgl: number[]; webgpu: number[]; fallback: number[] }>; onChange: Record<string, Array<[string, boolean]>>; policy: Policy; mirror: Mirror[]; rippledFrames: Frame[]; screenSpaceFrames: Frame[]; screenSpaceBelow: Record<string, unknown>; error?: string }
 type Errors = Array<{ options: string; webgl: string; webgpu: string }>;
 interface Mirror { backend: string; counts: Record<string, Record<string, number | boolean>>; images: Record<string, Drawn> }
 interface Policy { skipped: Drawn; drawn: Drawn; flat: Drawn; texturesBefore: number; texturesAfter: number }
@@ -132,6 +132,27 @@ it.each([['WebGPU', 'reuse'], ['WebGL2 fallback', 'separate']])('on %s (%s refra
   expect(sum / channels).toBeLessThan(0.3);
 });
 
+it.each(BACKENDS)("on %s, reflectionMethod 'screenSpace' finds the ball in the opaque pass's image, where the mirror law puts it, with no mirror pass", (backend) => {
+  const f = result.screenSpaceFrames.find((g) => g.backend === backend)!;
+  expect(f.lastFrame).toMatchObject({ reflection: true, screenSpaceReflection: true, reflectionDrawn: false, reflectionDrawCalls: 0 });
+  const [x, y, n] = redCentroid(f, 45);
+  expect(n).toBeGreaterThan(20);
+  expect(Math.hypot(x - f.mirrored[0], y - f.mirrored[1])).toBeLessThan(1.5);
+  // and the frame is the WebGL water's screen-space frame
+  const webgl = result.screenSpaceFrames.find((g) => g.backend === 'WebGLRenderer')!;
+  expect(webgl.lastFrame).toMatchObject({ screenSpaceReflection: true });
+  let sum = 0;
+  for (let k = 0; k < f.pixels.length; k++) if (k % 4 !== 3) sum += Math.abs(f.pixels[k]! - webgl.pixels[k]!);
+  // measured: 0.05 levels mean on either backend, the same 165–166 red pixels; with the depth looked
+  // up in OpenGL's image coordinates (not turned down the image: tried) 0.42, and 225 red pixels
+  expect(sum / (f.pixels.length * 0.75)).toBeLessThan(0.2);
+  expect(Math.abs(n - redCentroid(webgl, 45)[2])).toBeLessThanOrEqual(10);
+});
+
+it("with 'screenSpace', a frame it cannot serve (the camera under the water) draws the mirror", () => {
+  expect(result.screenSpaceBelow).toMatchObject({ reflection: true, screenSpaceReflection: false, reflectionDrawn: true });
+});
+
 it.each(CASES)('on %s (%s refraction, %s), dispose() frees what the water made, and nothing grows per frame', (backend, refraction, pass) => {
   const { memoryBefore: before, memoryWith: drawing, memoryLater: later, memoryAfter: after } = frame(backend, refraction, pass);
   // the water's geometry, programs, its reflection's target and the copies of the opaque pass
@@ -149,7 +170,6 @@ it('bad options get the WebGL WaterSystem\'s errors, and the options the WebGPU 
   for (const { options, webgl, webgpu } of result.errors) expect([options, webgpu]).toEqual([options, webgl]);
   expect(result.errors.every((e) => e.webgl !== 'no error')).toBe(true);
   expect(result.unsupported).toEqual([
-    "RangeError: WaterSystem: reflectionMethod 'screenSpace' is not available on WebGPURenderer yet: use 'planar' (the default)",
     "RangeError: WaterSystem: clipMode 'clipPlane' is not available on WebGPURenderer: its reflection clips with an oblique near plane ('oblique', the default)",
   ]);
 });

@@ -20,8 +20,9 @@ const median = (values: number[]): number | null => {
 
 /** Each configuration: the lake, and what stands in for its water (nothing, Shoal's, or a peer). */
 function configurations(time: number) {
-  const lake = (stand: 'none' | 'shoal' | 'shoal reflector' | 'WaterMesh' | 'Water2Mesh') => {
-    const built = createLakeScene({ time, water: stand === 'shoal reflector' ? { reflectionPass: 'reflector' } : {} });
+  const lake = (stand: 'none' | 'shoal' | 'shoal reflector' | 'shoal screen space' | 'WaterMesh' | 'Water2Mesh') => {
+    const water = stand === 'shoal reflector' ? { reflectionPass: 'reflector' as const } : stand === 'shoal screen space' ? { reflectionMethod: 'screenSpace' as const } : {};
+    const built = createLakeScene({ time, water });
     let peer: (Object3D & { dispose?(): void }) | null = null;
     const textures: Array<{ dispose(): void }> = [];
     if (!stand.startsWith('shoal')) built.water.visible = false;
@@ -52,6 +53,7 @@ function configurations(time: number) {
     { name: 'Shoal (WebGPU)', kind: 'shoal', build: () => lake('shoal') },
     // the same water with three's reflector() node drawing its reflection instead of Shoal's own mirror
     { name: "Shoal (WebGPU), three's reflector()", kind: 'shoal', build: () => lake('shoal reflector') },
+    { name: 'Shoal (WebGPU), screen-space reflection', kind: 'shoal', build: () => lake('shoal screen space') },
     { name: 'three WaterMesh', kind: 'peer', build: () => lake('WaterMesh') },
     { name: 'three Water2Mesh', kind: 'peer', build: () => lake('Water2Mesh') },
   ] as const;
@@ -95,7 +97,7 @@ async function runShoalWebGPUBench(options: RunOptions) {
     const canvas = document.createElement('canvas');
     canvas.width = canvas.height = options.size;
     canvas.getContext('2d')!.putImageData(new ImageData(new Uint8ClampedArray(pixels), options.size, options.size), 0, 0);
-    results.push({ name: config.name, kind: config.kind, cpuMedianMs: median(cpu[index]!)!, gpuMedianMs: median(gpu[index]!), reflectionSource: config.kind === 'shoal' ? 'planar pass' : null, png: canvas.toDataURL('image/png') });
+    results.push({ name: config.name, kind: config.kind, cpuMedianMs: median(cpu[index]!)!, gpuMedianMs: median(gpu[index]!), reflectionSource: config.kind === 'shoal' ? (lake.water.lastFrame.screenSpaceReflection ? 'screen space' : 'planar pass') : null, png: canvas.toDataURL('image/png') });
   }
   for (const { lake } of built) lake.dispose();
   target.dispose();

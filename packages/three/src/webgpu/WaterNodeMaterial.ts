@@ -3,8 +3,8 @@
 // generated from the GLSL chunks (nodes.generated.ts), never written again by hand. This file is
 // only the plumbing water.frag.glsl does for WebGLRenderer: uniforms in, the two lookups, the
 // composite out.
-import { Color, DoubleSide, Matrix3, MeshBasicNodeMaterial, Vector2, Vector3 } from 'three/webgpu';
-import { dot, float, fwidth, length, max, normalize, refract, screenUV, select, uniform, varying, vec2, vec3, vec4, viewportTexture, modelWorldMatrix, positionLocal } from 'three/tsl';
+import { Color, DepthTexture, DoubleSide, Matrix3, MeshBasicNodeMaterial, Vector2, Vector3 } from 'three/webgpu';
+import { cameraProjectionMatrix, cameraViewMatrix, dot, float, fwidth, length, mat3, max, mix, normalize, reflect, refract, screenUV, select, uniform, varying, vec2, vec3, vec4, viewportDepthTexture, viewportTexture, modelWorldMatrix, positionLocal } from 'three/tsl';
 import type { WaterEnvironment } from '../WaterEnvironment.js';
 import type { FresnelMode, WaterMaterialOptions } from '../WaterMaterial.js';
 import { checkChoice, checkNumber } from '../options.js';
@@ -45,8 +45,12 @@ export interface WaterNodeUniforms {
   /** 1 for an orthographic camera, whose one view direction is `viewDirection`. */
   orthographic: UniformValue<number>;
   viewDirection: UniformValue<Vector3>;
-  /** 1: sample the reflection's texture; 0: reflect the analytic sky. */
+  /** 2: find the reflection in the opaque pass's image (screen space); 1: sample the reflection's texture; 0: reflect the analytic sky. */
   reflectionSource: UniformValue<number>;
+  /** For the screen-space reflection: (scale, bias) from a depth sample to NDC z ((1, 0) on WebGPU, (2, −1) on WebGL2), the longest ray (the camera's far distance), one texel of the opaque pass's image. */
+  screenNdcFromDepth: UniformValue<Vector2>;
+  screenRayReach: UniformValue<number>;
+  screenTexel: UniformValue<Vector2>;
   /** 1: refract the opaque pass's image; 0: nothing behind (deep water, or the sky from below). */
   refractionSource: UniformValue<number>;
   /** One texel of the reflection's target and of the drawing buffer, for the edge-safe lookups. */
@@ -75,6 +79,9 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
   private refractionSampler: ReflectionSampler | null = null;
   /** The node that copies the opaque pass, and the textures it was seen to copy into (one per target drawn into). */
   private viewportCopy: { value: { dispose(): void }; defaultFramebuffer?: { dispose(): void } } | null = null;
+  /** With the screen-space reflection: the node that copies the opaque pass's depth. */
+  private depthCopy: { value: { dispose(): void }; defaultFramebuffer?: { dispose(): void } } | null = null;
+  private screenSpace = false;
   private readonly copyTextures = new Set<{ dispose(): void }>();
 
   constructor(options: WaterMaterialOptions = {}) {
@@ -110,6 +117,9 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
       viewDirection: uniform(new Vector3(0, 0, 1)),
       reflectionSource: uniform(0),
       refractionSource: uniform(1),
+      screenNdcFromDepth: uniform(new Vector2(1, 0)),
+      screenRayReach: uniform(1e4),
+      screenTexel: uniform(new Vector2(1 / 512, 1 / 512)),
       reflectionTexel: uniform(new Vector2(1 / 512, 1 / 512)),
       refractionTexel: uniform(new Vector2(1 / 512, 1 / 512)),
     } as unknown as WaterNodeUniforms;
@@ -138,6 +148,22 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
     const next = checkNumber(WATER_MATERIAL_OWNER, 'octaves', count, { min: 1, max: 6, integer: true });
     if (next === this.octaveCount) return;
     this.octaveCount = next;
+    this.compose();
+  }
+
+  /**
+   * Whether the shading can find the reflection in the opaque pass's image (reflectionMethod
+   * 'screenSpace': its colour and depth copied, the flat plane's mirror ray marched against the
+   * depth); WaterSystem decides per frame whether it serves (reflectionSource 2). Changing it
+   * rebuilds the shading once.
+   */
+  get screenSpaceReflection(): boolean {
+    return this.screenSpace;
+  }
+  set screenSpaceReflection(on: boolean) {
+    if (typeof on !== 'boolean') throw new TypeError(`${WATER_MATERIAL_OWNER}: screenSpaceReflection must be a boolean, got ${String(on)}`);
+    if (on === this.screenSpace) return;
+    this.screenSpace = on;
     this.compose();
   }
 
@@ -185,16 +211,17 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
     // What lies beyond the surface: the opaque pass's image (three copies the target being drawn, per
     // water). Built before the reflection, so three copies the image before the reflector draws: its
     // WebGL2 backend (r187) would otherwise copy from the reflector's framebuffer, still bound.
+    // one copy node for the material's life (a new one per rebuild would keep a texture each), for
+    // 'reuse' and the screen-space reflection
+    const opaqueCopy = (): NodeValue => (this.viewportCopy ??= viewportTexture(screenUV) as NodeValue);
     let seen: NodeValue;
     if (this.refractionSampler) {
       const sampler = this.refractionSampler;
       seen = (sampler.sample(n.shoal_edgeSafeUV!(sampler.uvNode, offset, u.refractionTexel, margin), below) as NodeValue).rgb;
     } else {
-      // one copy node for the material's life (a new one per rebuild would keep a texture each)
-      this.viewportCopy ??= viewportTexture(screenUV) as NodeValue;
-      const copy = this.viewportCopy as NodeValue;
-      copy.uvNode = n.shoal_edgeSafeUV!(screenUV, offset, u.refractionTexel, margin);
-      seen = copy.rgb;
+      const reused = opaqueCopy();
+      reused.uvNode = n.shoal_edgeSafeUV!(screenUV, offset, u.refractionTexel, margin);
+      seen = reused.rgb;
     }
     const refracting = u.refractionSource.greaterThan(0.5);
     // (from below, nothing rendered: the sky along the refracted ray; past the critical angle the reflectance is 1)
@@ -208,6 +235,19 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
       const mirrored = sampler.sample(n.shoal_edgeSafeUV!(sampler.uvNode, offset, u.reflectionTexel, margin), below) as NodeValue;
       reflected = select(u.reflectionSource.greaterThan(0.5), mirrored.rgb, sky);
     }
+    if (this.screenSpace) {
+      // a depth texture of its own (three shares one among all such nodes otherwise), freed with the material
+      this.depthCopy ??= (viewportDepthTexture as (...args: unknown[]) => NodeValue)(screenUV, null, new DepthTexture(1, 1));
+      const depth = this.depthCopy as NodeValue;
+      // the chunk looks up in OpenGL's image coordinates (up the image): the copies' run down
+      const down = (uv: NodeValue): NodeValue => vec2(uv.x, float(1).sub(uv.y));
+      const depthMap = { sample: (uv: NodeValue) => depth.sample(down(uv)) };
+      const view = cameraViewMatrix as NodeValue;
+      const viewRotation = mat3(view.element(0).xyz, view.element(1).xyz, view.element(2).xyz);
+      const found = n.shoal_screenSpaceReflection!(toEyeVarying.negate(), reflect(toEye.negate(), planeNormal), viewRotation, cameraProjectionMatrix, depthMap, u.screenNdcFromDepth, 1, u.screenRayReach, 0.05);
+      const onScreen = opaqueCopy().sample(n.shoal_edgeSafeUV!(down(found.xy), offset, u.screenTexel, margin)).rgb;
+      reflected = select(u.reflectionSource.greaterThan(1.5), select(found.z.greaterThan(0), mix(sky, onScreen, found.z), sky), reflected);
+    }
     const exact = this.fresnelMode === 'exact';
     this.colorNode = n.shoal_waterShade!(facing, toEye, planeNormal, below, u.ior, exact, reflected, behind, transmittance, u.waterColor, sun, u.sunColor, u.specularStrength, u.shininess, ripple.w);
     this.needsUpdate = true;
@@ -219,10 +259,12 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
    * and one per render target drawn into) out of reach, so the ones seen in use are disposed here.
    */
   override dispose(): void {
-    this.viewportCopy?.defaultFramebuffer?.dispose();
-    this.viewportCopy?.value.dispose();
+    for (const node of [this.viewportCopy, this.depthCopy]) {
+      node?.defaultFramebuffer?.dispose();
+      node?.value.dispose();
+    }
     for (const texture of this.copyTextures) texture.dispose();
-    this.viewportCopy = null;
+    this.viewportCopy = this.depthCopy = null;
     this.copyTextures.clear();
     super.dispose();
   }
@@ -230,5 +272,6 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
   /** Notes the textures the copies of the opaque pass drew into this frame (WaterSystem calls it after each draw), for dispose(). */
   noteCopies(): void {
     if (this.viewportCopy) this.copyTextures.add(this.viewportCopy.value);
+    if (this.depthCopy) this.copyTextures.add(this.depthCopy.value);
   }
 }

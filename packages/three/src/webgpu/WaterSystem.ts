@@ -12,12 +12,12 @@
 // - the refraction is the opaque pass's image (viewportTexture: a copy of what was drawn before
 //   the water; 'reuse', the default), or what lies beyond the plane drawn into a target of its own
 //   with an oblique near plane (RefractionNode; 'separate').
-import { Box3, Layers, Matrix3, Mesh, Object3D, PlaneGeometry, Plane, RenderTarget, Vector2, Vector3, Vector4, type Camera, type Color, type NodeFrame, type Renderer, type Scene } from 'three/webgpu';
+import { Box3, Layers, Matrix3, Mesh, Object3D, PlaneGeometry, Plane, RenderTarget, Vector2, Vector3, Vector4, WebGPUCoordinateSystem, type Camera, type Color, type NodeFrame, type Renderer, type Scene } from 'three/webgpu';
 import { reflector, select } from 'three/tsl';
 import { checkChoice, checkNumber, checkOptionsObject } from '../options.js';
 import { placeSurface, surfaceCorners, surfacePlane } from '../surfacePlane.js';
 import type { WaterEnvironment } from '../WaterEnvironment.js';
-import { resolveWaterSystemOptions, type RefractionMode, type WaterSystemOptions } from '../waterSystemOptions.js';
+import { resolveWaterSystemOptions, type ReflectionMethod, type RefractionMode, type WaterSystemOptions } from '../waterSystemOptions.js';
 import { isAnalyticBackground, ScenePassPolicy, type PassDecision, type PassPolicy, type PassQuery } from '../passes/PassPolicy.js';
 import { SceneSignature } from '../passes/SceneSignature.js';
 import type { ReflectionUpdate } from '../passes/ReflectionPass.js';
@@ -33,7 +33,6 @@ const isWaterSurface = (object: Object3D): boolean => object.userData.shoalWater
 
 /** The option values the WebGPU path does not have yet, each with what to use instead. */
 const NOT_ON_WEBGPU: Array<[keyof WaterSystemOptions, unknown, string]> = [
-  ['reflectionMethod', 'screenSpace', "reflectionMethod 'screenSpace' is not available on WebGPURenderer yet: use 'planar' (the default)"],
   ['clipMode', 'clipPlane', "clipMode 'clipPlane' is not available on WebGPURenderer: its reflection clips with an oblique near plane ('oblique', the default)"],
 ];
 
@@ -76,7 +75,7 @@ export class WaterSystem extends Object3D {
   /** Decides which passes each frame needs (as the WebGL water's); replace it to decide otherwise. */
   passPolicy: PassPolicy;
   /** What the last render of the water did (see the WebGL WaterSystem's): whether it sampled a reflection, the separate refraction, or the opaque pass's image. */
-  readonly lastFrame = { reflection: false, refraction: false, reusedOpaque: false, reflectionDrawn: false, reflectionDrawCalls: 0, reflectionCulled: 0, reflectionTexels: 0 };
+  readonly lastFrame = { reflection: false, refraction: false, reusedOpaque: false, reflectionDrawn: false, reflectionDrawCalls: 0, reflectionCulled: 0, reflectionTexels: 0, screenSpaceReflection: false };
 
   private readonly plane = new Plane();
   private readonly worldPlane = new Plane();
@@ -114,6 +113,7 @@ export class WaterSystem extends Object3D {
     this.position.y = o.level;
     this.qualityProfile = o.qualityProfile;
     this.material = new WaterNodeMaterial(o.material);
+    this.material.screenSpaceReflection = o.reflectionMethod === 'screenSpace';
     this.reflectionScale = o.resolutionScale;
     this.mirrorLayers.mask = o.reflectionLayers;
     this.bias = o.clipBias;
@@ -214,6 +214,21 @@ export class WaterSystem extends Object3D {
   }
 
   /**
+   * 'planar' (the paper's): the scene is drawn again from the mirrored camera. 'screenSpace': the
+   * reflection is found in the opaque pass's image by a ray march against its depth (the WebGL
+   * water's chunk, translated) — no second drawing of the scene — and the sky is reflected where
+   * it finds nothing on screen. Frames it cannot serve draw the planar pass: the camera below the
+   * water, a sky the shader cannot draw, a transparent object on the camera's side, a
+   * logarithmic or reversed depth buffer (`lastFrame.screenSpaceReflection` says which ran).
+   */
+  get reflectionMethod(): ReflectionMethod {
+    return this.material.screenSpaceReflection ? 'screenSpace' : 'planar';
+  }
+  set reflectionMethod(method: ReflectionMethod) {
+    this.material.screenSpaceReflection = checkChoice(OWNER, 'reflectionMethod', method, ['planar', 'screenSpace'] as const) === 'screenSpace';
+  }
+
+  /**
    * When the reflection is drawn: 'always' (the default) every frame; 'onChange' only when the
    * camera, the drawing buffer or anything the scene shows changed (SceneSignature, as the WebGL
    * pass), or after invalidate() — the ripples' clock alone never needs a new image. Values it
@@ -243,7 +258,7 @@ export class WaterSystem extends Object3D {
    * background colour).
    */
   private decide(frame: NodeFrame): PassDecision {
-    const { scene, camera, frameId } = frame as unknown as { scene: Scene; camera: Camera; frameId: number };
+    const { renderer, scene, camera, frameId } = frame as unknown as { renderer: Renderer; scene: Scene; camera: Camera; frameId: number };
     const decided = this.decidedFor;
     if (decided.frame === frameId && decided.camera === camera.id) return this.decision;
     decided.frame = frameId;
@@ -258,7 +273,7 @@ export class WaterSystem extends Object3D {
     query.cameraInFront = this.worldPlane.distanceToPoint(_eye.setFromMatrixPosition(camera.matrixWorld)) >= 0;
     const skyInScene = this.skyIn(scene);
     query.skyIsAnalytic = skyInScene || isAnalyticBackground(scene.background);
-    query.opaqueCopyInUse = this.refractionMode === 'reuse';
+    query.opaqueCopyInUse = this.refractionMode === 'reuse' || this.material.screenSpaceReflection;
     this.decision.transparentNear = this.decision.transparentBeyond = undefined;
     try {
       this.passPolicy.decide(query, this.decision);
@@ -268,7 +283,11 @@ export class WaterSystem extends Object3D {
     }
     const uniforms = this.material.uniforms;
     const reflect = this.decision.reflection;
-    uniforms.reflectionSource.value = reflect ? 1 : 0;
+    // the screen-space reflection where the frame allows it (as the WebGL water decides), else the mirror
+    const depthPlain = !renderer.logarithmicDepthBuffer && renderer.reversedDepthBuffer !== true;
+    const onScreen = reflect && this.material.screenSpaceReflection && query.cameraInFront && query.skyIsAnalytic && this.decision.transparentNear !== true && depthPlain;
+    uniforms.reflectionSource.value = onScreen ? 2 : reflect ? 1 : 0;
+    this.lastFrame.screenSpaceReflection = onScreen;
     uniforms.refractionSource.value = this.decision.refraction ? 1 : 0;
     const flat = !skyInScene && scene.background !== null && (scene.background as Color).isColor === true;
     uniforms.skyFlat.value = flat ? 1 : 0;
@@ -299,7 +318,7 @@ export class WaterSystem extends Object3D {
    */
   private reflectionWanted(frame: NodeFrame, above: boolean, region: Vector4 | null, hasImage: boolean): boolean {
     const decision = this.decide(frame);
-    if (!decision.reflection || this.query.cameraInFront !== above) return false;
+    if (!decision.reflection || this.lastFrame.screenSpaceReflection || this.query.cameraInFront !== above) return false;
     const { renderer, scene, camera } = frame as unknown as { renderer: Renderer; scene: Scene; camera: Camera };
     renderer.getDrawingBufferSize(_size);
     const drawn = this.drawnFor;
@@ -436,6 +455,16 @@ export class WaterSystem extends Object3D {
     renderer.getDrawingBufferSize(_size);
     const refractionScale = this.refractionMode === 'separate' ? this.reflectionScale : 1;
     uniforms.refractionTexel.value.set(1 / Math.max(1, Math.round(_size.x * refractionScale)), 1 / Math.max(1, Math.round(_size.y * refractionScale)));
+    if (this.material.screenSpaceReflection) {
+      // the copies are of what is drawn into: the target, or the drawing buffer
+      const target = renderer.getRenderTarget();
+      uniforms.screenTexel.value.set(1 / (target ? target.width : _size.x), 1 / (target ? target.height : _size.y));
+      // a depth sample to NDC z: WebGPU's clip depth is [0, 1], OpenGL's (the WebGL2 fallback) [−1, 1]
+      const zeroToOne = renderer.coordinateSystem === WebGPUCoordinateSystem;
+      uniforms.screenNdcFromDepth.value.set(zeroToOne ? 1 : 2, zeroToOne ? 0 : -1);
+      const far = (camera as Camera & { far?: number }).far;
+      uniforms.screenRayReach.value = typeof far === 'number' && far > 0 ? far : 1e4;
+    }
     uniforms.reflectionTexel.value.set(1 / Math.max(1, Math.round(_size.x * this.reflectionScale)), 1 / Math.max(1, Math.round(_size.y * this.reflectionScale)));
   }
 }

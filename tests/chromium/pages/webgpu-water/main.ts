@@ -11,6 +11,8 @@ const SIZE = 96;
 const water = { size: 80, rippleStrength: 0, normalStrength: 0, waterOpacity: 0.2 };
 /** The same flat water with the ripples' offset of the lookups (eqs 7–8) strong, and still (time 0): the two paths must offset alike. */
 const rippled = { ...water, rippleStrength: 0.06 };
+/** The flat water with its reflection found in the opaque pass's image (reflectionMethod 'screenSpace'). */
+const screenSpace = { ...water, reflectionMethod: 'screenSpace' as const };
 type Refraction = 'reuse' | 'separate';
 type Pass = 'mirror' | 'reflector';
 
@@ -56,7 +58,7 @@ function drawWebGL(refraction: Refraction, options: Record<string, unknown> = wa
   w.dispose();
   target.dispose();
   renderer.dispose();
-  return { backend: 'WebGLRenderer', refraction, rippled: options === rippled, pixels: flipRows(pixels), mirrored };
+  return { backend: 'WebGLRenderer', refraction, rippled: options === rippled, lastFrame: { ...w.lastFrame }, pixels: flipRows(pixels), mirrored };
 }
 
 /**
@@ -172,6 +174,28 @@ async function mirrorPass(forceWebGL: boolean) {
   target.dispose();
   renderer.dispose();
   return { backend: isWebGPU ? 'WebGPU' : 'WebGL2 fallback', counts, images };
+}
+
+/** reflectionMethod 'screenSpace' with the camera under the water: the frame it cannot serve draws the mirror. */
+async function screenSpaceBelow() {
+  const renderer = new WebGPURenderer();
+  await renderer.init();
+  renderer.setSize(SIZE, SIZE, false);
+  const target = new RenderTarget(SIZE, SIZE);
+  renderer.setRenderTarget(target);
+  const { scene, camera } = buildScene();
+  camera.position.set(0, -1.5, 8);
+  camera.lookAt(0, 1, -10);
+  camera.updateMatrixWorld();
+  const w = new GPUWaterSystem(screenSpace);
+  scene.add(w);
+  renderer.render(scene, camera);
+  await renderer.readRenderTargetPixelsAsync(target, 0, 0, 1, 1);
+  const lastFrame = { ...w.lastFrame };
+  w.dispose();
+  target.dispose();
+  renderer.dispose();
+  return lastFrame;
 }
 
 /** reflectionUpdate 'onChange' on the WebGPU backend: which frames draw the reflection anew. */
@@ -345,18 +369,20 @@ async function run() {
   for (const refraction of ['reuse', 'separate'] as const) frames.push(await drawWebGPU(false, refraction, 'reflector'), await drawWebGPU(true, refraction, 'reflector'));
   const mirror = [await mirrorPass(false), await mirrorPass(true)];
   // the ripples' offset strong: the WebGL water, then the WebGPU one on each backend ('separate' on the fallback, which cannot copy a target)
+  // the reflection found on screen, by the WebGL water and the WebGPU one on each backend
+  const screenSpaceFrames = [drawWebGL('reuse', screenSpace), await drawWebGPU(false, 'reuse', 'mirror', screenSpace), await drawWebGPU(true, 'reuse', 'mirror', screenSpace)];
   const rippledFrames = [drawWebGL('reuse', rippled), drawWebGL('separate', rippled), await drawWebGPU(false, 'reuse', 'mirror', rippled), await drawWebGPU(true, 'separate', 'mirror', rippled)];
   const errors = BAD_OPTIONS.map((options) => ({ options: JSON.stringify(options), webgl: errorOf(() => new GLWaterSystem(options)), webgpu: errorOf(() => new GPUWaterSystem(options)) }));
   const onChange = { mirror: await onChangeFrames('mirror'), reflector: await onChangeFrames('reflector') };
   const policy = await policyAndLife();
-  const unsupported = [{ reflectionMethod: 'screenSpace' }, { clipMode: 'clipPlane' }].map((options) => errorOf(() => new GPUWaterSystem(options as never)));
+  const unsupported = [{ clipMode: 'clipPlane' }].map((options) => errorOf(() => new GPUWaterSystem(options as never)));
   const webgpuOnly = BAD_WEBGPU_OPTIONS.map((options) => ({ options: JSON.stringify(options), webgl: errorOf(() => new GLWaterSystem(options)), webgpu: errorOf(() => new GPUWaterSystem(options as never)) }));
   const setterErrors = [errorOf(() => { new GPUWaterSystem().clipBias = -1; })];
   const lakes: Record<string, { webgl: number[]; webgpu: number[]; fallback: number[] }> = {};
   // and the default view with the terrain stretched unevenly (its normals through the normal matrix)
   lakes.stretched = { webgl: lakeWebGL('default', true), webgpu: await lakeWebGPU(false, 'default', true), fallback: await lakeWebGPU(true, 'default', true) };
   for (const view of ['default', 'grazing', 'topDown', 'underwater'] as const) lakes[view] = { webgl: lakeWebGL(view), webgpu: await lakeWebGPU(false, view), fallback: await lakeWebGPU(true, view) };
-  return { size: SIZE, lakeSize: LAKE, frames, errors, unsupported, webgpuOnly, setterErrors, lakes, onChange, policy, mirror, rippledFrames };
+  return { size: SIZE, lakeSize: LAKE, frames, errors, unsupported, webgpuOnly, setterErrors, lakes, onChange, policy, mirror, rippledFrames, screenSpaceFrames, screenSpaceBelow: await screenSpaceBelow() };
 }
 
 run().then(
