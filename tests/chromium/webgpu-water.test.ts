@@ -10,7 +10,8 @@ import type { Browser } from 'playwright-core';
 import { launchChromium, serveFolder } from '../helpers/browser';
 
 interface Frame { backend: string; refraction: string; reflectionPass?: string; pixels: number[]; mirrored: [number, number]; lastFrame?: Record<string, unknown>; memoryBefore?: Record<string, number>; memoryWith?: Record<string, number>; memoryLater?: Record<string, number>; memoryAfter?: Record<string, number> }
-interface Result { size: number; frames: Frame[]; errors: Errors; unsupported: string[]; webgpuOnly: Errors; setterErrors: string[]; lakeSize: number; lakes: Record<string, { webgl: number[]; webgpu: number[]; fallback: number[] }>; onChange: Record<string, Array<[string, boolean]>>; policy: Policy; mirror: Mirror[]; rippledFrames: Frame[]; screenSpaceFrames: Frame[]; screenSpaceBelow: Record<string, unknown>; error?: string }
+interface Result { size: number; frames: Frame[]; errors: Errors; unsupported: string[]; webgpuOnly: Errors; setterErrors: string[]; lakeSize: number; lakes: Record<string, { webgl: number[]; webgpu: number[]; fallback: number[] }>; onChange: Record<string, Array<[string, boolean]>>; policy: Policy; mirror: Mirror[]; rippledFrames: Frame[]; screenSpaceFrames: Frame[]; screenSpaceBelow: Record<string, unknown>; terrain: TerrainHeights[]; error?: string }
+interface TerrainHeights { backend: string; baked: number[]; perVertex: number[]; changed: number[]; perVertexChanged: number[]; runsSteady: number; runsAfterChange: number; memoryBefore: Record<string, number>; memoryAfter: Record<string, number> }
 type Errors = Array<{ options: string; webgl: string; webgpu: string }>;
 interface Mirror { backend: string; counts: Record<string, Record<string, number | boolean>>; images: Record<string, Drawn> }
 interface Policy { skipped: Drawn; drawn: Drawn; flat: Drawn; texturesBefore: number; texturesAfter: number }
@@ -151,6 +152,17 @@ it.each(BACKENDS)("on %s, reflectionMethod 'screenSpace' finds the ball in the o
 
 it("with 'screenSpace', a frame it cannot serve (the camera under the water) draws the mirror", () => {
   expect(result.screenSpaceBelow).toMatchObject({ reflection: true, screenSpaceReflection: false, reflectionDrawn: true });
+});
+
+it.each(BACKENDS)('on %s, the terrain\'s heights computed once (bakeHeights) draw what the per-vertex heights draw, and again after a shape change', (backend) => {
+  const t = result.terrain.find((r) => r.backend === backend)!;
+  // once for three frames, once more after the amplitude changed
+  expect([t.runsSteady, t.runsAfterChange]).toEqual([1, 2]);
+  expect(maxDifference(t.baked, t.perVertex)).toBeLessThanOrEqual(1);
+  expect(maxDifference(t.changed, t.perVertexChanged)).toBeLessThanOrEqual(1);
+  // the change shows (the frames are not all one colour)
+  expect(maxDifference(t.changed, t.baked)).toBeGreaterThan(20);
+  for (const key of ['geometries', 'attributes', 'programs', 'textures']) expect([key, t.memoryAfter[key]]).toEqual([key, t.memoryBefore[key]]);
 });
 
 it.each(CASES)('on %s (%s refraction, %s), dispose() frees what the water made, and nothing grows per frame', (backend, refraction, pass) => {

@@ -3,8 +3,9 @@
 // the TSL generated from the GLSL chunks as glsl/terrain.vert.glsl and terrain.frag.glsl do for
 // WebGLRenderer: the grid moved to shoal_terrainHeight, its normal from the height's gradient,
 // the fine bump and colour from shoal_fbmGrad, lit by the paper's Phong (eqs 14–15) under the
-// shared sun. Heights are computed per vertex (no bake), and three's shadows are not used;
-// heightAt and raycasts are the WebGL terrain's (terrainQueries.ts).
+// shared sun. A static shape's heights are computed once (TerrainHeightCompute, bakeHeights) or per
+// vertex; three's shadows are not used; heightAt and raycasts are the WebGL terrain's
+// (terrainQueries.ts).
 import { Box3, Mesh, MeshBasicNodeMaterial, PlaneGeometry, Sphere, type Intersection, type Raycaster } from 'three/webgpu';
 import { cameraPosition, float, modelNormalMatrix, modelWorldMatrix, normalize, positionGeometry, uniform, varying, vec3, vec4 } from 'three/tsl';
 import { resolveTerrainOptions, type TerrainOptions } from '../terrainOptions.js';
@@ -14,6 +15,7 @@ import { shapeBounds, terrainParameters } from '../terrainSurface.js';
 import type { WaterEnvironment } from '../WaterEnvironment.js';
 import { shoalNodes, shoalNodesByOctaves } from './nodes.generated.js';
 import type { UniformValue } from './WaterNodeMaterial.js';
+import { TerrainHeightCompute } from './TerrainHeightCompute.js';
 
 type NodeValue = any;
 type NodeFunction = (...args: unknown[]) => NodeValue;
@@ -26,7 +28,11 @@ export type TerrainNodeUniforms = { [K in Exclude<NamedKeys<TerrainUniforms>, 's
 export class TerrainNodeMaterial extends MeshBasicNodeMaterial {
   readonly uniforms: TerrainNodeUniforms;
 
-  constructor(values: TerrainUniforms, octaves: number) {
+  /** The heights computed once for the grid it draws (bakeHeights), or null: per vertex. */
+  readonly heightCompute: TerrainHeightCompute | null;
+
+  /** `grid`: the geometry whose heights to compute once (bakeHeights), or null to compute them per vertex. */
+  constructor(values: TerrainUniforms, octaves: number, grid: PlaneGeometry | null = null) {
     super();
     this.name = 'ShoalTerrainNodeMaterial';
     const u: Record<string, NodeValue> = {};
@@ -35,8 +41,10 @@ export class TerrainNodeMaterial extends MeshBasicNodeMaterial {
     const n = shoalNodes as Record<string, NodeFunction>;
     const fbmGrad = (shoalNodesByOctaves as Record<number, Record<string, NodeFunction>>)[octaves]!.shoal_fbmGrad!;
 
-    // vertex: the grid displaced to the height, its normal from the gradient (h = (height, ∂x, ∂z))
-    const h = n.shoal_terrainHeight!(positionGeometry.xz, u.center, u.sigma, u.amplitude, u.base, u.noiseStrength, u.noiseScale, u.seed);
+    // vertex: the grid displaced to the height, its normal from the gradient (h = (height, ∂x, ∂z)),
+    // computed once for a static shape or here per vertex
+    this.heightCompute = grid ? new TerrainHeightCompute(grid, u) : null;
+    const h = this.heightCompute ?? n.shoal_terrainHeight!(positionGeometry.xz, u.center, u.sigma, u.amplitude, u.base, u.noiseStrength, u.noiseScale, u.seed);
     const displaced = vec3(positionGeometry.x, positionGeometry.y.add(h.x), positionGeometry.z);
     this.positionNode = displaced;
     const world = (modelWorldMatrix as NodeValue).mul(vec4(displaced, 1));
@@ -57,6 +65,11 @@ export class TerrainNodeMaterial extends MeshBasicNodeMaterial {
     this.colorNode = n.shoal_phong!(normal, normalize(u.sunDirection), toEye, albedo, albedo, vec3(0.03), 24, u.ambientColor, u.sunColor, u.sunColor);
     this.fog = true;
   }
+
+  override dispose(): void {
+    this.heightCompute?.dispose();
+    super.dispose();
+  }
 }
 
 /** The procedural terrain mesh for WebGPURenderer, with bounds that cover every displacement. */
@@ -65,22 +78,38 @@ export class Terrain extends Mesh<PlaneGeometry, TerrainNodeMaterial> {
   readonly segments: number;
   /** The sun it is lit by (shared when one was given). */
   readonly environment: WaterEnvironment;
+  /** The coarser copy a reflection draws instead (reflectionSegments), or null. */
+  readonly reflectionProxy: Mesh<PlaneGeometry, TerrainNodeMaterial> | null = null;
 
   constructor(options: TerrainOptions = {}) {
-    const { uniforms, size, segments, octaves, environment } = resolveTerrainOptions(options);
-    super(new PlaneGeometry(size, size, segments, segments).rotateX(-Math.PI / 2), new TerrainNodeMaterial(uniforms, octaves));
+    const { uniforms, size, segments, octaves, environment, bake, reflectionSegments } = resolveTerrainOptions(options);
+    const grid = new PlaneGeometry(size, size, segments, segments).rotateX(-Math.PI / 2);
+    super(grid, new TerrainNodeMaterial(uniforms, octaves, bake ? grid : null));
     this.name = 'ShoalTerrain';
     this.size = size;
     this.segments = segments;
     this.environment = environment;
+    if (reflectionSegments !== null) {
+      // the same shape on a coarser grid, drawn by nothing but Shoal's mirror (its ReflectionProxies);
+      // a material of its own when the fine grid's heights are computed once (they are the fine grid's)
+      const material = bake ? new TerrainNodeMaterial(uniforms, octaves) : this.material;
+      this.reflectionProxy = new Mesh(new PlaneGeometry(size, size, reflectionSegments, reflectionSegments).rotateX(-Math.PI / 2), material);
+      this.reflectionProxy.name = 'ShoalTerrain.reflection';
+      this.reflectionProxy.layers.mask = 0;
+      this.add(this.reflectionProxy);
+      this.userData.shoalReflectionProxy = this.reflectionProxy;
+    }
     this.updateBounds();
   }
 
   /** Sets the geometry's bounds to cover every height the shape can reach (call again after changing amplitude, base or noiseStrength). */
   updateBounds(): void {
     const box = shapeBounds(terrainParameters(this.material.uniforms as unknown as TerrainUniforms), this.size, new Box3());
-    this.geometry.boundingBox = box;
-    this.geometry.boundingSphere = box.getBoundingSphere(new Sphere());
+    for (const geometry of [this.geometry, this.reflectionProxy?.geometry]) {
+      if (!geometry) continue;
+      geometry.boundingBox = box.clone();
+      geometry.boundingSphere = box.getBoundingSphere(new Sphere());
+    }
   }
 
   /** The world height of the surface above the world point (x, z), in float64 (see the WebGL Terrain's heightAt). */
@@ -95,6 +124,8 @@ export class Terrain extends Mesh<PlaneGeometry, TerrainNodeMaterial> {
 
   override dispose(): void {
     this.geometry.dispose();
+    this.reflectionProxy?.geometry.dispose();
+    if (this.reflectionProxy && this.reflectionProxy.material !== this.material) this.reflectionProxy.material.dispose();
     this.material.dispose();
     this.removeFromParent();
   }

@@ -5,7 +5,7 @@
 import * as THREE from 'three';
 import { RenderTarget, WebGPURenderer } from 'three/webgpu';
 import { createLakeScene as createGLLake, WaterSystem as GLWaterSystem, type LakeView } from '@shoal/three';
-import { createLakeScene as createGPULake, Sky as GPUSky, WaterSystem as GPUWaterSystem } from '@shoal/three/webgpu';
+import { createLakeScene as createGPULake, createTerrain as createGPUTerrain, Sky as GPUSky, WaterSystem as GPUWaterSystem } from '@shoal/three/webgpu';
 
 const SIZE = 96;
 const water = { size: 80, rippleStrength: 0, normalStrength: 0, waterOpacity: 0.2 };
@@ -198,6 +198,57 @@ async function screenSpaceBelow() {
   return lastFrame;
 }
 
+/**
+ * The terrain on either backend, its heights computed once (bakeHeights, the default) and per
+ * vertex: the frames, how often the compute ran, the frame after a shape change beside a fresh
+ * per-vertex terrain of that shape, and the memory counts around its life.
+ */
+async function terrainHeights(forceWebGL: boolean) {
+  const renderer = new WebGPURenderer({ forceWebGL });
+  await renderer.init();
+  renderer.setSize(SIZE, SIZE, false);
+  const isWebGPU = (renderer.backend as { isWebGPUBackend?: boolean }).isWebGPUBackend === true;
+  const target = new RenderTarget(SIZE, SIZE);
+  renderer.setRenderTarget(target);
+  const camera = new THREE.PerspectiveCamera(50, 1, 0.5, 400);
+  camera.position.set(-60, 35, 60);
+  camera.lookAt(0, 0, 0);
+  camera.updateMatrixWorld();
+  const scene = new THREE.Scene();
+  scene.background = new THREE.Color(0x304050);
+  const draw = async () => {
+    renderer.render(scene, camera);
+    return Array.from((await renderer.readRenderTargetPixelsAsync(target, 0, 0, SIZE, SIZE)) as Uint8Array);
+  };
+  await draw();
+  const memoryBefore = { ...renderer.info.memory };
+  const frameOf = async (bakeHeights: boolean, amplitude?: number) => {
+    const terrain = createGPUTerrain({ bakeHeights, segments: 96, ...(amplitude === undefined ? {} : { amplitude }) });
+    scene.add(terrain);
+    const pixels = await draw();
+    return { terrain, pixels };
+  };
+  const baked = await frameOf(true);
+  await draw();
+  await draw();
+  const runsSteady = baked.terrain.material.heightCompute?.runs ?? -1;
+  baked.terrain.material.uniforms.amplitude.value = 6;
+  baked.terrain.updateBounds();
+  const changed = await draw();
+  const runsAfterChange = baked.terrain.material.heightCompute?.runs ?? -1;
+  baked.terrain.dispose();
+  await draw();
+  const memoryAfter = { ...renderer.info.memory };
+  const perVertex = await frameOf(false);
+  perVertex.terrain.dispose();
+  const perVertexChanged = await frameOf(false, 6);
+  perVertexChanged.terrain.dispose();
+  const bakedFirst = baked.pixels;
+  target.dispose();
+  renderer.dispose();
+  return { backend: isWebGPU ? 'WebGPU' : 'WebGL2 fallback', baked: bakedFirst, perVertex: perVertex.pixels, changed, perVertexChanged: perVertexChanged.pixels, runsSteady, runsAfterChange, memoryBefore, memoryAfter };
+}
+
 /** reflectionUpdate 'onChange' on the WebGPU backend: which frames draw the reflection anew. */
 async function onChangeFrames(reflectionPass: Pass): Promise<Array<[string, boolean]>> {
   const renderer = new WebGPURenderer();
@@ -382,7 +433,7 @@ async function run() {
   // and the default view with the terrain stretched unevenly (its normals through the normal matrix)
   lakes.stretched = { webgl: lakeWebGL('default', true), webgpu: await lakeWebGPU(false, 'default', true), fallback: await lakeWebGPU(true, 'default', true) };
   for (const view of ['default', 'grazing', 'topDown', 'underwater'] as const) lakes[view] = { webgl: lakeWebGL(view), webgpu: await lakeWebGPU(false, view), fallback: await lakeWebGPU(true, view) };
-  return { size: SIZE, lakeSize: LAKE, frames, errors, unsupported, webgpuOnly, setterErrors, lakes, onChange, policy, mirror, rippledFrames, screenSpaceFrames, screenSpaceBelow: await screenSpaceBelow() };
+  return { size: SIZE, lakeSize: LAKE, frames, errors, unsupported, webgpuOnly, setterErrors, lakes, onChange, policy, mirror, rippledFrames, screenSpaceFrames, screenSpaceBelow: await screenSpaceBelow(), terrain: [await terrainHeights(false), await terrainHeights(true)] };
 }
 
 run().then(
