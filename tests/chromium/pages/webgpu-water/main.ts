@@ -249,6 +249,28 @@ async function terrainHeights(forceWebGL: boolean) {
   return { backend: isWebGPU ? 'WebGPU' : 'WebGL2 fallback', baked: bakedFirst, perVertex: perVertex.pixels, changed, perVertexChanged: perVertexChanged.pixels, runsSteady, runsAfterChange, memoryBefore, memoryAfter };
 }
 
+/** The lake with and without the terrain's coarse stand-in for the mirror (reflectionSegments 2), each with and without its water. */
+async function terrainProxy() {
+  const renderer = new WebGPURenderer();
+  await renderer.init();
+  renderer.setSize(LAKE, LAKE, false);
+  const target = new RenderTarget(LAKE, LAKE);
+  renderer.setRenderTarget(target);
+  const frames: Record<string, number[]> = {};
+  for (const reflectionSegments of [null, 2]) {
+    const lake = createGPULake({ time: 2, terrain: { reflectionSegments } });
+    for (const withWater of [true, false]) {
+      lake.water.visible = withWater;
+      renderer.render(lake.scene, lake.camera);
+      frames[`${reflectionSegments ?? 'none'} ${withWater ? 'water' : 'no water'}`] = Array.from((await renderer.readRenderTargetPixelsAsync(target, 0, 0, LAKE, LAKE)) as Uint8Array);
+    }
+    lake.dispose();
+  }
+  target.dispose();
+  renderer.dispose();
+  return frames;
+}
+
 /** reflectionUpdate 'onChange' on the WebGPU backend: which frames draw the reflection anew. */
 async function onChangeFrames(reflectionPass: Pass): Promise<Array<[string, boolean]>> {
   const renderer = new WebGPURenderer();
@@ -433,7 +455,7 @@ async function run() {
   // and the default view with the terrain stretched unevenly (its normals through the normal matrix)
   lakes.stretched = { webgl: lakeWebGL('default', true), webgpu: await lakeWebGPU(false, 'default', true), fallback: await lakeWebGPU(true, 'default', true) };
   for (const view of ['default', 'grazing', 'topDown', 'underwater'] as const) lakes[view] = { webgl: lakeWebGL(view), webgpu: await lakeWebGPU(false, view), fallback: await lakeWebGPU(true, view) };
-  return { size: SIZE, lakeSize: LAKE, frames, errors, unsupported, webgpuOnly, setterErrors, lakes, onChange, policy, mirror, rippledFrames, screenSpaceFrames, screenSpaceBelow: await screenSpaceBelow(), terrain: [await terrainHeights(false), await terrainHeights(true)] };
+  return { size: SIZE, lakeSize: LAKE, frames, errors, unsupported, webgpuOnly, setterErrors, lakes, onChange, policy, mirror, rippledFrames, screenSpaceFrames, screenSpaceBelow: await screenSpaceBelow(), terrain: [await terrainHeights(false), await terrainHeights(true)], terrainProxy: await terrainProxy() };
 }
 
 run().then(
