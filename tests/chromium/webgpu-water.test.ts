@@ -10,7 +10,7 @@ import type { Browser } from 'playwright-core';
 import { launchChromium, serveFolder } from '../helpers/browser';
 
 interface Frame { backend: string; refraction: string; reflectionPass?: string; pixels: number[]; mirrored: [number, number]; lastFrame?: Record<string, unknown>; memoryBefore?: Record<string, number>; memoryWith?: Record<string, number>; memoryLater?: Record<string, number>; memoryAfter?: Record<string, number> }
-interface Result { size: number; frames: Frame[]; errors: Errors; unsupported: string[]; webgpuOnly: Errors; setterErrors: string[]; lakeSize: number; lakes: Record<string, { webgl: number[]; webgpu: number[]; fallback: number[] }>; onChange: Record<string, Array<[string, boolean]>>; policy: Policy; mirror: Mirror[]; rippledFrames: Frame[]; screenSpaceFrames: Frame[]; screenSpaceBelow: Record<string, unknown>; terrain: TerrainHeights[]; terrainProxy: Record<string, number[]>; error?: string }
+interface Result { size: number; frames: Frame[]; errors: Errors; unsupported: string[]; webgpuOnly: Errors; setterErrors: string[]; lakeSize: number; lakes: Record<string, { webgl: number[]; webgpu: number[]; fallback: number[] }>; onChange: Record<string, Array<[string, boolean]>>; policy: Policy; mirror: Mirror[]; rippledFrames: Frame[]; screenSpaceFrames: Frame[]; screenSpaceBelow: Record<string, unknown>; terrain: TerrainHeights[]; terrainProxy: Record<string, number[]>; terrainOrthographic: number[][]; error?: string }
 interface TerrainHeights { backend: string; baked: number[]; perVertex: number[]; changed: number[]; perVertexChanged: number[]; runsSteady: number; runsAfterChange: number; memoryBefore: Record<string, number>; memoryAfter: Record<string, number> }
 type Errors = Array<{ options: string; webgl: string; webgpu: string }>;
 interface Mirror { backend: string; counts: Record<string, Record<string, number | boolean>>; images: Record<string, Drawn> }
@@ -171,6 +171,12 @@ it('the terrain\'s reflectionSegments stand-in is drawn by the mirror only', () 
   expect(maxDifference(f['none no water']!, f['2 no water']!)).toBe(0);
   // the water's reflection shows the two-segment terrain instead
   expect(maxDifference(f['none water']!, f['2 water']!)).toBeGreaterThan(20);
+});
+
+it('lights the terrain along an orthographic camera\'s one view direction: its image does not change as the camera backs away along it', () => {
+  const [near, far] = result.terrainOrthographic;
+  expect(maxDifference(near!, far!)).toBeLessThanOrEqual(1);
+  expect(new Set(near!.filter((_, k) => k % 4 === 0)).size).toBeGreaterThan(10);
 });
 
 it.each(CASES)('on %s (%s refraction, %s), dispose() frees what the water made, and nothing grows per frame', (backend, refraction, pass) => {

@@ -6,8 +6,8 @@
 // shared sun. A static shape's heights are computed once (TerrainHeightCompute, bakeHeights) or per
 // vertex; three's shadows are not used; heightAt and raycasts are the WebGL terrain's
 // (terrainQueries.ts).
-import { Box3, Mesh, MeshBasicNodeMaterial, PlaneGeometry, Sphere, type Intersection, type Raycaster } from 'three/webgpu';
-import { cameraPosition, float, modelNormalMatrix, modelWorldMatrix, normalize, positionGeometry, uniform, varying, vec3, vec4 } from 'three/tsl';
+import { Box3, Mesh, MeshBasicNodeMaterial, PlaneGeometry, Sphere, Vector3, type Camera, type Intersection, type Raycaster } from 'three/webgpu';
+import { cameraPosition, float, modelNormalMatrix, modelWorldMatrix, normalize, positionGeometry, select, uniform, varying, vec3, vec4 } from 'three/tsl';
 import { resolveTerrainOptions, type TerrainOptions } from '../terrainOptions.js';
 import type { TerrainUniforms } from '../TerrainMaterial.js';
 import { raycastTerrain, terrainHeightAt } from '../terrainQueries.js';
@@ -30,6 +30,8 @@ export class TerrainNodeMaterial extends MeshBasicNodeMaterial {
 
   /** The heights computed once for the grid it draws (bakeHeights), or null: per vertex. */
   readonly heightCompute: TerrainHeightCompute | null;
+  /** 1 for an orthographic camera, whose one view direction (towards the viewer) is `viewDirection`; set before each draw. */
+  readonly view = { orthographic: uniform(0), viewDirection: uniform(new Vector3(0, 0, 1)) };
 
   /** `grid`: the geometry whose heights to compute once (bakeHeights), or null to compute them per vertex. */
   constructor(values: TerrainUniforms, octaves: number, grid: PlaneGeometry | null = null) {
@@ -61,7 +63,8 @@ export class TerrainNodeMaterial extends MeshBasicNodeMaterial {
     const gradient = detail.yz.mul(u.detailStrength.mul(u.colorNoiseScale));
     const bump = axisX.mul(gradient.x).add(axisZ.mul(gradient.y));
     const normal = n.shoal_perturbNormal!(normalize(worldNormal), bump.negate());
-    const toEye = normalize((cameraPosition as NodeValue).sub(worldPosition));
+    // towards the eye: from the point to the camera, or an orthographic camera's one direction
+    const toEye = select(this.view.orthographic.greaterThan(0.5), this.view.viewDirection, normalize((cameraPosition as NodeValue).sub(worldPosition)));
     this.colorNode = n.shoal_phong!(normal, normalize(u.sunDirection), toEye, albedo, albedo, vec3(0.03), 24, u.ambientColor, u.sunColor, u.sunColor);
     this.fog = true;
   }
@@ -100,6 +103,18 @@ export class Terrain extends Mesh<PlaneGeometry, TerrainNodeMaterial> {
       this.userData.shoalReflectionProxy = this.reflectionProxy;
     }
     this.updateBounds();
+    this.onBeforeRender = (_renderer, _scene, camera) => this.viewFrom(camera);
+    if (this.reflectionProxy) this.reflectionProxy.onBeforeRender = this.onBeforeRender;
+  }
+
+  /** The view the lighting needs from this draw's camera (an orthographic one has one direction). */
+  private viewFrom(camera: Camera): void {
+    for (const material of new Set([this.material, this.reflectionProxy?.material])) {
+      if (!material) continue;
+      const orthographic = (camera as { isOrthographicCamera?: boolean }).isOrthographicCamera === true;
+      material.view.orthographic.value = orthographic ? 1 : 0;
+      if (orthographic) material.view.viewDirection.value.setFromMatrixColumn(camera.matrixWorld, 2).normalize();
+    }
   }
 
   /** Sets the geometry's bounds to cover every height the shape can reach (call again after changing amplitude, base or noiseStrength). */

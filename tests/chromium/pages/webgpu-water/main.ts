@@ -249,6 +249,30 @@ async function terrainHeights(forceWebGL: boolean) {
   return { backend: isWebGPU ? 'WebGPU' : 'WebGL2 fallback', baked: bakedFirst, perVertex: perVertex.pixels, changed, perVertexChanged: perVertexChanged.pixels, runsSteady, runsAfterChange, memoryBefore, memoryAfter };
 }
 
+/** The terrain seen by an orthographic camera, and by one backed away four times as far along the same line. */
+async function terrainOrthographic() {
+  const renderer = new WebGPURenderer();
+  await renderer.init();
+  renderer.setSize(SIZE, SIZE, false);
+  const target = new RenderTarget(SIZE, SIZE);
+  renderer.setRenderTarget(target);
+  const terrain = createGPUTerrain({ size: 300, segments: 32, amplitude: -3 });
+  const scene = new THREE.Scene().add(terrain);
+  const frames = [];
+  for (const distance of [1, 4]) {
+    const camera = new THREE.OrthographicCamera(-12, 12, 12, -12, 0.1, 1000);
+    camera.position.set(0, 30, 35).multiplyScalar(distance);
+    camera.lookAt(0, 0, 0);
+    camera.updateMatrixWorld();
+    renderer.render(scene, camera);
+    frames.push(Array.from((await renderer.readRenderTargetPixelsAsync(target, 0, 0, SIZE, SIZE)) as Uint8Array));
+  }
+  terrain.dispose();
+  target.dispose();
+  renderer.dispose();
+  return frames;
+}
+
 /** The lake with and without the terrain's coarse stand-in for the mirror (reflectionSegments 2), each with and without its water. */
 async function terrainProxy() {
   const renderer = new WebGPURenderer();
@@ -455,7 +479,7 @@ async function run() {
   // and the default view with the terrain stretched unevenly (its normals through the normal matrix)
   lakes.stretched = { webgl: lakeWebGL('default', true), webgpu: await lakeWebGPU(false, 'default', true), fallback: await lakeWebGPU(true, 'default', true) };
   for (const view of ['default', 'grazing', 'topDown', 'underwater'] as const) lakes[view] = { webgl: lakeWebGL(view), webgpu: await lakeWebGPU(false, view), fallback: await lakeWebGPU(true, view) };
-  return { size: SIZE, lakeSize: LAKE, frames, errors, unsupported, webgpuOnly, setterErrors, lakes, onChange, policy, mirror, rippledFrames, screenSpaceFrames, screenSpaceBelow: await screenSpaceBelow(), terrain: [await terrainHeights(false), await terrainHeights(true)], terrainProxy: await terrainProxy() };
+  return { size: SIZE, lakeSize: LAKE, frames, errors, unsupported, webgpuOnly, setterErrors, lakes, onChange, policy, mirror, rippledFrames, screenSpaceFrames, screenSpaceBelow: await screenSpaceBelow(), terrain: [await terrainHeights(false), await terrainHeights(true)], terrainProxy: await terrainProxy(), terrainOrthographic: await terrainOrthographic() };
 }
 
 run().then(
