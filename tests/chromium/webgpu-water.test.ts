@@ -10,7 +10,7 @@ import type { Browser } from 'playwright-core';
 import { launchChromium, serveFolder } from '../helpers/browser';
 
 interface Frame { backend: string; refraction: string; reflectionPass?: string; pixels: number[]; mirrored: [number, number]; lastFrame?: Record<string, unknown>; memoryBefore?: Record<string, number>; memoryWith?: Record<string, number>; memoryLater?: Record<string, number>; memoryAfter?: Record<string, number> }
-interface Result { size: number; frames: Frame[]; errors: Errors; unsupported: string[]; webgpuOnly: Errors; setterErrors: string[]; lakeSize: number; lakes: Record<string, { webgl: number[]; webgpu: number[]; fallback: number[] }>; onChange: Record<string, Array<[string, boolean]>>; policy: Policy; mirror: Mirror[]; rippledFrames: Frame[]; screenSpaceFrames: Frame[]; screenSpaceBelow: Record<string, unknown>; terrain: TerrainHeights[]; terrainProxy: Record<string, number[]>; terrainOrthographic: number[][]; error?: string }
+interface Result { size: number; frames: Frame[]; errors: Errors; unsupported: string[]; webgpuOnly: Errors; setterErrors: string[]; lakeSize: number; lakes: Record<string, { webgl: number[]; webgpu: number[]; fallback: number[] }>; onChange: Record<string, Array<[string, boolean]>>; policy: Policy; mirror: Mirror[]; rippledFrames: Frame[]; screenSpaceFrames: Frame[]; screenSpaceBelow: Record<string, unknown>; terrain: TerrainHeights[]; terrainProxy: Record<string, number[]>; terrainOrthographic: number[][]; terrainShadows: { hills: Record<string, number[]>; boxShadow: number[]; boxNotReceived: number[] }; error?: string }
 interface TerrainHeights { backend: string; baked: number[]; perVertex: number[]; changed: number[]; perVertexChanged: number[]; runsSteady: number; runsAfterChange: number; memoryBefore: Record<string, number>; memoryAfter: Record<string, number> }
 type Errors = Array<{ options: string; webgl: string; webgpu: string }>;
 interface Mirror { backend: string; counts: Record<string, Record<string, number | boolean>>; images: Record<string, Drawn> }
@@ -177,6 +177,20 @@ it('lights the terrain along an orthographic camera\'s one view direction: its i
   const [near, far] = result.terrainOrthographic;
   expect(maxDifference(near!, far!)).toBeLessThanOrEqual(1);
   expect(new Set(near!.filter((_, k) => k % 4 === 0)).size).toBeGreaterThan(10);
+});
+
+it.each([true, false])('on WebGPU, the terrain casts its displaced shape\'s shadow and receives it (baked heights: %s)', (baked) => {
+  const [lee, sunny] = result.terrainShadows.hills[`baked ${baked}`]!;
+  expect(sunny! - lee!).toBeGreaterThan(25);
+  const [leeUnshaded] = result.terrainShadows.hills[`baked ${baked}, not casting`]!;
+  expect(Math.abs(leeUnshaded! - sunny!)).toBeLessThan(4);
+});
+
+it('on WebGPU, the terrain receives the shadow of an object over it, only where receiveShadow is on', () => {
+  const [shade, open] = result.terrainShadows.boxShadow;
+  expect(open! - shade!).toBeGreaterThan(25);
+  const [shade2, open2] = result.terrainShadows.boxNotReceived;
+  expect(Math.abs(open2! - shade2!)).toBeLessThan(3);
 });
 
 it.each(CASES)('on %s (%s refraction, %s), dispose() frees what the water made, and nothing grows per frame', (backend, refraction, pass) => {

@@ -6,8 +6,8 @@
 // shared sun. A static shape's heights are computed once (TerrainHeightCompute, bakeHeights) or per
 // vertex; three's shadows are not used; heightAt and raycasts are the WebGL terrain's
 // (terrainQueries.ts).
-import { Box3, Mesh, MeshBasicNodeMaterial, PlaneGeometry, Sphere, Vector3, type Camera, type Intersection, type Raycaster } from 'three/webgpu';
-import { cameraPosition, float, modelNormalMatrix, modelWorldMatrix, normalize, positionGeometry, select, uniform, varying, vec3, vec4 } from 'three/tsl';
+import { Box3, LightingModel, Mesh, NodeMaterial, PlaneGeometry, Sphere, Vector3, type Camera, type Intersection, type Raycaster } from 'three/webgpu';
+import { cameraPosition, diffuseColor, float, modelNormalMatrix, modelWorldMatrix, normalize, positionGeometry, select, uniform, varying, vec3, vec4 } from 'three/tsl';
 import { resolveTerrainOptions, type TerrainOptions } from '../terrainOptions.js';
 import type { TerrainUniforms } from '../TerrainMaterial.js';
 import { raycastTerrain, terrainHeightAt } from '../terrainQueries.js';
@@ -24,8 +24,32 @@ type NodeFunction = (...args: unknown[]) => NodeValue;
 type NamedKeys<T> = keyof { [K in keyof T as string extends K ? never : number extends K ? never : K]: T[K] };
 export type TerrainNodeUniforms = { [K in Exclude<NamedKeys<TerrainUniforms>, 'shoalHeights' | 'shoalGridColumns'>]: UniformValue<TerrainUniforms[K]['value']> };
 
+/**
+ * In three's shadows (receiveShadow): the product of every shadow-casting light's shadow here, as
+ * the WebGL terrain's getShadowMask() gives it, then the paper's Phong under the sun with its
+ * direct light so masked. The lights' own colours and directions are not used: the terrain is lit
+ * by the shared sun (as on WebGL).
+ */
+class SunShadowLighting extends LightingModel {
+  private readonly mask: NodeValue = float(1).toVar('shoalShadowMask');
+
+  constructor(private readonly shade: (mask: NodeValue) => NodeValue) {
+    super();
+  }
+
+  override direct(input: Parameters<LightingModel['direct']>[0], builder: Parameters<LightingModel['direct']>[1]): void {
+    // (a light keeps its shadow node once any receiver was built: only a receiver takes it)
+    const shadow = (input.lightNode as unknown as { shadowNode: NodeValue }).shadowNode;
+    if (shadow !== null && (builder as unknown as { object: { receiveShadow: boolean } }).object.receiveShadow) this.mask.mulAssign(shadow);
+  }
+
+  override finish(builder: Parameters<LightingModel['finish']>[0]): void {
+    (builder as unknown as { context: { outgoingLight: NodeValue } }).context.outgoingLight.rgb.assign(this.shade(this.mask));
+  }
+}
+
 /** The terrain's material for WebGPURenderer: every shape and look value a live uniform. */
-export class TerrainNodeMaterial extends MeshBasicNodeMaterial {
+export class TerrainNodeMaterial extends NodeMaterial {
   readonly uniforms: TerrainNodeUniforms;
 
   /** The heights computed once for the grid it draws (bakeHeights), or null: per vertex. */
@@ -65,8 +89,27 @@ export class TerrainNodeMaterial extends MeshBasicNodeMaterial {
     const normal = n.shoal_perturbNormal!(normalize(worldNormal), bump.negate());
     // towards the eye: from the point to the camera, or an orthographic camera's one direction
     const toEye = select(this.view.orthographic.greaterThan(0.5), this.view.viewDirection, normalize((cameraPosition as NodeValue).sub(worldPosition)));
-    this.colorNode = n.shoal_phong!(normal, normalize(u.sunDirection), toEye, albedo, albedo, vec3(0.03), 24, u.ambientColor, u.sunColor, u.sunColor);
+    const shade = (mask: NodeValue): NodeValue => {
+      const direct = u.sunColor.mul(mask);
+      return n.shoal_phong!(normal, normalize(u.sunDirection), toEye, albedo, albedo, vec3(0.03), 24, u.ambientColor, direct, direct);
+    };
+    // unshadowed where the scene has no lights; in their shadows where it does (SunShadowLighting)
+    this.colorNode = shade(float(1));
+    this.shade = shade;
+    this.lights = true;
     this.fog = true;
+  }
+
+  private readonly shade: (mask: NodeValue) => NodeValue;
+
+  /** Without lights in the scene, the unshadowed shading (a lit node material would start from black). */
+  override setupOutgoingLight() {
+    return diffuseColor.rgb;
+  }
+
+  /** A model per build (its mask is that program's variable). */
+  override setupLightingModel() {
+    return new SunShadowLighting(this.shade) as never;
   }
 
   override dispose(): void {

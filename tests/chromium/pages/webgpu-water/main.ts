@@ -273,6 +273,77 @@ async function terrainOrthographic() {
   return frames;
 }
 
+/**
+ * The terrain in three's shadows on the WebGPU backend (as tests/three/terrain-shadows.test.ts on
+ * WebGL): a lone hill under a low sun from +x, its heights baked or not, casting and receiving; and
+ * flat ground under a box. Brightness (red, 0–255) around world points of a top view.
+ */
+async function terrainShadows() {
+  const renderer = new WebGPURenderer();
+  await renderer.init();
+  renderer.shadowMap.enabled = true;
+  const W = 128;
+  renderer.setSize(W, W, false);
+  const target = new RenderTarget(W, W);
+  target.texture.colorSpace = THREE.SRGBColorSpace;
+  renderer.setRenderTarget(target);
+  const elevation = (20 * Math.PI) / 180;
+  const sunDirection = new THREE.Vector3(Math.cos(elevation), Math.sin(elevation), 0);
+  const plain = { grassColor: 0x808080, mudColor: 0x808080, sandColor: 0x808080, detailStrength: 0, noiseStrength: 0, sunDirection: [sunDirection.x, sunDirection.y, sunDirection.z] as [number, number, number], ambientColor: 0x202020 };
+  const sun = new THREE.DirectionalLight(0xffffff, 1);
+  sun.position.copy(sunDirection).multiplyScalar(60);
+  sun.castShadow = true;
+  sun.shadow.mapSize.set(512, 512);
+  Object.assign(sun.shadow.camera, { left: -40, right: 40, top: 40, bottom: -40, near: 1, far: 150 });
+  sun.shadow.camera.updateProjectionMatrix();
+  const camera = new THREE.PerspectiveCamera(50, 1, 0.5, 300);
+  camera.position.set(0, 70, 0.01);
+  camera.lookAt(0, 0, 0);
+  camera.updateMatrixWorld();
+  const brightness = async (objects: THREE.Object3D[], points: Array<[number, number, number]>) => {
+    const scene = new THREE.Scene().add(...objects, sun);
+    renderer.render(scene, camera);
+    const pixels = (await renderer.readRenderTargetPixelsAsync(target, 0, 0, W, W)) as Uint8Array;
+    scene.remove(...objects, sun);
+    return points.map((p) => {
+      const ndc = new THREE.Vector3(...p).project(camera);
+      const [cx, cy] = [Math.floor((ndc.x * 0.5 + 0.5) * W), Math.floor((0.5 - ndc.y * 0.5) * W)];
+      let sum = 0;
+      for (let y = cy - 1; y <= cy + 1; y++) for (let x = cx - 1; x <= cx + 1; x++) sum += pixels[(y * W + x) * 4]!;
+      return sum / 9;
+    });
+  };
+  const hills: Record<string, number[]> = {};
+  for (const bakeHeights of [true, false]) {
+    const hill = createGPUTerrain({ ...plain, size: 80, segments: 96, amplitude: 9, base: 0, sigma: [5, 5], bakeHeights });
+    hill.castShadow = hill.receiveShadow = true;
+    // the lee foot (x = −20, in the 25-unit shadow of the 9-unit hill) and the sunny foot (x = +20)
+    const feet: Array<[number, number, number]> = [[-20, 0, 0], [20, 0, 0]];
+    hills[`baked ${bakeHeights}`] = await brightness([hill], feet);
+    hill.castShadow = false;
+    hills[`baked ${bakeHeights}, not casting`] = await brightness([hill], feet);
+    hill.dispose();
+  }
+  const ground = createGPUTerrain({ ...plain, size: 80, segments: 16, amplitude: 0, base: 0 });
+  ground.receiveShadow = true;
+  const box = new THREE.Mesh(new THREE.BoxGeometry(6, 6, 6), new THREE.MeshBasicMaterial());
+  box.position.set(0, 8, 0);
+  box.castShadow = true;
+  // the box's shadow centre (from (0, 8, 0) away from the sun down to y = 0), and open ground
+  const spots: Array<[number, number, number]> = [[-8 / Math.tan(elevation), 0, 0], [15, 0, 15]];
+  const boxShadow = await brightness([ground, box], spots);
+  ground.receiveShadow = false;
+  ground.material.needsUpdate = true;
+  const boxNotReceived = await brightness([ground, box], spots);
+  ground.dispose();
+  box.geometry.dispose();
+  box.material.dispose();
+  sun.dispose();
+  target.dispose();
+  renderer.dispose();
+  return { hills, boxShadow, boxNotReceived };
+}
+
 /** The lake with and without the terrain's coarse stand-in for the mirror (reflectionSegments 2), each with and without its water. */
 async function terrainProxy() {
   const renderer = new WebGPURenderer();
@@ -479,7 +550,7 @@ async function run() {
   // and the default view with the terrain stretched unevenly (its normals through the normal matrix)
   lakes.stretched = { webgl: lakeWebGL('default', true), webgpu: await lakeWebGPU(false, 'default', true), fallback: await lakeWebGPU(true, 'default', true) };
   for (const view of ['default', 'grazing', 'topDown', 'underwater'] as const) lakes[view] = { webgl: lakeWebGL(view), webgpu: await lakeWebGPU(false, view), fallback: await lakeWebGPU(true, view) };
-  return { size: SIZE, lakeSize: LAKE, frames, errors, unsupported, webgpuOnly, setterErrors, lakes, onChange, policy, mirror, rippledFrames, screenSpaceFrames, screenSpaceBelow: await screenSpaceBelow(), terrain: [await terrainHeights(false), await terrainHeights(true)], terrainProxy: await terrainProxy(), terrainOrthographic: await terrainOrthographic() };
+  return { size: SIZE, lakeSize: LAKE, frames, errors, unsupported, webgpuOnly, setterErrors, lakes, onChange, policy, mirror, rippledFrames, screenSpaceFrames, screenSpaceBelow: await screenSpaceBelow(), terrain: [await terrainHeights(false), await terrainHeights(true)], terrainProxy: await terrainProxy(), terrainOrthographic: await terrainOrthographic(), terrainShadows: await terrainShadows() };
 }
 
 run().then(
