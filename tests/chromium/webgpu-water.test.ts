@@ -10,7 +10,8 @@ import type { Browser } from 'playwright-core';
 import { launchChromium, serveFolder } from '../helpers/browser';
 
 interface Frame { backend: string; refraction: string; reflectionPass?: string; pixels: number[]; mirrored: [number, number]; lastFrame?: Record<string, unknown>; memoryBefore?: Record<string, number>; memoryWith?: Record<string, number>; memoryLater?: Record<string, number>; memoryAfter?: Record<string, number> }
-interface Result { size: number; frames: Frame[]; errors: Errors; unsupported: string[]; webgpuOnly: Errors; setterErrors: string[]; lakeSize: number; lakes: Record<string, { webgl: number[]; webgpu: number[]; fallback: number[] }>; onChange: Record<string, Array<[string, boolean]>>; policy: Policy; mirror: Mirror[]; rippledFrames: Frame[]; screenSpaceFrames: Frame[]; screenSpaceBelow: Record<string, unknown>; terrain: TerrainHeights[]; terrainProxy: Record<string, number[]>; terrainOrthographic: number[][]; terrainShadows: { hills: Record<string, number[]>; boxShadow: number[]; boxNotReceived: number[] }; error?: string }
+interface Result { size: number; frames: Frame[]; errors: Errors; unsupported: string[]; webgpuOnly: Errors; setterErrors: string[]; lakeSize: number; lakes: Record<string, { webgl: number[]; webgpu: number[]; fallback: number[] }>; onChange: Record<string, Array<[string, boolean]>>; policy: Policy; mirror: Mirror[]; rippledFrames: Frame[]; screenSpaceFrames: Frame[]; screenSpaceBelow: Record<string, unknown>; terrain: TerrainHeights[]; terrainProxy: Record<string, number[]>; terrainOrthographic: number[][]; terrainShadows: { hills: Record<string, number[]>; boxShadow: number[]; boxNotReceived: number[] }; severalWaters: Record<string, WatersFrame> & { size: number }; error?: string }
+interface WatersFrame { renders: number; pixels: number[]; lastFrames: Array<Record<string, unknown>> }
 interface TerrainHeights { backend: string; baked: number[]; perVertex: number[]; changed: number[]; perVertexChanged: number[]; runsSteady: number; runsAfterChange: number; memoryBefore: Record<string, number>; memoryAfter: Record<string, number> }
 type Errors = Array<{ options: string; webgl: string; webgpu: string }>;
 interface Mirror { backend: string; counts: Record<string, Record<string, number | boolean>>; images: Record<string, Drawn> }
@@ -191,6 +192,34 @@ it('on WebGPU, the terrain receives the shadow of an object over it, only where 
   expect(open! - shade!).toBeGreaterThan(25);
   const [shade2, open2] = result.terrainShadows.boxNotReceived;
   expect(Math.abs(open2! - shade2!)).toBeLessThan(3);
+});
+
+it('on WebGPU, coplanar waters share one mirror per render, and each looks as it does alone', () => {
+  const { dry, both, leftAlone, rightAlone } = result.severalWaters as unknown as Record<string, WatersFrame>;
+  // the frame and one mirror pass ('reuse' refraction copies the frame: no pass of its own)
+  expect(both!.renders).toBe(2);
+  expect(both!.lastFrames[0]).toMatchObject({ reflection: true, reflectionDrawn: true, reflectionShared: false });
+  expect(both!.lastFrames[1]).toMatchObject({ reflection: true, reflectionDrawn: false, reflectionShared: true });
+  expect(leftAlone!.renders).toBe(2);
+  expect(rightAlone!.renders).toBe(2);
+  // on each water's own pixels (where it alone differs from the dry frame), the shared frame is the lone one
+  for (const alone of [leftAlone!, rightAlone!]) {
+    let worst = 0;
+    let pixels = 0;
+    for (let k = 0; k < alone.pixels.length; k += 4) {
+      if (![0, 1, 2].some((c) => alone.pixels[k + c] !== dry!.pixels[k + c])) continue;
+      pixels++;
+      for (let c = 0; c < 3; c++) worst = Math.max(worst, Math.abs(both!.pixels[k + c]! - alone.pixels[k + c]!));
+    }
+    expect(pixels).toBeGreaterThan(500);
+    expect(worst).toBeLessThanOrEqual(1);
+  }
+});
+
+it('on WebGPU, water at another height gets its own mirror', () => {
+  const { heights } = result.severalWaters as unknown as Record<string, WatersFrame>;
+  expect(heights!.renders).toBe(3);
+  expect(heights!.lastFrames.map((f) => f.reflectionShared)).toEqual([false, false]);
 });
 
 it.each(CASES)('on %s (%s refraction, %s), dispose() frees what the water made, and nothing grows per frame', (backend, refraction, pass) => {

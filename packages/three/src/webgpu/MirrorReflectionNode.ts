@@ -6,7 +6,7 @@
 // reflection's own layers; stand-ins named by userData.shoalReflectionProxy. A texture node (as
 // three's ReflectorNode is) sampled at the mirrored screen position, whose pass runs before each
 // render that draws the water.
-import { Camera, Color, HalfFloatType, Layers, Matrix4, Node, NodeUpdateType, Plane, RenderTarget, TextureNode, Vector2, Vector3, Vector4, type Material, type NodeBuilder, type NodeFrame, type Object3D, type Renderer, type Scene } from 'three/webgpu';
+import { Camera, Color, HalfFloatType, Layers, Matrix4, Node, NodeUpdateType, Plane, RenderTarget, TextureNode, Vector2, Vector3, Vector4, type Material, type NodeBuilder, type NodeFrame, type Object3D, type Renderer, type Scene, type Texture } from 'three/webgpu';
 import { screenUV } from 'three/tsl';
 import { applyObliqueNearPlane, obliqueClipFits, reflectCamera, waterClipPlane } from '../mirrorCamera.js';
 import { ReflectionProxies } from '../passes/ReflectionProxies.js';
@@ -26,17 +26,21 @@ export interface MirroredSurface {
   readonly clipBias: number;
   /** The layers the mirror draws, as well as the camera's own. */
   readonly layers: Layers;
-  /** The surface's corners and its ripples' reach, this frame. */
-  reflected(): ReflectedSurface;
+  /** The surfaces the image must serve (its own, and coplanar waters sharing it): corners and ripples' reach, this frame. */
+  reflected(scene: Scene, camera: Camera): ReflectedSurface | readonly ReflectedSurface[];
+  /** Hides, until showInPlane(), the other waters in its plane (none shows in its passes). */
+  hideInPlane(scene: Scene): void;
+  showInPlane(): void;
   /** Objects the pass never leaves out or swaps (the water surfaces, the sky). */
   ignores(object: Object3D): boolean;
   /**
    * Whether this render draws the reflection anew (the pass policy, the update policy): `region`
-   * is the part of the target it would draw, for 'onChange' to compare.
+   * is the part of the target it would draw, for 'onChange' to compare. A texture: the image a
+   * coplanar water drew this render, to sample instead.
    */
-  wanted(frame: NodeFrame, cameraInFront: boolean, region: Vector4): boolean;
-  /** Told what each pass that drew did. */
-  reported(report: Readonly<MirrorPassReport>): void;
+  wanted(frame: NodeFrame, cameraInFront: boolean, region: Vector4): boolean | Texture;
+  /** Told what each pass that drew did, for which camera, and the image it drew. */
+  reported(report: Readonly<MirrorPassReport>, renderer: Renderer, camera: Camera, image: Texture): void;
 }
 
 /** What the last pass did: drawn or not, its draw calls, the objects it left out itself, and the target's texels drawn. */
@@ -85,10 +89,15 @@ class MirrorPassNode extends Node {
     reflectCamera(camera, plane, mirror);
     _viewProjection.multiplyMatrices(mirror.projectionMatrix, mirror.matrixWorldInverse);
     const region = this.region.set(0, 0, width, height);
-    if (this.output.tightFrustum) reflectionRegion(camera, this.surface.reflected(), _viewProjection, width, height, region);
+    if (this.output.tightFrustum) reflectionRegion(camera, this.surface.reflected(scene, camera), _viewProjection, width, height, region);
     const kept = this.targets.get(camera);
     if (kept) this.output.value = kept.texture;
-    if (!this.surface.wanted(frame, cameraInFront, region)) return undefined;
+    const wanted = this.surface.wanted(frame, cameraInFront, region);
+    if (wanted !== true) {
+      // a coplanar water's image of this render, or this one's kept
+      if (wanted !== false) this.output.value = wanted;
+      return undefined;
+    }
     let target = kept;
     if (!target) {
       target = new RenderTarget(width, height, { type: HalfFloatType });
@@ -119,6 +128,7 @@ class MirrorPassNode extends Node {
     const clearColor = _clear.clone();
     const drawCallsBefore = renderer.info.render.drawCalls;
     material.visible = false;
+    this.surface.hideInPlane(scene);
     this.proxies.swap(scene);
     try {
       // with the oblique near plane three's frustum test leaves out what lies wholly beyond the plane
@@ -129,6 +139,7 @@ class MirrorPassNode extends Node {
     } finally {
       this.cull.restore();
       this.proxies.restore();
+      this.surface.showInPlane();
       renderer.setClearColor(clearColor, clearAlpha);
       renderer.setRenderTarget(previousTarget);
       renderer.autoClear = previousAutoClear;
@@ -140,7 +151,8 @@ class MirrorPassNode extends Node {
     last.drawn = true;
     last.drawCalls = renderer.info.render.drawCalls - drawCallsBefore;
     last.texels = region.z * region.w;
-    this.surface.reported(last);
+    // (the frame's camera is the mirror's after its render: the one this pass was for is passed)
+    this.surface.reported(last, renderer, camera, target.texture);
     return undefined;
   }
 

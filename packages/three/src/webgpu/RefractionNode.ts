@@ -24,6 +24,9 @@ export interface RefractedSurface {
   needed(frame: NodeFrame): boolean;
   /** Objects the pass never leaves out (the water surfaces, the sky). */
   ignores(object: Object3D): boolean;
+  /** Hides, until showInPlane(), the other waters in its plane (none shows in its passes). */
+  hideInPlane(scene: Scene): void;
+  showInPlane(): void;
 }
 
 /** Renders the scene beyond the plane into a target per camera (the pass half of RefractionNode). */
@@ -78,6 +81,7 @@ class RefractionPassNode extends Node {
     const clearAlpha = renderer.getClearAlpha();
     const clearColor = _clear.clone();
     material.visible = false;
+    this.surface.hideInPlane(scene);
     try {
       // from above, nothing beyond the surface is sky: what the pass meets nowhere is deep water
       if (cameraInFront) {
@@ -91,6 +95,7 @@ class RefractionPassNode extends Node {
       renderer.render(scene, view);
     } finally {
       this.cull.restore();
+      this.surface.showInPlane();
       scene.background = background;
       if (sky) sky.visible = skyVisible;
       renderer.setClearColor(clearColor, clearAlpha);

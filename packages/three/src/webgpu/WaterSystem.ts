@@ -22,6 +22,7 @@ import { isAnalyticBackground, ScenePassPolicy, type PassDecision, type PassPoli
 import { SceneSignature } from '../passes/SceneSignature.js';
 import type { ReflectionUpdate } from '../passes/ReflectionPass.js';
 import type { ReflectedSurface } from '../passes/visibleRegion.js';
+import { coplanarWaters, type CoplanarWater } from './CoplanarWaters.js';
 import { MirrorReflectionNode } from './MirrorReflectionNode.js';
 import { RefractionNode } from './RefractionNode.js';
 import { WaterNodeMaterial } from './WaterNodeMaterial.js';
@@ -57,7 +58,7 @@ export interface WebGPUWaterSystemOptions extends WaterSystemOptions {
  * A water surface for WebGPURenderer that renders its own reflection and refraction: add it to a
  * scene and render as usual. Import it from `@shoal/three/webgpu`.
  */
-export class WaterSystem extends Object3D {
+export class WaterSystem extends Object3D implements CoplanarWater {
   readonly material: WaterNodeMaterial;
   readonly surface: Mesh<PlaneGeometry, WaterNodeMaterial>;
   /** How the reflection is drawn (fixed at construction). */
@@ -75,10 +76,12 @@ export class WaterSystem extends Object3D {
   /** Decides which passes each frame needs (as the WebGL water's); replace it to decide otherwise. */
   passPolicy: PassPolicy;
   /** What the last render of the water did (see the WebGL WaterSystem's): whether it sampled a reflection, the separate refraction, or the opaque pass's image. */
-  readonly lastFrame = { reflection: false, refraction: false, reusedOpaque: false, reflectionDrawn: false, reflectionDrawCalls: 0, reflectionCulled: 0, reflectionTexels: 0, screenSpaceReflection: false };
+  readonly lastFrame = { reflection: false, refraction: false, reusedOpaque: false, reflectionDrawn: false, reflectionDrawCalls: 0, reflectionCulled: 0, reflectionTexels: 0, screenSpaceReflection: false, reflectionShared: false };
 
   private readonly plane = new Plane();
-  private readonly worldPlane = new Plane();
+  /** The plane this frame's decision and passes use. */
+  private readonly framePlane = new Plane();
+  private readonly worldPlaneNow = new Plane();
   private readonly placeholders = [new RenderTarget(1, 1), new RenderTarget(1, 1)] as const;
   private readonly planeFrame = new Matrix3();
   private refractionMode: RefractionMode;
@@ -91,6 +94,10 @@ export class WaterSystem extends Object3D {
   private readonly mirrorLayers = new Layers();
   /** The surface's world corners and its ripples' reach, for the mirror's narrowed frustum. */
   private readonly reflected: ReflectedSurface & { corners: Vector3[] } = { corners: [new Vector3(), new Vector3(), new Vector3(), new Vector3()], margin: 0 };
+  /** The surfaces its mirror serves this render: its own and coplanar waters' sharing it. */
+  private readonly served: ReflectedSurface[] = [];
+  /** Its entry among the live waters (CoplanarWaters). */
+  private readonly coplanarRef: WeakRef<CoplanarWater>;
   private readonly decision: PassDecision = { inView: false, reflection: false, refraction: false };
   /**
    * The animation frame (NodeFrame.frameId) and camera the decision was made for: both passes ask,
@@ -152,7 +159,7 @@ export class WaterSystem extends Object3D {
     this.query = {
       scene: null as unknown as Scene,
       camera: null as unknown as Camera,
-      plane: this.worldPlane,
+      plane: this.framePlane,
       cameraInFront: true,
       surfaceBounds: this.surfaceBounds,
       ignores: (object) => object.userData.shoalWater === true || object === environment.sky,
@@ -170,6 +177,36 @@ export class WaterSystem extends Object3D {
     this.surface.onBeforeRender = (renderer, _scene, camera) => this.beforeSurfaceRender(renderer as unknown as Renderer, camera);
     this.surface.onAfterRender = () => this.material.noteCopies();
     this.add(this.surface);
+    this.coplanarRef = coplanarWaters.add(this);
+  }
+
+  /** Its plane in the world now (CoplanarWater). */
+  worldPlane(): Plane {
+    surfacePlane(this.surface.matrixWorld, this.worldPlaneNow, this.planeFrame);
+    return this.worldPlaneNow;
+  }
+
+  /** What its mirror's image depends on beside the camera and the plane, or '' where it shares none (CoplanarWater). */
+  shareKey(): string {
+    if (!this.mirror || this.updateMode !== 'always' || this.material.screenSpaceReflection) return '';
+    return `${this.reflectionScale}|${this.bias}|${this.mirrorLayers.mask}|${this.mirror.tightFrustum}`;
+  }
+
+  /** Whether it is drawn in `scene`: in it, and visible with every ancestor (CoplanarWater). */
+  drawsIn(scene: Scene): boolean {
+    let root: Object3D = this;
+    for (let o: Object3D | null = this; o; o = o.parent) {
+      if (!o.visible) return false;
+      root = o;
+    }
+    return root === scene;
+  }
+
+  /** Its world corners and its ripples' reach (CoplanarWater). */
+  reflectedSurface(): ReflectedSurface {
+    surfaceCorners(this.surface.matrixWorld, this.size, this.reflected.corners);
+    this.reflected.margin = this.material.uniforms.rippleStrength.value;
+    return this.reflected;
   }
 
   /** The sun and sky the water reflects and glints with (shared when one was given). */
@@ -263,14 +300,14 @@ export class WaterSystem extends Object3D {
     if (decided.frame === frameId && decided.camera === camera.id) return this.decision;
     decided.frame = frameId;
     decided.camera = camera.id;
-    surfacePlane(this.surface.matrixWorld, this.worldPlane, this.planeFrame);
+    surfacePlane(this.surface.matrixWorld, this.framePlane, this.planeFrame);
     const geometry = this.surface.geometry;
     if (!geometry.boundingBox) geometry.computeBoundingBox();
     this.surfaceBounds.copy(geometry.boundingBox!).applyMatrix4(this.surface.matrixWorld);
     const query = this.query;
     query.scene = scene;
     query.camera = camera;
-    query.cameraInFront = this.worldPlane.distanceToPoint(_eye.setFromMatrixPosition(camera.matrixWorld)) >= 0;
+    query.cameraInFront = this.framePlane.distanceToPoint(_eye.setFromMatrixPosition(camera.matrixWorld)) >= 0;
     const skyInScene = this.skyIn(scene);
     query.skyIsAnalytic = skyInScene || isAnalyticBackground(scene.background);
     query.opaqueCopyInUse = this.refractionMode === 'reuse' || this.material.screenSpaceReflection;
@@ -297,6 +334,7 @@ export class WaterSystem extends Object3D {
     this.lastFrame.reusedOpaque = this.decision.refraction && this.refractionMode === 'reuse';
     this.lastFrame.reflectionDrawn = false;
     this.lastFrame.reflectionDrawCalls = this.lastFrame.reflectionCulled = this.lastFrame.reflectionTexels = 0;
+    this.lastFrame.reflectionShared = false;
     return this.decision;
   }
 
@@ -324,7 +362,7 @@ export class WaterSystem extends Object3D {
     const drawn = this.drawnFor;
     if (this.updateMode === 'onChange') {
       // the signature is written every frame, so the next frame compares with this one
-      const changed = this.signature.changed(scene, camera, this.worldPlane, isWaterSurface);
+      const changed = this.signature.changed(scene, camera, this.framePlane, isWaterSurface);
       const same = drawn.camera === camera.id && drawn.above === above && drawn.width === _size.x && drawn.height === _size.y && (region === null || drawn.region.equals(region));
       if (!changed && hasImage && same) return false;
     } else {
@@ -350,8 +388,8 @@ export class WaterSystem extends Object3D {
     const mirror: MirrorReflectionNode = new MirrorReflectionNode({
       // the plane from this frame's world matrix (the pass may run before the surface's onBeforeRender)
       get plane() {
-        surfacePlane(water.surface.matrixWorld, water.worldPlane, water.planeFrame);
-        return water.worldPlane;
+        surfacePlane(water.surface.matrixWorld, water.framePlane, water.planeFrame);
+        return water.framePlane;
       },
       get resolutionScale() {
         return water.reflectionScale;
@@ -360,22 +398,31 @@ export class WaterSystem extends Object3D {
         return water.bias;
       },
       layers: this.mirrorLayers,
-      reflected: () => {
-        surfaceCorners(this.surface.matrixWorld, this.size, this.reflected.corners);
-        this.reflected.margin = this.material.uniforms.rippleStrength.value;
-        return this.reflected;
-      },
+      reflected: (scene, camera) => coplanarWaters.servedSurfaces(this, scene, camera, this.served),
       ignores: (object) => this.query.ignores(object),
+      hideInPlane: (scene) => coplanarWaters.hide(this, scene),
+      showInPlane: () => coplanarWaters.show(),
       wanted: (frame, cameraInFront, region) => {
+        // a coplanar water alike may have drawn this render's mirror already: its image serves
+        const decision = this.decide(frame);
+        const { renderer, camera } = frame as unknown as { renderer: Renderer; camera: Camera };
+        if (decision.reflection && !this.lastFrame.screenSpaceReflection && this.query.cameraInFront === cameraInFront) {
+          const shared = coplanarWaters.find(renderer, this, camera);
+          if (shared) {
+            this.lastFrame.reflectionShared = true;
+            return shared;
+          }
+        }
         const wanted = this.reflectionWanted(frame, cameraInFront, mirror.tightFrustum ? region : null, drawnOnce);
         drawnOnce ||= wanted;
         return wanted;
       },
-      reported: (report) => {
+      reported: (report, renderer, camera, image) => {
         const last = this.lastFrame;
         last.reflectionDrawCalls = report.drawCalls;
         last.reflectionCulled = report.culled;
         last.reflectionTexels = report.texels;
+        coplanarWaters.publish(renderer, this.coplanarRef, camera, image);
       },
     });
     return mirror;
@@ -387,8 +434,8 @@ export class WaterSystem extends Object3D {
       this.refractionNode = new RefractionNode({
         // the plane from this frame's world matrix (the pass may run before the surface's onBeforeRender)
         get plane() {
-          surfacePlane(water.surface.matrixWorld, water.worldPlane, water.planeFrame);
-          return water.worldPlane;
+          surfacePlane(water.surface.matrixWorld, water.framePlane, water.planeFrame);
+          return water.framePlane;
         },
         get waterColor() {
           return water.material.uniforms.waterColor.value;
@@ -404,6 +451,8 @@ export class WaterSystem extends Object3D {
         },
         needed: (frame) => this.decide(frame).refraction,
         ignores: (object) => this.query.ignores(object),
+        hideInPlane: (scene) => coplanarWaters.hide(this, scene),
+        showInPlane: () => coplanarWaters.show(),
       });
     }
     if (mode === 'reuse' && this.refractionNode) {
@@ -435,6 +484,7 @@ export class WaterSystem extends Object3D {
 
   /** Frees every GPU resource this system created (its reflection's targets, geometry and material). */
   override dispose(): void {
+    coplanarWaters.remove(this.coplanarRef);
     this.mirror?.dispose();
     this.reflectors?.above.dispose();
     this.reflectors?.below.dispose();

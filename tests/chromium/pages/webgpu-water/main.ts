@@ -344,6 +344,62 @@ async function terrainShadows() {
   return { hills, boxShadow, boxNotReceived };
 }
 
+/**
+ * Several waters on the WebGPU backend (as tests/three/several-waters.test.ts on WebGL): two
+ * coplanar pools, each alone and both together, and a pool at another height; per frame, how many
+ * render() calls ran (the frame and its passes), the image and each water's lastFrame.
+ */
+async function severalWaters() {
+  const renderer = new WebGPURenderer();
+  await renderer.init();
+  const W = 128;
+  renderer.setSize(W, W, false);
+  const target = new RenderTarget(W, W);
+  renderer.setRenderTarget(target);
+  const camera = new THREE.PerspectiveCamera(60, 1, 0.1, 200);
+  camera.position.set(0, 8, 22);
+  camera.lookAt(0, 0, 0);
+  camera.updateMatrixWorld();
+  const pool = (x: number, y = 0) => {
+    const w = new GPUWaterSystem({ size: 18 });
+    w.position.set(x, y, 0);
+    w.update(1.5);
+    return w;
+  };
+  const box = (position: [number, number, number], color: number) => {
+    const mesh = new THREE.Mesh(new THREE.BoxGeometry(2, 2, 2), new THREE.MeshBasicMaterial({ color }));
+    mesh.position.set(...position);
+    return mesh;
+  };
+  const markers = [box([-10, 3, -2], 0xff3030), box([10, 3, -2], 0x30ff30)];
+  const frame = async (...waters: GPUWaterSystem[]) => {
+    const scene = new THREE.Scene();
+    scene.background = new THREE.Color(0x7090b0);
+    scene.add(...markers, ...waters);
+    const before = renderer.info.calls;
+    renderer.render(scene, camera);
+    const renders = renderer.info.calls - before;
+    const pixels = Array.from((await renderer.readRenderTargetPixelsAsync(target, 0, 0, W, W)) as Uint8Array);
+    scene.remove(...markers, ...waters);
+    return { renders, pixels, lastFrames: waters.map((w) => ({ ...w.lastFrame })) };
+  };
+  const [left, right] = [pool(-10), pool(10)];
+  const dry = await frame();
+  const both = await frame(left, right);
+  const leftAlone = await frame(left);
+  const rightAlone = await frame(right);
+  const [low, high] = [pool(-10), pool(10, 0.5)];
+  const heights = await frame(low, high);
+  for (const w of [left, right, low, high]) w.dispose();
+  for (const m of markers) {
+    m.geometry.dispose();
+    m.material.dispose();
+  }
+  target.dispose();
+  renderer.dispose();
+  return { size: W, dry, both, leftAlone, rightAlone, heights };
+}
+
 /** The lake with and without the terrain's coarse stand-in for the mirror (reflectionSegments 2), each with and without its water. */
 async function terrainProxy() {
   const renderer = new WebGPURenderer();
@@ -550,7 +606,7 @@ async function run() {
   // and the default view with the terrain stretched unevenly (its normals through the normal matrix)
   lakes.stretched = { webgl: lakeWebGL('default', true), webgpu: await lakeWebGPU(false, 'default', true), fallback: await lakeWebGPU(true, 'default', true) };
   for (const view of ['default', 'grazing', 'topDown', 'underwater'] as const) lakes[view] = { webgl: lakeWebGL(view), webgpu: await lakeWebGPU(false, view), fallback: await lakeWebGPU(true, view) };
-  return { size: SIZE, lakeSize: LAKE, frames, errors, unsupported, webgpuOnly, setterErrors, lakes, onChange, policy, mirror, rippledFrames, screenSpaceFrames, screenSpaceBelow: await screenSpaceBelow(), terrain: [await terrainHeights(false), await terrainHeights(true)], terrainProxy: await terrainProxy(), terrainOrthographic: await terrainOrthographic(), terrainShadows: await terrainShadows() };
+  return { size: SIZE, lakeSize: LAKE, frames, errors, unsupported, webgpuOnly, setterErrors, lakes, onChange, policy, mirror, rippledFrames, screenSpaceFrames, screenSpaceBelow: await screenSpaceBelow(), terrain: [await terrainHeights(false), await terrainHeights(true)], terrainProxy: await terrainProxy(), terrainOrthographic: await terrainOrthographic(), terrainShadows: await terrainShadows(), severalWaters: await severalWaters() };
 }
 
 run().then(
