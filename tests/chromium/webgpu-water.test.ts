@@ -10,7 +10,8 @@ import type { Browser } from 'playwright-core';
 import { launchChromium, serveFolder } from '../helpers/browser';
 
 interface Frame { backend: string; refraction: string; reflectionPass?: string; pixels: number[]; mirrored: [number, number]; lastFrame?: Record<string, unknown>; memoryBefore?: Record<string, number>; memoryWith?: Record<string, number>; memoryLater?: Record<string, number>; memoryAfter?: Record<string, number> }
-interface Result { size: number; frames: Frame[]; errors: Errors; unsupported: string[]; webgpuOnly: Errors; setterErrors: string[]; lakeSize: number; lakes: Record<string, { webgl: number[]; webgpu: number[]; fallback: number[] }>; onChange: Record<string, Array<[string, boolean]>>; policy: Policy; mirror: Mirror[]; rippledFrames: Frame[]; screenSpaceFrames: Frame[]; screenSpaceBelow: Record<string, unknown>; terrain: TerrainHeights[]; terrainProxy: Record<string, number[]>; terrainOrthographic: number[][]; terrainShadows: { hills: Record<string, number[]>; boxShadow: number[]; boxNotReceived: number[] }; severalWaters: Record<string, WatersFrame> & { size: number }; error?: string }
+interface Result { size: number; frames: Frame[]; errors: Errors; unsupported: string[]; webgpuOnly: Errors; setterErrors: string[]; lakeSize: number; lakes: Record<string, { webgl: number[]; webgpu: number[]; fallback: number[] }>; onChange: Record<string, Array<[string, boolean]>>; policy: Policy; mirror: Mirror[]; rippledFrames: Frame[]; screenSpaceFrames: Frame[]; screenSpaceBelow: Record<string, unknown>; terrain: TerrainHeights[]; terrainProxy: Record<string, number[]>; terrainOrthographic: number[][]; terrainShadows: { hills: Record<string, number[]>; boxShadow: number[]; boxNotReceived: number[] }; severalWaters: Record<string, WatersFrame> & { size: number }; sameFrame: SameFrame; setters: Record<string, string | number>; error?: string }
+interface SameFrame { moved: number[]; movedFrame: Record<string, unknown>; fresh: number[]; calls: number[] }
 interface WatersFrame { renders: number; pixels: number[]; lastFrames: Array<Record<string, unknown>> }
 interface TerrainHeights { backend: string; baked: number[]; perVertex: number[]; changed: number[]; perVertexChanged: number[]; runsSteady: number; runsAfterChange: number; memoryBefore: Record<string, number>; memoryAfter: Record<string, number> }
 type Errors = Array<{ options: string; webgl: string; webgpu: string }>;
@@ -78,8 +79,11 @@ it('draws on both of WebGPURenderer\'s backends, with either reflection pass and
   ]);
   for (const backend of BACKENDS) {
     for (const pass of PASSES) {
-      expect(frame(backend, 'reuse', pass).lastFrame).toMatchObject({ reflection: true, refraction: false, reusedOpaque: true, reflectionDrawn: true });
-      expect(frame(backend, 'separate', pass).lastFrame).toMatchObject({ reflection: true, refraction: true, reusedOpaque: false, reflectionDrawn: true });
+      // (lastFrame is of the last of ten renders in one animation frame: three's reflector draws in
+      // the first only, Shoal's mirror in each)
+      const drawn = pass === 'mirror' ? { reflectionDrawn: true } : {};
+      expect(frame(backend, 'reuse', pass).lastFrame).toMatchObject({ reflection: true, refraction: false, reusedOpaque: true, ...drawn });
+      expect(frame(backend, 'separate', pass).lastFrame).toMatchObject({ reflection: true, refraction: true, reusedOpaque: false, ...drawn });
     }
     // Shoal's mirror reports its pass (the reflector's is three's own)
     expect(frame(backend, 'reuse', 'mirror').lastFrame!.reflectionDrawCalls).toBeGreaterThan(0);
@@ -220,6 +224,28 @@ it('on WebGPU, water at another height gets its own mirror', () => {
   const { heights } = result.severalWaters as unknown as Record<string, WatersFrame>;
   expect(heights!.renders).toBe(3);
   expect(heights!.lastFrames.map((f) => f.reflectionShared)).toEqual([false, false]);
+});
+
+it('a camera moved under the water between two renders of one animation frame gets the view from below (decided per render)', () => {
+  const { moved, movedFrame, fresh } = result.sameFrame;
+  let sum = 0;
+  for (let k = 0; k < moved.length; k++) if (k % 4 !== 3) sum += Math.abs(moved[k]! - fresh[k]!);
+  expect(movedFrame).toMatchObject({ reflection: true, reflectionDrawn: true });
+  expect(sum / (moved.length * 0.75)).toBeLessThan(0.5);
+});
+
+it('waters one above another run their passes once each a frame, not inside each other\'s', () => {
+  // the frame and one mirror per water (a water drawn inside another's pass draws with what it has)
+  expect(result.sameFrame.calls).toEqual([4, 4]);
+});
+
+it("the setters and accessors check as the WebGL water's do, and three's reflector refuses what it cannot do", () => {
+  const s = result.setters;
+  expect(s.skipEmptyPasses).toBe('TypeError: WaterSystem: skipEmptyPasses belongs to the default pass policy; this one was replaced');
+  expect(s.clipMode).toMatch(/^RangeError: WaterSystem: clipMode 'clipPlane' is not available on WebGPURenderer/);
+  expect(s.level).toBe(6);
+  expect(s.reflectorClipBias).toMatch(/^RangeError: WaterSystem: clipBias needs reflectionPass 'mirror'/);
+  expect(s.reflectorLayers).toMatch(/^RangeError: WaterSystem: reflectionLayers needs reflectionPass 'mirror'/);
 });
 
 it.each(CASES)('on %s (%s refraction, %s), dispose() frees what the water made, and nothing grows per frame', (backend, refraction, pass) => {

@@ -11,6 +11,7 @@ import { screenUV } from 'three/tsl';
 import { applyObliqueNearPlane, obliqueClipFits, reflectCamera, waterClipPlane } from '../mirrorCamera.js';
 import { ReflectionProxies } from '../passes/ReflectionProxies.js';
 import { SideCull } from '../passes/SideCull.js';
+import { waterPasses } from './passDepth.js';
 import { narrowProjection, reflectionRegion, type ReflectedSurface } from '../passes/visibleRegion.js';
 
 const _size = new Vector2();
@@ -68,6 +69,8 @@ class MirrorPassNode extends Node {
   }
 
   override updateBefore(frame: NodeFrame): boolean | undefined {
+    // drawn inside a water pass (this one's or another's): with the image it has
+    if (waterPasses.inside()) return undefined;
     const { renderer, scene, camera, material } = frame as unknown as { renderer: Renderer; scene: Scene; camera: Camera; material: Material };
     const last = this.last;
     last.drawn = false;
@@ -135,8 +138,10 @@ class MirrorPassNode extends Node {
       last.culled = oblique ? 0 : this.cull.hide(scene, plane, cameraInFront, clipBias, this.ignores);
       renderer.autoClear = true;
       renderer.setRenderTarget(target);
+      waterPasses.enter();
       renderer.render(scene, mirror);
     } finally {
+      waterPasses.leave();
       this.cull.restore();
       this.proxies.restore();
       this.surface.showInPlane();

@@ -7,6 +7,7 @@ import { Color, HalfFloatType, Node, NodeUpdateType, Plane, RenderTarget, Textur
 import { screenUV } from 'three/tsl';
 import { applyObliqueNearPlane, copyDrawingProperties, obliqueClipFits, waterClipPlane } from '../mirrorCamera.js';
 import { SideCull } from '../passes/SideCull.js';
+import { waterPasses } from './passDepth.js';
 
 const _size = new Vector2();
 const _clear = new Color();
@@ -43,7 +44,8 @@ class RefractionPassNode extends Node {
   }
 
   override updateBefore(frame: NodeFrame): boolean | undefined {
-    if (!this.surface.needed(frame)) return undefined;
+    // drawn inside a water pass (this one's or another's): with the image it has
+    if (waterPasses.inside() || !this.surface.needed(frame)) return undefined;
     const { renderer, scene, camera, material } = frame as unknown as { renderer: Renderer; scene: Scene; camera: Camera; material: Material };
     const plane = this.surface.plane;
     const cameraInFront = plane.distanceToPoint(_eye.setFromMatrixPosition(camera.matrixWorld)) >= 0;
@@ -92,8 +94,10 @@ class RefractionPassNode extends Node {
       if (!oblique) this.cull.hide(scene, plane, !cameraInFront, this.surface.clipBias, this.ignores);
       renderer.autoClear = true;
       renderer.setRenderTarget(target);
+      waterPasses.enter();
       renderer.render(scene, view);
     } finally {
+      waterPasses.leave();
       this.cull.restore();
       this.surface.showInPlane();
       scene.background = background;

@@ -24,6 +24,7 @@ import type { ReflectionUpdate } from '../passes/ReflectionPass.js';
 import type { ReflectedSurface } from '../passes/visibleRegion.js';
 import { coplanarWaters, type CoplanarWater } from './CoplanarWaters.js';
 import { MirrorReflectionNode } from './MirrorReflectionNode.js';
+import { waterPasses } from './passDepth.js';
 import { RefractionNode } from './RefractionNode.js';
 import { WaterNodeMaterial } from './WaterNodeMaterial.js';
 
@@ -112,6 +113,12 @@ export class WaterSystem extends Object3D implements CoplanarWater {
     const { reflectionPass = 'mirror', ...shared } = checkOptionsObject(OWNER, options) as WebGPUWaterSystemOptions;
     const pass = checkChoice(OWNER, 'reflectionPass', reflectionPass, ['mirror', 'reflector'] as const);
     const o = resolveWaterSystemOptions(shared);
+    // three's reflector has no clip bias or layers of its own: asking for them there is an error, not a silent no-op
+    if (pass === 'reflector') {
+      for (const key of ['clipBias', 'reflectionLayers'] as const) {
+        if ((shared as Record<string, unknown>)[key] !== undefined) throw new RangeError(`${OWNER}: ${key} needs reflectionPass 'mirror' (the default): three's reflector() has no ${key === 'clipBias' ? 'clip bias' : 'layers'} of its own`);
+      }
+    }
     for (const [key, value, message] of NOT_ON_WEBGPU) {
       if ((shared as Record<string, unknown>)[key] === value || (o as unknown as Record<string, unknown>)[key] === value) throw new RangeError(`${OWNER}: ${message}`);
     }
@@ -228,7 +235,9 @@ export class WaterSystem extends Object3D implements CoplanarWater {
     return this.bias;
   }
   set clipBias(bias: number) {
-    this.bias = checkNumber(OWNER, 'clipBias', bias, { min: 0, max: 1e3 });
+    const checked = checkNumber(OWNER, 'clipBias', bias, { min: 0, max: 1e3 });
+    if (this.reflectors && checked !== this.bias) throw new RangeError(`${OWNER}: clipBias needs reflectionPass 'mirror' (the default): three's reflector() has no clip bias of its own`);
+    this.bias = checked;
   }
 
   /** The layers the reflection draws, with the camera's own (all by default): enable or disable layers on it. With reflectionPass 'reflector', three's reflector draws the camera's layers. */
@@ -285,7 +294,16 @@ export class WaterSystem extends Object3D implements CoplanarWater {
   }
   set skipEmptyPasses(skip: boolean) {
     if (typeof skip !== 'boolean') throw new TypeError(`${OWNER}: skipEmptyPasses must be a boolean, got ${String(skip)}`);
-    if (this.passPolicy instanceof ScenePassPolicy) this.passPolicy.skipEmptyPasses = skip;
+    if (!(this.passPolicy instanceof ScenePassPolicy)) throw new TypeError(`${OWNER}: skipEmptyPasses belongs to the default pass policy; this one was replaced`);
+    this.passPolicy.skipEmptyPasses = skip;
+  }
+
+  /** How the passes keep only the camera's side: always the oblique near plane here ('clipPlane' needs clipping planes WebGPURenderer lacks). */
+  get clipMode(): 'oblique' {
+    return 'oblique';
+  }
+  set clipMode(mode: 'oblique') {
+    if (checkChoice(OWNER, 'clipMode', mode, ['oblique', 'clipPlane'] as const) !== 'oblique') throw new RangeError(`${OWNER}: ${NOT_ON_WEBGPU[0]![2]}`);
   }
 
   /**
@@ -378,7 +396,16 @@ export class WaterSystem extends Object3D implements CoplanarWater {
   private gateReflection(node: ReflectorNode, above: boolean): void {
     const base = node.reflector as unknown as { updateBefore(frame: NodeFrame): unknown; hasOutput: boolean };
     const draw = base.updateBefore.bind(base);
-    base.updateBefore = (frame: NodeFrame): unknown => (this.reflectionWanted(frame, above, null, base.hasOutput) ? draw(frame) : undefined);
+    base.updateBefore = (frame: NodeFrame): unknown => {
+      if (waterPasses.inside()) return undefined;
+      if (!this.reflectionWanted(frame, above, null, base.hasOutput)) return undefined;
+      waterPasses.enter();
+      try {
+        return draw(frame);
+      } finally {
+        waterPasses.leave();
+      }
+    };
   }
 
   /** Shoal's own mirrored reflection, reading the water's plane, scale, bias, layers and policies as it draws. */
@@ -467,9 +494,10 @@ export class WaterSystem extends Object3D implements CoplanarWater {
     } } : null);
   }
 
-  /** The water level (world y of the surface when it has no parent transform). */
+  /** Height of the water plane's origin in world space (as the WebGL WaterSystem's); setting it sets position.y. */
   get level(): number {
-    return this.position.y;
+    this.updateWorldMatrix(true, false);
+    return this.matrixWorld.elements[13]!;
   }
   set level(y: number) {
     this.position.y = checkNumber(OWNER, 'level', y, { min: -1e7, max: 1e7 });
@@ -496,6 +524,9 @@ export class WaterSystem extends Object3D implements CoplanarWater {
   }
 
   private beforeSurfaceRender(renderer: Renderer, camera: Camera): void {
+    // each draw of the surface outside the passes decides anew (its passes run after this): the
+    // same camera may move between two renders of one animation frame
+    if (!waterPasses.inside()) this.decidedFor.frame = -1;
     const uniforms = this.material.uniforms;
     placeSurface(this.surface.matrixWorld, camera, uniforms.rippleScale.value, this.plane, uniforms.shoalPlaneFrame.value as Matrix3, uniforms.eyeOffset.value, uniforms.rippleOrigin.value);
     const orthographic = (camera as { isOrthographicCamera?: boolean }).isOrthographicCamera === true;

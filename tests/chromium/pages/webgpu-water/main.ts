@@ -400,6 +400,78 @@ async function severalWaters() {
   return { size: W, dry, both, leftAlone, rightAlone, heights };
 }
 
+/**
+ * One camera rendered twice in one animation frame, moved under the water in between, beside a
+ * fresh render from below; and three waters at three heights (how many render() calls a frame makes).
+ */
+async function sameFrameAndHeights() {
+  const renderer = new WebGPURenderer();
+  await renderer.init();
+  renderer.setSize(SIZE, SIZE, false);
+  const target = new RenderTarget(SIZE, SIZE);
+  renderer.setRenderTarget(target);
+  const read = async () => Array.from((await renderer.readRenderTargetPixelsAsync(target, 0, 0, SIZE, SIZE)) as Uint8Array);
+  const below = (camera: THREE.PerspectiveCamera) => {
+    camera.position.set(0, -1.5, 8);
+    camera.lookAt(0, 1, -10);
+    camera.updateMatrixWorld();
+  };
+  const a = buildScene();
+  const w = new GPUWaterSystem(water);
+  a.scene.add(w);
+  renderer.render(a.scene, a.camera);
+  below(a.camera);
+  renderer.render(a.scene, a.camera);
+  const moved = await read();
+  const movedFrame = { ...w.lastFrame };
+  w.dispose();
+  await new Promise(requestAnimationFrame);
+  const b = buildScene();
+  const fresh = new GPUWaterSystem(water);
+  b.scene.add(fresh);
+  below(b.camera);
+  renderer.render(b.scene, b.camera);
+  const freshPixels = await read();
+  fresh.dispose();
+  // three waters one above another
+  const c = buildScene();
+  const waters = [0, 2, 4].map((y) => {
+    const pool = new GPUWaterSystem({ ...water, size: 10 });
+    pool.position.set(-6 + 6 * (y / 2), y - 1, -6);
+    return pool;
+  });
+  c.scene.add(...waters);
+  const calls = [];
+  for (let k = 0; k < 2; k++) {
+    await new Promise(requestAnimationFrame);
+    const before = renderer.info.calls;
+    renderer.render(c.scene, c.camera);
+    calls.push(renderer.info.calls - before);
+  }
+  for (const pool of waters) pool.dispose();
+  target.dispose();
+  renderer.dispose();
+  return { moved, movedFrame, fresh: freshPixels, calls };
+}
+
+/** The setters and accessors the WebGPU water shares with the WebGL one. */
+function setterChecks() {
+  const out: Record<string, string | number> = {};
+  const w = new GPUWaterSystem();
+  w.passPolicy = { decide: (_query, decision) => decision };
+  out.skipEmptyPasses = errorOf(() => { w.skipEmptyPasses = false; });
+  out.clipMode = errorOf(() => { (w as unknown as { clipMode: string }).clipMode = 'clipPlane'; });
+  const parent = new THREE.Group();
+  parent.position.y = 5;
+  const lifted = new GPUWaterSystem({ level: 1 });
+  parent.add(lifted);
+  out.level = lifted.level;
+  out.reflectorClipBias = errorOf(() => new GPUWaterSystem({ reflectionPass: 'reflector', clipBias: 5 }));
+  out.reflectorLayers = errorOf(() => new GPUWaterSystem({ reflectionPass: 'reflector', reflectionLayers: new THREE.Layers() }));
+  for (const water of [w, lifted]) water.dispose();
+  return out;
+}
+
 /** The lake with and without the terrain's coarse stand-in for the mirror (reflectionSegments 2), each with and without its water. */
 async function terrainProxy() {
   const renderer = new WebGPURenderer();
@@ -606,7 +678,7 @@ async function run() {
   // and the default view with the terrain stretched unevenly (its normals through the normal matrix)
   lakes.stretched = { webgl: lakeWebGL('default', true), webgpu: await lakeWebGPU(false, 'default', true), fallback: await lakeWebGPU(true, 'default', true) };
   for (const view of ['default', 'grazing', 'topDown', 'underwater'] as const) lakes[view] = { webgl: lakeWebGL(view), webgpu: await lakeWebGPU(false, view), fallback: await lakeWebGPU(true, view) };
-  return { size: SIZE, lakeSize: LAKE, frames, errors, unsupported, webgpuOnly, setterErrors, lakes, onChange, policy, mirror, rippledFrames, screenSpaceFrames, screenSpaceBelow: await screenSpaceBelow(), terrain: [await terrainHeights(false), await terrainHeights(true)], terrainProxy: await terrainProxy(), terrainOrthographic: await terrainOrthographic(), terrainShadows: await terrainShadows(), severalWaters: await severalWaters() };
+  return { size: SIZE, lakeSize: LAKE, frames, errors, unsupported, webgpuOnly, setterErrors, lakes, onChange, policy, mirror, rippledFrames, screenSpaceFrames, screenSpaceBelow: await screenSpaceBelow(), terrain: [await terrainHeights(false), await terrainHeights(true)], terrainProxy: await terrainProxy(), terrainOrthographic: await terrainOrthographic(), terrainShadows: await terrainShadows(), severalWaters: await severalWaters(), sameFrame: await sameFrameAndHeights(), setters: setterChecks() };
 }
 
 run().then(
