@@ -10,7 +10,7 @@ import type { Browser } from 'playwright-core';
 import { launchChromium, serveFolder } from '../helpers/browser';
 
 interface Frame { backend: string; refraction: string; reflectionPass?: string; pixels: number[]; mirrored: [number, number]; lastFrame?: Record<string, unknown>; memoryBefore?: Record<string, number>; memoryWith?: Record<string, number>; memoryLater?: Record<string, number>; memoryAfter?: Record<string, number> }
-interface Result { size: number; frames: Frame[]; errors: Errors; unsupported: string[]; webgpuOnly: Errors; setterErrors: string[]; lakeSize: number; lakes: Record<string, { webgl: number[]; webgpu: number[]; fallback: number[] }>; onChange: Record<string, Array<[string, boolean]>>; policy: Policy; mirror: Mirror[]; rippledFrames: Frame[]; screenSpaceFrames: Frame[]; screenSpaceBelow: Record<string, unknown>; terrain: TerrainHeights[]; terrainProxy: Record<string, number[]>; terrainOrthographic: number[][]; terrainShadows: { hills: Record<string, number[]>; boxShadow: number[]; boxNotReceived: number[] }; severalWaters: Record<string, WatersFrame> & { size: number }; sameFrame: SameFrame; setters: Record<string, string | number>; error?: string }
+interface Result { size: number; frames: Frame[]; errors: Errors; unsupported: string[]; webgpuOnly: Errors; setterErrors: string[]; lakeSize: number; lakes: Record<string, { webgl: number[]; webgpu: number[]; fallback: number[] }>; onChange: Record<string, Array<[string, boolean]>>; policy: Policy; mirror: Mirror[]; rippledFrames: Frame[]; screenSpaceFrames: Frame[]; screenSpaceBelow: Record<string, unknown>; terrain: TerrainHeights[]; terrainProxy: Record<string, number[]>; terrainOrthographic: number[][]; terrainShadows: { hills: Record<string, number[]>; boxShadow: number[]; boxNotReceived: number[] }; severalWaters: Record<string, WatersFrame> & { size: number }; sameFrame: SameFrame; setters: Record<string, string | number>; reuseFallbacks: Record<string, { lastFrame: Record<string, unknown>; pixel: number[]; greenPixels: number }>; error?: string }
 interface SameFrame { moved: number[]; movedFrame: Record<string, unknown>; fresh: number[]; calls: number[] }
 interface WatersFrame { renders: number; pixels: number[]; lastFrames: Array<Record<string, unknown>> }
 interface TerrainHeights { backend: string; baked: number[]; perVertex: number[]; changed: number[]; perVertexChanged: number[]; runsSteady: number; runsAfterChange: number; memoryBefore: Record<string, number>; memoryAfter: Record<string, number> }
@@ -246,6 +246,19 @@ it("the setters and accessors check as the WebGL water's do, and three's reflect
   expect(s.level).toBe(6);
   expect(s.reflectorClipBias).toMatch(/^RangeError: WaterSystem: clipBias needs reflectionPass 'mirror'/);
   expect(s.reflectorLayers).toMatch(/^RangeError: WaterSystem: reflectionLayers needs reflectionPass 'mirror'/);
+});
+
+it("'reuse' draws the separate refraction in the frames the copy cannot serve: a transparent object beyond the surface, a target on the WebGL2 fallback", () => {
+  const glass = result.reuseFallbacks['transparent beyond']!;
+  expect(glass.lastFrame).toMatchObject({ refraction: true, reusedOpaque: false });
+  // the magenta box seen through the water (the copy, taken before three draws it, had only the bed)
+  const [r, g, b] = glass.pixel;
+  expect(r! - g!).toBeGreaterThan(60);
+  expect(b! - g!).toBeGreaterThan(60);
+  const target = result.reuseFallbacks['fallback into a target']!;
+  expect(target.lastFrame).toMatchObject({ refraction: true, reusedOpaque: false });
+  // the green box under the water refracted (the empty copy refracted nothing)
+  expect(target.greenPixels).toBeGreaterThan(20);
 });
 
 it.each(CASES)('on %s (%s refraction, %s), dispose() frees what the water made, and nothing grows per frame', (backend, refraction, pass) => {

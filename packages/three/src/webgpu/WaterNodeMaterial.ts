@@ -51,8 +51,10 @@ export interface WaterNodeUniforms {
   screenNdcFromDepth: UniformValue<Vector2>;
   screenRayReach: UniformValue<number>;
   screenTexel: UniformValue<Vector2>;
-  /** 1: refract the opaque pass's image; 0: nothing behind (deep water, or the sky from below). */
+  /** 1: refract an image of what lies beyond; 0: nothing behind (deep water, or the sky from below). */
   refractionSource: UniformValue<number>;
+  /** 1: that image is the separate pass's this frame (with 'reuse', where the copy of the opaque pass cannot serve); 0: the copy. */
+  refractionFromPass: UniformValue<number>;
   /** One texel of the reflection's target and of the drawing buffer, for the edge-safe lookups. */
   reflectionTexel: UniformValue<Vector2>;
   refractionTexel: UniformValue<Vector2>;
@@ -75,8 +77,10 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
   private fresnelMode: FresnelMode;
   private octaveCount: number;
   private reflectionSampler: ReflectionSampler | null = null;
-  /** 'separate': the refraction's own image (a RefractionNode); else the copy of the opaque pass. */
+  /** The separate refraction's image (a RefractionNode), or null. */
   private refractionSampler: ReflectionSampler | null = null;
+  /** Whether the copy of the opaque pass is refracted where it serves ('reuse'), the sampler's image elsewhere. */
+  private refractionReuses = true;
   /** The node that copies the opaque pass, and the textures it was seen to copy into (one per target drawn into). */
   private viewportCopy: { value: { dispose(): void }; defaultFramebuffer?: { dispose(): void } } | null = null;
   /** With the screen-space reflection: the node that copies the opaque pass's depth. */
@@ -117,6 +121,7 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
       viewDirection: uniform(new Vector3(0, 0, 1)),
       reflectionSource: uniform(0),
       refractionSource: uniform(1),
+      refractionFromPass: uniform(0),
       screenNdcFromDepth: uniform(new Vector2(1, 0)),
       screenRayReach: uniform(1e4),
       screenTexel: uniform(new Vector2(1 / 512, 1 / 512)),
@@ -173,9 +178,13 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
     this.compose();
   }
 
-  /** Refracts the image `sampler` gives (WaterSystem's 'separate' RefractionNode), or the copy of the opaque pass (null: 'reuse'). */
-  setRefraction(sampler: ReflectionSampler | null): void {
+  /**
+   * Refracts the image `sampler` gives (WaterSystem's RefractionNode), and with `reuse` the copy of
+   * the opaque pass where `refractionFromPass` is 0; null: the copy alone.
+   */
+  setRefraction(sampler: ReflectionSampler | null, reuse = sampler === null): void {
     this.refractionSampler = sampler;
+    this.refractionReuses = reuse;
     this.compose();
   }
 
@@ -214,14 +223,16 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
     // one copy node for the material's life (a new one per rebuild would keep a texture each), for
     // 'reuse' and the screen-space reflection
     const opaqueCopy = (): NodeValue => (this.viewportCopy ??= viewportTexture(screenUV) as NodeValue);
-    let seen: NodeValue;
-    if (this.refractionSampler) {
-      const sampler = this.refractionSampler;
-      seen = (sampler.sample(n.shoal_edgeSafeUV!(sampler.uvNode, offset, u.refractionTexel, margin), below) as NodeValue).rgb;
-    } else {
+    let seen: NodeValue = null;
+    const sampler = this.refractionSampler;
+    const fromPass = (): NodeValue => (sampler!.sample(n.shoal_edgeSafeUV!(sampler!.uvNode, offset, u.refractionTexel, margin), below) as NodeValue).rgb;
+    if (this.refractionReuses || !sampler) {
       const reused = opaqueCopy();
       reused.uvNode = n.shoal_edgeSafeUV!(screenUV, offset, u.refractionTexel, margin);
-      seen = reused.rgb;
+      // (the copy first in the graph: three copies before the pass's render binds a target of its own)
+      seen = sampler ? select(u.refractionFromPass.lessThan(0.5), reused.rgb, fromPass()) : reused.rgb;
+    } else {
+      seen = fromPass();
     }
     const refracting = u.refractionSource.greaterThan(0.5);
     // (from below, nothing rendered: the sky along the refracted ray; past the critical angle the reflectance is 1)

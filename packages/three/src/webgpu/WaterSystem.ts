@@ -343,13 +343,20 @@ export class WaterSystem extends Object3D implements CoplanarWater {
     const onScreen = reflect && this.material.screenSpaceReflection && query.cameraInFront && query.skyIsAnalytic && this.decision.transparentNear !== true && depthPlain;
     uniforms.reflectionSource.value = onScreen ? 2 : reflect ? 1 : 0;
     this.lastFrame.screenSpaceReflection = onScreen;
-    uniforms.refractionSource.value = this.decision.refraction ? 1 : 0;
+    // 'reuse' where the copy of the opaque pass serves; else this frame draws the separate pass
+    // (a target of the app's: three's own frame-buffer target for the canvas copies well)
+    const current = renderer.getRenderTarget() as { isPostProcessingRenderTarget?: boolean } | null;
+    const fallbackTarget = (renderer.backend as { isWebGLBackend?: boolean }).isWebGLBackend === true && current !== null && current.isPostProcessingRenderTarget !== true;
+    const reuse = this.refractionMode === 'reuse' && this.decision.transparentBeyond !== true && !fallbackTarget;
+    const refracting = this.decision.refraction;
+    uniforms.refractionSource.value = refracting ? 1 : 0;
+    uniforms.refractionFromPass.value = refracting && !reuse ? 1 : 0;
     const flat = !skyInScene && scene.background !== null && (scene.background as Color).isColor === true;
     uniforms.skyFlat.value = flat ? 1 : 0;
     if (flat) uniforms.skyFlatColor.value.copy(scene.background as Color);
     this.lastFrame.reflection = reflect;
-    this.lastFrame.refraction = this.decision.refraction && this.refractionMode === 'separate';
-    this.lastFrame.reusedOpaque = this.decision.refraction && this.refractionMode === 'reuse';
+    this.lastFrame.refraction = refracting && !reuse;
+    this.lastFrame.reusedOpaque = refracting && reuse;
     this.lastFrame.reflectionDrawn = false;
     this.lastFrame.reflectionDrawCalls = this.lastFrame.reflectionCulled = this.lastFrame.reflectionTexels = 0;
     this.lastFrame.reflectionShared = false;
@@ -455,8 +462,14 @@ export class WaterSystem extends Object3D implements CoplanarWater {
     return mirror;
   }
 
+  /**
+   * The refraction's graph: the separate pass always (with 'reuse' it serves the frames the copy
+   * of the opaque pass cannot: a transparent object beyond the surface, which three draws after the
+   * water; a render target on the WebGL2 fallback, whose copy three r187 leaves empty), the copy
+   * too with 'reuse'. The pass draws only in the frames that sample it.
+   */
   private useRefraction(mode: RefractionMode): void {
-    if (mode === 'separate' && !this.refractionNode) {
+    if (!this.refractionNode) {
       const water = this;
       this.refractionNode = new RefractionNode({
         // the plane from this frame's world matrix (the pass may run before the surface's onBeforeRender)
@@ -476,22 +489,20 @@ export class WaterSystem extends Object3D implements CoplanarWater {
         get clipBias() {
           return water.bias;
         },
-        needed: (frame) => this.decide(frame).refraction,
+        needed: (frame) => {
+          this.decide(frame);
+          return this.lastFrame.refraction;
+        },
         ignores: (object) => this.query.ignores(object),
         hideInPlane: (scene) => coplanarWaters.hide(this, scene),
         showInPlane: () => coplanarWaters.show(),
       });
     }
-    if (mode === 'reuse' && this.refractionNode) {
-      // its targets freed now; made again if 'separate' comes back
-      this.refractionNode.dispose();
-      this.refractionNode = null;
-    }
     const node = this.refractionNode;
-    this.material.setRefraction(mode === 'separate' && node ? { uvNode: node.uvNode, sample: (uv) => {
+    this.material.setRefraction({ uvNode: node.uvNode, sample: (uv) => {
       node.uvNode = uv as never;
       return node;
-    } } : null);
+    } }, mode === 'reuse');
   }
 
   /** Height of the water plane's origin in world space (as the WebGL WaterSystem's); setting it sets position.y. */
@@ -534,7 +545,7 @@ export class WaterSystem extends Object3D implements CoplanarWater {
     const m = camera.matrixWorld.elements;
     uniforms.viewDirection.value.set(m[8]!, m[9]!, m[10]!).normalize();
     renderer.getDrawingBufferSize(_size);
-    const refractionScale = this.refractionMode === 'separate' ? this.reflectionScale : 1;
+    const refractionScale = this.lastFrame.refraction ? this.reflectionScale : 1;
     uniforms.refractionTexel.value.set(1 / Math.max(1, Math.round(_size.x * refractionScale)), 1 / Math.max(1, Math.round(_size.y * refractionScale)));
     if (this.material.screenSpaceReflection) {
       // the copies are of what is drawn into: the target, or the drawing buffer

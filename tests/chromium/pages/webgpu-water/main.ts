@@ -454,6 +454,46 @@ async function sameFrameAndHeights() {
   return { moved, movedFrame, fresh: freshPixels, calls };
 }
 
+/**
+ * Frames 'reuse' cannot serve, drawn by the separate pass instead: a transparent box beyond the
+ * surface (three draws it after the water, so the copy lacks it), on the WebGPU backend into a
+ * target; and the WebGL2 fallback drawing into a target (three r187's copy there is empty).
+ */
+async function reuseFallbacks() {
+  const out: Record<string, { lastFrame: Record<string, unknown>; pixel: number[]; greenPixels: number }> = {};
+  for (const [label, forceWebGL, transparent] of [['transparent beyond', false, true], ['fallback into a target', true, false]] as const) {
+    const renderer = new WebGPURenderer({ forceWebGL });
+    await renderer.init();
+    renderer.setSize(SIZE, SIZE, false);
+    const target = new RenderTarget(SIZE, SIZE);
+    target.texture.colorSpace = THREE.SRGBColorSpace;
+    renderer.setRenderTarget(target);
+    const { scene, camera } = buildScene();
+    let glass: THREE.Mesh | null = null;
+    if (transparent) {
+      glass = new THREE.Mesh(new THREE.BoxGeometry(4, 2, 4), new THREE.MeshBasicMaterial({ color: 0xff00ff, transparent: true, opacity: 0.9 }));
+      glass.position.set(-2, -1.5, -4);
+      scene.add(glass);
+    }
+    const w = new GPUWaterSystem({ ...water, refraction: 'reuse' });
+    scene.add(w);
+    renderer.render(scene, camera);
+    renderer.render(scene, camera);
+    const pixels = (await renderer.readRenderTargetPixelsAsync(target, 0, 0, SIZE, SIZE)) as Uint8Array;
+    const at = glass ? glass.position.clone().setY(0).project(camera) : new THREE.Vector3();
+    const [x, y] = [Math.floor((at.x * 0.5 + 0.5) * SIZE), Math.floor((at.y * 0.5 + 0.5) * SIZE)];
+    let greenPixels = 0;
+    for (let k = 0; k < pixels.length; k += 4) if (pixels[k + 1]! > pixels[k]! + 40 && pixels[k + 1]! > pixels[k + 2]! + 40) greenPixels++;
+    out[label] = { lastFrame: { ...w.lastFrame }, pixel: Array.from(pixels.subarray((y * SIZE + x) * 4, (y * SIZE + x) * 4 + 3)), greenPixels };
+    w.dispose();
+    glass?.geometry.dispose();
+    (glass?.material as THREE.Material | undefined)?.dispose();
+    target.dispose();
+    renderer.dispose();
+  }
+  return out;
+}
+
 /** The setters and accessors the WebGPU water shares with the WebGL one. */
 function setterChecks() {
   const out: Record<string, string | number> = {};
@@ -678,7 +718,7 @@ async function run() {
   // and the default view with the terrain stretched unevenly (its normals through the normal matrix)
   lakes.stretched = { webgl: lakeWebGL('default', true), webgpu: await lakeWebGPU(false, 'default', true), fallback: await lakeWebGPU(true, 'default', true) };
   for (const view of ['default', 'grazing', 'topDown', 'underwater'] as const) lakes[view] = { webgl: lakeWebGL(view), webgpu: await lakeWebGPU(false, view), fallback: await lakeWebGPU(true, view) };
-  return { size: SIZE, lakeSize: LAKE, frames, errors, unsupported, webgpuOnly, setterErrors, lakes, onChange, policy, mirror, rippledFrames, screenSpaceFrames, screenSpaceBelow: await screenSpaceBelow(), terrain: [await terrainHeights(false), await terrainHeights(true)], terrainProxy: await terrainProxy(), terrainOrthographic: await terrainOrthographic(), terrainShadows: await terrainShadows(), severalWaters: await severalWaters(), sameFrame: await sameFrameAndHeights(), setters: setterChecks() };
+  return { size: SIZE, lakeSize: LAKE, frames, errors, unsupported, webgpuOnly, setterErrors, lakes, onChange, policy, mirror, rippledFrames, screenSpaceFrames, screenSpaceBelow: await screenSpaceBelow(), terrain: [await terrainHeights(false), await terrainHeights(true)], terrainProxy: await terrainProxy(), terrainOrthographic: await terrainOrthographic(), terrainShadows: await terrainShadows(), severalWaters: await severalWaters(), sameFrame: await sameFrameAndHeights(), setters: setterChecks(), reuseFallbacks: await reuseFallbacks() };
 }
 
 run().then(
