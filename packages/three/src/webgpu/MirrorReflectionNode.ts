@@ -16,7 +16,8 @@ import { narrowProjection, reflectionRegion, type ReflectedSurface } from '../pa
 
 const _size = new Vector2();
 const _eye = new Vector3();
-const _clear = new Color();
+/** The clear colour a pass found, put back after it (a module scratch: passes do not nest, passDepth.ts). */
+const _found = new Color();
 const _viewProjection = new Matrix4();
 
 /** What the pass needs of its water, read as it draws. */
@@ -126,9 +127,8 @@ class MirrorPassNode extends Node {
 
     const previousTarget = renderer.getRenderTarget();
     const previousAutoClear = renderer.autoClear;
-    renderer.getClearColor(_clear);
+    const clearColor = renderer.getClearColor(_found);
     const clearAlpha = renderer.getClearAlpha();
-    const clearColor = _clear.clone();
     const drawCallsBefore = renderer.info.render.drawCalls;
     material.visible = false;
     this.surface.hideInPlane(scene);

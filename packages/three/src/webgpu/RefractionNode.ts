@@ -10,7 +10,8 @@ import { SideCull } from '../passes/SideCull.js';
 import { waterPasses } from './passDepth.js';
 
 const _size = new Vector2();
-const _clear = new Color();
+/** The clear colour a pass found, put back after it (a module scratch: passes do not nest, passDepth.ts). */
+const _found = new Color();
 const _eye = new Vector3();
 
 /** What the pass needs of its water: the plane, the colour of deep water, the sky to hide, the target scale, the clip bias. */
@@ -79,9 +80,8 @@ class RefractionPassNode extends Node {
     const background = scene.background;
     const sky = this.surface.sky;
     const skyVisible = sky?.visible ?? false;
-    renderer.getClearColor(_clear);
+    const clearColor = renderer.getClearColor(_found);
     const clearAlpha = renderer.getClearAlpha();
-    const clearColor = _clear.clone();
     material.visible = false;
     this.surface.hideInPlane(scene);
     try {

@@ -3,9 +3,8 @@
 // the TSL generated from the GLSL chunks as glsl/terrain.vert.glsl and terrain.frag.glsl do for
 // WebGLRenderer: the grid moved to shoal_terrainHeight, its normal from the height's gradient,
 // the fine bump and colour from shoal_fbmGrad, lit by the paper's Phong (eqs 14–15) under the
-// shared sun. A static shape's heights are computed once (TerrainHeightCompute, bakeHeights) or per
-// vertex; three's shadows are not used; heightAt and raycasts are the WebGL terrain's
-// (terrainQueries.ts).
+// shared sun, in three's shadows. A static shape's heights are computed once (TerrainHeightCompute,
+// bakeHeights) or per vertex; heightAt and raycasts are the WebGL terrain's (terrainQueries.ts).
 import { Box3, LightingModel, Mesh, NodeMaterial, PlaneGeometry, Sphere, Vector3, type Camera, type Intersection, type Raycaster } from 'three/webgpu';
 import { cameraPosition, diffuseColor, float, modelNormalMatrix, modelWorldMatrix, normalize, positionGeometry, select, uniform, varying, vec3, vec4 } from 'three/tsl';
 import { resolveTerrainOptions, type TerrainOptions } from '../terrainOptions.js';
@@ -152,8 +151,8 @@ export class Terrain extends Mesh<PlaneGeometry, TerrainNodeMaterial> {
 
   /** The view the lighting needs from this draw's camera (an orthographic one has one direction). */
   private viewFrom(camera: Camera): void {
-    for (const material of new Set([this.material, this.reflectionProxy?.material])) {
-      if (!material) continue;
+    const proxy = this.reflectionProxy?.material;
+    for (const material of proxy && proxy !== this.material ? [this.material, proxy] : [this.material]) {
       const orthographic = (camera as { isOrthographicCamera?: boolean }).isOrthographicCamera === true;
       material.view.orthographic.value = orthographic ? 1 : 0;
       if (orthographic) material.view.viewDirection.value.setFromMatrixColumn(camera.matrixWorld, 2).normalize();

@@ -393,7 +393,10 @@ export class WaterSystem extends Object3D implements CoplanarWater {
     } else {
       this.signature.reset();
     }
-    Object.assign(drawn, { camera: camera.id, above, width: _size.x, height: _size.y });
+    drawn.camera = camera.id;
+    drawn.above = above;
+    drawn.width = _size.x;
+    drawn.height = _size.y;
     if (region) drawn.region.copy(region);
     this.lastFrame.reflectionDrawn = true;
     return true;
