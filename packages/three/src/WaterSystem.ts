@@ -1,5 +1,6 @@
 import { Box3, Color, Frustum, Matrix3, Matrix4, Mesh, type Layers, Object3D, Plane, PlaneGeometry, Vector2, Vector3, Vector4, type Camera, type Scene, type WebGLRenderer, type WebGLRenderTarget } from 'three';
 import { checkChoice, checkNumber } from './options.js';
+import { isDrawnIn } from './drawnIn.js';
 import { OpaqueCopy } from './passes/OpaqueCopy.js';
 import { beginPass, endPass, insidePasses } from './passes/passGuard.js';
 import { isAnalyticBackground, ScenePassPolicy, type PassDecision, type PassPolicy, type PassQuery } from './passes/PassPolicy.js';
@@ -322,12 +323,7 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
 
   /** Whether it is drawn in `scene`: in it, and visible with every ancestor (ReflectionSharer). */
   drawsIn(scene: Scene): boolean {
-    let root: Object3D = this;
-    for (let o: Object3D | null = this; o; o = o.parent) {
-      if (!o.visible) return false;
-      root = o;
-    }
-    return root === scene;
+    return isDrawnIn(this, scene);
   }
 
   /** Its surface, where `camera` sees it in `scene` (in it, visible, in the view), for a coplanar water's shared reflection (ReflectionSharer). */

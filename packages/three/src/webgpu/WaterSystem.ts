@@ -15,6 +15,7 @@
 import { Box3, Layers, Matrix3, Mesh, Object3D, PlaneGeometry, Plane, RenderTarget, Vector2, Vector3, Vector4, WebGPUCoordinateSystem, type Camera, type Color, type NodeFrame, type Renderer, type Scene } from 'three/webgpu';
 import { reflector, select } from 'three/tsl';
 import { checkChoice, checkNumber, checkOptionsObject } from '../options.js';
+import { isDrawnIn } from '../drawnIn.js';
 import { placeSurface, surfaceCorners, surfacePlane } from '../surfacePlane.js';
 import type { WaterEnvironment } from '../WaterEnvironment.js';
 import { resolveWaterSystemOptions, type ReflectionMethod, type RefractionMode, type WaterSystemOptions } from '../waterSystemOptions.js';
@@ -201,12 +202,7 @@ export class WaterSystem extends Object3D implements CoplanarWater {
 
   /** Whether it is drawn in `scene`: in it, and visible with every ancestor (CoplanarWater). */
   drawsIn(scene: Scene): boolean {
-    let root: Object3D = this;
-    for (let o: Object3D | null = this; o; o = o.parent) {
-      if (!o.visible) return false;
-      root = o;
-    }
-    return root === scene;
+    return isDrawnIn(this, scene);
   }
 
   /** Its world corners and its ripples' reach (CoplanarWater). */
