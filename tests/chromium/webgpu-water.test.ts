@@ -10,7 +10,8 @@ import type { Browser } from 'playwright-core';
 import { launchChromium, serveFolder } from '../helpers/browser';
 
 interface Frame { backend: string; refraction: string; reflectionPass?: string; pixels: number[]; mirrored: [number, number]; lastFrame?: Record<string, unknown>; memoryBefore?: Record<string, number>; memoryWith?: Record<string, number>; memoryLater?: Record<string, number>; memoryAfter?: Record<string, number> }
-interface Result { size: number; frames: Frame[]; errors: Errors; unsupported: string[]; webgpuOnly: Errors; setterErrors: string[]; lakeSize: number; lakes: Record<string, { webgl: number[]; webgpu: number[]; fallback: number[] }>; onChange: Record<string, Array<[string, boolean]>>; policy: Policy; mirror: Mirror[]; rippledFrames: Frame[]; screenSpaceFrames: Frame[]; screenSpaceBelow: Record<string, unknown>; terrain: TerrainHeights[]; terrainProxy: Record<string, number[]>; terrainOrthographic: number[][]; terrainShadows: { hills: Record<string, number[]>; boxShadow: number[]; boxNotReceived: number[] }; severalWaters: Record<string, WatersFrame> & { size: number }; sameFrame: SameFrame; setters: Record<string, string | number>; reuseFallbacks: Record<string, { lastFrame: Record<string, unknown>; pixel: number[]; greenPixels: number }>; error?: string }
+interface Result { size: number; frames: Frame[]; errors: Errors; unsupported: string[]; webgpuOnly: Errors; setterErrors: string[]; lakeSize: number; lakes: Record<string, { webgl: number[]; webgpu: number[]; fallback: number[] }>; onChange: Record<string, Array<[string, boolean]>>; policy: Policy; mirror: Mirror[]; rippledFrames: Frame[]; screenSpaceFrames: Frame[]; screenSpaceBelow: Record<string, unknown>; terrain: TerrainHeights[]; terrainProxy: Record<string, number[]>; terrainOrthographic: number[][]; terrainShadows: { hills: Record<string, number[]>; boxShadow: number[]; boxNotReceived: number[] }; severalWaters: Record<string, WatersFrame> & { size: number }; sameFrame: SameFrame; setters: Record<string, string | number>; reuseFallbacks: Record<string, { lastFrame: Record<string, unknown>; pixel: number[]; greenPixels: number }>; splitScreens: SplitScreen[]; error?: string }
+interface SplitScreen { backend: string; options: string; alone: number[][]; split: number[]; lastFrame: Record<string, unknown> }
 interface SameFrame { moved: number[]; movedFrame: Record<string, unknown>; fresh: number[]; calls: number[] }
 interface WatersFrame { renders: number; pixels: number[]; lastFrames: Array<Record<string, unknown>> }
 interface TerrainHeights { backend: string; baked: number[]; perVertex: number[]; changed: number[]; perVertexChanged: number[]; runsSteady: number; runsAfterChange: number; memoryBefore: Record<string, number>; memoryAfter: Record<string, number> }
@@ -259,6 +260,35 @@ it("'reuse' draws the separate refraction in the frames the copy cannot serve: a
   expect(target.lastFrame).toMatchObject({ refraction: true, reusedOpaque: false });
   // the green box under the water refracted (the empty copy refracted nothing)
   expect(target.greenPixels).toBeGreaterThan(20);
+});
+
+/** Mean and largest channel difference between one view drawn alone and its half of the split frame. */
+function halfDifference(split: SplitScreen, half: number): { mean: number; max: number } {
+  const size = result.size;
+  let [sum, max] = [0, 0];
+  for (let row = 0; row < size; row++) {
+    for (let column = 0; column < size; column++) {
+      for (let c = 0; c < 3; c++) {
+        const d = Math.abs(split.alone[half]![(row * size + column) * 4 + c]! - split.split[(row * 2 * size + half * size + column) * 4 + c]!);
+        sum += d;
+        max = Math.max(max, d);
+      }
+    }
+  }
+  return { mean: sum / (size * size * 3), max };
+}
+
+it.each(BACKENDS)('on %s, each view of a split screen is drawn as it is alone (passes sized to the view, lookups in its coordinates)', (backend) => {
+  // rippled water by 'reuse' and by 'separate', and the reflection found on screen; on the WebGPU
+  // backend in a target twice the canvas's width, on the fallback in the canvas's viewports
+  const splits = result.splitScreens.filter((s) => s.backend === backend);
+  expect(splits.map((s) => [s.lastFrame.reflection, s.lastFrame.reusedOpaque, s.lastFrame.screenSpaceReflection])).toEqual([[true, true, false], [true, false, false], [true, true, true], [true, true, false]]);
+  // measured: identical, both halves, every case (the mirror looked up in screen coordinates was 64–83 levels off);
+  // but three's reflector() sizes its target to the drawing buffer, twice the view's width on the
+  // fallback's canvas, so there its image is resampled: within 0.08 levels mean (max 33, at edges)
+  const apart = splits.flatMap((split) => [0, 1].map((half) => ({ view: `${split.options}, half ${half}`, ...halfDifference(split, half) })));
+  const resampled = (view: string) => backend === 'WebGL2 fallback' && view.includes('"reflector"');
+  expect(apart.filter((a) => (resampled(a.view) ? a.mean > 0.25 : a.max > 1))).toEqual([]);
 });
 
 it.each(CASES)('on %s (%s refraction, %s), dispose() frees what the water made, and nothing grows per frame', (backend, refraction, pass) => {

@@ -7,11 +7,12 @@
 // three's ReflectorNode is) sampled at the mirrored screen position, whose pass runs before each
 // render that draws the water.
 import { Camera, Color, HalfFloatType, Layers, Matrix4, Node, NodeUpdateType, Plane, RenderTarget, TextureNode, Vector2, Vector3, Vector4, type Material, type NodeBuilder, type NodeFrame, type Object3D, type Renderer, type Scene, type Texture } from 'three/webgpu';
-import { screenUV } from 'three/tsl';
+import { viewportUV } from 'three/tsl';
 import { applyObliqueNearPlane, obliqueClipFits, reflectCamera, waterClipPlane } from '../mirrorCamera.js';
 import { ReflectionProxies } from '../passes/ReflectionProxies.js';
 import { SideCull } from '../passes/SideCull.js';
 import { waterPasses } from './passDepth.js';
+import { viewSize } from './viewSize.js';
 import { narrowProjection, reflectionRegion, type ReflectedSurface } from '../passes/visibleRegion.js';
 
 const _size = new Vector2();
@@ -78,10 +79,8 @@ class MirrorPassNode extends Node {
     last.drawCalls = last.culled = last.texels = 0;
     const { plane, clipBias } = this.surface;
     const cameraInFront = plane.distanceToPoint(_eye.setFromMatrixPosition(camera.matrixWorld)) >= 0;
-    renderer.getDrawingBufferSize(_size);
-    const scale = this.surface.resolutionScale;
-    const width = Math.max(1, Math.round(_size.x * scale));
-    const height = Math.max(1, Math.round(_size.y * scale));
+    viewSize(renderer, this.surface.resolutionScale, _size);
+    const { x: width, y: height } = _size;
 
     let mirror = this.mirrors.get(camera);
     if (!mirror) {
@@ -183,7 +182,8 @@ export class MirrorReflectionNode extends TextureNode {
   constructor(surface: MirroredSurface) {
     const placeholder = new RenderTarget(1, 1);
     // the mirrored camera's image is mirrored left-right: a point of the plane lands at x → 1 − x
-    super(placeholder.texture, screenUV.flipX());
+    // of the view (its part of a split screen, or of an app's target)
+    super(placeholder.texture, viewportUV.flipX());
     this.placeholder = placeholder;
     this.pass = new MirrorPassNode(this, surface);
   }

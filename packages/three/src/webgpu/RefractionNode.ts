@@ -4,10 +4,11 @@
 // sampled at the fragment's screen position like the opaque pass's image. A texture node (as
 // three's ReflectorNode is) whose pass runs before each render that draws the water.
 import { Color, HalfFloatType, Node, NodeUpdateType, Plane, RenderTarget, TextureNode, Vector2, Vector3, type Camera, type Material, type NodeBuilder, type NodeFrame, type Object3D, type Renderer, type Scene } from 'three/webgpu';
-import { screenUV } from 'three/tsl';
+import { viewportUV } from 'three/tsl';
 import { applyObliqueNearPlane, copyDrawingProperties, obliqueClipFits, waterClipPlane } from '../mirrorCamera.js';
 import { SideCull } from '../passes/SideCull.js';
 import { waterPasses } from './passDepth.js';
+import { viewSize } from './viewSize.js';
 
 const _size = new Vector2();
 /** The clear colour a pass found, put back after it (a module scratch: passes do not nest, passDepth.ts). */
@@ -71,9 +72,8 @@ class RefractionPassNode extends Node {
       target = new RenderTarget(1, 1, { type: HalfFloatType });
       this.targets.set(camera, target);
     }
-    renderer.getDrawingBufferSize(_size);
-    const scale = this.surface.resolutionScale;
-    target.setSize(Math.max(1, Math.round(_size.x * scale)), Math.max(1, Math.round(_size.y * scale)));
+    viewSize(renderer, this.surface.resolutionScale, _size);
+    target.setSize(_size.x, _size.y);
 
     const previousTarget = renderer.getRenderTarget();
     const previousAutoClear = renderer.autoClear;
@@ -119,7 +119,7 @@ class RefractionPassNode extends Node {
   }
 }
 
-/** The refraction's image as a texture node, sampled at the screen position (set `uvNode` to offset it). */
+/** The refraction's image as a texture node, sampled at the position in the view (set `uvNode` to offset it). */
 export class RefractionNode extends TextureNode {
   private readonly pass: RefractionPassNode;
   /** What it samples before its first pass has drawn. */
@@ -127,7 +127,7 @@ export class RefractionNode extends TextureNode {
 
   constructor(surface: RefractedSurface) {
     const placeholder = new RenderTarget(1, 1);
-    super(placeholder.texture, screenUV);
+    super(placeholder.texture, viewportUV);
     this.placeholder = placeholder;
     this.pass = new RefractionPassNode(this, surface);
   }

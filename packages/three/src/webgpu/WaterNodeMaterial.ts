@@ -4,7 +4,7 @@
 // only the plumbing water.frag.glsl does for WebGLRenderer: uniforms in, the two lookups, the
 // composite out.
 import { Color, DepthTexture, DoubleSide, Matrix3, MeshBasicNodeMaterial, Vector2, Vector3 } from 'three/webgpu';
-import { cameraProjectionMatrix, cameraViewMatrix, dot, float, fwidth, length, mat3, max, mix, normalize, reflect, refract, screenUV, select, uniform, varying, vec2, vec3, vec4, viewportDepthTexture, viewportTexture, modelWorldMatrix, positionLocal } from 'three/tsl';
+import { cameraProjectionMatrix, cameraViewMatrix, dot, float, fwidth, length, mat3, max, mix, normalize, reflect, refract, screenSize, screenUV, select, uniform, varying, vec2, vec3, vec4, viewport, viewportDepthTexture, viewportTexture, viewportUV, modelWorldMatrix, positionLocal } from 'three/tsl';
 import type { WaterEnvironment } from '../WaterEnvironment.js';
 import type { FresnelMode, WaterMaterialOptions } from '../WaterMaterial.js';
 import { checkChoice, checkNumber } from '../options.js';
@@ -223,12 +223,15 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
     // one copy node for the material's life (a new one per rebuild would keep a texture each), for
     // 'reuse' and the screen-space reflection
     const opaqueCopy = (): NodeValue => (this.viewportCopy ??= viewportTexture(screenUV) as NodeValue);
+    // three copies the whole target or drawing buffer: a point of the view (a split screen's part)
+    // is looked up at its place in it
+    const inCopy = (uv: NodeValue): NodeValue => (viewport as NodeValue).xy.add(uv.mul((viewport as NodeValue).zw)).div(screenSize);
     let seen: NodeValue = null;
     const sampler = this.refractionSampler;
     const fromPass = (): NodeValue => (sampler!.sample(n.shoal_edgeSafeUV!(sampler!.uvNode, offset, u.refractionTexel, margin), below) as NodeValue).rgb;
     if (this.refractionReuses || !sampler) {
       const reused = opaqueCopy();
-      reused.uvNode = n.shoal_edgeSafeUV!(screenUV, offset, u.refractionTexel, margin);
+      reused.uvNode = inCopy(n.shoal_edgeSafeUV!(viewportUV, offset, u.refractionTexel, margin));
       // (the copy first in the graph: three copies before the pass's render binds a target of its own)
       seen = sampler ? select(u.refractionFromPass.lessThan(0.5), reused.rgb, fromPass()) : reused.rgb;
     } else {
@@ -252,11 +255,11 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
       const depth = this.depthCopy as NodeValue;
       // the chunk looks up in OpenGL's image coordinates (up the image): the copies' run down
       const down = (uv: NodeValue): NodeValue => vec2(uv.x, float(1).sub(uv.y));
-      const depthMap = { sample: (uv: NodeValue) => depth.sample(down(uv)) };
+      const depthMap = { sample: (uv: NodeValue) => depth.sample(inCopy(down(uv))) };
       const view = cameraViewMatrix as NodeValue;
       const viewRotation = mat3(view.element(0).xyz, view.element(1).xyz, view.element(2).xyz);
       const found = n.shoal_screenSpaceReflection!(toEyeVarying.negate(), reflect(toEye.negate(), planeNormal), viewRotation, cameraProjectionMatrix, depthMap, u.screenNdcFromDepth, 1, u.screenRayReach, 0.05);
-      const onScreen = opaqueCopy().sample(n.shoal_edgeSafeUV!(down(found.xy), offset, u.screenTexel, margin)).rgb;
+      const onScreen = opaqueCopy().sample(inCopy(n.shoal_edgeSafeUV!(down(found.xy), offset, u.screenTexel, margin))).rgb;
       reflected = select(u.reflectionSource.greaterThan(1.5), select(found.z.greaterThan(0), mix(sky, onScreen, found.z), sky), reflected);
     }
     const exact = this.fresnelMode === 'exact';

@@ -13,7 +13,7 @@
 //   the water; 'reuse', the default), or what lies beyond the plane drawn into a target of its own
 //   with an oblique near plane (RefractionNode; 'separate').
 import { Box3, Layers, Matrix3, Mesh, Object3D, PlaneGeometry, Plane, RenderTarget, Vector2, Vector3, Vector4, WebGPUCoordinateSystem, type Camera, type Color, type NodeFrame, type Renderer, type Scene } from 'three/webgpu';
-import { reflector, select } from 'three/tsl';
+import { reflector, select, viewportUV } from 'three/tsl';
 import { checkChoice, checkNumber, checkOptionsObject } from '../options.js';
 import { isDrawnIn } from '../drawnIn.js';
 import { placeSurface, surfaceCorners, surfacePlane } from '../surfacePlane.js';
@@ -26,6 +26,7 @@ import type { ReflectedSurface } from '../passes/visibleRegion.js';
 import { coplanarWaters, type CoplanarWater } from './CoplanarWaters.js';
 import { MirrorReflectionNode } from './MirrorReflectionNode.js';
 import { waterPasses } from './passDepth.js';
+import { viewSize } from './viewSize.js';
 import { RefractionNode } from './RefractionNode.js';
 import { WaterNodeMaterial } from './WaterNodeMaterial.js';
 
@@ -152,7 +153,9 @@ export class WaterSystem extends Object3D implements CoplanarWater {
       // three's reflector mirrors in its target's xy plane (normal +z): turned to face up (and down) in the surface
       up.target.rotateX(-Math.PI / 2);
       down.target.rotateX(Math.PI / 2);
-      this.material.setReflection({ uvNode: up.uvNode, sample: (uv, below) => {
+      // looked up in the view's coordinates (three's default is the whole target's): its target holds
+      // the camera's view whatever its size, so a split screen's part finds its reflection too
+      this.material.setReflection({ uvNode: viewportUV.flipX(), sample: (uv, below) => {
         up.uvNode = uv as never;
         down.uvNode = uv as never;
         return select(below as never, down, up);
@@ -379,7 +382,7 @@ export class WaterSystem extends Object3D implements CoplanarWater {
     const decision = this.decide(frame);
     if (!decision.reflection || this.lastFrame.screenSpaceReflection || this.query.cameraInFront !== above) return false;
     const { renderer, scene, camera } = frame as unknown as { renderer: Renderer; scene: Scene; camera: Camera };
-    renderer.getDrawingBufferSize(_size);
+    viewSize(renderer, 1, _size);
     const drawn = this.drawnFor;
     if (this.updateMode === 'onChange') {
       // the signature is written every frame, so the next frame compares with this one
@@ -543,19 +546,19 @@ export class WaterSystem extends Object3D implements CoplanarWater {
     uniforms.orthographic.value = orthographic ? 1 : 0;
     const m = camera.matrixWorld.elements;
     uniforms.viewDirection.value.set(m[8]!, m[9]!, m[10]!).normalize();
-    renderer.getDrawingBufferSize(_size);
+    // the lookups are in the view's coordinates (its part of a split screen, or of an app's target)
+    viewSize(renderer, 1, _size);
+    const [width, height] = [_size.x, _size.y];
     const refractionScale = this.lastFrame.refraction ? this.reflectionScale : 1;
-    uniforms.refractionTexel.value.set(1 / Math.max(1, Math.round(_size.x * refractionScale)), 1 / Math.max(1, Math.round(_size.y * refractionScale)));
+    uniforms.refractionTexel.value.set(1 / Math.max(1, Math.round(width * refractionScale)), 1 / Math.max(1, Math.round(height * refractionScale)));
     if (this.material.screenSpaceReflection) {
-      // the copies are of what is drawn into: the target, or the drawing buffer
-      const target = renderer.getRenderTarget();
-      uniforms.screenTexel.value.set(1 / (target ? target.width : _size.x), 1 / (target ? target.height : _size.y));
+      uniforms.screenTexel.value.set(1 / width, 1 / height);
       // a depth sample to NDC z: WebGPU's clip depth is [0, 1], OpenGL's (the WebGL2 fallback) [−1, 1]
       const zeroToOne = renderer.coordinateSystem === WebGPUCoordinateSystem;
       uniforms.screenNdcFromDepth.value.set(zeroToOne ? 1 : 2, zeroToOne ? 0 : -1);
       const far = (camera as Camera & { far?: number }).far;
       uniforms.screenRayReach.value = typeof far === 'number' && far > 0 ? far : 1e4;
     }
-    uniforms.reflectionTexel.value.set(1 / Math.max(1, Math.round(_size.x * this.reflectionScale)), 1 / Math.max(1, Math.round(_size.y * this.reflectionScale)));
+    uniforms.reflectionTexel.value.set(1 / Math.max(1, Math.round(width * this.reflectionScale)), 1 / Math.max(1, Math.round(height * this.reflectionScale)));
   }
 }

@@ -629,6 +629,80 @@ async function policyAndLife() {
   return { skipped: skippedFrame, drawn: drawnFrame, flat: flatFrame, texturesBefore, texturesAfter };
 }
 
+/**
+ * Two views side by side — a split screen — and each drawn alone, by the same water: on the
+ * WebGPU backend in the halves of a render target twice the canvas's width (an app's target
+ * unlike the canvas); on the WebGL2 fallback in viewports of a canvas that wide. Rows top-down.
+ */
+async function splitScreen(forceWebGL: boolean, options: Record<string, unknown>, refraction: Refraction, reflectionPass: Pass = 'mirror') {
+  const second = new THREE.PerspectiveCamera(55, 1, 0.1, 200);
+  second.position.set(3, 2.2, 7);
+  second.lookAt(-2, -1.5, -10);
+  second.updateMatrixWorld();
+  const cameras = [buildScene().camera, second];
+  const draw = async (views: number[]) => {
+    const width = SIZE * views.length;
+    const renderer = new WebGPURenderer({ forceWebGL });
+    await renderer.init();
+    const isWebGPU = (renderer.backend as { isWebGPUBackend?: boolean }).isWebGPUBackend === true;
+    renderer.setSize(isWebGPU ? SIZE : width, SIZE, false);
+    const target = isWebGPU ? new RenderTarget(width, SIZE) : null;
+    if (target) target.texture.colorSpace = THREE.SRGBColorSpace;
+    const { scene } = buildScene();
+    // Shoal's sky for the background (the screen-space reflection needs one it can draw): three
+    // r187 clears for a colour background even without autoClear, and WebGPU clears a whole
+    // attachment whatever the scissor, so each view would wipe the other
+    scene.background = null;
+    const sky = new GPUSky();
+    const w = new GPUWaterSystem({ ...options, refraction, reflectionPass, environment: sky.environment });
+    scene.add(sky, w);
+    renderer.setRenderTarget(target);
+    // one clear for the frame
+    renderer.autoClear = false;
+    const frame = () => {
+      // the whole frame cleared (a WebGL clear keeps to the scissor the last view left)
+      if (target) target.scissorTest = false;
+      else renderer.setScissorTest(false);
+      renderer.clear();
+      views.forEach((camera, k) => {
+        if (target) {
+          target.viewport.set(k * SIZE, 0, SIZE, SIZE);
+          target.scissor.copy(target.viewport);
+          target.scissorTest = true;
+        } else {
+          renderer.setViewport(k * SIZE, 0, SIZE, SIZE);
+          renderer.setScissor(k * SIZE, 0, SIZE, SIZE);
+          renderer.setScissorTest(true);
+        }
+        renderer.render(scene, cameras[camera]!);
+      });
+    };
+    frame();
+    await new Promise(requestAnimationFrame);
+    frame();
+    let pixels: number[];
+    if (target) {
+      pixels = Array.from((await renderer.readRenderTargetPixelsAsync(target, 0, 0, width, SIZE)) as Uint8Array);
+    } else {
+      const copy = document.createElement('canvas');
+      copy.width = width;
+      copy.height = SIZE;
+      const context = copy.getContext('2d')!;
+      context.drawImage(renderer.domElement, 0, 0);
+      pixels = Array.from(context.getImageData(0, 0, width, SIZE).data);
+    }
+    const lastFrame = { ...w.lastFrame };
+    w.dispose();
+    sky.dispose();
+    target?.dispose();
+    renderer.dispose();
+    return { pixels, lastFrame };
+  };
+  const alone = [await draw([0]), await draw([1])];
+  const split = await draw([0, 1]);
+  return { backend: forceWebGL ? 'WebGL2 fallback' : 'WebGPU', options: JSON.stringify({ ...options, refraction, reflectionPass }), alone: alone.map((a) => a.pixels), split: split.pixels, lastFrame: split.lastFrame };
+}
+
 const LAKE = 128;
 
 /** The paper's lake at t = 2 s in the default view, by each path; rows top-down. */
@@ -714,11 +788,15 @@ async function run() {
   const unsupported = [{ clipMode: 'clipPlane' }].map((options) => errorOf(() => new GPUWaterSystem(options as never)));
   const webgpuOnly = BAD_WEBGPU_OPTIONS.map((options) => ({ options: JSON.stringify(options), webgl: errorOf(() => new GLWaterSystem(options)), webgpu: errorOf(() => new GPUWaterSystem(options as never)) }));
   const setterErrors = [errorOf(() => { new GPUWaterSystem().clipBias = -1; })];
+  const splitScreens = [];
+  for (const forceWebGL of [false, true]) {
+    splitScreens.push(await splitScreen(forceWebGL, rippled, 'reuse'), await splitScreen(forceWebGL, rippled, 'separate'), await splitScreen(forceWebGL, screenSpace, 'reuse'), await splitScreen(forceWebGL, rippled, 'reuse', 'reflector'));
+  }
   const lakes: Record<string, { webgl: number[]; webgpu: number[]; fallback: number[] }> = {};
   // and the default view with the terrain stretched unevenly (its normals through the normal matrix)
   lakes.stretched = { webgl: lakeWebGL('default', true), webgpu: await lakeWebGPU(false, 'default', true), fallback: await lakeWebGPU(true, 'default', true) };
   for (const view of ['default', 'grazing', 'topDown', 'underwater'] as const) lakes[view] = { webgl: lakeWebGL(view), webgpu: await lakeWebGPU(false, view), fallback: await lakeWebGPU(true, view) };
-  return { size: SIZE, lakeSize: LAKE, frames, errors, unsupported, webgpuOnly, setterErrors, lakes, onChange, policy, mirror, rippledFrames, screenSpaceFrames, screenSpaceBelow: await screenSpaceBelow(), terrain: [await terrainHeights(false), await terrainHeights(true)], terrainProxy: await terrainProxy(), terrainOrthographic: await terrainOrthographic(), terrainShadows: await terrainShadows(), severalWaters: await severalWaters(), sameFrame: await sameFrameAndHeights(), setters: setterChecks(), reuseFallbacks: await reuseFallbacks() };
+  return { size: SIZE, lakeSize: LAKE, frames, errors, unsupported, webgpuOnly, setterErrors, lakes, onChange, policy, mirror, rippledFrames, screenSpaceFrames, screenSpaceBelow: await screenSpaceBelow(), terrain: [await terrainHeights(false), await terrainHeights(true)], terrainProxy: await terrainProxy(), terrainOrthographic: await terrainOrthographic(), terrainShadows: await terrainShadows(), severalWaters: await severalWaters(), sameFrame: await sameFrameAndHeights(), setters: setterChecks(), reuseFallbacks: await reuseFallbacks(), splitScreens };
 }
 
 run().then(
