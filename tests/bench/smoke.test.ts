@@ -58,6 +58,15 @@ it('bench --quick writes well-formed results.json, chart (SVG and PNG) and table
   expect(results.webgpu.results.find((r: { name: string }) => r.name === 'Shoal (WebGPU)').reflectionSource).toBe('planar pass');
   for (const r of results.webgpu.results) expect(Number.isFinite(r.cpuMedianMs) && r.cpuMedianMs > 0 && r.score.frame.deltaE >= 0).toBe(true);
   expect(readFileSync(join(out, 'speed-vs-accuracy-webgpu.svg'), 'utf8')).toContain('three Water2Mesh');
+  // and the user-like scene on WebGPURenderer, beside WaterMesh and Water2Mesh, with the WebGL scene's goals
+  const gpuUser = results.userScene.webgpu;
+  expect(gpuUser.results.map((r: { name: string }) => r.name)).toEqual(['floor (no water)', 'Shoal (WebGPU)', "Shoal (WebGPU), three's reflector()", 'Shoal (WebGPU), screen-space reflection', 'three WaterMesh', 'three Water2Mesh', 'floor, still camera', "Shoal (WebGPU) 'onChange', still camera"]);
+  const gpuSource = (name: string) => gpuUser.results.find((r: { name: string }) => r.name === name).reflectionSource;
+  expect([gpuSource('Shoal (WebGPU)'), gpuSource('Shoal (WebGPU), screen-space reflection'), gpuSource('three Water2Mesh')]).toEqual(['planar pass', 'screen space', null]);
+  for (const r of gpuUser.results) expect(Number.isFinite(r.cpuMedianMs) && r.cpuMedianMs > 0).toBe(true);
+  expect(Object.keys(gpuUser.goals).sort()).toEqual(['shoalToFloorMoving', 'shoalToFloorStill', 'water2MeshToShoal']);
+  expect(readFileSync(join(out, 'user-scene.md'), 'utf8')).toMatch(/\| Shoal \(WebGPU\) \| [\d.]+ \| [\d.]+× \|/);
+  expect(printed).toMatch(/user scene goal \(WebGPU\): ≤ 1\.35× the floor, moving camera: [\d.]+ (met|NOT met)/);
   expect(readFileSync(join(out, 'README.md'), 'utf8')).toMatch(/\| Shoal \(WebGPU\) \| [\d.]+ \|/);
   const svg = readFileSync(join(out, 'speed-vs-accuracy.svg'), 'utf8');
   expect(svg).toMatch(/^<svg [^>]*xmlns="http:\/\/www.w3.org\/2000\/svg"/);

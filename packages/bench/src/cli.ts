@@ -19,7 +19,7 @@ import { deviceRecord, runSweep, type Measurement } from './sweep.js';
 import { runBrowserSweep, runBrowserUserSweep, type BrowserSweep, type BrowserUserSweep } from './browserSweep.js';
 import { promote } from './promote.js';
 import { runUserSweep, type UserSweep } from './userSweep.js';
-import { runWebGPUSweep } from './webgpuSweep.js';
+import { runWebGPUSweep, runWebGPUUserSweep, type WebGPUUserSweep } from './webgpuSweep.js';
 import { userSceneMarkdown } from './userSceneReport.js';
 
 const { values } = parseArgs({ options: { quick: { type: 'boolean', default: false }, out: { type: 'string', default: 'docs/bench' }, size: { type: 'string' }, promote: { type: 'boolean', default: false }, from: { type: 'string', default: 'docs/bench/results.json' }, 'cache-dir': { type: 'string', default: 'node_modules/.cache/shoal-bench' }, 'user-scene-only': { type: 'boolean', default: false } } });
@@ -40,7 +40,7 @@ const started = Date.now();
 const log = (line: string): boolean => process.stderr.write(process.stderr.isTTY ? `\r${line}   ` : `${line}\n`);
 
 /** The user-like scene's sweep (needs no reference), in headless-gl and Chromium: user-scene.json and user-scene.md in `out`. */
-async function userScene(kit: ReturnType<typeof createHeadlessRenderer>): Promise<{ sweep: UserSweep; chromium: BrowserUserSweep | null; markdown: string }> {
+async function userScene(kit: ReturnType<typeof createHeadlessRenderer>): Promise<{ sweep: UserSweep; chromium: BrowserUserSweep | null; webgpu: WebGPUUserSweep | null; markdown: string }> {
   const sweep = runUserSweep({ kit, size, time, rounds: quick ? 6 : 24, warmup: quick ? 2 : 4, log });
   if (process.stderr.isTTY) process.stderr.write('\n');
   const device = deviceRecord(kit);
@@ -50,14 +50,22 @@ async function userScene(kit: ReturnType<typeof createHeadlessRenderer>): Promis
   } catch (error) {
     console.error(`bench: no Chromium run of the user scene (${(error as Error).message.split('\n')[0]})`);
   }
-  const markdown = userSceneMarkdown(sweep, device, chromium);
+  let webgpu: WebGPUUserSweep | null = null;
+  try {
+    webgpu = await runWebGPUUserSweep({ size, rounds: quick ? 3 : 8, warmup: 2, time });
+  } catch (error) {
+    console.error(`bench: no WebGPU run of the user scene (${(error as Error).message.split('\n')[0]})`);
+  }
+  const markdown = userSceneMarkdown(sweep, device, chromium, webgpu);
   mkdirSync(out, { recursive: true });
-  writeFileSync(join(out, 'user-scene.json'), `${JSON.stringify({ generated: new Date().toISOString(), quick, device, ...sweep, chromium }, null, 2)}\n`);
+  writeFileSync(join(out, 'user-scene.json'), `${JSON.stringify({ generated: new Date().toISOString(), quick, device, ...sweep, chromium, webgpu }, null, 2)}\n`);
   writeFileSync(join(out, 'user-scene.md'), markdown);
   for (const r of sweep.results) console.log(`  user scene: ${r.name.padEnd(34)} ${r.medianMs.toFixed(2).padStart(8)} ms  ${r.ratioToFloor.toFixed(2)}×`);
   for (const r of chromium?.results ?? []) console.log(`  user scene (Chromium): ${r.name.padEnd(34)} CPU ${r.ratioToFloor.toFixed(2)}×  GPU ${r.gpuRatioToFloor === null ? '—' : `${r.gpuRatioToFloor.toFixed(2)}×`}`);
   for (const g of Object.values(sweep.goals)) console.log(`  user scene goal: ${g.goal}: ${g.value.toFixed(2)} ${g.met ? 'met' : 'NOT met'}`);
-  return { sweep, chromium, markdown };
+  for (const r of webgpu?.results ?? []) console.log(`  user scene (WebGPU): ${r.name.padEnd(40)} CPU ${r.ratioToFloor.toFixed(2)}×`);
+  for (const g of Object.values(webgpu?.goals ?? {})) console.log(`  user scene goal (WebGPU): ${g.goal}: ${g.value.toFixed(2)} ${g.met ? 'met' : 'NOT met'}`);
+  return { sweep, chromium, webgpu, markdown };
 }
 if (values['user-scene-only']) {
   const kit = createHeadlessRenderer({ width: size, height: size });
@@ -139,7 +147,7 @@ const goals = {
   errorAtMostWater2s: { value: shoal.score.frame.deltaE - water2.score.frame.deltaE, met: shoal.score.frame.deltaE <= water2.score.frame.deltaE },
 };
 const referenceSummary = Object.fromEntries(references.map(({ view, image }) => [view.name, { residual: image.residual, seconds: image.seconds, cached: image.cached }]));
-const summary = { generated: new Date().toISOString(), quick, size, time, metric: 'whole-frame mean CIEDE2000, mean over the views', views: views.map((v) => v.name), references: referenceSummary, device, goals, results, pareto: points.filter((p) => p.pareto).map((p) => p.name), chromium: browserSweep, webgpu: webgpuSweep, userScene: { ...user.sweep, chromium: user.chromium } };
+const summary = { generated: new Date().toISOString(), quick, size, time, metric: 'whole-frame mean CIEDE2000, mean over the views', views: views.map((v) => v.name), references: referenceSummary, device, goals, results, pareto: points.filter((p) => p.pareto).map((p) => p.name), chromium: browserSweep, webgpu: webgpuSweep, userScene: { ...user.sweep, chromium: user.chromium, webgpu: user.webgpu } };
 writeFileSync(join(out, 'results.json'), `${JSON.stringify(summary, null, 2)}\n`);
 const svg = speedAccuracySVG(points, `Shoal: speed against accuracy (${size}², ${String(device.glRenderer)} / ${String(device.cpu)})`);
 writeFileSync(join(out, 'speed-vs-accuracy.svg'), svg);

@@ -45,11 +45,12 @@ export interface UserScene {
   dispose(): void;
 }
 
-const SIZE = 120;
+/** The side of the user's terrain and of the water laid on it. */
+export const USER_SCENE_SIZE = 120;
 
 /** Rolling hills that cross the water (y = 0): heights computed once, on the CPU, as a user's terrain is. */
 function terrainGeometry(segments: number): PlaneGeometry {
-  const geometry = new PlaneGeometry(SIZE, SIZE, segments, segments).rotateX(-Math.PI / 2);
+  const geometry = new PlaneGeometry(USER_SCENE_SIZE, USER_SCENE_SIZE, segments, segments).rotateX(-Math.PI / 2);
   const position = geometry.attributes.position!;
   for (let i = 0; i < position.count; i++) {
     const x = position.getX(i);
@@ -63,7 +64,16 @@ function terrainGeometry(segments: number): PlaneGeometry {
   return geometry;
 }
 
-export function buildUserScene(config: UserConfiguration, aspect: number, time: number): UserScene {
+/** The user's scene without any water: its objects, lights and the camera on its path (both renderers draw these). */
+export interface UserSceneContents {
+  scene: Scene;
+  camera: PerspectiveCamera;
+  /** Puts the camera at step `k` of its path (or holds it at step 0). */
+  place(k: number, still: boolean): void;
+  dispose(): void;
+}
+
+export function userSceneContents(aspect: number): UserSceneContents {
   const scene = new Scene();
   scene.background = new Color(0x9fb8d0);
   const sun = new DirectionalLight(0xfff3dd, 2.2);
@@ -99,12 +109,39 @@ export function buildUserScene(config: UserConfiguration, aspect: number, time: 
   trees.computeBoundingBox();
   trees.computeBoundingSphere();
   add(trees);
+  const camera = new PerspectiveCamera(55, aspect, 0.5, 500);
+  const place = (k: number, still: boolean): void => {
+    // a slow orbit over the lake, rising and falling: every frame differs
+    const t = still ? 0 : k;
+    const angle = 0.6 + 0.045 * t;
+    camera.position.set(52 * Math.cos(angle), 13 + 4 * Math.sin(0.11 * t), 52 * Math.sin(angle));
+    camera.lookAt(0, -1, 0);
+    camera.updateMatrixWorld();
+  };
+  place(0, true);
+  return {
+    scene,
+    camera,
+    place,
+    dispose() {
+      for (const resource of owned) resource.dispose();
+      trees.dispose();
+    },
+  };
+}
 
+export function buildUserScene(config: UserConfiguration, aspect: number, time: number): UserScene {
+  const contents = userSceneContents(aspect);
+  const { scene, camera } = contents;
   let water: WaterSystem | null = null;
   let peer: Peer | null = null;
-  if (config.water === 'plane') add(new Mesh(new PlaneGeometry(SIZE, SIZE).rotateX(-Math.PI / 2), new MeshBasicMaterial({ color: 0x1b4a52 })));
+  let plane: Mesh | null = null;
+  if (config.water === 'plane') {
+    plane = new Mesh(new PlaneGeometry(USER_SCENE_SIZE, USER_SCENE_SIZE).rotateX(-Math.PI / 2), new MeshBasicMaterial({ color: 0x1b4a52 }));
+    scene.add(plane);
+  }
   if (config.water === 'shoal' || config.water === 'shoal sky only') {
-    water = new WaterSystem({ size: SIZE, ...(config.options ?? {}) });
+    water = new WaterSystem({ size: USER_SCENE_SIZE, ...(config.options ?? {}) });
     water.reflection.tightFrustum = config.tightFrustum ?? true;
     water.update(time);
     if (config.water === 'shoal sky only') {
@@ -115,30 +152,21 @@ export function buildUserScene(config: UserConfiguration, aspect: number, time: 
     scene.add(water);
   }
   if (config.water === 'Water2') {
-    peer = createWater2(SIZE);
+    peer = createWater2(USER_SCENE_SIZE);
     scene.add(peer.object);
   }
-  const camera = new PerspectiveCamera(55, aspect, 0.5, 500);
-  const place = (k: number): void => {
-    // a slow orbit over the lake, rising and falling: every frame differs
-    const t = config.still ? 0 : k;
-    const angle = 0.6 + 0.045 * t;
-    camera.position.set(52 * Math.cos(angle), 13 + 4 * Math.sin(0.11 * t), 52 * Math.sin(angle));
-    camera.lookAt(0, -1, 0);
-    camera.updateMatrixWorld();
-  };
-  place(0);
   return {
     config,
     scene,
     camera,
     water,
-    place,
+    place: (k) => contents.place(k, config.still === true),
     dispose() {
       water?.dispose();
       peer?.dispose();
-      for (const resource of owned) resource.dispose();
-      trees.dispose();
+      plane?.geometry.dispose();
+      (plane?.material as Material | undefined)?.dispose();
+      contents.dispose();
     },
   };
 }

@@ -1,8 +1,9 @@
 // The user-like scene's results as Markdown: the table, the breakdown, the goals.
 import type { BrowserUserSweep } from './browserSweep.js';
 import type { PlanarDifference, UserSweep } from './userSweep.js';
+import type { WebGPUUserSweep } from './webgpuSweep.js';
 
-export function userSceneMarkdown(sweep: UserSweep, device: Record<string, unknown>, chromium: BrowserUserSweep | null): string {
+export function userSceneMarkdown(sweep: UserSweep, device: Record<string, unknown>, chromium: BrowserUserSweep | null, webgpu: WebGPUUserSweep | null = null): string {
   const b = sweep.breakdown;
   const share = (ms: number): string => `${ms.toFixed(2)} ms (${((100 * ms) / Math.max(b.total, 1e-9)).toFixed(0)}%)`;
   return [
@@ -35,6 +36,7 @@ export function userSceneMarkdown(sweep: UserSweep, device: Record<string, unkno
           ...chromiumBreakdown(chromium),
         ]
       : ['(No Chromium run of this scene: Chromium was not available.)', '']),
+    ...(webgpu ? webgpuSection(webgpu) : ['(No WebGPU run of this scene: Chromium had no WebGPU adapter.)', '']),
   ].join('\n');
 }
 
@@ -52,4 +54,20 @@ function chromiumBreakdown(chromium: BrowserUserSweep): string[] {
   const total = shoal - floor;
   const share = (ms: number): string => `${ms.toFixed(2)} ms (${((100 * ms) / Math.max(total, 1e-9)).toFixed(0)}%)`;
   return [`GPU time of Shoal's default beyond the floor (${total.toFixed(2)} ms), by the same differences: the water plane ${share(plane - floor)}, shading with the opaque copy ${share(skyOnly - plane)}, the reflection pass ${share(shoal - skyOnly)}.`, ''];
+}
+
+/** The same scene on WebGPURenderer, beside three's TSL waters. */
+function webgpuSection(webgpu: WebGPUUserSweep): string[] {
+  return [
+    `### The same scene on WebGPURenderer: ${webgpu.renderer}`,
+    '',
+    "@shoal/three/webgpu's water (Shoal's mirror, three's reflector() in its place, and the screen-space reflection) beside three's own TSL waters WaterMesh and Water2Mesh, on the same scene, camera path and standard materials. CPU time per frame, each frame waited for (three r187's timestamp query times the frame's last render pass only, so it is shown but not charted); ratios to this page's floor of the same camera.",
+    '',
+    '| configuration | CPU ms | × floor | last pass GPU ms | reflection from |',
+    '|---|---|---|---|---|',
+    ...webgpu.results.map((r) => `| ${r.name} | ${r.cpuMedianMs.toFixed(2)} | ${r.ratioToFloor.toFixed(2)}× | ${r.gpuMedianMs === null ? '—' : r.gpuMedianMs.toFixed(2)} | ${r.reflectionSource ?? '—'} |`),
+    '',
+    ...Object.values(webgpu.goals).map((g) => `- ${g.goal}: ${g.value.toFixed(2)}, ${g.met ? 'met' : 'not met'}.`),
+    '',
+  ];
 }
