@@ -70,3 +70,25 @@ it('the lake is the WebGL lake: the same views, terrain and water placement', ()
   gpu.dispose();
   gl.dispose();
 });
+
+it.each([['WebGL', webgl.createTerrain], ['WebGPU', webgpu.createTerrain]] as const)('a %s terrain\'s clone is its source: shape, size, sun and reflection stand-in', (_path, create) => {
+  const environment = new webgl.WaterEnvironment();
+  const source = create({ size: 50, segments: 8, reflectionSegments: 4, seed: 7, environment, bakeHeights: false });
+  const clone = source.clone();
+  expect([clone.size, clone.segments, clone.environment]).toEqual([50, 8, environment]);
+  expect(clone.geometry).toBe(source.geometry);
+  expect(clone.material).toBe(source.material);
+  // outside its 50-unit square there is no surface (the default terrain is 160 across)
+  expect(clone.heightAt(60, 0)).toBeNaN();
+  expect(clone.heightAt(3, -4)).toBe(source.heightAt(3, -4));
+  // the stand-in is the clone's own child, and is what the mirror swaps in (not its JSON)
+  expect(clone.reflectionProxy).not.toBeNull();
+  expect(clone.reflectionProxy).not.toBe(source.reflectionProxy);
+  expect(clone.reflectionProxy!.parent).toBe(clone);
+  expect(clone.userData.shoalReflectionProxy).toBe(clone.reflectionProxy);
+  expect(source.userData.shoalReflectionProxy).toBe(source.reflectionProxy);
+  expect(clone.children.filter((c) => c.name === 'ShoalTerrain.reflection')).toHaveLength(1);
+  // a shallow copy has no stand-in
+  const shallow = create().copy(source, false);
+  expect([shallow.reflectionProxy, shallow.userData.shoalReflectionProxy]).toEqual([null, undefined]);
+});

@@ -1,6 +1,7 @@
 import { Box3, Mesh, PlaneGeometry, Sphere, type Intersection, type Raycaster, type WebGLRenderer } from 'three';
 import { TerrainHeightBake } from './passes/TerrainHeightBake.js';
 import { TerrainMaterial } from './TerrainMaterial.js';
+import { copyKeepingProxy } from './terrainCopy.js';
 import { shapeBounds, terrainParameters } from './terrainSurface.js';
 import { raycastTerrain, terrainHeightAt } from './terrainQueries.js';
 import { createTerrainShadowMaterials } from './TerrainShadowMaterials.js';
@@ -87,10 +88,12 @@ export class Terrain extends Mesh<PlaneGeometry, TerrainMaterial> {
 
   /**
    * A clone draws as its source: the same geometry and material (three's clone shares them), so
-   * the source's bake, or none; not the default terrain its constructor began as.
+   * the source's bake, or none, and its reflection stand-in (copied with the children); not the
+   * default terrain its constructor began as.
    */
   override copy(source: this, recursive?: boolean): this {
-    super.copy(source, recursive);
+    const proxy = copyKeepingProxy(this, source, recursive, () => super.copy(source, recursive));
+    (this as { reflectionProxy: Mesh<PlaneGeometry, TerrainMaterial> | null }).reflectionProxy = proxy as Mesh<PlaneGeometry, TerrainMaterial> | null;
     if (this.heightBake !== source.heightBake) this.heightBake?.dispose();
     this.heightBake = source.heightBake;
     this.customDepthMaterial = source.customDepthMaterial;

@@ -15,6 +15,7 @@ import type { WaterEnvironment } from '../WaterEnvironment.js';
 import { shoalNodes, shoalNodesByOctaves } from './nodes.generated.js';
 import type { UniformValue } from './WaterNodeMaterial.js';
 import { TerrainHeightCompute } from './TerrainHeightCompute.js';
+import { copyKeepingProxy } from '../terrainCopy.js';
 
 type NodeValue = any;
 type NodeFunction = (...args: unknown[]) => NodeValue;
@@ -147,6 +148,22 @@ export class Terrain extends Mesh<PlaneGeometry, TerrainNodeMaterial> {
     this.updateBounds();
     this.onBeforeRender = (_renderer, _scene, camera) => this.viewFrom(camera);
     if (this.reflectionProxy) this.reflectionProxy.onBeforeRender = this.onBeforeRender;
+  }
+
+  /**
+   * A clone draws as its source: the same geometry and material (three's clone shares them), shape,
+   * sun and reflection stand-in (copied with the children); not the default terrain its
+   * constructor began as.
+   */
+  override copy(source: this, recursive?: boolean): this {
+    const proxy = copyKeepingProxy(this, source, recursive, () => super.copy(source, recursive)) as Mesh<PlaneGeometry, TerrainNodeMaterial> | null;
+    const self = this as { size: number; segments: number; environment: WaterEnvironment; reflectionProxy: Mesh<PlaneGeometry, TerrainNodeMaterial> | null };
+    self.size = source.size;
+    self.segments = source.segments;
+    self.environment = source.environment;
+    self.reflectionProxy = proxy;
+    if (proxy) proxy.onBeforeRender = this.onBeforeRender;
+    return this;
   }
 
   /** The view the lighting needs from this draw's camera (an orthographic one has one direction). */

@@ -1,0 +1,23 @@
+import type { Object3D } from 'three';
+
+/**
+ * Object3D.copy for a terrain with a reflection stand-in (`userData.shoalReflectionProxy`, its
+ * own child): three deep-copies userData through JSON, which would turn the stand-in into its
+ * JSON description, so it is left out of that copy; the clone's stand-in is its own copy of the
+ * source's child (a recursive copy), or none. Returns it.
+ */
+export function copyKeepingProxy<T extends Object3D>(target: T, source: T, recursive: boolean | undefined, copy: () => void): T['children'][number] | null {
+  const proxy = source.userData.shoalReflectionProxy as Object3D | undefined;
+  delete source.userData.shoalReflectionProxy;
+  const before = target.children.length;
+  try {
+    copy();
+  } finally {
+    if (proxy !== undefined) source.userData.shoalReflectionProxy = proxy;
+  }
+  const index = proxy ? source.children.indexOf(proxy) : -1;
+  const own = index >= 0 && recursive !== false ? target.children[before + index] ?? null : null;
+  if (own) target.userData.shoalReflectionProxy = own;
+  else delete target.userData.shoalReflectionProxy;
+  return own;
+}
