@@ -10,7 +10,7 @@ import type { Browser } from 'playwright-core';
 import { launchChromium, serveFolder } from '../helpers/browser';
 
 interface Frame { backend: string; refraction: string; reflectionPass?: string; pixels: number[]; mirrored: [number, number]; lastFrame?: Record<string, unknown>; memoryBefore?: Record<string, number>; memoryWith?: Record<string, number>; memoryLater?: Record<string, number>; memoryAfter?: Record<string, number> }
-interface Result { size: number; frames: Frame[]; errors: Errors; unsupported: string[]; webgpuOnly: Errors; setterErrors: string[]; lakeSize: number; lakes: Record<string, { webgl: number[]; webgpu: number[]; fallback: number[] }>; onChange: Record<string, Array<[string, boolean]>>; policy: Policy; mirror: Mirror[]; rippledFrames: Frame[]; screenSpaceFrames: Frame[]; screenSpaceBelow: Record<string, unknown>; terrain: TerrainHeights[]; terrainProxy: Record<string, number[]>; terrainOrthographic: number[][]; terrainShadows: { hills: Record<string, number[]>; boxShadow: number[]; boxNotReceived: number[] }; severalWaters: Record<string, WatersFrame> & { size: number }; sameFrame: SameFrame; setters: Record<string, string | number>; reuseFallbacks: Record<string, { lastFrame: Record<string, unknown>; pixel: number[]; greenPixels: number }>; splitScreens: SplitScreen[]; error?: string }
+interface Result { size: number; frames: Frame[]; errors: Errors; unsupported: string[]; webgpuOnly: Errors; setterErrors: string[]; lakeSize: number; lakes: Record<string, { webgl: number[]; webgpu: number[]; fallback: number[] }>; onChange: Record<string, Array<[string, boolean]>>; policy: Policy; mirror: Mirror[]; rippledFrames: Frame[]; screenSpaceFrames: Frame[]; screenSpaceBelow: Record<string, unknown>; terrain: TerrainHeights[]; terrainProxy: Record<string, number[]>; terrainOrthographic: number[][]; terrainShadows: { hills: Record<string, number[]>; boxShadow: number[]; boxNotReceived: number[] }; severalWaters: Record<string, WatersFrame> & { size: number }; sameFrame: SameFrame; setters: Record<string, string | number>; reuseFallbacks: Record<string, { lastFrame: Record<string, unknown>; pixel: number[]; greenPixels: number }>; splitScreens: SplitScreen[]; lakeLives: Array<{ backend: string; before: Record<string, number>; drawing: Record<string, number>; after: Record<string, number> }>; cameras: Array<{ backend: string; refraction: string; steady: number; crowded: number; after: number; lastFrame: Record<string, unknown> }>; error?: string }
 interface SplitScreen { backend: string; options: string; alone: number[][]; split: number[]; lastFrame: Record<string, unknown> }
 interface SameFrame { moved: number[]; movedFrame: Record<string, unknown>; fresh: number[]; calls: number[] }
 interface WatersFrame { renders: number; pixels: number[]; lastFrames: Array<Record<string, unknown>> }
@@ -168,7 +168,16 @@ it.each(BACKENDS)('on %s, the terrain\'s heights computed once (bakeHeights) dra
   expect(maxDifference(t.changed, t.perVertexChanged)).toBeLessThanOrEqual(1);
   // the change shows (the frames are not all one colour)
   expect(maxDifference(t.changed, t.baked)).toBeGreaterThan(20);
-  for (const key of ['geometries', 'attributes', 'programs', 'textures']) expect([key, t.memoryAfter[key]]).toEqual([key, t.memoryBefore[key]]);
+  // its dispose() returns every count, the compute pass's storage buffer and its binding included
+  expect(t.memoryAfter).toEqual(t.memoryBefore);
+  expect(t.memoryBefore.storageAttributes).toBeDefined();
+});
+
+it.each(BACKENDS)('on %s, the lake\'s dispose() (water, terrain, sky) returns every memory count', (backend) => {
+  const { before, drawing, after } = result.lakeLives.find((l) => l.backend === backend)!;
+  expect(drawing.renderTargets).toBeGreaterThan(before.renderTargets!);
+  expect(drawing.storageAttributes).toBeGreaterThan(before.storageAttributes!);
+  expect(after).toEqual(before);
 });
 
 it('the terrain\'s reflectionSegments stand-in is drawn by the mirror only', () => {
@@ -289,6 +298,15 @@ it.each(BACKENDS)('on %s, each view of a split screen is drawn as it is alone (p
   const apart = splits.flatMap((split) => [0, 1].map((half) => ({ view: `${split.options}, half ${half}`, ...halfDifference(split, half) })));
   const resampled = (view: string) => backend === 'WebGL2 fallback' && view.includes('"reflector"');
   expect(apart.filter((a) => (resampled(a.view) ? a.mean > 0.25 : a.max > 1))).toEqual([]);
+});
+
+it.each(BACKENDS)('on %s, cameras an app drops give up their pass targets once 60 frames undrawn', (backend) => {
+  for (const c of result.cameras.filter((k) => k.backend === backend)) {
+    // a mirror target per camera in use ('separate': and a refraction target); none kept for the dropped ones
+    expect([c.refraction, c.crowded - c.steady]).toEqual([c.refraction, c.refraction === 'separate' ? 40 : 20]);
+    expect([c.refraction, c.after]).toEqual([c.refraction, c.steady]);
+    expect(c.lastFrame.reflectionDrawn).toBe(true);
+  }
 });
 
 it.each(CASES)('on %s (%s refraction, %s), dispose() frees what the water made, and nothing grows per frame', (backend, refraction, pass) => {

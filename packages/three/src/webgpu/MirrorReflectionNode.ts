@@ -6,12 +6,13 @@
 // reflection's own layers; stand-ins named by userData.shoalReflectionProxy. A texture node (as
 // three's ReflectorNode is) sampled at the mirrored screen position, whose pass runs before each
 // render that draws the water.
-import { Camera, Color, HalfFloatType, Layers, Matrix4, Node, NodeUpdateType, Plane, RenderTarget, TextureNode, Vector2, Vector3, Vector4, type Material, type NodeBuilder, type NodeFrame, type Object3D, type Renderer, type Scene, type Texture } from 'three/webgpu';
+import { Camera, Color, Layers, Matrix4, Node, NodeUpdateType, Plane, RenderTarget, TextureNode, Vector2, Vector3, Vector4, type Material, type NodeBuilder, type NodeFrame, type Object3D, type Renderer, type Scene, type Texture } from 'three/webgpu';
 import { viewportUV } from 'three/tsl';
 import { applyObliqueNearPlane, obliqueClipFits, reflectCamera, waterClipPlane } from '../mirrorCamera.js';
 import { ReflectionProxies } from '../passes/ReflectionProxies.js';
 import { SideCull } from '../passes/SideCull.js';
 import { waterPasses } from './passDepth.js';
+import { PerCameraTargets } from './PerCameraTargets.js';
 import { viewSize } from './viewSize.js';
 import { narrowProjection, reflectionRegion, type ReflectedSurface } from '../passes/visibleRegion.js';
 
@@ -54,11 +55,10 @@ export interface MirrorPassReport {
   texels: number;
 }
 
-/** Renders the mirrored scene into a target per camera (the pass half of MirrorReflectionNode). */
+/** Renders the mirrored scene into a target per camera (the pass half of MirrorReflectionNode; PerCameraTargets). */
 class MirrorPassNode extends Node {
-  readonly targets = new Map<Camera, RenderTarget>();
+  private readonly perCamera = new PerCameraTargets((target) => this.output.released(target));
   readonly last: MirrorPassReport = { drawn: false, drawCalls: 0, culled: 0, texels: 0 };
-  private readonly mirrors = new Map<Camera, Camera>();
   private readonly clip = new Plane();
   private readonly region = new Vector4();
   private readonly cull = new SideCull();
@@ -82,18 +82,14 @@ class MirrorPassNode extends Node {
     viewSize(renderer, this.surface.resolutionScale, _size);
     const { x: width, y: height } = _size;
 
-    let mirror = this.mirrors.get(camera);
-    if (!mirror) {
-      mirror = camera.clone();
-      this.mirrors.set(camera, mirror);
-    }
+    const mirror = this.perCamera.copyOf(camera, (frame as unknown as { frameId: number }).frameId);
     // the renderer rebuilds a camera's projection when its coordinate system differs, losing the oblique row
     mirror.coordinateSystem = camera.coordinateSystem;
     reflectCamera(camera, plane, mirror);
     _viewProjection.multiplyMatrices(mirror.projectionMatrix, mirror.matrixWorldInverse);
     const region = this.region.set(0, 0, width, height);
     if (this.output.tightFrustum) reflectionRegion(camera, this.surface.reflected(scene, camera), _viewProjection, width, height, region);
-    const kept = this.targets.get(camera);
+    const kept = this.perCamera.targetOf(camera);
     if (kept) this.output.value = kept.texture;
     const wanted = this.surface.wanted(frame, cameraInFront, region);
     if (wanted !== true) {
@@ -101,12 +97,8 @@ class MirrorPassNode extends Node {
       if (wanted !== false) this.output.value = wanted;
       return undefined;
     }
-    let target = kept;
-    if (!target) {
-      target = new RenderTarget(width, height, { type: HalfFloatType });
-      this.targets.set(camera, target);
-      this.output.value = target.texture;
-    }
+    const target = this.perCamera.makeTarget(camera, width, height);
+    this.output.value = target.texture;
     if (target.width !== width || target.height !== height) target.setSize(width, height);
 
     mirror.layers.mask &= this.surface.layers.mask;
@@ -161,9 +153,7 @@ class MirrorPassNode extends Node {
   }
 
   override dispose(): void {
-    for (const target of this.targets.values()) target.dispose();
-    this.targets.clear();
-    this.mirrors.clear();
+    this.perCamera.dispose();
     super.dispose();
   }
 }
@@ -186,6 +176,11 @@ export class MirrorReflectionNode extends TextureNode {
     super(placeholder.texture, viewportUV.flipX());
     this.placeholder = placeholder;
     this.pass = new MirrorPassNode(this, surface);
+  }
+
+  /** A pass's target is given up: sample the placeholder if it was this one's image. */
+  released(target: RenderTarget): void {
+    if (this.value === target.texture) this.value = this.placeholder.texture;
   }
 
   /** What the last pass did (see MirrorPassReport). */

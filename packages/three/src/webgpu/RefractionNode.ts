@@ -3,11 +3,12 @@
 // three's Refractor and the WebGL RefractionPass do; mirrorCamera.ts handles WebGPU's depth range),
 // sampled at the fragment's screen position like the opaque pass's image. A texture node (as
 // three's ReflectorNode is) whose pass runs before each render that draws the water.
-import { Color, HalfFloatType, Node, NodeUpdateType, Plane, RenderTarget, TextureNode, Vector2, Vector3, type Camera, type Material, type NodeBuilder, type NodeFrame, type Object3D, type Renderer, type Scene } from 'three/webgpu';
+import { Color, Node, NodeUpdateType, Plane, RenderTarget, TextureNode, Vector2, Vector3, type Camera, type Material, type NodeBuilder, type NodeFrame, type Object3D, type Renderer, type Scene } from 'three/webgpu';
 import { viewportUV } from 'three/tsl';
 import { applyObliqueNearPlane, copyDrawingProperties, obliqueClipFits, waterClipPlane } from '../mirrorCamera.js';
 import { SideCull } from '../passes/SideCull.js';
 import { waterPasses } from './passDepth.js';
+import { PerCameraTargets } from './PerCameraTargets.js';
 import { viewSize } from './viewSize.js';
 
 const _size = new Vector2();
@@ -32,10 +33,9 @@ export interface RefractedSurface {
   showInPlane(): void;
 }
 
-/** Renders the scene beyond the plane into a target per camera (the pass half of RefractionNode). */
+/** Renders the scene beyond the plane into a target per camera (the pass half of RefractionNode; PerCameraTargets). */
 class RefractionPassNode extends Node {
-  readonly targets = new Map<Camera, RenderTarget>();
-  private readonly views = new Map<Camera, Camera>();
+  private readonly perCamera = new PerCameraTargets((target) => this.output.released(target));
   private readonly clip = new Plane();
   private readonly cull = new SideCull();
   private readonly ignores = (object: Object3D): boolean => this.surface.ignores(object);
@@ -51,11 +51,7 @@ class RefractionPassNode extends Node {
     const { renderer, scene, camera, material } = frame as unknown as { renderer: Renderer; scene: Scene; camera: Camera; material: Material };
     const plane = this.surface.plane;
     const cameraInFront = plane.distanceToPoint(_eye.setFromMatrixPosition(camera.matrixWorld)) >= 0;
-    let view = this.views.get(camera);
-    if (!view) {
-      view = camera.clone();
-      this.views.set(camera, view);
-    }
+    const view = this.perCamera.copyOf(camera, (frame as unknown as { frameId: number }).frameId);
     view.matrixWorld.copy(camera.matrixWorld);
     view.matrixWorldInverse.copy(camera.matrixWorldInverse);
     view.projectionMatrix.copy(camera.projectionMatrix);
@@ -67,12 +63,8 @@ class RefractionPassNode extends Node {
     const oblique = obliqueClipFits(camera, plane);
     if (oblique) applyObliqueNearPlane(view, this.clip);
 
-    let target = this.targets.get(camera);
-    if (!target) {
-      target = new RenderTarget(1, 1, { type: HalfFloatType });
-      this.targets.set(camera, target);
-    }
     viewSize(renderer, this.surface.resolutionScale, _size);
+    const target = this.perCamera.makeTarget(camera, _size.x, _size.y);
     target.setSize(_size.x, _size.y);
 
     const previousTarget = renderer.getRenderTarget();
@@ -112,9 +104,7 @@ class RefractionPassNode extends Node {
   }
 
   override dispose(): void {
-    for (const target of this.targets.values()) target.dispose();
-    this.targets.clear();
-    this.views.clear();
+    this.perCamera.dispose();
     super.dispose();
   }
 }
@@ -135,6 +125,11 @@ export class RefractionNode extends TextureNode {
   override setup(builder: NodeBuilder) {
     this.pass.build(builder);
     return super.setup(builder);
+  }
+
+  /** A pass's target is given up: sample the placeholder if it was this one's image. */
+  released(target: RenderTarget): void {
+    if (this.value === target.texture) this.value = this.placeholder.texture;
   }
 
   override dispose(): void {

@@ -703,6 +703,71 @@ async function splitScreen(forceWebGL: boolean, options: Record<string, unknown>
   return { backend: forceWebGL ? 'WebGL2 fallback' : 'WebGPU', options: JSON.stringify({ ...options, refraction, reflectionPass }), alone: alone.map((a) => a.pixels), split: split.pixels, lastFrame: split.lastFrame };
 }
 
+/**
+ * Cameras made and dropped as an app goes (one frame each): the passes hold a target per camera
+ * in use, and give it up once the camera has gone 60 frames undrawn.
+ */
+async function manyCameras(forceWebGL: boolean, refraction: Refraction) {
+  const renderer = new WebGPURenderer({ forceWebGL });
+  await renderer.init();
+  renderer.setSize(SIZE, SIZE, false);
+  const isWebGPU = (renderer.backend as { isWebGPUBackend?: boolean }).isWebGPUBackend === true;
+  const target = isWebGPU ? new RenderTarget(SIZE, SIZE) : null;
+  const { scene, camera } = buildScene();
+  const w = new GPUWaterSystem({ ...water, refraction });
+  scene.add(w);
+  renderer.setRenderTarget(target);
+  // each render its own animation frame: three counts frames by them
+  const frameFrom = async (view: THREE.Camera) => {
+    await new Promise(requestAnimationFrame);
+    renderer.render(scene, view);
+  };
+  await frameFrom(camera);
+  await frameFrom(camera);
+  const steady = renderer.info.memory.renderTargets;
+  for (let k = 0; k < 20; k++) {
+    const other = camera.clone();
+    other.position.x += 0.1 * k;
+    other.updateMatrixWorld();
+    await frameFrom(other);
+  }
+  const crowded = renderer.info.memory.renderTargets;
+  for (let k = 0; k < 64; k++) await frameFrom(camera);
+  const after = renderer.info.memory.renderTargets;
+  const lastFrame = { ...w.lastFrame };
+  w.dispose();
+  target?.dispose();
+  renderer.dispose();
+  return { backend: isWebGPU ? 'WebGPU' : 'WebGL2 fallback', refraction, steady, crowded, after, lastFrame };
+}
+
+/** The memory counts before the lake (water, terrain, sky), while it draws, and after its dispose(). */
+async function lakeLife(forceWebGL: boolean) {
+  const renderer = new WebGPURenderer({ forceWebGL });
+  await renderer.init();
+  renderer.setSize(SIZE, SIZE, false);
+  const isWebGPU = (renderer.backend as { isWebGPUBackend?: boolean }).isWebGPUBackend === true;
+  const target = isWebGPU ? new RenderTarget(SIZE, SIZE) : null;
+  renderer.setRenderTarget(target);
+  const empty = new THREE.Scene();
+  const lake = createGPULake({ time: 2 });
+  const frameOf = async (scene: THREE.Scene) => {
+    await new Promise(requestAnimationFrame);
+    renderer.render(scene, lake.camera);
+  };
+  await frameOf(empty);
+  const before = { ...renderer.info.memory };
+  await frameOf(lake.scene);
+  await frameOf(lake.scene);
+  const drawing = { ...renderer.info.memory };
+  lake.dispose();
+  await frameOf(empty);
+  const after = { ...renderer.info.memory };
+  target?.dispose();
+  renderer.dispose();
+  return { backend: isWebGPU ? 'WebGPU' : 'WebGL2 fallback', before, drawing, after };
+}
+
 const LAKE = 128;
 
 /** The paper's lake at t = 2 s in the default view, by each path; rows top-down. */
@@ -792,11 +857,14 @@ async function run() {
   for (const forceWebGL of [false, true]) {
     splitScreens.push(await splitScreen(forceWebGL, rippled, 'reuse'), await splitScreen(forceWebGL, rippled, 'separate'), await splitScreen(forceWebGL, screenSpace, 'reuse'), await splitScreen(forceWebGL, rippled, 'reuse', 'reflector'));
   }
+  const lakeLives = [await lakeLife(false), await lakeLife(true)];
+  const cameras = [];
+  for (const forceWebGL of [false, true]) for (const refraction of ['reuse', 'separate'] as const) cameras.push(await manyCameras(forceWebGL, refraction));
   const lakes: Record<string, { webgl: number[]; webgpu: number[]; fallback: number[] }> = {};
   // and the default view with the terrain stretched unevenly (its normals through the normal matrix)
   lakes.stretched = { webgl: lakeWebGL('default', true), webgpu: await lakeWebGPU(false, 'default', true), fallback: await lakeWebGPU(true, 'default', true) };
   for (const view of ['default', 'grazing', 'topDown', 'underwater'] as const) lakes[view] = { webgl: lakeWebGL(view), webgpu: await lakeWebGPU(false, view), fallback: await lakeWebGPU(true, view) };
-  return { size: SIZE, lakeSize: LAKE, frames, errors, unsupported, webgpuOnly, setterErrors, lakes, onChange, policy, mirror, rippledFrames, screenSpaceFrames, screenSpaceBelow: await screenSpaceBelow(), terrain: [await terrainHeights(false), await terrainHeights(true)], terrainProxy: await terrainProxy(), terrainOrthographic: await terrainOrthographic(), terrainShadows: await terrainShadows(), severalWaters: await severalWaters(), sameFrame: await sameFrameAndHeights(), setters: setterChecks(), reuseFallbacks: await reuseFallbacks(), splitScreens };
+  return { size: SIZE, lakeSize: LAKE, frames, errors, unsupported, webgpuOnly, setterErrors, lakes, onChange, policy, mirror, rippledFrames, screenSpaceFrames, screenSpaceBelow: await screenSpaceBelow(), terrain: [await terrainHeights(false), await terrainHeights(true)], terrainProxy: await terrainProxy(), terrainOrthographic: await terrainOrthographic(), terrainShadows: await terrainShadows(), severalWaters: await severalWaters(), sameFrame: await sameFrameAndHeights(), setters: setterChecks(), reuseFallbacks: await reuseFallbacks(), splitScreens, cameras, lakeLives };
 }
 
 run().then(
