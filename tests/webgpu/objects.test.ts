@@ -89,6 +89,25 @@ it.each([['WebGL', webgl.createTerrain], ['WebGPU', webgpu.createTerrain]] as co
   expect(source.userData.shoalReflectionProxy).toBe(source.reflectionProxy);
   expect(clone.children.filter((c) => c.name === 'ShoalTerrain.reflection')).toHaveLength(1);
   // a shallow copy has no stand-in
-  const shallow = create().copy(source, false);
+  const shallow = (create() as typeof source).copy(source as never, false);
   expect([shallow.reflectionProxy, shallow.userData.shoalReflectionProxy]).toEqual([null, undefined]);
+});
+
+it('an older three, or the other kind of renderer, gets an error naming what to use', async () => {
+  const { checkWebGPURevision } = await import('../../packages/three/src/rendererCheck');
+  expect(errorOf(() => checkWebGPURevision('186'))).toBe('Error: @shoal/three/webgpu needs three r187 or later (its WebGPURenderer and TSL), found r186: upgrade three, or draw with WebGLRenderer and @shoal/three');
+  expect(errorOf(() => checkWebGPURevision('dev'))).toMatch(/found rdev/);
+  expect(errorOf(() => checkWebGPURevision(THREE.REVISION))).toBe('no error');
+  // each water's first step of a draw: the other renderer is named before three fails in its own terms
+  const scene = new THREE.Scene();
+  const camera = new THREE.PerspectiveCamera();
+  const draw = (water: THREE.Object3D, renderer: object) => () => {
+    const surface = water.children.find((c) => c.name === 'ShoalWater.surface')!;
+    surface.onBeforeRender(renderer as never, scene, camera, (surface as THREE.Mesh).geometry, (surface as THREE.Mesh).material as THREE.Material, null as never);
+  };
+  const [gl, gpu] = [new webgl.WaterSystem(), new webgpu.WaterSystem()];
+  expect(errorOf(draw(gl, { isWebGPURenderer: true }))).toBe('TypeError: WaterSystem from @shoal/three is drawn by WebGLRenderer: for WebGPURenderer, import WaterSystem from @shoal/three/webgpu');
+  expect(errorOf(draw(gpu, { isWebGLRenderer: true }))).toBe('TypeError: WaterSystem from @shoal/three/webgpu is drawn by WebGPURenderer: for WebGLRenderer, import WaterSystem from @shoal/three');
+  gl.dispose();
+  gpu.dispose();
 });

@@ -13,6 +13,7 @@ import { placeSurface, surfaceCorners, surfacePlane } from './surfacePlane.js';
 import type { WaterEnvironment } from './WaterEnvironment.js';
 import { WaterMaterial } from './WaterMaterial.js';
 import { resolveWaterSystemOptions, type ReflectionMethod, type RefractionMode, type WaterSystemOptions } from './waterSystemOptions.js';
+import { checkRendererKind } from './rendererCheck.js';
 
 export type { ClipMode, ReflectionUpdate } from './passes/ReflectionPass.js';
 export type { ReflectionMethod, RefractionMode, WaterSystemOptions } from './waterSystemOptions.js';
@@ -218,6 +219,7 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
   }
 
   private beforeSurfaceRender(renderer: WebGLRenderer, scene: Scene, camera: Camera): void {
+    checkRendererKind(renderer, false);
     this.placeForCamera(camera);
     const skyInScene = this.skyInScene(scene);
     this.describeSky(scene, skyInScene);

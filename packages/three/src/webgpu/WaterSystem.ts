@@ -16,6 +16,7 @@ import { Box3, Layers, Matrix3, Mesh, Object3D, PlaneGeometry, Plane, RenderTarg
 import { reflector, select, viewportUV } from 'three/tsl';
 import { checkChoice, checkNumber, checkOptionsObject } from '../options.js';
 import { isDrawnIn } from '../drawnIn.js';
+import { checkRendererKind } from '../rendererCheck.js';
 import { placeSurface, surfaceCorners, surfacePlane } from '../surfacePlane.js';
 import type { WaterEnvironment } from '../WaterEnvironment.js';
 import { resolveWaterSystemOptions, type ReflectionMethod, type RefractionMode, type WaterSystemOptions } from '../waterSystemOptions.js';
@@ -537,6 +538,7 @@ export class WaterSystem extends Object3D implements CoplanarWater {
   }
 
   private beforeSurfaceRender(renderer: Renderer, camera: Camera): void {
+    checkRendererKind(renderer, true);
     // each draw of the surface outside the passes decides anew (its passes run after this): the
     // same camera may move between two renders of one animation frame
     if (!waterPasses.inside()) this.decidedFor.frame = -1;

@@ -1,11 +1,17 @@
 /**
  * Shoal's water, sky and terrain for three's WebGPURenderer (WebGPU, or its WebGL2 fallback): the
  * same options and shading as `@shoal/three`'s, as node materials whose shading is generated from
- * the GLSL chunks at build time. Needs three r187 or later.
+ * the GLSL chunks at build time. Needs three r187 or later (importing it with an older three
+ * throws, saying so); @shoal/three's peer range ends at r187.
  *
  * @packageDocumentation
  * @module @shoal/three/webgpu
  */
+import { REVISION } from 'three/webgpu';
+import { checkWebGPURevision } from '../rendererCheck.js';
+
+checkWebGPURevision(REVISION);
+
 export { WaterSystem, type ReflectionPassKind, type WebGPUWaterSystemOptions } from './WaterSystem.js';
 export { MirrorReflectionNode, type MirroredSurface, type MirrorPassReport } from './MirrorReflectionNode.js';
 export { WaterNodeMaterial, type WaterNodeUniforms, type UniformValue, type ReflectionSampler } from './WaterNodeMaterial.js';

@@ -768,6 +768,24 @@ async function lakeLife(forceWebGL: boolean) {
   return { backend: isWebGPU ? 'WebGPU' : 'WebGL2 fallback', before, drawing, after };
 }
 
+/** Each water drawn by the other kind of renderer: the errors it gives. */
+async function wrongRenderers() {
+  const gpuRenderer = new WebGPURenderer();
+  await gpuRenderer.init();
+  const glRenderer = new THREE.WebGLRenderer();
+  const { scene, camera } = buildScene();
+  const attempt = (renderer: { render(s: THREE.Scene, c: THREE.Camera): void }, w: THREE.Object3D & { dispose(): void }) => {
+    scene.add(w);
+    const error = errorOf(() => renderer.render(scene, camera));
+    w.dispose();
+    return error;
+  };
+  const errors = { webglWaterOnWebGPU: attempt(gpuRenderer, new GLWaterSystem(water)), webgpuWaterOnWebGL: attempt(glRenderer, new GPUWaterSystem(water)) };
+  gpuRenderer.dispose();
+  glRenderer.dispose();
+  return errors;
+}
+
 const LAKE = 128;
 
 /** The paper's lake at t = 2 s in the default view, by each path; rows top-down. */
@@ -858,13 +876,14 @@ async function run() {
     splitScreens.push(await splitScreen(forceWebGL, rippled, 'reuse'), await splitScreen(forceWebGL, rippled, 'separate'), await splitScreen(forceWebGL, screenSpace, 'reuse'), await splitScreen(forceWebGL, rippled, 'reuse', 'reflector'));
   }
   const lakeLives = [await lakeLife(false), await lakeLife(true)];
+  const wrongRenderer = await wrongRenderers();
   const cameras = [];
   for (const forceWebGL of [false, true]) for (const refraction of ['reuse', 'separate'] as const) cameras.push(await manyCameras(forceWebGL, refraction));
   const lakes: Record<string, { webgl: number[]; webgpu: number[]; fallback: number[] }> = {};
   // and the default view with the terrain stretched unevenly (its normals through the normal matrix)
   lakes.stretched = { webgl: lakeWebGL('default', true), webgpu: await lakeWebGPU(false, 'default', true), fallback: await lakeWebGPU(true, 'default', true) };
   for (const view of ['default', 'grazing', 'topDown', 'underwater'] as const) lakes[view] = { webgl: lakeWebGL(view), webgpu: await lakeWebGPU(false, view), fallback: await lakeWebGPU(true, view) };
-  return { size: SIZE, lakeSize: LAKE, frames, errors, unsupported, webgpuOnly, setterErrors, lakes, onChange, policy, mirror, rippledFrames, screenSpaceFrames, screenSpaceBelow: await screenSpaceBelow(), terrain: [await terrainHeights(false), await terrainHeights(true)], terrainProxy: await terrainProxy(), terrainOrthographic: await terrainOrthographic(), terrainShadows: await terrainShadows(), severalWaters: await severalWaters(), sameFrame: await sameFrameAndHeights(), setters: setterChecks(), reuseFallbacks: await reuseFallbacks(), splitScreens, cameras, lakeLives };
+  return { size: SIZE, lakeSize: LAKE, frames, errors, unsupported, webgpuOnly, setterErrors, lakes, onChange, policy, mirror, rippledFrames, screenSpaceFrames, screenSpaceBelow: await screenSpaceBelow(), terrain: [await terrainHeights(false), await terrainHeights(true)], terrainProxy: await terrainProxy(), terrainOrthographic: await terrainOrthographic(), terrainShadows: await terrainShadows(), severalWaters: await severalWaters(), sameFrame: await sameFrameAndHeights(), setters: setterChecks(), reuseFallbacks: await reuseFallbacks(), splitScreens, cameras, lakeLives, wrongRenderer };
 }
 
 run().then(
