@@ -111,3 +111,16 @@ it('an older three, or the other kind of renderer, gets an error naming what to 
   gl.dispose();
   gpu.dispose();
 });
+
+it("with three's reflector() the WebGPU water refuses reflectionLayers, as an option and as a member", () => {
+  const water = new webgpu.WaterSystem({ reflectionPass: 'reflector' });
+  const message = "RangeError: WaterSystem: reflectionLayers needs reflectionPass 'mirror' (the default): three's reflector() has no layers of its own";
+  expect(errorOf(() => new webgpu.WaterSystem({ reflectionPass: 'reflector', reflectionLayers: new THREE.Layers() }))).toBe(message);
+  expect(errorOf(() => water.reflectionLayers.disable(1))).toBe(message);
+  // Shoal's own mirror draws them
+  const mirrored = new webgpu.WaterSystem();
+  mirrored.reflectionLayers.disable(1);
+  expect(mirrored.reflectionLayers.isEnabled(1)).toBe(false);
+  water.dispose();
+  mirrored.dispose();
+});

@@ -240,8 +240,13 @@ export class WaterSystem extends Object3D implements CoplanarWater {
     this.bias = checked;
   }
 
-  /** The layers the reflection draws, with the camera's own (all by default): enable or disable layers on it. With reflectionPass 'reflector', three's reflector draws the camera's layers. */
+  /**
+   * The layers the reflection draws, with the camera's own (all by default): enable or disable
+   * layers on it. With reflectionPass 'reflector' it throws: three's reflector draws the camera's
+   * layers, and changes here would be lost without a word.
+   */
   get reflectionLayers(): Layers {
+    if (this.reflectors) throw new RangeError(`${OWNER}: reflectionLayers needs reflectionPass 'mirror' (the default): three's reflector() has no layers of its own`);
     return this.mirrorLayers;
   }
 
