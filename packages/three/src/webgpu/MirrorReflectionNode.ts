@@ -6,20 +6,19 @@
 // reflection's own layers; stand-ins named by userData.shoalReflectionProxy. A texture node (as
 // three's ReflectorNode is) sampled at the mirrored screen position, whose pass runs before each
 // render that draws the water.
-import { Camera, Color, Layers, Matrix4, Node, NodeUpdateType, Plane, RenderTarget, TextureNode, Vector2, Vector3, Vector4, type Material, type NodeBuilder, type NodeFrame, type Object3D, type Renderer, type Scene, type Texture } from 'three/webgpu';
+import { Camera, Layers, Matrix4, Node, NodeUpdateType, Plane, RenderTarget, TextureNode, Vector2, Vector3, Vector4, type Material, type NodeBuilder, type NodeFrame, type Object3D, type Renderer, type Scene, type Texture } from 'three/webgpu';
 import { viewportUV } from 'three/tsl';
 import { applyObliqueNearPlane, obliqueClipFits, reflectCamera, waterClipPlane } from '../mirrorCamera.js';
 import { ReflectionProxies } from '../passes/ReflectionProxies.js';
 import { SideCull } from '../passes/SideCull.js';
 import { waterPasses } from './passDepth.js';
+import { drawWaterPass } from './drawWaterPass.js';
 import { PerCameraTargets } from './PerCameraTargets.js';
 import { viewSize } from './viewSize.js';
 import { narrowProjection, reflectionRegion, type ReflectedSurface } from '../passes/visibleRegion.js';
 
 const _size = new Vector2();
 const _eye = new Vector3();
-/** The clear colour a pass found, put back after it (a module scratch: passes do not nest, passDepth.ts). */
-const _found = new Color();
 const _viewProjection = new Matrix4();
 
 /** What the pass needs of its water, read as it draws. */
@@ -116,34 +115,18 @@ class MirrorPassNode extends Node {
       target.scissorTest = true;
     }
 
-    const previousTarget = renderer.getRenderTarget();
-    const previousAutoClear = renderer.autoClear;
-    const clearColor = renderer.getClearColor(_found);
-    const clearAlpha = renderer.getClearAlpha();
     const drawCallsBefore = renderer.info.render.drawCalls;
-    material.visible = false;
-    this.surface.hideInPlane(scene);
-    this.proxies.swap(scene);
-    try {
+    drawWaterPass(renderer, scene, mirror, target, material, this.surface, () => {
+      this.proxies.swap(scene);
       // with the oblique near plane three's frustum test leaves out what lies wholly beyond the plane
       last.culled = oblique ? 0 : this.cull.hide(scene, plane, cameraInFront, clipBias, this.ignores);
-      renderer.autoClear = true;
-      renderer.setRenderTarget(target);
-      waterPasses.enter();
-      renderer.render(scene, mirror);
-    } finally {
-      waterPasses.leave();
+    }, () => {
       this.cull.restore();
       this.proxies.restore();
-      this.surface.showInPlane();
-      renderer.setClearColor(clearColor, clearAlpha);
-      renderer.setRenderTarget(previousTarget);
-      renderer.autoClear = previousAutoClear;
-      material.visible = true;
       target.viewport.set(0, 0, width, height);
       target.scissor.set(0, 0, width, height);
       target.scissorTest = false;
-    }
+    });
     last.drawn = true;
     last.drawCalls = renderer.info.render.drawCalls - drawCallsBefore;
     last.texels = region.z * region.w;

@@ -3,17 +3,16 @@
 // three's Refractor and the WebGL RefractionPass do; mirrorCamera.ts handles WebGPU's depth range),
 // sampled at the fragment's screen position like the opaque pass's image. A texture node (as
 // three's ReflectorNode is) whose pass runs before each render that draws the water.
-import { Color, Node, NodeUpdateType, Plane, RenderTarget, TextureNode, Vector2, Vector3, type Camera, type Material, type NodeBuilder, type NodeFrame, type Object3D, type Renderer, type Scene } from 'three/webgpu';
+import { Node, NodeUpdateType, Plane, RenderTarget, TextureNode, Vector2, Vector3, type Camera, type Color, type Material, type NodeBuilder, type NodeFrame, type Object3D, type Renderer, type Scene } from 'three/webgpu';
 import { viewportUV } from 'three/tsl';
 import { applyObliqueNearPlane, copyDrawingProperties, obliqueClipFits, waterClipPlane } from '../mirrorCamera.js';
 import { SideCull } from '../passes/SideCull.js';
 import { waterPasses } from './passDepth.js';
+import { drawWaterPass } from './drawWaterPass.js';
 import { PerCameraTargets } from './PerCameraTargets.js';
 import { viewSize } from './viewSize.js';
 
 const _size = new Vector2();
-/** The clear colour a pass found, put back after it (a module scratch: passes do not nest, passDepth.ts). */
-const _found = new Color();
 const _eye = new Vector3();
 
 /** What the pass needs of its water: the plane, the colour of deep water, the sky to hide, the target scale, the clip bias. */
@@ -67,16 +66,10 @@ class RefractionPassNode extends Node {
     const target = this.perCamera.makeTarget(camera, _size.x, _size.y);
     target.setSize(_size.x, _size.y);
 
-    const previousTarget = renderer.getRenderTarget();
-    const previousAutoClear = renderer.autoClear;
     const background = scene.background;
     const sky = this.surface.sky;
     const skyVisible = sky?.visible ?? false;
-    const clearColor = renderer.getClearColor(_found);
-    const clearAlpha = renderer.getClearAlpha();
-    material.visible = false;
-    this.surface.hideInPlane(scene);
-    try {
+    drawWaterPass(renderer, scene, view, target, material, this.surface, () => {
       // from above, nothing beyond the surface is sky: what the pass meets nowhere is deep water
       if (cameraInFront) {
         scene.background = null;
@@ -84,21 +77,11 @@ class RefractionPassNode extends Node {
         renderer.setClearColor(this.surface.waterColor, 1);
       }
       if (!oblique) this.cull.hide(scene, plane, !cameraInFront, this.surface.clipBias, this.ignores);
-      renderer.autoClear = true;
-      renderer.setRenderTarget(target);
-      waterPasses.enter();
-      renderer.render(scene, view);
-    } finally {
-      waterPasses.leave();
+    }, () => {
       this.cull.restore();
-      this.surface.showInPlane();
       scene.background = background;
       if (sky) sky.visible = skyVisible;
-      renderer.setClearColor(clearColor, clearAlpha);
-      renderer.setRenderTarget(previousTarget);
-      renderer.autoClear = previousAutoClear;
-      material.visible = true;
-    }
+    });
     this.output.value = target.texture;
     return undefined;
   }
