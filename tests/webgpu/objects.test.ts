@@ -124,3 +124,9 @@ it("with three's reflector() the WebGPU water refuses reflectionLayers, as an op
   water.dispose();
   mirrored.dispose();
 });
+
+it('the WebGPU water refuses absorption (it has no depth of what the refraction shows yet), and checks it as the WebGL one does', () => {
+  expect(errorOf(() => new webgpu.WaterSystem({ absorption: 0.3 }))).toBe("RangeError: WaterMaterial: absorption is not on WebGPURenderer yet (WebGLRenderer's WaterSystem has it): leave it 0 here");
+  expect(errorOf(() => new webgpu.WaterSystem({ absorption: -1 }))).toBe(errorOf(() => new webgl.WaterSystem({ absorption: -1 })));
+  expect(errorOf(() => new webgpu.WaterSystem({ absorption: 0 }))).toBe('no error');
+});

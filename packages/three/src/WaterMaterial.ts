@@ -3,7 +3,7 @@ import { glsl } from './glsl.generated.js';
 import { resolveShoalIncludes } from './shaderSource.js';
 import type { WaterEnvironment } from './WaterEnvironment.js';
 import { checkChoice, checkNumber } from './options.js';
-import { resolveWaterMaterialOptions, WATER_MATERIAL_OWNER } from './waterMaterialOptions.js';
+import { checkAbsorption, resolveWaterMaterialOptions, WATER_MATERIAL_OWNER } from './waterMaterialOptions.js';
 
 export type FresnelMode = 'exact' | 'schlick';
 
@@ -27,6 +27,13 @@ export interface WaterMaterialOptions {
   waterColor?: Color | number | string;
   /** How much of the water colour covers the refracted image, in [0, 1]. Default 0.35. */
   waterOpacity?: number;
+  /**
+   * Beer–Lambert absorption: the extinction per world unit of the light crossing the water, one
+   * number for every channel or [r, g, b], each in [0, 1000]; the light lost becomes waterColor
+   * (the water's scattered colour). Multiplies the constant 1 − waterOpacity (set that to 0 for
+   * the law alone). Default 0: none. WebGLRenderer so far (the WebGPU water throws for it).
+   */
+  absorption?: number | [number, number, number] | Vector3;
   sunDirection?: Vector3 | [number, number, number];
   sunColor?: Color | number | string;
   /** Phong exponent α of the glints, > 0. Default 200. */
@@ -57,6 +64,11 @@ export interface WaterUniforms {
   /** For the screen-space reflection: the opaque pass's colour and depth over the view, its texel, the camera's projection and far distance. */
   screenColorMap: IUniform<Texture | null>;
   screenDepthMap: IUniform<Texture | null>;
+  /** Beer–Lambert extinction per world unit, per channel; the depth of what the refraction shows, the inverse of the projection that drew it, and 1 where one is bound this frame. */
+  absorption: IUniform<Vector3>;
+  absorptionDepthMap: IUniform<Texture | null>;
+  absorptionProjectionInverse: IUniform<Matrix4>;
+  absorptionFromDepth: IUniform<number>;
   screenTexel: IUniform<Vector2>;
   screenProjection: IUniform<Matrix4>;
   screenRayReach: IUniform<number>;
@@ -128,6 +140,10 @@ export class WaterMaterial extends ShaderMaterial {
       ior: { value: o.ior },
       waterColor: { value: o.waterColor },
       waterOpacity: { value: o.waterOpacity },
+      absorption: { value: o.absorption },
+      absorptionDepthMap: { value: null },
+      absorptionProjectionInverse: { value: new Matrix4() },
+      absorptionFromDepth: { value: 0 },
       sunDirection: { value: environment.sunDirection },
       sunColor: { value: environment.sunColor },
       shininess: { value: o.shininess },
@@ -144,7 +160,7 @@ export class WaterMaterial extends ShaderMaterial {
       uniforms,
       vertexShader: resolveShoalIncludes(glsl['water.vert.glsl']),
       fragmentShader: resolveShoalIncludes(glsl['water.frag.glsl']),
-      defines: { SHOAL_FBM_OCTAVES: octaves, ...(fresnel === 'exact' ? { SHOAL_FRESNEL_EXACT: '' } : {}) },
+      defines: { SHOAL_FBM_OCTAVES: octaves, ...(fresnel === 'exact' ? { SHOAL_FRESNEL_EXACT: '' } : {}), ...(o.absorption.lengthSq() > 0 ? { SHOAL_ABSORPTION: '' } : {}) },
       clipping: true,
       // faded by scene.fog at the surface's distance, as three's own materials are (set .fog = false to opt out)
       fog: true,
@@ -154,6 +170,28 @@ export class WaterMaterial extends ShaderMaterial {
     this.fresnelMode = fresnel;
     this.octaveCount = octaves;
     this.environment = environment;
+  }
+
+  /**
+   * Beer–Lambert extinction per world unit, per channel (see the option): set a number or
+   * [r, g, b]; turning it on or off recompiles the shader once (a define), changing it does not.
+   */
+  get absorption(): Vector3 {
+    return this.uniforms.absorption.value;
+  }
+  set absorption(value: number | [number, number, number] | Vector3) {
+    const sigma = checkAbsorption(OWNER, value);
+    this.uniforms.absorption.value.copy(sigma);
+    const on = sigma.lengthSq() > 0;
+    if (on === (this.defines.SHOAL_ABSORPTION !== undefined)) return;
+    if (on) this.defines.SHOAL_ABSORPTION = '';
+    else delete this.defines.SHOAL_ABSORPTION;
+    this.needsUpdate = true;
+  }
+
+  /** Whether the shader absorbs (absorption is not zero). */
+  get absorbs(): boolean {
+    return this.defines.SHOAL_ABSORPTION !== undefined;
   }
 
   /** The Fresnel form; changing it recompiles the shader once (it is a define). */

@@ -55,9 +55,11 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
    * (the visible water's region), and how many objects each pass left out itself as wholly beyond
    * the plane; and whether the reflection was found in the opaque pass's image instead
    * (`screenSpaceReflection`: reflectionMethod 'screenSpace', no pass drawn), or sampled from a
-   * coplanar water's pass drawn earlier in the same frame (`reflectionShared`: none of its own).
+   * coplanar water's pass drawn earlier in the same frame (`reflectionShared`: none of its own);
+   * and whether the material's absorption had its path this frame (`absorbed`: from below always,
+   * from above where the refraction's depth could be had).
    */
-  readonly lastFrame = { reflection: false, refraction: false, reusedOpaque: false, reflectionDrawn: false, reflectionDrawCalls: 0, reflectionCulled: 0, refractionCulled: 0, reflectionTexels: 0, screenSpaceReflection: false, reflectionShared: false };
+  readonly lastFrame = { reflection: false, refraction: false, reusedOpaque: false, reflectionDrawn: false, reflectionDrawCalls: 0, reflectionCulled: 0, refractionCulled: 0, reflectionTexels: 0, screenSpaceReflection: false, reflectionShared: false, absorbed: false };
 
   private readonly state = new RendererState();
   private readonly plane = new Plane();
@@ -229,7 +231,7 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
     last.reflectionDrawn = false;
     last.reflectionDrawCalls = last.reflectionCulled = last.refractionCulled = last.reflectionTexels = 0;
     if (!decision.inView) {
-      last.reflection = last.refraction = last.reusedOpaque = last.screenSpaceReflection = false;
+      last.reflection = last.refraction = last.reusedOpaque = last.screenSpaceReflection = last.absorbed = false;
       return;
     }
     const current = renderer.getRenderTarget();
@@ -268,6 +270,8 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
         }
         if (separate) {
           this.refractionPass.setSize(this.targetSize.x, this.targetSize.y);
+          // the absorption's path ends at the depth of what the pass draws
+          this.refractionPass.keepsDepth = this.material.absorbs;
           this.refractionPass.render(renderer, scene, camera, this.plane, inFront, this.material.uniforms.waterColor.value, this.environment.sky, this.state, this.query.ignores);
           last.refractionCulled = this.refractionPass.last.culled;
         }
@@ -281,7 +285,8 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
       reflectionShare.carry(renderer, framesBefore, renderer.info.render.frame);
       if (planar && !shared) reflectionShare.publish(renderer, camera, this.plane, this, this.reflection);
     }
-    if (reuse && !onScreen) this.opaqueCopy.copy(renderer, current, this.frameViewport);
+    // the absorption needs the depth of what the copy shows (where it cannot be had, the copy alone)
+    if (reuse && !onScreen && !(this.material.absorbs && this.opaqueCopy.copyWithDepth(renderer, current, this.frameViewport))) this.opaqueCopy.copy(renderer, current, this.frameViewport);
     else if (!reuse && !onScreen) this.opaqueCopy.release();
     if (!separate) this.refractionPass.release();
     if (onScreen || shared) this.reflection.release();
@@ -385,6 +390,14 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
       const far = (camera as Camera & { far?: number }).far;
       uniforms.screenRayReach.value = typeof far === 'number' && far > 0 ? far : 1e4;
     }
+    // the depth the absorption's path ends at: the copy's (drawn by this camera, where it has one),
+    // or the separate pass's (drawn through its own, oblique, projection)
+    const absorbing = this.material.absorbs && this.query.cameraInFront;
+    const depth = !absorbing ? null : reuse ? this.opaqueCopy.depthTexture : separate ? this.refractionPass.target.depthTexture : null;
+    uniforms.absorptionDepthMap.value = depth;
+    uniforms.absorptionFromDepth.value = depth ? 1 : 0;
+    if (depth) uniforms.absorptionProjectionInverse.value.copy(reuse ? camera.projectionMatrixInverse : this.refractionPass.projectionInverse);
+    this.lastFrame.absorbed = this.material.absorbs && (depth !== null || !this.query.cameraInFront);
     if (reuse) {
       const size = this.opaqueCopy.size;
       uniforms.refractionMap.value = this.opaqueCopy.texture;

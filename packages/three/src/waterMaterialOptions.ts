@@ -1,6 +1,6 @@
 // The water material's options, checked once for both renderers' materials (WaterMaterial for
 // WebGLRenderer, WaterNodeMaterial for WebGPURenderer): the same option gets the same error.
-import { Color } from 'three';
+import { Color, Vector3 } from 'three';
 import { WATER_DEFAULTS } from '@shoal/shaders';
 import { environmentFrom, type WaterEnvironment } from './WaterEnvironment.js';
 import { checkChoice, checkColor, checkKnownKeys, checkNumber, checkOptionsObject } from './options.js';
@@ -9,7 +9,8 @@ import type { FresnelMode, WaterMaterialOptions } from './WaterMaterial.js';
 /** The shared water defaults (@shoal/shaders' WATER_DEFAULTS: the Godot pack is generated with the same). */
 export const WATER_MATERIAL_DEFAULTS = { ...WATER_DEFAULTS, fresnel: WATER_DEFAULTS.fresnel as FresnelMode };
 
-const KNOWN = [...Object.keys(WATER_MATERIAL_DEFAULTS), 'environment'];
+// absorption is three.js's own so far (the Godot pack has a scalar of its own)
+const KNOWN = [...Object.keys(WATER_MATERIAL_DEFAULTS), 'environment', 'absorption'];
 export const WATER_MATERIAL_OWNER = 'WaterMaterial';
 
 export interface ResolvedWaterMaterialOptions {
@@ -25,6 +26,8 @@ export interface ResolvedWaterMaterialOptions {
   waterOpacity: number;
   shininess: number;
   specularStrength: number;
+  /** Beer–Lambert extinction per world unit, per channel (0: none, the constant waterOpacity alone). */
+  absorption: Vector3;
   environment: WaterEnvironment;
 }
 
@@ -47,5 +50,21 @@ export function resolveWaterMaterialOptions(options: unknown): ResolvedWaterMate
     waterOpacity: checkNumber(OWNER, 'waterOpacity', o.waterOpacity, { min: 0, max: 1 }),
     shininess: checkNumber(OWNER, 'shininess', o.shininess, { min: 0, minExclusive: true, max: 1e4 }),
     specularStrength: checkNumber(OWNER, 'specularStrength', o.specularStrength, { min: 0, max: 100 }),
+    absorption: checkAbsorption(OWNER, (given as { absorption?: unknown }).absorption ?? 0),
   };
+}
+
+/** The largest extinction per world unit accepted: light falls e^-1000-fold within one unit, opaque. */
+export const MAX_ABSORPTION = 1000;
+
+/** `absorption` as the option and the setter take it: one number for every channel, or [r, g, b] / a Vector3, each in [0, 1000] per world unit. */
+export function checkAbsorption(owner: string, value: unknown): Vector3 {
+  const range = { min: 0, max: MAX_ABSORPTION };
+  if (typeof value === 'number') {
+    const sigma = checkNumber(owner, 'absorption', value, range);
+    return new Vector3(sigma, sigma, sigma);
+  }
+  const parts = value instanceof Vector3 ? [value.x, value.y, value.z] : Array.isArray(value) && value.length === 3 ? value : null;
+  if (!parts) throw new TypeError(`${owner}: absorption must be a number or [r, g, b] per world unit, each in [0, ${MAX_ABSORPTION}], got ${JSON.stringify(value)}`);
+  return new Vector3(...parts.map((p, i) => checkNumber(owner, `absorption[${i}]`, p, range)));
 }

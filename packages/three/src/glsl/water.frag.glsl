@@ -54,6 +54,17 @@ uniform mat4 screenProjection;
 uniform float screenRayReach;
 #endif
 
+#ifdef SHOAL_ABSORPTION
+// Beer–Lambert absorption (water/absorbed.glsl) over the light's path in water: from above,
+// from the surface to what the refraction shows (the point its depth holds); from below, from
+// the surface to the eye
+uniform vec3 absorption;
+uniform sampler2D absorptionDepthMap;
+uniform mat4 absorptionProjectionInverse;
+// 1: the depth of what the refraction shows is bound this frame
+uniform float absorptionFromDepth;
+#endif
+
 varying vec2 vShoalGround;
 varying vec3 vShoalToEye;
 varying vec4 vShoalReflectionClip;
@@ -126,15 +137,34 @@ void main() {
   // but the reflectance is 1 there).
   vec3 behind = below ? shoal_waterSky(refract(-toEye, facing, ior)) : waterColor;
   float transmittance = below ? 1.0 : 0.0;
+#ifdef SHOAL_ABSORPTION
+  // this point in view space (the camera at the origin)
+  vec3 surfaceView = mat3(viewMatrix) * -vShoalToEye;
+#endif
   if (refractionSource > 0.5) {
-    behind = shoal_sampleEdgeSafe(refractionMap, shoal_projectiveUV(vShoalRefractionClip), offset, refractionTexel, margin).rgb;
+    vec2 refractionUV = shoal_edgeSafeUV(shoal_projectiveUV(vShoalRefractionClip), offset, refractionTexel, margin);
+    behind = texture2D(refractionMap, refractionUV).rgb;
     if (refractionSource > 1.5) behind = shoal_srgbToLinear(behind);
     if (copyToneMapped > 0.5) behind = shoal_inverseToneMapping(behind);
     transmittance = 1.0 - waterOpacity;
+#ifdef SHOAL_ABSORPTION
+    if (!below && absorptionFromDepth > 0.5) {
+      // the light's path in water: from the point the refraction shows (its depth, through the
+      // projection that drew it) to this point of the surface
+      vec3 behindView = shoal_viewFromDepth(refractionUV, texture2D(absorptionDepthMap, refractionUV).x, vec2(2.0, -1.0), absorptionProjectionInverse);
+      behind = shoal_waterAbsorbed(behind, waterColor, absorption, distance(surfaceView, behindView), waterOpacity);
+      transmittance = 1.0;
+    }
+#endif
   }
 
-  gl_FragColor = vec4(shoal_waterShade(facing, toEye, planeNormal, below, ior, shoal_exactFresnel, reflected, behind, transmittance,
-                                       waterColor, sun, sunColor, specularStrength, shininess, ripple.w), 1.0);
+  vec3 shaded = shoal_waterShade(facing, toEye, planeNormal, below, ior, shoal_exactFresnel, reflected, behind, transmittance,
+                                 waterColor, sun, sunColor, specularStrength, shininess, ripple.w);
+#ifdef SHOAL_ABSORPTION
+  // from below, all the surface shows reaches the eye through the water between them
+  if (below) shaded = shoal_waterAbsorbed(shaded, waterColor, absorption, isOrthographic ? -surfaceView.z : length(surfaceView), 0.0);
+#endif
+  gl_FragColor = vec4(shaded, 1.0);
   #include <tonemapping_fragment>
   #include <colorspace_fragment>
   #include <fog_fragment>

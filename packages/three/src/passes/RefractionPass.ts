@@ -1,4 +1,4 @@
-import { Color, Plane, type Camera, type Object3D, type Scene, type WebGLRenderer } from 'three';
+import { Color, DepthTexture, Matrix4, Plane, type Camera, type Object3D, type Scene, type WebGLRenderer } from 'three';
 import { applyObliqueNearPlane, copyDrawingProperties, obliqueClipFits, waterClipPlane } from '../mirrorCamera.js';
 import { CameraCopies } from './cameraCopies.js';
 import type { RendererState } from './RendererState.js';
@@ -35,6 +35,23 @@ export class RefractionPass extends TargetPass {
   private readonly clearColor = new Color();
   /** Whether the target holds GPU memory now (it is freed while another refraction source is used). */
   private allocated = false;
+  /** The inverse of the projection the last render drew with (oblique where it was): what undoes its depth. */
+  readonly projectionInverse = new Matrix4();
+
+  /** Whether the target keeps its depth as a texture (where the absorption's path ends); a change makes the target anew. */
+  get keepsDepth(): boolean {
+    return this.target.depthTexture !== null;
+  }
+  set keepsDepth(on: boolean) {
+    if (on === this.keepsDepth) return;
+    if (on) this.target.depthTexture = new DepthTexture(this.target.width, this.target.height);
+    else {
+      this.target.depthTexture!.dispose();
+      this.target.depthTexture = null;
+    }
+    this.target.dispose();
+    this.allocated = false;
+  }
 
   constructor(name = 'ShoalWater.refraction') {
     super(name);
@@ -66,6 +83,7 @@ export class RefractionPass extends TargetPass {
       this.last.culled = oblique ? 0 : this.cull.hide(scene, plane, !cameraInFront, this.clipBias, ignores);
       renderer.setRenderTarget(this.target);
       renderer.render(scene, view);
+      this.projectionInverse.copy(view.projectionMatrixInverse);
       this.allocated = true;
     } finally {
       this.cull.restore();
@@ -84,6 +102,7 @@ export class RefractionPass extends TargetPass {
   }
 
   override dispose(): void {
+    // (three frees a target's depth texture with it)
     super.dispose();
     this.allocated = false;
   }

@@ -90,6 +90,8 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
 
   constructor(options: WaterMaterialOptions = {}) {
     const o = resolveWaterMaterialOptions(options);
+    // not silently ignored: the WebGPU path has no depth of what the refraction shows yet
+    if (o.absorption.lengthSq() > 0) throw new RangeError(`${WATER_MATERIAL_OWNER}: absorption is not on WebGPURenderer yet (WebGLRenderer's WaterSystem has it): leave it 0 here`);
     super();
     this.name = 'ShoalWaterNodeMaterial';
     this.environment = o.environment;

@@ -7,6 +7,42 @@
 #include "res://addons/shoal/lighting.gdshaderinc"
 #include "res://addons/shoal/surface.gdshaderinc"
 
+// ---- water/absorption.glsl
+// shoal_waterTransmittance — the share of the light from behind the surface that reaches it
+// through `pathLength` of water, per colour channel: Beer–Lambert, exp(−σ·d) with σ each channel's
+// extinction per unit length, times 1 − opacity (waterOpacity's constant share of the water's
+// colour; 0 leaves the law alone). The rest of the light is the water's own, scattered colour.
+// in:  absorption ≥ 0 — extinction per unit length, per channel; pathLength — the distance the
+//      light travels in water (below 0 counts as 0); opacity in [0, 1]
+// out: per-channel transmittance in [0, 1]
+// precision: float32 exp (relative 1e-6)
+#ifndef SHOAL_WATER_ABSORPTION
+#define SHOAL_WATER_ABSORPTION
+
+vec3 shoal_waterTransmittance(vec3 absorption, float pathLength, float opacity) {
+  return (1.0 - opacity) * exp(-absorption * max(pathLength, 0.0));
+}
+
+#endif
+
+// ---- water/absorbed.glsl
+// shoal_waterAbsorbed — what is seen through `pathLength` of water: `seen` dimmed by Beer–Lambert's
+// transmittance (water/absorption.glsl), the light it loses made up by the water's own scattered
+// colour. The water's composite calls it on the refraction (from above) and on all the surface
+// shows (from below), so every engine absorbs alike.
+// in:  seen — linear colour of what lies beyond the water; scatter — the water's own colour;
+//      absorption ≥ 0 per unit length, per channel; pathLength; opacity in [0, 1]
+// out: linear RGB
+// precision: float32; that of water/absorption.glsl
+#ifndef SHOAL_WATER_ABSORBED
+#define SHOAL_WATER_ABSORBED
+
+vec3 shoal_waterAbsorbed(vec3 seen, vec3 scatter, vec3 absorption, float pathLength, float opacity) {
+  return mix(scatter, seen, shoal_waterTransmittance(absorption, pathLength, opacity));
+}
+
+#endif
+
 // ---- water/edge-safe.glsl
 // shoal_edgeSafeUV — a distorted lookup that stays inside its texture.
 // Plain uv + offset leaves the texture near its borders, where the lookup either clamps (a smear:
@@ -330,6 +366,24 @@ vec3 shoal_waterShade(vec3 facing, vec3 toEye, vec3 planeNormal, bool below, flo
   float spread = inversesqrt((1.0 + a) * (1.0 + a * nDotL * nDotL));
   vec3 glint = below ? vec3(0.0) : shoal_phong(facing, sunDirection, toEye, vec3(0.0), vec3(0.0), vec3(specular * spread), shininess * spread, vec3(0.0), vec3(0.0), sunColor);
   return mix(refracted, reflected, reflectance) + glint;
+}
+
+#endif
+
+// ---- water/view-from-depth.glsl
+// shoal_viewFromDepth — the view-space point a depth texture holds at a texture coordinate: the
+// inverse of the projection that drew it, applied to the point's normalised device coordinates.
+// in:  uv — the coordinate in [0, 1]² (up the image, as OpenGL's); depth — the texel's window
+//      depth; ndcFromDepth — (scale, bias) to NDC z: (2, −1) for OpenGL's [−1, 1], (1, 0) for
+//      [0, 1]; inverseProjection — the inverse of the projection that drew the depth
+// out: the view-space position (the camera looks down −z)
+// precision: float32; relative to the depth's own resolution near the far plane
+#ifndef SHOAL_WATER_VIEW_FROM_DEPTH
+#define SHOAL_WATER_VIEW_FROM_DEPTH
+
+vec3 shoal_viewFromDepth(vec2 uv, float depth, vec2 ndcFromDepth, mat4 inverseProjection) {
+  vec4 view = inverseProjection * vec4(uv * 2.0 - 1.0, depth * ndcFromDepth.x + ndcFromDepth.y, 1.0);
+  return view.xyz / view.w;
 }
 
 #endif
