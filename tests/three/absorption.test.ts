@@ -148,3 +148,31 @@ describe('Beer–Lambert absorption seen from below', () => {
     }
   });
 });
+
+describe('Beer–Lambert absorption with a depth it cannot undo', () => {
+  it('a logarithmic depth buffer: the frame says it had no path, and draws the constant opacity', () => {
+    const logKit = createHeadlessRenderer({ width: 16, height: 16, renderer: { logarithmicDepthBuffer: true } });
+    try {
+      const scene = new THREE.Scene();
+      const bed = new THREE.Mesh(new THREE.PlaneGeometry(40, 40).rotateX(-Math.PI / 2), new THREE.MeshBasicMaterial({ color: 0xffffff }));
+      bed.position.y = -3;
+      const water = new WaterSystem({ size: 40, absorption: 0.5 });
+      scene.add(bed, water);
+      const camera = new THREE.PerspectiveCamera(50, 1, 0.5, 100);
+      camera.position.set(0, 10, 10);
+      camera.lookAt(0, 0, 0);
+      camera.updateMatrixWorld();
+      const view = new THREE.WebGLRenderTarget(16, 16, { depthBuffer: true });
+      logKit.renderer.setRenderTarget(view);
+      logKit.renderer.render(scene, camera);
+      expect(water.lastFrame).toMatchObject({ reusedOpaque: true, absorbed: false });
+      logKit.renderer.setRenderTarget(null);
+      view.dispose();
+      water.dispose();
+      bed.geometry.dispose();
+      bed.material.dispose();
+    } finally {
+      logKit.dispose();
+    }
+  });
+});

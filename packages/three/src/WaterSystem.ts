@@ -57,7 +57,8 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
    * (`screenSpaceReflection`: reflectionMethod 'screenSpace', no pass drawn), or sampled from a
    * coplanar water's pass drawn earlier in the same frame (`reflectionShared`: none of its own);
    * and whether the material's absorption had its path this frame (`absorbed`: from below always,
-   * from above where the refraction's depth could be had).
+   * from above where the refraction's depth could be had — not from a logarithmic or reversed
+   * depth buffer, nor from headless-gl's canvas).
    */
   readonly lastFrame = { reflection: false, refraction: false, reusedOpaque: false, reflectionDrawn: false, reflectionDrawCalls: 0, reflectionCulled: 0, refractionCulled: 0, reflectionTexels: 0, screenSpaceReflection: false, reflectionShared: false, absorbed: false };
 
@@ -392,7 +393,9 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
     }
     // the depth the absorption's path ends at: the copy's (drawn by this camera, where it has one),
     // or the separate pass's (drawn through its own, oblique, projection)
-    const absorbing = this.material.absorbs && this.query.cameraInFront;
+    // (a logarithmic or reversed depth buffer holds no depth this undoes: the constant opacity there)
+    const capabilities = renderer.capabilities as { logarithmicDepthBuffer: boolean; reversedDepthBuffer?: boolean };
+    const absorbing = this.material.absorbs && this.query.cameraInFront && !capabilities.logarithmicDepthBuffer && capabilities.reversedDepthBuffer !== true;
     const depth = !absorbing ? null : reuse ? this.opaqueCopy.depthTexture : separate ? this.refractionPass.target.depthTexture : null;
     uniforms.absorptionDepthMap.value = depth;
     uniforms.absorptionFromDepth.value = depth ? 1 : 0;
