@@ -38,16 +38,17 @@ describe('shoal_waterTransmittance (Beer–Lambert)', () => {
 });
 
 describe('shoal_waterAbsorbed', () => {
-  const source = resolveChunks(['water/absorbed.glsl']);
+  const source = resolveChunks(['water/absorbed.glsl', 'water/absorption.glsl']);
 
   it('is the scattered colour where the light is lost, what lies beyond where it passes, on 20,000 inputs', () => {
     // seen in [0, 4] (HDR), scatter in [0, 1], σ in [0, 1], d in [0, 20]
     const x = randomInputs(N, [[0, 4], [0, 1], [0, 1], [0, 20]], 174);
-    const out = gpu.evaluate({ source, expression: 'vec4(shoal_waterAbsorbed(vec3(x.x, 0.5, x.x * 0.25), vec3(x.y, 0.1, 0.8), vec3(x.z, 0.2, 0.05), x.w, 0.1), 0.0)', inputs: x });
+    const out = gpu.evaluate({ source, expression: 'vec4(shoal_waterAbsorbed(vec3(x.x, 0.5, x.x * 0.25), vec3(x.y, 0.1, 0.8), shoal_waterTransmittance(vec3(x.z, 0.2, 0.05), x.w, 0.1)), 0.0)', inputs: x });
     const expected = new Float64Array(N * 4);
     for (let i = 0; i < N; i++) {
       const [seen, scatter, sigma, d] = [x[i * 4]!, x[i * 4 + 1]!, x[i * 4 + 2]!, x[i * 4 + 3]!];
-      expected.set([...waterAbsorbed([seen, 0.5, Math.fround(seen * 0.25)], [scatter, Math.fround(0.1), Math.fround(0.8)], [sigma, Math.fround(0.2), Math.fround(0.05)], d, Math.fround(0.1)), 0], i * 4);
+      const t = waterTransmittance([sigma, Math.fround(0.2), Math.fround(0.05)], d, Math.fround(0.1));
+      expected.set([...waterAbsorbed([seen, 0.5, Math.fround(seen * 0.25)], [scatter, Math.fround(0.1), Math.fround(0.8)], t), 0], i * 4);
     }
     const bound = (_i: number, e: number) => (Math.abs(e) + 4) * 64 * EPS32;
     expect(deviation(out, expected, bound, (i) => i % 4 < 3)).toMatchObject({ failures: 0 });

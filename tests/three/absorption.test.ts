@@ -22,14 +22,13 @@ beforeAll(() => {
 });
 afterAll(() => kit.dispose());
 
-function rampFrame(absorption: number | readonly number[], refraction: 'reuse' | 'separate' = 'reuse') {
+function rampFrame(absorption: number | readonly number[], refraction: 'reuse' | 'separate' = 'reuse', resolutionScale = 1) {
   const scene = new THREE.Scene();
   scene.background = new THREE.Color(0x000000); // reflects black: the pixel is the refraction alone
   const bed = new THREE.Mesh(new THREE.PlaneGeometry(40, 40).rotateX(-Math.PI / 2), new THREE.MeshBasicMaterial({ color: 0xffffff }));
   bed.geometry.rotateZ(-Math.atan(0.25));
   bed.position.set(0, -depthAt(0), 0);
-  // the separate pass at the view's resolution: its depth texel is then the pixel's
-  const water = new WaterSystem({ size: 40, resolutionScale: 1, rippleStrength: 0, normalStrength: 0, specularStrength: 0, waterColor: 0x000000, waterOpacity: 0, fresnel: 'exact', refraction, absorption: absorption as never });
+  const water = new WaterSystem({ size: 40, resolutionScale, rippleStrength: 0, normalStrength: 0, specularStrength: 0, waterColor: 0x000000, waterOpacity: 0, fresnel: 'exact', refraction, absorption: absorption as never });
   scene.add(bed, water);
   const camera = new THREE.OrthographicCamera(-HALF, HALF, HALF, -HALF, 0.1, 100);
   camera.position.set(0, 30, 0);
@@ -74,6 +73,18 @@ describe.each(['reuse', 'separate'] as const)('Beer–Lambert absorption (WebGL,
     expect(worst).toBeLessThanOrEqual(1.5);
   });
 
+  // measured 0.62 levels, as at full resolution; the nearest depth texel's point (beside the pixel's) gave 2.0
+  it('at half the view\'s resolution too (the separate pass\'s default): the depth is filtered as the colour is, no steps', () => {
+    const { image } = rampFrame([...SIGMA], refraction, 0.5);
+    const row = W >> 1;
+    let worst = 0;
+    for (let column = 4; column < W - 4; column++) {
+      const x = -HALF + (2 * HALF * (column + 0.5)) / W;
+      for (let c = 0; c < 3; c++) worst = Math.max(worst, Math.abs(image.data[(row * W + column) * 4 + c]! - 255 * encode((1 - F) * Math.exp(-SIGMA[c]! * depthAt(x)))));
+    }
+    expect(worst).toBeLessThanOrEqual(1.5);
+  });
+
   it('the colour falls as exp(−σ d) along the ramp: its logarithm\'s slope against depth is −σ, per channel', () => {
     const { image } = rampFrame([...SIGMA], refraction);
     const row = W >> 1;
@@ -94,6 +105,19 @@ describe.each(['reuse', 'separate'] as const)('Beer–Lambert absorption (WebGL,
       const slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
       expect(Math.abs(slope + SIGMA[c]!) / SIGMA[c]!).toBeLessThan(0.03);
     }
+  });
+
+  it('the material\'s absorption turns on and off by setting it, and reads give a copy', () => {
+    const water = new WaterSystem();
+    expect(water.material.absorbs).toBe(false);
+    water.material.absorption.set(1, 1, 1); // a copy: changes nothing
+    expect([water.material.absorbs, water.material.absorption.toArray()]).toEqual([false, [0, 0, 0]]);
+    water.material.absorption = [0.2, 0.4, 0.8];
+    expect([water.material.absorbs, water.material.absorption.toArray()]).toEqual([true, [0.2, 0.4, 0.8]]);
+    expect(() => { water.material.absorption = [0.2, -1, 0]; }).toThrow('WaterMaterial: absorption[1] must be a finite number in [0, 1000], got -1');
+    water.material.absorption = 0;
+    expect(water.material.absorbs).toBe(false);
+    water.dispose();
   });
 
   it('dispose() frees the depth it kept', () => {
@@ -166,6 +190,11 @@ describe('Beer–Lambert absorption with a depth it cannot undo', () => {
       logKit.renderer.setRenderTarget(view);
       logKit.renderer.render(scene, camera);
       expect(water.lastFrame).toMatchObject({ reusedOpaque: true, absorbed: false });
+      const withAbsorption = logKit.readPixels(view);
+      water.material.absorption = 0;
+      logKit.renderer.render(scene, camera);
+      // the frame the constant opacity draws
+      expect(Array.from(withAbsorption.data)).toEqual(Array.from(logKit.readPixels(view).data));
       logKit.renderer.setRenderTarget(null);
       view.dispose();
       water.dispose();

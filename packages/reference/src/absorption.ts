@@ -8,10 +8,9 @@ export function waterTransmittance(absorption: Vec3, pathLength: number, opacity
   return absorption.map((sigma) => (1 - opacity) * Math.exp(-sigma * d)) as unknown as Vec3;
 }
 
-/** `seen` through `pathLength` of water: mix(scatter, seen, transmittance) per channel (water/absorbed.glsl). */
-export function waterAbsorbed(seen: Vec3, scatter: Vec3, absorption: Vec3, pathLength: number, opacity: number): Vec3 {
-  const t = waterTransmittance(absorption, pathLength, opacity);
-  return [0, 1, 2].map((c) => scatter[c]! + (seen[c]! - scatter[c]!) * t[c]!) as Vec3;
+/** `seen` through water of the given transmittance: mix(scatter, seen, transmittance) per channel (water/absorbed.glsl). */
+export function waterAbsorbed(seen: Vec3, scatter: Vec3, transmittance: Vec3): Vec3 {
+  return [0, 1, 2].map((c) => scatter[c]! + (seen[c]! - scatter[c]!) * transmittance[c]!) as Vec3;
 }
 
 /**

@@ -175,9 +175,10 @@ export class WaterMaterial extends ShaderMaterial {
   /**
    * Beer–Lambert extinction per world unit, per channel (see the option): set a number or
    * [r, g, b]; turning it on or off recompiles the shader once (a define), changing it does not.
+   * Reads give a copy (change it by setting it, so the value is checked and the define follows).
    */
   get absorption(): Vector3 {
-    return this.uniforms.absorption.value;
+    return this.uniforms.absorption.value.clone();
   }
   set absorption(value: number | [number, number, number] | Vector3) {
     const sigma = checkAbsorption(OWNER, value);

@@ -272,7 +272,7 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
         if (separate) {
           this.refractionPass.setSize(this.targetSize.x, this.targetSize.y);
           // the absorption's path ends at the depth of what the pass draws
-          this.refractionPass.keepsDepth = this.material.absorbs;
+          this.refractionPass.keepsDepth = this.absorbsFromDepth(renderer);
           this.refractionPass.render(renderer, scene, camera, this.plane, inFront, this.material.uniforms.waterColor.value, this.environment.sky, this.state, this.query.ignores);
           last.refractionCulled = this.refractionPass.last.culled;
         }
@@ -287,7 +287,7 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
       if (planar && !shared) reflectionShare.publish(renderer, camera, this.plane, this, this.reflection);
     }
     // the absorption needs the depth of what the copy shows (where it cannot be had, the copy alone)
-    if (reuse && !onScreen && !(this.material.absorbs && this.opaqueCopy.copyWithDepth(renderer, current, this.frameViewport))) this.opaqueCopy.copy(renderer, current, this.frameViewport);
+    if (reuse && !onScreen && !(this.absorbsFromDepth(renderer) && this.opaqueCopy.copyWithDepth(renderer, current, this.frameViewport))) this.opaqueCopy.copy(renderer, current, this.frameViewport);
     else if (!reuse && !onScreen) this.opaqueCopy.release();
     if (!separate) this.refractionPass.release();
     if (onScreen || shared) this.reflection.release();
@@ -306,6 +306,16 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
    * copies it, its depth stored plainly (a logarithmic or reversed buffer is not), and a sky the
    * shader can draw where the march finds nothing.
    */
+  /**
+   * Whether this frame's refraction needs the depth of what it shows (the absorption's path from
+   * above): not from below, and not from a logarithmic or reversed depth buffer, which holds no
+   * depth the shader undoes (the constant opacity there).
+   */
+  private absorbsFromDepth(renderer: WebGLRenderer): boolean {
+    const capabilities = renderer.capabilities as { logarithmicDepthBuffer: boolean; reversedDepthBuffer?: boolean };
+    return this.material.absorbs && this.query.cameraInFront && !capabilities.logarithmicDepthBuffer && capabilities.reversedDepthBuffer !== true;
+  }
+
   private canFindReflectionOnScreen(renderer: WebGLRenderer, current: WebGLRenderTarget | null): boolean {
     const capabilities = renderer.capabilities as { logarithmicDepthBuffer: boolean; reversedDepthBuffer?: boolean };
     return this.material.screenSpaceReflection && this.query.cameraInFront && this.query.skyIsAnalytic && OpaqueCopy.canReuse(renderer, current)
@@ -393,13 +403,13 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
     }
     // the depth the absorption's path ends at: the copy's (drawn by this camera, where it has one),
     // or the separate pass's (drawn through its own, oblique, projection)
-    // (a logarithmic or reversed depth buffer holds no depth this undoes: the constant opacity there)
-    const capabilities = renderer.capabilities as { logarithmicDepthBuffer: boolean; reversedDepthBuffer?: boolean };
-    const absorbing = this.material.absorbs && this.query.cameraInFront && !capabilities.logarithmicDepthBuffer && capabilities.reversedDepthBuffer !== true;
+    const absorbing = this.absorbsFromDepth(renderer);
     const depth = !absorbing ? null : reuse ? this.opaqueCopy.depthTexture : separate ? this.refractionPass.target.depthTexture : null;
     uniforms.absorptionDepthMap.value = depth;
     uniforms.absorptionFromDepth.value = depth ? 1 : 0;
-    if (depth) uniforms.absorptionProjectionInverse.value.copy(reuse ? camera.projectionMatrixInverse : this.refractionPass.projectionInverse);
+    // (the camera's projection inverted here: an app may write projectionMatrix without its inverse)
+    if (depth && reuse) uniforms.absorptionProjectionInverse.value.copy(camera.projectionMatrix).invert();
+    else if (depth) uniforms.absorptionProjectionInverse.value.copy(this.refractionPass.projectionInverse);
     this.lastFrame.absorbed = this.material.absorbs && (depth !== null || !this.query.cameraInFront);
     if (reuse) {
       const size = this.opaqueCopy.size;

@@ -80,6 +80,25 @@ vec3 shoal_waterSky(vec3 dir) {
   return skyFlat > 0.5 ? skyFlatColor : shoal_skyColor(dir, normalize(sunDirection), skyHorizon, skyZenith, sunColor);
 }
 
+#ifdef SHOAL_ABSORPTION
+// The view-space point the depth holds at uv (through the projection that drew it).
+vec3 shoal_behindView(vec2 uv) {
+  return shoal_viewFromDepth(uv, texture2D(absorptionDepthMap, uv).x, vec2(2.0, -1.0), absorptionProjectionInverse);
+}
+
+// The point behind at uv, filtered as the colour is: the four depth texels around it, their
+// points weighted bilinearly (a depth cannot be filtered, and the nearest texel's point lies
+// beside the pixel's, by up to half a texel of a target at a fraction of the view's size).
+vec3 shoal_filteredBehindView(vec2 uv, vec2 texel) {
+  vec2 p = uv / texel - 0.5;
+  vec2 f = fract(p);
+  vec2 base = (floor(p) + 0.5) * texel;
+  vec3 low = mix(shoal_behindView(base), shoal_behindView(base + vec2(texel.x, 0.0)), f.x);
+  vec3 high = mix(shoal_behindView(base + vec2(0.0, texel.y)), shoal_behindView(base + texel), f.x);
+  return mix(low, high, f.y);
+}
+#endif
+
 void main() {
   #include <clipping_planes_fragment>
   #include <logdepthbuf_fragment>
@@ -151,8 +170,10 @@ void main() {
     if (!below && absorptionFromDepth > 0.5) {
       // the light's path in water: from the point the refraction shows (its depth, through the
       // projection that drew it) to this point of the surface
-      vec3 behindView = shoal_viewFromDepth(refractionUV, texture2D(absorptionDepthMap, refractionUV).x, vec2(2.0, -1.0), absorptionProjectionInverse);
-      behind = shoal_waterAbsorbed(behind, waterColor, absorption, distance(surfaceView, behindView), waterOpacity);
+      vec3 behindView = shoal_filteredBehindView(refractionUV, refractionTexel);
+      // what lies nearer than the surface (a ripple's lookup landing on an object in front): no water between
+      float path = length(behindView) < length(surfaceView) ? 0.0 : distance(surfaceView, behindView);
+      behind = shoal_waterAbsorbed(behind, waterColor, shoal_waterTransmittance(absorption, path, waterOpacity));
       transmittance = 1.0;
     }
 #endif
@@ -162,7 +183,7 @@ void main() {
                                  waterColor, sun, sunColor, specularStrength, shininess, ripple.w);
 #ifdef SHOAL_ABSORPTION
   // from below, all the surface shows reaches the eye through the water between them
-  if (below) shaded = shoal_waterAbsorbed(shaded, waterColor, absorption, isOrthographic ? -surfaceView.z : length(surfaceView), 0.0);
+  if (below) shaded = shoal_waterAbsorbed(shaded, waterColor, shoal_waterTransmittance(absorption, isOrthographic ? -surfaceView.z : length(surfaceView), 0.0));
 #endif
   gl_FragColor = vec4(shaded, 1.0);
   #include <tonemapping_fragment>

@@ -7,6 +7,24 @@
 #include "res://addons/shoal/lighting.gdshaderinc"
 #include "res://addons/shoal/surface.gdshaderinc"
 
+// ---- water/absorbed.glsl
+// shoal_waterAbsorbed — what is seen through water: `seen` dimmed by the transmittance of its path
+// (Beer–Lambert's, water/absorption.glsl), the light it loses made up by the water's own scattered
+// colour. The water's composite calls it on the refraction (from above) and on all the surface
+// shows (from below), so every engine absorbs alike.
+// in:  seen — linear colour of what lies beyond the water; scatter — the water's own colour;
+//      transmittance in [0, 1] per channel
+// out: linear RGB
+// precision: float32
+#ifndef SHOAL_WATER_ABSORBED
+#define SHOAL_WATER_ABSORBED
+
+vec3 shoal_waterAbsorbed(vec3 seen, vec3 scatter, vec3 transmittance) {
+  return mix(scatter, seen, transmittance);
+}
+
+#endif
+
 // ---- water/absorption.glsl
 // shoal_waterTransmittance — the share of the light from behind the surface that reaches it
 // through `pathLength` of water, per colour channel: Beer–Lambert, exp(−σ·d) with σ each channel's
@@ -21,24 +39,6 @@
 
 vec3 shoal_waterTransmittance(vec3 absorption, float pathLength, float opacity) {
   return (1.0 - opacity) * exp(-absorption * max(pathLength, 0.0));
-}
-
-#endif
-
-// ---- water/absorbed.glsl
-// shoal_waterAbsorbed — what is seen through `pathLength` of water: `seen` dimmed by Beer–Lambert's
-// transmittance (water/absorption.glsl), the light it loses made up by the water's own scattered
-// colour. The water's composite calls it on the refraction (from above) and on all the surface
-// shows (from below), so every engine absorbs alike.
-// in:  seen — linear colour of what lies beyond the water; scatter — the water's own colour;
-//      absorption ≥ 0 per unit length, per channel; pathLength; opacity in [0, 1]
-// out: linear RGB
-// precision: float32; that of water/absorption.glsl
-#ifndef SHOAL_WATER_ABSORBED
-#define SHOAL_WATER_ABSORBED
-
-vec3 shoal_waterAbsorbed(vec3 seen, vec3 scatter, vec3 absorption, float pathLength, float opacity) {
-  return mix(scatter, seen, shoal_waterTransmittance(absorption, pathLength, opacity));
 }
 
 #endif
