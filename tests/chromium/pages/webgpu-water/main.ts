@@ -35,6 +35,22 @@ function buildScene() {
   return { scene, camera, mirrored: [(mirrored.x * 0.5 + 0.5) * SIZE, (0.5 - mirrored.y * 0.5) * SIZE] as [number, number] };
 }
 
+/**
+ * A WebGPURenderer (its WebGL2 fallback with `forceWebGL`), initialised at size², drawing into a
+ * render target of that size (sRGB-encoded with `srgb`), which is bound.
+ */
+async function startRenderer(options: { forceWebGL?: boolean; size?: number; srgb?: boolean } = {}) {
+  const { forceWebGL = false, size = SIZE, srgb = false } = options;
+  const renderer = new WebGPURenderer({ forceWebGL });
+  await renderer.init();
+  renderer.setSize(size, size, false);
+  const isWebGPU = (renderer.backend as { isWebGPUBackend?: boolean }).isWebGPUBackend === true;
+  const target = new RenderTarget(size, size);
+  if (srgb) target.texture.colorSpace = THREE.SRGBColorSpace;
+  renderer.setRenderTarget(target);
+  return { renderer, target, isWebGPU };
+}
+
 /** Rows top-down, RGBA8. */
 function flipRows(pixels: Uint8Array): number[] {
   const out: number[] = [];
@@ -120,13 +136,7 @@ async function drawWebGPU(forceWebGL: boolean, refraction: Refraction, reflectio
  * layer left out of reflectionLayers.
  */
 async function mirrorPass(forceWebGL: boolean) {
-  const renderer = new WebGPURenderer({ forceWebGL });
-  await renderer.init();
-  renderer.setSize(SIZE, SIZE, false);
-  const isWebGPU = (renderer.backend as { isWebGPUBackend?: boolean }).isWebGPUBackend === true;
-  const target = new RenderTarget(SIZE, SIZE);
-  target.texture.colorSpace = THREE.SRGBColorSpace;
-  renderer.setRenderTarget(target);
+  const { renderer, target, isWebGPU } = await startRenderer({ forceWebGL, srgb: true });
   const { scene, camera } = buildScene();
   const w = new GPUWaterSystem({ ...water, refraction: 'separate' });
   scene.add(w);
@@ -178,11 +188,7 @@ async function mirrorPass(forceWebGL: boolean) {
 
 /** reflectionMethod 'screenSpace' with the camera under the water: the frame it cannot serve draws the mirror. */
 async function screenSpaceBelow() {
-  const renderer = new WebGPURenderer();
-  await renderer.init();
-  renderer.setSize(SIZE, SIZE, false);
-  const target = new RenderTarget(SIZE, SIZE);
-  renderer.setRenderTarget(target);
+  const { renderer, target } = await startRenderer();
   const { scene, camera } = buildScene();
   camera.position.set(0, -1.5, 8);
   camera.lookAt(0, 1, -10);
@@ -204,12 +210,7 @@ async function screenSpaceBelow() {
  * per-vertex terrain of that shape, and the memory counts around its life.
  */
 async function terrainHeights(forceWebGL: boolean) {
-  const renderer = new WebGPURenderer({ forceWebGL });
-  await renderer.init();
-  renderer.setSize(SIZE, SIZE, false);
-  const isWebGPU = (renderer.backend as { isWebGPUBackend?: boolean }).isWebGPUBackend === true;
-  const target = new RenderTarget(SIZE, SIZE);
-  renderer.setRenderTarget(target);
+  const { renderer, target, isWebGPU } = await startRenderer({ forceWebGL });
   const camera = new THREE.PerspectiveCamera(50, 1, 0.5, 400);
   camera.position.set(-60, 35, 60);
   camera.lookAt(0, 0, 0);
@@ -251,11 +252,7 @@ async function terrainHeights(forceWebGL: boolean) {
 
 /** The terrain seen by an orthographic camera, and by one backed away four times as far along the same line. */
 async function terrainOrthographic() {
-  const renderer = new WebGPURenderer();
-  await renderer.init();
-  renderer.setSize(SIZE, SIZE, false);
-  const target = new RenderTarget(SIZE, SIZE);
-  renderer.setRenderTarget(target);
+  const { renderer, target } = await startRenderer();
   const terrain = createGPUTerrain({ size: 300, segments: 32, amplitude: -3 });
   const scene = new THREE.Scene().add(terrain);
   const frames = [];
@@ -405,11 +402,7 @@ async function severalWaters() {
  * fresh render from below; and three waters at three heights (how many render() calls a frame makes).
  */
 async function sameFrameAndHeights() {
-  const renderer = new WebGPURenderer();
-  await renderer.init();
-  renderer.setSize(SIZE, SIZE, false);
-  const target = new RenderTarget(SIZE, SIZE);
-  renderer.setRenderTarget(target);
+  const { renderer, target } = await startRenderer();
   const read = async () => Array.from((await renderer.readRenderTargetPixelsAsync(target, 0, 0, SIZE, SIZE)) as Uint8Array);
   const below = (camera: THREE.PerspectiveCamera) => {
     camera.position.set(0, -1.5, 8);
@@ -462,12 +455,7 @@ async function sameFrameAndHeights() {
 async function reuseFallbacks() {
   const out: Record<string, { lastFrame: Record<string, unknown>; pixel: number[]; greenPixels: number }> = {};
   for (const [label, forceWebGL, transparent] of [['transparent beyond', false, true], ['fallback into a target', true, false]] as const) {
-    const renderer = new WebGPURenderer({ forceWebGL });
-    await renderer.init();
-    renderer.setSize(SIZE, SIZE, false);
-    const target = new RenderTarget(SIZE, SIZE);
-    target.texture.colorSpace = THREE.SRGBColorSpace;
-    renderer.setRenderTarget(target);
+    const { renderer, target } = await startRenderer({ forceWebGL, srgb: true });
     const { scene, camera } = buildScene();
     let glass: THREE.Mesh | null = null;
     if (transparent) {
@@ -514,11 +502,7 @@ function setterChecks() {
 
 /** The lake with and without the terrain's coarse stand-in for the mirror (reflectionSegments 2), each with and without its water. */
 async function terrainProxy() {
-  const renderer = new WebGPURenderer();
-  await renderer.init();
-  renderer.setSize(LAKE, LAKE, false);
-  const target = new RenderTarget(LAKE, LAKE);
-  renderer.setRenderTarget(target);
+  const { renderer, target } = await startRenderer({ size: LAKE });
   const frames: Record<string, number[]> = {};
   for (const reflectionSegments of [null, 2]) {
     const lake = createGPULake({ time: 2, terrain: { reflectionSegments } });
@@ -536,10 +520,7 @@ async function terrainProxy() {
 
 /** reflectionUpdate 'onChange' on the WebGPU backend: which frames draw the reflection anew. */
 async function onChangeFrames(reflectionPass: Pass): Promise<Array<[string, boolean]>> {
-  const renderer = new WebGPURenderer();
-  await renderer.init();
-  renderer.setSize(SIZE, SIZE, false);
-  const target = new RenderTarget(SIZE, SIZE);
+  const { renderer, target } = await startRenderer();
   const { scene, camera } = buildScene();
   const w = new GPUWaterSystem({ ...water, reflectionUpdate: 'onChange', reflectionPass });
   scene.add(w);
@@ -575,11 +556,7 @@ async function onChangeFrames(reflectionPass: Pass): Promise<Array<[string, bool
  * background colour; and the textures after twenty octave changes.
  */
 async function policyAndLife() {
-  const renderer = new WebGPURenderer();
-  await renderer.init();
-  renderer.setSize(SIZE, SIZE, false);
-  const target = new RenderTarget(SIZE, SIZE);
-  target.texture.colorSpace = THREE.SRGBColorSpace;
+  const { renderer, target } = await startRenderer({ srgb: true });
   const camera = new THREE.PerspectiveCamera(55, 1, 0.1, 200);
   camera.position.set(0, 2, 8);
   camera.lookAt(0, -1, -10);
