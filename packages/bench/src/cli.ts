@@ -175,6 +175,29 @@ function screenSpaceSection(): string[] {
   ];
 }
 
+/** The accurate end: the traced lookups and the sampled pixel, per view, against the water's accuracy goal. */
+function accurateEndSection(): string[] {
+  const names = ['Shoal default', 'traced lookups', '4×4 samples', 'traced + 4×4 samples', 'traced + 6×6 samples'];
+  const rows = names.map(find).filter((r): r is Measurement => r !== undefined);
+  if (rows.length < 2) return [];
+  const viewNames = Object.keys(shoal.views);
+  return [
+    '## The accurate end: traced lookups and sampled pixels',
+    '',
+    "`lookups: 'traced'` follows each facet's own reflected ray (the onward one, where it crosses the mean plane) and refracted ray (Snell) to the depth the reflection and the refraction hold, instead of the paper's noise offsets (eqs 7–8); `samples: k` shades the pixel at k × k points of its footprint, each filtered to its share, so glints finer than the pixel are integrated rather than only widened. Neither alone closes much of the gap; together they do most of it, at a cost that grows as k². WebGLRenderer only so far; they are not made quality profiles until WebGPURenderer has them.",
+    '',
+    `| configuration | × floor | ${viewNames.map((v) => `ΔE00 / MAE water, ${v}`).join(' | ')} |`,
+    `|---|---|${viewNames.map(() => '---').join('|')}|`,
+    ...rows.map((r) => `| ${r.name} | ${r.ratioToFloor.toFixed(2)}× | ${viewNames.map((v) => `${r.views[v]!.water.deltaE.toFixed(2)} / ${r.views[v]!.water.mae.toFixed(4)}`).join(' | ')} |`),
+    '',
+    ...(['default', 'grazing'] as const).filter((view) => viewNames.includes(view)).map((view) => {
+      const meets = rows.filter((r) => r.views[view]!.water.mae <= 0.02 && r.views[view]!.water.deltaE <= 2.5).map((r) => r.name);
+      return `- ${view} view, water MAE ≤ 0.02 and ΔE00 ≤ 2.5: ${meets.length ? `met by ${meets.join(', ')}` : 'met by none of them'}.`;
+    }),
+    '',
+  ];
+}
+
 const row = (r: Measurement): string => `| ${r.name} | ${r.medianMs.toFixed(2)} | ${r.ratioToFloor.toFixed(2)}× | ${r.drawCalls} | ${r.score.frame.deltaE.toFixed(2)} | ${r.score.frame.deltaE95.toFixed(2)} | ${r.score.water.deltaE.toFixed(2)} | ${r.score.water.mae.toFixed(4)} | ${r.score.waterSSIM.toFixed(3)} | ${r.reflectionSource ?? '—'} | ${points.find((p) => p.name === r.name)?.pareto ? '✓' : ''} |`;
 const pct = (v: number): string => `${(255 * v).toFixed(2)}/255`;
 const front = points.filter((p) => p.pareto).sort((p, q) => p.ratio - q.ratio);
@@ -242,6 +265,7 @@ const table = [
   '|---|---|---|---|---|',
   ...Object.entries(shoal.views).map(([view, v]) => `| ${view} | ${v.water.deltaE.toFixed(2)} | ${v.water.deltaE95.toFixed(2)} | ${v.water.mae.toFixed(4)} | ${v.frame.deltaE.toFixed(2)} |`),
   '',
+  ...accurateEndSection(),
   '## Goals (reported, not asserted)',
   '',
   ...(['default', 'grazing'] as const).filter((view) => waterIn(view) !== undefined).map((view) => {

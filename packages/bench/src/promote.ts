@@ -22,11 +22,12 @@ interface BenchSummary {
   pareto: string[];
 }
 
-/** The profiles of a run: Shoal's configurations on the Pareto front that are WaterSystem options (terrain segments, LODs and bakes are not). */
+/** The profiles of a run: Shoal's configurations on the Pareto front that are WaterSystem options on both renderers (terrain segments, LODs and bakes are not). */
 export function profilesFromResults(summary: BenchSummary): PromotedProfile[] {
   if (summary.quick) throw new Error('bench --promote: these results come from a --quick run; promote a full run only');
   return summary.results
-    .filter((r) => r.kind === 'shoal' && !('segments' in r.options) && !('reflectionSegments' in r.options) && !('bakeHeights' in r.options) && summary.pareto.includes(r.name))
+    // the profiles serve both renderers: options WebGPURenderer lacks so far (lookups, samples) are not profiles yet
+    .filter((r) => r.kind === 'shoal' && !('segments' in r.options) && !('reflectionSegments' in r.options) && !('bakeHeights' in r.options) && !('lookups' in r.options) && !('samples' in r.options) && summary.pareto.includes(r.name))
     .map((r) => ({ name: r.name, error: Number(r.score.frame.deltaE.toFixed(3)), ratio: Number(r.ratioToFloor.toFixed(3)), options: r.options }));
 }
 

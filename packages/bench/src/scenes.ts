@@ -35,6 +35,12 @@ export function configurations(quick: boolean): Configuration[] {
     shoal('terrain 512', {}, 512),
     { name: 'terrain 48 in the reflection', kind: 'shoal', water: {}, terrain: { reflectionSegments: 48 } },
     shoal('screen-space reflection', { reflectionMethod: 'screenSpace' }),
+    // the accurate end (issue 11): the facets' own rays followed to the targets' depths, and the
+    // pixel shaded at k × k points of its footprint
+    shoal('traced lookups', { lookups: 'traced' }),
+    shoal('4×4 samples', { samples: 4 }),
+    shoal('traced + 4×4 samples', { lookups: 'traced', samples: 4 }),
+    shoal('traced + 6×6 samples', { lookups: 'traced', samples: 6 }),
     // what baking the terrain's heights once buys (the default bakes them)
     { name: 'terrain heights per vertex', kind: 'shoal', water: {}, terrain: { bakeHeights: false } },
   ];

@@ -3,9 +3,11 @@ import { glsl } from './glsl.generated.js';
 import { resolveShoalIncludes } from './shaderSource.js';
 import type { WaterEnvironment } from './WaterEnvironment.js';
 import { checkChoice, checkNumber } from './options.js';
-import { checkAbsorption, resolveWaterMaterialOptions, WATER_MATERIAL_OWNER } from './waterMaterialOptions.js';
+import { checkAbsorption, LOOKUPS, resolveWaterMaterialOptions, SAMPLES_RANGE, WATER_MATERIAL_OWNER } from './waterMaterialOptions.js';
 
 export type FresnelMode = 'exact' | 'schlick';
+/** See WaterMaterialOptions.lookups. */
+export type WaterLookups = 'offset' | 'traced';
 
 export interface WaterMaterialOptions {
   /** Exact Fresnel (eqs 2–4) or Schlick (eqs 5–6); only the chosen code is compiled. Default 'exact': as fast on the bench, and Schlick's error at grazing angles is visible (docs/bench). */
@@ -22,6 +24,23 @@ export interface WaterMaterialOptions {
   rippleStrength?: number;
   /** Height of the ripples' bumps in world units (tilts the normals), in [0, 10]. Default 0.12. */
   normalStrength?: number;
+  /**
+   * How the reflection and refraction are looked up: 'offset' (default), the paper's — the flat
+   * mirror's texel moved by the ripple noise (eqs 7–8, rippleStrength); or 'traced' — the facet's
+   * own reflected and refracted rays (Snell) followed to the depth their targets hold, so the
+   * distortion is the normals' and its size follows the distance (rippleStrength then only sets
+   * the margin at the targets' edges). 'traced' keeps the reflection's depth and the refraction's
+   * (the opaque copy takes the depth with it); a frame that cannot have a depth — a logarithmic
+   * or reversed depth buffer, or a canvas whose depth cannot be copied — uses 'offset'
+   * (WaterSystem.lastFrame.traced says which). WebGLRenderer only so far.
+   */
+  lookups?: WaterLookups;
+  /**
+   * Shading points per pixel along each axis, an integer in [1, 6] (k × k in all; compile-time):
+   * glints and reflections finer than the pixel are integrated over its footprint instead of
+   * only widened by the normal's filter. The cost grows as k². Default 1. WebGLRenderer only so far.
+   */
+  samples?: number;
   /** Refractive index of the water, in [1, 3]. Default 1.333. */
   ior?: number;
   waterColor?: Color | number | string;
@@ -66,9 +85,14 @@ export interface WaterUniforms {
   screenDepthMap: IUniform<Texture | null>;
   /** Beer–Lambert extinction per world unit, per channel; the depth of what the refraction shows, the inverse of the projection that drew it, and 1 where one is bound this frame. */
   absorption: IUniform<Vector3>;
-  absorptionDepthMap: IUniform<Texture | null>;
-  absorptionProjectionInverse: IUniform<Matrix4>;
-  absorptionFromDepth: IUniform<number>;
+  behindDepthMap: IUniform<Texture | null>;
+  behindProjectionInverse: IUniform<Matrix4>;
+  behindDepthBound: IUniform<number>;
+  reflectionDepthMap: IUniform<Texture | null>;
+  reflectionUnproject: IUniform<Matrix4>;
+  reflectionDirections: IUniform<Matrix4>;
+  reflectionDepthBound: IUniform<number>;
+  tracedProjection: IUniform<Matrix4>;
   screenTexel: IUniform<Vector2>;
   screenProjection: IUniform<Matrix4>;
   screenRayReach: IUniform<number>;
@@ -141,9 +165,14 @@ export class WaterMaterial extends ShaderMaterial {
       waterColor: { value: o.waterColor },
       waterOpacity: { value: o.waterOpacity },
       absorption: { value: o.absorption },
-      absorptionDepthMap: { value: null },
-      absorptionProjectionInverse: { value: new Matrix4() },
-      absorptionFromDepth: { value: 0 },
+      behindDepthMap: { value: null },
+      behindProjectionInverse: { value: new Matrix4() },
+      behindDepthBound: { value: 0 },
+      reflectionDepthMap: { value: null },
+      reflectionUnproject: { value: new Matrix4() },
+      reflectionDirections: { value: new Matrix4() },
+      reflectionDepthBound: { value: 0 },
+      tracedProjection: { value: new Matrix4() },
       sunDirection: { value: environment.sunDirection },
       sunColor: { value: environment.sunColor },
       shininess: { value: o.shininess },
@@ -160,7 +189,13 @@ export class WaterMaterial extends ShaderMaterial {
       uniforms,
       vertexShader: resolveShoalIncludes(glsl['water.vert.glsl']),
       fragmentShader: resolveShoalIncludes(glsl['water.frag.glsl']),
-      defines: { SHOAL_FBM_OCTAVES: octaves, ...(fresnel === 'exact' ? { SHOAL_FRESNEL_EXACT: '' } : {}), ...(o.absorption.lengthSq() > 0 ? { SHOAL_ABSORPTION: '' } : {}) },
+      defines: {
+        SHOAL_FBM_OCTAVES: octaves,
+        SHOAL_SAMPLES: o.samples,
+        ...(fresnel === 'exact' ? { SHOAL_FRESNEL_EXACT: '' } : {}),
+        ...(o.absorption.lengthSq() > 0 ? { SHOAL_ABSORPTION: '' } : {}),
+        ...(o.lookups === 'traced' ? { SHOAL_TRACED_LOOKUPS: '' } : {}),
+      },
       clipping: true,
       // faded by scene.fog at the surface's distance, as three's own materials are (set .fog = false to opt out)
       fog: true,
@@ -193,6 +228,29 @@ export class WaterMaterial extends ShaderMaterial {
   /** Whether the shader absorbs (absorption is not zero). */
   get absorbs(): boolean {
     return this.defines.SHOAL_ABSORPTION !== undefined;
+  }
+
+  /** How the reflection and refraction are looked up (see the option); changing it recompiles the shader once. */
+  get lookups(): WaterLookups {
+    return this.defines.SHOAL_TRACED_LOOKUPS !== undefined ? 'traced' : 'offset';
+  }
+  set lookups(mode: WaterLookups) {
+    const next = checkChoice(OWNER, 'lookups', mode, LOOKUPS);
+    if (next === this.lookups) return;
+    if (next === 'traced') this.defines.SHOAL_TRACED_LOOKUPS = '';
+    else delete this.defines.SHOAL_TRACED_LOOKUPS;
+    this.needsUpdate = true;
+  }
+
+  /** Shading points per pixel along each axis, 1–6 (see the option); changing it recompiles the shader once. */
+  get samples(): number {
+    return this.defines.SHOAL_SAMPLES as number;
+  }
+  set samples(count: number) {
+    const next = checkNumber(OWNER, 'samples', count, SAMPLES_RANGE);
+    if (next === this.samples) return;
+    this.defines.SHOAL_SAMPLES = next;
+    this.needsUpdate = true;
   }
 
   /** The Fresnel form; changing it recompiles the shader once (it is a define). */

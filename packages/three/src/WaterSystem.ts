@@ -58,9 +58,11 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
    * coplanar water's pass drawn earlier in the same frame (`reflectionShared`: none of its own);
    * and whether the material's absorption had its path this frame (`absorbed`: from below always,
    * from above where the refraction's depth could be had — not from a logarithmic or reversed
-   * depth buffer, nor from headless-gl's canvas).
+   * depth buffer, nor from headless-gl's canvas); and whether the material's 'traced' lookups had
+   * the depths they follow the rays to (`traced`: the reflection's where it came from the pass,
+   * the refraction's from above; where not, that lookup was the paper's offset).
    */
-  readonly lastFrame = { reflection: false, refraction: false, reusedOpaque: false, reflectionDrawn: false, reflectionDrawCalls: 0, reflectionCulled: 0, refractionCulled: 0, reflectionTexels: 0, screenSpaceReflection: false, reflectionShared: false, absorbed: false };
+  readonly lastFrame = { reflection: false, refraction: false, reusedOpaque: false, reflectionDrawn: false, reflectionDrawCalls: 0, reflectionCulled: 0, refractionCulled: 0, reflectionTexels: 0, screenSpaceReflection: false, reflectionShared: false, absorbed: false, traced: false };
 
   private readonly state = new RendererState();
   private readonly plane = new Plane();
@@ -232,7 +234,7 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
     last.reflectionDrawn = false;
     last.reflectionDrawCalls = last.reflectionCulled = last.refractionCulled = last.reflectionTexels = 0;
     if (!decision.inView) {
-      last.reflection = last.refraction = last.reusedOpaque = last.screenSpaceReflection = last.absorbed = false;
+      last.reflection = last.refraction = last.reusedOpaque = last.screenSpaceReflection = last.absorbed = last.traced = false;
       return;
     }
     const current = renderer.getRenderTarget();
@@ -262,6 +264,8 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
       try {
         if (planar && !shared) {
           this.reflection.setSize(this.targetSize.x, this.targetSize.y);
+          // the traced lookups follow the reflected ray to the depth the mirror drew
+          this.reflection.keepsDepth = this.tracesWithDepth(renderer);
           // drawn once for every coplanar water alike that draws this frame: over all their regions
           this.reflection.render(renderer, scene, camera, this.plane, inFront, this.state, this.query.ignores, this.servedSurfaces);
           last.reflectionDrawn = this.reflection.last.drawn;
@@ -271,8 +275,8 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
         }
         if (separate) {
           this.refractionPass.setSize(this.targetSize.x, this.targetSize.y);
-          // the absorption's path ends at the depth of what the pass draws
-          this.refractionPass.keepsDepth = this.absorbsFromDepth(renderer);
+          // the absorption's path, and the traced refracted ray, end at the depth of what the pass draws
+          this.refractionPass.keepsDepth = this.needsBehindDepth(renderer);
           this.refractionPass.render(renderer, scene, camera, this.plane, inFront, this.material.uniforms.waterColor.value, this.environment.sky, this.state, this.query.ignores);
           last.refractionCulled = this.refractionPass.last.culled;
         }
@@ -286,8 +290,8 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
       reflectionShare.carry(renderer, framesBefore, renderer.info.render.frame);
       if (planar && !shared) reflectionShare.publish(renderer, camera, this.plane, this, this.reflection);
     }
-    // the absorption needs the depth of what the copy shows (where it cannot be had, the copy alone)
-    if (reuse && !onScreen && !(this.absorbsFromDepth(renderer) && this.opaqueCopy.copyWithDepth(renderer, current, this.frameViewport))) this.opaqueCopy.copy(renderer, current, this.frameViewport);
+    // the absorption and the traced lookups need the depth of what the copy shows (where it cannot be had, the copy alone)
+    if (reuse && !onScreen && !(this.needsBehindDepth(renderer) && this.opaqueCopy.copyWithDepth(renderer, current, this.frameViewport))) this.opaqueCopy.copy(renderer, current, this.frameViewport);
     else if (!reuse && !onScreen) this.opaqueCopy.release();
     if (!separate) this.refractionPass.release();
     if (onScreen || shared) this.reflection.release();
@@ -308,12 +312,22 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
    */
   /**
    * Whether this frame's refraction needs the depth of what it shows (the absorption's path from
-   * above): not from below, and not from a logarithmic or reversed depth buffer, which holds no
-   * depth the shader undoes (the constant opacity there).
+   * above, the traced refracted ray): not from below, and not from a logarithmic or reversed depth
+   * buffer, which holds no depth the shader undoes (the constant opacity, the offset lookup there).
    */
-  private absorbsFromDepth(renderer: WebGLRenderer): boolean {
+  private needsBehindDepth(renderer: WebGLRenderer): boolean {
+    return (this.material.absorbs || this.material.lookups === 'traced') && this.query.cameraInFront && WaterSystem.depthReadable(renderer);
+  }
+
+  /** Whether this frame's reflection keeps its depth for the traced lookups (readable as the refraction's is). */
+  private tracesWithDepth(renderer: WebGLRenderer): boolean {
+    return this.material.lookups === 'traced' && this.query.cameraInFront && WaterSystem.depthReadable(renderer);
+  }
+
+  /** A logarithmic or reversed depth buffer holds no depth the shader undoes. */
+  private static depthReadable(renderer: WebGLRenderer): boolean {
     const capabilities = renderer.capabilities as { logarithmicDepthBuffer: boolean; reversedDepthBuffer?: boolean };
-    return this.material.absorbs && this.query.cameraInFront && !capabilities.logarithmicDepthBuffer && capabilities.reversedDepthBuffer !== true;
+    return !capabilities.logarithmicDepthBuffer && capabilities.reversedDepthBuffer !== true;
   }
 
   private canFindReflectionOnScreen(renderer: WebGLRenderer, current: WebGLRenderTarget | null): boolean {
@@ -401,16 +415,27 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
       const far = (camera as Camera & { far?: number }).far;
       uniforms.screenRayReach.value = typeof far === 'number' && far > 0 ? far : 1e4;
     }
-    // the depth the absorption's path ends at: the copy's (drawn by this camera, where it has one),
-    // or the separate pass's (drawn through its own, oblique, projection)
-    const absorbing = this.absorbsFromDepth(renderer);
-    const depth = !absorbing ? null : reuse ? this.opaqueCopy.depthTexture : separate ? this.refractionPass.target.depthTexture : null;
-    uniforms.absorptionDepthMap.value = depth;
-    uniforms.absorptionFromDepth.value = depth ? 1 : 0;
+    // the depth the absorption's path and the traced refracted ray end at: the copy's (drawn by
+    // this camera, where it has one), or the separate pass's (drawn through its own, oblique, projection)
+    const depth = !this.needsBehindDepth(renderer) ? null : reuse ? this.opaqueCopy.depthTexture : separate ? this.refractionPass.target.depthTexture : null;
+    uniforms.behindDepthMap.value = depth;
+    uniforms.behindDepthBound.value = depth ? 1 : 0;
     // (the camera's projection inverted here: an app may write projectionMatrix without its inverse)
-    if (depth && reuse) uniforms.absorptionProjectionInverse.value.copy(camera.projectionMatrix).invert();
-    else if (depth) uniforms.absorptionProjectionInverse.value.copy(this.refractionPass.projectionInverse);
+    if (depth && reuse) uniforms.behindProjectionInverse.value.copy(camera.projectionMatrix).invert();
+    else if (depth) uniforms.behindProjectionInverse.value.copy(this.refractionPass.projectionInverse);
     this.lastFrame.absorbed = this.material.absorbs && (depth !== null || !this.query.cameraInFront);
+    // the traced reflection: the mirror's depth (a coplanar water's shared pass has it only if that water traces too)
+    const mirrorDepth = planar && this.tracesWithDepth(renderer) ? mirror.target.depthTexture : null;
+    uniforms.reflectionDepthMap.value = mirrorDepth;
+    uniforms.reflectionDepthBound.value = mirrorDepth ? 1 : 0;
+    if (mirrorDepth) {
+      // world offsets from the surface origin, as eyeOffset (formed here in double precision)
+      const origin = this.surface.matrixWorld.elements;
+      uniforms.reflectionUnproject.value.makeTranslation(-origin[12]!, -origin[13]!, -origin[14]!).multiply(mirror.depthUnproject);
+      uniforms.reflectionDirections.value.copy(mirror.viewProjection);
+    }
+    if (depth || mirrorDepth) uniforms.tracedProjection.value.copy(camera.projectionMatrix);
+    this.lastFrame.traced = this.material.lookups === 'traced' && this.query.cameraInFront && (!planar || mirrorDepth !== null) && (!(reuse || separate) || depth !== null);
     if (reuse) {
       const size = this.opaqueCopy.size;
       uniforms.refractionMap.value = this.opaqueCopy.texture;

@@ -4,13 +4,15 @@ import { Color, Vector3 } from 'three';
 import { WATER_DEFAULTS } from '@shoal/shaders';
 import { environmentFrom, type WaterEnvironment } from './WaterEnvironment.js';
 import { checkChoice, checkColor, checkKnownKeys, checkNumber, checkOptionsObject } from './options.js';
-import type { FresnelMode, WaterMaterialOptions } from './WaterMaterial.js';
+import type { FresnelMode, WaterLookups } from './WaterMaterial.js';
 
 /** The shared water defaults (@shoal/shaders' WATER_DEFAULTS: the Godot pack is generated with the same). */
 export const WATER_MATERIAL_DEFAULTS = { ...WATER_DEFAULTS, fresnel: WATER_DEFAULTS.fresnel as FresnelMode };
 
-// absorption is three.js's own so far (the Godot pack has a scalar of its own)
-const KNOWN = [...Object.keys(WATER_MATERIAL_DEFAULTS), 'environment', 'absorption'];
+// absorption, lookups and samples are three.js's own so far (the Godot pack has a scalar absorption of its own)
+const KNOWN = [...Object.keys(WATER_MATERIAL_DEFAULTS), 'environment', 'absorption', 'lookups', 'samples'];
+export const LOOKUPS = ['offset', 'traced'] as const;
+export const SAMPLES_RANGE = { min: 1, max: 6, integer: true };
 export const WATER_MATERIAL_OWNER = 'WaterMaterial';
 
 export interface ResolvedWaterMaterialOptions {
@@ -28,6 +30,8 @@ export interface ResolvedWaterMaterialOptions {
   specularStrength: number;
   /** Beer–Lambert extinction per world unit, per channel (0: none, the constant waterOpacity alone). */
   absorption: Vector3;
+  lookups: WaterLookups;
+  samples: number;
   environment: WaterEnvironment;
 }
 
@@ -51,6 +55,8 @@ export function resolveWaterMaterialOptions(options: unknown): ResolvedWaterMate
     shininess: checkNumber(OWNER, 'shininess', o.shininess, { min: 0, minExclusive: true, max: 1e4 }),
     specularStrength: checkNumber(OWNER, 'specularStrength', o.specularStrength, { min: 0, max: 100 }),
     absorption: checkAbsorption(OWNER, (given as { absorption?: unknown }).absorption ?? 0),
+    lookups: checkChoice(OWNER, 'lookups', (given as { lookups?: unknown }).lookups ?? 'offset', LOOKUPS),
+    samples: checkNumber(OWNER, 'samples', (given as { samples?: unknown }).samples ?? 1, SAMPLES_RANGE),
   };
 }
 

@@ -74,7 +74,7 @@ export const SYSTEM_DEFAULTS = {
 };
 
 const OWNER = 'WaterSystem';
-const KNOWN = [...Object.keys(SYSTEM_DEFAULTS), ...Object.keys(WATER_MATERIAL_DEFAULTS), 'environment', 'absorption'];
+const KNOWN = [...Object.keys(SYSTEM_DEFAULTS), ...Object.keys(WATER_MATERIAL_DEFAULTS), 'environment', 'absorption', 'lookups', 'samples'];
 
 export interface ResolvedWaterSystemOptions {
   size: number;
@@ -104,7 +104,7 @@ export function resolveWaterSystemOptions(options: unknown): ResolvedWaterSystem
   const chosen: Record<string, unknown> = { ...(profile?.options ?? {}), ...given };
   const o = { ...SYSTEM_DEFAULTS, ...chosen };
   const material: Record<string, unknown> = {};
-  for (const key of [...Object.keys(WATER_MATERIAL_DEFAULTS), 'absorption']) if (chosen[key] !== undefined && !ENVIRONMENT_KEYS.includes(key as never)) material[key] = chosen[key];
+  for (const key of [...Object.keys(WATER_MATERIAL_DEFAULTS), 'absorption', 'lookups', 'samples']) if (chosen[key] !== undefined && !ENVIRONMENT_KEYS.includes(key as never)) material[key] = chosen[key];
   // the sun and sky, checked here so errors name the WaterSystem
   material.environment = environmentFrom(OWNER, chosen, { sunDirection: 'sunDirection', sunColor: 'sunColor', skyHorizon: 'skyHorizon', skyZenith: 'skyZenith' });
   return {

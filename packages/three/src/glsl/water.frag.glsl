@@ -3,6 +3,10 @@
 // composed by shoal_waterShade (shaders/water/shade.glsl), the composite every engine calls.
 // Ripples offset both projective lookups (eqs 7–8) through the edge-safe helper; normals come
 // from the noise gradient (eqs 10–13, shaders/water/ripple-normal.glsl), filtered to the pixel.
+// Beyond the paper: with SHOAL_TRACED_LOOKUPS the lookups follow the facet's own reflected and
+// refracted rays to the depth their targets hold instead of the noise offsets; with SHOAL_SAMPLES
+// k > 1 the pixel is shaded at k × k points of its footprint and averaged (glints finer than the
+// pixel are integrated, not only widened).
 #include <common>
 #include <logdepthbuf_pars_fragment>
 #include <clipping_planes_pars_fragment>
@@ -59,10 +63,26 @@ uniform float screenRayReach;
 // from the surface to what the refraction shows (the point its depth holds); from below, from
 // the surface to the eye
 uniform vec3 absorption;
-uniform sampler2D absorptionDepthMap;
-uniform mat4 absorptionProjectionInverse;
-// 1: the depth of what the refraction shows is bound this frame
-uniform float absorptionFromDepth;
+#endif
+
+#if defined(SHOAL_ABSORPTION) || defined(SHOAL_TRACED_LOOKUPS)
+// the depth of what the refraction shows, and the inverse of the projection that drew it
+uniform sampler2D behindDepthMap;
+uniform mat4 behindProjectionInverse;
+// 1: that depth is bound this frame
+uniform float behindDepthBound;
+#endif
+
+#ifdef SHOAL_TRACED_LOOKUPS
+// the reflection target's depth; its inverse: the mirror's normalised device coordinates → world
+// offset from the surface origin (as eyeOffset); and its matrix for directions: world → clip
+uniform sampler2D reflectionDepthMap;
+uniform mat4 reflectionUnproject;
+uniform mat4 reflectionDirections;
+// 1: the reflection's depth is bound this frame
+uniform float reflectionDepthBound;
+// the camera's projection (three declares projectionMatrix for the vertex shader only)
+uniform mat4 tracedProjection;
 #endif
 
 varying vec2 vShoalGround;
@@ -80,12 +100,14 @@ vec3 shoal_waterSky(vec3 dir) {
   return skyFlat > 0.5 ? skyFlatColor : shoal_skyColor(dir, normalize(sunDirection), skyHorizon, skyZenith, sunColor);
 }
 
-#ifdef SHOAL_ABSORPTION
+#if defined(SHOAL_ABSORPTION) || defined(SHOAL_TRACED_LOOKUPS)
 // The view-space point the depth holds at uv (through the projection that drew it).
 vec3 shoal_behindView(vec2 uv) {
-  return shoal_viewFromDepth(uv, texture2D(absorptionDepthMap, uv).x, vec2(2.0, -1.0), absorptionProjectionInverse);
+  return shoal_viewFromDepth(uv, texture2D(behindDepthMap, uv).x, vec2(2.0, -1.0), behindProjectionInverse);
 }
+#endif
 
+#ifdef SHOAL_ABSORPTION
 // The point behind at uv, filtered as the colour is: the four depth texels around it, their
 // points weighted bilinearly (a depth cannot be filtered, and the nearest texel's point lies
 // beside the pixel's, by up to half a texel of a target at a fraction of the view's size).
@@ -99,20 +121,51 @@ vec3 shoal_filteredBehindView(vec2 uv, vec2 texel) {
 }
 #endif
 
-void main() {
-  #include <clipping_planes_fragment>
-  #include <logdepthbuf_fragment>
+#ifdef SHOAL_TRACED_LOOKUPS
+// Where the reflection target holds what the facet's onward reflected ray meets: the ray from this
+// point (`from`, a world offset from the surface origin) is followed to the distance the target's
+// depth gives along it, starting from the flat mirror's texel, twice (a fixed point). Where the
+// mirror drew nothing that writes depth (the sky), the ray is followed to a million units: its
+// direction alone.
+vec2 shoal_tracedReflectionUV(vec3 from, vec3 onward) {
+  vec4 along = reflectionDirections * vec4(onward, 0.0);
+  vec2 uv = shoal_projectiveUV(vShoalReflectionClip);
+  for (int i = 0; i < 2; i++) {
+    float depth = texture2D(reflectionDepthMap, uv).x;
+    vec4 met = reflectionUnproject * vec4(uv * 2.0 - 1.0, depth * 2.0 - 1.0, 1.0);
+    float t = depth >= 1.0 ? 1e6 : max(dot(met.xyz / met.w - from, onward), 0.0);
+    uv = shoal_projectiveUV(vShoalReflectionClip + t * along);
+  }
+  return uv;
+}
 
-  vec3 planeNormal = shoalPlaneFrame[1];
-  vec3 sun = normalize(sunDirection); // the shared environment's, as the user set it
-  bool below = dot(eyeOffset, planeNormal) < 0.0;
+// Where the refraction holds what the facet's refracted ray meets (Snell's law, eq 1): from the
+// surface (`surface`, view space) along `bent` (view space) to the depth behind, by two secant
+// steps on the ray's depth against the depth seen there, from the point straight behind. What
+// lies nearer than the surface (an object in front, in 'reuse'), or nothing behind (the far
+// plane), keeps the straight lookup.
+vec2 shoal_tracedRefractionUV(vec3 surface, vec3 bent) {
+  vec2 straight = shoal_projectiveUV(vShoalRefractionClip);
+  vec3 seen = shoal_behindView(straight);
+  if (texture2D(behindDepthMap, straight).x >= 1.0 || length(seen) < length(surface)) return straight;
+  float t0 = 0.0;
+  float g0 = seen.z - surface.z;
+  float t1 = distance(surface, seen);
+  for (int i = 0; i < 2; i++) {
+    vec3 x = surface + t1 * bent;
+    seen = shoal_behindView(shoal_projectiveUV(tracedProjection * vec4(x, 1.0)));
+    float g1 = seen.z - x.z;
+    float t2 = abs(g1 - g0) > 1e-6 * abs(surface.z) ? t1 - g1 * (t1 - t0) / (g1 - g0) : t1;
+    t0 = t1;
+    g0 = g1;
+    t1 = max(t2, 0.0);
+  }
+  return shoal_projectiveUV(tracedProjection * vec4(surface + t1 * bent, 1.0));
+}
+#endif
 
-  // Noise-space position of this point now: eqs 7–8 move along z at rippleSpeed; the clock keeps
-  // that bounded and periodic (water/ripple-clock.glsl).
-  vec2 clock = shoal_rippleClock(time, rippleSpeed, ripplePeriod);
-  vec2 q = vShoalGround * rippleScale + vec2(clock.x, 0.0);
-  // filtered to the pixel: .w is the slope variance of the octaves it cannot resolve
-  float footprint = length(fwidth(vShoalGround)) * rippleScale;
+// The water's colour at noise-space point q, filtered to a footprint of that size (noise cells).
+vec3 shoal_waterAt(vec2 q, float footprint, vec2 clock, vec3 planeNormal, vec3 sun, bool below) {
   vec4 ripple = shoal_rippleNormal(q, clock.y, normalStrength * rippleScale, footprint);
   vec3 normal = shoalPlaneFrame * ripple.xyz;
   // towards the eye: from the point to the camera, or for an orthographic camera (three's
@@ -146,6 +199,12 @@ void main() {
   } else
 #endif
   if (reflectionSource > 0.5) {
+#ifdef SHOAL_TRACED_LOOKUPS
+    if (reflectionDepthBound > 0.5 && !below) {
+      vec2 uv = shoal_tracedReflectionUV(eyeOffset - vShoalToEye, shoal_waterReflectedRay(facing, toEye, planeNormal, below));
+      reflected = shoal_sampleEdgeSafe(reflectionMap, uv, vec2(0.0), reflectionTexel, margin).rgb;
+    } else
+#endif
     reflected = shoal_sampleEdgeSafe(reflectionMap, shoal_projectiveUV(vShoalReflectionClip), offset, reflectionTexel, margin).rgb;
   } else {
     reflected = shoal_waterSky(shoal_waterReflectedRay(facing, toEye, planeNormal, below));
@@ -156,18 +215,23 @@ void main() {
   // but the reflectance is 1 there).
   vec3 behind = below ? shoal_waterSky(refract(-toEye, facing, ior)) : waterColor;
   float transmittance = below ? 1.0 : 0.0;
-#ifdef SHOAL_ABSORPTION
+#if defined(SHOAL_ABSORPTION) || defined(SHOAL_TRACED_LOOKUPS)
   // this point in view space (the camera at the origin)
   vec3 surfaceView = mat3(viewMatrix) * -vShoalToEye;
 #endif
   if (refractionSource > 0.5) {
     vec2 refractionUV = shoal_edgeSafeUV(shoal_projectiveUV(vShoalRefractionClip), offset, refractionTexel, margin);
+#ifdef SHOAL_TRACED_LOOKUPS
+    // from above (from below, what the refraction shows is the sky's, with no depth)
+    if (behindDepthBound > 0.5 && !below)
+      refractionUV = shoal_edgeSafeUV(shoal_tracedRefractionUV(surfaceView, mat3(viewMatrix) * refract(-toEye, facing, 1.0 / ior)), vec2(0.0), refractionTexel, margin);
+#endif
     behind = texture2D(refractionMap, refractionUV).rgb;
     if (refractionSource > 1.5) behind = shoal_srgbToLinear(behind);
     if (copyToneMapped > 0.5) behind = shoal_inverseToneMapping(behind);
     transmittance = 1.0 - waterOpacity;
 #ifdef SHOAL_ABSORPTION
-    if (!below && absorptionFromDepth > 0.5) {
+    if (!below && behindDepthBound > 0.5) {
       // the light's path in water: from the point the refraction shows (its depth, through the
       // projection that drew it) to this point of the surface
       vec3 behindView = shoal_filteredBehindView(refractionUV, refractionTexel);
@@ -184,6 +248,39 @@ void main() {
 #ifdef SHOAL_ABSORPTION
   // from below, all the surface shows reaches the eye through the water between them
   if (below) shaded = shoal_waterAbsorbed(shaded, waterColor, shoal_waterTransmittance(absorption, isOrthographic ? -surfaceView.z : length(surfaceView), 0.0));
+#endif
+  return shaded;
+}
+
+void main() {
+  #include <clipping_planes_fragment>
+  #include <logdepthbuf_fragment>
+
+  vec3 planeNormal = shoalPlaneFrame[1];
+  vec3 sun = normalize(sunDirection); // the shared environment's, as the user set it
+  bool below = dot(eyeOffset, planeNormal) < 0.0;
+
+  // Noise-space position of this point now: eqs 7–8 move along z at rippleSpeed; the clock keeps
+  // that bounded and periodic (water/ripple-clock.glsl).
+  vec2 clock = shoal_rippleClock(time, rippleSpeed, ripplePeriod);
+  vec2 q = vShoalGround * rippleScale + vec2(clock.x, 0.0);
+  // filtered to the pixel: .w is the slope variance of the octaves it cannot resolve
+  float footprint = length(fwidth(vShoalGround)) * rippleScale;
+#if SHOAL_SAMPLES > 1
+  // k × k points across the pixel's footprint, each filtered to its own share of it
+  vec2 across = dFdx(q);
+  vec2 up = dFdy(q);
+  const float k = float(SHOAL_SAMPLES);
+  vec3 shaded = vec3(0.0);
+  for (int i = 0; i < SHOAL_SAMPLES; i++) {
+    for (int j = 0; j < SHOAL_SAMPLES; j++) {
+      vec2 f = (vec2(float(i), float(j)) + 0.5) / k - 0.5;
+      shaded += shoal_waterAt(q + f.x * across + f.y * up, footprint / k, clock, planeNormal, sun, below);
+    }
+  }
+  shaded /= k * k;
+#else
+  vec3 shaded = shoal_waterAt(q, footprint, clock, planeNormal, sun, below);
 #endif
   gl_FragColor = vec4(shaded, 1.0);
   #include <tonemapping_fragment>

@@ -24,6 +24,12 @@ export type { ReflectedSurface };
 export class ReflectionPass extends TargetPass {
   /** Mirror camera's projection × view: world → the reflection's clip space (for the projective lookup). */
   readonly viewProjection = new Matrix4();
+  /**
+   * The inverse of the projection × view the image's depth was drawn with (oblique where it was;
+   * the tightened window leaves depth alone): normalised device coordinates → world. Kept with
+   * the image, so a frame 'onChange' does not draw reads the depth it has.
+   */
+  readonly depthUnproject = new Matrix4();
   clipMode: ClipMode = 'oblique';
   /** Offset of the clip plane into the clipped side, world units: hides seams at the waterline. */
   clipBias = 0.01;
@@ -75,6 +81,11 @@ export class ReflectionPass extends TargetPass {
     this.invalidate();
   }
 
+  protected override remade(): void {
+    this.drawnFor.width = this.drawnFor.height = 0;
+    this.invalidate();
+  }
+
   /** The next render() draws, whatever the update policy: for changes 'onChange' cannot see. */
   invalidate(): void {
     this.drawnFor.camera = -1;
@@ -114,6 +125,7 @@ export class ReflectionPass extends TargetPass {
     const oblique = this.clipMode === 'oblique' && obliqueClipFits(camera, plane);
     if (oblique) applyObliqueNearPlane(mirror, this.clipPlane);
     else state.clipAlso(renderer, this.clipPlane);
+    if (this.keepsDepth) this.depthUnproject.multiplyMatrices(mirror.projectionMatrix, mirror.matrixWorldInverse).invert();
     // lookups use the whole view's clip space (viewProjection, above; the oblique row leaves x and
     // y alone); the region is drawn through a window of it onto the same texels
     const r = this.region;

@@ -1,4 +1,4 @@
-import { Color, DepthTexture, Matrix4, Plane, type Camera, type Object3D, type Scene, type WebGLRenderer } from 'three';
+import { Color, Matrix4, Plane, type Camera, type Object3D, type Scene, type WebGLRenderer } from 'three';
 import { applyObliqueNearPlane, copyDrawingProperties, obliqueClipFits, waterClipPlane } from '../mirrorCamera.js';
 import { CameraCopies } from './cameraCopies.js';
 import type { RendererState } from './RendererState.js';
@@ -38,18 +38,7 @@ export class RefractionPass extends TargetPass {
   /** The inverse of the projection the last render drew with (oblique where it was): what undoes its depth. */
   readonly projectionInverse = new Matrix4();
 
-  /** Whether the target keeps its depth as a texture (where the absorption's path ends); a change makes the target anew. */
-  get keepsDepth(): boolean {
-    return this.target.depthTexture !== null;
-  }
-  set keepsDepth(on: boolean) {
-    if (on === this.keepsDepth) return;
-    if (on) this.target.depthTexture = new DepthTexture(this.target.width, this.target.height);
-    else {
-      this.target.depthTexture!.dispose();
-      this.target.depthTexture = null;
-    }
-    this.target.dispose();
+  protected override remade(): void {
     this.allocated = false;
   }
 

@@ -1,4 +1,4 @@
-import { HalfFloatType, LinearFilter, UnsignedByteType, WebGLRenderTarget } from 'three';
+import { DepthTexture, HalfFloatType, LinearFilter, UnsignedByteType, WebGLRenderTarget } from 'three';
 
 /**
  * What a pass that draws into a colour target of its own shares: the target — half-float, to keep
@@ -12,6 +12,24 @@ export abstract class TargetPass {
     this.target = new WebGLRenderTarget(1, 1, { type: HalfFloatType, minFilter: LinearFilter, magFilter: LinearFilter, depthBuffer: true, generateMipmaps: false });
     this.target.texture.name = name;
   }
+
+  /** Whether the target keeps its depth as a texture (for the shader to read); a change makes the target anew. */
+  get keepsDepth(): boolean {
+    return this.target.depthTexture !== null;
+  }
+  set keepsDepth(on: boolean) {
+    if (on === this.keepsDepth) return;
+    if (on) this.target.depthTexture = new DepthTexture(this.target.width, this.target.height);
+    else {
+      this.target.depthTexture!.dispose();
+      this.target.depthTexture = null;
+    }
+    this.target.dispose();
+    this.remade();
+  }
+
+  /** After keepsDepth made the target anew: what the pass drew into it is gone. */
+  protected remade(): void {}
 
   /** Sizes the target (see viewTargetSize: the view being drawn × the resolution scale); no-op when unchanged. */
   setSize(width: number, height: number): void {
