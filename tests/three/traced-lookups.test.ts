@@ -188,11 +188,46 @@ describe("'traced' reflection of a direction-only sky", () => {
   });
 });
 
+describe('samples', () => {
+  function lakeLike(options: WaterSystemOptions) {
+    const scene = new THREE.Scene();
+    const sky = new Sky();
+    const post = new THREE.Mesh(new THREE.BoxGeometry(1, 4, 1), new THREE.MeshBasicMaterial({ color: 0xff0000 }));
+    post.position.set(-3, 2, -6);
+    const bed = new THREE.Mesh(new THREE.PlaneGeometry(40, 40).rotateX(-Math.PI / 2), new THREE.MeshBasicMaterial({ color: 0x806040 }));
+    bed.position.y = -BED_DEPTH;
+    const water = new WaterSystem({ size: 40, environment: sky.environment, ...options });
+    scene.add(sky, water, post, bed);
+    const camera = obliqueCamera();
+    frameOf(scene, camera);
+    const pixels = frameOf(scene, camera);
+    water.dispose();
+    sky.dispose();
+    for (const mesh of [post, bed]) {
+      mesh.geometry.dispose();
+      (mesh.material as THREE.Material).dispose();
+    }
+    return pixels;
+  }
+  const meanDifference = (a: Float32Array, b: Float32Array) => a.reduce((sum, v, i) => sum + Math.abs(v - b[i]!), 0) / a.length;
+
+  it('on flat water change nothing (only the ripples are sampled), with every other define compiled beside them', () => {
+    const flat = { normalStrength: 0, rippleStrength: 0, lookups: 'traced', absorption: 0.2, reflectionMethod: 'screenSpace' } as const;
+    expect(meanDifference(lakeLike({ ...flat, samples: 3 }), lakeLike({ ...flat, samples: 1 }))).toBeLessThan(1e-4);
+  });
+
+  it('on rippled water integrate what one point per pixel misses', () => {
+    expect(meanDifference(lakeLike({ samples: 3 }), lakeLike({ samples: 1 }))).toBeGreaterThan(1e-3);
+  });
+});
+
 describe("'traced' lookups and samples: options", () => {
   it('are checked, named and kept', () => {
     expect(() => new WaterSystem({ lookups: 'bent' as never })).toThrow(/lookups must be one of 'offset', 'traced'/);
     expect(() => new WaterSystem({ samples: 0 })).toThrow(/samples.*\[1, 6\]/);
     expect(() => new WaterSystem({ samples: 2.5 })).toThrow(/samples/);
+    expect(() => new WaterSystem({ samples: null as never })).toThrow(/samples/);
+    expect(() => new WaterSystem({ lookups: null as never })).toThrow(/lookups/);
     const water = new WaterSystem({ lookups: 'traced', samples: 3 });
     expect(water.material.lookups).toBe('traced');
     expect(water.material.samples).toBe(3);

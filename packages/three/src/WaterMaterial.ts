@@ -37,8 +37,11 @@ export interface WaterMaterialOptions {
   lookups?: WaterLookups;
   /**
    * Shading points per pixel along each axis, an integer in [1, 6] (k × k in all; compile-time):
-   * glints and reflections finer than the pixel are integrated over its footprint instead of
-   * only widened by the normal's filter. The cost grows as k². Default 1. WebGLRenderer only so far.
+   * the ripples — their normals, glints and the lookups they bend — are shaded at k × k points of
+   * the pixel's footprint and averaged, so what is finer than the pixel is integrated instead of
+   * only widened by the normal's filter (the view ray and the projective coordinates stay the
+   * pixel centre's: on flat water it changes nothing). The cost grows as k². Default 1.
+   * WebGLRenderer only so far.
    */
   samples?: number;
   /** Refractive index of the water, in [1, 3]. Default 1.333. */

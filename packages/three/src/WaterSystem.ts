@@ -59,8 +59,9 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
    * and whether the material's absorption had its path this frame (`absorbed`: from below always,
    * from above where the refraction's depth could be had — not from a logarithmic or reversed
    * depth buffer, nor from headless-gl's canvas); and whether the material's 'traced' lookups had
-   * the depths they follow the rays to (`traced`: the reflection's where it came from the pass,
-   * the refraction's from above; where not, that lookup was the paper's offset).
+   * the depths they follow the rays to (`traced`: from above, the reflection pass's and the
+   * refraction's; not with the screen-space reflection, which marches the flat mirror ray; where
+   * not, the lookups were the paper's offsets).
    */
   readonly lastFrame = { reflection: false, refraction: false, reusedOpaque: false, reflectionDrawn: false, reflectionDrawCalls: 0, reflectionCulled: 0, refractionCulled: 0, reflectionTexels: 0, screenSpaceReflection: false, reflectionShared: false, absorbed: false, traced: false };
 
@@ -350,7 +351,8 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
   /** What a water must have alike to sample this one's reflection target (ReflectionSharer). */
   shareKey(): string {
     const r = this.reflection;
-    return `${this.resolutionScale}|${r.clipMode}|${r.clipBias}|${r.layers.mask}|${r.tightFrustum}|${r.update}`;
+    // (a traced water needs the pass's depth and its whole image: it shares only with another that traces)
+    return `${this.resolutionScale}|${r.clipMode}|${r.clipBias}|${r.layers.mask}|${r.tightFrustum}|${r.update}|${this.material.lookups}`;
   }
 
   /** Whether it is drawn in `scene`: in it, and visible with every ancestor (ReflectionSharer). */
@@ -371,6 +373,7 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
   /** The surface's world corners, in order around it, and how far its ripples move a lookup. */
   private reflectedSurface(): ReflectedSurface {
     surfaceCorners(this.surface.matrixWorld, this.size, this.reflected.corners);
+    // a traced lookup moves by the facets' tilt, not by rippleStrength: the whole target can be sampled
     this.reflected.margin = this.material.uniforms.rippleStrength.value;
     return this.reflected;
   }
@@ -435,7 +438,7 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
       uniforms.reflectionDirections.value.copy(mirror.viewProjection);
     }
     if (depth || mirrorDepth) uniforms.tracedProjection.value.copy(camera.projectionMatrix);
-    this.lastFrame.traced = this.material.lookups === 'traced' && this.query.cameraInFront && (!planar || mirrorDepth !== null) && (!(reuse || separate) || depth !== null);
+    this.lastFrame.traced = this.material.lookups === 'traced' && this.query.cameraInFront && !onScreen && (!planar || mirrorDepth !== null) && (!(reuse || separate) || depth !== null);
     if (reuse) {
       const size = this.opaqueCopy.size;
       uniforms.refractionMap.value = this.opaqueCopy.texture;

@@ -9,7 +9,7 @@ export const QUALITY_PROFILES: readonly QualityProfile[] = [
   {
     "name": "targets 1/4",
     "error": 1.822,
-    "ratio": 1.034,
+    "ratio": 1.081,
     "options": {
       "resolutionScale": 0.25
     }

@@ -55,8 +55,8 @@ export function resolveWaterMaterialOptions(options: unknown): ResolvedWaterMate
     shininess: checkNumber(OWNER, 'shininess', o.shininess, { min: 0, minExclusive: true, max: 1e4 }),
     specularStrength: checkNumber(OWNER, 'specularStrength', o.specularStrength, { min: 0, max: 100 }),
     absorption: checkAbsorption(OWNER, (given as { absorption?: unknown }).absorption ?? 0),
-    lookups: checkChoice(OWNER, 'lookups', (given as { lookups?: unknown }).lookups ?? 'offset', LOOKUPS),
-    samples: checkNumber(OWNER, 'samples', (given as { samples?: unknown }).samples ?? 1, SAMPLES_RANGE),
+    lookups: checkChoice(OWNER, 'lookups', given.lookups === undefined ? 'offset' : given.lookups, LOOKUPS),
+    samples: checkNumber(OWNER, 'samples', given.samples === undefined ? 1 : given.samples, SAMPLES_RANGE),
   };
 }
 

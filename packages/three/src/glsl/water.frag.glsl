@@ -5,8 +5,9 @@
 // from the noise gradient (eqs 10–13, shaders/water/ripple-normal.glsl), filtered to the pixel.
 // Beyond the paper: with SHOAL_TRACED_LOOKUPS the lookups follow the facet's own reflected and
 // refracted rays to the depth their targets hold instead of the noise offsets; with SHOAL_SAMPLES
-// k > 1 the pixel is shaded at k × k points of its footprint and averaged (glints finer than the
-// pixel are integrated, not only widened).
+// k > 1 the ripples are shaded at k × k points of the pixel's footprint and averaged (glints and
+// ripple-bent lookups finer than the pixel are integrated, not only widened; the view ray and the
+// projective coordinates stay the pixel centre's).
 #include <common>
 #include <logdepthbuf_pars_fragment>
 #include <clipping_planes_pars_fragment>
@@ -134,6 +135,8 @@ vec2 shoal_tracedReflectionUV(vec3 from, vec3 onward) {
     float depth = texture2D(reflectionDepthMap, uv).x;
     vec4 met = reflectionUnproject * vec4(uv * 2.0 - 1.0, depth * 2.0 - 1.0, 1.0);
     float t = depth >= 1.0 ? 1e6 : max(dot(met.xyz / met.w - from, onward), 0.0);
+    // a ray turning away from the mirrored eye is followed only while it stays in front of it (w > 0)
+    if (along.w < 0.0) t = min(t, 0.9 * vShoalReflectionClip.w / -along.w);
     uv = shoal_projectiveUV(vShoalReflectionClip + t * along);
   }
   return uv;
@@ -154,6 +157,11 @@ vec2 shoal_tracedRefractionUV(vec3 surface, vec3 bent) {
   for (int i = 0; i < 2; i++) {
     vec3 x = surface + t1 * bent;
     seen = shoal_behindView(shoal_projectiveUV(tracedProjection * vec4(x, 1.0)));
+    // a step onto something nearer than the surface (an object above the water, in 'reuse'): keep the last
+    if (length(seen) < length(surface)) {
+      t1 = t0;
+      break;
+    }
     float g1 = seen.z - x.z;
     float t2 = abs(g1 - g0) > 1e-6 * abs(surface.z) ? t1 - g1 * (t1 - t0) / (g1 - g0) : t1;
     t0 = t1;
@@ -162,6 +170,10 @@ vec2 shoal_tracedRefractionUV(vec3 surface, vec3 bent) {
   }
   return shoal_projectiveUV(tracedProjection * vec4(surface + t1 * bent, 1.0));
 }
+#endif
+
+#ifndef SHOAL_SAMPLES
+#define SHOAL_SAMPLES 1
 #endif
 
 // The water's colour at noise-space point q, filtered to a footprint of that size (noise cells).
