@@ -188,6 +188,45 @@ describe("'traced' reflection of a direction-only sky", () => {
   });
 });
 
+describe("'traced' reflection of a small pond (the mirror draws only the region the water can sample)", () => {
+  // a pond a tenth of the view wide, with a post beside it: traced rays reach well past the
+  // region the offset lookups need, so the tightened mirror draws the whole target for them
+  function pondFrame(tightFrustum: boolean) {
+    const scene = new THREE.Scene();
+    const sky = new Sky({ sunDirection: new THREE.Vector3(0.3, -0.2, -1).normalize() });
+    const post = new THREE.Mesh(new THREE.BoxGeometry(1, 6, 1), new THREE.MeshBasicMaterial({ color: 0xff0000 }));
+    post.position.set(3, 3, -4);
+    const water = new WaterSystem({ size: 4, resolutionScale: 1, environment: sky.environment, waterOpacity: 1, specularStrength: 0, refraction: 'separate', lookups: 'traced', normalStrength: 0.5 });
+    water.reflection.tightFrustum = tightFrustum;
+    scene.add(sky, water, post);
+    const camera = obliqueCamera();
+    let pixels = new Float32Array(0);
+    // the camera moves between frames: what a region drawn for another frame left must not show
+    for (const x of [-4, 2]) {
+      camera.position.x = x;
+      camera.lookAt(0, 0, 0);
+      camera.updateMatrixWorld();
+      pixels = frameOf(scene, camera);
+    }
+    const lastFrame = { ...water.lastFrame };
+    water.dispose();
+    sky.dispose();
+    post.geometry.dispose();
+    post.material.dispose();
+    return { pixels, lastFrame };
+  }
+
+  it('equals the whole mirror drawn, frame after frame', () => {
+    const tight = pondFrame(true);
+    const whole = pondFrame(false);
+    expect(tight.lastFrame).toMatchObject({ traced: true, reflectionDrawn: true });
+    let worst = 0;
+    for (let i = 0; i < tight.pixels.length; i++) worst = Math.max(worst, Math.abs(tight.pixels[i]! - whole.pixels[i]!));
+    // a region widened by rippleStrength alone left 0.25 of stale or undrawn texels in the water
+    expect(worst).toBeLessThan(1 / 255);
+  });
+});
+
 describe('samples', () => {
   function lakeLike(options: WaterSystemOptions) {
     const scene = new THREE.Scene();

@@ -266,7 +266,8 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
         if (planar && !shared) {
           this.reflection.setSize(this.targetSize.x, this.targetSize.y);
           // the traced lookups follow the reflected ray to the depth the mirror drew
-          this.reflection.keepsDepth = this.tracesWithDepth(renderer);
+          // (decided without the eye's side, so crossing the surface does not make the target anew)
+          this.reflection.keepsDepth = this.material.lookups === 'traced' && WaterSystem.depthReadable(renderer);
           // drawn once for every coplanar water alike that draws this frame: over all their regions
           this.reflection.render(renderer, scene, camera, this.plane, inFront, this.state, this.query.ignores, this.servedSurfaces);
           last.reflectionDrawn = this.reflection.last.drawn;
@@ -374,7 +375,7 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
   private reflectedSurface(): ReflectedSurface {
     surfaceCorners(this.surface.matrixWorld, this.size, this.reflected.corners);
     // a traced lookup moves by the facets' tilt, not by rippleStrength: the whole target can be sampled
-    this.reflected.margin = this.material.uniforms.rippleStrength.value;
+    this.reflected.margin = this.material.lookups === 'traced' ? 1 : this.material.uniforms.rippleStrength.value;
     return this.reflected;
   }
 

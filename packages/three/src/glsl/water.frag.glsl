@@ -127,38 +127,39 @@ vec3 shoal_filteredBehindView(vec2 uv, vec2 texel) {
 // point (`from`, a world offset from the surface origin) is followed to the distance the target's
 // depth gives along it, starting from the flat mirror's texel, twice (a fixed point). Where the
 // mirror drew nothing that writes depth (the sky), the ray is followed to a million units: its
-// direction alone.
-vec2 shoal_tracedReflectionUV(vec3 from, vec3 onward) {
+// direction alone. .z is 0 where the ray leaves the mirror's view (past its edges, or turning
+// behind the mirrored eye): the target does not hold what it meets there.
+vec3 shoal_tracedReflectionUV(vec3 from, vec3 onward) {
   vec4 along = reflectionDirections * vec4(onward, 0.0);
   vec2 uv = shoal_projectiveUV(vShoalReflectionClip);
+  vec4 clip = vShoalReflectionClip;
   for (int i = 0; i < 2; i++) {
     float depth = texture2D(reflectionDepthMap, uv).x;
     vec4 met = reflectionUnproject * vec4(uv * 2.0 - 1.0, depth * 2.0 - 1.0, 1.0);
     float t = depth >= 1.0 ? 1e6 : max(dot(met.xyz / met.w - from, onward), 0.0);
-    // a ray turning away from the mirrored eye is followed only while it stays in front of it (w > 0)
-    if (along.w < 0.0) t = min(t, 0.9 * vShoalReflectionClip.w / -along.w);
-    uv = shoal_projectiveUV(vShoalReflectionClip + t * along);
+    clip = vShoalReflectionClip + t * along;
+    if (clip.w <= 0.0) return vec3(uv, 0.0);
+    uv = shoal_projectiveUV(clip);
   }
-  return uv;
+  return vec3(uv, all(lessThanEqual(abs(clip.xy), vec2(clip.w))) ? 1.0 : 0.0);
 }
 
 // Where the refraction holds what the facet's refracted ray meets (Snell's law, eq 1): from the
 // surface (`surface`, view space) along `bent` (view space) to the depth behind, by two secant
 // steps on the ray's depth against the depth seen there, from the point straight behind. What
-// lies nearer than the surface (an object in front, in 'reuse'), or nothing behind (the far
-// plane), keeps the straight lookup.
-vec2 shoal_tracedRefractionUV(vec3 surface, vec3 bent) {
+// lies on the eye's side of the plane (`up`, view space: an object above the water, in 'reuse'),
+// or nothing behind (the far plane), is not followed: the straight lookup, or the last step's.
+vec2 shoal_tracedRefractionUV(vec3 surface, vec3 bent, vec3 up) {
   vec2 straight = shoal_projectiveUV(vShoalRefractionClip);
   vec3 seen = shoal_behindView(straight);
-  if (texture2D(behindDepthMap, straight).x >= 1.0 || length(seen) < length(surface)) return straight;
+  if (texture2D(behindDepthMap, straight).x >= 1.0 || dot(seen - surface, up) > 0.0) return straight;
   float t0 = 0.0;
   float g0 = seen.z - surface.z;
   float t1 = distance(surface, seen);
   for (int i = 0; i < 2; i++) {
     vec3 x = surface + t1 * bent;
     seen = shoal_behindView(shoal_projectiveUV(tracedProjection * vec4(x, 1.0)));
-    // a step onto something nearer than the surface (an object above the water, in 'reuse'): keep the last
-    if (length(seen) < length(surface)) {
+    if (dot(seen - surface, up) > 0.0) {
       t1 = t0;
       break;
     }
@@ -213,8 +214,10 @@ vec3 shoal_waterAt(vec2 q, float footprint, vec2 clock, vec3 planeNormal, vec3 s
   if (reflectionSource > 0.5) {
 #ifdef SHOAL_TRACED_LOOKUPS
     if (reflectionDepthBound > 0.5 && !below) {
-      vec2 uv = shoal_tracedReflectionUV(eyeOffset - vShoalToEye, shoal_waterReflectedRay(facing, toEye, planeNormal, below));
-      reflected = shoal_sampleEdgeSafe(reflectionMap, uv, vec2(0.0), reflectionTexel, margin).rgb;
+      vec3 onward = shoal_waterReflectedRay(facing, toEye, planeNormal, below);
+      vec3 found = shoal_tracedReflectionUV(eyeOffset - vShoalToEye, onward);
+      // what the ray meets outside the mirror's view is not in it: the sky along the ray there
+      reflected = found.z > 0.5 ? shoal_sampleEdgeSafe(reflectionMap, found.xy, vec2(0.0), reflectionTexel, margin).rgb : shoal_waterSky(onward);
     } else
 #endif
     reflected = shoal_sampleEdgeSafe(reflectionMap, shoal_projectiveUV(vShoalReflectionClip), offset, reflectionTexel, margin).rgb;
@@ -236,7 +239,7 @@ vec3 shoal_waterAt(vec2 q, float footprint, vec2 clock, vec3 planeNormal, vec3 s
 #ifdef SHOAL_TRACED_LOOKUPS
     // from above (from below, what the refraction shows is the sky's, with no depth)
     if (behindDepthBound > 0.5 && !below)
-      refractionUV = shoal_edgeSafeUV(shoal_tracedRefractionUV(surfaceView, mat3(viewMatrix) * refract(-toEye, facing, 1.0 / ior)), vec2(0.0), refractionTexel, margin);
+      refractionUV = shoal_edgeSafeUV(shoal_tracedRefractionUV(surfaceView, mat3(viewMatrix) * refract(-toEye, facing, 1.0 / ior), mat3(viewMatrix) * planeNormal), vec2(0.0), refractionTexel, margin);
 #endif
     behind = texture2D(refractionMap, refractionUV).rgb;
     if (refractionSource > 1.5) behind = shoal_srgbToLinear(behind);

@@ -127,16 +127,16 @@ export class ReflectionPass extends TargetPass {
     else state.clipAlso(renderer, this.clipPlane);
     if (this.keepsDepth) this.depthUnproject.multiplyMatrices(mirror.projectionMatrix, mirror.matrixWorldInverse).invert();
     // lookups use the whole view's clip space (viewProjection, above; the oblique row leaves x and
-    // y alone); the region is drawn through a window of it onto the same texels
+    // y alone); the region is drawn through a window of it onto the same texels. The scissor is
+    // set even for the whole target: three 0.163 otherwise drew a depth-textured target black
+    // (measured: the traced sky test, tests/three/traced-lookups.test.ts)
     const r = this.region;
     const target = this.target;
     const whole = r.x === 0 && r.y === 0 && r.z === target.width && r.w === target.height;
-    if (!whole) {
-      narrowProjection(mirror, r, target.width, target.height);
-      target.viewport.copy(r);
-      target.scissor.copy(r);
-      target.scissorTest = true;
-    }
+    if (!whole) narrowProjection(mirror, r, target.width, target.height);
+    target.viewport.copy(r);
+    target.scissor.copy(r);
+    target.scissorTest = true;
     // With the oblique near plane on the water, three's own frustum test already leaves out what
     // lies wholly beyond it; a clip plane does not cull, so those objects are hidden here.
     // objects that name a coarser stand-in for the reflection (userData.shoalReflectionProxy) swap to it
