@@ -5,6 +5,7 @@
 import { createHeadlessRenderer, type HeadlessRenderer } from '@shoal/testkit';
 import { encodeSRGB, renderConverged } from '@shoal/reference';
 import { DEFAULT_RUNG, ImageScorer, LADDER, referenceSceneFromLake, type ImageScore } from '@shoal/bench';
+import { SRGBColorSpace, WebGLRenderTarget } from 'three';
 import { createLakeScene, type LakeView } from '@shoal/three';
 
 const SIZE = 48;
@@ -12,6 +13,14 @@ const VIEWS: LakeView[] = ['default', 'grazing'];
 let kit: HeadlessRenderer;
 /** Per rung, its scores in each view. */
 const scores = new Map<string, ImageScore[]>();
+/** The accurate end (issue 11), scored against the same references: per configuration, its scores in each view. */
+const ACCURATE = {
+  default: {},
+  'traced + 6×6 samples': { lookups: 'traced', samples: 6 },
+  // the same without the opaque pass's image: a separate refraction has no depth of the camera's own
+  'traced + 6×6 samples, separate refraction': { lookups: 'traced', samples: 6, refraction: 'separate' },
+} as const;
+const accurate = new Map<string, ImageScore[]>();
 
 beforeAll(async () => {
   kit = createHeadlessRenderer({ width: SIZE, height: SIZE });
@@ -21,6 +30,18 @@ beforeAll(async () => {
     const reference = await renderConverged(referenceSceneFromLake(lake), SIZE, SIZE, { maxSamples: 8, gridCells: 512, workers: 2 });
     lake.dispose();
     const scorer = new ImageScorer({ width: SIZE, height: SIZE, data: encodeSRGB(reference) }, reference.waterMask);
+    // into a target, as the bench draws (headless-gl's canvas cannot hand over its depth)
+    const target = new WebGLRenderTarget(SIZE, SIZE, { depthBuffer: true });
+    target.texture.colorSpace = SRGBColorSpace;
+    for (const [name, water] of Object.entries(ACCURATE)) {
+      const built = createLakeScene({ time: 2, view, water });
+      kit.renderer.setRenderTarget(target);
+      kit.renderer.render(built.scene, built.camera);
+      accurate.set(name, [...(accurate.get(name) ?? []), scorer.score(kit.readPixels(target))]);
+      kit.renderer.setRenderTarget(null);
+      built.dispose();
+    }
+    target.dispose();
     for (const rung of [DEFAULT_RUNG, ...LADDER]) {
       const built = rung.build(1, 2);
       built.setView(view);
@@ -60,4 +81,19 @@ it.each([
 it('water-region SSIM cannot rank, and the ladder says so (the check can fail)', () => {
   const failures = ladderFailures((s) => 1 - s.waterSSIM, MARGIN);
   expect(failures.notWorse.length > 0 || !failures.noWaterWorst).toBe(true);
+});
+
+describe('the accurate end against the same references (issue 11)', () => {
+  const water = (name: string, view: number) => accurate.get(name)![view]!.water;
+
+  // measured at 48² (water ΔE00 / MAE): default 3.88 / 0.030 and 4.96 / 0.044 (default, grazing
+  // view); traced + 6×6 samples 3.06 / 0.024 and 2.16 / 0.017; the same with a separate
+  // refraction 3.81 / 0.028 and 2.36 / 0.019. The bench's 128² figures are in docs/bench.
+  it.each(VIEWS.map((view, i) => [view, i] as const))("traced lookups with 6×6 samples take 15%% or more off the default's water error (%s view)", (_, i) => {
+    for (const metric of ['deltaE', 'mae'] as const) expect(water('traced + 6×6 samples', i)[metric]).toBeLessThan(0.85 * water('default', i)[metric]);
+  });
+
+  it.each(VIEWS.map((view, i) => [view, i] as const))("the march through the opaque pass's image is part of it: without that image (a separate refraction) the error is 5%% higher or more (%s view)", (_, i) => {
+    for (const metric of ['deltaE', 'mae'] as const) expect(water('traced + 6×6 samples', i)[metric]).toBeLessThan(0.95 * water('traced + 6×6 samples, separate refraction', i)[metric]);
+  });
 });

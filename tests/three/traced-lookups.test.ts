@@ -123,7 +123,7 @@ describe.each(['reuse', 'separate'] as const)("'traced' refraction through flat 
   });
 });
 
-describe("'traced' reflection of a direction-only sky", () => {
+describe.each(['separate', 'reuse'] as const)("'traced' reflection of a direction-only sky (%s refraction: with 'reuse' the march through the opaque image finds nothing to add)", (refraction) => {
   const sunDirection = new THREE.Vector3(0.3, -0.2, -1).normalize(); // below the horizon: no sun disc in the sky
   // rippled water; a post far behind the camera, above the water, makes the mirror pass draw
   // (the sky alone is shaded analytically), and the mirror's image of the sky must give back the
@@ -133,7 +133,7 @@ describe("'traced' reflection of a direction-only sky", () => {
     const sky = new Sky({ sunDirection });
     const post = new THREE.Mesh(new THREE.BoxGeometry(1, 4, 1), new THREE.MeshBasicMaterial({ color: 0xff0000 }));
     post.position.set(0, 2, 60);
-    const water = new WaterSystem({ size: 100, resolutionScale: 1, environment: sky.environment, waterColor: 0x000000, waterOpacity: 1, specularStrength: 0, refraction: 'separate', ...options });
+    const water = new WaterSystem({ size: 100, resolutionScale: 1, environment: sky.environment, waterColor: 0x000000, waterOpacity: 1, specularStrength: 0, refraction, ...options });
     scene.add(sky, water);
     if (withPost) scene.add(post);
     const camera = obliqueCamera();

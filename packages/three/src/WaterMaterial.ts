@@ -29,7 +29,9 @@ export interface WaterMaterialOptions {
    * mirror's texel moved by the ripple noise (eqs 7–8, rippleStrength); or 'traced' — the facet's
    * own reflected and refracted rays (Snell) followed to the depth their targets hold, so the
    * distortion is the normals' and its size follows the distance (rippleStrength then only sets
-   * the margin at the targets' edges). 'traced' keeps the reflection's depth and the refraction's
+   * the margin at the targets' edges); with refraction 'reuse', a reflected ray that meets only
+   * sky in the mirror is also marched through the opaque pass's image, which holds what the
+   * mirrored eye cannot see (a bank's face a tilted facet looks at). 'traced' keeps the reflection's depth and the refraction's
    * (the opaque copy takes the depth with it); a frame that cannot have a depth — a logarithmic
    * or reversed depth buffer, or a canvas whose depth cannot be copied — uses 'offset'
    * (WaterSystem.lastFrame.traced says which). WebGLRenderer only so far.
@@ -96,6 +98,8 @@ export interface WaterUniforms {
   reflectionDirections: IUniform<Matrix4>;
   reflectionDepthBound: IUniform<number>;
   tracedProjection: IUniform<Matrix4>;
+  behindIsOpaque: IUniform<number>;
+  tracedRayReach: IUniform<number>;
   screenTexel: IUniform<Vector2>;
   screenProjection: IUniform<Matrix4>;
   screenRayReach: IUniform<number>;
@@ -176,6 +180,8 @@ export class WaterMaterial extends ShaderMaterial {
       reflectionDirections: { value: new Matrix4() },
       reflectionDepthBound: { value: 0 },
       tracedProjection: { value: new Matrix4() },
+      behindIsOpaque: { value: 0 },
+      tracedRayReach: { value: 1000 },
       sunDirection: { value: environment.sunDirection },
       sunColor: { value: environment.sunColor },
       shininess: { value: o.shininess },

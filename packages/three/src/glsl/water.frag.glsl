@@ -4,7 +4,8 @@
 // Ripples offset both projective lookups (eqs 7–8) through the edge-safe helper; normals come
 // from the noise gradient (eqs 10–13, shaders/water/ripple-normal.glsl), filtered to the pixel.
 // Beyond the paper: with SHOAL_TRACED_LOOKUPS the lookups follow the facet's own reflected and
-// refracted rays to the depth their targets hold instead of the noise offsets; with SHOAL_SAMPLES
+// refracted rays to the depth their targets hold instead of the noise offsets (and a reflected ray
+// the mirror cannot follow is marched through the opaque pass's image); with SHOAL_SAMPLES
 // k > 1 the ripples are shaded at k × k points of the pixel's footprint and averaged (glints and
 // ripple-bent lookups finer than the pixel are integrated, not only widened; the view ray and the
 // projective coordinates stay the pixel centre's).
@@ -84,6 +85,10 @@ uniform mat4 reflectionDirections;
 uniform float reflectionDepthBound;
 // the camera's projection (three declares projectionMatrix for the vertex shader only)
 uniform mat4 tracedProjection;
+// 1: the depth behind is the opaque pass's, drawn by this camera ('reuse'), with its colour the
+// refraction map: what the mirror cannot show is looked for there; the camera's far distance
+uniform float behindIsOpaque;
+uniform float tracedRayReach;
 #endif
 
 varying vec2 vShoalGround;
@@ -218,6 +223,19 @@ vec3 shoal_waterAt(vec2 q, float footprint, vec2 clock, vec3 planeNormal, vec3 s
       vec3 found = shoal_tracedReflectionUV(eyeOffset - vShoalToEye, onward);
       // what the ray meets outside the mirror's view is not in it: the sky along the ray there
       reflected = found.z > 0.5 ? shoal_sampleEdgeSafe(reflectionMap, found.xy, vec2(0.0), reflectionTexel, margin).rgb : shoal_waterSky(onward);
+      // Where the mirror shows sky along the ray, the mirrored eye may not see what the ray meets
+      // (a tilted facet's low ray to a bank whose face the eye below the water sees from behind):
+      // the camera itself may, in the opaque pass's image. The ray is marched against its depth
+      // there (water/screen-space-reflection.glsl) and takes what it finds.
+      if (behindIsOpaque > 0.5 && (found.z < 0.5 || texture2D(reflectionDepthMap, found.xy).x >= 1.0)) {
+        vec3 hit = shoal_screenSpaceReflection(-vShoalToEye, onward, mat3(viewMatrix), tracedProjection, behindDepthMap, vec2(2.0, -1.0), 1.0, tracedRayReach, 0.05);
+        if (hit.z > 0.0) {
+          vec3 seen = texture2D(refractionMap, hit.xy).rgb;
+          if (refractionSource > 1.5) seen = shoal_srgbToLinear(seen);
+          if (copyToneMapped > 0.5) seen = shoal_inverseToneMapping(seen);
+          reflected = mix(reflected, seen, hit.z);
+        }
+      }
     } else
 #endif
     reflected = shoal_sampleEdgeSafe(reflectionMap, shoal_projectiveUV(vShoalReflectionClip), offset, reflectionTexel, margin).rgb;
