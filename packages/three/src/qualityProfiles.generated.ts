@@ -7,15 +7,9 @@ export const QUALITY_PROFILES_MEASURED = {"date":"2026-12-18","device":"ANGLE on
 
 export const QUALITY_PROFILES: readonly QualityProfile[] = [
   {
-    "name": "Shoal default",
-    "error": 1.869,
-    "ratio": 1.154,
-    "options": {}
-  },
-  {
     "name": "targets 1/4",
     "error": 1.822,
-    "ratio": 1.175,
+    "ratio": 1.022,
     "options": {
       "resolutionScale": 0.25
     }
