@@ -310,6 +310,26 @@ describe("the pack's lake scene (addons/shoal/demo/lake.tscn)", () => {
       }
     });
 
+    describe('with absorption (issue 17: the same Beer–Lambert law over the same path in both engines)', () => {
+      const SIGMA = [0.3, 0.6, 1.2] as const;
+      let absorbed: GodotSceneResult;
+      beforeAll(async () => {
+        absorbed = await runGodotScene({ files: project('lake'), args: [`--clock=${CLOCK}`, `--absorption=${SIGMA.join(',')}`], width: SIZE, height: SIZE, timeoutMs: 150_000 });
+      }, 180_000);
+
+      it('matches three.js\'s lake with the same absorption within the water\'s tolerance, and fails without it', () => {
+        expect(absorbed.done).toBe(true);
+        expect(absorbed.errors).toEqual([]);
+        const frame = sceneCanvas(absorbed, 'frame');
+        const found = errors(frame, threeLake({ water: { absorption: [...SIGMA] } }));
+        expect(found.water.checked).toBeGreaterThan(50_000);
+        expect(found.water.mean).toBeLessThanOrEqual(TOLERANCE.water.mean);
+        expect(found.water.p99).toBeLessThanOrEqual(TOLERANCE.water.p99);
+        // against three's lake without absorption the water is far off: the law is what agrees
+        expect(errors(frame, truth).water.mean).toBeGreaterThan(3 * TOLERANCE.water.mean);
+      }, 120_000);
+    });
+
     it('and the comparison can fail: another terrain seed, or the ripples 0.3 s on, break it', () => {
       const seed = errors(sceneCanvas(run, 'frame'), threeLake({ terrain: { seed: 2 } }));
       expect(seed.terrain.mean).toBeGreaterThan(3 * TOLERANCE.terrain.mean);
@@ -332,7 +352,7 @@ describe('bad values for the nodes\' properties', () => {
       'ShoalWater.size must be > 0 on both axes', 'ShoalWater.ripple_scale must be > 0', 'ShoalWater.ripple_speed must be a finite number',
       'ShoalWater.ripple_strength must be in [0, 0.5]', 'ShoalWater.normal_strength must be in [0, 10]', 'ShoalWater.ior must be in [1, 4]',
       'ShoalWater.water_opacity must be in [0, 1]', 'ShoalWater.resolution_scale must be in (0, 1]', 'ShoalWater.clock must be a finite number of seconds',
-      'ShoalWater.absorption must be in [0, 100] per metre', 'ShoalWater.sun_direction must be a finite, non-zero Vector3', 'ShoalWater.shininess must be in [1, 10000]',
+      'ShoalWater.absorption must be a Vector3 with each channel in [0, 1000] per metre', 'ShoalWater.sun_direction must be a finite, non-zero Vector3', 'ShoalWater.shininess must be in [1, 10000]',
       'ShoalWater.specular_strength must be in [0, 100]',
       'ShoalTerrain.size must be > 0', 'ShoalTerrain.segments must be in [1, 2048]', 'ShoalTerrain.noise_strength must be ≥ 0', 'ShoalTerrain.noise_scale must be > 0',
     ];

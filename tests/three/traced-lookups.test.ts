@@ -200,7 +200,7 @@ describe("'traced' reflection of a small pond (the mirror draws only the region 
     water.reflection.tightFrustum = tightFrustum;
     scene.add(sky, water, post);
     const camera = obliqueCamera();
-    let pixels = new Float32Array(0);
+    let pixels: Float32Array = new Float32Array(0);
     // the camera moves between frames: what a region drawn for another frame left must not show
     for (const x of [-4, 2]) {
       camera.position.x = x;

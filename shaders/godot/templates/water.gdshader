@@ -2,7 +2,8 @@
 // shoal_waterShade (shaders/water/shade.glsl), the composite three.js calls too; this shader
 // gathers Godot's inputs for it. Refraction reads the opaque scene Godot already rendered
 // (hint_screen_texture: no extra pass), seen through water_opacity and, when absorption > 0,
-// absorbed over the depth of water behind the surface (hint_depth_texture); ripples (eqs 7–8)
+// absorbed over the light's path in water (hint_depth_texture: from the surface to what the
+// refraction shows; from below, from the surface to the eye), as three.js's; ripples (eqs 7–8)
 // distort both lookups through an edge-safe helper; normals come from the noise gradient
 // (eqs 10–13), filtered to the pixel. Reflection: a planar-reflection viewport's texture if you assign one, else an
 // analytic sky. Put it on a PlaneMesh (two triangles are enough: the detail is in the shader);
@@ -37,9 +38,9 @@ uniform float ior : hint_range(1.0, 2.5, 0.001) = {{ior}};
 uniform vec3 water_color : source_color = {{waterColor}};
 // The share of the water colour over the scene behind the surface (as three.js's waterOpacity).
 uniform float water_opacity : hint_range(0.0, 1.0, 0.01) = {{waterOpacity}};
-// Beer–Lambert absorption per metre of water behind the surface, towards water_color; 0 leaves
-// water_opacity alone, as three.js does.
-uniform float absorption : hint_range(0.0, 4.0, 0.01) = 0.0;
+// Beer–Lambert extinction per metre of the light's path in water, per channel (red, green,
+// blue), towards water_color; zero leaves water_opacity alone, as three.js's absorption does.
+uniform vec3 absorption = vec3(0.0);
 
 group_uniforms sun;
 uniform vec3 sun_direction = {{sunDirection}};
@@ -78,8 +79,8 @@ void vertex() {
   v_world = (MODEL_MATRIX * vec4(VERTEX, 1.0)).xyz;
 }
 
-// View-space depth (positive distance) of the opaque scene at a screen position.
-float shoal_godotSceneDistance(vec2 screen_uv, mat4 inv_projection) {
+// The view-space point of the opaque scene at a screen position (what the depth texture holds).
+vec3 shoal_godotSceneView(vec2 screen_uv, mat4 inv_projection) {
   float depth = texture(depth_texture, screen_uv).x;
 #if CURRENT_RENDERER == RENDERER_COMPATIBILITY
   vec3 ndc = vec3(screen_uv * 2.0 - 1.0, depth * 2.0 - 1.0);
@@ -87,7 +88,7 @@ float shoal_godotSceneDistance(vec2 screen_uv, mat4 inv_projection) {
   vec3 ndc = vec3(screen_uv * 2.0 - 1.0, depth);
 #endif
   vec4 view = inv_projection * vec4(ndc, 1.0);
-  return -view.z / view.w;
+  return view.xyz / view.w;
 }
 
 void fragment() {
@@ -132,14 +133,23 @@ void fragment() {
                                shoal_godotLinear(sky_horizon, encoded), shoal_godotLinear(sky_zenith, encoded), shoal_godotLinear(sun_color, encoded));
   }
 
-  // Refraction: the opaque scene behind the surface, through the water over its thickness there.
+  // Refraction: the opaque scene behind the surface. From above, through the water on the light's
+  // path: from the point the depth holds there to this point of the surface (VERTEX, view space);
+  // what lies nearer than the surface (a ripple's lookup landing on an object in front) has none.
   vec2 refract_uv = shoal_edgeSafeUV(SCREEN_UV, offset, texel, margin);
   vec3 behind = shoal_godotLinear(texture(screen_texture, refract_uv).rgb, encoded);
-  float thickness = max(shoal_godotSceneDistance(refract_uv, INV_PROJECTION_MATRIX) + VERTEX.z, 0.0);
-  float transmittance = (1.0 - water_opacity) * exp(-absorption * thickness);
+  vec3 water = shoal_godotLinear(water_color, encoded);
+  float path = 0.0;
+  if (!below) {
+    vec3 behind_view = shoal_godotSceneView(refract_uv, INV_PROJECTION_MATRIX);
+    path = length(behind_view) < length(VERTEX) ? 0.0 : distance(VERTEX, behind_view);
+  }
+  behind = shoal_waterAbsorbed(behind, water, shoal_waterTransmittance(absorption, path, water_opacity));
 
-  vec3 shaded = shoal_waterShade(facing, to_eye, plane_normal, below, ior, fresnel_exact, reflected, behind, transmittance,
-                                 shoal_godotLinear(water_color, encoded), normalize(sun_direction), shoal_godotLinear(sun_color, encoded),
+  vec3 shaded = shoal_waterShade(facing, to_eye, plane_normal, below, ior, fresnel_exact, reflected, behind, 1.0,
+                                 water, normalize(sun_direction), shoal_godotLinear(sun_color, encoded),
                                  specular_strength, shininess, ripple.w);
+  // from below, all the surface shows reaches the eye through the water between them
+  if (below) shaded = shoal_waterAbsorbed(shaded, water, shoal_waterTransmittance(absorption, length(VERTEX), 0.0));
   ALBEDO = encoded ? shoal_linearToSrgb(shaded) : shaded;
 }

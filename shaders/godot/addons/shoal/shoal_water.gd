@@ -80,12 +80,14 @@ const MIRROR_CLIPPED_GROUP := &"shoal_mirror_clipped"
 		water_opacity = value
 		_set_parameter("water_opacity", value)
 
-## Beer–Lambert absorption per metre of water behind the surface, towards water_color; 0 leaves
-## water_opacity alone, as three.js does.
-@export_range(0.0, 4.0, 0.01) var absorption := 0.0:
+## Beer–Lambert absorption: the extinction per metre of the light's path in water, per colour
+## channel (x, y, z: red, green, blue), each in [0, 1000]; the light lost becomes water_color.
+## Zero leaves water_opacity alone. The same law and path as three.js's absorption (from the
+## surface to what the refraction shows; from below, from the surface to the eye).
+@export var absorption := Vector3.ZERO:
 	set(value):
-		if not (value >= 0.0 and value <= 100.0):
-			push_error("ShoalWater.absorption must be in [0, 100] per metre, got %s" % value)
+		if not (value.is_finite() and value.x >= 0.0 and value.y >= 0.0 and value.z >= 0.0 and value.x <= 1000.0 and value.y <= 1000.0 and value.z <= 1000.0):
+			push_error("ShoalWater.absorption must be a Vector3 with each channel in [0, 1000] per metre, got %s" % value)
 			return
 		absorption = value
 		_set_parameter("absorption", value)
