@@ -118,6 +118,35 @@ it('the fog toggle and the tone-mapping choice change the picture, and undo clea
   expect([...messages]).toEqual([]);
 });
 
+it("the water looks ('clear lake', 'murky pond': absorption) and the traced lookups change the picture, and undo cleanly", async () => {
+  type Demo = { shoalDemo: { lake: { water: { lastFrame: { absorbed: boolean; traced: boolean }; material: { uniforms: { rippleSpeed: { value: number } } } } } } };
+  await page.evaluate(() => void ((window as unknown as Demo).shoalDemo.lake.water.material.uniforms.rippleSpeed.value = 0));
+  const controller = (name: string) => page.locator('.lil-gui .lil-controller', { has: page.locator('.lil-name', { hasText: new RegExp(`^${name}$`) }) });
+  const lastFrame = () => page.evaluate(() => ({ ...(window as unknown as Demo).shoalDemo.lake.water.lastFrame }));
+  await waitFrames(2);
+  const before = await canvasImage();
+  for (const look of ['clear lake', 'murky pond']) {
+    await controller('water look').locator('select').selectOption(look);
+    await waitFrames(3);
+    expect((await lastFrame()).absorbed).toBe(true);
+    // the water is about 6% of this frame: measured 5.1% ('clear lake') and 4.5% ('murky pond') of pixels changed
+    expect(compareImages(before, await canvasImage(), { threshold: 0.01 }).ratio).toBeGreaterThan(0.01);
+  }
+  await controller('water look').locator('select').selectOption('default');
+  await waitFrames(3);
+  expect((await lastFrame()).absorbed).toBe(false);
+  expect(compareImages(before, await canvasImage(), { threshold: 0 }).mismatched).toBe(0);
+  await controller('lookups').locator('select').selectOption('traced');
+  await waitFrames(3);
+  expect((await lastFrame()).traced).toBe(true);
+  // measured 2.1%
+  expect(compareImages(before, await canvasImage(), { threshold: 0.01 }).ratio).toBeGreaterThan(0.01);
+  await controller('lookups').locator('select').selectOption('offset');
+  await waitFrames(3);
+  expect(compareImages(before, await canvasImage(), { threshold: 0 }).mismatched).toBe(0);
+  expect([...messages]).toEqual([]);
+});
+
 it('updates the frame-time readout', async () => {
   const first = await page.textContent('#stats');
   await waitFrames(3);

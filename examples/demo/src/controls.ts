@@ -1,7 +1,7 @@
 import GUI from 'lil-gui';
 import { ACESFilmicToneMapping, AgXToneMapping, FogExp2, NeutralToneMapping, NoToneMapping, Vector3, type ToneMapping, type WebGLRenderer } from 'three';
 import type { WebGPURenderer } from 'three/webgpu';
-import { LAKE_PRESETS, TERRAIN_DEFAULTS, type LakePreset, type LakeScene } from '@shoal/three';
+import { LAKE_PRESETS, TERRAIN_DEFAULTS, WATER_MATERIAL_DEFAULTS, WaterMaterial, type LakePreset, type LakeScene } from '@shoal/three';
 import type { LakeScene as WebGPULakeScene } from '@shoal/three/webgpu';
 import type { Sky as WebGPUSky, Terrain as WebGPUTerrain, WaterSystem as WebGPUWaterSystem } from '@shoal/three/webgpu';
 
@@ -27,6 +27,19 @@ export function sunDirection({ elevation, azimuth }: SunAngles, target = new Vec
  * the Fresnel form, a define, which recompiles once.
  */
 const TONE_MAPPINGS: Record<string, ToneMapping> = { none: NoToneMapping, ACES: ACESFilmicToneMapping, AgX: AgXToneMapping, Neutral: NeutralToneMapping };
+
+/**
+ * Looks of water by what it absorbs (Beer–Lambert, per world unit and colour channel): clear water
+ * loses red first, so the shallows stay bright and the deep turns blue-green; a murky pond loses
+ * everything within a unit or two, to its own green-brown. The constant opacity gives way to the
+ * law in both.
+ */
+const WATER_LOOKS = {
+  default: { waterColor: `#${WATER_MATERIAL_DEFAULTS.waterColor.toString(16).padStart(6, '0')}`, waterOpacity: WATER_MATERIAL_DEFAULTS.waterOpacity, absorption: [0, 0, 0] },
+  'clear lake': { waterColor: '#0b3d4a', waterOpacity: 0, absorption: [0.45, 0.12, 0.07] },
+  'murky pond': { waterColor: '#3b4522', waterOpacity: 0, absorption: [1.6, 1.3, 1.9] },
+} as const;
+type WaterLook = keyof typeof WATER_LOOKS;
 
 export function createControls(lake: DemoLake, renderer: DemoRenderer): GUI {
   const gui = new GUI({ title: 'Shoal' });
@@ -68,6 +81,28 @@ export function createControls(lake: DemoLake, renderer: DemoRenderer): GUI {
   ripples.add(lake.water, 'refraction', ['separate', 'reuse']).name('refraction');
   ripples.addColor(state, 'waterColor').name('water colour').onChange((hex: string) => water.waterColor.value.set(hex));
   ripples.add(water.waterOpacity, 'value', 0, 1, 0.01).name('water opacity');
+  // what only the WebGL water has so far (the WebGPU one throws for them)
+  const material = lake.water.material;
+  if (material instanceof WaterMaterial) {
+    const look = { water: 'default' as WaterLook, absorption: { r: 0, g: 0, b: 0 } };
+    const absorb = (): void => {
+      material.absorption = [look.absorption.r, look.absorption.g, look.absorption.b];
+    };
+    ripples.add(look, 'water', Object.keys(WATER_LOOKS)).name('water look').onChange((name: WaterLook) => {
+      const values = WATER_LOOKS[name];
+      state.waterColor = values.waterColor;
+      water.waterColor.value.set(values.waterColor);
+      water.waterOpacity.value = values.waterOpacity;
+      [look.absorption.r, look.absorption.g, look.absorption.b] = values.absorption;
+      absorb();
+      gui.controllersRecursive().forEach((controller) => controller.updateDisplay());
+    });
+    ripples.add(look.absorption, 'r', 0, 3, 0.01).name('absorption red').onChange(absorb);
+    ripples.add(look.absorption, 'g', 0, 3, 0.01).name('absorption green').onChange(absorb);
+    ripples.add(look.absorption, 'b', 0, 3, 0.01).name('absorption blue').onChange(absorb);
+    ripples.add(material, 'lookups', ['offset', 'traced']).name('lookups');
+    ripples.add(material, 'samples', 1, 6, 1).name('samples per axis');
+  }
 
   const light = gui.addFolder('Sun');
   // the sky, the water and the terrain share one environment: one write moves the sun for all three
