@@ -17,10 +17,12 @@ const scores = new Map<string, ImageScore[]>();
 const ACCURATE = {
   default: {},
   'traced + 6×6 samples': { lookups: 'traced', samples: 6 },
-  // the same without the opaque pass's image: a separate refraction has no depth of the camera's own
-  'traced + 6×6 samples, separate refraction': { lookups: 'traced', samples: 6, refraction: 'separate' },
+  // the same without the opaque pass's image: a separate refraction (at the view's full size, as
+  // the copy is, so the refraction itself is no worse) has no depth of the camera's own
+  'traced + 6×6 samples, separate refraction': { lookups: 'traced', samples: 6, refraction: 'separate', resolutionScale: 1 },
 } as const;
 const accurate = new Map<string, ImageScore[]>();
+const tracedFrames = new Map<string, boolean[]>();
 
 beforeAll(async () => {
   kit = createHeadlessRenderer({ width: SIZE, height: SIZE });
@@ -37,6 +39,7 @@ beforeAll(async () => {
       const built = createLakeScene({ time: 2, view, water });
       kit.renderer.setRenderTarget(target);
       kit.renderer.render(built.scene, built.camera);
+      tracedFrames.set(name, [...(tracedFrames.get(name) ?? []), built.water.lastFrame.traced]);
       accurate.set(name, [...(accurate.get(name) ?? []), scorer.score(kit.readPixels(target))]);
       kit.renderer.setRenderTarget(null);
       built.dispose();
@@ -88,7 +91,14 @@ describe('the accurate end against the same references (issue 11)', () => {
 
   // measured at 48² (water ΔE00 / MAE): default 3.88 / 0.030 and 4.96 / 0.044 (default, grazing
   // view); traced + 6×6 samples 3.06 / 0.024 and 2.16 / 0.017; the same with a separate
-  // refraction 3.81 / 0.028 and 2.36 / 0.019. The bench's 128² figures are in docs/bench.
+  // refraction 3.33 / 0.026 and 2.54 / 0.021; without the march (the shader's fallback turned
+  // off) 3.41 / 0.027 in the default view, which fails both tests there. The bench's 128²
+  // figures are in docs/bench.
+  it('the traced configurations had their depths in every view', () => {
+    expect(tracedFrames.get('traced + 6×6 samples')).toEqual(VIEWS.map(() => true));
+    expect(tracedFrames.get('traced + 6×6 samples, separate refraction')).toEqual(VIEWS.map(() => true));
+  });
+
   it.each(VIEWS.map((view, i) => [view, i] as const))("traced lookups with 6×6 samples take 15%% or more off the default's water error (%s view)", (_, i) => {
     for (const metric of ['deltaE', 'mae'] as const) expect(water('traced + 6×6 samples', i)[metric]).toBeLessThan(0.85 * water('default', i)[metric]);
   });

@@ -35,7 +35,8 @@ const TONE_MAPPINGS: Record<string, ToneMapping> = { none: NoToneMapping, ACES: 
  * law in both.
  */
 const WATER_LOOKS = {
-  default: { waterColor: `#${WATER_MATERIAL_DEFAULTS.waterColor.toString(16).padStart(6, '0')}`, waterOpacity: WATER_MATERIAL_DEFAULTS.waterOpacity, absorption: [0, 0, 0] },
+  // (replaced by the lake's own starting values when the panel is made)
+  default: { waterColor: `#${WATER_MATERIAL_DEFAULTS.waterColor.toString(16).padStart(6, '0')}`, waterOpacity: WATER_MATERIAL_DEFAULTS.waterOpacity, absorption: [0, 0, 0] as readonly number[] },
   'clear lake': { waterColor: '#0b3d4a', waterOpacity: 0, absorption: [0.45, 0.12, 0.07] },
   'murky pond': { waterColor: '#3b4522', waterOpacity: 0, absorption: [1.6, 1.3, 1.9] },
 } as const;
@@ -84,12 +85,14 @@ export function createControls(lake: DemoLake, renderer: DemoRenderer): GUI {
   // what only the WebGL water has so far (the WebGPU one throws for them)
   const material = lake.water.material;
   if (material instanceof WaterMaterial) {
-    const look = { water: 'default' as WaterLook, absorption: { r: 0, g: 0, b: 0 } };
+    const start = material.absorption;
+    const looks = { ...WATER_LOOKS, default: { waterColor: state.waterColor, waterOpacity: water.waterOpacity.value, absorption: [start.x, start.y, start.z] } };
+    const look = { water: 'default' as WaterLook, absorption: { r: start.x, g: start.y, b: start.z } };
     const absorb = (): void => {
       material.absorption = [look.absorption.r, look.absorption.g, look.absorption.b];
     };
     ripples.add(look, 'water', Object.keys(WATER_LOOKS)).name('water look').onChange((name: WaterLook) => {
-      const values = WATER_LOOKS[name];
+      const values = looks[name];
       state.waterColor = values.waterColor;
       water.waterColor.value.set(values.waterColor);
       water.waterOpacity.value = values.waterOpacity;

@@ -439,8 +439,11 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
       uniforms.reflectionDirections.value.copy(mirror.viewProjection);
     }
     if (depth || mirrorDepth) uniforms.tracedProjection.value.copy(camera.projectionMatrix);
-    // the copy's depth is the camera's own: a reflected ray the mirror cannot follow is marched there
-    uniforms.behindIsOpaque.value = depth && reuse ? 1 : 0;
+    // the copy's depth is the camera's own: a reflected ray the mirror cannot follow is marched
+    // there — unless the mirror leaves out layers the camera draws (reflectionLayers), which the
+    // copy would bring back
+    const mirrorDraws = this.reflection.layers.mask & camera.layers.mask;
+    uniforms.behindIsOpaque.value = depth && reuse && mirrorDraws === camera.layers.mask ? 1 : 0;
     const far = (camera as Camera & { far?: number }).far;
     uniforms.tracedRayReach.value = typeof far === 'number' && far > 0 ? far : 1e4;
     this.lastFrame.traced = this.material.lookups === 'traced' && this.query.cameraInFront && !onScreen && (!planar || mirrorDepth !== null) && (!(reuse || separate) || depth !== null);

@@ -9,7 +9,7 @@ import type { FresnelMode, WaterLookups } from './WaterMaterial.js';
 /** The shared water defaults (@shoal/shaders' WATER_DEFAULTS: the Godot pack is generated with the same). */
 export const WATER_MATERIAL_DEFAULTS = { ...WATER_DEFAULTS, fresnel: WATER_DEFAULTS.fresnel as FresnelMode };
 
-// absorption, lookups and samples are three.js's own so far (the Godot pack has a scalar absorption of its own)
+// absorption, lookups and samples are not in the shared defaults: the Godot pack has absorption (a Vector3 property), not the other two
 const KNOWN = [...Object.keys(WATER_MATERIAL_DEFAULTS), 'environment', 'absorption', 'lookups', 'samples'];
 export const LOOKUPS = ['offset', 'traced'] as const;
 export const SAMPLES_RANGE = { min: 1, max: 6, integer: true };

@@ -150,6 +150,7 @@ void fragment() {
                                  water, normalize(sun_direction), shoal_godotLinear(sun_color, encoded),
                                  specular_strength, shininess, ripple.w);
   // from below, all the surface shows reaches the eye through the water between them
-  if (below) shaded = shoal_waterAbsorbed(shaded, water, shoal_waterTransmittance(absorption, length(VERTEX), 0.0));
+  // (an orthographic camera's eye is its plane: the distance is along its axis, as three.js's)
+  if (below) shaded = shoal_waterAbsorbed(shaded, water, shoal_waterTransmittance(absorption, PROJECTION_MATRIX[3][3] == 1.0 ? -VERTEX.z : length(VERTEX), 0.0));
   ALBEDO = encoded ? shoal_linearToSrgb(shaded) : shaded;
 }
