@@ -8,7 +8,8 @@ import * as THREE from 'three';
 import { createHeadlessRenderer, type HeadlessRenderer } from '@shoal/testkit';
 import { createLakeScene, WaterSystem } from '@shoal/three';
 import { fresnelExact } from '@shoal/reference';
-import { compareImages } from '@shoal/testkit';
+import { compareImages, savePNG } from '@shoal/testkit';
+import { mkdirSync } from 'node:fs';
 import { useEvaluator } from '../helpers/gpu';
 import { randomInputs } from '../helpers/random';
 import { glsl } from '../../packages/three/src/glsl.generated';
@@ -140,6 +141,13 @@ describe('the inverse tone mappings (glsl/inverse-tone-mapping.glsl)', () => {
     expect(images[1]!.reused).toBe(true);
     // as on an untone-mapped canvas (water-system.test.ts): the copy's 8 bits, and the banks a ripple reaches
     const comparison = compareImages(images[0]!.image, images[1]!.image, { threshold: 0.1 });
+    // This comparison has failed twice in about forty full runs (SSIM 0.71 with ACES on three
+    // 0.163, 0.56 with Cineon on the latest), never reproduced alone: the frames of a failure
+    // are kept to see which of them is wrong.
+    if (comparison.ssim <= 0.97) {
+      mkdirSync('test-output', { recursive: true });
+      images.forEach((frame, i) => savePNG(`test-output/tone-mapping-${_name}-${['separate', 'reuse', 'dry'][i]}.png`, frame.image));
+    }
     expect(comparison.ssim).toBeGreaterThan(0.97);
     expect(comparison.ratio).toBeLessThan(0.01);
     // and on the water itself: the mean difference where the water is drawn (measured on llvmpipe
