@@ -38,6 +38,16 @@ function obliqueCamera(): THREE.PerspectiveCamera {
   return camera;
 }
 
+/** The frame's pixels and the water's lastFrame, with the water, the sky and the post disposed. */
+function withDisposed(pixels: Float32Array, water: WaterSystem, sky: Sky, post: THREE.Mesh<THREE.BoxGeometry, THREE.MeshBasicMaterial>) {
+  const lastFrame = { ...water.lastFrame };
+  water.dispose();
+  sky.dispose();
+  post.geometry.dispose();
+  post.material.dispose();
+  return { pixels, lastFrame };
+}
+
 /** The world point under pixel (column, row) of the top-down image where its ray meets the plane y = 0. */
 function surfaceHit(camera: THREE.PerspectiveCamera, column: number, row: number): { point: THREE.Vector3; direction: THREE.Vector3 } {
   const ndc = new THREE.Vector3(((column + 0.5) / W) * 2 - 1, 1 - ((row + 0.5) / W) * 2, 0.5).unproject(camera);
@@ -139,12 +149,7 @@ describe.each(['separate', 'reuse'] as const)("'traced' reflection of a directio
     const camera = obliqueCamera();
     frameOf(scene, camera);
     const pixels = frameOf(scene, camera);
-    const lastFrame = { ...water.lastFrame };
-    water.dispose();
-    sky.dispose();
-    post.geometry.dispose();
-    post.material.dispose();
-    return { pixels, lastFrame };
+    return withDisposed(pixels, water, sky, post);
   }
 
   /** Mean and largest difference over the water (the lower half), per channel. */
@@ -208,12 +213,7 @@ describe("'traced' reflection of a small pond (the mirror draws only the region 
       camera.updateMatrixWorld();
       pixels = frameOf(scene, camera);
     }
-    const lastFrame = { ...water.lastFrame };
-    water.dispose();
-    sky.dispose();
-    post.geometry.dispose();
-    post.material.dispose();
-    return { pixels, lastFrame };
+    return withDisposed(pixels, water, sky, post);
   }
 
   it('equals the whole mirror drawn, frame after frame', () => {
