@@ -1,3 +1,4 @@
+import * as THREE from 'three';
 import { resolveChunks } from '@shoal/shaders';
 import { useEvaluator } from '../helpers/gpu';
 import { randomInputs } from '../helpers/random';
@@ -52,6 +53,50 @@ describe('shoal_projectiveUV', () => {
     const expected = Float64Array.from({ length: N * 4 }, (_, k) => (k % 4 < 2 ? (x[k]! / x[k - (k % 4) + 3]!) * 0.5 + 0.5 : 0));
     // one division and a multiply-add: 3 ulp of the result
     expect(deviation(out, expected, (_, e) => 3 * EPS32 * Math.max(1, Math.abs(e)), (i) => i % 4 < 2)).toMatchObject({ failures: 0 });
+  });
+});
+
+describe('shoal_directionUV', () => {
+  it('finds the image point of the point at infinity along a direction, and says where it is out of view, on 20,000 inputs', () => {
+    const source = resolveChunks(['water/direction-uv.glsl']);
+    // a perspective camera 3 below a surface, looking up and to the side
+    const camera = new THREE.PerspectiveCamera(55, 1.5, 0.1, 300);
+    camera.position.set(1, -3, 6);
+    camera.lookAt(4, 5, -2);
+    camera.updateMatrixWorld();
+    const rotation = new THREE.Matrix3().setFromMatrix4(camera.matrixWorldInverse);
+    const projection = camera.projectionMatrix;
+    const glsl = (m: { elements: ArrayLike<number> }) => Array.from(m.elements, (v) => v.toPrecision(9)).join(', ');
+    const x = randomInputs(N, [[-1, 1], [-1, 1], [-1, 1]], 83);
+    const out = gpu.evaluate({ source, expression: `vec4(shoal_directionUV(x.xyz, mat3(${glsl(rotation)}), mat4(${glsl(projection)})), 0.0)`, inputs: x });
+    let inside = 0;
+    let borderline = 0;
+    for (let i = 0; i < N; i++) {
+      const clip = new THREE.Vector4(x[i * 4]!, x[i * 4 + 1]!, x[i * 4 + 2]!, 0).applyMatrix4(camera.matrixWorldInverse).applyMatrix4(projection);
+      const edge = Math.max(Math.abs(clip.x), Math.abs(clip.y));
+      // float32 rounding decides the flag within a few ulp of the view's edge, or of w = 0
+      if (Math.abs(edge - clip.w) < 1e-5 * (edge + Math.abs(clip.w)) || Math.abs(clip.w) < 1e-6) {
+        borderline++;
+        continue;
+      }
+      const expected = clip.w > 0 && edge <= clip.w;
+      expect(out[i * 4 + 2]!).toBe(expected ? 1 : 0);
+      if (!expected) continue;
+      inside++;
+      // two matrix products and a division, of values ≤ 2 after it: 64 ulp of 2
+      expect(Math.abs(out[i * 4]! - ((clip.x / clip.w) * 0.5 + 0.5))).toBeLessThan(64 * EPS32 * 2);
+      expect(Math.abs(out[i * 4 + 1]! - ((clip.y / clip.w) * 0.5 + 0.5))).toBeLessThan(64 * EPS32 * 2);
+    }
+    // both kinds of input were met (the view holds some 10% of directions)
+    expect(inside).toBeGreaterThan(500);
+    expect(N - inside - borderline).toBeGreaterThan(10_000);
+    expect(borderline).toBeLessThan(20);
+  });
+
+  it('finds nothing for the zero direction (past the critical angle refract() gives 0)', () => {
+    const source = resolveChunks(['water/direction-uv.glsl']);
+    const out = gpu.evaluate({ source, expression: 'vec4(shoal_directionUV(vec3(0.0), mat3(1.0), mat4(1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, -1.0, -1.0, 0.0, 0.0, -0.2, 0.0)), 0.0)', inputs: randomInputs(4, [[0, 1]], 1) });
+    expect(out[2]).toBe(0);
   });
 });
 

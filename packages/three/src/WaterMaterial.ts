@@ -85,7 +85,7 @@ export interface WaterUniforms {
   refractionSource: IUniform<number>;
   /** 1 where the copy of the opaque pass holds a tone-mapped canvas's colours (undone in the shader). */
   copyToneMapped: IUniform<number>;
-  /** For the screen-space reflection: the opaque pass's colour and depth over the view, its texel, the camera's projection and far distance. */
+  /** For the screen-space reflection: the opaque pass's colour and depth over the view, its texel and the camera's far distance. */
   screenColorMap: IUniform<Texture | null>;
   screenDepthMap: IUniform<Texture | null>;
   /** Beer–Lambert extinction per world unit, per channel; the depth of what the refraction shows, the inverse of the projection that drew it, and 1 where one is bound this frame. */
@@ -97,12 +97,12 @@ export interface WaterUniforms {
   reflectionUnproject: IUniform<Matrix4>;
   reflectionDirections: IUniform<Matrix4>;
   reflectionDepthBound: IUniform<number>;
-  tracedProjection: IUniform<Matrix4>;
   behindIsOpaque: IUniform<number>;
   tracedRayReach: IUniform<number>;
   screenTexel: IUniform<Vector2>;
-  screenProjection: IUniform<Matrix4>;
   screenRayReach: IUniform<number>;
+  /** The camera's projection (the fragment stage of a ShaderMaterial is given none): the screen-space march, the traced lookups and, from below, the refracted ray's direction are projected with it. */
+  cameraProjection: IUniform<Matrix4>;
   shoalReflectionMatrix: IUniform<Matrix4>;
   /** The plane's world axes (along x, normal, along z) as columns, orthonormal. */
   shoalPlaneFrame: IUniform<Matrix3>;
@@ -156,8 +156,8 @@ export class WaterMaterial extends ShaderMaterial {
       screenColorMap: { value: null },
       screenDepthMap: { value: null },
       screenTexel: { value: new Vector2(1 / 512, 1 / 512) },
-      screenProjection: { value: new Matrix4() },
       screenRayReach: { value: 1000 },
+      cameraProjection: { value: new Matrix4() },
       shoalReflectionMatrix: { value: new Matrix4() },
       shoalPlaneFrame: { value: new Matrix3() },
       rippleOrigin: { value: new Vector2() },
@@ -179,7 +179,6 @@ export class WaterMaterial extends ShaderMaterial {
       reflectionUnproject: { value: new Matrix4() },
       reflectionDirections: { value: new Matrix4() },
       reflectionDepthBound: { value: 0 },
-      tracedProjection: { value: new Matrix4() },
       behindIsOpaque: { value: 0 },
       tracedRayReach: { value: 1000 },
       sunDirection: { value: environment.sunDirection },

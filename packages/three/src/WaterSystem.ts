@@ -410,12 +410,12 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
     const mirror = this.reflectionSource;
     uniforms.reflectionMap.value = planar ? mirror.target.texture : null;
     if (planar) uniforms.reflectionTexel.value.set(1 / mirror.target.width, 1 / mirror.target.height);
+    uniforms.cameraProjection.value.copy(camera.projectionMatrix);
     uniforms.screenColorMap.value = onScreen ? this.opaqueCopy.texture : null;
     uniforms.screenDepthMap.value = onScreen ? this.opaqueCopy.depthTexture : null;
     if (onScreen) {
       const size = this.opaqueCopy.size;
       uniforms.screenTexel.value.set(1 / size.x, 1 / size.y);
-      uniforms.screenProjection.value.copy(camera.projectionMatrix);
       const far = (camera as Camera & { far?: number }).far;
       uniforms.screenRayReach.value = typeof far === 'number' && far > 0 ? far : 1e4;
     }
@@ -438,7 +438,6 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
       uniforms.reflectionUnproject.value.makeTranslation(-origin[12]!, -origin[13]!, -origin[14]!).multiply(mirror.depthUnproject);
       uniforms.reflectionDirections.value.copy(mirror.viewProjection);
     }
-    if (depth || mirrorDepth) uniforms.tracedProjection.value.copy(camera.projectionMatrix);
     // the copy's depth is the camera's own: a reflected ray the mirror cannot follow is marched
     // there — unless the mirror leaves out layers the camera draws (reflectionLayers), which the
     // copy would bring back

@@ -28,6 +28,8 @@ uniform float reflectionSource;
 uniform float refractionSource;
 // 1: the copy of the opaque pass holds tone-mapped colours (a tone-mapped canvas), undone after decoding
 uniform float copyToneMapped;
+// the camera's projection (a ShaderMaterial's fragment stage is given none)
+uniform mat4 cameraProjection;
 uniform mat3 shoalPlaneFrame;
 uniform vec3 eyeOffset;
 uniform float time;
@@ -55,7 +57,6 @@ uniform sampler2D screenColorMap;
 uniform sampler2D screenDepthMap;
 uniform vec2 screenTexel;
 // the camera's projection (three declares projectionMatrix for the vertex shader only)
-uniform mat4 screenProjection;
 // the camera's far distance: the longest mirror ray marched
 uniform float screenRayReach;
 #endif
@@ -84,7 +85,6 @@ uniform mat4 reflectionDirections;
 // 1: the reflection's depth is bound this frame
 uniform float reflectionDepthBound;
 // the camera's projection (three declares projectionMatrix for the vertex shader only)
-uniform mat4 tracedProjection;
 // 1: the depth behind is the opaque pass's, drawn by this camera ('reuse'), with its colour the
 // refraction map: what the mirror cannot show is looked for there; the camera's far distance
 uniform float behindIsOpaque;
@@ -163,7 +163,7 @@ vec2 shoal_tracedRefractionUV(vec3 surface, vec3 bent, vec3 up) {
   float t1 = distance(surface, seen);
   for (int i = 0; i < 2; i++) {
     vec3 x = surface + t1 * bent;
-    seen = shoal_behindView(shoal_projectiveUV(tracedProjection * vec4(x, 1.0)));
+    seen = shoal_behindView(shoal_projectiveUV(cameraProjection * vec4(x, 1.0)));
     if (dot(seen - surface, up) > 0.0) {
       t1 = t0;
       break;
@@ -174,7 +174,7 @@ vec2 shoal_tracedRefractionUV(vec3 surface, vec3 bent, vec3 up) {
     g0 = g1;
     t1 = max(t2, 0.0);
   }
-  return shoal_projectiveUV(tracedProjection * vec4(surface + t1 * bent, 1.0));
+  return shoal_projectiveUV(cameraProjection * vec4(surface + t1 * bent, 1.0));
 }
 #endif
 
@@ -204,7 +204,7 @@ vec3 shoal_waterAt(vec2 q, float footprint, vec2 clock, vec3 planeNormal, vec3 s
   if (reflectionSource > 1.5) {
     // the flat plane's mirror ray, marched against the opaque pass's depth (water/screen-space-
     // reflection.glsl); where it finds nothing on screen, the sky
-    vec3 found = shoal_screenSpaceReflection(-vShoalToEye, reflect(-toEye, planeNormal), mat3(viewMatrix), screenProjection, screenDepthMap,
+    vec3 found = shoal_screenSpaceReflection(-vShoalToEye, reflect(-toEye, planeNormal), mat3(viewMatrix), cameraProjection, screenDepthMap,
                                              vec2(2.0, -1.0), 1.0, screenRayReach, 0.05);
     vec3 sky = shoal_waterSky(shoal_waterReflectedRay(facing, toEye, planeNormal, below));
     reflected = sky;
@@ -228,7 +228,7 @@ vec3 shoal_waterAt(vec2 q, float footprint, vec2 clock, vec3 planeNormal, vec3 s
       // the camera itself may, in the opaque pass's image. The ray is marched against its depth
       // there (water/screen-space-reflection.glsl) and takes what it finds.
       if (behindIsOpaque > 0.5 && (found.z < 0.5 || texture2D(reflectionDepthMap, found.xy).x >= 1.0)) {
-        vec3 hit = shoal_screenSpaceReflection(-vShoalToEye, onward, mat3(viewMatrix), tracedProjection, behindDepthMap, vec2(2.0, -1.0), 1.0, tracedRayReach, 0.05);
+        vec3 hit = shoal_screenSpaceReflection(-vShoalToEye, onward, mat3(viewMatrix), cameraProjection, behindDepthMap, vec2(2.0, -1.0), 1.0, tracedRayReach, 0.05);
         if (hit.z > 0.0) {
           vec3 seen = texture2D(refractionMap, hit.xy).rgb;
           if (refractionSource > 1.5) seen = shoal_srgbToLinear(seen);
@@ -246,7 +246,8 @@ vec3 shoal_waterAt(vec2 q, float footprint, vec2 clock, vec3 planeNormal, vec3 s
   // Nothing rendered beyond the surface: from above that is deep water (nothing transmitted);
   // from below, the sky seen along the refracted ray (past the critical angle refract() gives 0,
   // but the reflectance is 1 there).
-  vec3 behind = below ? shoal_waterSky(refract(-toEye, facing, ior)) : waterColor;
+  vec3 leaving = refract(-toEye, facing, ior);
+  vec3 behind = below ? shoal_waterSky(leaving) : waterColor;
   float transmittance = below ? 1.0 : 0.0;
 #if defined(SHOAL_ABSORPTION) || defined(SHOAL_TRACED_LOOKUPS)
   // this point in view space (the camera at the origin)
@@ -259,9 +260,15 @@ vec3 shoal_waterAt(vec2 q, float footprint, vec2 clock, vec3 planeNormal, vec3 s
     if (behindDepthBound > 0.5 && !below)
       refractionUV = shoal_edgeSafeUV(shoal_tracedRefractionUV(surfaceView, mat3(viewMatrix) * refract(-toEye, facing, 1.0 / ior), mat3(viewMatrix) * planeNormal), vec2(0.0), refractionTexel, margin);
 #endif
-    behind = texture2D(refractionMap, refractionUV).rgb;
+    // From below, Snell's window: the ray leaving the water bends away from the normal, so the
+    // image straight behind the surface is not what it meets; its direction is looked up instead
+    // (water/direction-uv.glsl), and the sky taken along it where the image does not hold it.
+    // (Past the critical angle nothing leaves, and the reflectance is 1.)
+    vec3 along = below && !isOrthographic ? shoal_directionUV(leaving, mat3(viewMatrix), cameraProjection) : vec3(refractionUV, 1.0);
+    behind = texture2D(refractionMap, along.xy).rgb;
     if (refractionSource > 1.5) behind = shoal_srgbToLinear(behind);
     if (copyToneMapped > 0.5) behind = shoal_inverseToneMapping(behind);
+    if (along.z < 0.5 && dot(leaving, leaving) > 0.0) behind = shoal_waterSky(leaving);
     transmittance = 1.0 - waterOpacity;
 #ifdef SHOAL_ABSORPTION
     if (!below && behindDepthBound > 0.5) {
