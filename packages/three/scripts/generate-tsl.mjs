@@ -16,6 +16,7 @@ export const TSL_CHUNKS = [
   'water/ripple-normal.glsl',
   'water/reflected-ray.glsl',
   'water/edge-safe.glsl',
+  'water/direction-uv.glsl',
   'water/shade.glsl',
   'surface/face-viewer.glsl',
   'lighting/sky.glsl',

@@ -230,12 +230,22 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
     // three copies the whole target or drawing buffer: a point of the view (a split screen's part)
     // is looked up at its place in it
     const inCopy = (uv: NodeValue): NodeValue => (viewport as NodeValue).xy.add(uv.mul((viewport as NodeValue).zw)).div(screenSize);
+    // the chunks look up in OpenGL's image coordinates (up the image): the copies' run down
+    const down = (uv: NodeValue): NodeValue => vec2(uv.x, float(1).sub(uv.y));
+    const view = cameraViewMatrix as NodeValue;
+    const viewRotation = mat3(view.element(0).xyz, view.element(1).xyz, view.element(2).xyz);
+    // From below, Snell's window (water.frag.glsl): the ray leaving the water is looked up along
+    // its direction (water/direction-uv.glsl), the sky taken along it where the view does not hold it
+    const leaving = refract(toEye.negate(), facing, u.ior);
+    const fromBelow = below.and(u.orthographic.lessThan(0.5));
+    const along = n.shoal_directionUV!(leaving, viewRotation, cameraProjectionMatrix);
+    const refractedUV = (straight: NodeValue): NodeValue => select(fromBelow, down(along.xy), n.shoal_edgeSafeUV!(straight, offset, u.refractionTexel, margin));
     let seen: NodeValue = null;
     const sampler = this.refractionSampler;
-    const fromPass = (): NodeValue => (sampler!.sample(n.shoal_edgeSafeUV!(sampler!.uvNode, offset, u.refractionTexel, margin), below) as NodeValue).rgb;
+    const fromPass = (): NodeValue => (sampler!.sample(refractedUV(sampler!.uvNode), below) as NodeValue).rgb;
     if (this.refractionReuses || !sampler) {
       const reused = opaqueCopy();
-      reused.uvNode = inCopy(n.shoal_edgeSafeUV!(viewportUV, offset, u.refractionTexel, margin));
+      reused.uvNode = inCopy(refractedUV(viewportUV));
       // (the copy first in the graph: three copies before the pass's render binds a target of its own)
       seen = sampler ? select(u.refractionFromPass.lessThan(0.5), reused.rgb, fromPass()) : reused.rgb;
     } else {
@@ -243,8 +253,9 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
     }
     const refracting = u.refractionSource.greaterThan(0.5);
     // (from below, nothing rendered: the sky along the refracted ray; past the critical angle the reflectance is 1)
-    const nothingBehind = select(below, skyAlong(refract(toEye.negate(), facing, u.ior)), u.waterColor);
-    const behind = select(refracting, seen, nothingBehind);
+    const nothingBehind = select(below, skyAlong(leaving), u.waterColor);
+    const outOfView = fromBelow.and(along.z.lessThan(0.5)).and(dot(leaving, leaving).greaterThan(0));
+    const behind = select(refracting, select(outOfView, skyAlong(leaving), seen), nothingBehind);
     const transmittance = select(refracting, float(1).sub(u.waterOpacity), select(below, float(1), float(0)));
     const sky = skyAlong(n.shoal_waterReflectedRay!(facing, toEye, planeNormal, below));
     let reflected: NodeValue = sky;
@@ -257,11 +268,7 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
       // a depth texture of its own (three shares one among all such nodes otherwise), freed with the material
       this.depthCopy ??= (viewportDepthTexture as (...args: unknown[]) => NodeValue)(screenUV, null, new DepthTexture(1, 1));
       const depth = this.depthCopy as NodeValue;
-      // the chunk looks up in OpenGL's image coordinates (up the image): the copies' run down
-      const down = (uv: NodeValue): NodeValue => vec2(uv.x, float(1).sub(uv.y));
       const depthMap = { sample: (uv: NodeValue) => depth.sample(inCopy(down(uv))) };
-      const view = cameraViewMatrix as NodeValue;
-      const viewRotation = mat3(view.element(0).xyz, view.element(1).xyz, view.element(2).xyz);
       const found = n.shoal_screenSpaceReflection!(toEyeVarying.negate(), reflect(toEye.negate(), planeNormal), viewRotation, cameraProjectionMatrix, depthMap, u.screenNdcFromDepth, 1, u.screenRayReach, 0.05);
       const onScreen = opaqueCopy().sample(inCopy(n.shoal_edgeSafeUV!(down(found.xy), offset, u.screenTexel, margin))).rgb;
       reflected = select(u.reflectionSource.greaterThan(1.5), select(found.z.greaterThan(0), mix(sky, onScreen, found.z), sky), reflected);
