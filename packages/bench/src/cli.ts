@@ -142,10 +142,15 @@ const goals = {
   // the accuracy goals of the views this run scored (--quick scores the default view only)
   ...(waterIn('default') ? { waterAccuracyDefaultView: accuracyIn('default') } : {}),
   ...(waterIn('grazing') ? { waterAccuracyGrazingView: accuracyIn('grazing') } : {}),
+  // from below, the same bound: see UNDERWATER_BOUND
+  ...(waterIn('underwater') ? { waterAccuracyUnderwaterView: accuracyIn('underwater') } : {}),
   defaultCostAtMost1_35xFloor: { value: shoal.ratioToFloor, met: shoal.ratioToFloor <= 1.35 },
   atLeast2_5xFasterThanWater2: { value: water2.medianMs / shoal.medianMs, met: water2.medianMs / shoal.medianMs >= 2.5 },
   errorAtMostWater2s: { value: shoal.score.frame.deltaE - water2.score.frame.deltaE, met: shoal.score.frame.deltaE <= water2.score.frame.deltaE },
 };
+/** Why the underwater view is held to the bound of the views from above (the README's goals say it). */
+const UNDERWATER_BOUND =
+  "The underwater view is held to the same bound as the views from above, since nothing in it lies beyond the model the water draws: every ray meets the surface first (the water is the whole frame), and what it shows there is Snell's window (the refraction along the bent ray) and, past the critical angle of 48.6°, the lake bed's total reflection. The reference's residual there (0.17/255) is the smallest of the five views, so a looser bound would excuse error, not the reference's noise.";
 const referenceSummary = Object.fromEntries(references.map(({ view, image }) => [view.name, { residual: image.residual, seconds: image.seconds, cached: image.cached }]));
 const summary = { generated: new Date().toISOString(), quick, size, time, metric: 'whole-frame mean CIEDE2000, mean over the views', views: views.map((v) => v.name), references: referenceSummary, device, goals, results, pareto: points.filter((p) => p.pareto).map((p) => p.name), chromium: browserSweep, webgpu: webgpuSweep, userScene: { ...user.sweep, chromium: user.chromium, webgpu: user.webgpu } };
 writeFileSync(join(out, 'results.json'), `${JSON.stringify(summary, null, 2)}\n`);
@@ -190,7 +195,7 @@ function accurateEndSection(): string[] {
     `|---|---|${viewNames.map(() => '---').join('|')}|`,
     ...rows.map((r) => `| ${r.name} | ${r.ratioToFloor.toFixed(2)}× | ${viewNames.map((v) => `${r.views[v]!.water.deltaE.toFixed(2)} / ${r.views[v]!.water.mae.toFixed(4)}`).join(' | ')} |`),
     '',
-    ...(['default', 'grazing'] as const).filter((view) => viewNames.includes(view)).map((view) => {
+    ...(['default', 'grazing', 'underwater'] as const).filter((view) => viewNames.includes(view)).map((view) => {
       const meets = rows.filter((r) => r.views[view]!.water.mae <= 0.02 && r.views[view]!.water.deltaE <= 2.5).map((r) => r.name);
       return `- ${view} view, water MAE ≤ 0.02 and ΔE00 ≤ 2.5: ${meets.length ? `met by ${meets.join(', ')}` : 'met by none of them'}.`;
     }),
@@ -268,9 +273,9 @@ const table = [
   ...accurateEndSection(),
   '## Goals (reported, not asserted)',
   '',
-  ...(['default', 'grazing'] as const).filter((view) => waterIn(view) !== undefined).map((view) => {
+  ...(['default', 'grazing', 'underwater'] as const).filter((view) => waterIn(view) !== undefined).map((view) => {
     const g = accuracyIn(view);
-    return `- The water in the ${view} view: MAE ${g.mae.toFixed(4)} (goal ≤ 0.02), mean ΔE00 ${g.deltaE.toFixed(2)} (goal ≤ 2.5): ${g.met ? 'met' : 'not met'}.`;
+    return `- The water in the ${view} view: MAE ${g.mae.toFixed(4)} (goal ≤ 0.02), mean ΔE00 ${g.deltaE.toFixed(2)} (goal ≤ 2.5): ${g.met ? 'met' : 'not met'}.${view === 'underwater' ? ` ${UNDERWATER_BOUND}` : ''}`;
   }),
   `- Shoal's default costs ${shoal.ratioToFloor.toFixed(2)}× the floor (goal ≤ 1.35×): ${goals.defaultCostAtMost1_35xFloor.met ? 'met' : 'not met'}.`,
   `- Water2 takes ${(water2.medianMs / shoal.medianMs).toFixed(2)}× Shoal's default frame time (goal ≥ 2.5×): ${goals.atLeast2_5xFasterThanWater2.met ? 'met' : 'not met'}.`,

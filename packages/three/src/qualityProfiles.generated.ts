@@ -1,15 +1,21 @@
-// Promoted by `npm run bench -- --promote` from a benchmark run of 2026-12-18 at 128²
+// Promoted by `npm run bench -- --promote` from a benchmark run of 2026-12-22 at 128²
 // on ANGLE on AMD EPYC (headless-gl (ANGLE → Mesa under Xvfb)): Shoal's water configurations on the speed/accuracy Pareto front, for
 // WaterSystem's quality: 'auto'. Do not edit; promote a new run instead.
 import type { QualityProfile } from './quality.js';
 
-export const QUALITY_PROFILES_MEASURED = {"date":"2026-12-18","device":"ANGLE on AMD EPYC (headless-gl (ANGLE → Mesa under Xvfb))","size":128};
+export const QUALITY_PROFILES_MEASURED = {"date":"2026-12-22","device":"ANGLE on AMD EPYC (headless-gl (ANGLE → Mesa under Xvfb))","size":128};
 
 export const QUALITY_PROFILES: readonly QualityProfile[] = [
   {
+    "name": "Shoal default",
+    "error": 1.507,
+    "ratio": 1.156,
+    "options": {}
+  },
+  {
     "name": "targets 1/4",
-    "error": 1.822,
-    "ratio": 1.022,
+    "error": 1.46,
+    "ratio": 1.207,
     "options": {
       "resolutionScale": 0.25
     }
