@@ -240,16 +240,26 @@ describe("the pack's lake scene (addons/shoal/demo/lake.tscn)", () => {
     let truth: FloatImage;
     let label: Uint8Array;
     let transfer: Float64Array;
-    beforeAll(() => {
-      truth = threeLake({});
-      // Which pixels are sky, terrain or water: what the water changes (hidden: the lake bed shows),
-      // and what the terrain adds to the sky alone.
-      const noWater = threeLake({}, ['water']);
-      const skyOnly = threeLake({}, ['water', 'terrain']);
+    /**
+     * Which pixels of three's lake are sky, terrain or water: what the water changes (hidden: the
+     * lake bed shows), and what the terrain adds to the sky alone. From below, where the water covers
+     * what is sky without it, the water is asked first (`waterFirst`).
+     */
+    function labelsOf(options: LakeSceneOptions, lake: FloatImage, waterFirst = false): Uint8Array {
+      const noWater = threeLake(options, ['water']);
+      const skyOnly = threeLake(options, ['water', 'terrain']);
       const differ = (a: FloatImage, b: FloatImage, i: number, by: number): boolean =>
         Math.abs(a.data[i]! - b.data[i]!) + Math.abs(a.data[i + 1]! - b.data[i + 1]!) + Math.abs(a.data[i + 2]! - b.data[i + 2]!) > by;
-      label = new Uint8Array(SIZE * SIZE);
-      for (let p = 0; p < SIZE * SIZE; p++) label[p] = !differ(noWater, skyOnly, p * 4, 1e-6) ? 0 : differ(truth, noWater, p * 4, 1e-3) ? 2 : 1;
+      const out = new Uint8Array(SIZE * SIZE);
+      for (let p = 0; p < SIZE * SIZE; p++) {
+        const water = differ(lake, noWater, p * 4, 1e-3);
+        out[p] = waterFirst && water ? 2 : !differ(noWater, skyOnly, p * 4, 1e-6) ? 0 : water ? 2 : 1;
+      }
+      return out;
+    }
+    beforeAll(() => {
+      truth = threeLake({});
+      label = labelsOf({}, truth);
       // Godot's output transfer, measured as the noise cross-check does: the canvas byte for each
       // ALBEDO level of an unshaded grey ramp, drawn through the lake's own viewport and environment
       // (lake_run.gd: level floor((x + ½)·256 / width) in column x; the median of each level).
@@ -260,14 +270,14 @@ describe("the pack's lake scene (addons/shoal/demo/lake.tscn)", () => {
     }, 120_000);
 
     /** Per region, over pixels whose 3×3 neighbourhood is all that region (edges are antialiased differently): mean and 99th-percentile |canvas − expected| in output steps. */
-    function errors(frame: RGBA8Image, expected: FloatImage): Record<Region, { mean: number; p99: number; checked: number }> {
+    function errors(frame: RGBA8Image, expected: FloatImage, labels = label): Record<Region, { mean: number; p99: number; checked: number }> {
       const out = {} as Record<Region, { mean: number; p99: number; checked: number }>;
       REGIONS.forEach((region, r) => {
         const e: number[] = [];
         for (let y = 1; y < SIZE - 1; y++) {
           for (let x = 1; x < SIZE - 1; x++) {
             const p = y * SIZE + x;
-            if (label[p] !== r || [-SIZE - 1, -SIZE, -SIZE + 1, -1, 1, SIZE - 1, SIZE, SIZE + 1].some((d) => label[p + d] !== r)) continue;
+            if (labels[p] !== r || [-SIZE - 1, -SIZE, -SIZE + 1, -1, 1, SIZE - 1, SIZE, SIZE + 1].some((d) => labels[p + d] !== r)) continue;
             for (let c = 0; c < 3; c++) {
               // three's linear light, encoded as Godot's shaders encode it, through the measured transfer
               const level = 255 * linearToSrgb(expected.data[p * 4 + c]!);
@@ -327,6 +337,31 @@ describe("the pack's lake scene (addons/shoal/demo/lake.tscn)", () => {
         expect(found.water.p99).toBeLessThanOrEqual(TOLERANCE.water.p99);
         // against three's lake without absorption the water is far off: the law is what agrees
         expect(errors(frame, truth).water.mean).toBeGreaterThan(3 * TOLERANCE.water.mean);
+      }, 120_000);
+    });
+
+    describe("from below (three's underwater view: Snell's window, and the mirror of the lake bed)", () => {
+      let under: GodotSceneResult;
+      beforeAll(async () => {
+        under = await runGodotScene({ files: project('lake'), args: [`--clock=${CLOCK}`, '--view=underwater'], width: SIZE, height: SIZE, timeoutMs: 150_000 });
+      }, 180_000);
+
+      it("matches three.js's lake seen from below within the water's tolerance", () => {
+        expect(under.done).toBe(true);
+        expect(under.errors).toEqual([]);
+        const frame = sceneCanvas(under, 'frame');
+        writeFileSync('test-output/godot-lake-underwater.png', toPNG(frame));
+        const expected = threeLake({ view: 'underwater' });
+        const found = errors(frame, expected, labelsOf({ view: 'underwater' }, expected, true));
+        // every ray meets the surface first: the water is nearly the whole frame
+        expect(found.water.checked).toBeGreaterThan(400_000);
+        // Measured mean 1.63, p99 12.9: the water's mean tolerance, and a p99 of 16. From below, the
+        // bank's silhouettes and their total reflection run along the whole waterline, inside the
+        // water, each engine's mirror drawing them at half resolution: away from the 3.4% of pixels
+        // within one of an edge of more than 16 levels in three's image the p99 is 9. With the
+        // straight lookup from below (the water as seen from above) Godot's is 5.9 mean, p99 33.
+        expect(found.water.mean).toBeLessThanOrEqual(TOLERANCE.water.mean);
+        expect(found.water.p99).toBeLessThanOrEqual(16);
       }, 120_000);
     });
 

@@ -137,7 +137,17 @@ void fragment() {
   // path: from the point the depth holds there to this point of the surface (VERTEX, view space);
   // what lies nearer than the surface (a ripple's lookup landing on an object in front) has none.
   vec2 refract_uv = shoal_edgeSafeUV(SCREEN_UV, offset, texel, margin);
+  // From below, Snell's window: the ray leaving the water bends away from the normal, so it is
+  // looked up along its direction (water/direction-uv.glsl; SCREEN_UV runs up the screen, as its
+  // uv does), the sky taken along it where the view does not hold it (as three.js's; past the
+  // critical angle nothing leaves, and the reflectance is 1)
+  vec3 leaving = refract(-to_eye, facing, ior);
+  bool windowed = below && PROJECTION_MATRIX[3][3] != 1.0;
+  vec3 along = shoal_directionUV(leaving, mat3(VIEW_MATRIX), PROJECTION_MATRIX);
+  if (windowed) refract_uv = along.xy;
   vec3 behind = shoal_godotLinear(texture(screen_texture, refract_uv).rgb, encoded);
+  if (windowed && along.z < 0.5 && dot(leaving, leaving) > 0.0)
+    behind = shoal_skyColor(leaving, normalize(sun_direction), shoal_godotLinear(sky_horizon, encoded), shoal_godotLinear(sky_zenith, encoded), shoal_godotLinear(sun_color, encoded));
   vec3 water = shoal_godotLinear(water_color, encoded);
   float path = 0.0;
   if (!below) {
