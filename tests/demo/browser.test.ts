@@ -118,8 +118,8 @@ it('the fog toggle and the tone-mapping choice change the picture, and undo clea
   expect([...messages]).toEqual([]);
 });
 
-it("the water looks ('clear lake', 'murky pond': absorption) and the traced lookups change the picture, and undo cleanly", async () => {
-  type Demo = { shoalDemo: { lake: { water: { lastFrame: { absorbed: boolean; traced: boolean }; material: { uniforms: { rippleSpeed: { value: number } } } } } } };
+it("the water looks ('clear lake', 'murky pond': absorption, a soft shoreline) and the traced lookups change the picture, and undo cleanly", async () => {
+  type Demo = { shoalDemo: { lake: { water: { lastFrame: { absorbed: boolean; traced: boolean; softShore: boolean }; material: { uniforms: { rippleSpeed: { value: number } } } } } } };
   await page.evaluate(() => void ((window as unknown as Demo).shoalDemo.lake.water.material.uniforms.rippleSpeed.value = 0));
   const controller = (name: string) => page.locator('.lil-gui .lil-controller', { has: page.locator('.lil-name', { hasText: new RegExp(`^${name}$`) }) });
   const lastFrame = () => page.evaluate(() => ({ ...(window as unknown as Demo).shoalDemo.lake.water.lastFrame }));
@@ -128,13 +128,24 @@ it("the water looks ('clear lake', 'murky pond': absorption) and the traced look
   for (const look of ['clear lake', 'murky pond']) {
     await controller('water look').locator('select').selectOption(look);
     await waitFrames(3);
-    expect((await lastFrame()).absorbed).toBe(true);
+    expect(await lastFrame()).toMatchObject({ absorbed: true, softShore: true });
     // the water is about 6% of this frame: measured 5.1% ('clear lake') and 4.5% ('murky pond') of pixels changed
     expect(compareImages(before, await canvasImage(), { threshold: 0.01 }).ratio).toBeGreaterThan(0.01);
   }
   await controller('water look').locator('select').selectOption('default');
   await waitFrames(3);
-  expect((await lastFrame()).absorbed).toBe(false);
+  expect(await lastFrame()).toMatchObject({ absorbed: false, softShore: false });
+  expect(compareImages(before, await canvasImage(), { threshold: 0 }).mismatched).toBe(0);
+  // the shoreline alone: its slider, and back
+  const width = controller('shoreline width').locator('input').last();
+  await width.fill('1');
+  await width.press('Enter');
+  await waitFrames(3);
+  expect((await lastFrame()).softShore).toBe(true);
+  expect(compareImages(before, await canvasImage(), { threshold: 0.01 }).ratio).toBeGreaterThan(0.002);
+  await width.fill('0');
+  await width.press('Enter');
+  await waitFrames(3);
   expect(compareImages(before, await canvasImage(), { threshold: 0 }).mismatched).toBe(0);
   await controller('lookups').locator('select').selectOption('traced');
   await waitFrames(3);

@@ -41,6 +41,9 @@ export function configurations(quick: boolean): Configuration[] {
     shoal('4×4 samples', { samples: 4 }),
     shoal('traced + 4×4 samples', { lookups: 'traced', samples: 4 }),
     shoal('traced + 6×6 samples', { lookups: 'traced', samples: 6 }),
+    // the soft shoreline (issue 17): what fading the water into the bed by the shore costs, and how
+    // far it moves the picture from the reference's hard line
+    shoal('soft shoreline 0.25', { shorelineWidth: 0.25 }),
     // what baking the terrain's heights once buys (the default bakes them)
     { name: 'terrain heights per vertex', kind: 'shoal', water: {}, terrain: { bakeHeights: false } },
   ];

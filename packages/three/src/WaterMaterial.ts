@@ -3,7 +3,7 @@ import { glsl } from './glsl.generated.js';
 import { resolveShoalIncludes } from './shaderSource.js';
 import type { WaterEnvironment } from './WaterEnvironment.js';
 import { checkChoice, checkNumber } from './options.js';
-import { checkAbsorption, LOOKUPS, resolveWaterMaterialOptions, SAMPLES_RANGE, WATER_MATERIAL_OWNER } from './waterMaterialOptions.js';
+import { checkAbsorption, LOOKUPS, resolveWaterMaterialOptions, SAMPLES_RANGE, SHORELINE_RANGE, WATER_MATERIAL_OWNER } from './waterMaterialOptions.js';
 
 export type FresnelMode = 'exact' | 'schlick';
 /** See WaterMaterialOptions.lookups. */
@@ -58,6 +58,17 @@ export interface WaterMaterialOptions {
    * the law alone). Default 0: none. WebGLRenderer so far (the WebGPU water throws for it).
    */
   absorption?: number | [number, number, number] | Vector3;
+  /**
+   * The soft shoreline: the water depth, in world units in [0, 1000], over which the water fades
+   * in from the shore — where the bed the pixel sees through the surface lies less than this far
+   * below it, the water blends (smoothstep) into that bed seen without water, so the water meets
+   * the land without a hard line at any distance. The depth is the refraction's (the opaque
+   * pass's with 'reuse', the separate pass's own); from below, or a frame with no depth to be
+   * had (a logarithmic or reversed depth buffer, headless-gl's canvas), the line stays hard
+   * (WaterSystem.lastFrame.softShore says which). Default 0: off. WebGLRenderer so far (the
+   * WebGPU water throws for it).
+   */
+  shorelineWidth?: number;
   sunDirection?: Vector3 | [number, number, number];
   sunColor?: Color | number | string;
   /** Phong exponent α of the glints, > 0. Default 200. */
@@ -90,6 +101,8 @@ export interface WaterUniforms {
   screenDepthMap: IUniform<Texture | null>;
   /** Beer–Lambert extinction per world unit, per channel; the depth of what the refraction shows, the inverse of the projection that drew it, and 1 where one is bound this frame. */
   absorption: IUniform<Vector3>;
+  /** The soft shoreline's width in water depth (world units). */
+  shorelineWidth: IUniform<number>;
   behindDepthMap: IUniform<Texture | null>;
   behindProjectionInverse: IUniform<Matrix4>;
   behindDepthBound: IUniform<number>;
@@ -172,6 +185,7 @@ export class WaterMaterial extends ShaderMaterial {
       waterColor: { value: o.waterColor },
       waterOpacity: { value: o.waterOpacity },
       absorption: { value: o.absorption },
+      shorelineWidth: { value: o.shorelineWidth },
       behindDepthMap: { value: null },
       behindProjectionInverse: { value: new Matrix4() },
       behindDepthBound: { value: 0 },
@@ -202,6 +216,7 @@ export class WaterMaterial extends ShaderMaterial {
         SHOAL_SAMPLES: o.samples,
         ...(fresnel === 'exact' ? { SHOAL_FRESNEL_EXACT: '' } : {}),
         ...(o.absorption.lengthSq() > 0 ? { SHOAL_ABSORPTION: '' } : {}),
+        ...(o.shorelineWidth > 0 ? { SHOAL_SHORELINE: '' } : {}),
         ...(o.lookups === 'traced' ? { SHOAL_TRACED_LOOKUPS: '' } : {}),
       },
       clipping: true,
@@ -236,6 +251,27 @@ export class WaterMaterial extends ShaderMaterial {
   /** Whether the shader absorbs (absorption is not zero). */
   get absorbs(): boolean {
     return this.defines.SHOAL_ABSORPTION !== undefined;
+  }
+
+  /**
+   * The soft shoreline's width in water depth (see the option); turning it on or off (0)
+   * recompiles the shader once (a define), changing it does not.
+   */
+  get shorelineWidth(): number {
+    return this.uniforms.shorelineWidth.value;
+  }
+  set shorelineWidth(width: number) {
+    const next = checkNumber(OWNER, 'shorelineWidth', width, SHORELINE_RANGE);
+    this.uniforms.shorelineWidth.value = next;
+    if (next > 0 === this.softensShore) return;
+    if (next > 0) this.defines.SHOAL_SHORELINE = '';
+    else delete this.defines.SHOAL_SHORELINE;
+    this.needsUpdate = true;
+  }
+
+  /** Whether the shader softens the shoreline (shorelineWidth is not zero). */
+  get softensShore(): boolean {
+    return this.defines.SHOAL_SHORELINE !== undefined;
   }
 
   /** How the reflection and refraction are looked up (see the option); changing it recompiles the shader once. */

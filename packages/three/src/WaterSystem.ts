@@ -61,9 +61,10 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
    * depth buffer, nor from headless-gl's canvas); and whether the material's 'traced' lookups had
    * the depths they follow the rays to (`traced`: from above, the reflection pass's and the
    * refraction's; not with the screen-space reflection, which marches the flat mirror ray; where
-   * not, the lookups were the paper's offsets).
+   * not, the lookups were the paper's offsets); and whether the material's soft shoreline had the
+   * depth it fades by (`softShore`: from above, where the refraction's depth could be had).
    */
-  readonly lastFrame = { reflection: false, refraction: false, reusedOpaque: false, reflectionDrawn: false, reflectionDrawCalls: 0, reflectionCulled: 0, refractionCulled: 0, reflectionTexels: 0, screenSpaceReflection: false, reflectionShared: false, absorbed: false, traced: false };
+  readonly lastFrame = { reflection: false, refraction: false, reusedOpaque: false, reflectionDrawn: false, reflectionDrawCalls: 0, reflectionCulled: 0, refractionCulled: 0, reflectionTexels: 0, screenSpaceReflection: false, reflectionShared: false, absorbed: false, traced: false, softShore: false };
 
   private readonly state = new RendererState();
   private readonly plane = new Plane();
@@ -235,7 +236,7 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
     last.reflectionDrawn = false;
     last.reflectionDrawCalls = last.reflectionCulled = last.refractionCulled = last.reflectionTexels = 0;
     if (!decision.inView) {
-      last.reflection = last.refraction = last.reusedOpaque = last.screenSpaceReflection = last.absorbed = last.traced = false;
+      last.reflection = last.refraction = last.reusedOpaque = last.screenSpaceReflection = last.absorbed = last.traced = last.softShore = false;
       return;
     }
     const current = renderer.getRenderTarget();
@@ -314,11 +315,11 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
    */
   /**
    * Whether this frame's refraction needs the depth of what it shows (the absorption's path from
-   * above, the traced refracted ray): not from below, and not from a logarithmic or reversed depth
+   * above, the traced refracted ray, the soft shoreline's water depth): not from below, and not from a logarithmic or reversed depth
    * buffer, which holds no depth the shader undoes (the constant opacity, the offset lookup there).
    */
   private needsBehindDepth(renderer: WebGLRenderer): boolean {
-    return (this.material.absorbs || this.material.lookups === 'traced') && this.query.cameraInFront && WaterSystem.depthReadable(renderer);
+    return (this.material.absorbs || this.material.lookups === 'traced' || this.material.softensShore) && this.query.cameraInFront && WaterSystem.depthReadable(renderer);
   }
 
   /** Whether this frame's reflection keeps its depth for the traced lookups (readable as the refraction's is). */
@@ -428,6 +429,7 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
     if (depth && reuse) uniforms.behindProjectionInverse.value.copy(camera.projectionMatrix).invert();
     else if (depth) uniforms.behindProjectionInverse.value.copy(this.refractionPass.projectionInverse);
     this.lastFrame.absorbed = this.material.absorbs && (depth !== null || !this.query.cameraInFront);
+    this.lastFrame.softShore = this.material.softensShore && depth !== null;
     // the traced reflection: the mirror's depth (a coplanar water's shared pass has it only if that water traces too)
     const mirrorDepth = planar && this.tracesWithDepth(renderer) ? mirror.target.depthTexture : null;
     uniforms.reflectionDepthMap.value = mirrorDepth;

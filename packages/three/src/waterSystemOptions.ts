@@ -4,6 +4,7 @@ import type { ClipMode, ReflectionUpdate } from './passes/ReflectionPass.js';
 import { chooseQualityProfile } from './quality.js';
 import { ENVIRONMENT_KEYS, environmentFrom } from './WaterEnvironment.js';
 import { WATER_MATERIAL_DEFAULTS, type WaterMaterialOptions } from './WaterMaterial.js';
+import { WEBGL_WATER_KEYS } from './waterMaterialOptions.js';
 
 export type RefractionMode = 'separate' | 'reuse';
 export type ReflectionMethod = 'planar' | 'screenSpace';
@@ -74,7 +75,7 @@ export const SYSTEM_DEFAULTS = {
 };
 
 const OWNER = 'WaterSystem';
-const KNOWN = [...Object.keys(SYSTEM_DEFAULTS), ...Object.keys(WATER_MATERIAL_DEFAULTS), 'environment', 'absorption', 'lookups', 'samples'];
+const KNOWN = [...Object.keys(SYSTEM_DEFAULTS), ...Object.keys(WATER_MATERIAL_DEFAULTS), 'environment', ...WEBGL_WATER_KEYS];
 
 export interface ResolvedWaterSystemOptions {
   size: number;
@@ -104,7 +105,7 @@ export function resolveWaterSystemOptions(options: unknown): ResolvedWaterSystem
   const chosen: Record<string, unknown> = { ...(profile?.options ?? {}), ...given };
   const o = { ...SYSTEM_DEFAULTS, ...chosen };
   const material: Record<string, unknown> = {};
-  for (const key of [...Object.keys(WATER_MATERIAL_DEFAULTS), 'absorption', 'lookups', 'samples']) if (chosen[key] !== undefined && !ENVIRONMENT_KEYS.includes(key as never)) material[key] = chosen[key];
+  for (const key of [...Object.keys(WATER_MATERIAL_DEFAULTS), ...WEBGL_WATER_KEYS]) if (chosen[key] !== undefined && !ENVIRONMENT_KEYS.includes(key as never)) material[key] = chosen[key];
   // the sun and sky, checked here so errors name the WaterSystem
   material.environment = environmentFrom(OWNER, chosen, { sunDirection: 'sunDirection', sunColor: 'sunColor', skyHorizon: 'skyHorizon', skyZenith: 'skyZenith' });
   return {

@@ -68,7 +68,12 @@ uniform float screenRayReach;
 uniform vec3 absorption;
 #endif
 
-#if defined(SHOAL_ABSORPTION) || defined(SHOAL_TRACED_LOOKUPS)
+#ifdef SHOAL_SHORELINE
+// the soft shoreline: the water depth over which the water fades in from the shore (world units)
+uniform float shorelineWidth;
+#endif
+
+#if defined(SHOAL_ABSORPTION) || defined(SHOAL_TRACED_LOOKUPS) || defined(SHOAL_SHORELINE)
 // the depth of what the refraction shows, and the inverse of the projection that drew it
 uniform sampler2D behindDepthMap;
 uniform mat4 behindProjectionInverse;
@@ -84,7 +89,6 @@ uniform mat4 reflectionUnproject;
 uniform mat4 reflectionDirections;
 // 1: the reflection's depth is bound this frame
 uniform float reflectionDepthBound;
-// the camera's projection (three declares projectionMatrix for the vertex shader only)
 // 1: the depth behind is the opaque pass's, drawn by this camera ('reuse'), with its colour the
 // refraction map: what the mirror cannot show is looked for there; the camera's far distance
 uniform float behindIsOpaque;
@@ -106,7 +110,15 @@ vec3 shoal_waterSky(vec3 dir) {
   return skyFlat > 0.5 ? skyFlatColor : shoal_skyColor(dir, normalize(sunDirection), skyHorizon, skyZenith, sunColor);
 }
 
-#if defined(SHOAL_ABSORPTION) || defined(SHOAL_TRACED_LOOKUPS)
+// The refraction map's colour at uv, in linear light (an encoded or tone-mapped copy undone).
+vec3 shoal_refractionColor(vec2 uv) {
+  vec3 seen = texture2D(refractionMap, uv).rgb;
+  if (refractionSource > 1.5) seen = shoal_srgbToLinear(seen);
+  if (copyToneMapped > 0.5) seen = shoal_inverseToneMapping(seen);
+  return seen;
+}
+
+#if defined(SHOAL_ABSORPTION) || defined(SHOAL_TRACED_LOOKUPS) || defined(SHOAL_SHORELINE)
 // The view-space point the depth holds at uv (through the projection that drew it).
 vec3 shoal_behindView(vec2 uv) {
   return shoal_viewFromDepth(uv, texture2D(behindDepthMap, uv).x, vec2(2.0, -1.0), behindProjectionInverse);
@@ -230,10 +242,7 @@ vec3 shoal_waterAt(vec2 q, float footprint, vec2 clock, vec3 planeNormal, vec3 s
       if (behindIsOpaque > 0.5 && (found.z < 0.5 || texture2D(reflectionDepthMap, found.xy).x >= 1.0)) {
         vec3 hit = shoal_screenSpaceReflection(-vShoalToEye, onward, mat3(viewMatrix), cameraProjection, behindDepthMap, vec2(2.0, -1.0), 1.0, tracedRayReach, 0.05);
         if (hit.z > 0.0) {
-          vec3 seen = texture2D(refractionMap, hit.xy).rgb;
-          if (refractionSource > 1.5) seen = shoal_srgbToLinear(seen);
-          if (copyToneMapped > 0.5) seen = shoal_inverseToneMapping(seen);
-          reflected = mix(reflected, seen, hit.z);
+          reflected = mix(reflected, shoal_refractionColor(hit.xy), hit.z);
         }
       }
     } else
@@ -265,9 +274,7 @@ vec3 shoal_waterAt(vec2 q, float footprint, vec2 clock, vec3 planeNormal, vec3 s
     // (water/direction-uv.glsl), and the sky taken along it where the image does not hold it.
     // (Past the critical angle nothing leaves, and the reflectance is 1.)
     vec3 along = below && !isOrthographic ? shoal_directionUV(leaving, mat3(viewMatrix), cameraProjection) : vec3(refractionUV, 1.0);
-    behind = texture2D(refractionMap, along.xy).rgb;
-    if (refractionSource > 1.5) behind = shoal_srgbToLinear(behind);
-    if (copyToneMapped > 0.5) behind = shoal_inverseToneMapping(behind);
+    behind = shoal_refractionColor(along.xy);
     if (along.z < 0.5 && dot(leaving, leaving) > 0.0) behind = shoal_waterSky(leaving);
     transmittance = 1.0 - waterOpacity;
 #ifdef SHOAL_ABSORPTION
@@ -321,6 +328,22 @@ void main() {
   shaded /= k * k;
 #else
   vec3 shaded = shoal_waterAt(q, footprint, clock, planeNormal, sun, below);
+#endif
+#ifdef SHOAL_SHORELINE
+  // The soft shoreline: where the bed this pixel sees through the surface (straight behind it, in
+  // the refraction's depth) lies less than shorelineWidth below the surface, the water fades into
+  // that bed seen without it, so at the shore, where the depth reaches 0, it is what the land
+  // beside it continues (from below, the line stays hard). Far away, where that width is less
+  // than a few pixels, the fade spans six pixels' change of depth instead, so no distance leaves a
+  // hard line (the change capped at the pixel's own size on the surface, a 45° bank: a steep
+  // silhouette under deep water widens nothing).
+  if (!below && behindDepthBound > 0.5 && refractionSource > 0.5) {
+    vec2 straight = shoal_projectiveUV(vShoalRefractionClip);
+    vec3 surfaceView = mat3(viewMatrix) * -vShoalToEye;
+    float depth = texture2D(behindDepthMap, straight).x >= 1.0 ? 1e20 : dot(surfaceView - shoal_behindView(straight), mat3(viewMatrix) * planeNormal);
+    float perPixel = min(fwidth(depth), length(fwidth(vShoalGround)));
+    shaded = mix(shoal_refractionColor(straight), shaded, smoothstep(0.0, max(shorelineWidth, 6.0 * perPixel), depth));
+  }
 #endif
   gl_FragColor = vec4(shaded, 1.0);
   #include <tonemapping_fragment>
