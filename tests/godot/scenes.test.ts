@@ -340,6 +340,30 @@ describe("the pack's lake scene (addons/shoal/demo/lake.tscn)", () => {
       }, 120_000);
     });
 
+    describe('with a soft shoreline (issue 17: the same fade by the same water depth in both engines)', () => {
+      const WIDTH = 0.25;
+      let soft: GodotSceneResult;
+      beforeAll(async () => {
+        soft = await runGodotScene({ files: project('lake'), args: [`--clock=${CLOCK}`, `--shoreline=${WIDTH}`], width: SIZE, height: SIZE, timeoutMs: 150_000 });
+      }, 180_000);
+
+      it("matches three.js's lake with the same shorelineWidth within the water's tolerance, and the hard line does not", () => {
+        expect(soft.done).toBe(true);
+        expect(soft.errors).toEqual([]);
+        const frame = sceneCanvas(soft, 'frame');
+        const found = errors(frame, threeLake({ water: { shorelineWidth: WIDTH } }));
+        expect(found.water.checked).toBeGreaterThan(50_000);
+        // Measured mean 1.63, p99 13.3: the water's mean tolerance, and a p99 of 16. The fade turns
+        // the water's outermost ring (which the hard line's labels keep) into the bed's own colour,
+        // terrain against terrain (p99 8 from above) where each engine's depth test puts the
+        // waterline: one pixel further in, the p99 is 9.5.
+        expect(found.water.mean).toBeLessThanOrEqual(TOLERANCE.water.mean);
+        expect(found.water.p99).toBeLessThanOrEqual(16);
+        // against three's hard line Godot's soft one is off by twice as much (measured 3.21, p99 43)
+        expect(errors(frame, truth).water.mean).toBeGreaterThan(1.5 * found.water.mean);
+      }, 120_000);
+    });
+
     describe("from below (three's underwater view: Snell's window, and the mirror of the lake bed)", () => {
       let under: GodotSceneResult;
       beforeAll(async () => {
@@ -387,7 +411,7 @@ describe('bad values for the nodes\' properties', () => {
       'ShoalWater.size must be > 0 on both axes', 'ShoalWater.ripple_scale must be > 0', 'ShoalWater.ripple_speed must be a finite number',
       'ShoalWater.ripple_strength must be in [0, 0.5]', 'ShoalWater.normal_strength must be in [0, 10]', 'ShoalWater.ior must be in [1, 4]',
       'ShoalWater.water_opacity must be in [0, 1]', 'ShoalWater.resolution_scale must be in (0, 1]', 'ShoalWater.clock must be a finite number of seconds',
-      'ShoalWater.absorption must be a Vector3 with each channel in [0, 1000] per metre', 'ShoalWater.sun_direction must be a finite, non-zero Vector3', 'ShoalWater.shininess must be in [1, 10000]',
+      'ShoalWater.absorption must be a Vector3 with each channel in [0, 1000] per metre', 'ShoalWater.shoreline_width must be in [0, 1000] metres', 'ShoalWater.sun_direction must be a finite, non-zero Vector3', 'ShoalWater.shininess must be in [1, 10000]',
       'ShoalWater.specular_strength must be in [0, 100]',
       'ShoalTerrain.size must be > 0', 'ShoalTerrain.segments must be in [1, 2048]', 'ShoalTerrain.noise_strength must be ≥ 0', 'ShoalTerrain.noise_scale must be > 0',
     ];
@@ -395,7 +419,7 @@ describe('bad values for the nodes\' properties', () => {
     const { water, terrain } = resultOf(run);
     const defaults = (name: string): number => Number(new RegExp(`var ${name} := ([-0-9.e]+)`).exec(readFileSync(`${ADDON}/shoal_water.gd`, 'utf8'))![1]);
     expect(water!.slice(0, 10)).toEqual([40, 40, defaults('ripple_scale'), defaults('ripple_speed'), defaults('ripple_strength'), defaults('normal_strength'), defaults('ior'), defaults('water_opacity'), 0.5, 5]);
-    expect(water!.slice(10)).toEqual([0, 0.45, 0.55, -0.7, defaults('shininess'), defaults('specular_strength')].map((v) => expect.closeTo(v, 6)));
+    expect(water!.slice(10)).toEqual([0, 0, 0.45, 0.55, -0.7, defaults('shininess'), defaults('specular_strength')].map((v) => expect.closeTo(v, 6)));
     expect(terrain).toEqual([160, 192, 0.45, 0.035]);
     // and a clock set past the ripples' period wraps into it
     expect(resultOf(run).wrapped![0]).toBeCloseTo(1.5, 6);

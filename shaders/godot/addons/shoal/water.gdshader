@@ -43,6 +43,8 @@ uniform float water_opacity : hint_range(0.0, 1.0, 0.01) = 0.35;
 // Beer–Lambert extinction per metre of the light's path in water, per channel (red, green,
 // blue), towards water_color; zero leaves water_opacity alone, as three.js's absorption does.
 uniform vec3 absorption = vec3(0.0);
+// the soft shoreline: the water depth (metres) over which the water fades into the bed it covers; 0: off
+uniform float shoreline_width = 0.0;
 
 group_uniforms sun;
 uniform vec3 sun_direction = vec3(0.45, 0.55, -0.7);
@@ -164,5 +166,14 @@ void fragment() {
   // from below, all the surface shows reaches the eye through the water between them
   // (an orthographic camera's eye is its plane: the distance is along its axis, as three.js's)
   if (below) shaded = shoal_waterAbsorbed(shaded, water, shoal_waterTransmittance(absorption, PROJECTION_MATRIX[3][3] == 1.0 ? -VERTEX.z : length(VERTEX), 0.0));
+  // The soft shoreline (as three.js's): where the bed seen straight through the surface lies less
+  // than shoreline_width below it, the water fades into that bed seen without it; far away over at
+  // least six pixels' change of depth (capped at the pixel's size on the surface, a 45° bank)
+  if (!below && shoreline_width > 0.0) {
+    float depth = dot(VERTEX - shoal_godotSceneView(SCREEN_UV, INV_PROJECTION_MATRIX), mat3(VIEW_MATRIX) * plane_normal);
+    float per_pixel = min(fwidth(depth), length(fwidth(ground)));
+    vec3 bare = shoal_godotLinear(texture(screen_texture, SCREEN_UV).rgb, encoded);
+    shaded = mix(bare, shaded, smoothstep(0.0, max(shoreline_width, 6.0 * per_pixel), depth));
+  }
   ALBEDO = encoded ? shoal_linearToSrgb(shaded) : shaded;
 }
