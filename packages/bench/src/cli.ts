@@ -180,6 +180,18 @@ function screenSpaceSection(): string[] {
   ];
 }
 
+/** The soft shoreline's cost and how far it moves the picture from the reference's hard line. */
+function shorelineSection(): string[] {
+  const soft = find('soft shoreline 0.25');
+  if (!soft) return [];
+  return [
+    '## The soft shoreline',
+    '',
+    `\`shorelineWidth: 0.25\` fades the water into the bed it covers where that bed lies less than 0.25 below the surface (issue 17). The reference's model meets the land in a hard line, so what the bench shows is how far the fade moves the picture from it, and what the depth it reads costs: ${soft.ratioToFloor.toFixed(2)}× the floor against the default's ${shoal.ratioToFloor.toFixed(2)}×, whole-frame ΔE00 ${soft.score.frame.deltaE.toFixed(2)} against ${shoal.score.frame.deltaE.toFixed(2)} (water ${soft.score.water.deltaE.toFixed(2)} against ${shoal.score.water.deltaE.toFixed(2)}). It is a look, not accuracy: off by default.`,
+    '',
+  ];
+}
+
 /** The accurate end: the traced lookups and the sampled pixel, per view, against the water's accuracy goal. */
 function accurateEndSection(): string[] {
   const names = ['Shoal default', 'traced lookups', '4×4 samples', 'traced + 4×4 samples', 'traced + 6×6 samples'];
@@ -271,6 +283,7 @@ const table = [
   ...Object.entries(shoal.views).map(([view, v]) => `| ${view} | ${v.water.deltaE.toFixed(2)} | ${v.water.deltaE95.toFixed(2)} | ${v.water.mae.toFixed(4)} | ${v.frame.deltaE.toFixed(2)} |`),
   '',
   ...accurateEndSection(),
+  ...shorelineSection(),
   '## Goals (reported, not asserted)',
   '',
   ...(['default', 'grazing', 'underwater'] as const).filter((view) => waterIn(view) !== undefined).map((view) => {

@@ -7,15 +7,9 @@ export const QUALITY_PROFILES_MEASURED = {"date":"2026-12-22","device":"ANGLE on
 
 export const QUALITY_PROFILES: readonly QualityProfile[] = [
   {
-    "name": "Shoal default",
-    "error": 1.507,
-    "ratio": 1.156,
-    "options": {}
-  },
-  {
     "name": "targets 1/4",
     "error": 1.46,
-    "ratio": 1.207,
+    "ratio": 1.119,
     "options": {
       "resolutionScale": 0.25
     }
