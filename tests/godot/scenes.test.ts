@@ -347,20 +347,29 @@ describe("the pack's lake scene (addons/shoal/demo/lake.tscn)", () => {
         soft = await runGodotScene({ files: project('lake'), args: [`--clock=${CLOCK}`, `--shoreline=${WIDTH}`], width: SIZE, height: SIZE, timeoutMs: 150_000 });
       }, 180_000);
 
-      it("matches three.js's lake with the same shorelineWidth within the water's tolerance, and the hard line does not", () => {
+      it("matches three.js's lake with the same shorelineWidth within the water's tolerance, over the lake and over the band, and the hard line does not", () => {
         expect(soft.done).toBe(true);
         expect(soft.errors).toEqual([]);
         const frame = sceneCanvas(soft, 'frame');
-        const found = errors(frame, threeLake({ water: { shorelineWidth: WIDTH } }));
-        expect(found.water.checked).toBeGreaterThan(50_000);
-        // Measured mean 1.63, p99 13.3: the water's mean tolerance, and a p99 of 16. The fade turns
-        // the water's outermost ring (which the hard line's labels keep) into the bed's own colour,
-        // terrain against terrain (p99 8 from above) where each engine's depth test puts the
+        const expected = threeLake({ water: { shorelineWidth: WIDTH } });
+        const found = errors(frame, expected);
+        // and over the band alone: the water pixels the fade changes in three's lake
+        const band = Uint8Array.from(label, (l, p) => (l === 2 && [0, 1, 2].some((c) => Math.abs(expected.data[p * 4 + c]! - truth.data[p * 4 + c]!) > 2e-3) ? 2 : l === 2 ? 3 : l));
+        const inBand = errors(frame, expected, band);
+        const hardInBand = errors(frame, truth, band);
+        // Over the lake, measured mean 1.63, p99 13.3: the water's mean tolerance, and a p99 of 16.
+        // The fade turns the water's outermost ring (which the hard line's labels keep) into the
+        // bed's own colour, terrain against terrain where each engine's depth test puts the
         // waterline: one pixel further in, the p99 is 9.5.
+        expect(found.water.checked).toBeGreaterThan(50_000);
         expect(found.water.mean).toBeLessThanOrEqual(TOLERANCE.water.mean);
         expect(found.water.p99).toBeLessThanOrEqual(16);
-        // against three's hard line Godot's soft one is off by twice as much (measured 3.21, p99 43)
-        expect(errors(frame, truth).water.mean).toBeGreaterThan(1.5 * found.water.mean);
+        // Over the band alone (10,677 channel values), measured mean 5.1, p99 23: it is where the
+        // terrain meets the water, pixels whose waterline each engine's depth test places, so
+        // held to 6.5; three's hard line there is 17.4 (3.4 times as far), which fails it.
+        expect(inBand.water.checked).toBeGreaterThan(5_000);
+        expect(inBand.water.mean).toBeLessThanOrEqual(6.5);
+        expect(hardInBand.water.mean).toBeGreaterThan(6.5);
       }, 120_000);
     });
 
@@ -411,7 +420,7 @@ describe('bad values for the nodes\' properties', () => {
       'ShoalWater.size must be > 0 on both axes', 'ShoalWater.ripple_scale must be > 0', 'ShoalWater.ripple_speed must be a finite number',
       'ShoalWater.ripple_strength must be in [0, 0.5]', 'ShoalWater.normal_strength must be in [0, 10]', 'ShoalWater.ior must be in [1, 4]',
       'ShoalWater.water_opacity must be in [0, 1]', 'ShoalWater.resolution_scale must be in (0, 1]', 'ShoalWater.clock must be a finite number of seconds',
-      'ShoalWater.absorption must be a Vector3 with each channel in [0, 1000] per metre', 'ShoalWater.shoreline_width must be in [0, 1000] metres', 'ShoalWater.sun_direction must be a finite, non-zero Vector3', 'ShoalWater.shininess must be in [1, 10000]',
+      'ShoalWater.absorption must be a Vector3 with each channel in [0, 1000] per metre', 'ShoalWater.shoreline_width must be in [0, 1000] metres', 'ShoalWater.shore_foam must be in [0, 1]', 'ShoalWater.sun_direction must be a finite, non-zero Vector3', 'ShoalWater.shininess must be in [1, 10000]',
       'ShoalWater.specular_strength must be in [0, 100]',
       'ShoalTerrain.size must be > 0', 'ShoalTerrain.segments must be in [1, 2048]', 'ShoalTerrain.noise_strength must be ≥ 0', 'ShoalTerrain.noise_scale must be > 0',
     ];
@@ -419,7 +428,7 @@ describe('bad values for the nodes\' properties', () => {
     const { water, terrain } = resultOf(run);
     const defaults = (name: string): number => Number(new RegExp(`var ${name} := ([-0-9.e]+)`).exec(readFileSync(`${ADDON}/shoal_water.gd`, 'utf8'))![1]);
     expect(water!.slice(0, 10)).toEqual([40, 40, defaults('ripple_scale'), defaults('ripple_speed'), defaults('ripple_strength'), defaults('normal_strength'), defaults('ior'), defaults('water_opacity'), 0.5, 5]);
-    expect(water!.slice(10)).toEqual([0, 0, 0.45, 0.55, -0.7, defaults('shininess'), defaults('specular_strength')].map((v) => expect.closeTo(v, 6)));
+    expect(water!.slice(10)).toEqual([0, 0, 0, 0.45, 0.55, -0.7, defaults('shininess'), defaults('specular_strength')].map((v) => expect.closeTo(v, 6)));
     expect(terrain).toEqual([160, 192, 0.45, 0.035]);
     // and a clock set past the ripples' period wraps into it
     expect(resultOf(run).wrapped![0]).toBeCloseTo(1.5, 6);

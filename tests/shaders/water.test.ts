@@ -3,7 +3,7 @@ import { resolveChunks } from '@shoal/shaders';
 import { useEvaluator } from '../helpers/gpu';
 import { randomInputs } from '../helpers/random';
 import { deviation, EPS32 } from '../helpers/tolerance';
-import { simplexNoiseGrad, edgeSafe } from '@shoal/reference';
+import { simplexNoiseGrad, edgeSafe, shoreFoam } from '@shoal/reference';
 
 const gpu = useEvaluator();
 const N = 20_000;
@@ -97,6 +97,45 @@ describe('shoal_directionUV', () => {
     const source = resolveChunks(['water/direction-uv.glsl']);
     const out = gpu.evaluate({ source, expression: 'vec4(shoal_directionUV(vec3(0.0), mat3(1.0), mat4(1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, -1.0, -1.0, 0.0, 0.0, -0.2, 0.0)), 0.0)', inputs: randomInputs(4, [[0, 1]], 1) });
     expect(out[2]).toBe(0);
+  });
+});
+
+describe('shoal_shoreFoam', () => {
+  const source = resolveChunks(['water/shore-foam.glsl']);
+
+  it('is its float64 definition on 20,000 inputs', () => {
+    // q in [-20, 20]², slice in [0, 100], band in [0, 1], footprints 0 and 0.3, cover 0.8
+    const x = randomInputs(N, [[-20, 20], [-20, 20], [0, 100], [0, 1]], 89);
+    const out = gpu.evaluate({ source, expression: 'vec4(shoal_shoreFoam(x.xy, x.z, x.w, 0.0, 0.8), shoal_shoreFoam(x.xy, x.z, x.w, 0.3, 0.8), 0.0, 0.0)', inputs: x });
+    const expected = new Float64Array(N * 4);
+    const bound = new Float64Array(N * 4);
+    for (let i = 0; i < N; i++) {
+      const [qx, qy, t, band] = [x[i * 4]!, x[i * 4 + 1]!, x[i * 4 + 2]!, x[i * 4 + 3]!];
+      expected[i * 4] = shoreFoam(qx, qy, t, band, 0, 0.8);
+      expected[i * 4 + 1] = shoreFoam(qx, qy, t, band, 0.3, 0.8);
+      // the simplex value's bound at these coordinates (|p| ≤ 6·20 and 1.7·100 + 11), through the
+      // smoothstep's steepest slope (1.5 / 0.4) and the cover
+      const p = Math.max(Math.abs(qx), Math.abs(qy)) * 6 + t * 1.7 + 11;
+      bound[i * 4] = bound[i * 4 + 1] = 0.8 * 3.75 * (24 * EPS32 * p + 4e-7) + 1e-6;
+    }
+    expect(deviation(out, expected, (i) => bound[i]!, (i) => i % 4 < 2)).toMatchObject({ failures: 0 });
+  });
+
+  it('is none at the band\'s edge, mostly cover at the waterline, and its average far away', () => {
+    const x = randomInputs(4000, [[-20, 20], [-20, 20], [0, 100]], 101);
+    const out = gpu.evaluate({ source, expression: 'vec4(shoal_shoreFoam(x.xy, x.z, 0.0, 0.0, 1.0), shoal_shoreFoam(x.xy, x.z, 1.0, 0.0, 1.0), shoal_shoreFoam(x.xy, x.z, 0.5, 100.0, 1.0), shoal_shoreFoam(x.xy, x.z, 0.5, 0.0, 1.0))', inputs: x });
+    let waterline = 0;
+    const patches = new Set<number>();
+    for (let i = 0; i < 4000; i++) {
+      expect(out[i * 4]).toBe(0);
+      waterline += out[i * 4 + 1]! / 4000;
+      // unresolved (footprint 100: 600 pixel cells): the band's average, smoothstep(-0.2, 0.2, -0.2) = 0, to float32
+      expect(out[i * 4 + 2]!).toBeLessThan(1e-4);
+      patches.add(Math.round(out[i * 4 + 3]! * 4));
+    }
+    expect(waterline).toBeGreaterThan(0.85);
+    // resolved, halfway across the band: patches, not a flat cover (every level from none to full)
+    expect([...patches].sort()).toEqual([0, 1, 2, 3, 4]);
   });
 });
 

@@ -131,10 +131,12 @@ it('the WebGPU water refuses absorption (it has no depth of what the refraction 
   expect(errorOf(() => new webgpu.WaterSystem({ absorption: 0 }))).toBe('no error');
 });
 
-it('the WebGPU water refuses the soft shoreline (no depth of what the refraction shows yet), and checks it as the WebGL one does', () => {
+it('the WebGPU water refuses the soft shoreline and its foam (no depth of what the refraction shows yet), and checks them as the WebGL one does', () => {
   expect(errorOf(() => new webgpu.WaterSystem({ shorelineWidth: 0.5 }))).toBe("RangeError: WaterMaterial: shorelineWidth is not on WebGPURenderer yet (WebGLRenderer's WaterSystem has it): leave it 0 here");
   expect(errorOf(() => new webgpu.WaterSystem({ shorelineWidth: -1 }))).toBe(errorOf(() => new webgl.WaterSystem({ shorelineWidth: -1 })));
   expect(errorOf(() => new webgpu.WaterSystem({ shorelineWidth: 0 }))).toBe('no error');
+  expect(errorOf(() => new webgpu.WaterSystem({ shoreFoam: 0.5 }))).toBe("RangeError: WaterMaterial: shoreFoam is not on WebGPURenderer yet (WebGLRenderer's WaterSystem has it): leave it 0 here");
+  expect(errorOf(() => new webgpu.WaterSystem({ shoreFoam: 2 }))).toBe(errorOf(() => new webgl.WaterSystem({ shoreFoam: 2 })));
 });
 
 it("the WebGPU water refuses 'traced' lookups and samples above 1 (WebGL's so far), and checks them as the WebGL one does", () => {

@@ -32,13 +32,13 @@ const TONE_MAPPINGS: Record<string, ToneMapping> = { none: NoToneMapping, ACES: 
  * Looks of water by what it absorbs (Beer–Lambert, per world unit and colour channel): clear water
  * loses red first, so the shallows stay bright and the deep turns blue-green; a murky pond loses
  * everything within a unit or two, to its own green-brown. The constant opacity gives way to the
- * law in both, and both meet the shore softly (shorelineWidth, in water depth).
+ * law in both, and both meet the shore softly (shorelineWidth, in water depth), with foam.
  */
 const WATER_LOOKS = {
   // (replaced by the lake's own starting values when the panel is made)
-  default: { waterColor: `#${WATER_MATERIAL_DEFAULTS.waterColor.toString(16).padStart(6, '0')}`, waterOpacity: WATER_MATERIAL_DEFAULTS.waterOpacity, absorption: [0, 0, 0] as readonly number[], shorelineWidth: 0 },
-  'clear lake': { waterColor: '#0b3d4a', waterOpacity: 0, absorption: [0.45, 0.12, 0.07], shorelineWidth: 0.25 },
-  'murky pond': { waterColor: '#3b4522', waterOpacity: 0, absorption: [1.6, 1.3, 1.9], shorelineWidth: 0.1 },
+  default: { waterColor: `#${WATER_MATERIAL_DEFAULTS.waterColor.toString(16).padStart(6, '0')}`, waterOpacity: WATER_MATERIAL_DEFAULTS.waterOpacity, absorption: [0, 0, 0] as readonly number[], shorelineWidth: 0, shoreFoam: 0 },
+  'clear lake': { waterColor: '#0b3d4a', waterOpacity: 0, absorption: [0.45, 0.12, 0.07], shorelineWidth: 0.25, shoreFoam: 0.6 },
+  'murky pond': { waterColor: '#3b4522', waterOpacity: 0, absorption: [1.6, 1.3, 1.9], shorelineWidth: 0.1, shoreFoam: 0.3 },
 } as const;
 type WaterLook = keyof typeof WATER_LOOKS;
 
@@ -86,7 +86,7 @@ export function createControls(lake: DemoLake, renderer: DemoRenderer): GUI {
   const material = lake.water.material;
   if (material instanceof WaterMaterial) {
     const start = material.absorption;
-    const looks = { ...WATER_LOOKS, default: { waterColor: state.waterColor, waterOpacity: water.waterOpacity.value, absorption: [start.x, start.y, start.z], shorelineWidth: material.shorelineWidth } };
+    const looks = { ...WATER_LOOKS, default: { waterColor: state.waterColor, waterOpacity: water.waterOpacity.value, absorption: [start.x, start.y, start.z], shorelineWidth: material.shorelineWidth, shoreFoam: material.shoreFoam } };
     const look = { water: 'default' as WaterLook, absorption: { r: start.x, g: start.y, b: start.z } };
     const absorb = (): void => {
       material.absorption = [look.absorption.r, look.absorption.g, look.absorption.b];
@@ -99,12 +99,14 @@ export function createControls(lake: DemoLake, renderer: DemoRenderer): GUI {
       [look.absorption.r, look.absorption.g, look.absorption.b] = values.absorption;
       absorb();
       material.shorelineWidth = values.shorelineWidth;
+      material.shoreFoam = values.shoreFoam;
       gui.controllersRecursive().forEach((controller) => controller.updateDisplay());
     });
     ripples.add(look.absorption, 'r', 0, 3, 0.01).name('absorption red').onChange(absorb);
     ripples.add(look.absorption, 'g', 0, 3, 0.01).name('absorption green').onChange(absorb);
     ripples.add(look.absorption, 'b', 0, 3, 0.01).name('absorption blue').onChange(absorb);
     ripples.add(material, 'shorelineWidth', 0, 2, 0.01).name('shoreline width');
+    ripples.add(material, 'shoreFoam', 0, 1, 0.01).name('shore foam');
     ripples.add(material, 'lookups', ['offset', 'traced']).name('lookups');
     ripples.add(material, 'samples', 1, 6, 1).name('samples per axis');
   }

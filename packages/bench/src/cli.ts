@@ -150,7 +150,7 @@ const goals = {
 };
 /** Why the underwater view is held to the bound of the views from above (the README's goals say it). */
 const UNDERWATER_BOUND =
-  "The underwater view is held to the same bound as the views from above, since nothing in it lies beyond the model the water draws: every ray meets the surface first (the water is the whole frame), and what it shows there is Snell's window (the refraction along the bent ray) and, past the critical angle of 48.6°, the lake bed's total reflection. The reference's residual there (0.17/255) is the smallest of the five views, so a looser bound would excuse error, not the reference's noise.";
+  "The underwater view is held to the same bound as the views from above, since the water draws every part of the model it shows: every ray meets the surface first (the water is the whole frame), and what it shows there is Snell's window (the refraction looked up along the bent ray, exact for the sky, off by parallax for near objects) and, past the critical angle of 48.6°, the lake bed's total reflection. The reference's residual there (0.17/255) is the smallest of the five views, so a looser bound would excuse error, not the reference's noise.";
 const referenceSummary = Object.fromEntries(references.map(({ view, image }) => [view.name, { residual: image.residual, seconds: image.seconds, cached: image.cached }]));
 const summary = { generated: new Date().toISOString(), quick, size, time, metric: 'whole-frame mean CIEDE2000, mean over the views', views: views.map((v) => v.name), references: referenceSummary, device, goals, results, pareto: points.filter((p) => p.pareto).map((p) => p.name), chromium: browserSweep, webgpu: webgpuSweep, userScene: { ...user.sweep, chromium: user.chromium, webgpu: user.webgpu } };
 writeFileSync(join(out, 'results.json'), `${JSON.stringify(summary, null, 2)}\n`);
@@ -187,7 +187,7 @@ function shorelineSection(): string[] {
   return [
     '## The soft shoreline',
     '',
-    `\`shorelineWidth: 0.25\` fades the water into the bed it covers where that bed lies less than 0.25 below the surface (issue 17). The reference's model meets the land in a hard line, so what the bench shows is how far the fade moves the picture from it, and what the depth it reads costs: ${soft.ratioToFloor.toFixed(2)}× the floor against the default's ${shoal.ratioToFloor.toFixed(2)}×, whole-frame ΔE00 ${soft.score.frame.deltaE.toFixed(2)} against ${shoal.score.frame.deltaE.toFixed(2)} (water ${soft.score.water.deltaE.toFixed(2)} against ${shoal.score.water.deltaE.toFixed(2)}). It is a look, not accuracy: off by default.`,
+    `\`shorelineWidth: 0.25\` fades the water into the bed it covers where that bed lies less than 0.25 below the surface (issue 17). The reference's model meets the land in a hard line, so what the bench shows is how far the fade moves the picture from it, and what the depth it reads costs: ${soft.ratioToFloor.toFixed(2)}× the floor against the default's ${shoal.ratioToFloor.toFixed(2)}× (measured in one run: differences of a few hundredths are its noise), whole-frame ΔE00 ${soft.score.frame.deltaE.toFixed(2)} against ${shoal.score.frame.deltaE.toFixed(2)} (water ${soft.score.water.deltaE.toFixed(2)} against ${shoal.score.water.deltaE.toFixed(2)}). It is a look, not accuracy: off by default.`,
     '',
   ];
 }

@@ -12,5 +12,6 @@ export { edgeSafe, gaussian2, normalize, perturbNormal, phong, reflectLight, sky
 export { SHIFT_X, SHIFT_Y, terrainGradient, terrainHeight, type TerrainParameters } from './terrain.js';
 export { waterShade, type WaterShadeInputs } from './waterShade.js';
 export { viewFromDepth, waterAbsorbed, waterTransmittance } from './absorption.js';
+export { FOAM_DRIFT, FOAM_SCALE, shoreFoam } from './shoreFoam.js';
 export { renderConverged, type ConvergedImage, type ConvergenceOptions, type Residual } from './renderConverged.js';
 export { sampleSeed, seededRandom, stratified } from './stratifiedSamples.js';

@@ -3,7 +3,7 @@ import { glsl } from './glsl.generated.js';
 import { resolveShoalIncludes } from './shaderSource.js';
 import type { WaterEnvironment } from './WaterEnvironment.js';
 import { checkChoice, checkNumber } from './options.js';
-import { checkAbsorption, LOOKUPS, resolveWaterMaterialOptions, SAMPLES_RANGE, SHORELINE_RANGE, WATER_MATERIAL_OWNER } from './waterMaterialOptions.js';
+import { checkAbsorption, LOOKUPS, resolveWaterMaterialOptions, SAMPLES_RANGE, SHORE_FOAM_RANGE, SHORELINE_RANGE, WATER_MATERIAL_OWNER } from './waterMaterialOptions.js';
 
 export type FresnelMode = 'exact' | 'schlick';
 /** See WaterMaterialOptions.lookups. */
@@ -65,10 +65,19 @@ export interface WaterMaterialOptions {
    * the land without a hard line at any distance. The depth is the refraction's (the opaque
    * pass's with 'reuse', the separate pass's own); from below, or a frame with no depth to be
    * had (a logarithmic or reversed depth buffer, headless-gl's canvas), the line stays hard
-   * (WaterSystem.lastFrame.softShore says which). Default 0: off. WebGLRenderer so far (the
+   * (WaterSystem.lastFrame.softShore says which). A 'separate' refraction at a fraction of the
+   * view's size leaves a ring a texel wide at the shore (its depth there was clipped away): use
+   * 'reuse' (the default) or resolutionScale 1 with it. Default 0: off. WebGLRenderer so far (the
    * WebGPU water throws for it).
    */
   shorelineWidth?: number;
+  /**
+   * Foam along the soft shoreline, its cover at the waterline in [0, 1]: patches from the ripples'
+   * own noise, drifting with them, solid at the waterline and thinning out across the
+   * shoreline's band (none where shorelineWidth is 0, or the line is hard); a white surface lit by
+   * the sun and the sky. Default 0: none. WebGLRenderer so far.
+   */
+  shoreFoam?: number;
   sunDirection?: Vector3 | [number, number, number];
   sunColor?: Color | number | string;
   /** Phong exponent α of the glints, > 0. Default 200. */
@@ -103,6 +112,8 @@ export interface WaterUniforms {
   absorption: IUniform<Vector3>;
   /** The soft shoreline's width in water depth (world units). */
   shorelineWidth: IUniform<number>;
+  /** The shore foam's cover at the waterline. */
+  shoreFoam: IUniform<number>;
   behindDepthMap: IUniform<Texture | null>;
   behindProjectionInverse: IUniform<Matrix4>;
   behindDepthBound: IUniform<number>;
@@ -186,6 +197,7 @@ export class WaterMaterial extends ShaderMaterial {
       waterOpacity: { value: o.waterOpacity },
       absorption: { value: o.absorption },
       shorelineWidth: { value: o.shorelineWidth },
+      shoreFoam: { value: o.shoreFoam },
       behindDepthMap: { value: null },
       behindProjectionInverse: { value: new Matrix4() },
       behindDepthBound: { value: 0 },
@@ -267,6 +279,14 @@ export class WaterMaterial extends ShaderMaterial {
     if (next > 0) this.defines.SHOAL_SHORELINE = '';
     else delete this.defines.SHOAL_SHORELINE;
     this.needsUpdate = true;
+  }
+
+  /** The foam's cover at the waterline, in [0, 1] (see the option): a uniform, checked when set. */
+  get shoreFoam(): number {
+    return this.uniforms.shoreFoam.value;
+  }
+  set shoreFoam(cover: number) {
+    this.uniforms.shoreFoam.value = checkNumber(OWNER, 'shoreFoam', cover, SHORE_FOAM_RANGE);
   }
 
   /** Whether the shader softens the shoreline (shorelineWidth is not zero). */

@@ -9,13 +9,15 @@ import type { FresnelMode, WaterLookups } from './WaterMaterial.js';
 /** The shared water defaults (@shoal/shaders' WATER_DEFAULTS: the Godot pack is generated with the same). */
 export const WATER_MATERIAL_DEFAULTS = { ...WATER_DEFAULTS, fresnel: WATER_DEFAULTS.fresnel as FresnelMode };
 
-// absorption, lookups, samples and shorelineWidth are not in the shared defaults: the Godot pack has absorption (a Vector3 property), not the others
-export const WEBGL_WATER_KEYS = ['absorption', 'lookups', 'samples', 'shorelineWidth'] as const;
+// absorption, lookups, samples, shorelineWidth and shoreFoam are not in the shared defaults (the Godot pack's own properties; WebGPU lacks them)
+export const WEBGL_WATER_KEYS = ['absorption', 'lookups', 'samples', 'shorelineWidth', 'shoreFoam'] as const;
 const KNOWN = [...Object.keys(WATER_MATERIAL_DEFAULTS), 'environment', ...WEBGL_WATER_KEYS];
 export const LOOKUPS = ['offset', 'traced'] as const;
 export const SAMPLES_RANGE = { min: 1, max: 6, integer: true };
 /** The shoreline's width in water depth (world units); 0: a hard line, as the paper's. */
 export const SHORELINE_RANGE = { min: 0, max: 1000 };
+/** The foam's cover at the waterline; 0: none. */
+export const SHORE_FOAM_RANGE = { min: 0, max: 1 };
 export const WATER_MATERIAL_OWNER = 'WaterMaterial';
 
 export interface ResolvedWaterMaterialOptions {
@@ -37,6 +39,8 @@ export interface ResolvedWaterMaterialOptions {
   samples: number;
   /** The water depth (world units) over which the water fades in from the shore (0: off). */
   shorelineWidth: number;
+  /** The foam's cover at the waterline, along the shoreline's band (0: none). */
+  shoreFoam: number;
   environment: WaterEnvironment;
 }
 
@@ -63,6 +67,7 @@ export function resolveWaterMaterialOptions(options: unknown): ResolvedWaterMate
     lookups: checkChoice(OWNER, 'lookups', given.lookups === undefined ? 'offset' : given.lookups, LOOKUPS),
     samples: checkNumber(OWNER, 'samples', given.samples === undefined ? 1 : given.samples, SAMPLES_RANGE),
     shorelineWidth: checkNumber(OWNER, 'shorelineWidth', given.shorelineWidth === undefined ? 0 : given.shorelineWidth, SHORELINE_RANGE),
+    shoreFoam: checkNumber(OWNER, 'shoreFoam', given.shoreFoam === undefined ? 0 : given.shoreFoam, SHORE_FOAM_RANGE),
   };
 }
 

@@ -43,6 +43,8 @@ uniform float water_opacity : hint_range(0.0, 1.0, 0.01) = {{waterOpacity}};
 uniform vec3 absorption = vec3(0.0);
 // the soft shoreline: the water depth (metres) over which the water fades into the bed it covers; 0: off
 uniform float shoreline_width = 0.0;
+// the foam's cover at the waterline, along the shoreline's band; 0: none
+uniform float shore_foam = 0.0;
 
 group_uniforms sun;
 uniform vec3 sun_direction = {{sunDirection}};
@@ -171,7 +173,14 @@ void fragment() {
     float depth = dot(VERTEX - shoal_godotSceneView(SCREEN_UV, INV_PROJECTION_MATRIX), mat3(VIEW_MATRIX) * plane_normal);
     float per_pixel = min(fwidth(depth), length(fwidth(ground)));
     vec3 bare = shoal_godotLinear(texture(screen_texture, SCREEN_UV).rgb, encoded);
-    shaded = mix(bare, shaded, smoothstep(0.0, max(shoreline_width, 6.0 * per_pixel), depth));
+    float fade = smoothstep(0.0, max(shoreline_width, 6.0 * per_pixel), depth);
+    shaded = mix(bare, shaded, fade);
+    // foam in patches across the band (water/shore-foam.glsl), a white surface lit by the sun and the sky
+    if (shore_foam > 0.0) {
+      vec3 sky_up = shoal_skyColor(plane_normal, normalize(sun_direction), shoal_godotLinear(sky_horizon, encoded), shoal_godotLinear(sky_zenith, encoded), shoal_godotLinear(sun_color, encoded));
+      vec3 foam_lit = 0.85 * (shoal_godotLinear(sun_color, encoded) * max(dot(plane_normal, normalize(sun_direction)), 0.0) + 0.5 * sky_up);
+      shaded = mix(shaded, foam_lit, shoal_shoreFoam(q, clock.y, 1.0 - fade, footprint, shore_foam));
+    }
   }
   ALBEDO = encoded ? shoal_linearToSrgb(shaded) : shaded;
 }

@@ -2,7 +2,7 @@ extends Node
 ## Runs the pack's lake with the ripples' clock held at --clock=S seconds (default 2), for
 ## --frames=N frames (default 30), and hands over the frame (frame.png: the viewport's image; and
 ## the canvas as shown, "frame"), with --absorption=R,G,B (per metre; default none) on the water
-## and --shoreline=W (metres of water depth; default 0) and, with --view=underwater, the camera
+## and --shoreline=W (metres of water depth; default 0), --foam=F (its foam's cover) and, with --view=underwater, the camera
 ## where three.js's underwater view puts it.
 ## Then Godot's output transfer through the same viewport and
 ## environment: a screen-filling unshaded quad whose ALBEDO is a grey ramp, level
@@ -32,6 +32,8 @@ func _ready() -> void:
 			$Lake/Camera3D.look_at_from_position(Vector3(-8.0, -2.0, 8.0), Vector3(2.0, 6.0, -2.0), Vector3.UP)
 		elif argument.begins_with("--shoreline="):
 			$Lake/Water.shoreline_width = float(argument.get_slice("=", 1))
+		elif argument.begins_with("--foam="):
+			$Lake/Water.shore_foam = float(argument.get_slice("=", 1))
 		elif argument.begins_with("--absorption="):
 			var sigma := argument.get_slice("=", 1).split(",")
 			$Lake/Water.absorption = Vector3(float(sigma[0]), float(sigma[1]), float(sigma[2]))

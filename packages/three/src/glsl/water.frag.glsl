@@ -69,8 +69,10 @@ uniform vec3 absorption;
 #endif
 
 #ifdef SHOAL_SHORELINE
-// the soft shoreline: the water depth over which the water fades in from the shore (world units)
+// the soft shoreline: the water depth over which the water fades in from the shore (world units),
+// and the foam's cover at the waterline
 uniform float shorelineWidth;
+uniform float shoreFoam;
 #endif
 
 #if defined(SHOAL_ABSORPTION) || defined(SHOAL_TRACED_LOOKUPS) || defined(SHOAL_SHORELINE)
@@ -342,7 +344,13 @@ void main() {
     vec3 surfaceView = mat3(viewMatrix) * -vShoalToEye;
     float depth = texture2D(behindDepthMap, straight).x >= 1.0 ? 1e20 : dot(surfaceView - shoal_behindView(straight), mat3(viewMatrix) * planeNormal);
     float perPixel = min(fwidth(depth), length(fwidth(vShoalGround)));
-    shaded = mix(shoal_refractionColor(straight), shaded, smoothstep(0.0, max(shorelineWidth, 6.0 * perPixel), depth));
+    float fade = smoothstep(0.0, max(shorelineWidth, 6.0 * perPixel), depth);
+    shaded = mix(shoal_refractionColor(straight), shaded, fade);
+    // foam in patches across the band (water/shore-foam.glsl), a white surface lit by the sun and the sky
+    if (shoreFoam > 0.0) {
+      vec3 foamLit = 0.85 * (sunColor * max(dot(planeNormal, sun), 0.0) + 0.5 * shoal_waterSky(planeNormal));
+      shaded = mix(shaded, foamLit, shoal_shoreFoam(q, clock.y, 1.0 - fade, footprint, shoreFoam));
+    }
   }
 #endif
   gl_FragColor = vec4(shaded, 1.0);

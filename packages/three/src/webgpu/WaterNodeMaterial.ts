@@ -94,6 +94,7 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
     if (o.absorption.lengthSq() > 0) throw new RangeError(`${WATER_MATERIAL_OWNER}: absorption is not on WebGPURenderer yet (WebGLRenderer's WaterSystem has it): leave it 0 here`);
     if (o.lookups !== 'offset') throw new RangeError(`${WATER_MATERIAL_OWNER}: lookups '${o.lookups}' is not on WebGPURenderer yet (WebGLRenderer's WaterSystem has it): leave it 'offset' here`);
     if (o.shorelineWidth !== 0) throw new RangeError(`${WATER_MATERIAL_OWNER}: shorelineWidth is not on WebGPURenderer yet (WebGLRenderer's WaterSystem has it): leave it 0 here`);
+    if (o.shoreFoam !== 0) throw new RangeError(`${WATER_MATERIAL_OWNER}: shoreFoam is not on WebGPURenderer yet (WebGLRenderer's WaterSystem has it): leave it 0 here`);
     if (o.samples !== 1) throw new RangeError(`${WATER_MATERIAL_OWNER}: samples ${o.samples} is not on WebGPURenderer yet (WebGLRenderer's WaterSystem has it): leave it 1 here`);
     super();
     this.name = 'ShoalWaterNodeMaterial';

@@ -96,13 +96,24 @@ const MIRROR_CLIPPED_GROUP := &"shoal_mirror_clipped"
 ## the shore into the bed it covers, so it meets the land without a hard line (far away over at
 ## least six pixels' change of depth). 0: off, a hard line. The same fade as three.js's
 ## shorelineWidth; from below the line stays hard.
-@export_range(0.0, 1000.0, 0.01, "or_greater") var shoreline_width := 0.0:
+@export_range(0.0, 1000.0, 0.01) var shoreline_width := 0.0:
 	set(value):
 		if not (value >= 0.0 and value <= 1000.0):
 			push_error("ShoalWater.shoreline_width must be in [0, 1000] metres, got %s" % value)
 			return
 		shoreline_width = value
 		_set_parameter("shoreline_width", value)
+
+## Foam along the soft shoreline, its cover at the waterline in [0, 1]: patches from the ripples'
+## own noise, solid at the waterline and thinning out across the shoreline's band (none while
+## shoreline_width is 0). The same foam as three.js's shoreFoam.
+@export_range(0.0, 1.0, 0.01) var shore_foam := 0.0:
+	set(value):
+		if not (value >= 0.0 and value <= 1.0):
+			push_error("ShoalWater.shore_foam must be in [0, 1], got %s" % value)
+			return
+		shore_foam = value
+		_set_parameter("shore_foam", value)
 
 @export_group("Sun and sky")
 ## Towards the sun (any length but zero): the glint's light, and the analytic sky's sun.
@@ -200,7 +211,7 @@ func reflection_viewport() -> SubViewport:
 func _ready() -> void:
 	_build_mesh()
 	for property in ["ripple_scale", "ripple_speed", "ripple_strength", "normal_strength", "fresnel_exact", "ior", "water_opacity",
-			"absorption", "shoreline_width", "sun_direction", "shininess", "specular_strength"]:
+			"absorption", "shoreline_width", "shore_foam", "sun_direction", "shininess", "specular_strength"]:
 		_set_parameter(property, get(property))
 	for property in ["water_color", "sun_color", "sky_horizon", "sky_zenith"]:
 		var c: Color = get(property)
