@@ -1,5 +1,5 @@
 // Image comparisons and compiled-program lookups several suites share.
-import type * as THREE from 'three';
+import * as THREE from 'three';
 import { preprocessGLSL, type HeadlessRenderer, type RGBA8Image } from '@shoal/testkit';
 
 /** The largest channel difference between two images, 0–255. */
@@ -19,4 +19,21 @@ export function compiledCode(kit: HeadlessRenderer, material: THREE.Material, st
   const type = stage === 'vertex' ? gl.VERTEX_SHADER : gl.FRAGMENT_SHADER;
   const shader = gl.getAttachedShaders(program)!.find((s) => gl.getShaderParameter(s, gl.SHADER_TYPE) === type)!;
   return preprocessGLSL(gl.getShaderSource(shader)!).replace(/\/\/[^\n]*/g, '').replace(/\/\*[\s\S]*?\*\//g, '');
+}
+
+/**
+ * The scene rendered `renders` times into a linear float target with a depth buffer, as a
+ * post-processing chain draws (headless-gl's canvas cannot hand over its depth): the last
+ * render's pixels, rows bottom-up. A second render gives the water what it keeps from the frame
+ * before.
+ */
+export function floatFrame(kit: HeadlessRenderer, scene: THREE.Scene, camera: THREE.Camera, renders = 1): Float32Array {
+  const size = kit.renderer.getSize(new THREE.Vector2());
+  const view = new THREE.WebGLRenderTarget(size.x, size.y, { type: THREE.FloatType, depthBuffer: true });
+  kit.renderer.setRenderTarget(view);
+  for (let i = 0; i < renders; i++) kit.renderer.render(scene, camera);
+  const pixels = kit.readPixels(view, 'float32').data;
+  kit.renderer.setRenderTarget(null);
+  view.dispose();
+  return pixels;
 }

@@ -6,6 +6,7 @@
 // between the frame without water and the water without the fade.
 import * as THREE from 'three';
 import { createHeadlessRenderer, type HeadlessRenderer } from '@shoal/testkit';
+import { floatFrame } from '../helpers/images';
 import { Sky, WaterSystem, type WaterSystemOptions } from '@shoal/three';
 
 const W = 96;
@@ -40,14 +41,8 @@ function shoreFrame(camera: THREE.PerspectiveCamera, water: Partial<WaterSystemO
   const system = water ? new WaterSystem({ size: 400, resolutionScale: 1, environment: sky.environment, ...water }) : null;
   if (system) scene.add(system);
   system?.update(seconds);
-  const view = new THREE.WebGLRenderTarget(W, W, { type: THREE.FloatType, depthBuffer: true });
-  kit.renderer.setRenderTarget(view);
-  kit.renderer.render(scene, camera);
-  kit.renderer.render(scene, camera);
-  const pixels = kit.readPixels(view, 'float32').data;
-  kit.renderer.setRenderTarget(null);
+  const pixels = floatFrame(kit, scene, camera, 2);
   const lastFrame = system ? { ...system.lastFrame } : null;
-  view.dispose();
   system?.dispose();
   sky.dispose();
   bed.geometry.dispose();
@@ -74,6 +69,16 @@ function depthSeen(camera: THREE.PerspectiveCamera, column: number, row: number)
   // p + t·d on the ramp y = SLOPE·x, with p.y = 0
   const t = (SLOPE * p.x) / (d.y - SLOPE * d.x);
   return -SLOPE * (p.x + t * d.x);
+}
+
+/**
+ * Whether the water at pixel (column, row) fades over WIDTH itself: where the width spans fewer
+ * than nine pixels' change of depth, the shader widens it (not the model these tests use).
+ */
+function fadesOverWidth(camera: THREE.PerspectiveCamera, column: number, row: number): boolean {
+  const depth = depthSeen(camera, column, row);
+  const perPixel = Math.abs(depthSeen(camera, column + 1, row) - depth) + Math.abs(depthSeen(camera, column, row + 1) - depth);
+  return 9 * perPixel <= WIDTH;
 }
 
 /** Where pixel (column, row)'s straight ray meets the ramp (through the water or not); null above the horizon or off the part of the bed compared. */
@@ -149,10 +154,8 @@ describe.each([10, 40])('the fade seen from %i units away', (distance) => {
       for (let column = 2; column < W - 2; column++) {
         const point = surfacePoint(camera, column, row);
         if (!point || point.x >= 0) continue; // dry land, or sky: no water there
+        if (!fadesOverWidth(camera, column, row)) continue;
         const depth = depthSeen(camera, column, row);
-        // where the width spans fewer than nine pixels' change of depth, the shader widens it (not this model)
-        const perPixel = Math.abs(depthSeen(camera, column + 1, row) - depth) + Math.abs(depthSeen(camera, column, row + 1) - depth);
-        if (9 * perPixel > WIDTH) continue;
         // the depth buffer's step in view depth z there (24 bits over near → far: z² / near · 2⁻²⁴),
         // twice over (the point unprojected from it), through the fade's steepest slope 1.5 / width
         const z = point.clone().applyMatrix4(camera.matrixWorldInverse).z;
@@ -181,10 +184,8 @@ describe('foam along the shore (shoreFoam)', () => {
   const band = (column: number, row: number): 'band' | 'deep' | 'none' => {
     const point = surfacePoint(camera, column, row);
     if (!point || point.x >= 0) return 'none';
+    if (!fadesOverWidth(camera, column, row)) return 'none';
     const depth = depthSeen(camera, column, row);
-    // (where the width spans fewer than nine pixels' change of depth, the shader widens the band)
-    const perPixel = Math.abs(depthSeen(camera, column + 1, row) - depth) + Math.abs(depthSeen(camera, column, row + 1) - depth);
-    if (9 * perPixel > WIDTH) return 'none';
     return depth < 0.8 * WIDTH ? 'band' : depth > 1.2 * WIDTH ? 'deep' : 'none';
   };
   const luminance = (p: Float32Array, k: number): number => 0.2126 * p[k]! + 0.7152 * p[k + 1]! + 0.0722 * p[k + 2]!;

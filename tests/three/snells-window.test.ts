@@ -6,6 +6,7 @@
 // window, the direction float64 Snell gives, and the sky where that direction is out of view.
 import * as THREE from 'three';
 import { createHeadlessRenderer, type HeadlessRenderer } from '@shoal/testkit';
+import { floatFrame } from '../helpers/images';
 import { WaterSystem } from '@shoal/three';
 import { refractRay } from '@shoal/reference';
 
@@ -55,14 +56,8 @@ describe.each(['reuse', 'separate'] as const)("Snell's window from below (%s ref
     dome.position.copy(eye);
     const water = new WaterSystem({ size: 100, resolutionScale: 1, rippleStrength: 0, normalStrength: 0, specularStrength: 0, waterColor: 0x000000, waterOpacity: 0, refraction });
     scene.add(dome, water);
-    const view = new THREE.WebGLRenderTarget(W, W, { type: THREE.FloatType, depthBuffer: true });
-    kit.renderer.setRenderTarget(view);
-    kit.renderer.render(scene, camera);
-    kit.renderer.render(scene, camera);
-    const pixels = kit.readPixels(view, 'float32').data;
-    kit.renderer.setRenderTarget(null);
+    const pixels = floatFrame(kit, scene, camera, 2);
     const lastFrame = { ...water.lastFrame };
-    view.dispose();
     water.dispose();
     dome.geometry.dispose();
     domeMaterial.dispose();

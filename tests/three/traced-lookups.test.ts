@@ -6,6 +6,7 @@
 // lookups fail both, by the margins each test states.
 import * as THREE from 'three';
 import { createHeadlessRenderer, type HeadlessRenderer } from '@shoal/testkit';
+import { floatFrame } from '../helpers/images';
 import { Sky, WaterSystem, type WaterSystemOptions } from '@shoal/three';
 import { refractRay } from '@shoal/reference';
 
@@ -18,17 +19,6 @@ beforeAll(() => {
   kit = createHeadlessRenderer({ width: W, height: W });
 });
 afterAll(() => kit.dispose());
-
-/** A linear float target, as a post-processing chain draws into (headless-gl's canvas cannot hand over its depth). */
-function frameOf(scene: THREE.Scene, camera: THREE.Camera): Float32Array {
-  const view = new THREE.WebGLRenderTarget(W, W, { type: THREE.FloatType, depthBuffer: true });
-  kit.renderer.setRenderTarget(view);
-  kit.renderer.render(scene, camera);
-  const pixels = kit.readPixels(view, 'float32').data;
-  kit.renderer.setRenderTarget(null);
-  view.dispose();
-  return pixels;
-}
 
 function obliqueCamera(): THREE.PerspectiveCamera {
   const camera = new THREE.PerspectiveCamera(50, 1, 0.1, 200);
@@ -71,8 +61,7 @@ describe.each(['reuse', 'separate'] as const)("'traced' refraction through flat 
     const water = new WaterSystem({ size: 2 * HALF_SPAN, resolutionScale: 1, rippleStrength: 0, normalStrength: 0, specularStrength: 0, waterColor: 0x000000, waterOpacity: 0, refraction, lookups });
     scene.add(bed, water);
     const camera = obliqueCamera();
-    frameOf(scene, camera);
-    const pixels = frameOf(scene, camera);
+    const pixels = floatFrame(kit, scene, camera, 2);
     const lastFrame = { ...water.lastFrame };
     water.dispose();
     bed.geometry.dispose();
@@ -147,8 +136,7 @@ describe.each(['separate', 'reuse'] as const)("'traced' reflection of a directio
     scene.add(sky, water);
     if (withPost) scene.add(post);
     const camera = obliqueCamera();
-    frameOf(scene, camera);
-    const pixels = frameOf(scene, camera);
+    const pixels = floatFrame(kit, scene, camera, 2);
     return withDisposed(pixels, water, sky, post);
   }
 
@@ -211,7 +199,7 @@ describe("'traced' reflection of a small pond (the mirror draws only the region 
       camera.position.x = x;
       camera.lookAt(0, 0, 0);
       camera.updateMatrixWorld();
-      pixels = frameOf(scene, camera);
+      pixels = floatFrame(kit, scene, camera);
     }
     return withDisposed(pixels, water, sky, post);
   }
@@ -238,8 +226,7 @@ describe('samples', () => {
     const water = new WaterSystem({ size: 40, environment: sky.environment, ...options });
     scene.add(sky, water, post, bed);
     const camera = obliqueCamera();
-    frameOf(scene, camera);
-    const pixels = frameOf(scene, camera);
+    const pixels = floatFrame(kit, scene, camera, 2);
     water.dispose();
     sky.dispose();
     for (const mesh of [post, bed]) {

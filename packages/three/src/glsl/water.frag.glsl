@@ -56,7 +56,6 @@ uniform vec3 skyFlatColor;
 uniform sampler2D screenColorMap;
 uniform sampler2D screenDepthMap;
 uniform vec2 screenTexel;
-// the camera's projection (three declares projectionMatrix for the vertex shader only)
 // the camera's far distance: the longest mirror ray marched
 uniform float screenRayReach;
 #endif

@@ -81,6 +81,13 @@ vec3 shoal_godotLinear(vec3 c, bool encoded) {
   return encoded ? shoal_srgbToLinear(c) : c;
 }
 
+// The analytic sky along a direction, in linear light (the reflection without a mirror, the
+// refraction outside Snell's window, the light on the foam).
+vec3 shoal_godotSky(vec3 dir, bool encoded) {
+  return shoal_skyColor(dir, normalize(sun_direction), shoal_godotLinear(sky_horizon, encoded),
+                        shoal_godotLinear(sky_zenith, encoded), shoal_godotLinear(sun_color, encoded));
+}
+
 void vertex() {
   v_world = (MODEL_MATRIX * vec4(VERTEX, 1.0)).xyz;
 }
@@ -135,8 +142,7 @@ void fragment() {
     }
     reflected = shoal_godotLinear(texture(reflection_texture, shoal_edgeSafeUV(uv, offset, texel, margin)).rgb, encoded);
   } else {
-    reflected = shoal_skyColor(shoal_waterReflectedRay(facing, to_eye, plane_normal, below), normalize(sun_direction),
-                               shoal_godotLinear(sky_horizon, encoded), shoal_godotLinear(sky_zenith, encoded), shoal_godotLinear(sun_color, encoded));
+    reflected = shoal_godotSky(shoal_waterReflectedRay(facing, to_eye, plane_normal, below), encoded);
   }
 
   // Refraction: the opaque scene behind the surface. From above, through the water on the light's
@@ -153,7 +159,7 @@ void fragment() {
   if (windowed) refract_uv = along.xy;
   vec3 behind = shoal_godotLinear(texture(screen_texture, refract_uv).rgb, encoded);
   if (windowed && along.z < 0.5 && dot(leaving, leaving) > 0.0)
-    behind = shoal_skyColor(leaving, normalize(sun_direction), shoal_godotLinear(sky_horizon, encoded), shoal_godotLinear(sky_zenith, encoded), shoal_godotLinear(sun_color, encoded));
+    behind = shoal_godotSky(leaving, encoded);
   vec3 water = shoal_godotLinear(water_color, encoded);
   float path = 0.0;
   if (!below) {
@@ -179,8 +185,8 @@ void fragment() {
     shaded = mix(bare, shaded, fade);
     // foam in patches across the band (water/shore-foam.glsl), a white surface lit by the sun and the sky
     if (shore_foam > 0.0) {
-      vec3 sky_up = shoal_skyColor(plane_normal, normalize(sun_direction), shoal_godotLinear(sky_horizon, encoded), shoal_godotLinear(sky_zenith, encoded), shoal_godotLinear(sun_color, encoded));
-      vec3 foam_lit = 0.85 * (shoal_godotLinear(sun_color, encoded) * max(dot(plane_normal, normalize(sun_direction)), 0.0) + 0.5 * sky_up);
+      vec3 foam_lit = 0.85 * (shoal_godotLinear(sun_color, encoded) * max(dot(plane_normal, normalize(sun_direction)), 0.0)
+                              + 0.5 * shoal_godotSky(plane_normal, encoded));
       shaded = mix(shaded, foam_lit, shoal_shoreFoam(q, clock.y, 1.0 - fade, footprint, shore_foam));
     }
   }
