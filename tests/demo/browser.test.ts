@@ -118,7 +118,7 @@ it('the fog toggle and the tone-mapping choice change the picture, and undo clea
   expect([...messages]).toEqual([]);
 });
 
-it("the water looks ('clear lake', 'murky pond': absorption, a soft shoreline) and the traced lookups change the picture, and undo cleanly", async () => {
+it("the water looks ('clear lake', 'murky pond': absorption, a soft shoreline, caustics) and the traced lookups change the picture, and undo cleanly", async () => {
   type Demo = { shoalDemo: { lake: { water: { lastFrame: { absorbed: boolean; traced: boolean; softShore: boolean }; material: { uniforms: { rippleSpeed: { value: number } } } } } } };
   await page.evaluate(() => void ((window as unknown as Demo).shoalDemo.lake.water.material.uniforms.rippleSpeed.value = 0));
   const controller = (name: string) => page.locator('.lil-gui .lil-controller', { has: page.locator('.lil-name', { hasText: new RegExp(`^${name}$`) }) });
@@ -145,6 +145,29 @@ it("the water looks ('clear lake', 'murky pond': absorption, a soft shoreline) a
   expect(compareImages(before, await canvasImage(), { threshold: 0.01 }).ratio).toBeGreaterThan(0.002);
   await width.fill('0');
   await width.press('Enter');
+  await waitFrames(3);
+  expect(compareImages(before, await canvasImage(), { threshold: 0 }).mismatched).toBe(0);
+  // caustics on the bed, seen through clear water (the default's opacity all but hides the bed):
+  // their slider, and back
+  const opacity = controller('water opacity').locator('input').last();
+  const opaque = await opacity.inputValue();
+  await opacity.fill('0');
+  await opacity.press('Enter');
+  await waitFrames(3);
+  const clear = await canvasImage();
+  const caustics = controller('caustics').locator('input').last();
+  await caustics.fill('1');
+  await caustics.press('Enter');
+  await waitFrames(3);
+  // (faint through the water: a tenth of the sun's share of the bed's light, moved, at most a few
+  // levels; 2.5% of the pixels change in headless-gl's view of the lake)
+  expect(compareImages(clear, await canvasImage(), { threshold: 0 }).ratio).toBeGreaterThan(0.005);
+  await caustics.fill('0');
+  await caustics.press('Enter');
+  await waitFrames(3);
+  expect(compareImages(clear, await canvasImage(), { threshold: 0 }).mismatched).toBe(0);
+  await opacity.fill(opaque);
+  await opacity.press('Enter');
   await waitFrames(3);
   expect(compareImages(before, await canvasImage(), { threshold: 0 }).mismatched).toBe(0);
   await controller('lookups').locator('select').selectOption('traced');

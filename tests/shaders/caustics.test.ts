@@ -7,7 +7,7 @@ import { fbmGradFiltered, refractRay } from '@shoal/reference';
 import { useEvaluator } from '../helpers/gpu';
 
 const gpu = useEvaluator();
-const source = resolveChunks(['water/caustics.glsl']);
+const source = resolveChunks(['caustics/caustics.glsl']);
 
 type Vec3 = [number, number, number];
 const unit = (v: Vec3): Vec3 => v.map((c) => c / Math.hypot(...v)) as Vec3;

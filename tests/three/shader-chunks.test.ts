@@ -18,14 +18,14 @@ it("draws the lake without touching THREE.ShaderChunk, and as it did when anothe
   lake.dispose();
   // another copy's chunks of the same names, broken on purpose: a fresh lake compiles and draws the same
   const table = THREE.ShaderChunk as unknown as Record<string, string>;
-  for (const family of ['noise', 'optics', 'lighting', 'surface', 'terrain', 'water']) table[`shoal_${family}`] = '#error another copy of Shoal';
+  for (const family of ['noise', 'optics', 'lighting', 'surface', 'terrain', 'water', 'caustics']) table[`shoal_${family}`] = '#error another copy of Shoal';
   try {
     const again = createLakeScene({ time: 2 });
     kit.renderer.render(again.scene, again.camera);
     expect(maxDiff(kit.readPixels(), image)).toBe(0);
     again.dispose();
   } finally {
-    for (const family of ['noise', 'optics', 'lighting', 'surface', 'terrain', 'water']) delete table[`shoal_${family}`];
+    for (const family of ['noise', 'optics', 'lighting', 'surface', 'terrain', 'water', 'caustics']) delete table[`shoal_${family}`];
     kit.dispose();
   }
 });

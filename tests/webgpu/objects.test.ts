@@ -139,6 +139,20 @@ it('the WebGPU water refuses the soft shoreline and its foam (no depth of what t
   expect(errorOf(() => new webgpu.WaterSystem({ shoreFoam: 2 }))).toBe(errorOf(() => new webgl.WaterSystem({ shoreFoam: 2 })));
 });
 
+it('the WebGPU terrain refuses caustics (WebGL\'s so far), and checks their strength as the WebGL one does', () => {
+  const terrain = new webgpu.Terrain({ segments: 4 });
+  const lit = new webgl.Terrain({ segments: 4 });
+  const water = new webgpu.WaterSystem({ size: 10 });
+  expect(errorOf(() => terrain.setCaustics(water))).toBe("RangeError: Terrain.setCaustics: caustics are not on WebGPURenderer yet (WebGLRenderer's Terrain has them): pass null here");
+  expect(errorOf(() => terrain.setCaustics(null, 2))).toBe(errorOf(() => lit.setCaustics(null, 2)));
+  expect(errorOf(() => terrain.setCaustics(null))).toBe('no error');
+  for (const t of [terrain, lit]) {
+    t.geometry.dispose();
+    t.material.dispose();
+  }
+  water.dispose();
+});
+
 it("the WebGPU water refuses 'traced' lookups and samples above 1 (WebGL's so far), and checks them as the WebGL one does", () => {
   expect(errorOf(() => new webgpu.WaterSystem({ lookups: 'traced' }))).toBe("RangeError: WaterMaterial: lookups 'traced' is not on WebGPURenderer yet (WebGLRenderer's WaterSystem has it): leave it 'offset' here");
   expect(errorOf(() => new webgpu.WaterSystem({ samples: 2 }))).toBe("RangeError: WaterMaterial: samples 2 is not on WebGPURenderer yet (WebGLRenderer's WaterSystem has it): leave it 1 here");

@@ -1,7 +1,7 @@
 import GUI from 'lil-gui';
 import { ACESFilmicToneMapping, AgXToneMapping, FogExp2, NeutralToneMapping, NoToneMapping, Vector3, type ToneMapping, type WebGLRenderer } from 'three';
 import type { WebGPURenderer } from 'three/webgpu';
-import { LAKE_PRESETS, TERRAIN_DEFAULTS, WATER_MATERIAL_DEFAULTS, WaterMaterial, type LakePreset, type LakeScene } from '@shoal/three';
+import { LAKE_PRESETS, TERRAIN_DEFAULTS, Terrain, WATER_MATERIAL_DEFAULTS, WaterMaterial, WaterSystem, type LakePreset, type LakeScene } from '@shoal/three';
 import type { LakeScene as WebGPULakeScene } from '@shoal/three/webgpu';
 import type { Sky as WebGPUSky, Terrain as WebGPUTerrain, WaterSystem as WebGPUWaterSystem } from '@shoal/three/webgpu';
 
@@ -36,9 +36,9 @@ const TONE_MAPPINGS: Record<string, ToneMapping> = { none: NoToneMapping, ACES: 
  */
 const WATER_LOOKS = {
   // (replaced by the lake's own starting values when the panel is made)
-  default: { waterColor: `#${WATER_MATERIAL_DEFAULTS.waterColor.toString(16).padStart(6, '0')}`, waterOpacity: WATER_MATERIAL_DEFAULTS.waterOpacity, absorption: [0, 0, 0] as readonly number[], shorelineWidth: 0, shoreFoam: 0 },
-  'clear lake': { waterColor: '#0b3d4a', waterOpacity: 0, absorption: [0.45, 0.12, 0.07], shorelineWidth: 0.25, shoreFoam: 0.6 },
-  'murky pond': { waterColor: '#3b4522', waterOpacity: 0, absorption: [1.6, 1.3, 1.9], shorelineWidth: 0.1, shoreFoam: 0.3 },
+  default: { waterColor: `#${WATER_MATERIAL_DEFAULTS.waterColor.toString(16).padStart(6, '0')}`, waterOpacity: WATER_MATERIAL_DEFAULTS.waterOpacity, absorption: [0, 0, 0] as readonly number[], shorelineWidth: 0, shoreFoam: 0, caustics: 0 },
+  'clear lake': { waterColor: '#0b3d4a', waterOpacity: 0, absorption: [0.45, 0.12, 0.07], shorelineWidth: 0.25, shoreFoam: 0.6, caustics: 1 },
+  'murky pond': { waterColor: '#3b4522', waterOpacity: 0, absorption: [1.6, 1.3, 1.9], shorelineWidth: 0.1, shoreFoam: 0.3, caustics: 0.3 },
 } as const;
 type WaterLook = keyof typeof WATER_LOOKS;
 
@@ -84,10 +84,13 @@ export function createControls(lake: DemoLake, renderer: DemoRenderer): GUI {
   ripples.add(water.waterOpacity, 'value', 0, 1, 0.01).name('water opacity');
   // what only the WebGL water has so far (the WebGPU one throws for them)
   const material = lake.water.material;
-  if (material instanceof WaterMaterial) {
+  const { terrain: bed, water: lit } = lake;
+  if (material instanceof WaterMaterial && bed instanceof Terrain && lit instanceof WaterSystem) {
     const start = material.absorption;
-    const looks = { ...WATER_LOOKS, default: { waterColor: state.waterColor, waterOpacity: water.waterOpacity.value, absorption: [start.x, start.y, start.z], shorelineWidth: material.shorelineWidth, shoreFoam: material.shoreFoam } };
-    const look = { water: 'default' as WaterLook, absorption: { r: start.x, g: start.y, b: start.z } };
+    const looks = { ...WATER_LOOKS, default: { waterColor: state.waterColor, waterOpacity: water.waterOpacity.value, absorption: [start.x, start.y, start.z], shorelineWidth: material.shorelineWidth, shoreFoam: material.shoreFoam, caustics: 0 } };
+    const look = { water: 'default' as WaterLook, absorption: { r: start.x, g: start.y, b: start.z }, caustics: 0 };
+    // the sun's light on the bed as the ripples focus it (Terrain.setCaustics): off at 0
+    const focus = (): void => bed.setCaustics(look.caustics > 0 ? lit : null, look.caustics);
     const absorb = (): void => {
       material.absorption = [look.absorption.r, look.absorption.g, look.absorption.b];
     };
@@ -100,6 +103,8 @@ export function createControls(lake: DemoLake, renderer: DemoRenderer): GUI {
       absorb();
       material.shorelineWidth = values.shorelineWidth;
       material.shoreFoam = values.shoreFoam;
+      look.caustics = values.caustics;
+      focus();
       gui.controllersRecursive().forEach((controller) => controller.updateDisplay());
     });
     ripples.add(look.absorption, 'r', 0, 3, 0.01).name('absorption red').onChange(absorb);
@@ -107,6 +112,7 @@ export function createControls(lake: DemoLake, renderer: DemoRenderer): GUI {
     ripples.add(look.absorption, 'b', 0, 3, 0.01).name('absorption blue').onChange(absorb);
     ripples.add(material, 'shorelineWidth', 0, 2, 0.01).name('shoreline width');
     ripples.add(material, 'shoreFoam', 0, 1, 0.01).name('shore foam');
+    ripples.add(look, 'caustics', 0, 1, 0.01).name('caustics').onChange(focus);
     ripples.add(material, 'lookups', ['offset', 'traced']).name('lookups');
     ripples.add(material, 'samples', 1, 6, 1).name('samples per axis');
   }

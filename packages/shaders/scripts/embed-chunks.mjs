@@ -10,7 +10,7 @@ import { embedGlsl } from '@shoal/build-tools/embed-glsl';
 const packageDir = join(dirname(fileURLToPath(import.meta.url)), '..');
 const sourceDir = join(packageDir, '..', '..', 'shaders');
 // Engine packs (shaders/godot) are derived from these by write-engine-files.mjs; only the GLSL families belong here.
-const families = ['noise', 'optics', 'lighting', 'surface', 'terrain', 'water'];
+const families = ['noise', 'optics', 'lighting', 'surface', 'terrain', 'water', 'caustics'];
 
 function listGlsl(dir) {
   return readdirSync(dir, { withFileTypes: true }).flatMap((entry) => {

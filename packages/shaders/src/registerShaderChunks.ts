@@ -2,9 +2,9 @@ import type { ChunkPath } from './chunks.generated.js';
 import { allChunkPaths, resolveChunks } from './ChunkGraph.js';
 
 /** A family name as used in `#include <shoal_noise>`: the chunk's folder. */
-export type ChunkFamily = 'noise' | 'optics' | 'lighting' | 'surface' | 'terrain' | 'water';
+export type ChunkFamily = 'noise' | 'optics' | 'lighting' | 'surface' | 'terrain' | 'water' | 'caustics';
 
-export const chunkFamilies: readonly ChunkFamily[] = ['noise', 'optics', 'lighting', 'surface', 'terrain', 'water'];
+export const chunkFamilies: readonly ChunkFamily[] = ['noise', 'optics', 'lighting', 'surface', 'terrain', 'water', 'caustics'];
 
 /** The chunks of one family (folder), with what they need from other families inlined. */
 export function familySource(family: ChunkFamily): string {

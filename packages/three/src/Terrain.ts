@@ -1,4 +1,7 @@
-import { Box3, Mesh, PlaneGeometry, Sphere, type Intersection, type Raycaster, type WebGLRenderer } from 'three';
+import { Box3, Matrix3, Mesh, PlaneGeometry, Plane, Sphere, Vector2, Vector3, type Camera, type Intersection, type Raycaster, type WebGLRenderer } from 'three';
+import { checkNumber } from './options.js';
+import { placeSurface } from './surfacePlane.js';
+import type { WaterSystem } from './WaterSystem.js';
 import { TerrainHeightBake } from './passes/TerrainHeightBake.js';
 import { TerrainMaterial } from './TerrainMaterial.js';
 import { copyKeepingProxy } from './terrainCopy.js';
@@ -10,6 +13,9 @@ import { resolveTerrainOptions, type TerrainOptions } from './terrainOptions.js'
 export { TERRAIN_DEFAULTS, resolveTerrainOptions, type TerrainOptions } from './terrainOptions.js';
 
 
+const _plane = new Plane();
+const _eye = new Vector3();
+
 /** The procedural terrain mesh: displaced on the GPU, with bounds that cover every displacement. */
 export class Terrain extends Mesh<PlaneGeometry, TerrainMaterial> {
   readonly size: number;
@@ -20,6 +26,8 @@ export class Terrain extends Mesh<PlaneGeometry, TerrainMaterial> {
   readonly reflectionProxy: Mesh<PlaneGeometry, TerrainMaterial> | null = null;
   /** The baked heights (bakeHeights), or null: not asked for, or the renderer cannot render to float targets. */
   heightBake: TerrainHeightBake | null = null;
+  /** The water whose ripples focus the sun on this terrain (setCaustics), or null. */
+  private causticsWater: WaterSystem | null = null;
 
   constructor(options: TerrainOptions = {}) {
     const { uniforms, size, segments, octaves, environment, bake, reflectionSegments } = resolveTerrainOptions(options);
@@ -43,11 +51,70 @@ export class Terrain extends Mesh<PlaneGeometry, TerrainMaterial> {
     const shadows = createTerrainShadowMaterials(uniforms);
     this.customDepthMaterial = shadows.depth;
     this.customDistanceMaterial = shadows.distance;
-    if (bake) {
-      this.heightBake = new TerrainHeightBake(this.geometry, segments + 1, segments + 1, uniforms);
-      this.onBeforeRender = (renderer) => this.useBakedHeights(renderer);
-    }
+    if (bake) this.heightBake = new TerrainHeightBake(this.geometry, segments + 1, segments + 1, uniforms);
+    this.onBeforeRender = (renderer, _scene, camera) => {
+      this.useBakedHeights(renderer);
+      this.followCaustics(camera);
+    };
     this.updateBounds();
+  }
+
+  /**
+   * Lights the bed under `water` with caustics: the sun's light as its ripples focus it
+   * (caustics/caustics.glsl), `strength` in [0, 1] of the way from even light (0) to that (1), where
+   * the bed lies below the water's plane within its square. The ripples are the water's own,
+   * followed at each draw (its plane, clock, scale, speed, normal strength, octaves and index); the
+   * sun is the terrain's. Each pixel of bed under the water evaluates the ripples' normal five
+   * times (docs/bench, "Caustics", gives the cost). `null` turns them off. A clone shares this
+   * terrain's material, and with it these caustics; the coarser copy a reflection draws
+   * (reflectionSegments) has none: a mirror shows nothing below the plane.
+   */
+  setCaustics(water: WaterSystem | null, strength = 1): void {
+    const owner = 'Terrain.setCaustics';
+    if (water !== null && !(typeof water === 'object' && water.surface?.material?.uniforms?.rippleScale)) {
+      throw new TypeError(`${owner}: water must be a WaterSystem of '@shoal/three' (WebGLRenderer's) or null, got ${water === undefined ? 'undefined' : typeof water}`);
+    }
+    const u = this.material.uniforms;
+    (u.causticsStrength ??= { value: 1 }).value = checkNumber(owner, 'strength', strength, { min: 0, max: 1 });
+    u.causticsOrigin ??= { value: new Vector3() };
+    u.causticsPlaneFrame ??= { value: new Matrix3() };
+    u.causticsToSurface ??= { value: new Matrix3() };
+    u.causticsRippleOrigin ??= { value: new Vector2() };
+    for (const name of ['causticsHalfSize', 'causticsTime', 'causticsRippleScale', 'causticsRippleSpeed', 'causticsRipplePeriod', 'causticsNormalStrength', 'causticsIor']) u[name] ??= { value: 0 };
+    this.causticsWater = water;
+    const on = water !== null;
+    if ((this.material.defines.SHOAL_CAUSTICS !== undefined) !== on) {
+      if (on) this.material.defines.SHOAL_CAUSTICS = '';
+      else delete this.material.defines.SHOAL_CAUSTICS;
+      this.material.needsUpdate = true;
+    }
+  }
+
+  /** Before each draw with caustics: the water's plane, square, clock and ripples, as that water places itself for this camera. */
+  private followCaustics(camera: Camera): void {
+    const water = this.causticsWater;
+    if (!water) return;
+    const u = this.material.uniforms;
+    const w = water.surface.material.uniforms;
+    // the ripples' octaves are the water's (its fbm), not the terrain's colour noise's
+    const octaves = water.material.octaves;
+    if (this.material.defines.SHOAL_FBM_FILTERED_OCTAVES !== octaves) {
+      this.material.defines.SHOAL_FBM_FILTERED_OCTAVES = octaves;
+      this.material.needsUpdate = true;
+    }
+    water.surface.updateWorldMatrix(true, false);
+    const world = water.surface.matrixWorld;
+    placeSurface(world, camera, w.rippleScale.value, _plane, u.causticsPlaneFrame!.value as Matrix3, _eye, u.causticsRippleOrigin!.value as Vector2);
+    (u.causticsOrigin!.value as Vector3).setFromMatrixPosition(world);
+    // world offsets → the surface's own (x, z), to keep the caustics within its square
+    (u.causticsToSurface!.value as Matrix3).setFromMatrix4(world).invert();
+    u.causticsHalfSize!.value = water.size / 2;
+    u.causticsTime!.value = w.time.value;
+    u.causticsRippleScale!.value = w.rippleScale.value;
+    u.causticsRippleSpeed!.value = w.rippleSpeed.value;
+    u.causticsRipplePeriod!.value = w.ripplePeriod.value;
+    u.causticsNormalStrength!.value = w.normalStrength.value;
+    u.causticsIor!.value = w.ior.value;
   }
 
   /** Before each draw: the heights baked for the current shape (once, and again after a change). */
@@ -98,6 +165,7 @@ export class Terrain extends Mesh<PlaneGeometry, TerrainMaterial> {
     this.heightBake = source.heightBake;
     this.customDepthMaterial = source.customDepthMaterial;
     this.customDistanceMaterial = source.customDistanceMaterial;
+    this.causticsWater = source.causticsWater;
     const self = this as { size: number; segments: number; environment: WaterEnvironment };
     self.size = source.size;
     self.segments = source.segments;

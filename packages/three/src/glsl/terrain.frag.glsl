@@ -15,6 +15,11 @@
 #include <shoal_surface>
 #include <shoal_terrain>
 #include <shoal_lighting>
+#ifdef SHOAL_CAUSTICS
+// the water's ripple clock, and the caustics (only when the terrain has them)
+#include <shoal_water>
+#include <shoal_caustics>
+#endif
 
 uniform float seed;
 uniform float shoreHeight;
@@ -35,6 +40,39 @@ varying vec3 vShoalViewNormal;
 varying vec3 vShoalViewAxisX;
 varying vec3 vShoalViewAxisZ;
 
+#ifdef SHOAL_CAUSTICS
+// The water's ripples, followed each frame (Terrain.setCaustics): its plane's frame (along x,
+// normal, along z) and origin, its square (world offsets to its own coordinates, and half its
+// side), its clock and its ripples' parameters.
+uniform mat3 causticsPlaneFrame;
+uniform mat3 causticsToSurface;
+uniform float causticsHalfSize;
+uniform vec2 causticsRippleOrigin;
+uniform float causticsTime;
+uniform float causticsRippleScale;
+uniform float causticsRippleSpeed;
+uniform float causticsRipplePeriod;
+uniform float causticsNormalStrength;
+uniform float causticsIor;
+uniform float causticsStrength;
+varying vec3 vShoalFromWater;
+
+// The sun's light here, under flat water 1: focused by the ripples above (caustics/caustics.glsl),
+// faded towards even light by causticsStrength; 1 above the plane and outside the water's square.
+float shoal_terrainCaustics(vec3 sunWorld) {
+  float depth = -dot(vShoalFromWater, causticsPlaneFrame[1]);
+  vec3 onSurface = causticsToSurface * vShoalFromWater;
+  if (depth <= 0.0 || max(abs(onSurface.x), abs(onSurface.z)) > causticsHalfSize) return 1.0;
+  vec2 ground = vec2(dot(vShoalFromWater, causticsPlaneFrame[0]), dot(vShoalFromWater, causticsPlaneFrame[2])) + causticsRippleOrigin;
+  vec2 clock = shoal_rippleClock(causticsTime, causticsRippleSpeed, causticsRipplePeriod);
+  vec2 q = ground * causticsRippleScale + vec2(clock.x, 0.0);
+  vec3 sun = vec3(dot(sunWorld, causticsPlaneFrame[0]), dot(sunWorld, causticsPlaneFrame[1]), dot(sunWorld, causticsPlaneFrame[2]));
+  float light = shoal_caustics(q, clock.y, causticsNormalStrength * causticsRippleScale, length(fwidth(ground)) * causticsRippleScale,
+                               depth * causticsRippleScale, sun, causticsIor);
+  return mix(1.0, light, causticsStrength);
+}
+#endif
+
 void main() {
   #include <clipping_planes_fragment>
   #include <logdepthbuf_fragment>
@@ -50,6 +88,9 @@ void main() {
   vec3 sun = normalize((viewMatrix * vec4(sunDirection, 0.0)).xyz);
   // the sun's light where no shadow-casting light of the scene is blocked (1 without shadows)
   vec3 direct = sunColor * getShadowMask();
+#ifdef SHOAL_CAUSTICS
+  direct *= shoal_terrainCaustics(normalize(sunDirection));
+#endif
   vec3 lit = shoal_phong(normal, sun, toEye, albedo, albedo, vec3(0.03), 24.0, ambientColor, direct, direct);
   gl_FragColor = vec4(lit, 1.0);
   #include <tonemapping_fragment>

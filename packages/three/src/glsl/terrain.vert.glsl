@@ -17,6 +17,10 @@ varying vec3 vShoalViewPosition;
 varying vec3 vShoalViewNormal;
 varying vec3 vShoalViewAxisX;   // the terrain's x and z axes in view space, for the fine bump
 varying vec3 vShoalViewAxisZ;
+#ifdef SHOAL_CAUSTICS
+uniform vec3 causticsOrigin;    // the water surface's origin (world)
+varying vec3 vShoalFromWater;   // this point's world offset from it
+#endif
 
 void main() {
   // The grid lies in the xz plane (y up); the chunk's 2D ground coordinate is (x, z).
@@ -25,6 +29,9 @@ void main() {
   vShoalLocal = displaced;
   vec4 worldPosition = modelMatrix * vec4(displaced, 1.0); // (and transformedNormal, below) the names three's shadowmap_vertex reads
   vShoalHeight = worldPosition.y;
+#ifdef SHOAL_CAUSTICS
+  vShoalFromWater = worldPosition.xyz - causticsOrigin;
+#endif
   // the surface y = h(x, z) has the normal (−∂h/∂x, 1, −∂h/∂z)
   vec3 transformedNormal = normalMatrix * vec3(-h.y, 1.0, -h.z);
   vShoalViewNormal = normalize(transformedNormal);

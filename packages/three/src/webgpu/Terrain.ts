@@ -7,6 +7,7 @@
 // bakeHeights) or per vertex; heightAt and raycasts are the WebGL terrain's (terrainQueries.ts).
 import { Box3, LightingModel, Mesh, NodeMaterial, PlaneGeometry, Sphere, Vector3, type Camera, type Intersection, type Raycaster } from 'three/webgpu';
 import { cameraPosition, diffuseColor, float, modelNormalMatrix, modelWorldMatrix, normalize, positionGeometry, select, uniform, varying, vec3, vec4 } from 'three/tsl';
+import { checkNumber } from '../options.js';
 import { resolveTerrainOptions, type TerrainOptions } from '../terrainOptions.js';
 import type { TerrainUniforms } from '../TerrainMaterial.js';
 import { raycastTerrain, terrainHeightAt } from '../terrainQueries.js';
@@ -164,6 +165,15 @@ export class Terrain extends Mesh<PlaneGeometry, TerrainNodeMaterial> {
     self.reflectionProxy = proxy;
     if (proxy) proxy.onBeforeRender = this.onBeforeRender;
     return this;
+  }
+
+  /**
+   * Caustics are WebGLRenderer's so far (its Terrain.setCaustics): `null` (none) is taken, a water
+   * refused with a RangeError; `strength` is checked as there.
+   */
+  setCaustics(water: object | null, strength = 1): void {
+    checkNumber('Terrain.setCaustics', 'strength', strength, { min: 0, max: 1 });
+    if (water !== null) throw new RangeError("Terrain.setCaustics: caustics are not on WebGPURenderer yet (WebGLRenderer's Terrain has them): pass null here");
   }
 
   /** The view the lighting needs from this draw's camera (an orthographic one has one direction). */

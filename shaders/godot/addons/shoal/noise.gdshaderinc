@@ -152,13 +152,17 @@ vec4 shoal_snoiseGrad(vec3 p) {
 // in:  p — any vec3; lacunarity > 0; gain; footprint ≥ 0 — a pixel's size in p's units (x, y)
 // out: .x the filtered sum, .yzw its gradient; unresolved — the variance, per axis, of the x and y
 //      of the gradient the filter removed
-// options: SHOAL_FBM_OCTAVES (noise/fbm.glsl), the most octaves evaluated
+// options: SHOAL_FBM_OCTAVES (noise/fbm.glsl), the most octaves evaluated; SHOAL_FBM_FILTERED_OCTAVES
+//          (default SHOAL_FBM_OCTAVES) for a shader whose other fbm has another count
 // precision: float32; as shoal_fbmGrad, octave by octave
 #ifndef SHOAL_NOISE_FBM_FILTERED
 #define SHOAL_NOISE_FBM_FILTERED
 
 #ifndef SHOAL_FBM_OCTAVES
 #define SHOAL_FBM_OCTAVES 3
+#endif
+#ifndef SHOAL_FBM_FILTERED_OCTAVES
+#define SHOAL_FBM_FILTERED_OCTAVES SHOAL_FBM_OCTAVES
 #endif
 // The variance of ∂n/∂x (and of ∂n/∂y) of shoal_snoiseGrad over all p, measured in float64
 // (tests/shaders/noise.test.ts checks it): about 2.6 for the default kernel, 2.3 for the legacy one.
@@ -180,7 +184,7 @@ vec4 shoal_fbmGradFiltered(vec3 p, float lacunarity, float gain, float footprint
   unresolved = 0.0;
   float frequency = 1.0;
   float amplitude = 1.0;
-  for (int k = 0; k < SHOAL_FBM_OCTAVES; k++) {
+  for (int k = 0; k < SHOAL_FBM_FILTERED_OCTAVES; k++) {
     float cells = footprint * frequency;
     float weight = shoal_octaveWeight(cells);
     float slope = amplitude * frequency;

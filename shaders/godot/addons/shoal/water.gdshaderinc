@@ -43,88 +43,6 @@ vec3 shoal_waterTransmittance(vec3 absorption, float pathLength, float opacity) 
 
 #endif
 
-// ---- water/ripple-normal.glsl
-// shoal_rippleNormal — the water's normal from the analytic gradient of its ripple noise
-// (Novén 2017, eqs 10–13), in the plane's own frame (x, z along the surface, y its normal),
-// filtered to the pixel. The surface is y = h, h = height · fbm(q, t) with q the noise-space
-// position; its normal is (−∇h, 1), so eq 12 adds g⊥ with g = −∇h. Octaves finer than the pixel
-// would alias into sparkling glints: noise/fbm-filtered.glsl fades them with the footprint and
-// returns the slope variance they carried, for the glint's lobe (water/shade.glsl).
-// in:  q, t — the noise-space position and slice (water/ripple-clock.glsl gives the moving ones);
-//      slope — height · (noise units per world unit): the bump's world-space scale of ∇fbm;
-//      footprint ≥ 0 — a pixel's size in first-octave noise units (length(fwidth(q)))
-// out: .xyz the unit normal, y ≥ 0; .w the unresolved slope variance per axis (world slopes)
-// options: SHOAL_FBM_OCTAVES (noise/fbm.glsl), the most octaves evaluated
-// precision: float32
-#ifndef SHOAL_WATER_RIPPLE_NORMAL
-#define SHOAL_WATER_RIPPLE_NORMAL
-
-vec4 shoal_rippleNormal(vec2 q, float t, float slope, float footprint) {
-  float unresolved;
-  vec4 ripple = shoal_fbmGradFiltered(vec3(q, t), 2.0, 0.5, footprint, unresolved);
-  vec3 gradient = slope * vec3(ripple.y, 0.0, ripple.z);
-  return vec4(shoal_perturbNormal(vec3(0.0, 1.0, 0.0), -gradient), slope * slope * unresolved);
-}
-
-#endif
-
-// ---- water/caustics.glsl
-// shoal_caustics — the sun's light on a bed under the ripples, 1 under flat water: the surface area
-// whose refracted light (Snell, eq 1, through the normals of eqs 10–13) lands on a patch of the bed
-// over that patch's area. From bed point q at depth d, two fixed-point steps find the surface point
-// x with x + d·D(x) = q (D: the ray's run along the plane per unit depth); the ratio is 1 / |det J|,
-// J = I + d·∂D/∂x by differences. While the map is one-to-one its mean over the bed is 1. Deeper it
-// folds and one x no longer gives the light, so the depth is held below the first focus, at
-// SHOAL_CAUSTICS_FOCUS / (slope · s · (2^octaves − 1)), s the run's change per unit tilt of a flat
-// normal (float64 put the first focus at 0.0275–0.030 over that, for four suns 0°–72° from the
-// zenith). Ripples finer than the pixel are filtered out (water/ripple-normal.glsl): towards 1.
-// in:  q — the bed point in the ripples' noise space (as the water's q); t — their slice; slope —
-//      normalStrength · rippleScale; footprint ≥ 0 — the pixel in noise cells; depth — below the
-//      surface, in noise cells; sun — unit, towards the sun, in the plane's frame (y up); ior ≥ 1
-// out: the ratio, in (0, SHOAL_CAUSTICS_PEAK]; 1 where depth ≤ 0 or the sun is below the plane
-// options: SHOAL_FBM_OCTAVES (noise/fbm.glsl), as the water's
-// precision: float32
-#ifndef SHOAL_WATER_CAUSTICS
-#define SHOAL_WATER_CAUSTICS
-
-// the brightest a point is drawn, and the held depth's constant (0.73–0.80 of the first focus)
-#ifndef SHOAL_CAUSTICS_PEAK
-#define SHOAL_CAUSTICS_PEAK 12.0
-#endif
-#ifndef SHOAL_CAUSTICS_FOCUS
-#define SHOAL_CAUSTICS_FOCUS 0.022
-#endif
-
-// The sun's refracted ray's run along the plane per unit of depth, leaving the surface at q.
-vec2 shoal_causticRun(vec2 q, float t, float slope, float footprint, vec3 sun, float ior) {
-  vec3 ray = refract(-sun, shoal_rippleNormal(q, t, slope, footprint).xyz, 1.0 / ior);
-  return ray.xz / max(-ray.y, 1e-3);
-}
-
-float shoal_caustics(vec2 q, float t, float slope, float footprint, float depth, vec3 sun, float ior) {
-  if (depth <= 0.0 || sun.y <= 0.0) return 1.0;
-  vec3 straight = refract(-sun, vec3(0.0, 1.0, 0.0), 1.0 / ior);
-  vec2 flatRun = straight.xz / -straight.y;
-  // s: how far the run moves per unit of the normal's tilt, along x or along z
-  const float tilt = 1e-2;
-  vec3 tiltedX = refract(-sun, normalize(vec3(-tilt, 1.0, 0.0)), 1.0 / ior);
-  vec3 tiltedZ = refract(-sun, normalize(vec3(0.0, 1.0, -tilt)), 1.0 / ior);
-  float s = max(length(tiltedX.xz / -tiltedX.y - flatRun), length(tiltedZ.xz / -tiltedZ.y - flatRun)) / tilt;
-  depth = min(depth, SHOAL_CAUSTICS_FOCUS / max(slope * s * (exp2(float(SHOAL_FBM_OCTAVES)) - 1.0), 1e-9));
-  vec2 x = q - depth * flatRun;
-  for (int i = 0; i < 2; i++) {
-    x = q - depth * shoal_causticRun(x, t, slope, footprint, sun, ior);
-  }
-  const float h = 0.01;
-  vec2 run = shoal_causticRun(x, t, slope, footprint, sun, ior);
-  vec2 alongX = (shoal_causticRun(x + vec2(h, 0.0), t, slope, footprint, sun, ior) - run) * (depth / h);
-  vec2 alongZ = (shoal_causticRun(x + vec2(0.0, h), t, slope, footprint, sun, ior) - run) * (depth / h);
-  float det = (1.0 + alongX.x) * (1.0 + alongZ.y) - alongX.y * alongZ.x;
-  return 1.0 / max(abs(det), 1.0 / SHOAL_CAUSTICS_PEAK);
-}
-
-#endif
-
 // ---- water/direction-uv.glsl
 // shoal_directionUV — where a camera's image shows a direction: the image point of the point at
 // infinity along it (a projective lookup of a direction, as an environment map is looked up).
@@ -230,6 +148,31 @@ vec2 shoal_rippleClock(float time, float speed, float period) {
   float radius = period * speed / tau;
   float angle = tau * fract(time / period);
   return radius * vec2(cos(angle) - 1.0, sin(angle));
+}
+
+#endif
+
+// ---- water/ripple-normal.glsl
+// shoal_rippleNormal — the water's normal from the analytic gradient of its ripple noise
+// (Novén 2017, eqs 10–13), in the plane's own frame (x, z along the surface, y its normal),
+// filtered to the pixel. The surface is y = h, h = height · fbm(q, t) with q the noise-space
+// position; its normal is (−∇h, 1), so eq 12 adds g⊥ with g = −∇h. Octaves finer than the pixel
+// would alias into sparkling glints: noise/fbm-filtered.glsl fades them with the footprint and
+// returns the slope variance they carried, for the glint's lobe (water/shade.glsl).
+// in:  q, t — the noise-space position and slice (water/ripple-clock.glsl gives the moving ones);
+//      slope — height · (noise units per world unit): the bump's world-space scale of ∇fbm;
+//      footprint ≥ 0 — a pixel's size in first-octave noise units (length(fwidth(q)))
+// out: .xyz the unit normal, y ≥ 0; .w the unresolved slope variance per axis (world slopes)
+// options: SHOAL_FBM_OCTAVES (noise/fbm.glsl), the most octaves evaluated
+// precision: float32
+#ifndef SHOAL_WATER_RIPPLE_NORMAL
+#define SHOAL_WATER_RIPPLE_NORMAL
+
+vec4 shoal_rippleNormal(vec2 q, float t, float slope, float footprint) {
+  float unresolved;
+  vec4 ripple = shoal_fbmGradFiltered(vec3(q, t), 2.0, 0.5, footprint, unresolved);
+  vec3 gradient = slope * vec3(ripple.y, 0.0, ripple.z);
+  return vec4(shoal_perturbNormal(vec3(0.0, 1.0, 0.0), -gradient), slope * slope * unresolved);
 }
 
 #endif

@@ -1,3 +1,10 @@
+// Shoal for Godot 4 — caustics (generated from shaders/caustics/*.glsl by @shoal/shaders' build; do not edit).
+// Copy the folder to res://addons/shoal/ and #include "res://addons/shoal/caustics.gdshaderinc".
+#ifndef SHOAL_GODOT_CAUSTICS
+#define SHOAL_GODOT_CAUSTICS
+#include "res://addons/shoal/water.gdshaderinc"
+
+// ---- caustics/caustics.glsl
 // shoal_caustics — the sun's light on a bed under the ripples, 1 under flat water: the surface area
 // whose refracted light (Snell, eq 1, through the normals of eqs 10–13) lands on a patch of the bed
 // over that patch's area. From bed point q at depth d, two fixed-point steps find the surface point
@@ -11,12 +18,10 @@
 //      normalStrength · rippleScale; footprint ≥ 0 — the pixel in noise cells; depth — below the
 //      surface, in noise cells; sun — unit, towards the sun, in the plane's frame (y up); ior ≥ 1
 // out: the ratio, in (0, SHOAL_CAUSTICS_PEAK]; 1 where depth ≤ 0 or the sun is below the plane
-// options: SHOAL_FBM_OCTAVES (noise/fbm.glsl), as the water's
+// options: SHOAL_FBM_FILTERED_OCTAVES (noise/fbm-filtered.glsl), the ripples' octaves, as the water's
 // precision: float32
-// glslify keeps a renamed copy of a module per requirer, so the guard is for plain #includes only.
-#if !defined(SHOAL_WATER_CAUSTICS) || defined(GLSLIFY)
-#define SHOAL_WATER_CAUSTICS
-#pragma glslify: shoal_rippleNormal = require(./ripple-normal.glsl)
+#ifndef SHOAL_CAUSTICS_CAUSTICS
+#define SHOAL_CAUSTICS_CAUSTICS
 
 // the brightest a point is drawn, and the held depth's constant (0.73–0.80 of the first focus)
 #ifndef SHOAL_CAUSTICS_PEAK
@@ -41,7 +46,7 @@ float shoal_caustics(vec2 q, float t, float slope, float footprint, float depth,
   vec3 tiltedX = refract(-sun, normalize(vec3(-tilt, 1.0, 0.0)), 1.0 / ior);
   vec3 tiltedZ = refract(-sun, normalize(vec3(0.0, 1.0, -tilt)), 1.0 / ior);
   float s = max(length(tiltedX.xz / -tiltedX.y - flatRun), length(tiltedZ.xz / -tiltedZ.y - flatRun)) / tilt;
-  depth = min(depth, SHOAL_CAUSTICS_FOCUS / max(slope * s * (exp2(float(SHOAL_FBM_OCTAVES)) - 1.0), 1e-9));
+  depth = min(depth, SHOAL_CAUSTICS_FOCUS / max(slope * s * (exp2(float(SHOAL_FBM_FILTERED_OCTAVES)) - 1.0), 1e-9));
   vec2 x = q - depth * flatRun;
   for (int i = 0; i < 2; i++) {
     x = q - depth * shoal_causticRun(x, t, slope, footprint, sun, ior);
@@ -55,4 +60,5 @@ float shoal_caustics(vec2 q, float t, float slope, float footprint, float depth,
 }
 
 #endif
-#pragma glslify: export(shoal_caustics)
+
+#endif // SHOAL_GODOT_CAUSTICS
