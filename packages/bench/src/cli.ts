@@ -180,6 +180,11 @@ function screenSpaceSection(): string[] {
   ];
 }
 
+/** A look the reference does not model: what it costs against the default, and how far it moves the picture from the reference (its frame and water ΔE00). */
+function lookAgainstDefault(look: Measurement): string {
+  return `${look.ratioToFloor.toFixed(2)}× the floor against the default's ${shoal.ratioToFloor.toFixed(2)}× (measured in one run: differences of a few hundredths are its noise), whole-frame ΔE00 ${look.score.frame.deltaE.toFixed(2)} against ${shoal.score.frame.deltaE.toFixed(2)} (water ${look.score.water.deltaE.toFixed(2)} against ${shoal.score.water.deltaE.toFixed(2)})`;
+}
+
 /** The soft shoreline's cost and how far it moves the picture from the reference's hard line. */
 function shorelineSection(): string[] {
   const soft = find('soft shoreline 0.25');
@@ -187,7 +192,19 @@ function shorelineSection(): string[] {
   return [
     '## The soft shoreline',
     '',
-    `\`shorelineWidth: 0.25\` fades the water into the bed it covers where that bed lies less than 0.25 below the surface (issue 17). The reference's model meets the land in a hard line, so what the bench shows is how far the fade moves the picture from it, and what the depth it reads costs: ${soft.ratioToFloor.toFixed(2)}× the floor against the default's ${shoal.ratioToFloor.toFixed(2)}× (measured in one run: differences of a few hundredths are its noise), whole-frame ΔE00 ${soft.score.frame.deltaE.toFixed(2)} against ${shoal.score.frame.deltaE.toFixed(2)} (water ${soft.score.water.deltaE.toFixed(2)} against ${shoal.score.water.deltaE.toFixed(2)}). It is a look, not accuracy: off by default.`,
+    `\`shorelineWidth: 0.25\` fades the water into the bed it covers where that bed lies less than 0.25 below the surface (issue 17). The reference's model meets the land in a hard line, so what the bench shows is how far the fade moves the picture from it, and what the depth it reads costs: ${lookAgainstDefault(soft)}. It is a look, not accuracy: off by default.`,
+    '',
+  ];
+}
+
+/** The caustics' cost and how far they move the picture from the reference's evenly lit bed. */
+function causticsSection(): string[] {
+  const lit = find('caustics');
+  if (!lit) return [];
+  return [
+    '## Caustics',
+    '',
+    `\`terrain.setCaustics(water)\` lights the lake bed with the sun as the ripples focus it (issue 17; caustics/caustics.glsl, tested against the sun's rays traced forward in float64). The reference lights the bed evenly, so what the bench shows is how far they move the picture from it, and what they cost: ${lookAgainstDefault(lit)}. The bed is seen through the default water's opacity, which hides most of the pattern. A look, not accuracy, until the reference models them: off by default.`,
     '',
   ];
 }
@@ -284,6 +301,7 @@ const table = [
   '',
   ...accurateEndSection(),
   ...shorelineSection(),
+  ...causticsSection(),
   '## Goals (reported, not asserted)',
   '',
   ...(['default', 'grazing', 'underwater'] as const).filter((view) => waterIn(view) !== undefined).map((view) => {

@@ -12,6 +12,8 @@ export interface Configuration {
   /** Terrain options beyond its segments. */
   terrain?: TerrainOptions;
   peer?: 'Water2' | 'Water';
+  /** Caustics on the terrain under the water (Terrain.setCaustics), their strength; none when absent. */
+  caustics?: number;
 }
 
 export function configurations(quick: boolean): Configuration[] {
@@ -44,6 +46,9 @@ export function configurations(quick: boolean): Configuration[] {
     // the soft shoreline (issue 17): what fading the water into the bed by the shore costs, and how
     // far it moves the picture from the reference's hard line
     shoal('soft shoreline 0.25', { shorelineWidth: 0.25 }),
+    // caustics on the lake bed (issue 17): their cost, and how far they move the picture from the
+    // reference, which lights the bed evenly
+    { name: 'caustics', kind: 'shoal', water: {}, caustics: 1 },
     // what baking the terrain's heights once buys (the default bakes them)
     { name: 'terrain heights per vertex', kind: 'shoal', water: {}, terrain: { bakeHeights: false } },
   ];
@@ -60,6 +65,7 @@ export function build(config: Configuration, aspect: number, time: number): Buil
   const lake = createLakeScene({ aspect, time, water: config.water ?? {}, terrain: { ...(config.terrain ?? {}), ...(config.segments ? { segments: config.segments } : {}) } });
   let peer: Peer | null = null;
   if (config.kind !== 'shoal') lake.scene.remove(lake.water);
+  if (config.caustics !== undefined) lake.terrain.setCaustics(lake.water, config.caustics);
   if (config.peer === 'Water2') peer = createWater2(lake.terrain.size);
   if (config.peer === 'Water') peer = createWater1(lake.terrain.size, lake.sky.environment.sunDirection.clone());
   if (peer) lake.scene.add(peer.object);

@@ -103,7 +103,7 @@ export function runSweep(options: SweepOptions): Measurement[] {
     return {
       name: b.config.name,
       kind: b.config.kind,
-      options: { ...(b.config.water ?? {}), ...(b.config.segments ? { segments: b.config.segments } : {}), ...(b.config.terrain ?? {}), ...(b.config.peer ? { peer: b.config.peer } : {}) },
+      options: { ...(b.config.water ?? {}), ...(b.config.segments ? { segments: b.config.segments } : {}), ...(b.config.terrain ?? {}), ...(b.config.peer ? { peer: b.config.peer } : {}), ...(b.config.caustics !== undefined ? { caustics: b.config.caustics } : {}) },
       medianMs: median(times[i]!),
       ratioToFloor: median(times[i]!) / floor,
       drawCalls,

@@ -9,7 +9,7 @@ export const QUALITY_PROFILES: readonly QualityProfile[] = [
   {
     "name": "targets 1/4",
     "error": 1.46,
-    "ratio": 1.119,
+    "ratio": 1.194,
     "options": {
       "resolutionScale": 0.25
     }
