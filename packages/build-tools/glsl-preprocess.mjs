@@ -14,12 +14,18 @@ export function preprocessGlsl(source, defines = {}, version = 300) {
   /** @type {Array<{ on: boolean, taken: boolean }>} */
   const stack = [];
   const active = () => stack.every((frame) => frame.on);
+  // a defined name's value, through macros that name others (#define A B); 0 if undefined
+  const valueOf = (name, depth = 0) => {
+    if (!defined.has(name)) return '0';
+    const value = defined.get(name) || '1';
+    return depth < 8 && /^[A-Za-z_]\w*$/.test(value) ? valueOf(value, depth + 1) : value;
+  };
   const evaluate = (condition) => {
     const expression = condition
       .replace(/defined\s*\(\s*(\w+)\s*\)/g, (_, name) => (defined.has(name) ? '1' : '0'))
       .replace(/\bdefined\s+(\w+)/g, (_, name) => (defined.has(name) ? '1' : '0'))
       .replace(/\b__VERSION__\b/g, String(version))
-      .replace(/\b[A-Za-z_]\w*\b/g, (name) => (defined.has(name) ? defined.get(name) || '1' : '0'));
+      .replace(/\b[A-Za-z_]\w*\b/g, (name) => valueOf(name));
     const refuse = () => new Error(`glsl-preprocess: cannot evaluate #if ${condition}`);
     if (!/^[\d\s()!&|<>=+\-*/.]*$/.test(expression) || /\d\s*\(/.test(expression)) throw refuse();
     try {
@@ -67,8 +73,13 @@ export function preprocessGlsl(source, defines = {}, version = 300) {
   }
   if (stack.length) throw new Error('glsl-preprocess: #if without #endif');
   let out = lines.filter((line, k, all) => line !== '' || (all[k - 1] ?? '') !== '').join('\n');
-  for (const [name, value] of defined) {
-    if (value !== '') out = out.replace(new RegExp(`\\b${name}\\b`, 'g'), value);
+  // again until nothing changes: a macro's value may name another (#define A B), in any order
+  for (let pass = 0; pass < 8; pass++) {
+    const before = out;
+    for (const [name, value] of defined) {
+      if (value !== '') out = out.replace(new RegExp(`\\b${name}\\b`, 'g'), value);
+    }
+    if (out === before) break;
   }
   return out;
 }

@@ -25,6 +25,13 @@ it('substitutes the object-like macros a chunk defines, and drops comments and o
   expect(squash(out)).toBe('for (int k = 0; k < 24; k++) {}');
 });
 
+it("follows a macro that names another (as noise/fbm-filtered.glsl's count names the fbm's), whichever was defined first", () => {
+  const chunk = '#ifndef N\n#define N 3\n#endif\n#ifndef M\n#define M N\n#endif\n#if M > 2\nmany();\n#endif\nfor (int k = 0; k < M; k++) {}';
+  expect(squash(preprocessGlsl(chunk))).toBe('many(); for (int k = 0; k < 3; k++) {}');
+  expect(squash(preprocessGlsl(chunk, { N: 2 }))).toBe('for (int k = 0; k < 2; k++) {}');
+  expect(squash(preprocessGlsl(chunk, { M: 5 }))).toBe('many(); for (int k = 0; k < 5; k++) {}');
+});
+
 it('refuses what it cannot translate faithfully', () => {
   expect(() => preprocessGlsl('#define SQ(x) ((x) * (x))')).toThrow(/function-like macro SQ/);
   expect(() => preprocessGlsl('#if A\n')).toThrow(/without #endif/);

@@ -34,8 +34,7 @@ const packageDir = join(dirname(fileURLToPath(import.meta.url)), '..');
 const OCTAVES = [1, 2, 3, 4, 5, 6];
 const DEFAULT_OCTAVES = 3;
 const source = resolveChunks(TSL_CHUNKS);
-// (the filtered fbm's count, SHOAL_FBM_FILTERED_OCTAVES, is the same in the water)
-const translate = (octaves) => glslToTsl(preprocessGlsl(source, { SHOAL_FBM_OCTAVES: octaves, SHOAL_FBM_FILTERED_OCTAVES: octaves }));
+const translate = (octaves) => glslToTsl(preprocessGlsl(source, { SHOAL_FBM_OCTAVES: octaves }));
 const functionsOf = (tsl) => new Map([...tsl.body.matchAll(/^export const (\w+) = [\s\S]*?\n\}(?:, \{[^\n]*\} \)| \));$/gm)].map((m) => [m[1], m[0]]));
 const base = translate(DEFAULT_OCTAVES);
 const baseFunctions = functionsOf(base);
