@@ -15,9 +15,12 @@
 // - the slope variance the normal's filter took away (water/ripple-normal.glsl) widens the glint's
 //   lobe and lowers its peak, keeping its energy: for a lobe (R·V)^α ≈ exp(−α φ²/2), slopes of
 //   variance σ² per axis spread R by 4σ² in the plane of incidence and 4σ² (N·L)² across it, so
-//   with a = 4σ²α the lobe is 1 + a and 1 + a (N·L)² times as wide (in variance) along the two;
-//   one Phong exponent takes their geometric mean, α' = α / √((1 + a)(1 + a (N·L)²)), and the peak
-//   scales by α'/α (Toksvig 2005; Olano & Baker 2010).
+//   with a = 4σ²α the lobe is 1 + a and 1 + a (N·L)² times as wide (in variance) along the two,
+//   and its peak 1 / √((1 + a)(1 + a (N·L)²)) as high (Toksvig 2005; Olano & Baker 2010). Each
+//   direction keeps its own width: with φ⊥ the eye's angle out of the plane of incidence,
+//   lobe = (R·V)^(α/(1+a)) · exp(−α φ⊥²/2 · (1/(1 + a (N·L)²) − 1/(1 + a))) · peak. A low sun's
+//   glitter is a long streak towards the eye, which one exponent for both (their geometric mean)
+//   rounds off. At σ = 0 it is Phong's specular term (eqs 14–15) exactly.
 // in:  facing — the unit normal on the viewer's side (surface/face-viewer.glsl); toEye — unit,
 //      towards the eye; planeNormal — the mean plane's unit normal, towards the air; below — the
 //      eye is under the water; ior ≥ 1 — the water's index; exactFresnel — eqs 2–4 rather than
@@ -27,13 +30,13 @@
 //      waterColor); sunDirection — unit, towards the sun; sunColor; specular ≥ 0 (k_s);
 //      shininess > 0 (α); slopeVariance ≥ 0 — unresolved slope variance per axis (0: none)
 // out: linear RGB
-// precision: float32; that of the Fresnel forms (optics/) and Phong (lighting/phong.glsl)
+// precision: float32; that of the Fresnel forms (optics/) and of pow, as Phong's (lighting/phong.glsl)
 // glslify keeps a renamed copy of a module per requirer, so the guard is for plain #includes only.
 #if !defined(SHOAL_WATER_SHADE) || defined(GLSLIFY)
 #define SHOAL_WATER_SHADE
 #pragma glslify: shoal_fresnelExact = require(../optics/fresnel-exact.glsl)
 #pragma glslify: shoal_fresnelSchlick = require(../optics/fresnel-schlick.glsl)
-#pragma glslify: shoal_phong = require(../lighting/phong.glsl)
+#pragma glslify: shoal_reflect = require(../lighting/reflect.glsl)
 
 vec3 shoal_waterShade(vec3 facing, vec3 toEye, vec3 planeNormal, bool below, float ior, bool exactFresnel,
                       vec3 reflected, vec3 behind, float transmittance, vec3 waterColor,
@@ -52,8 +55,14 @@ vec3 shoal_waterShade(vec3 facing, vec3 toEye, vec3 planeNormal, bool below, flo
   // From below the sun's glint would be seen through the surface, refracted: not modelled.
   float a = 4.0 * slopeVariance * shininess;
   float nDotL = dot(facing, sunDirection);
-  float spread = inversesqrt((1.0 + a) * (1.0 + a * nDotL * nDotL));
-  vec3 glint = below ? vec3(0.0) : shoal_phong(facing, sunDirection, toEye, vec3(0.0), vec3(0.0), vec3(specular * spread), shininess * spread, vec3(0.0), vec3(0.0), sunColor);
+  float along = 1.0 + a;
+  float across = 1.0 + a * nDotL * nDotL;
+  vec3 incidence = cross(sunDirection, facing); // the normal of the plane of incidence
+  float outOfPlane = dot(toEye, incidence);
+  float outOfPlane2 = outOfPlane * outOfPlane / max(dot(incidence, incidence), 1e-12); // sin² φ⊥
+  float rDotV = max(dot(shoal_reflect(sunDirection, facing), toEye), 0.0);
+  float lobe = pow(rDotV, shininess / along) * exp(-0.5 * shininess * outOfPlane2 * (1.0 / across - 1.0 / along)) * inversesqrt(along * across);
+  vec3 glint = below || nDotL <= 0.0 ? vec3(0.0) : specular * lobe * sunColor;
   return mix(refracted, reflected, reflectance) + glint;
 }
 

@@ -115,10 +115,13 @@ describe('shoal_waterShade: a reflected ray that crosses the mean plane', () => 
 describe('the glint filter (Toksvig): the unfiltered lobe averaged over the slopes it stands for', () => {
   // Independent of the closed form: Monte Carlo over Gaussian slopes of variance σ² per axis, the
   // plain Phong glint at each tilted normal, averaged; against the composite's filtered glint at
-  // the mean normal. The closed form is a small-angle Gaussian fit of the lobe: at the peak it is
-  // exact to ~0.5% (measured), over a patch of view directions it keeps the energy within ~25%.
-  // A low sun tells the anisotropic widening (4σ²(N·L)² across the plane of incidence) from an
-  // isotropic one, which is 10–55% off at the peak here.
+  // the mean normal. The closed form is a small-angle Gaussian fit of the lobe, each of its two
+  // axes widened by its own factor: at the peak it is exact to ~0.5% (measured), over a patch of
+  // view directions it keeps the energy within 1.4%, and over a patch twice as wide its shape is
+  // off by 2–9% (relative L1). A low sun tells the anisotropic widening (4σ²(N·L)² across the plane
+  // of incidence) from an isotropic one, which is 10–55% off at the peak here; one exponent for
+  // both axes (their geometric mean) keeps the peak but not the streak: 15–34% too much energy at
+  // suns 0.3 and 0.15 high, a shape off by 9–48%.
   const glint = (sun: Vec3, toEye: Vec3, variance: number): number =>
     waterShade({ facing: [0, 1, 0], toEye, planeNormal: [0, 1, 0], below: false, ior: 1.333, exactFresnel: true, reflected: [0, 0, 0], behind: [0, 0, 0], transmittance: 0, waterColor: [0, 0, 0], sunDirection: sun, sunColor: [1, 1, 1], specular: 1, shininess: 200, slopeVariance: variance })[0];
   const averaged = (sun: Vec3, toEye: Vec3, variance: number, samples: number, random: () => number): number => {
@@ -140,7 +143,8 @@ describe('the glint filter (Toksvig): the unfiltered lobe averaged over the slop
     [0.01, 0.8],
     [0.002, 0.3],
     [0.01, 0.3],
-  ])('keeps the energy of slopes of variance %f per axis, sun height %f (peak within 3%%, patch within 25%%)', (variance, sunHeight) => {
+    [0.01, 0.15],
+  ])('keeps the energy and shape of slopes of variance %f per axis, sun height %f (peak within 3%%, patch within 5%%, shape within 12%%)', (variance, sunHeight) => {
     const random = seededRandom(91);
     const sun = normalize([0.5, sunHeight, -0.3]);
     // the eye where the flat water's mirror shows the sun, and directions around it
@@ -153,8 +157,20 @@ describe('the glint filter (Toksvig): the unfiltered lobe averaged over the slop
     for (let a = -2; a <= 2; a++) for (let b = -2; b <= 2; b++) patch.push(normalize([mirrorEye[0] + spread * a, mirrorEye[1], mirrorEye[2] + spread * b]));
     const truth = patch.reduce((sum, v) => sum + averaged(sun, v, variance, 8_000, random), 0);
     const filtered = patch.reduce((sum, v) => sum + glint(sun, v, variance), 0);
-    expect(filtered / truth).toBeGreaterThan(0.75);
-    expect(filtered / truth).toBeLessThan(1.25);
+    expect(filtered / truth).toBeGreaterThan(0.95);
+    expect(filtered / truth).toBeLessThan(1.05);
+    // the shape: over a patch twice as wide, the summed |filtered − averaged| against the averaged
+    let error = 0;
+    let total = 0;
+    for (let a = -4; a <= 4; a++) {
+      for (let b = -4; b <= 4; b++) {
+        const v = normalize([mirrorEye[0] + 2 * spread * a, mirrorEye[1], mirrorEye[2] + 2 * spread * b]);
+        const t = averaged(sun, v, variance, 4_000, random);
+        error += Math.abs(glint(sun, v, variance) - t);
+        total += t;
+      }
+    }
+    expect(error / total).toBeLessThan(0.12);
     // without the filter the peak is √((1 + a)(1 + a (N·L)²)) times too bright (a = 4σ²α): 2–8× here
     expect(glint(sun, mirrorEye, 0) / peakTruth).toBeGreaterThan(1.8);
   });

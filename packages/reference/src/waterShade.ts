@@ -1,7 +1,7 @@
 // Float64 mirror of shaders/water/shade.glsl (shoal_waterShade), the water composite every engine
 // calls; written from the paper's equations with the exact Fresnel forms of ./optics.ts.
 import { fresnelExact, schlickCorrected } from './optics.js';
-import { phong, type Vec3 } from './surface.js';
+import { reflectLight, type Vec3 } from './surface.js';
 
 export interface WaterShadeInputs {
   /** Unit normal on the viewer's side. */
@@ -29,11 +29,13 @@ export interface WaterShadeInputs {
 /**
  * shoal_waterShade: Fresnel mix of reflection and refraction (eqs 2–6), a reflected ray that
  * crosses the mean plane closed by its second reflection there, plus a Phong glint above the water
- * (eqs 14–15) whose lobe the unresolved slope variance widens (a = 4σ²α, α' = α / √((1 + a)(1 + a (N·L)²)),
- * peak × α'/α).
+ * (eqs 14–15) whose lobe the unresolved slope variance widens, a = 4σ²α, by 1 + a in the plane of
+ * incidence and 1 + a (N·L)² across it (φ⊥ the eye's angle out of that plane):
+ * (R·V)^(α/(1+a)) · exp(−α sin²φ⊥ / 2 · (1/(1 + a (N·L)²) − 1/(1 + a))) / √((1 + a)(1 + a (N·L)²)).
  */
 export function waterShade(i: WaterShadeInputs): Vec3 {
   const dot = (a: Vec3, b: Vec3): number => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+  const cross = (a: Vec3, b: Vec3): Vec3 => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
   const signedCos = dot(i.facing, i.toEye);
   const cosTheta = Math.abs(signedCos);
   const n1 = i.below ? i.ior : 1;
@@ -43,10 +45,16 @@ export function waterShade(i: WaterShadeInputs): Vec3 {
   const r: Vec3 = [0, 1, 2].map((c) => 2 * signedCos * i.facing[c]! - i.toEye[c]!) as Vec3;
   const away = dot(r, i.planeNormal) * (i.below ? -1 : 1);
   const again = away < 0 ? fresnel(-away) : 1;
+  // the glint's lobe, widened along the plane of incidence by 1 + a and across it by 1 + a (N·L)²
   const a = 4 * i.slopeVariance * i.shininess;
   const nDotL = dot(i.facing, i.sunDirection);
-  const spread = 1 / Math.sqrt((1 + a) * (1 + a * nDotL * nDotL));
-  const glint: Vec3 = i.below ? [0, 0, 0] : phong(i.facing, i.sunDirection, i.toEye, [0, 0, 0], [0, 0, 0], [i.specular * spread, i.specular * spread, i.specular * spread], i.shininess * spread, [0, 0, 0], [0, 0, 0], i.sunColor);
+  const along = 1 + a;
+  const across = 1 + a * nDotL * nDotL;
+  const incidence = cross(i.sunDirection, i.facing);
+  const outOfPlane2 = dot(i.toEye, incidence) ** 2 / Math.max(dot(incidence, incidence), 1e-12);
+  const rDotV = Math.max(dot(reflectLight(i.sunDirection, i.facing), i.toEye), 0);
+  const lobe = rDotV ** (i.shininess / along) * Math.exp(-0.5 * i.shininess * outOfPlane2 * (1 / across - 1 / along)) / Math.sqrt(along * across);
+  const glint: Vec3 = i.below || nDotL <= 0 ? [0, 0, 0] : [0, 1, 2].map((c) => i.specular * lobe * i.sunColor[c]!) as Vec3;
   return [0, 1, 2].map((c) => {
     const refracted = i.waterColor[c]! + (i.behind[c]! - i.waterColor[c]!) * i.transmittance;
     const reflected = i.waterColor[c]! + (i.reflected[c]! - i.waterColor[c]!) * again;

@@ -7,9 +7,15 @@ export const QUALITY_PROFILES_MEASURED = {"date":"2026-12-22","device":"ANGLE on
 
 export const QUALITY_PROFILES: readonly QualityProfile[] = [
   {
+    "name": "Shoal default",
+    "error": 1.498,
+    "ratio": 1.213,
+    "options": {}
+  },
+  {
     "name": "targets 1/4",
-    "error": 1.46,
-    "ratio": 1.194,
+    "error": 1.452,
+    "ratio": 1.218,
     "options": {
       "resolutionScale": 0.25
     }
