@@ -20,7 +20,7 @@ beforeAll(async () => {
 afterAll(async () => godot?.close());
 
 describe('the pack compiles in Godot 4.6', () => {
-  it.each(['water.gdshader', 'terrain.gdshader'])('%s compiles without a SHADER ERROR and differs visibly from the default material', async (file) => {
+  it.each(['water.gdshader', 'terrain.gdshader', 'terrain_caustics.gdshader'])('%s compiles without a SHADER ERROR and differs visibly from the default material', async (file) => {
     const result = await godot.compile(readFileSync(`${PACK}/${file}`, 'utf8'));
     writeFileSync(`test-output/godot-${file}.png`, result.png);
     expect(result.errors).toEqual([]);

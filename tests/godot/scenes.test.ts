@@ -5,7 +5,7 @@ import { mkdirSync, readdirSync, readFileSync, statSync, writeFileSync } from 'n
 import { terrainHeight } from '@shoal/reference';
 import * as THREE from 'three';
 import { compareImages, createHeadlessRenderer, GodotHarness, readPNG, runGodotScene, sceneCanvas, sceneImage, toPNG, type FloatImage, type GodotSceneResult, type PackFile, type RGBA8Image } from '@shoal/testkit';
-import { createLakeScene, type LakeSceneOptions } from '@shoal/three';
+import { createLakeScene, type LakeScene, type LakeSceneOptions } from '@shoal/three';
 import { seededRandom } from '../helpers/random';
 
 const ADDON = 'shaders/godot/addons/shoal';
@@ -220,11 +220,12 @@ describe("the pack's lake scene (addons/shoal/demo/lake.tscn)", () => {
 
   describe("matches three.js's createLakeScene at the same camera and clock", () => {
     /** three.js's lake, linear light (float), rows top-down as the canvas. */
-    function threeLake(options: LakeSceneOptions, hide: Array<'water' | 'terrain'> = []): FloatImage {
+    function threeLake(options: LakeSceneOptions, hide: Array<'water' | 'terrain'> = [], setUp?: (lake: LakeScene) => void): FloatImage {
       const kit = createHeadlessRenderer({ width: SIZE, height: SIZE });
       const target = new THREE.WebGLRenderTarget(SIZE, SIZE, { type: THREE.FloatType });
       const lake = createLakeScene({ aspect: 1, time: CLOCK, ...options });
       for (const part of hide) lake[part].visible = false;
+      setUp?.(lake);
       kit.renderer.setRenderTarget(target);
       kit.renderer.render(lake.scene, lake.camera);
       kit.renderer.setRenderTarget(null);
@@ -373,6 +374,35 @@ describe("the pack's lake scene (addons/shoal/demo/lake.tscn)", () => {
       }, 120_000);
     });
 
+    describe("with caustics (issue 17: the same ripples focus the same sun on the same bed in both engines)", () => {
+      const STRENGTH = 1;
+      let focused: GodotSceneResult;
+      beforeAll(async () => {
+        // the water hidden in both, so the bed is seen directly, not through each engine's refraction
+        focused = await runGodotScene({ files: project('lake'), args: [`--clock=${CLOCK}`, `--caustics=${STRENGTH}`, '--hide-water'], width: SIZE, height: SIZE, timeoutMs: 150_000 });
+      }, 180_000);
+
+      it("ShoalTerrain's caustics match three's terrain.setCaustics over the bed within the terrain's tolerance, and the even light does not", () => {
+        expect(focused.done).toBe(true);
+        expect(focused.errors).toEqual([]);
+        const frame = sceneCanvas(focused, 'frame');
+        const expected = threeLake({}, ['water'], (lake) => lake.terrain.setCaustics(lake.water, STRENGTH));
+        const even = threeLake({}, ['water']);
+        // the bed: the pixels three's caustics change (the water's square, below its plane)
+        const bed = Uint8Array.from(label, (l, p) => ([0, 1, 2].some((c) => Math.abs(expected.data[p * 4 + c]! - even.data[p * 4 + c]!) > 1e-3) ? 2 : l === 2 ? 3 : l));
+        const found = errors(frame, expected, bed);
+        const unfocused = errors(frame, even, bed);
+        // Measured over the bed's interior pixels (15,531 channel values): mean 0.43, p99 3.9 against
+        // three's caustics; 2.2 (p99 9.0) against its even light; the land above, 0.55.
+        expect(found.water.checked).toBeGreaterThan(10_000);
+        expect(found.water.mean).toBeLessThanOrEqual(TOLERANCE.terrain.mean);
+        expect(found.water.p99).toBeLessThanOrEqual(TOLERANCE.terrain.p99);
+        expect(unfocused.water.mean).toBeGreaterThan(TOLERANCE.terrain.mean);
+        // land above the water is lit evenly in both
+        expect(found.terrain.mean).toBeLessThanOrEqual(TOLERANCE.terrain.mean);
+      }, 120_000);
+    });
+
     describe("from below (three's underwater view: Snell's window, and the mirror of the lake bed)", () => {
       let under: GodotSceneResult;
       beforeAll(async () => {
@@ -423,13 +453,14 @@ describe('bad values for the nodes\' properties', () => {
       'ShoalWater.absorption must be a Vector3 with each channel in [0, 1000] per metre', 'ShoalWater.shoreline_width must be in [0, 1000] metres', 'ShoalWater.shore_foam must be in [0, 1]', 'ShoalWater.sun_direction must be a finite, non-zero Vector3', 'ShoalWater.shininess must be in [1, 10000]',
       'ShoalWater.specular_strength must be in [0, 100]',
       'ShoalTerrain.size must be > 0', 'ShoalTerrain.segments must be in [1, 2048]', 'ShoalTerrain.noise_strength must be ≥ 0', 'ShoalTerrain.noise_scale must be > 0',
+      'ShoalTerrain.caustics_strength must be in [0, 1]',
     ];
     for (const message of refused) expect(run.errors.filter((line) => line.includes(message))).toHaveLength(1);
     const { water, terrain } = resultOf(run);
     const defaults = (name: string): number => Number(new RegExp(`var ${name} := ([-0-9.e]+)`).exec(readFileSync(`${ADDON}/shoal_water.gd`, 'utf8'))![1]);
     expect(water!.slice(0, 10)).toEqual([40, 40, defaults('ripple_scale'), defaults('ripple_speed'), defaults('ripple_strength'), defaults('normal_strength'), defaults('ior'), defaults('water_opacity'), 0.5, 5]);
     expect(water!.slice(10)).toEqual([0, 0, 0, 0.45, 0.55, -0.7, defaults('shininess'), defaults('specular_strength')].map((v) => expect.closeTo(v, 6)));
-    expect(terrain).toEqual([160, 192, 0.45, 0.035]);
+    expect(terrain).toEqual([160, 192, 0.45, 0.035, 1]);
     // and a clock set past the ripples' period wraps into it
     expect(resultOf(run).wrapped![0]).toBeCloseTo(1.5, 6);
   });

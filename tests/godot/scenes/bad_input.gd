@@ -34,12 +34,13 @@ func _ready() -> void:
 	terrain.segments = 0
 	terrain.noise_strength = -1.0
 	terrain.noise_scale = 0.0
+	terrain.caustics_strength = 1.5
 	var result := {
 		"water": [water.size.x, water.size.y, water.ripple_scale, water.ripple_speed, water.ripple_strength, water.normal_strength,
 			water.ior, water.water_opacity, water.resolution_scale, water.clock,
 			water.absorption.y, water.shoreline_width, water.shore_foam, water.sun_direction.x, water.sun_direction.y, water.sun_direction.z, water.shininess, water.specular_strength],
 		"wrapped": [wrapped],
-		"terrain": [terrain.size, terrain.segments, terrain.noise_strength, terrain.noise_scale],
+		"terrain": [terrain.size, terrain.segments, terrain.noise_strength, terrain.noise_scale, terrain.caustics_strength],
 	}
 	print("SHOAL_RESULT ", JSON.stringify(result))
 	print("SHOAL_DONE")

@@ -2,8 +2,9 @@ extends Node
 ## Runs the pack's lake with the ripples' clock held at --clock=S seconds (default 2), for
 ## --frames=N frames (default 30), and hands over the frame (frame.png: the viewport's image; and
 ## the canvas as shown, "frame"), with --absorption=R,G,B (per metre; default none) on the water
-## and --shoreline=W (metres of water depth; default 0), --foam=F (its foam's cover) and, with --view=underwater, the camera
-## where three.js's underwater view puts it.
+## and --shoreline=W (metres of water depth; default 0), --foam=F (its foam's cover), --caustics=S
+## (the terrain's caustics under the water, strength S), --hide-water (the water still runs, unseen)
+## and, with --view=underwater, the camera where three.js's underwater view puts it.
 ## Then Godot's output transfer through the same viewport and
 ## environment: a screen-filling unshaded quad whose ALBEDO is a grey ramp, level
 ## floor((x + ½)·256 / width) / 255 in column x (ramp.png and canvas "ramp").
@@ -34,6 +35,11 @@ func _ready() -> void:
 			$Lake/Water.shoreline_width = float(argument.get_slice("=", 1))
 		elif argument.begins_with("--foam="):
 			$Lake/Water.shore_foam = float(argument.get_slice("=", 1))
+		elif argument.begins_with("--caustics="):
+			$Lake/Terrain.caustics_water = $Lake/Water
+			$Lake/Terrain.caustics_strength = float(argument.get_slice("=", 1))
+		elif argument == "--hide-water":
+			$Lake/Water.visible = false
 		elif argument.begins_with("--absorption="):
 			var sigma := argument.get_slice("=", 1).split(",")
 			$Lake/Water.absorption = Vector3(float(sigma[0]), float(sigma[1]), float(sigma[2]))

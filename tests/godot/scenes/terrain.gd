@@ -83,12 +83,12 @@ func _check_collision(params: Dictionary) -> void:
 	await get_tree().process_frame
 
 
-# The shader's vertex() copied from terrain.gdshader as it is, its fragment() replaced by one that
-# writes the displaced height (v_ground.y, exact at a vertex) as 3 bytes.
+# The shader's vertex() copied from terrain.gdshader's body as it is, its fragment() replaced by one
+# that writes the displaced height (v_ground.y, exact at a vertex) as 3 bytes.
 func _probe_shader() -> Shader:
-	var source := FileAccess.get_file_as_string("res://addons/shoal/terrain.gdshader")
+	var source := FileAccess.get_file_as_string("res://addons/shoal/terrain_material.gdshaderinc")
 	var cut := source.find("void fragment()")
-	source = source.substr(0, cut).replace("shader_type spatial;", "shader_type spatial;\nrender_mode unshaded;")
+	source = "shader_type spatial;\nrender_mode unshaded;\n" + source.substr(0, cut)
 	source += """
 uniform float shoal_probe_low = %s;
 uniform float shoal_probe_range = %s;

@@ -11,6 +11,8 @@ extends MeshInstance3D
 ## the shading, set material_override (the displacement then comes from that material alone).
 
 const SHADER_PATH := "res://addons/shoal/terrain.gdshader"
+## The same terrain with caustics, used while caustics_water is set (a terrain without them does not compile them).
+const CAUSTICS_SHADER_PATH := "res://addons/shoal/terrain_caustics.gdshader"
 # the shader's offsets to the spreads' noise fields (shoal_terrainHeight's shiftX, shiftY)
 const SHIFT_X := [5.31, 2.93]
 const SHIFT_Y := [-3.67, 6.21]
@@ -84,6 +86,25 @@ const SCALE := 105.0
 		collision = value
 		_queue_collision()
 
+@export_group("Caustics")
+## The water whose ripples focus the sun's light on the bed below it (caustics), followed each
+## frame: its plane, square, clock, ripples and index. null: none (even light). Godot's directional
+## lights are focused; the ripples' octaves are the pack's default (3), as water.gdshader's. With a
+## material_override, that material is drawn instead, without them.
+@export var caustics_water: ShoalWater:
+	set(value):
+		caustics_water = value
+		_use_shader()
+## How much of the focused light, in [0, 1]: 0 the even light, 1 the focused light.
+@export_range(0.0, 1.0, 0.01) var caustics_strength: float = 1.0:
+	set(value):
+		if not (value >= 0.0 and value <= 1.0):
+			push_error("ShoalTerrain.caustics_strength must be in [0, 1], got %s" % value)
+			return
+		caustics_strength = value
+		_material.set_shader_parameter("caustics_strength", value)
+@export_group("")
+
 ## The terrain.gdshader material on the mesh (colour uniforms can be set on it).
 var terrain_material: ShaderMaterial:
 	get:
@@ -99,11 +120,43 @@ func _init() -> void:
 	# ShoalWater sets the water plane on the group's members, so the mirror does not draw what lies
 	# below the water (Godot has no oblique near plane)
 	add_to_group(&"shoal_mirror_clipped")
-	_material.shader = load(SHADER_PATH)
+	_use_shader()
 	_plane.material = _material
 	mesh = _plane
 	_update_mesh()
 	_update_shape()
+	# after ShoalWater (1000) has run this frame's clock
+	process_priority = 1001
+
+
+## The caustics' water, followed: ShoalWater's plane frame, square, clock and ripples, each frame.
+func _process(_delta: float) -> void:
+	if not is_instance_valid(caustics_water):
+		return
+	var water := caustics_water
+	_material.set_shader_parameter("caustics_world_to_water", Projection(water.global_transform.affine_inverse()))
+	_material.set_shader_parameter("caustics_half_size", water.size / 2.0)
+	_material.set_shader_parameter("caustics_plane_frame", water.plane_frame())
+	_material.set_shader_parameter("caustics_plane_point", water.global_position)
+	_material.set_shader_parameter("caustics_clock", water.clock)
+	_material.set_shader_parameter("caustics_ripple_period", water.ripple_period())
+	_material.set_shader_parameter("caustics_ripple_scale", water.ripple_scale)
+	_material.set_shader_parameter("caustics_ripple_speed", water.ripple_speed)
+	_material.set_shader_parameter("caustics_normal_strength", water.normal_strength)
+	_material.set_shader_parameter("caustics_ior", water.ior)
+
+
+## terrain_caustics.gdshader while there is a caustics_water, else terrain.gdshader (the shape's
+## parameters set again on the new one).
+func _use_shader() -> void:
+	var path := CAUSTICS_SHADER_PATH if caustics_water != null else SHADER_PATH
+	if _material.shader == null or _material.shader.resource_path != path:
+		var first := _material.shader == null
+		_material.shader = load(path)
+		if not first:
+			_update_shape()
+	_material.set_shader_parameter("caustics_strength", caustics_strength if caustics_water != null else 0.0)
+	set_process(caustics_water != null)
 
 
 ## The water plane (ShoalWater calls this each frame): xyz its normal towards the active camera,

@@ -253,8 +253,7 @@ func _process(delta: float) -> void:
 func _follow(camera: Camera3D) -> void:
 	# the plane's normal as water.gdshader forms it (z × x, the side local +y maps to), so a sheared
 	# or mirrored transform puts both on the same plane
-	var basis := global_basis
-	var normal := signf(basis.determinant()) * basis.z.cross(basis.x).normalized()
+	var normal := plane_frame().y
 	var point := global_position
 	var eye := camera.global_position
 	var forward := -camera.global_basis.z
@@ -311,6 +310,21 @@ func _in_view(camera: Camera3D) -> bool:
 		if outside:
 			return false
 	return true
+
+
+## The plane's world frame as water.gdshader forms it: x along local x, y the normal (z × x, the
+## side local +y maps to, also under a mirroring transform), z = x × y. For shaders that follow the
+## ripples (ShoalTerrain's caustics).
+func plane_frame() -> Basis:
+	var basis := global_basis
+	var along_x := basis.x.normalized()
+	var normal := signf(basis.determinant()) * basis.z.cross(basis.x).normalized()
+	return Basis(along_x, normal, along_x.cross(normal))
+
+
+## The ripples' period in seconds: the clock runs modulo it (see _period).
+func ripple_period() -> float:
+	return _period()
 
 
 ## The ripples' period: the shader's loop, ripple_cycles_per_hour a TIME rollover (a parameter
