@@ -1,5 +1,5 @@
 import { createLakeScene } from '@shoal/three';
-import { LakeReference, reflectRay, refractRay, fresnelExact, fresnelTransmittance, skyColor, type Vec3 } from '@shoal/reference';
+import { LakeReference, reflectRay, refractRay, fresnelExact, fresnelTransmittance, skyColor, terrainHeight, type Vec3 } from '@shoal/reference';
 import { referenceSceneFromLake } from '@shoal/bench';
 
 // The reference renderer's own checks: optics identities and a flat mirror in closed form.
@@ -103,4 +103,74 @@ it('from below, the surface reflects the lake bed past the critical angle and sh
   const grazing = reference.tracePrimary(origin, [Math.sin(a) / Math.SQRT2, Math.cos(a), -Math.sin(a) / Math.SQRT2]);
   expect(grazing.water).toBe(true);
   expect(grazing.colour[2]).toBeLessThan(0.5 * zenith[2]!); // the brownish bed or deep water, not the blue sky
+});
+
+describe('absorption (issue 17): Beer–Lambert over each path the light travels in water', () => {
+  // Flat water, the rays vertical: the refracted ray runs straight down, so its path to the bed is
+  // the water's depth there, level − terrainHeight(x, z), known without the tracer's march. With
+  // the colour at σ, at 0 and at σ → ∞ (all absorbed), the transmitted share is
+  // (c(σ) − c(∞)) / (c(0) − c(∞)) = exp(−σ d), per channel.
+  const lake = createLakeScene({ water: { normalStrength: 0, waterOpacity: 0 } });
+  const base = referenceSceneFromLake(lake);
+  lake.dispose();
+  const SIGMA: Vec3 = [0.45, 0.12, 0.07];
+  const tracer = (absorption?: Vec3): LakeReference => new LakeReference({ ...base, water: { ...base.water, ...(absorption ? { absorption } : {}) } }, 256);
+  const [none, some, all] = [tracer(), tracer(SIGMA), tracer([1e6, 1e6, 1e6])];
+  const level = base.water.level;
+  const points: Array<[number, number]> = [[0, 0], [3, -2], [-6, 4], [8, 5], [-2, -9]];
+
+  // the tracer's march refines each hit by bisection to a few 1e-6 of path: 5e-6 on a transmittance
+  it('from above: the bed through the refracted ray is dimmed by exp(−σ · its path) (five points, within 5e-6)', () => {
+    let checked = 0;
+    for (const [x, z] of points) {
+      const depth = level - terrainHeight(x, z, base.terrain);
+      if (depth <= 0.05) continue;
+      const [c0, cs, cAll] = [none, some, all].map((t) => t.tracePrimary([x, level + 30, z], [0, -1, 0]).colour);
+      for (let c = 0; c < 3; c++) expect((cs![c]! - cAll![c]!) / (c0![c]! - cAll![c]!)).toBeCloseTo(Math.exp(-SIGMA[c]! * depth), 5);
+      checked++;
+    }
+    expect(checked).toBeGreaterThanOrEqual(4);
+  });
+
+  it('from above, slanted: the path is the bent ray\'s own (Snell, then the bed found by bisection on the true height), not the depth', () => {
+    const dir = norm([0.5, -0.6, 0.3]);
+    const origin: Vec3 = [-dir[0] * 20, level - dir[1] * 20, -dir[2] * 20];
+    // Snell at the flat surface: the horizontal part shrinks by 1/n
+    const eta = 1 / base.water.ior;
+    const horizontal = eta * Math.hypot(dir[0], dir[2]);
+    const scaleH = eta;
+    const bent = norm([dir[0] * scaleH, -Math.sqrt(1 - horizontal * horizontal), dir[2] * scaleH]);
+    const below = (s: number): number => level + bent[1] * s - terrainHeight(bent[0] * s, bent[2] * s, base.terrain);
+    let lo = 0;
+    let hi = 0;
+    while (below(hi) > 0) hi += 0.05;
+    lo = hi - 0.05;
+    for (let k = 0; k < 60; k++) [lo, hi] = below((lo + hi) / 2) > 0 ? [(lo + hi) / 2, hi] : [lo, (lo + hi) / 2];
+    const path = (lo + hi) / 2;
+    const depth = level - terrainHeight(0, 0, base.terrain);
+    expect(path).toBeGreaterThan(1.05 * depth); // slanted enough to tell the two apart
+    const [c0, cs, cAll] = [none, some, all].map((t) => t.tracePrimary(origin, dir).colour);
+    for (let c = 0; c < 3; c++) expect((cs![c]! - cAll![c]!) / (c0![c]! - cAll![c]!)).toBeCloseTo(Math.exp(-SIGMA[c]! * path), 5);
+  });
+
+  it('from below: the bed seen through the water between is dimmed by exp(−σ · that distance), the rest the water colour', () => {
+    const water = base.water.waterColor;
+    let checked = 0;
+    for (const [x, z] of points) {
+      const eye = level - 0.2;
+      const gap = eye - terrainHeight(x, z, base.terrain);
+      if (gap <= 0.05) continue;
+      const [c0, cs] = [none, some].map((t) => t.tracePrimary([x, eye, z], [0, -1, 0]).colour);
+      for (let c = 0; c < 3; c++) expect((cs![c]! - water[c]!) / (c0![c]! - water[c]!)).toBeCloseTo(Math.exp(-SIGMA[c]! * gap), 5);
+      checked++;
+    }
+    expect(checked).toBeGreaterThanOrEqual(4);
+  });
+
+  it("referenceSceneFromLake reads the water's absorption, and a lake without one is described as before (no absorption key)", () => {
+    expect('absorption' in base.water).toBe(false);
+    const absorbing = createLakeScene({ water: { absorption: [...SIGMA] } });
+    expect(referenceSceneFromLake(absorbing).water.absorption).toEqual(SIGMA.map((v) => expect.closeTo(v, 6)));
+    absorbing.dispose();
+  });
 });

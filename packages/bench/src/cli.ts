@@ -9,11 +9,13 @@ import { mkdirSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { parseArgs } from 'node:util';
 import { createHeadlessRenderer, launchChromium, savePNG, type RGBA8Image } from '@shoal/testkit';
-import { createLakeScene } from '@shoal/three';
+import { createLakeScene, type WaterSystemOptions } from '@shoal/three';
 import { markPareto, speedAccuracySVG, type ChartPoint } from './chart.js';
 import { encodeSRGB, renderConverged, type ConvergedImage } from '@shoal/reference';
-import { ImageScorer } from './metrics/ImageScorer.js';
-import { BENCH_VIEWS, type BenchView } from './views.js';
+import { ImageScorer, type ImageScore } from './metrics/ImageScorer.js';
+import { BENCH_VIEWS, enterView, type BenchView } from './views.js';
+import { ABSORPTION_CONFIG, build, configurations } from './scenes.js';
+import { createViewTarget } from './viewTarget.js';
 import { referenceSceneFromLake } from './referenceScene.js';
 import { deviceRecord, runSweep, type Measurement } from './sweep.js';
 import { runBrowserSweep, runBrowserUserSweep, type BrowserSweep, type BrowserUserSweep } from './browserSweep.js';
@@ -78,8 +80,9 @@ if (values['user-scene-only']) {
 const views: BenchView[] = quick ? BENCH_VIEWS.slice(0, 1) : [...BENCH_VIEWS];
 const cacheDir = values['cache-dir']!;
 const references: Array<{ view: BenchView; image: ConvergedImage; scorer: ImageScorer }> = [];
-for (const view of views) {
-  const lake = createLakeScene({ time, view: view.view, water: view.water ?? {} });
+/** The converged reference of a lake in a view, with a progress bar and its residual reported; saved as reference-<name>.png. */
+async function traceReference(name: string, view: BenchView, water: WaterSystemOptions): Promise<{ image: ConvergedImage; scorer: ImageScorer }> {
+  const lake = createLakeScene({ time, view: view.view, water: { ...water, ...(view.water ?? {}) } });
   const scene = referenceSceneFromLake(lake);
   lake.dispose();
   let shown = '';
@@ -89,7 +92,7 @@ for (const view of views) {
     gridCells: quick ? 512 : 1024,
     cacheDir,
     progress: ({ pass, samples, done, total }) => {
-      const line = `reference ${view.name}: pass ${pass + 1} (${samples} samples a set) ${Math.floor((100 * done) / total)}%`;
+      const line = `reference ${name}: pass ${pass + 1} (${samples} samples a set) ${Math.floor((100 * done) / total)}%`;
       if (process.stderr.isTTY) process.stderr.write(`\r${line}   `);
       else if (line.replace(/\d+%$/, '') + Math.floor((10 * done) / total) !== shown) process.stderr.write(`${line}\n`);
       shown = line.replace(/\d+%$/, '') + Math.floor((10 * done) / total);
@@ -98,17 +101,41 @@ for (const view of views) {
   if (process.stderr.isTTY) process.stderr.write('\n');
   const encoded: RGBA8Image = { width: size, height: size, data: encodeSRGB(image) };
   mkdirSync(out, { recursive: true });
-  savePNG(join(out, `reference-${view.name}.png`), encoded);
+  savePNG(join(out, `reference-${name}.png`), encoded);
   const r = image.residual;
-  console.log(`bench: reference ${view.name} ${r.converged ? 'converged' : 'NOT converged'}: the two sample sets differ on the water by ${(255 * r.waterMean).toFixed(2)}/255 mean (bound ${(255 * r.meanBound).toFixed(1)}), ${(255 * r.waterP99).toFixed(2)}/255 at the 99th percentile (bound ${(255 * r.p99Bound).toFixed(1)}); whole frame ${(255 * r.frameMean).toFixed(2)}/255; ${r.samplesMin}–${r.samplesMax} samples a pixel; ${image.cached ? 'from the cache' : `${image.seconds.toFixed(0)} s`}`);
-  references.push({ view, image, scorer: new ImageScorer(encoded, image.waterMask) });
+  console.log(`bench: reference ${name} ${r.converged ? 'converged' : 'NOT converged'}: the two sample sets differ on the water by ${(255 * r.waterMean).toFixed(2)}/255 mean (bound ${(255 * r.meanBound).toFixed(1)}), ${(255 * r.waterP99).toFixed(2)}/255 at the 99th percentile (bound ${(255 * r.p99Bound).toFixed(1)}); whole frame ${(255 * r.frameMean).toFixed(2)}/255; ${r.samplesMin}–${r.samplesMax} samples a pixel; ${image.cached ? 'from the cache' : `${image.seconds.toFixed(0)} s`}`);
+  return { image, scorer: new ImageScorer(encoded, image.waterMask) };
 }
+for (const view of views) references.push({ view, ...(await traceReference(view.name, view, {})) });
+// 1b. The absorbing water's own reference (issue 17), in the default view: the float64 model
+// absorbs over each ray's own path in water, so the metric judges the GPU's path lengths.
+const absorbing = configurations(false).find((c) => c.name === ABSORPTION_CONFIG)!;
+const absorbedReference = quick ? null : await traceReference('absorption', BENCH_VIEWS[0]!, absorbing.water ?? {});
 
 // 2. The sweep, scored in every view.
 const kit = createHeadlessRenderer({ width: size, height: size });
 const results: Measurement[] = runSweep({ kit, views: references.map(({ view, scorer }) => ({ view, scorer })), time, rounds: quick ? 5 : 15, warmup: quick ? 2 : 4, quick, log: (line) => process.stderr.write(process.stderr.isTTY ? `\r${line}   ` : `${line}\n`) });
 if (process.stderr.isTTY) process.stderr.write('\n');
 const device = deviceRecord(kit);
+/** The default and the absorbing water in the default view, against the absorbing reference. */
+function scoreAgainstAbsorbed(): Record<string, ImageScore> | null {
+  if (!absorbedReference) return null;
+  const target = createViewTarget(kit);
+  const scores = Object.fromEntries(['Shoal default', ABSORPTION_CONFIG].map((name) => {
+    const built = build(configurations(false).find((c) => c.name === name)!, 1, time);
+    const undo = enterView(built.lake, BENCH_VIEWS[0]!);
+    kit.renderer.setRenderTarget(target);
+    kit.renderer.render(built.lake.scene, built.lake.camera);
+    const score = absorbedReference.scorer.score(kit.readPixels(target));
+    undo();
+    built.lake.dispose();
+    return [name, score];
+  }));
+  kit.renderer.setRenderTarget(null);
+  target.dispose();
+  return scores;
+}
+const againstAbsorbed = scoreAgainstAbsorbed();
 const user = await userScene(kit);
 kit.dispose();
 
@@ -129,7 +156,8 @@ try {
 }
 
 // 3. Outputs.
-const points = markPareto(results.map((r): ChartPoint => ({ name: r.name, ratio: r.ratioToFloor, error: r.score.frame.deltaE, kind: r.kind, pareto: false })));
+// the absorbing water is judged against its own reference (absorptionSection), not charted against the others'
+const points = markPareto(results.filter((r) => r.name !== ABSORPTION_CONFIG).map((r): ChartPoint => ({ name: r.name, ratio: r.ratioToFloor, error: r.score.frame.deltaE, kind: r.kind, pareto: false })));
 const find = (name: string): Measurement | undefined => results.find((r) => r.name === name);
 const shoal = find('Shoal default')!;
 const water2 = find('three Water2')!;
@@ -152,7 +180,7 @@ const goals = {
 const UNDERWATER_BOUND =
   "The underwater view is held to the same bound as the views from above, since the water draws every part of the model it shows: every ray meets the surface first (the water is the whole frame), and what it shows there is Snell's window (the refraction looked up along the bent ray, exact for the sky, off by parallax for near objects) and, past the critical angle of 48.6°, the lake bed's total reflection. The reference's residual there (0.17/255) is the smallest of the five views, so a looser bound would excuse error, not the reference's noise.";
 const referenceSummary = Object.fromEntries(references.map(({ view, image }) => [view.name, { residual: image.residual, seconds: image.seconds, cached: image.cached }]));
-const summary = { generated: new Date().toISOString(), quick, size, time, metric: 'whole-frame mean CIEDE2000, mean over the views', views: views.map((v) => v.name), references: referenceSummary, device, goals, results, pareto: points.filter((p) => p.pareto).map((p) => p.name), chromium: browserSweep, webgpu: webgpuSweep, userScene: { ...user.sweep, chromium: user.chromium, webgpu: user.webgpu } };
+const summary = { generated: new Date().toISOString(), quick, size, time, metric: 'whole-frame mean CIEDE2000, mean over the views', views: views.map((v) => v.name), references: referenceSummary, device, goals, results, pareto: points.filter((p) => p.pareto).map((p) => p.name), chromium: browserSweep, webgpu: webgpuSweep, userScene: { ...user.sweep, chromium: user.chromium, webgpu: user.webgpu }, absorption: absorbedReference && againstAbsorbed ? { reference: absorbedReference.image.residual, againstAbsorbingReference: againstAbsorbed } : null };
 writeFileSync(join(out, 'results.json'), `${JSON.stringify(summary, null, 2)}\n`);
 const svg = speedAccuracySVG(points, `Shoal: speed against accuracy (${size}², ${String(device.glRenderer)} / ${String(device.cpu)})`);
 writeFileSync(join(out, 'speed-vs-accuracy.svg'), svg);
@@ -193,6 +221,19 @@ function shorelineSection(): string[] {
     '## The soft shoreline',
     '',
     `\`shorelineWidth: 0.25\` fades the water into the bed it covers where that bed lies less than 0.25 below the surface (issue 17). The reference's model meets the land in a hard line, so what the bench shows is how far the fade moves the picture from it, and what the depth it reads costs: ${lookAgainstDefault(soft)}. It is a look, not accuracy: off by default.`,
+    '',
+  ];
+}
+
+/** Absorption's cost, and its error against the reference that absorbs over the same water, beside the constant opacity's. */
+function absorptionSection(): string[] {
+  const absorbed = find(ABSORPTION_CONFIG);
+  if (!absorbed || !againstAbsorbed) return [];
+  const [opaque, law] = [againstAbsorbed['Shoal default']!, againstAbsorbed[ABSORPTION_CONFIG]!];
+  return [
+    '## Absorption',
+    '',
+    `\`absorption: [0.45, 0.12, 0.07], waterOpacity: 0\` (the absorption of the demo's clear lake, with the default water colour) dims what the water shows by Beer–Lambert's law over the light's path in it, the rest becoming the water's colour (issue 17). The float64 reference absorbs over each traced ray's own path in water; in this view, from above, that is the refracted ray's path to the bed, so here the metric judges the GPU's path length (the opaque pass's depth behind the surface): against a reference of the default view traced with that absorption, the absorbing water's ΔE00 is ${law.water.deltaE.toFixed(2)} on the water (MAE ${law.water.mae.toFixed(4)}; whole frame ${law.frame.deltaE.toFixed(2)}), and the default's constant opacity of 0.35 ${opaque.water.deltaE.toFixed(2)} (MAE ${opaque.water.mae.toFixed(4)}; whole frame ${opaque.frame.deltaE.toFixed(2)}). Its cost: ${absorbed.ratioToFloor.toFixed(2)}× the floor against the default's ${shoal.ratioToFloor.toFixed(2)}× (one run). It is left out of the chart and the tables' Pareto front, whose references do not absorb. The reference: ![absorption](reference-absorption.png)`,
     '',
   ];
 }
@@ -300,6 +341,7 @@ const table = [
   ...Object.entries(shoal.views).map(([view, v]) => `| ${view} | ${v.water.deltaE.toFixed(2)} | ${v.water.deltaE95.toFixed(2)} | ${v.water.mae.toFixed(4)} | ${v.frame.deltaE.toFixed(2)} |`),
   '',
   ...accurateEndSection(),
+  ...absorptionSection(),
   ...shorelineSection(),
   ...causticsSection(),
   '## Goals (reported, not asserted)',

@@ -27,8 +27,8 @@ export function profilesFromResults(summary: BenchSummary): PromotedProfile[] {
   if (summary.quick) throw new Error('bench --promote: these results come from a --quick run; promote a full run only');
   return summary.results
     // the profiles serve both renderers: options WebGPURenderer lacks so far (lookups, samples,
-    // shorelineWidth, the terrain's caustics) are not profiles yet
-    .filter((r) => r.kind === 'shoal' && !('segments' in r.options) && !('reflectionSegments' in r.options) && !('bakeHeights' in r.options) && !('lookups' in r.options) && !('samples' in r.options) && !('shorelineWidth' in r.options) && !('caustics' in r.options) && summary.pareto.includes(r.name))
+    // shorelineWidth, absorption, the terrain's caustics) are not profiles yet
+    .filter((r) => r.kind === 'shoal' && !('segments' in r.options) && !('reflectionSegments' in r.options) && !('bakeHeights' in r.options) && !('lookups' in r.options) && !('samples' in r.options) && !('shorelineWidth' in r.options) && !('caustics' in r.options) && !('absorption' in r.options) && summary.pareto.includes(r.name))
     .map((r) => ({ name: r.name, error: Number(r.score.frame.deltaE.toFixed(3)), ratio: Number(r.ratioToFloor.toFixed(3)), options: r.options }));
 }
 

@@ -44,6 +44,8 @@ export function referenceSceneFromLake(lake: LakeScene): ReferenceScene {
       specularStrength: w.specularStrength.value,
       time: w.time.value,
       octaves: lake.water.material.octaves,
+      // only when set: a scene without it is described as it was
+      ...(w.absorption.value.lengthSq() > 0 ? { absorption: w.absorption.value.toArray() as Vec3 } : {}),
     },
     sky: { horizon: rgb(s.skyHorizon), zenith: rgb(s.skyZenith), sun: s.sunDirection.toArray() as Vec3, sunColor: rgb(s.sunColor) },
     camera: { position: lake.camera.position.toArray() as Vec3, inverseViewProjection: inverse.elements.slice() },

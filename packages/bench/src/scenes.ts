@@ -16,6 +16,9 @@ export interface Configuration {
   caustics?: number;
 }
 
+/** The configuration whose water absorbs: the bench traces it a reference of its own. */
+export const ABSORPTION_CONFIG = 'absorption';
+
 export function configurations(quick: boolean): Configuration[] {
   const shoal = (name: string, water: WaterSystemOptions = {}, segments?: number): Configuration => ({ name, kind: 'shoal', water, ...(segments ? { segments } : {}) });
   const full: Configuration[] = [
@@ -46,6 +49,9 @@ export function configurations(quick: boolean): Configuration[] {
     // the soft shoreline (issue 17): what fading the water into the bed by the shore costs, and how
     // far it moves the picture from the reference's hard line
     shoal('soft shoreline 0.25', { shorelineWidth: 0.25 }),
+    // Beer–Lambert absorption (issue 17), the demo's clear lake's: its cost, and (cli.ts) its
+    // error against a reference traced with the same absorption over each ray's own path
+    shoal(ABSORPTION_CONFIG, { absorption: [0.45, 0.12, 0.07], waterOpacity: 0 }),
     // caustics on the lake bed (issue 17): their cost, and how far they move the picture from the
     // reference, which lights the bed evenly
     { name: 'caustics', kind: 'shoal', water: {}, caustics: 1 },

@@ -3,16 +3,22 @@
 // approximations: exact Fresnel (eqs 2–4), the reflected ray traced against the terrain and the
 // sky, the refracted ray bent by Snell's law and traced to the lake bed, the terrain's true
 // height function instead of a mesh, the water's normals without any footprint filter (what the
-// filter must converge to), and 2×2 samples per water pixel. The water's composite is
+// filter must converge to), Beer–Lambert absorption (when the scene has it) over the length of
+// each path the light travels in water, and 2×2 samples per water pixel. The water's composite is
 // ./waterShade.ts, the mirror of shaders/water/shade.glsl.
 import { fbmGrad } from './simplex.js';
 import { normalize, perturbNormal, phong, skyColor, terrainColor, type Vec3 } from './surface.js';
 import { terrainHeight, type TerrainParameters } from './terrain.js';
+import { waterAbsorbed, waterTransmittance } from './absorption.js';
 import { waterShade } from './waterShade.js';
 
 export interface ReferenceScene {
   terrain: TerrainParameters & { size: number; shoreHeight: number; shoreBlend: number; colorNoiseScale: number; detailStrength: number; grass: Vec3; mud: Vec3; sand: Vec3; ambient: Vec3 };
-  water: { size: number; level: number; rippleScale: number; rippleSpeed: number; ripplePeriod: number; normalStrength: number; ior: number; waterColor: Vec3; waterOpacity: number; shininess: number; specularStrength: number; time: number; octaves: number };
+  water: {
+    size: number; level: number; rippleScale: number; rippleSpeed: number; ripplePeriod: number; normalStrength: number; ior: number; waterColor: Vec3; waterOpacity: number; shininess: number; specularStrength: number; time: number; octaves: number;
+    /** Beer–Lambert extinction per unit length per channel (absent: none), over every path the light travels in water. */
+    absorption?: Vec3;
+  };
   sky: { horizon: Vec3; zenith: Vec3; sun: Vec3; sunColor: Vec3 };
   camera: { position: Vec3; /** column-major 4×4: clip → world direction basis */ inverseViewProjection: number[] };
 }
@@ -29,6 +35,7 @@ export interface ReferenceImage {
 const add = (a: Vec3, b: Vec3): Vec3 => [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
 const scale = (a: Vec3, s: number): Vec3 => [a[0] * s, a[1] * s, a[2] * s];
 const dot = (a: Vec3, b: Vec3): number => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+const distance = (a: Vec3, b: Vec3): number => Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
 
 /** GLSL's refract(I, N, eta), or null past the critical angle. */
 export function refractRay(incident: Vec3, normal: Vec3, eta: number): Vec3 | null {
@@ -150,10 +157,18 @@ export class LakeReference {
     return this.shadeTerrain(add(origin, scale(dir, t)), scale(dir, -1));
   }
 
-  /** Colour along a ray under the water: the lake bed it meets, else deep water. */
-  private traceUnderwater(origin: Vec3, dir: Vec3): Vec3 {
+  /** `seen` at the end of `pathLength` of water: Beer–Lambert's share of it, the rest the water's colour (unchanged without absorption). */
+  private absorbed(seen: Vec3, pathLength: number): Vec3 {
+    const sigma = this.scene.water.absorption;
+    return sigma ? waterAbsorbed(seen, this.scene.water.waterColor, waterTransmittance(sigma, pathLength, 0)) : seen;
+  }
+
+  /** Colour along a ray under the water, started just off the surface point `surface`: the lake bed it meets (seen through the water from there), else deep water. */
+  private traceUnderwater(origin: Vec3, dir: Vec3, surface: Vec3): Vec3 {
     const t = this.traceTerrain(origin, dir);
-    return t === Infinity ? this.scene.water.waterColor : this.shadeTerrain(add(origin, scale(dir, t)), scale(dir, -1));
+    if (t === Infinity) return this.scene.water.waterColor;
+    const bed = add(origin, scale(dir, t));
+    return this.absorbed(this.shadeTerrain(bed, scale(dir, -1)), distance(bed, surface));
   }
 
   /** The water's normal at a point: the fBm bump at the looped ripple clock (as the shader). */
@@ -174,14 +189,16 @@ export class LakeReference {
       const p = add(origin, scale(dir, tWater));
       return Math.abs(p[0]) <= w.size / 2 && Math.abs(p[2]) <= w.size / 2;
     })();
+    const below = origin[1] < w.level;
     if (!onWater) {
-      if (tTerrain === Infinity) return { colour: skyColor(dir, this.scene.sky.sun, this.scene.sky.horizon, this.scene.sky.zenith, this.scene.sky.sunColor), water: false };
-      return { colour: this.shadeTerrain(add(origin, scale(dir, tTerrain)), scale(dir, -1)), water: false };
+      const seen = tTerrain === Infinity ? skyColor(dir, this.scene.sky.sun, this.scene.sky.horizon, this.scene.sky.zenith, this.scene.sky.sunColor) : this.shadeTerrain(add(origin, scale(dir, tTerrain)), scale(dir, -1));
+      // from below, what is met is seen through the water up to it, or up to the plane, where the
+      // ray leaves the water beside the square
+      return { colour: below ? this.absorbed(seen, tWater > 0 ? Math.min(tTerrain, tWater) : tTerrain) : seen, water: false };
     }
     const p = add(origin, scale(dir, tWater));
     const toEye = scale(dir, -1);
     // Seen from below, the surface's normal on the viewer's side points down (as the shader flips it).
-    const below = origin[1] < w.level;
     let n = this.waterNormal(p[0], p[2]);
     if (below) n = scale(n, -1);
     if (dot(n, toEye) < 1e-3) {
@@ -200,7 +217,7 @@ export class LakeReference {
     // and what is reflected there goes on mirrored in the plane; waterShade weighs that share.
     const crosses = below ? mirrored[1] > 0 : mirrored[1] < 0;
     const onward: Vec3 = crosses ? [mirrored[0], -mirrored[1], mirrored[2]] : mirrored;
-    const reflected = below ? this.traceUnderwater(add(p, side), onward) : this.traceOut(add(p, side), onward);
+    const reflected = below ? this.traceUnderwater(add(p, side), onward, p) : this.traceOut(add(p, side), onward);
     // The refracted ray (Snell; none past the critical angle, where the reflectance is 1): from
     // above, down to the lake bed or deep water; from below, up into the air (Snell's window).
     const n1 = below ? w.ior : 1;
@@ -217,14 +234,23 @@ export class LakeReference {
         const t = this.traceTerrain(add(p, beyond), ray);
         // nothing met beyond the surface is deep water: nothing of it transmitted
         if (t !== Infinity) {
-          behind = this.shadeTerrain(add(p, scale(ray, t)), scale(ray, -1));
-          transmittance = 1 - w.waterOpacity;
+          const hit = add(add(p, beyond), scale(ray, t));
+          const bed = this.shadeTerrain(hit, scale(ray, -1));
+          if (w.absorption) {
+            // Beer–Lambert over the refracted ray's own path to the bed (with waterOpacity's constant share)
+            behind = waterAbsorbed(bed, w.waterColor, waterTransmittance(w.absorption, distance(hit, p), w.waterOpacity));
+            transmittance = 1;
+          } else {
+            behind = bed;
+            transmittance = 1 - w.waterOpacity;
+          }
         }
       }
     }
     const s = this.scene.sky;
     const colour = waterShade({ facing: n, toEye, planeNormal: [0, 1, 0], below, ior: w.ior, exactFresnel: true, reflected, behind, transmittance, waterColor: w.waterColor, sunDirection: s.sun, sunColor: s.sunColor, specular: w.specularStrength, shininess: w.shininess, slopeVariance: 0 });
-    return { colour, water: true };
+    // from below, all the surface shows reaches the eye through the water between
+    return { colour: below ? this.absorbed(colour, tWater) : colour, water: true };
   }
 
   /** The camera ray through image point (sx, sy) of a width × height view, in pixels from the top left. */
