@@ -376,20 +376,31 @@ describe("the pack's lake scene (addons/shoal/demo/lake.tscn)", () => {
 
     describe("with caustics (issue 17: the same ripples focus the same sun on the same bed in both engines)", () => {
       const STRENGTH = 1;
+      const [TURN, SHIFT] = [30, [3, -2]] as const;
       let focused: GodotSceneResult;
+      let turned: GodotSceneResult;
       beforeAll(async () => {
         // the water hidden in both, so the bed is seen directly, not through each engine's refraction
         focused = await runGodotScene({ files: project('lake'), args: [`--clock=${CLOCK}`, `--caustics=${STRENGTH}`, '--hide-water'], width: SIZE, height: SIZE, timeoutMs: 150_000 });
-      }, 180_000);
+        turned = await runGodotScene({ files: project('lake'), args: [`--clock=${CLOCK}`, `--caustics=${STRENGTH}`, '--hide-water', `--water-turn=${TURN}`, `--water-shift=${SHIFT.join(',')}`], width: SIZE, height: SIZE, timeoutMs: 150_000 });
+      }, 330_000);
+      /** three's lake with the water hidden, its terrain's caustics under it (moved and turned as given), or none. */
+      const threeBed = (caustics: boolean, move: (water: THREE.Object3D) => void = () => {}, time = CLOCK): FloatImage =>
+        threeLake({ time }, ['water'], (lake) => {
+          move(lake.water);
+          if (caustics) lake.terrain.setCaustics(lake.water, STRENGTH);
+        });
+      /** The bed: the pixels three's caustics change (inside the water's square, below its plane), as the 'water' region. */
+      const bedOf = (lit: FloatImage, even: FloatImage): Uint8Array =>
+        Uint8Array.from(label, (l, p) => ([0, 1, 2].some((c) => Math.abs(lit.data[p * 4 + c]! - even.data[p * 4 + c]!) > 1e-3) ? 2 : l === 2 ? 3 : l));
 
       it("ShoalTerrain's caustics match three's terrain.setCaustics over the bed within the terrain's tolerance, and the even light does not", () => {
         expect(focused.done).toBe(true);
         expect(focused.errors).toEqual([]);
         const frame = sceneCanvas(focused, 'frame');
-        const expected = threeLake({}, ['water'], (lake) => lake.terrain.setCaustics(lake.water, STRENGTH));
-        const even = threeLake({}, ['water']);
-        // the bed: the pixels three's caustics change (the water's square, below its plane)
-        const bed = Uint8Array.from(label, (l, p) => ([0, 1, 2].some((c) => Math.abs(expected.data[p * 4 + c]! - even.data[p * 4 + c]!) > 1e-3) ? 2 : l === 2 ? 3 : l));
+        const expected = threeBed(true);
+        const even = threeBed(false);
+        const bed = bedOf(expected, even);
         const found = errors(frame, expected, bed);
         const unfocused = errors(frame, even, bed);
         // Measured over the bed's interior pixels (15,531 channel values): mean 0.43, p99 3.9 against
@@ -400,6 +411,28 @@ describe("the pack's lake scene (addons/shoal/demo/lake.tscn)", () => {
         expect(unfocused.water.mean).toBeGreaterThan(TOLERANCE.terrain.mean);
         // land above the water is lit evenly in both
         expect(found.terrain.mean).toBeLessThanOrEqual(TOLERANCE.terrain.mean);
+        // and the comparison can fail: three's pattern 0.3 s later is as far off as the even light
+        expect(errors(frame, threeBed(true, undefined, CLOCK + 0.3), bed).water.mean).toBeGreaterThan(TOLERANCE.terrain.mean);
+      }, 120_000);
+
+      it('follow a moved and turned water the same way (its plane frame, origin and square)', () => {
+        expect(turned.done).toBe(true);
+        expect(turned.errors).toEqual([]);
+        const frame = sceneCanvas(turned, 'frame');
+        const move = (water: THREE.Object3D): void => {
+          water.rotation.y = (TURN * Math.PI) / 180;
+          water.position.x += SHIFT[0];
+          water.position.z += SHIFT[1];
+        };
+        const expected = threeBed(true, move);
+        const bed = bedOf(expected, threeBed(false));
+        const found = errors(frame, expected, bed);
+        // measured mean 0.46 (p99 4.9) over 16,029 channel values; against the unmoved water's pattern 2.9
+        expect(found.water.checked).toBeGreaterThan(10_000);
+        expect(found.water.mean).toBeLessThanOrEqual(TOLERANCE.terrain.mean);
+        expect(found.water.p99).toBeLessThanOrEqual(TOLERANCE.terrain.p99);
+        // three's unmoved water's pattern is off: the frame is what agrees
+        expect(errors(frame, threeBed(true), bed).water.mean).toBeGreaterThan(TOLERANCE.terrain.mean);
       }, 120_000);
     });
 

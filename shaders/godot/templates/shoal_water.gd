@@ -13,7 +13,7 @@ const WATER_SHADER := preload("res://addons/shoal/water.gdshader")
 const WATER_LAYER := 1 << 19
 ## Nodes in this group get the water plane each frame — through their set_mirror_clip_plane(plane)
 ## (ShoalTerrain has one), or as `uniform vec4 mirror_clip_plane` of their material_override — and
-## discard what lies on the mirror's side of it (terrain.gdshader shows how).
+## discard what lies on the mirror's side of it (terrain_material.gdshaderinc shows how).
 const MIRROR_CLIPPED_GROUP := &"shoal_mirror_clipped"
 
 @export var size := Vector2(40.0, 40.0):

@@ -3,7 +3,8 @@ extends Node
 ## --frames=N frames (default 30), and hands over the frame (frame.png: the viewport's image; and
 ## the canvas as shown, "frame"), with --absorption=R,G,B (per metre; default none) on the water
 ## and --shoreline=W (metres of water depth; default 0), --foam=F (its foam's cover), --caustics=S
-## (the terrain's caustics under the water, strength S), --hide-water (the water still runs, unseen)
+## (the terrain's caustics under the water, strength S), --hide-water (the water still runs, unseen),
+## --water-turn=DEG (about y) and --water-shift=X,Z
 ## and, with --view=underwater, the camera where three.js's underwater view puts it.
 ## Then Godot's output transfer through the same viewport and
 ## environment: a screen-filling unshaded quad whose ALBEDO is a grey ramp, level
@@ -38,6 +39,11 @@ func _ready() -> void:
 		elif argument.begins_with("--caustics="):
 			$Lake/Terrain.caustics_water = $Lake/Water
 			$Lake/Terrain.caustics_strength = float(argument.get_slice("=", 1))
+		elif argument.begins_with("--water-turn="):
+			$Lake/Water.rotation_degrees.y = float(argument.get_slice("=", 1))
+		elif argument.begins_with("--water-shift="):
+			var shift := argument.get_slice("=", 1).split(",")
+			$Lake/Water.position += Vector3(float(shift[0]), 0.0, float(shift[1]))
 		elif argument == "--hide-water":
 			$Lake/Water.visible = false
 		elif argument.begins_with("--absorption="):

@@ -132,8 +132,12 @@ func _init() -> void:
 ## The caustics' water, followed: ShoalWater's plane frame, square, clock and ripples, each frame.
 func _process(_delta: float) -> void:
 	if not is_instance_valid(caustics_water):
+		# the water was freed: back to the even light, not a frozen pattern
+		caustics_water = null
 		return
 	var water := caustics_water
+	if not water.is_inside_tree():
+		return
 	_material.set_shader_parameter("caustics_world_to_water", Projection(water.global_transform.affine_inverse()))
 	_material.set_shader_parameter("caustics_half_size", water.size / 2.0)
 	_material.set_shader_parameter("caustics_plane_frame", water.plane_frame())
@@ -156,6 +160,12 @@ func _use_shader() -> void:
 		if not first:
 			_update_shape()
 	_material.set_shader_parameter("caustics_strength", caustics_strength if caustics_water != null else 0.0)
+	if is_inside_tree():
+		set_process(caustics_water != null)
+
+
+func _ready() -> void:
+	# Godot turns processing on at ready for a script with _process: only a terrain with caustics needs it
 	set_process(caustics_water != null)
 
 

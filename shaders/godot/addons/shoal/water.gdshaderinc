@@ -357,7 +357,7 @@ vec3 shoal_screenSpaceReflection(vec3 start, vec3 dir, mat3 viewRotation, mat4 p
 //   with a = 4σ²α the lobe is 1 + a and 1 + a (N·L)² times as wide (in variance) along the two,
 //   and its peak 1 / √((1 + a)(1 + a (N·L)²)) as high (Toksvig 2005; Olano & Baker 2010). Each
 //   direction keeps its own width: with φ⊥ the eye's angle out of the plane of incidence,
-//   lobe = (R·V)^(α/(1+a)) · exp(−α φ⊥²/2 · (1/(1 + a (N·L)²) − 1/(1 + a))) · peak. A low sun's
+//   lobe = (R·V)^(α/(1+a)) · exp(−α sin²φ⊥ / 2 · (1/(1 + a (N·L)²) − 1/(1 + a))) · peak. A low sun's
 //   glitter is a long streak towards the eye, which one exponent for both (their geometric mean)
 //   rounds off. At σ = 0 it is Phong's specular term (eqs 14–15) exactly.
 // in:  facing — the unit normal on the viewer's side (surface/face-viewer.glsl); toEye — unit,
