@@ -1,7 +1,7 @@
 import * as THREE from 'three';
 import { resolveChunks } from '@shoal/shaders';
 import { useEvaluator } from '../helpers/gpu';
-import { randomInputs } from '../helpers/random';
+import { randomInputs, seededRandom } from '../helpers/random';
 import { deviation, EPS32 } from '../helpers/tolerance';
 import { simplexNoiseGrad, edgeSafe, shoreFoam } from '@shoal/reference';
 
@@ -215,6 +215,143 @@ describe('shoal_edgeSafeUV and shoal_sampleEdgeSafe', () => {
       if (out[i * 4] !== row * width + column && !nearBoundary) mismatches++;
     }
     expect(mismatches).toBe(0);
+  });
+});
+
+describe('shoal_lookupSpread and shoal_sampleSpread (the reflection blurred by unresolved ripples)', () => {
+  const source = resolveChunks(['water/edge-safe.glsl', 'water/sample-edge-safe.glsl', 'water/lookup-spread.glsl']);
+  // the evaluator's second input texture (shoal_evalInputs1, NEAREST, 4096 texels a row): with
+  // 12,288 inputs it is 4096 × 3, and what it holds is the texture sampled
+  const width = 4096;
+  const rows = 3;
+  const n = width * rows;
+  const texelX = 1 / width;
+  const texelY = 1 / rows;
+
+  it('averages the 3 × 3 Gauss–Hermite taps where each edge-safe lookup lands, on 12,288 lookups of a random texture', () => {
+    const x = randomInputs(n, [[-0.02, 1.02], [0.05, 0.95], [0, 12 * texelX], [0, 0.2 * texelY]], 87);
+    const values = randomInputs(n, [[0, 1]], 89);
+    const offset = [0.004, -0.01];
+    const margin = 0.05;
+    const out = gpu.evaluate({
+      source,
+      expression: `shoal_sampleSpread(shoal_evalInputs1, x.xy, vec2(${offset[0]}, ${offset[1]}), x.zw, vec2(${texelX}, ${texelY}), ${margin}).x`,
+      inputs: x,
+      moreInputs: [values],
+    });
+    const texelAt = (u: number, v: number): number => values[(Math.floor(v * rows) * width + Math.floor(u * width)) * 4]!;
+    const nearBoundary = (u: number, v: number): boolean => Math.abs(u * width - Math.round(u * width)) < 1e-3 || Math.abs(v * rows - Math.round(v * rows)) < 1e-5;
+    let blurred = 0;
+    let compared = 0;
+    let failures = 0;
+    for (let i = 0; i < n; i++) {
+      const [u, v, su, sv] = [x[i * 4]!, x[i * 4 + 1]!, x[i * 4 + 2]!, x[i * 4 + 3]!];
+      let expected = 0;
+      let ambiguous = false;
+      if (su < 0.25 * texelX && sv < 0.25 * texelY) {
+        const [eu, ev] = [edgeSafe(u, offset[0]!, texelX, margin), edgeSafe(v, offset[1]!, texelY, margin)];
+        ambiguous = nearBoundary(eu, ev);
+        expected = texelAt(eu, ev);
+      } else {
+        blurred++;
+        const reach = margin + Math.sqrt(3) * Math.max(su, sv);
+        for (const i1 of [-1, 0, 1]) {
+          for (const j1 of [-1, 0, 1]) {
+            const weight = (i1 === 0 ? 2 / 3 : 1 / 6) * (j1 === 0 ? 2 / 3 : 1 / 6);
+            const eu = edgeSafe(u, offset[0]! + Math.sqrt(3) * su * i1, texelX, reach);
+            const ev = edgeSafe(v, offset[1]! + Math.sqrt(3) * sv * j1, texelY, reach);
+            ambiguous ||= nearBoundary(eu, ev);
+            expected += weight * texelAt(eu, ev);
+          }
+        }
+      }
+      if (ambiguous) continue;
+      compared++;
+      // nine products and sums of values ≤ 1, and the weights' own float32 rounding
+      if (!(Math.abs(out[i * 4]! - expected) <= 2e-6)) failures++;
+    }
+    expect(blurred).toBeGreaterThan(n * 0.9);
+    expect(compared).toBeGreaterThan(n * 0.9);
+    expect(failures).toBe(0);
+  });
+
+  it('blurs a sinusoid as a Gaussian of that spread does, exp(−(ωσ)²/2), within 0.005 for ωσ ≤ 1', () => {
+    // an independent model: the Gaussian blur's closed form on 0.5 + 0.4 sin(ωu), eight periods across
+    const omega = 2 * Math.PI * 8;
+    const x = randomInputs(n, [[0.1, 0.9], [0.5, 0.5], [0, 1 / omega]], 93);
+    for (let i = 0; i < n; i++) x[i * 4 + 1] = (Math.floor(i / width) + 0.5) / rows; // the lookups stay in their row
+    const wave = Float32Array.from({ length: n * 4 }, (_, k) => (k % 4 === 0 ? 0.5 + 0.4 * Math.sin(omega * ((Math.floor(k / 4) % width) + 0.5) * texelX) : 0));
+    const out = gpu.evaluate({ source, expression: `shoal_sampleSpread(shoal_evalInputs1, x.xy, vec2(0.0), vec2(x.z, 0.0), vec2(${texelX}, ${texelY}), 0.05).x`, inputs: x, moreInputs: [wave] });
+    const expected = Float64Array.from({ length: n * 4 }, (_, k) => (k % 4 === 0 ? 0.5 + 0.4 * Math.exp(-0.5 * (omega * x[k + 2]!) ** 2) * Math.sin(omega * x[k]!) : 0));
+    // the rule's own error: 0.4 · (2/3 + cos(√3 ωσ)/3 − exp(−(ωσ)²/2)) ≤ 0.0027 at ωσ = 1; the
+    // texture's steps: 0.4 · ω · texel / 2 = 0.0025
+    expect(deviation(out, expected, () => 0.0055, (k) => k % 4 === 0)).toMatchObject({ failures: 0 });
+  });
+
+  it('is the spread of the mirror law: reflected lookups of Gaussian slopes, in float64', () => {
+    // A camera pitched down by β over the plane y = 0 sees the surface at distance D at its view
+    // centre; there the facets' normals have slopes N(0, σ²) on each axis. Each reflects the view
+    // ray to what lies `reach` along it (Infinity: the sky); the mirror shows it where the camera
+    // sees the mirrored point (the mirror's image flipped). The standard deviation of those
+    // lookups (uv) is the law's; shoal_lookupSpread the model (perspective: P/2 per unit of
+    // x/depth; orthographic, 2 units wide and high: P/2 per unit across).
+    const cases = [
+      { pitch: 0.15, sigma: 0.02, reach: Infinity, eye: 10 },
+      { pitch: 0.35, sigma: 0.04, reach: Infinity, eye: 4 },
+      { pitch: 0.8, sigma: 0.03, reach: Infinity, eye: 30 },
+      { pitch: 1.3, sigma: 0.05, reach: Infinity, eye: 2 },
+      { pitch: 0.3, sigma: 0.04, reach: 3, eye: 12 },
+      { pitch: 0.6, sigma: 0.03, reach: 20, eye: 5 },
+      { pitch: 0.5, sigma: 0.03, reach: 4, eye: -1 }, // orthographic
+    ];
+    const focal = [1.2, 2.1];
+    const random = seededRandom(97);
+    const gauss = (): number => Math.sqrt(-2 * Math.log(1 - random())) * Math.cos(2 * Math.PI * random());
+    const dot = (a: number[], b: number[]): number => a[0]! * b[0]! + a[1]! * b[1]! + a[2]! * b[2]!;
+    const inputs = cases.map(({ pitch, sigma }) => [sigma * sigma, Math.sin(pitch), focal[0]!, focal[1]!]);
+    const more = cases.map(({ reach, eye }) => [Number.isFinite(reach) ? reach : -1, eye, 0, 0]);
+    const out = gpu.evaluate({ source, expression: 'vec4(shoal_lookupSpread(x.x, x.y, x.zw, x1.x, x1.y), 0.0, 0.0)', inputs, moreInputs: [more] });
+    cases.forEach(({ pitch, sigma, reach, eye }, c) => {
+      const forward = [0, -Math.sin(pitch), -Math.cos(pitch)];
+      const up = [0, Math.cos(pitch), -Math.sin(pitch)];
+      const right = [1, 0, 0];
+      const orthographic = eye < 0;
+      const distance = orthographic ? 10 : eye;
+      const surface = forward.map((f) => distance * f); // the camera at the origin
+      const samples = 40_000;
+      const u = new Float64Array(samples);
+      const v = new Float64Array(samples);
+      for (let k = 0; k < samples; k++) {
+        const [sx, sz] = [sigma * gauss(), sigma * gauss()];
+        const len = Math.hypot(sx, 1, sz);
+        const nrm = [-sx / len, 1 / len, -sz / len];
+        const d = dot(forward, nrm);
+        const r = forward.map((f, a) => f - 2 * d * nrm[a]!);
+        const m = [r[0]!, -r[1]!, r[2]!]; // the mirrored direction: the flat facet's is the view ray
+        if (Number.isFinite(reach)) {
+          // the mirrored point, seen from the camera
+          const p = surface.map((s0, a) => s0 + reach * m[a]!);
+          const depth = orthographic ? 1 : dot(p, forward);
+          u[k] = (0.5 * focal[0]! * dot(p, right)) / depth;
+          v[k] = (0.5 * focal[1]! * dot(p, up)) / depth;
+        } else {
+          u[k] = (0.5 * focal[0]! * dot(m, right)) / dot(m, forward);
+          v[k] = (0.5 * focal[1]! * dot(m, up)) / dot(m, forward);
+        }
+      }
+      const spread = (a: Float64Array): number => {
+        const mean = a.reduce((sum, x) => sum + x, 0) / samples;
+        return Math.sqrt(a.reduce((sum, x) => sum + (x - mean) ** 2, 0) / samples);
+      };
+      // the model is the law's first order in σ; 40,000 samples estimate a spread within ~1%
+      expect(Math.abs(out[c * 4]! / spread(u) - 1)).toBeLessThan(0.04);
+      expect(Math.abs(out[c * 4 + 1]! / spread(v) - 1)).toBeLessThan(0.04);
+    });
+  });
+
+  it('spreads nothing for the sky in an orthographic mirror, nor without unresolved slopes', () => {
+    const out = gpu.evaluate({ source, expression: 'vec4(shoal_lookupSpread(0.01, 0.5, vec2(1.5), -1.0, -1.0), shoal_lookupSpread(0.0, 0.5, vec2(1.5), 5.0, 3.0))', inputs: [[0, 0, 0, 0]] });
+    expect([...out]).toEqual([0, 0, 0, 0]);
   });
 });
 

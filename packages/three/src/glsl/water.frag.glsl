@@ -162,6 +162,15 @@ vec3 shoal_tracedReflectionUV(vec3 from, vec3 onward) {
   return vec3(uv, all(lessThanEqual(abs(clip.xy), vec2(clip.w))) ? 1.0 : 0.0);
 }
 
+// How far from the surface point `from` (world offset from the surface origin, as eyeOffset)
+// lies what the mirror shows at uv: its depth, unprojected; < 0 where it shows nothing (the sky).
+float shoal_reflectionReach(vec2 uv, vec3 from) {
+  float depth = texture2D(reflectionDepthMap, uv).x;
+  if (depth >= 1.0) return -1.0;
+  vec4 met = reflectionUnproject * vec4(uv * 2.0 - 1.0, depth * 2.0 - 1.0, 1.0);
+  return distance(met.xyz / met.w, from);
+}
+
 // Where the refraction holds what the facet's refracted ray meets (Snell's law, eq 1): from the
 // surface (`surface`, view space) along `bent` (view space) to the depth behind, by two secant
 // steps on the ray's depth against the depth seen there, from the point straight behind. What
@@ -235,7 +244,12 @@ vec3 shoal_waterAt(vec2 q, float footprint, vec2 clock, vec3 planeNormal, vec3 s
       vec3 onward = shoal_waterReflectedRay(facing, toEye, planeNormal, below);
       vec3 found = shoal_tracedReflectionUV(eyeOffset - vShoalToEye, onward);
       // what the ray meets outside the mirror's view is not in it: the sky along the ray there
-      reflected = found.z > 0.5 ? shoal_sampleEdgeSafe(reflectionMap, found.xy, vec2(0.0), reflectionTexel, margin).rgb : shoal_waterSky(onward);
+      // blurred by the ripples the pixel cannot resolve (water/lookup-spread.glsl), by how far
+      // what the ray meets lies from the surface (the mirror's depth there; nothing: far away)
+      float reach = shoal_reflectionReach(found.xy, eyeOffset - vShoalToEye);
+      vec2 spread = shoal_lookupSpread(ripple.w, abs(dot(toEye, planeNormal)), vec2(cameraProjection[0][0], cameraProjection[1][1]),
+                                       reach, isOrthographic ? -1.0 : length(vShoalToEye));
+      reflected = found.z > 0.5 ? shoal_sampleSpread(reflectionMap, found.xy, vec2(0.0), spread, reflectionTexel, margin).rgb : shoal_waterSky(onward);
       // Where the mirror shows sky along the ray, the mirrored eye may not see what the ray meets
       // (a tilted facet's low ray to a bank whose face the eye below the water sees from behind):
       // the camera itself may, in the opaque pass's image. The ray is marched against its depth
