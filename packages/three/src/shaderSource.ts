@@ -1,23 +1,19 @@
 // The materials' shader sources with Shoal's includes resolved here, per material: `#include
-// <shoal_noise>` and the other families (@shoal/shaders) and this package's own parts
+// <shoal_noise>` and the other families (@shoal/shaders' chunks, embedded at build time) and this package's own parts
 // (glsl/terrain-displacement.glsl, glsl/inverse-tone-mapping.glsl). Nothing is written into
 // three's global ShaderChunk, so two copies of Shoal in one page cannot overwrite each other's chunks.
-import { chunkFamilies, familySource, type ChunkFamily } from '@shoal/shaders';
+import { families } from './families.generated.js';
 import { glsl } from './glsl.generated.js';
 
 const parts: Record<string, string> = {
   shoal_terrain_displacement: glsl['terrain-displacement.glsl'],
   shoal_inverse_tone_mapping: glsl['inverse-tone-mapping.glsl'],
 };
-const families = new Map<string, string>();
-
 function includeOf(name: string): string | undefined {
   if (name in parts) return parts[name];
-  const family = name.slice('shoal_'.length) as ChunkFamily;
-  if (!name.startsWith('shoal_') || !chunkFamilies.includes(family)) return undefined;
-  let source = families.get(family);
-  if (source === undefined) families.set(family, (source = familySource(family)));
-  return source;
+  const family = name.slice('shoal_'.length);
+  // (embedded at build time, without comments: scripts/embed-shaders.mjs)
+  return name.startsWith('shoal_') && Object.hasOwn(families, family) ? families[family as keyof typeof families] : undefined;
 }
 
 /** `source` with every `#include <shoal_…>` replaced by its code (repeatedly: parts include families); three's own includes stay. */
