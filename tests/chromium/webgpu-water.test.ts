@@ -10,7 +10,8 @@ import type { Browser } from 'playwright-core';
 import { launchChromium, serveFolder } from '../helpers/browser';
 
 interface Frame { backend: string; refraction: string; reflectionPass?: string; pixels: number[]; mirrored: [number, number]; lastFrame?: Record<string, unknown>; memoryBefore?: Record<string, number>; memoryWith?: Record<string, number>; memoryLater?: Record<string, number>; memoryAfter?: Record<string, number> }
-interface Result { size: number; frames: Frame[]; errors: Errors; unsupported: string[]; webgpuOnly: Errors; setterErrors: string[]; lakeSize: number; lakes: Record<string, { webgl: number[]; webgpu: number[]; fallback: number[] }>; onChange: Record<string, Array<[string, boolean]>>; policy: Policy; mirror: Mirror[]; rippledFrames: Frame[]; screenSpaceFrames: Frame[]; screenSpaceBelow: Record<string, unknown>; terrain: TerrainHeights[]; terrainProxy: Record<string, number[]>; terrainOrthographic: number[][]; terrainShadows: { hills: Record<string, number[]>; boxShadow: number[]; boxNotReceived: number[] }; severalWaters: Record<string, WatersFrame> & { size: number }; sameFrame: SameFrame; setters: Record<string, string | number>; reuseFallbacks: Record<string, { lastFrame: Record<string, unknown>; pixel: number[]; greenPixels: number }>; splitScreens: SplitScreen[]; wrongRenderer: Record<string, string>; lakeLives: Array<{ backend: string; before: Record<string, number>; drawing: Record<string, number>; after: Record<string, number> }>; cameras: Array<{ backend: string; refraction: string; steady: number; crowded: number; after: number; lastFrame: Record<string, unknown> }>; error?: string }
+interface Result { size: number; frames: Frame[]; errors: Errors; unsupported: string[]; webgpuOnly: Errors; setterErrors: string[]; lakeSize: number; lakes: Record<string, { webgl: number[]; webgpu: number[]; fallback: number[] }>; onChange: Record<string, Array<[string, boolean]>>; policy: Policy; mirror: Mirror[]; rippledFrames: Frame[]; screenSpaceFrames: Frame[]; screenSpaceBelow: Record<string, unknown>; terrain: TerrainHeights[]; terrainProxy: Record<string, number[]>; terrainOrthographic: number[][]; terrainShadows: { hills: Record<string, number[]>; boxShadow: number[]; boxNotReceived: number[] }; severalWaters: Record<string, WatersFrame> & { size: number }; sameFrame: SameFrame; setters: Record<string, string | number>; reuseFallbacks: Record<string, { lastFrame: Record<string, unknown>; pixel: number[]; greenPixels: number }>; splitScreens: SplitScreen[]; wrongRenderer: Record<string, string>; absorption: AbsorptionFrames[]; lakeLives: Array<{ backend: string; before: Record<string, number>; drawing: Record<string, number>; after: Record<string, number> }>; cameras: Array<{ backend: string; refraction: string; steady: number; crowded: number; after: number; lastFrame: Record<string, unknown> }>; error?: string }
+interface AbsorptionFrames { backend: string; ramps: Record<string, Drawn>; below: Record<string, Drawn>; memoryBefore: Record<string, number>; memoryAfter: Record<string, number> }
 interface SplitScreen { backend: string; options: string; alone: number[][]; split: number[]; lastFrame: Record<string, unknown> }
 interface SameFrame { moved: number[]; movedFrame: Record<string, unknown>; fresh: number[]; calls: number[] }
 interface WatersFrame { renders: number; pixels: number[]; lastFrames: Array<Record<string, unknown>> }
@@ -452,4 +453,48 @@ it('under a plain background colour with nothing above, the water reflects that 
 
 it('rebuilding the shading (the octaves, twenty times) keeps one copy of the opaque pass', () => {
   expect(result.policy.texturesAfter).toBe(result.policy.texturesBefore);
+});
+
+describe('Beer–Lambert absorption on WebGPURenderer (issue 17), against the law computed here', () => {
+  // as tests/three/absorption.test.ts for WebGL: a white ramp bed 0.2 + 0.25 (x + 20) below flat,
+  // still water, seen straight down; each pixel is (1 − F) exp(−σ d) of the bed's light
+  const W = 96;
+  const HALF = 16;
+  const SIGMA = [0.1, 0.3, 0.6];
+  const encode = (v: number) => (v <= 0.0031308 ? 12.92 * v : 1.055 * v ** (1 / 2.4) - 0.055);
+  const decode = (v: number) => { const s = v / 255; return s <= 0.04045 ? s / 12.92 : ((s + 0.055) / 1.055) ** 2.4; };
+  // the exact Fresnel reflectance at normal incidence, 1 → 1.333
+  const F = ((1.333 - 1) / (1.333 + 1)) ** 2;
+  const cases = BACKENDS.flatMap((backend) => ['reuse', 'separate'].map((refraction) => [backend, refraction] as const));
+
+  it.each(cases)('%s, %s refraction: each pixel over the ramp is exp(−σ·d) of the bed\'s light, through 1 − F', (backend, refraction) => {
+    const frames = result.absorption.find((a) => a.backend === backend)!;
+    const { pixels, lastFrame } = frames.ramps[refraction]!;
+    expect(lastFrame).toMatchObject({ absorbed: true, refraction: refraction === 'separate', reusedOpaque: refraction === 'reuse' });
+    const row = W >> 1;
+    let worst = 0;
+    for (let column = 4; column < W - 4; column++) {
+      const x = -HALF + (2 * HALF * (column + 0.5)) / W;
+      const depth = 0.2 + 0.25 * (x + 20);
+      for (let c = 0; c < 3; c++) worst = Math.max(worst, Math.abs(pixels[(row * W + column) * 4 + c]! - 255 * encode((1 - F) * Math.exp(-SIGMA[c]! * depth))));
+    }
+    // two 8-bit roundings (the copy's or the half-float target's, and the output's) and the depth's precision
+    expect(worst).toBeLessThanOrEqual(1.5);
+  });
+
+  it.each(BACKENDS)('%s: from below, all the surface shows is dimmed by exp(−σ L) over the eye\'s 3 units of water', (backend) => {
+    const { below } = result.absorption.find((a) => a.backend === backend)!;
+    expect([below.clear!.lastFrame.absorbed, below.absorbed!.lastFrame.absorbed]).toEqual([false, true]);
+    const k = ((W >> 1) * W + (W >> 1)) * 4;
+    for (let c = 0; c < 3; c++) {
+      const ratio = decode(below.absorbed!.pixels[k + c]!) / decode(below.clear!.pixels[k + c]!);
+      // 8-bit sRGB: half a level is ≤ 1.5% of the dimmest (exp(−1.8) of the clear pixel) in linear light
+      expect(Math.abs(ratio / Math.exp(-3 * SIGMA[c]!) - 1)).toBeLessThan(0.03);
+    }
+  });
+
+  it.each(BACKENDS)('%s: the waters and the depth their refraction kept are freed', (backend) => {
+    const { memoryBefore, memoryAfter } = result.absorption.find((a) => a.backend === backend)!;
+    expect(memoryAfter).toEqual(memoryBefore);
+  });
 });

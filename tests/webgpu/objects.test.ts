@@ -125,10 +125,21 @@ it("with three's reflector() the WebGPU water refuses reflectionLayers, as an op
   mirrored.dispose();
 });
 
-it('the WebGPU water refuses absorption (it has no depth of what the refraction shows yet), and checks it as the WebGL one does', () => {
-  expect(errorOf(() => new webgpu.WaterSystem({ absorption: 0.3 }))).toBe("RangeError: WaterMaterial: absorption is not on WebGPURenderer yet (WebGLRenderer's WaterSystem has it): leave it 0 here");
+it('the WebGPU water takes absorption, turned on and off through its material, and checks it as the WebGL one does', () => {
   expect(errorOf(() => new webgpu.WaterSystem({ absorption: -1 }))).toBe(errorOf(() => new webgl.WaterSystem({ absorption: -1 })));
-  expect(errorOf(() => new webgpu.WaterSystem({ absorption: 0 }))).toBe('no error');
+  expect(errorOf(() => new webgpu.WaterSystem({ absorption: [0.1, 'x', 0] as never }))).toBe(errorOf(() => new webgl.WaterSystem({ absorption: [0.1, 'x', 0] as never })));
+  const water = new webgpu.WaterSystem({ absorption: 0.3 });
+  expect([water.material.absorbs, water.material.absorption.toArray()]).toEqual([true, [0.3, 0.3, 0.3]]);
+  water.material.absorption.set(1, 1, 1); // a copy: changes nothing
+  expect(water.material.absorption.toArray()).toEqual([0.3, 0.3, 0.3]);
+  const shading = water.material.colorNode;
+  water.material.absorption = [0.2, 0.4, 0.8]; // on already: the same shading, a new value
+  expect(water.material.colorNode).toBe(shading);
+  expect(water.material.uniforms.absorption.value.toArray()).toEqual([0.2, 0.4, 0.8]);
+  water.material.absorption = 0; // off: the shading is built again, without the path
+  expect([water.material.absorbs, water.material.colorNode === shading]).toEqual([false, false]);
+  expect(errorOf(() => { water.material.absorption = [0.2, -1, 0]; })).toBe(errorOf(() => { new webgl.WaterSystem().material.absorption = [0.2, -1, 0]; }));
+  water.dispose();
 });
 
 it('the WebGPU water refuses the soft shoreline and its foam (no depth of what the refraction shows yet), and checks them as the WebGL one does', () => {

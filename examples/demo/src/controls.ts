@@ -82,37 +82,38 @@ export function createControls(lake: DemoLake, renderer: DemoRenderer): GUI {
   ripples.add(lake.water, 'refraction', ['separate', 'reuse']).name('refraction');
   ripples.addColor(state, 'waterColor').name('water colour').onChange((hex: string) => water.waterColor.value.set(hex));
   ripples.add(water.waterOpacity, 'value', 0, 1, 0.01).name('water opacity');
-  // what only the WebGL water has so far (the WebGPU one throws for them)
+  // Beer–Lambert absorption, on either renderer's water
   const material = lake.water.material;
+  const start = material.absorption;
+  const waterLook = { water: 'default' as WaterLook, absorption: { r: start.x, g: start.y, b: start.z }, caustics: 0 };
+  const absorb = (): void => {
+    material.absorption = [waterLook.absorption.r, waterLook.absorption.g, waterLook.absorption.b];
+  };
+  ripples.add(waterLook.absorption, 'r', 0, 3, 0.01).name('absorption red').onChange(absorb);
+  ripples.add(waterLook.absorption, 'g', 0, 3, 0.01).name('absorption green').onChange(absorb);
+  ripples.add(waterLook.absorption, 'b', 0, 3, 0.01).name('absorption blue').onChange(absorb);
+  // what only the WebGL water has so far (the WebGPU one throws for them)
   const { terrain: bed, water: lit } = lake;
   if (material instanceof WaterMaterial && bed instanceof Terrain && lit instanceof WaterSystem) {
-    const start = material.absorption;
     const looks = { ...WATER_LOOKS, default: { waterColor: state.waterColor, waterOpacity: water.waterOpacity.value, absorption: [start.x, start.y, start.z], shorelineWidth: material.shorelineWidth, shoreFoam: material.shoreFoam, caustics: 0 } };
-    const look = { water: 'default' as WaterLook, absorption: { r: start.x, g: start.y, b: start.z }, caustics: 0 };
     // the sun's light on the bed as the ripples focus it (Terrain.setCaustics): off at 0
-    const focus = (): void => bed.setCaustics(look.caustics > 0 ? lit : null, look.caustics);
-    const absorb = (): void => {
-      material.absorption = [look.absorption.r, look.absorption.g, look.absorption.b];
-    };
-    ripples.add(look, 'water', Object.keys(WATER_LOOKS)).name('water look').onChange((name: WaterLook) => {
+    const focus = (): void => bed.setCaustics(waterLook.caustics > 0 ? lit : null, waterLook.caustics);
+    ripples.add(waterLook, 'water', Object.keys(WATER_LOOKS)).name('water look').onChange((name: WaterLook) => {
       const values = looks[name];
       state.waterColor = values.waterColor;
       water.waterColor.value.set(values.waterColor);
       water.waterOpacity.value = values.waterOpacity;
-      [look.absorption.r, look.absorption.g, look.absorption.b] = values.absorption;
+      [waterLook.absorption.r, waterLook.absorption.g, waterLook.absorption.b] = values.absorption;
       absorb();
       material.shorelineWidth = values.shorelineWidth;
       material.shoreFoam = values.shoreFoam;
-      look.caustics = values.caustics;
+      waterLook.caustics = values.caustics;
       focus();
       gui.controllersRecursive().forEach((controller) => controller.updateDisplay());
     });
-    ripples.add(look.absorption, 'r', 0, 3, 0.01).name('absorption red').onChange(absorb);
-    ripples.add(look.absorption, 'g', 0, 3, 0.01).name('absorption green').onChange(absorb);
-    ripples.add(look.absorption, 'b', 0, 3, 0.01).name('absorption blue').onChange(absorb);
     ripples.add(material, 'shorelineWidth', 0, 2, 0.01).name('shoreline width');
     ripples.add(material, 'shoreFoam', 0, 1, 0.01).name('shore foam');
-    ripples.add(look, 'caustics', 0, 1, 0.01).name('caustics').onChange(focus);
+    ripples.add(waterLook, 'caustics', 0, 1, 0.01).name('caustics').onChange(focus);
     ripples.add(material, 'lookups', ['offset', 'traced']).name('lookups');
     ripples.add(material, 'samples', 1, 6, 1).name('samples per axis');
   }

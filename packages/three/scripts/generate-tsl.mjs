@@ -27,6 +27,9 @@ export const TSL_CHUNKS = [
   'terrain/color.glsl',
   'noise/fbm.glsl',
   'water/screen-space-reflection.glsl',
+  'water/absorption.glsl',
+  'water/absorbed.glsl',
+  'water/view-from-depth.glsl',
 ];
 
 const packageDir = join(dirname(fileURLToPath(import.meta.url)), '..');

@@ -1,4 +1,4 @@
-import { HalfFloatType, RenderTarget, type Camera } from 'three/webgpu';
+import { DepthTexture, HalfFloatType, RenderTarget, type Camera } from 'three/webgpu';
 
 /** Frames a camera may go undrawn before its pass gives up its target and camera copy. */
 export const KEPT_FRAMES = 60;
@@ -42,10 +42,18 @@ export class PerCameraTargets {
     return this.entries.get(camera)?.target ?? null;
   }
 
-  /** The camera's half-float target, made at the given size on first use (copyOf first). */
-  makeTarget(camera: Camera, width: number, height: number): RenderTarget {
+  /**
+   * The camera's half-float target, made at the given size on first use (copyOf first); with
+   * `depth`, its depth a texture that can be sampled (and kept one while asked for).
+   */
+  makeTarget(camera: Camera, width: number, height: number, depth = false): RenderTarget {
     const entry = this.entries.get(camera)!;
-    entry.target ??= new RenderTarget(width, height, { type: HalfFloatType });
+    // a target drawn without a depth texture is made anew with one (three binds a target's depth once)
+    if (depth && entry.target && !entry.target.depthTexture) {
+      this.release(entry);
+      entry.target = null;
+    }
+    entry.target ??= new RenderTarget(width, height, { type: HalfFloatType, ...(depth ? { depthTexture: new DepthTexture(width, height) } : {}) });
     return entry.target;
   }
 
@@ -64,6 +72,7 @@ export class PerCameraTargets {
   private release(entry: Entry): void {
     if (!entry.target) return;
     this.released(entry.target);
+    entry.target.depthTexture?.dispose();
     entry.target.dispose();
   }
 }

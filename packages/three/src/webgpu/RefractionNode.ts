@@ -3,8 +3,8 @@
 // three's Refractor and the WebGL RefractionPass do; mirrorCamera.ts handles WebGPU's depth range),
 // sampled at the fragment's screen position like the opaque pass's image. A texture node (as
 // three's ReflectorNode is) whose pass runs before each render that draws the water.
-import { Node, NodeUpdateType, Plane, RenderTarget, TextureNode, Vector2, Vector3, type Camera, type Color, type Material, type NodeBuilder, type NodeFrame, type Object3D, type Renderer, type Scene } from 'three/webgpu';
-import { viewportUV } from 'three/tsl';
+import { DepthTexture, Matrix4, Node, NodeUpdateType, Plane, RenderTarget, TextureNode, Vector2, Vector3, type Camera, type Color, type Material, type NodeBuilder, type NodeFrame, type Object3D, type Renderer, type Scene } from 'three/webgpu';
+import { texture, uniform, viewportUV } from 'three/tsl';
 import { applyObliqueNearPlane, copyDrawingProperties, obliqueClipFits, waterClipPlane } from '../mirrorCamera.js';
 import { SideCull } from '../passes/SideCull.js';
 import { waterPasses } from './passDepth.js';
@@ -25,6 +25,8 @@ export interface RefractedSurface {
   readonly clipBias: number;
   /** Whether this render needs the refraction (the water's pass policy: something lies beyond the plane). */
   needed(frame: NodeFrame): boolean;
+  /** Whether the shading reads the depth of what the pass draws (the absorption's path). */
+  readonly needsDepth: boolean;
   /** Objects the pass never leaves out (the water surfaces, the sky). */
   ignores(object: Object3D): boolean;
   /** Hides, until showInPlane(), the other waters in its plane (none shows in its passes). */
@@ -63,7 +65,7 @@ class RefractionPassNode extends Node {
     if (oblique) applyObliqueNearPlane(view, this.clip);
 
     viewSize(renderer, this.surface.resolutionScale, _size);
-    const target = this.perCamera.makeTarget(camera, _size.x, _size.y);
+    const target = this.perCamera.makeTarget(camera, _size.x, _size.y, this.surface.needsDepth);
     target.setSize(_size.x, _size.y);
 
     const background = scene.background;
@@ -83,6 +85,11 @@ class RefractionPassNode extends Node {
       if (sky) sky.visible = skyVisible;
     });
     this.output.value = target.texture;
+    if (target.depthTexture) {
+      this.output.drawnDepth.value = target.depthTexture;
+      // the projection that drew it (oblique where the plane fit), for the points its depth holds
+      (this.output.projectionInverse.value as Matrix4).copy(view.projectionMatrix).invert();
+    }
     return undefined;
   }
 
@@ -97,11 +104,17 @@ export class RefractionNode extends TextureNode {
   private readonly pass: RefractionPassNode;
   /** What it samples before its first pass has drawn. */
   private readonly placeholder: RenderTarget;
+  private readonly placeholderDepth = new DepthTexture(1, 1);
+  /** The depth of what the pass drew (where the surface asks for it: `needsDepth`), and the inverse of the projection that drew it. */
+  readonly drawnDepth: TextureNode;
+  readonly projectionInverse: { value: Matrix4 };
 
   constructor(surface: RefractedSurface) {
     const placeholder = new RenderTarget(1, 1);
     super(placeholder.texture, viewportUV);
     this.placeholder = placeholder;
+    this.drawnDepth = texture(this.placeholderDepth) as unknown as TextureNode;
+    this.projectionInverse = uniform(new Matrix4()) as unknown as { value: Matrix4 };
     this.pass = new RefractionPassNode(this, surface);
   }
 
@@ -113,10 +126,12 @@ export class RefractionNode extends TextureNode {
   /** A pass's target is given up: sample the placeholder if it was this one's image. */
   released(target: RenderTarget): void {
     if (this.value === target.texture) this.value = this.placeholder.texture;
+    if (this.drawnDepth.value === target.depthTexture) this.drawnDepth.value = this.placeholderDepth;
   }
 
   override dispose(): void {
     this.pass.dispose();
+    this.placeholderDepth.dispose();
     this.placeholder.dispose();
     super.dispose();
   }

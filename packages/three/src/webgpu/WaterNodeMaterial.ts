@@ -4,11 +4,11 @@
 // only the plumbing water.frag.glsl does for WebGLRenderer: uniforms in, the two lookups, the
 // composite out.
 import { Color, DepthTexture, DoubleSide, Matrix3, MeshBasicNodeMaterial, Vector2, Vector3 } from 'three/webgpu';
-import { cameraProjectionMatrix, cameraViewMatrix, dot, float, fwidth, length, mat3, max, mix, normalize, reflect, refract, screenSize, screenUV, select, uniform, varying, vec2, vec3, vec4, viewport, viewportDepthTexture, viewportTexture, viewportUV, modelWorldMatrix, positionLocal } from 'three/tsl';
+import { cameraProjectionMatrix, cameraProjectionMatrixInverse, cameraViewMatrix, distance, dot, float, fwidth, length, mat3, max, mix, normalize, reflect, refract, screenSize, screenUV, select, uniform, varying, vec2, vec3, vec4, viewport, viewportDepthTexture, viewportTexture, viewportUV, modelWorldMatrix, positionLocal } from 'three/tsl';
 import type { WaterEnvironment } from '../WaterEnvironment.js';
 import type { FresnelMode, WaterMaterialOptions } from '../WaterMaterial.js';
 import { checkChoice, checkNumber } from '../options.js';
-import { resolveWaterMaterialOptions, WATER_MATERIAL_OWNER } from '../waterMaterialOptions.js';
+import { checkAbsorption, resolveWaterMaterialOptions, WATER_MATERIAL_OWNER } from '../waterMaterialOptions.js';
 import { shoalNodes, shoalNodesByOctaves } from './nodes.generated.js';
 
 /** A TSL uniform: a node whose `.value` is read each frame (the WebGL uniforms' `{ value }`, so a GUI binds either the same way). */
@@ -58,6 +58,19 @@ export interface WaterNodeUniforms {
   /** One texel of the reflection's target and of the drawing buffer, for the edge-safe lookups. */
   reflectionTexel: UniformValue<Vector2>;
   refractionTexel: UniformValue<Vector2>;
+  /** Beer–Lambert extinction per world unit, per channel (set it through the material's `absorption`). */
+  absorption: UniformValue<Vector3>;
+  /** 1: the depth of what the refraction shows is readable this frame (the absorption's path from above). */
+  behindDepthBound: UniformValue<number>;
+  /** (scale, bias) from a depth sample to NDC z: (1, 0) on WebGPU, (2, −1) on the WebGL2 fallback. */
+  behindNdcFromDepth: UniformValue<Vector2>;
+}
+
+/** The separate refraction's image, with the depth of what it drew and the inverse of the projection that drew it. */
+export interface RefractionSampler extends ReflectionSampler {
+  /** A node of the pass's depth at `uv` (the image's coordinates). */
+  depthAt(uv: unknown): unknown;
+  readonly projectionInverse: unknown;
 }
 
 /** Where the water's reflection comes from: a texture node sampled at a uv (three's reflector()), or none. */
@@ -78,7 +91,7 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
   private octaveCount: number;
   private reflectionSampler: ReflectionSampler | null = null;
   /** The separate refraction's image (a RefractionNode), or null. */
-  private refractionSampler: ReflectionSampler | null = null;
+  private refractionSampler: RefractionSampler | null = null;
   /** Whether the copy of the opaque pass is refracted where it serves ('reuse'), the sampler's image elsewhere. */
   private refractionReuses = true;
   /** The node that copies the opaque pass, and the textures it was seen to copy into (one per target drawn into). */
@@ -86,12 +99,12 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
   /** With the screen-space reflection: the node that copies the opaque pass's depth. */
   private depthCopy: { value: { dispose(): void }; defaultFramebuffer?: { dispose(): void } } | null = null;
   private screenSpace = false;
+  /** Whether the shading absorbs (absorption is not zero): the graph has the path's nodes. */
+  private absorbing = false;
   private readonly copyTextures = new Set<{ dispose(): void }>();
 
   constructor(options: WaterMaterialOptions = {}) {
     const o = resolveWaterMaterialOptions(options);
-    // not silently ignored: the WebGPU path has no depth of what the refraction shows yet
-    if (o.absorption.lengthSq() > 0) throw new RangeError(`${WATER_MATERIAL_OWNER}: absorption is not on WebGPURenderer yet (WebGLRenderer's WaterSystem has it): leave it 0 here`);
     if (o.lookups !== 'offset') throw new RangeError(`${WATER_MATERIAL_OWNER}: lookups '${o.lookups}' is not on WebGPURenderer yet (WebGLRenderer's WaterSystem has it): leave it 'offset' here`);
     if (o.shorelineWidth !== 0) throw new RangeError(`${WATER_MATERIAL_OWNER}: shorelineWidth is not on WebGPURenderer yet (WebGLRenderer's WaterSystem has it): leave it 0 here`);
     if (o.shoreFoam !== 0) throw new RangeError(`${WATER_MATERIAL_OWNER}: shoreFoam is not on WebGPURenderer yet (WebGLRenderer's WaterSystem has it): leave it 0 here`);
@@ -133,7 +146,11 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
       screenTexel: uniform(new Vector2(1 / 512, 1 / 512)),
       reflectionTexel: uniform(new Vector2(1 / 512, 1 / 512)),
       refractionTexel: uniform(new Vector2(1 / 512, 1 / 512)),
+      absorption: uniform(o.absorption.clone()),
+      behindDepthBound: uniform(0),
+      behindNdcFromDepth: uniform(new Vector2(1, 0)),
     } as unknown as WaterNodeUniforms;
+    this.absorbing = o.absorption.lengthSq() > 0;
     // seen from below too (the shading knows which side the camera is on); faded by scene.fog
     this.side = DoubleSide;
     this.fog = true;
@@ -178,6 +195,29 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
     this.compose();
   }
 
+  /**
+   * Beer–Lambert extinction per world unit, per channel (see WaterMaterial's option): set a number
+   * or [r, g, b]; turning it on or off rebuilds the shading once, changing it does not. The path
+   * from above ends at the depth of what the refraction shows (the copy of the opaque pass's, or
+   * the separate pass's); from below it is the eye's. Reads give a copy.
+   */
+  get absorption(): Vector3 {
+    return this.uniforms.absorption.value.clone();
+  }
+  set absorption(value: number | [number, number, number] | Vector3) {
+    const sigma = checkAbsorption(WATER_MATERIAL_OWNER, value);
+    this.uniforms.absorption.value.copy(sigma);
+    const on = sigma.lengthSq() > 0;
+    if (on === this.absorbing) return;
+    this.absorbing = on;
+    this.compose();
+  }
+
+  /** Whether the shading absorbs (absorption is not zero). */
+  get absorbs(): boolean {
+    return this.absorbing;
+  }
+
   /** Samples the reflection from `sampler` (WaterSystem hands over its reflector), or the analytic sky (null). */
   setReflection(sampler: ReflectionSampler | null): void {
     this.reflectionSampler = sampler;
@@ -188,7 +228,7 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
    * Refracts the image `sampler` gives (WaterSystem's RefractionNode), and with `reuse` the copy of
    * the opaque pass where `refractionFromPass` is 0; null: the copy alone.
    */
-  setRefraction(sampler: ReflectionSampler | null, reuse = sampler === null): void {
+  setRefraction(sampler: RefractionSampler | null, reuse = sampler === null): void {
     this.refractionSampler = sampler;
     this.refractionReuses = reuse;
     this.compose();
@@ -257,8 +297,31 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
     // (from below, nothing rendered: the sky along the refracted ray; past the critical angle the reflectance is 1)
     const nothingBehind = select(below, skyAlong(leaving), u.waterColor);
     const outOfView = fromBelow.and(along.z.lessThan(0.5)).and(dot(leaving, leaving).greaterThan(0));
-    const behind = select(refracting, select(outOfView, skyAlong(leaving), seen), nothingBehind);
-    const transmittance = select(refracting, float(1).sub(u.waterOpacity), select(below, float(1), float(0)));
+    let behind = select(refracting, select(outOfView, skyAlong(leaving), seen), nothingBehind);
+    let transmittance = select(refracting, float(1).sub(u.waterOpacity), select(below, float(1), float(0)));
+    // this point in view space (the camera at the origin)
+    const surfaceView: NodeValue = (viewRotation as NodeValue).mul(toEyeVarying.negate());
+    if (this.absorbing) {
+      // From above, Beer–Lambert over the light's path in water (water.frag.glsl): from the point
+      // the refraction shows (its depth, through the projection that drew it) to this point of the
+      // surface; what lies nearer than the surface (a ripple's lookup landing on an object in
+      // front) has none. The depth is the copy's where the copy is refracted, else the pass's.
+      const pointAt = (uv: NodeValue, depth: NodeValue, projectionInverse: NodeValue): NodeValue => n.shoal_viewFromDepth!(down(uv), depth, u.behindNdcFromDepth, projectionInverse);
+      const copied = (): NodeValue => {
+        this.depthCopy ??= (viewportDepthTexture as (...args: unknown[]) => NodeValue)(screenUV, null, new DepthTexture(1, 1));
+        const uv = refractedUV(viewportUV);
+        return pointAt(uv, (this.depthCopy as NodeValue).sample(inCopy(uv)).x, cameraProjectionMatrixInverse);
+      };
+      const drawn = (): NodeValue => {
+        const uv = refractedUV(sampler!.uvNode);
+        return pointAt(uv, (sampler!.depthAt(uv) as NodeValue).x, sampler!.projectionInverse);
+      };
+      const behindView = this.refractionReuses || !sampler ? (sampler ? select(u.refractionFromPass.lessThan(0.5), copied(), drawn()) : copied()) : drawn();
+      const path = select(length(behindView).lessThan(length(surfaceView)), float(0), distance(surfaceView, behindView));
+      const absorbs = refracting.and(below.not()).and(u.behindDepthBound.greaterThan(0.5));
+      behind = select(absorbs, n.shoal_waterAbsorbed!(behind, u.waterColor, n.shoal_waterTransmittance!(u.absorption, path, u.waterOpacity)), behind);
+      transmittance = select(absorbs, float(1), transmittance);
+    }
     const sky = skyAlong(n.shoal_waterReflectedRay!(facing, toEye, planeNormal, below));
     let reflected: NodeValue = sky;
     if (this.reflectionSampler) {
@@ -276,7 +339,14 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
       reflected = select(u.reflectionSource.greaterThan(1.5), select(found.z.greaterThan(0), mix(sky, onScreen, found.z), sky), reflected);
     }
     const exact = this.fresnelMode === 'exact';
-    this.colorNode = n.shoal_waterShade!(facing, toEye, planeNormal, below, u.ior, exact, reflected, behind, transmittance, u.waterColor, sun, u.sunColor, u.specularStrength, u.shininess, ripple.w);
+    let shaded = n.shoal_waterShade!(facing, toEye, planeNormal, below, u.ior, exact, reflected, behind, transmittance, u.waterColor, sun, u.sunColor, u.specularStrength, u.shininess, ripple.w);
+    if (this.absorbing) {
+      // from below, all the surface shows reaches the eye through the water between them (an
+      // orthographic camera's eye is its plane: the distance is along its axis)
+      const eyePath = select(u.orthographic.greaterThan(0.5), surfaceView.z.negate(), length(surfaceView));
+      shaded = select(below, n.shoal_waterAbsorbed!(shaded, u.waterColor, n.shoal_waterTransmittance!(u.absorption, eyePath, 0)), shaded);
+    }
+    this.colorNode = shaded;
     this.needsUpdate = true;
   }
 

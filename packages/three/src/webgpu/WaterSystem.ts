@@ -79,8 +79,8 @@ export class WaterSystem extends Object3D implements CoplanarWater {
   readonly qualityProfile: string | null;
   /** Decides which passes each frame needs (as the WebGL water's); replace it to decide otherwise. */
   passPolicy: PassPolicy;
-  /** What the last render of the water did (see the WebGL WaterSystem's): whether it sampled a reflection, the separate refraction, or the opaque pass's image. */
-  readonly lastFrame = { reflection: false, refraction: false, reusedOpaque: false, reflectionDrawn: false, reflectionDrawCalls: 0, reflectionCulled: 0, reflectionTexels: 0, screenSpaceReflection: false, reflectionShared: false };
+  /** What the last render of the water did (see the WebGL WaterSystem's): whether it sampled a reflection, the separate refraction, or the opaque pass's image, and whether its absorption had its path (`absorbed`: from below always, from above where the depth of what the refraction shows was readable). */
+  readonly lastFrame = { reflection: false, refraction: false, reusedOpaque: false, reflectionDrawn: false, reflectionDrawCalls: 0, reflectionCulled: 0, reflectionTexels: 0, screenSpaceReflection: false, reflectionShared: false, absorbed: false };
 
   private readonly plane = new Plane();
   /** The plane this frame's decision and passes use. */
@@ -359,6 +359,11 @@ export class WaterSystem extends Object3D implements CoplanarWater {
     const flat = !skyInScene && scene.background !== null && (scene.background as Color).isColor === true;
     uniforms.skyFlat.value = flat ? 1 : 0;
     if (flat) uniforms.skyFlatColor.value.copy(scene.background as Color);
+    // the absorption's path from above ends at the depth of what the refraction shows (none to be
+    // had from a logarithmic or reversed depth buffer: the constant opacity there, as on WebGL)
+    const depthBound = this.material.absorbs && refracting && query.cameraInFront && depthPlain;
+    uniforms.behindDepthBound.value = depthBound ? 1 : 0;
+    this.lastFrame.absorbed = this.material.absorbs && (depthBound || !query.cameraInFront);
     this.lastFrame.reflection = reflect;
     this.lastFrame.refraction = refracting && !reuse;
     this.lastFrame.reusedOpaque = refracting && reuse;
@@ -501,6 +506,9 @@ export class WaterSystem extends Object3D implements CoplanarWater {
           this.decide(frame);
           return this.lastFrame.refraction;
         },
+        get needsDepth() {
+          return water.material.absorbs;
+        },
         ignores: (object) => this.query.ignores(object),
         hideInPlane: (scene) => coplanarWaters.hide(this, scene),
         showInPlane: () => coplanarWaters.show(),
@@ -510,7 +518,7 @@ export class WaterSystem extends Object3D implements CoplanarWater {
     this.material.setRefraction({ uvNode: node.uvNode, sample: (uv) => {
       node.uvNode = uv as never;
       return node;
-    } }, mode === 'reuse');
+    }, depthAt: (uv) => node.drawnDepth.sample(uv as never), projectionInverse: node.projectionInverse }, mode === 'reuse');
   }
 
   /** Height of the water plane's origin in world space (as the WebGL WaterSystem's); setting it sets position.y. */
@@ -558,10 +566,11 @@ export class WaterSystem extends Object3D implements CoplanarWater {
     const [width, height] = [_size.x, _size.y];
     const refractionScale = this.lastFrame.refraction ? this.reflectionScale : 1;
     uniforms.refractionTexel.value.set(1 / Math.max(1, Math.round(width * refractionScale)), 1 / Math.max(1, Math.round(height * refractionScale)));
+    // a depth sample to NDC z: WebGPU's clip depth is [0, 1], OpenGL's (the WebGL2 fallback) [−1, 1]
+    const zeroToOne = renderer.coordinateSystem === WebGPUCoordinateSystem;
+    uniforms.behindNdcFromDepth.value.set(zeroToOne ? 1 : 2, zeroToOne ? 0 : -1);
     if (this.material.screenSpaceReflection) {
       uniforms.screenTexel.value.set(1 / width, 1 / height);
-      // a depth sample to NDC z: WebGPU's clip depth is [0, 1], OpenGL's (the WebGL2 fallback) [−1, 1]
-      const zeroToOne = renderer.coordinateSystem === WebGPUCoordinateSystem;
       uniforms.screenNdcFromDepth.value.set(zeroToOne ? 1 : 2, zeroToOne ? 0 : -1);
       const far = (camera as Camera & { far?: number }).far;
       uniforms.screenRayReach.value = typeof far === 'number' && far > 0 ? far : 1e4;

@@ -815,6 +815,90 @@ async function lakeWebGPU(forceWebGL: boolean, view: LakeView, stretched = false
   return pixels;
 }
 
+const RAMP = 96;
+const RAMP_HALF = 16;
+/**
+ * Beer–Lambert absorption (as tests/three/absorption.test.ts draws it for WebGL): flat, still water
+ * over a white ramp bed seen straight down (black sky, black water colour), each backend with
+ * each refraction; rows top-down. And from below: a white sky seen up through 3 units of water,
+ * with and without absorption.
+ */
+async function absorptionFrames(forceWebGL: boolean) {
+  const renderer = new WebGPURenderer({ forceWebGL });
+  await renderer.init();
+  renderer.setSize(RAMP, RAMP, false);
+  const isWebGPU = (renderer.backend as { isWebGPUBackend?: boolean }).isWebGPUBackend === true;
+  const read = async (target: RenderTarget | null): Promise<number[]> => {
+    if (target) return Array.from((await renderer.readRenderTargetPixelsAsync(target, 0, 0, RAMP, RAMP)) as Uint8Array);
+    const copy = document.createElement('canvas');
+    copy.width = copy.height = RAMP;
+    const context = copy.getContext('2d')!;
+    context.drawImage(renderer.domElement, 0, 0);
+    return Array.from(context.getImageData(0, 0, RAMP, RAMP).data);
+  };
+  const draw = async (scene: THREE.Scene, camera: THREE.Camera, w: GPUWaterSystem) => {
+    // on the fallback, the canvas (three r187 leaves a target's copy of the opaque pass empty there)
+    const target = isWebGPU ? new RenderTarget(RAMP, RAMP) : null;
+    if (target) target.texture.colorSpace = THREE.SRGBColorSpace;
+    renderer.setRenderTarget(target);
+    renderer.render(scene, camera);
+    await new Promise(requestAnimationFrame);
+    renderer.render(scene, camera);
+    const pixels = await read(target);
+    const lastFrame = { ...w.lastFrame };
+    w.dispose();
+    target?.dispose();
+    return { pixels, lastFrame };
+  };
+  const ramps: Record<string, { pixels: number[]; lastFrame: Record<string, unknown> }> = {};
+  // counted from a frame of nothing (the renderer's own output target on the fallback is made there)
+  const empty = new THREE.Scene();
+  const still = new THREE.OrthographicCamera();
+  // (into a target of its own on WebGPU, as the frames are: the canvas is never configured there)
+  const emptyTarget = isWebGPU ? new RenderTarget(RAMP, RAMP) : null;
+  renderer.setRenderTarget(emptyTarget);
+  renderer.render(empty, still);
+  await new Promise(requestAnimationFrame);
+  const memoryBefore = { ...renderer.info.memory };
+  for (const refraction of ['reuse', 'separate'] as const) {
+    const scene = new THREE.Scene();
+    scene.background = new THREE.Color(0x000000);
+    const bed = new THREE.Mesh(new THREE.PlaneGeometry(40, 40).rotateX(-Math.PI / 2), new THREE.MeshBasicMaterial({ color: 0xffffff }));
+    bed.geometry.rotateZ(-Math.atan(0.25));
+    bed.position.set(0, -(0.2 + 0.25 * 20), 0); // 0.2 deep at x = −20, 0.25 deeper a unit
+    const w = new GPUWaterSystem({ size: 40, resolutionScale: 1, rippleStrength: 0, normalStrength: 0, specularStrength: 0, waterColor: 0x000000, waterOpacity: 0, fresnel: 'exact', refraction, absorption: [0.1, 0.3, 0.6] });
+    scene.add(bed, w);
+    const camera = new THREE.OrthographicCamera(-RAMP_HALF, RAMP_HALF, RAMP_HALF, -RAMP_HALF, 0.1, 100);
+    camera.position.set(0, 30, 0);
+    camera.up.set(0, 0, -1);
+    camera.lookAt(0, 0, 0);
+    camera.updateMatrixWorld();
+    ramps[refraction] = await draw(scene, camera, w);
+    bed.geometry.dispose();
+    bed.material.dispose();
+  }
+  const below: Record<string, { pixels: number[]; lastFrame: Record<string, unknown> }> = {};
+  for (const absorption of [0, [0.1, 0.3, 0.6]] as const) {
+    const scene = new THREE.Scene();
+    scene.background = new THREE.Color(0xffffff);
+    const w = new GPUWaterSystem({ size: 40, rippleStrength: 0, normalStrength: 0, specularStrength: 0, waterColor: 0x000000, waterOpacity: 0, fresnel: 'exact', absorption: absorption as never });
+    scene.add(w);
+    const camera = new THREE.OrthographicCamera(-RAMP_HALF, RAMP_HALF, RAMP_HALF, -RAMP_HALF, 0.1, 100);
+    camera.position.set(0, -3, 0);
+    camera.up.set(0, 0, 1);
+    camera.lookAt(0, 0, 0);
+    camera.updateMatrixWorld();
+    below[absorption === 0 ? 'clear' : 'absorbed'] = await draw(scene, camera, w);
+  }
+  renderer.setRenderTarget(emptyTarget);
+  renderer.render(empty, still);
+  await new Promise(requestAnimationFrame);
+  const memoryAfter = { ...renderer.info.memory };
+  emptyTarget?.dispose();
+  renderer.dispose();
+  return { backend: isWebGPU ? 'WebGPU' : 'WebGL2 fallback', ramps, below, memoryBefore, memoryAfter };
+}
+
 const BAD_OPTIONS: Array<Record<string, unknown>> = [
   { size: -1 }, { size: 'big' }, { level: Number.NaN }, { resolutionScale: 2 }, { rippleStrength: 0.5 }, { ior: 0.5 }, { waterOpacity: 1.5 },
   { fresnel: 'wrong' }, { octaves: 7 }, { waterColor: 'not a colour' }, { sunDirection: [0, 0, 0] }, { shininess: 0 }, { unknownOption: 1 },
@@ -853,6 +937,7 @@ async function run() {
     splitScreens.push(await splitScreen(forceWebGL, rippled, 'reuse'), await splitScreen(forceWebGL, rippled, 'separate'), await splitScreen(forceWebGL, screenSpace, 'reuse'), await splitScreen(forceWebGL, rippled, 'reuse', 'reflector'));
   }
   const lakeLives = [await lakeLife(false), await lakeLife(true)];
+  const absorption = [await absorptionFrames(false), await absorptionFrames(true)];
   const wrongRenderer = await wrongRenderers();
   const cameras = [];
   for (const forceWebGL of [false, true]) for (const refraction of ['reuse', 'separate'] as const) cameras.push(await manyCameras(forceWebGL, refraction));
@@ -860,7 +945,7 @@ async function run() {
   // and the default view with the terrain stretched unevenly (its normals through the normal matrix)
   lakes.stretched = { webgl: lakeWebGL('default', true), webgpu: await lakeWebGPU(false, 'default', true), fallback: await lakeWebGPU(true, 'default', true) };
   for (const view of ['default', 'grazing', 'topDown', 'underwater'] as const) lakes[view] = { webgl: lakeWebGL(view), webgpu: await lakeWebGPU(false, view), fallback: await lakeWebGPU(true, view) };
-  return { size: SIZE, lakeSize: LAKE, frames, errors, unsupported, webgpuOnly, setterErrors, lakes, onChange, policy, mirror, rippledFrames, screenSpaceFrames, screenSpaceBelow: await screenSpaceBelow(), terrain: [await terrainHeights(false), await terrainHeights(true)], terrainProxy: await terrainProxy(), terrainOrthographic: await terrainOrthographic(), terrainShadows: await terrainShadows(), severalWaters: await severalWaters(), sameFrame: await sameFrameAndHeights(), setters: setterChecks(), reuseFallbacks: await reuseFallbacks(), splitScreens, cameras, lakeLives, wrongRenderer };
+  return { size: SIZE, lakeSize: LAKE, frames, errors, unsupported, webgpuOnly, setterErrors, lakes, onChange, policy, mirror, rippledFrames, screenSpaceFrames, screenSpaceBelow: await screenSpaceBelow(), terrain: [await terrainHeights(false), await terrainHeights(true)], terrainProxy: await terrainProxy(), terrainOrthographic: await terrainOrthographic(), terrainShadows: await terrainShadows(), severalWaters: await severalWaters(), sameFrame: await sameFrameAndHeights(), setters: setterChecks(), reuseFallbacks: await reuseFallbacks(), splitScreens, cameras, lakeLives, wrongRenderer, absorption };
 }
 
 run().then(
