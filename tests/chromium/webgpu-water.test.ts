@@ -400,7 +400,7 @@ it('reflectionLayers leaves a layer out of the mirror, and only there', () => {
 // reflector, the underwater view was 80 levels off (it reflected the sky). 'stretched': the default
 // view with the terrain scaled (1.6, 1, 0.7); its normals through the model matrix instead of the
 // normal matrix put it at 1.02 levels mean (tried).
-const LAKE_BOUNDS: Record<string, [number, number]> = { default: [0.25, 0.003], stretched: [0.25, 0.003], topDown: [0.3, 0.003], underwater: [0.4, 0.003], grazing: [1.2, 0.02] };
+const LAKE_BOUNDS: Record<string, [number, number]> = { default: [0.25, 0.003], stretched: [0.25, 0.003], absorbing: [0.25, 0.003], topDown: [0.3, 0.003], underwater: [0.4, 0.003], grazing: [1.2, 0.02] };
 const LAKE_CASES = Object.keys(LAKE_BOUNDS).flatMap((view) => [['WebGPU', 'webgpu', view], ['WebGL2 fallback', 'fallback', view]] as const);
 it.each(LAKE_CASES)('on %s, the lake (water, terrain and sky) matches the WebGL lake on the same camera (%s, %s view)', (_backend, key, view) => {
   const { webgl } = result.lakes[view]!;
@@ -470,7 +470,8 @@ describe('Beer–Lambert absorption on WebGPURenderer (issue 17), against the la
   it.each(cases)('%s, %s refraction: each pixel over the ramp is exp(−σ·d) of the bed\'s light, through 1 − F', (backend, refraction) => {
     const frames = result.absorption.find((a) => a.backend === backend)!;
     const { pixels, lastFrame } = frames.ramps[refraction]!;
-    expect(lastFrame).toMatchObject({ absorbed: true, refraction: refraction === 'separate', reusedOpaque: refraction === 'reuse' });
+    // (with the mirror drawing too: a box above the water, away from the row compared)
+    expect(lastFrame).toMatchObject({ absorbed: true, refraction: refraction === 'separate', reusedOpaque: refraction === 'reuse', reflectionDrawn: true });
     const row = W >> 1;
     let worst = 0;
     for (let column = 4; column < W - 4; column++) {

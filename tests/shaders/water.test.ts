@@ -229,7 +229,7 @@ describe('shoal_lookupSpread and shoal_sampleSpread (the reflection blurred by u
   const texelY = 1 / rows;
 
   it('averages the 3 × 3 Gauss–Hermite taps where each edge-safe lookup lands, on 12,288 lookups of a random texture', () => {
-    const x = randomInputs(n, [[-0.02, 1.02], [0.05, 0.95], [0, 12 * texelX], [0, 0.2 * texelY]], 87);
+    const x = randomInputs(n, [[-0.02, 1.02], [0.05, 0.95], [0, 12 * texelX], [0, 0.6 * texelY]], 87);
     const values = randomInputs(n, [[0, 1]], 89);
     const offset = [0.004, -0.01];
     const margin = 0.05;

@@ -55,7 +55,7 @@ export interface WaterMaterialOptions {
    * Beer–Lambert absorption: the extinction per world unit of the light crossing the water, one
    * number for every channel or [r, g, b], each in [0, 1000]; the light lost becomes waterColor
    * (the water's scattered colour). Multiplies the constant 1 − waterOpacity (set that to 0 for
-   * the law alone). Default 0: none. WebGLRenderer so far (the WebGPU water throws for it).
+   * the law alone). Default 0: none. On WebGLRenderer and WebGPURenderer alike.
    */
   absorption?: number | [number, number, number] | Vector3;
   /**

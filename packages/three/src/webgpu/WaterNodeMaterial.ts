@@ -3,8 +3,8 @@
 // generated from the GLSL chunks (nodes.generated.ts), never written again by hand. This file is
 // only the plumbing water.frag.glsl does for WebGLRenderer: uniforms in, the two lookups, the
 // composite out.
-import { Color, DepthTexture, DoubleSide, Matrix3, MeshBasicNodeMaterial, Vector2, Vector3 } from 'three/webgpu';
-import { cameraProjectionMatrix, cameraProjectionMatrixInverse, cameraViewMatrix, distance, dot, float, fwidth, length, mat3, max, mix, normalize, reflect, refract, screenSize, screenUV, select, uniform, varying, vec2, vec3, vec4, viewport, viewportDepthTexture, viewportTexture, viewportUV, modelWorldMatrix, positionLocal } from 'three/tsl';
+import { Color, DepthTexture, DoubleSide, Matrix3, Matrix4, MeshBasicNodeMaterial, Vector2, Vector3 } from 'three/webgpu';
+import { cameraProjectionMatrix, cameraViewMatrix, distance, dot, float, fwidth, length, mat3, max, mix, normalize, reflect, refract, screenSize, screenUV, select, uniform, varying, vec2, vec3, vec4, viewport, viewportDepthTexture, viewportTexture, viewportUV, modelWorldMatrix, positionLocal } from 'three/tsl';
 import type { WaterEnvironment } from '../WaterEnvironment.js';
 import type { FresnelMode, WaterMaterialOptions } from '../WaterMaterial.js';
 import { checkChoice, checkNumber } from '../options.js';
@@ -64,6 +64,8 @@ export interface WaterNodeUniforms {
   behindDepthBound: UniformValue<number>;
   /** (scale, bias) from a depth sample to NDC z: (1, 0) on WebGPU, (2, −1) on the WebGL2 fallback. */
   behindNdcFromDepth: UniformValue<Vector2>;
+  /** The camera's projection, inverted on the CPU each render (an app may write projectionMatrix without its inverse). */
+  cameraProjectionInverse: UniformValue<Matrix4>;
 }
 
 /** The separate refraction's image, with the depth of what it drew and the inverse of the projection that drew it. */
@@ -149,6 +151,7 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
       absorption: uniform(o.absorption.clone()),
       behindDepthBound: uniform(0),
       behindNdcFromDepth: uniform(new Vector2(1, 0)),
+      cameraProjectionInverse: uniform(new Matrix4()),
     } as unknown as WaterNodeUniforms;
     this.absorbing = o.absorption.lengthSq() > 0;
     // seen from below too (the shading knows which side the camera is on); faded by scene.fog
@@ -310,7 +313,7 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
       const copied = (): NodeValue => {
         this.depthCopy ??= (viewportDepthTexture as (...args: unknown[]) => NodeValue)(screenUV, null, new DepthTexture(1, 1));
         const uv = refractedUV(viewportUV);
-        return pointAt(uv, (this.depthCopy as NodeValue).sample(inCopy(uv)).x, cameraProjectionMatrixInverse);
+        return pointAt(uv, (this.depthCopy as NodeValue).sample(inCopy(uv)).x, u.cameraProjectionInverse);
       };
       const drawn = (): NodeValue => {
         const uv = refractedUV(sampler!.uvNode);

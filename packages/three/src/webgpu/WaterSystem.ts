@@ -569,6 +569,7 @@ export class WaterSystem extends Object3D implements CoplanarWater {
     // a depth sample to NDC z: WebGPU's clip depth is [0, 1], OpenGL's (the WebGL2 fallback) [−1, 1]
     const zeroToOne = renderer.coordinateSystem === WebGPUCoordinateSystem;
     uniforms.behindNdcFromDepth.value.set(zeroToOne ? 1 : 2, zeroToOne ? 0 : -1);
+    uniforms.cameraProjectionInverse.value.copy(camera.projectionMatrix).invert();
     if (this.material.screenSpaceReflection) {
       uniforms.screenTexel.value.set(1 / width, 1 / height);
       uniforms.screenNdcFromDepth.value.set(zeroToOne ? 1 : 2, zeroToOne ? 0 : -1);

@@ -766,12 +766,12 @@ async function wrongRenderers() {
 const LAKE = 128;
 
 /** The paper's lake at t = 2 s in the default view, by each path; rows top-down. */
-function lakeWebGL(view: LakeView, stretched = false): number[] {
+function lakeWebGL(view: LakeView, stretched = false, water: Record<string, unknown> = {}): number[] {
   const renderer = new THREE.WebGLRenderer();
   renderer.setSize(LAKE, LAKE, false);
   const target = new THREE.WebGLRenderTarget(LAKE, LAKE);
   target.texture.colorSpace = THREE.SRGBColorSpace;
-  const lake = createGLLake({ time: 2, view });
+  const lake = createGLLake({ time: 2, view, water });
   if (stretched) lake.terrain.scale.set(1.6, 1, 0.7);
   renderer.setRenderTarget(target);
   renderer.render(lake.scene, lake.camera);
@@ -786,14 +786,14 @@ function lakeWebGL(view: LakeView, stretched = false): number[] {
   return out;
 }
 
-async function lakeWebGPU(forceWebGL: boolean, view: LakeView, stretched = false): Promise<number[]> {
+async function lakeWebGPU(forceWebGL: boolean, view: LakeView, stretched = false, water: Record<string, unknown> = {}): Promise<number[]> {
   const renderer = new WebGPURenderer({ forceWebGL });
   await renderer.init();
   renderer.setSize(LAKE, LAKE, false);
   const isWebGPU = (renderer.backend as { isWebGPUBackend?: boolean }).isWebGPUBackend === true;
   const target = isWebGPU ? new RenderTarget(LAKE, LAKE) : null;
   if (target) target.texture.colorSpace = THREE.SRGBColorSpace;
-  const lake = createGPULake({ time: 2, view });
+  const lake = createGPULake({ time: 2, view, water });
   if (stretched) lake.terrain.scale.set(1.6, 1, 0.7);
   renderer.setRenderTarget(target);
   renderer.render(lake.scene, lake.camera);
@@ -867,7 +867,10 @@ async function absorptionFrames(forceWebGL: boolean) {
     bed.geometry.rotateZ(-Math.atan(0.25));
     bed.position.set(0, -(0.2 + 0.25 * 20), 0); // 0.2 deep at x = −20, 0.25 deeper a unit
     const w = new GPUWaterSystem({ size: 40, resolutionScale: 1, rippleStrength: 0, normalStrength: 0, specularStrength: 0, waterColor: 0x000000, waterOpacity: 0, fresnel: 'exact', refraction, absorption: [0.1, 0.3, 0.6] });
-    scene.add(bed, w);
+    // something above the water, away from the rows compared: the mirror draws this frame too
+    const above = new THREE.Mesh(new THREE.BoxGeometry(2, 2, 2), new THREE.MeshBasicMaterial({ color: 0xff0000 }));
+    above.position.set(0, 2, -12);
+    scene.add(bed, w, above);
     const camera = new THREE.OrthographicCamera(-RAMP_HALF, RAMP_HALF, RAMP_HALF, -RAMP_HALF, 0.1, 100);
     camera.position.set(0, 30, 0);
     camera.up.set(0, 0, -1);
@@ -876,6 +879,8 @@ async function absorptionFrames(forceWebGL: boolean) {
     ramps[refraction] = await draw(scene, camera, w);
     bed.geometry.dispose();
     bed.material.dispose();
+    above.geometry.dispose();
+    above.material.dispose();
   }
   const below: Record<string, { pixels: number[]; lastFrame: Record<string, unknown> }> = {};
   for (const absorption of [0, [0.1, 0.3, 0.6]] as const) {
@@ -944,6 +949,9 @@ async function run() {
   const lakes: Record<string, { webgl: number[]; webgpu: number[]; fallback: number[] }> = {};
   // and the default view with the terrain stretched unevenly (its normals through the normal matrix)
   lakes.stretched = { webgl: lakeWebGL('default', true), webgpu: await lakeWebGPU(false, 'default', true), fallback: await lakeWebGPU(true, 'default', true) };
+  // and the clear lake's absorption (perspective, the opaque copy's depth, the mirror drawing too)
+  const absorbing = { absorption: [0.45, 0.12, 0.07], waterOpacity: 0 };
+  lakes.absorbing = { webgl: lakeWebGL('default', false, absorbing), webgpu: await lakeWebGPU(false, 'default', false, absorbing), fallback: await lakeWebGPU(true, 'default', false, absorbing) };
   for (const view of ['default', 'grazing', 'topDown', 'underwater'] as const) lakes[view] = { webgl: lakeWebGL(view), webgpu: await lakeWebGPU(false, view), fallback: await lakeWebGPU(true, view) };
   return { size: SIZE, lakeSize: LAKE, frames, errors, unsupported, webgpuOnly, setterErrors, lakes, onChange, policy, mirror, rippledFrames, screenSpaceFrames, screenSpaceBelow: await screenSpaceBelow(), terrain: [await terrainHeights(false), await terrainHeights(true)], terrainProxy: await terrainProxy(), terrainOrthographic: await terrainOrthographic(), terrainShadows: await terrainShadows(), severalWaters: await severalWaters(), sameFrame: await sameFrameAndHeights(), setters: setterChecks(), reuseFallbacks: await reuseFallbacks(), splitScreens, cameras, lakeLives, wrongRenderer, absorption };
 }
