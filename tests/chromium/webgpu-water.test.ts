@@ -465,13 +465,14 @@ describe('Beer–Lambert absorption on WebGPURenderer (issue 17), against the la
   const decode = (v: number) => { const s = v / 255; return s <= 0.04045 ? s / 12.92 : ((s + 0.055) / 1.055) ** 2.4; };
   // the exact Fresnel reflectance at normal incidence, 1 → 1.333
   const F = ((1.333 - 1) / (1.333 + 1)) ** 2;
-  const cases = BACKENDS.flatMap((backend) => ['reuse', 'separate'].map((refraction) => [backend, refraction] as const));
+  // each refraction, and the separate pass at half the view's size (its depth filtered as the colour is)
+  const cases = BACKENDS.flatMap((backend) => ['reuse', 'separate', 'separate half'].map((refraction) => [backend, refraction] as const));
 
   it.each(cases)('%s, %s refraction: each pixel over the ramp is exp(−σ·d) of the bed\'s light, through 1 − F', (backend, refraction) => {
     const frames = result.absorption.find((a) => a.backend === backend)!;
     const { pixels, lastFrame } = frames.ramps[refraction]!;
     // (with the mirror drawing too: a box above the water, away from the row compared)
-    expect(lastFrame).toMatchObject({ absorbed: true, refraction: refraction === 'separate', reusedOpaque: refraction === 'reuse', reflectionDrawn: true });
+    expect(lastFrame).toMatchObject({ absorbed: true, refraction: refraction !== 'reuse', reusedOpaque: refraction === 'reuse', reflectionDrawn: true });
     const row = W >> 1;
     let worst = 0;
     for (let column = 4; column < W - 4; column++) {

@@ -4,7 +4,7 @@
 // only the plumbing water.frag.glsl does for WebGLRenderer: uniforms in, the two lookups, the
 // composite out.
 import { Color, DepthTexture, DoubleSide, Matrix3, Matrix4, MeshBasicNodeMaterial, Vector2, Vector3 } from 'three/webgpu';
-import { cameraProjectionMatrix, cameraViewMatrix, distance, dot, float, fwidth, length, mat3, max, mix, normalize, reflect, refract, screenSize, screenUV, select, uniform, varying, vec2, vec3, vec4, viewport, viewportDepthTexture, viewportTexture, viewportUV, modelWorldMatrix, positionLocal } from 'three/tsl';
+import { cameraProjectionMatrix, cameraViewMatrix, distance, dot, float, floor, fract, fwidth, length, mat3, max, mix, normalize, reflect, refract, screenSize, screenUV, select, uniform, varying, vec2, vec3, vec4, viewport, viewportDepthTexture, viewportTexture, viewportUV, modelWorldMatrix, positionLocal } from 'three/tsl';
 import type { WaterEnvironment } from '../WaterEnvironment.js';
 import type { FresnelMode, WaterMaterialOptions } from '../WaterMaterial.js';
 import { checkChoice, checkNumber } from '../options.js';
@@ -315,9 +315,22 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
         const uv = refractedUV(viewportUV);
         return pointAt(uv, (this.depthCopy as NodeValue).sample(inCopy(uv)).x, u.cameraProjectionInverse);
       };
+      // the pass's target may be a fraction of the view's size: its point is filtered as the
+      // colour is (water.frag.glsl's shoal_filteredBehindView: the four depth texels around it,
+      // their points weighted bilinearly; the nearest texel's lies beside the pixel's)
       const drawn = (): NodeValue => {
         const uv = refractedUV(sampler!.uvNode);
-        return pointAt(uv, (sampler!.depthAt(uv) as NodeValue).x, sampler!.projectionInverse);
+        const texel = u.refractionTexel;
+        const grid = uv.div(texel).sub(0.5);
+        const f: NodeValue = fract(grid);
+        const base = floor(grid).add(0.5).mul(texel);
+        const at = (step: NodeValue): NodeValue => {
+          const q = base.add(step);
+          return pointAt(q, (sampler!.depthAt(q) as NodeValue).x, sampler!.projectionInverse);
+        };
+        const low = mix(at(vec2(0, 0)), at(vec2(texel.x, 0)), f.x);
+        const high = mix(at(vec2(0, texel.y)), at(texel), f.x);
+        return mix(low, high, f.y);
       };
       const behindView = this.refractionReuses || !sampler ? (sampler ? select(u.refractionFromPass.lessThan(0.5), copied(), drawn()) : copied()) : drawn();
       const path = select(length(behindView).lessThan(length(surfaceView)), float(0), distance(surfaceView, behindView));

@@ -860,13 +860,14 @@ async function absorptionFrames(forceWebGL: boolean) {
   renderer.render(empty, still);
   await new Promise(requestAnimationFrame);
   const memoryBefore = { ...renderer.info.memory };
-  for (const refraction of ['reuse', 'separate'] as const) {
+  // each refraction, and the separate pass at half the view's size (its default)
+  for (const [key, refraction, resolutionScale] of [['reuse', 'reuse', 1], ['separate', 'separate', 1], ['separate half', 'separate', 0.5]] as const) {
     const scene = new THREE.Scene();
     scene.background = new THREE.Color(0x000000);
     const bed = new THREE.Mesh(new THREE.PlaneGeometry(40, 40).rotateX(-Math.PI / 2), new THREE.MeshBasicMaterial({ color: 0xffffff }));
     bed.geometry.rotateZ(-Math.atan(0.25));
     bed.position.set(0, -(0.2 + 0.25 * 20), 0); // 0.2 deep at x = −20, 0.25 deeper a unit
-    const w = new GPUWaterSystem({ size: 40, resolutionScale: 1, rippleStrength: 0, normalStrength: 0, specularStrength: 0, waterColor: 0x000000, waterOpacity: 0, fresnel: 'exact', refraction, absorption: [0.1, 0.3, 0.6] });
+    const w = new GPUWaterSystem({ size: 40, resolutionScale, rippleStrength: 0, normalStrength: 0, specularStrength: 0, waterColor: 0x000000, waterOpacity: 0, fresnel: 'exact', refraction, absorption: [0.1, 0.3, 0.6] });
     // something above the water, away from the rows compared: the mirror draws this frame too
     const above = new THREE.Mesh(new THREE.BoxGeometry(2, 2, 2), new THREE.MeshBasicMaterial({ color: 0xff0000 }));
     above.position.set(0, 2, -12);
@@ -876,7 +877,7 @@ async function absorptionFrames(forceWebGL: boolean) {
     camera.up.set(0, 0, -1);
     camera.lookAt(0, 0, 0);
     camera.updateMatrixWorld();
-    ramps[refraction] = await draw(scene, camera, w);
+    ramps[key] = await draw(scene, camera, w);
     bed.geometry.dispose();
     bed.material.dispose();
     above.geometry.dispose();
