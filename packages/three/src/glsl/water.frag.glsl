@@ -244,12 +244,15 @@ vec3 shoal_waterAt(vec2 q, float footprint, vec2 clock, vec3 planeNormal, vec3 s
       vec3 onward = shoal_waterReflectedRay(facing, toEye, planeNormal, below);
       vec3 found = shoal_tracedReflectionUV(eyeOffset - vShoalToEye, onward);
       // what the ray meets outside the mirror's view is not in it: the sky along the ray there
-      // blurred by the ripples the pixel cannot resolve (water/lookup-spread.glsl), by how far
-      // what the ray meets lies from the surface (the mirror's depth there; nothing: far away)
-      float reach = shoal_reflectionReach(found.xy, eyeOffset - vShoalToEye);
-      vec2 spread = shoal_lookupSpread(ripple.w, abs(dot(toEye, planeNormal)), vec2(cameraProjection[0][0], cameraProjection[1][1]),
-                                       reach, isOrthographic ? -1.0 : length(vShoalToEye));
-      reflected = found.z > 0.5 ? shoal_sampleSpread(reflectionMap, found.xy, vec2(0.0), spread, reflectionTexel, margin).rgb : shoal_waterSky(onward);
+      reflected = shoal_waterSky(onward);
+      if (found.z > 0.5) {
+        // blurred by the ripples the pixel cannot resolve (water/lookup-spread.glsl), by how far
+        // what the ray meets lies from the surface (the mirror's depth there; nothing: far away)
+        float reach = shoal_reflectionReach(found.xy, eyeOffset - vShoalToEye);
+        vec2 spread = shoal_lookupSpread(ripple.w, abs(dot(toEye, planeNormal)), vec2(cameraProjection[0][0], cameraProjection[1][1]),
+                                         reach, isOrthographic ? -1.0 : length(vShoalToEye));
+        reflected = shoal_sampleSpread(reflectionMap, found.xy, vec2(0.0), spread, reflectionTexel, margin).rgb;
+      }
       // Where the mirror shows sky along the ray, the mirrored eye may not see what the ray meets
       // (a tilted facet's low ray to a bank whose face the eye below the water sees from behind):
       // the camera itself may, in the opaque pass's image. The ray is marched against its depth

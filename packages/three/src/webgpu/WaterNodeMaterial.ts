@@ -98,7 +98,7 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
   private refractionReuses = true;
   /** The node that copies the opaque pass, and the textures it was seen to copy into (one per target drawn into). */
   private viewportCopy: { value: { dispose(): void }; defaultFramebuffer?: { dispose(): void } } | null = null;
-  /** With the screen-space reflection: the node that copies the opaque pass's depth. */
+  /** With the screen-space reflection or absorption: the node that copies the opaque pass's depth. */
   private depthCopy: { value: { dispose(): void }; defaultFramebuffer?: { dispose(): void } } | null = null;
   private screenSpace = false;
   /** Whether the shading absorbs (absorption is not zero): the graph has the path's nodes. */
@@ -272,6 +272,9 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
     // one copy node for the material's life (a new one per rebuild would keep a texture each), for
     // 'reuse' and the screen-space reflection
     const opaqueCopy = (): NodeValue => (this.viewportCopy ??= viewportTexture(screenUV) as NodeValue);
+    // and of its depth, for the screen-space reflection and the absorption's path: a depth texture
+    // of its own (three shares one among all such nodes otherwise), freed with the material
+    const opaqueDepth = (): NodeValue => (this.depthCopy ??= (viewportDepthTexture as (...args: unknown[]) => NodeValue)(screenUV, null, new DepthTexture(1, 1)) as NodeValue);
     // three copies the whole target or drawing buffer: a point of the view (a split screen's part)
     // is looked up at its place in it
     const inCopy = (uv: NodeValue): NodeValue => (viewport as NodeValue).xy.add(uv.mul((viewport as NodeValue).zw)).div(screenSize);
@@ -311,9 +314,8 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
       // front) has none. The depth is the copy's where the copy is refracted, else the pass's.
       const pointAt = (uv: NodeValue, depth: NodeValue, projectionInverse: NodeValue): NodeValue => n.shoal_viewFromDepth!(down(uv), depth, u.behindNdcFromDepth, projectionInverse);
       const copied = (): NodeValue => {
-        this.depthCopy ??= (viewportDepthTexture as (...args: unknown[]) => NodeValue)(screenUV, null, new DepthTexture(1, 1));
         const uv = refractedUV(viewportUV);
-        return pointAt(uv, (this.depthCopy as NodeValue).sample(inCopy(uv)).x, u.cameraProjectionInverse);
+        return pointAt(uv, opaqueDepth().sample(inCopy(uv)).x, u.cameraProjectionInverse);
       };
       // the pass's target may be a fraction of the view's size: its point is filtered as the
       // colour is (water.frag.glsl's shoal_filteredBehindView: the four depth texels around it,
@@ -346,9 +348,7 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
       reflected = select(u.reflectionSource.greaterThan(0.5), mirrored.rgb, sky);
     }
     if (this.screenSpace) {
-      // a depth texture of its own (three shares one among all such nodes otherwise), freed with the material
-      this.depthCopy ??= (viewportDepthTexture as (...args: unknown[]) => NodeValue)(screenUV, null, new DepthTexture(1, 1));
-      const depth = this.depthCopy as NodeValue;
+      const depth = opaqueDepth();
       const depthMap = { sample: (uv: NodeValue) => depth.sample(inCopy(down(uv))) };
       const found = n.shoal_screenSpaceReflection!(toEyeVarying.negate(), reflect(toEye.negate(), planeNormal), viewRotation, cameraProjectionMatrix, depthMap, u.screenNdcFromDepth, 1, u.screenRayReach, 0.05);
       const onScreen = opaqueCopy().sample(inCopy(n.shoal_edgeSafeUV!(down(found.xy), offset, u.screenTexel, margin))).rgb;
