@@ -6,8 +6,10 @@ import { spawnSync } from 'node:child_process';
 import { mkdtempSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
+import * as THREE from 'three';
 import type { Browser } from 'playwright-core';
 import { launchChromium, serveFolder } from '../helpers/browser';
+import { ABSORPTION_VIEW } from './pages/webgpu-water/views';
 
 interface Frame { backend: string; refraction: string; reflectionPass?: string; pixels: number[]; mirrored: [number, number]; lastFrame?: Record<string, unknown>; memoryBefore?: Record<string, number>; memoryWith?: Record<string, number>; memoryLater?: Record<string, number>; memoryAfter?: Record<string, number> }
 interface Result { size: number; frames: Frame[]; errors: Errors; unsupported: string[]; webgpuOnly: Errors; setterErrors: string[]; lakeSize: number; lakes: Record<string, { webgl: number[]; webgpu: number[]; fallback: number[] }>; onChange: Record<string, Array<[string, boolean]>>; policy: Policy; mirror: Mirror[]; rippledFrames: Frame[]; screenSpaceFrames: Frame[]; screenSpaceBelow: Record<string, unknown>; terrain: TerrainHeights[]; terrainProxy: Record<string, number[]>; terrainOrthographic: number[][]; terrainShadows: { hills: Record<string, number[]>; boxShadow: number[]; boxNotReceived: number[] }; severalWaters: Record<string, WatersFrame> & { size: number }; sameFrame: SameFrame; setters: Record<string, string | number>; reuseFallbacks: Record<string, { lastFrame: Record<string, unknown>; pixel: number[]; greenPixels: number }>; splitScreens: SplitScreen[]; wrongRenderer: Record<string, string>; absorption: AbsorptionFrames[]; lakeLives: Array<{ backend: string; before: Record<string, number>; drawing: Record<string, number>; after: Record<string, number> }>; cameras: Array<{ backend: string; refraction: string; steady: number; crowded: number; after: number; lastFrame: Record<string, unknown> }>; error?: string }
@@ -481,6 +483,47 @@ describe('Beer–Lambert absorption on WebGPURenderer (issue 17), against the la
       for (let c = 0; c < 3; c++) worst = Math.max(worst, Math.abs(pixels[(row * W + column) * 4 + c]! - 255 * encode((1 - F) * Math.exp(-SIGMA[c]! * depth))));
     }
     // two 8-bit roundings (the copy's or the half-float target's, and the output's) and the depth's precision
+    expect(worst).toBeLessThanOrEqual(1.5);
+  });
+
+  // Slanted, in perspective (ABSORPTION_VIEW): the path is the straight ray's from the surface to
+  // the ramp (flat water: the lookup is the pixel behind), the reflectance the exact Fresnel at the
+  // ray's angle; where the reflected ray could meet the box above, the pixel is left out
+  const slantedCases = BACKENDS.flatMap((backend) => ['reuse', 'separate'].map((refraction) => [backend, refraction] as const));
+  it.each(slantedCases)('%s, %s refraction, slanted in perspective: each pixel is (1 − F(θ)) exp(−σ·L) over the straight path L to the ramp', (backend, refraction) => {
+    const { pixels, lastFrame } = result.absorption.find((a) => a.backend === backend)!.ramps[`${refraction} perspective`]!;
+    expect(lastFrame).toMatchObject({ absorbed: true, reusedOpaque: refraction === 'reuse', reflectionDrawn: true });
+    const camera = new THREE.PerspectiveCamera(ABSORPTION_VIEW.fov, 1, ABSORPTION_VIEW.near, ABSORPTION_VIEW.far);
+    camera.position.set(...ABSORPTION_VIEW.position);
+    camera.lookAt(...ABSORPTION_VIEW.target);
+    camera.updateMatrixWorld();
+    const box = new THREE.Box3(new THREE.Vector3(-1.5, 0.5, -13.5), new THREE.Vector3(1.5, 3.5, -10.5));
+    const fresnel = (cosI: number) => {
+      const cosT = Math.sqrt(1 - (1 - cosI * cosI) / 1.333 ** 2);
+      const rs = (cosI - 1.333 * cosT) / (cosI + 1.333 * cosT);
+      const rp = (cosT - 1.333 * cosI) / (cosT + 1.333 * cosI);
+      return 0.5 * (rs * rs + rp * rp);
+    };
+    let [worst, compared, longest] = [0, 0, 0];
+    for (let row = 2; row < W - 2; row++) {
+      for (let column = 2; column < W - 2; column++) {
+        const d = new THREE.Vector3(((column + 0.5) / W) * 2 - 1, 1 - ((row + 0.5) / W) * 2, 0.5).unproject(camera).sub(camera.position).normalize();
+        if (d.y >= 0) continue;
+        const p = camera.position.clone().addScaledVector(d, -camera.position.y / d.y);
+        // the bed y = −0.25 x − 5.2 met along the straight ray
+        const L = (-0.25 * p.x - 5.2) / (d.y + 0.25 * d.x);
+        const bed = p.clone().addScaledVector(d, L);
+        if (Math.abs(p.x) > 19 || Math.abs(p.z) > 19 || Math.abs(bed.x) > 19 || Math.abs(bed.z) > 19) continue;
+        if (new THREE.Ray(p, d.clone().setY(-d.y)).intersectsBox(box)) continue;
+        const transmitted = 1 - fresnel(-d.y);
+        for (let c = 0; c < 3; c++) worst = Math.max(worst, Math.abs(pixels[(row * W + column) * 4 + c]! - 255 * encode(transmitted * Math.exp(-SIGMA[c]! * L))));
+        compared++;
+        longest = Math.max(longest, L);
+      }
+    }
+    expect(compared).toBeGreaterThan(3000);
+    expect(longest).toBeGreaterThan(4);
+    // as straight down: two 8-bit roundings and the depth's precision (measured: 'reuse' 0.81, 'separate' 1.30)
     expect(worst).toBeLessThanOrEqual(1.5);
   });
 

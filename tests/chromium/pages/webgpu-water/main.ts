@@ -4,6 +4,7 @@
 // water's life, and the errors both WaterSystems give for the same bad options.
 import * as THREE from 'three';
 import { RenderTarget, WebGPURenderer } from 'three/webgpu';
+import { ABSORPTION_VIEW } from './views';
 import { createLakeScene as createGLLake, WaterSystem as GLWaterSystem, type LakeView } from '@shoal/three';
 import { createLakeScene as createGPULake, createTerrain as createGPUTerrain, Sky as GPUSky, WaterSystem as GPUWaterSystem } from '@shoal/three/webgpu';
 
@@ -861,7 +862,8 @@ async function absorptionFrames(forceWebGL: boolean) {
   await new Promise(requestAnimationFrame);
   const memoryBefore = { ...renderer.info.memory };
   // each refraction, and the separate pass at half the view's size (its default)
-  for (const [key, refraction, resolutionScale] of [['reuse', 'reuse', 1], ['separate', 'separate', 1], ['separate half', 'separate', 0.5]] as const) {
+  // and in perspective, slanted (the depth's perspective division), as ABSORPTION_VIEW has it
+  for (const [key, refraction, resolutionScale] of [['reuse', 'reuse', 1], ['separate', 'separate', 1], ['separate half', 'separate', 0.5], ['reuse perspective', 'reuse', 1], ['separate perspective', 'separate', 1]] as const) {
     const scene = new THREE.Scene();
     scene.background = new THREE.Color(0x000000);
     const bed = new THREE.Mesh(new THREE.PlaneGeometry(40, 40).rotateX(-Math.PI / 2), new THREE.MeshBasicMaterial({ color: 0xffffff }));
@@ -872,10 +874,20 @@ async function absorptionFrames(forceWebGL: boolean) {
     const above = new THREE.Mesh(new THREE.BoxGeometry(2, 2, 2), new THREE.MeshBasicMaterial({ color: 0xff0000 }));
     above.position.set(0, 2, -12);
     scene.add(bed, w, above);
-    const camera = new THREE.OrthographicCamera(-RAMP_HALF, RAMP_HALF, RAMP_HALF, -RAMP_HALF, 0.1, 100);
-    camera.position.set(0, 30, 0);
-    camera.up.set(0, 0, -1);
-    camera.lookAt(0, 0, 0);
+    let camera: THREE.Camera;
+    if (key.endsWith('perspective')) {
+      const { fov, near, far, position, target } = ABSORPTION_VIEW;
+      const slanted = new THREE.PerspectiveCamera(fov, 1, near, far);
+      slanted.position.set(...position);
+      slanted.lookAt(...target);
+      camera = slanted;
+    } else {
+      const straightDown = new THREE.OrthographicCamera(-RAMP_HALF, RAMP_HALF, RAMP_HALF, -RAMP_HALF, 0.1, 100);
+      straightDown.position.set(0, 30, 0);
+      straightDown.up.set(0, 0, -1);
+      straightDown.lookAt(0, 0, 0);
+      camera = straightDown;
+    }
     camera.updateMatrixWorld();
     ramps[key] = await draw(scene, camera, w);
     bed.geometry.dispose();

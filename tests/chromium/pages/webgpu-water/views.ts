@@ -1,0 +1,4 @@
+// Cameras the page draws with and the tests compute each pixel's ray from: one set of numbers.
+
+/** The slanted view of the absorption's ramp bed: perspective, looking down at about 27°. */
+export const ABSORPTION_VIEW = { fov: 50, near: 0.1, far: 100, position: [-13, 6, 10] as [number, number, number], target: [-13, 0, -2] as [number, number, number] };
