@@ -38,4 +38,9 @@ module.exports = {
   reporters: ['default', '<rootDir>/scripts/jest-summary-reporter.cjs'],
   // GPU work on llvmpipe is slow on 2 cores; no test here measures time.
   testTimeout: 120000,
+  // On 2 cores jest would run every suite in band, in one process, so headless-gl's native state
+  // (ANGLE over llvmpipe) lives through ~190 suites, and three suites that pass alone each failed
+  // once there with pixels gone wrong (shader-chunks, post-processing, caustics). A worker
+  // restarted once it holds this much keeps each suite's GL from what ran long before it.
+  workerIdleMemoryLimit: '300MB',
 };
