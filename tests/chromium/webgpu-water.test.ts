@@ -12,7 +12,7 @@ import { launchChromium, serveFolder } from '../helpers/browser';
 import { ABSORPTION_VIEW } from './pages/webgpu-water/views';
 
 interface Frame { backend: string; refraction: string; reflectionPass?: string; pixels: number[]; mirrored: [number, number]; lastFrame?: Record<string, unknown>; memoryBefore?: Record<string, number>; memoryWith?: Record<string, number>; memoryLater?: Record<string, number>; memoryAfter?: Record<string, number> }
-interface Result { size: number; frames: Frame[]; errors: Errors; unsupported: string[]; webgpuOnly: Errors; setterErrors: string[]; lakeSize: number; lakes: Record<string, { webgl: number[]; webgpu: number[]; fallback: number[] }>; onChange: Record<string, Array<[string, boolean]>>; policy: Policy; mirror: Mirror[]; rippledFrames: Frame[]; screenSpaceFrames: Frame[]; screenSpaceBelow: Record<string, unknown>; terrain: TerrainHeights[]; terrainProxy: Record<string, number[]>; terrainOrthographic: number[][]; terrainShadows: { hills: Record<string, number[]>; boxShadow: number[]; boxNotReceived: number[] }; severalWaters: Record<string, WatersFrame> & { size: number }; sameFrame: SameFrame; setters: Record<string, string | number>; reuseFallbacks: Record<string, { lastFrame: Record<string, unknown>; pixel: number[]; greenPixels: number }>; splitScreens: SplitScreen[]; wrongRenderer: Record<string, string>; absorption: AbsorptionFrames[]; lakeLives: Array<{ backend: string; before: Record<string, number>; drawing: Record<string, number>; after: Record<string, number> }>; cameras: Array<{ backend: string; refraction: string; steady: number; crowded: number; after: number; lastFrame: Record<string, unknown> }>; error?: string }
+interface Result { size: number; frames: Frame[]; errors: Errors; unsupported: string[]; webgpuOnly: Errors; setterErrors: string[]; lakeSize: number; lakes: Record<string, { webgl: number[]; webgpu: number[]; fallback: number[] }>; onChange: Record<string, Array<[string, boolean]>>; policy: Policy; mirror: Mirror[]; rippledFrames: Frame[]; screenSpaceFrames: Frame[]; screenSpaceBelow: Record<string, unknown>; terrain: TerrainHeights[]; terrainProxy: Record<string, number[]>; terrainOrthographic: number[][]; terrainShadows: { hills: Record<string, number[]>; boxShadow: number[]; boxNotReceived: number[] }; severalWaters: Record<string, WatersFrame> & { size: number }; sameFrame: SameFrame; setters: Record<string, string | number>; reuseFallbacks: Record<string, { lastFrame: Record<string, unknown>; pixel: number[]; greenPixels: number }>; splitScreens: SplitScreen[]; wrongRenderer: Record<string, string>; absorption: AbsorptionFrames[]; shorelines: Array<{ backend: string; frames: Record<string, { pixels: number[]; lastFrame: Record<string, unknown> | null }> }>; lakeLives: Array<{ backend: string; before: Record<string, number>; drawing: Record<string, number>; after: Record<string, number> }>; cameras: Array<{ backend: string; refraction: string; steady: number; crowded: number; after: number; lastFrame: Record<string, unknown> }>; error?: string }
 interface AbsorptionFrames { backend: string; ramps: Record<string, Drawn>; below: Record<string, Drawn>; memoryBefore: Record<string, number>; memoryAfter: Record<string, number> }
 interface SplitScreen { backend: string; options: string; alone: number[][]; split: number[]; lastFrame: Record<string, unknown> }
 interface SameFrame { moved: number[]; movedFrame: Record<string, unknown>; fresh: number[]; calls: number[] }
@@ -541,5 +541,139 @@ describe('Beer–Lambert absorption on WebGPURenderer (issue 17), against the la
   it.each(BACKENDS)('%s: the waters and the depth their refraction kept are freed', (backend) => {
     const { memoryBefore, memoryAfter } = result.absorption.find((a) => a.backend === backend)!;
     expect(memoryAfter).toEqual(memoryBefore);
+  });
+});
+
+describe('the soft shoreline and its foam on WebGPURenderer (issue 17), against the fade computed here', () => {
+  // as tests/three/shoreline.test.ts for WebGL: a bed y = 0.15 x rising out of flat, still water;
+  // the depth each pixel sees through the water from the ramp's own equation, not a depth buffer
+  const W = 96;
+  const SLOPE = 0.15;
+  const WIDTH = 0.6;
+  const cameraAt = (distance: number): THREE.PerspectiveCamera => {
+    const camera = new THREE.PerspectiveCamera(45, 1, 0.1, 500);
+    camera.position.set(-0.3 * distance, 0.4 * distance, distance);
+    camera.lookAt(0, 0, 0);
+    camera.updateMatrixWorld();
+    return camera;
+  };
+  const rayOf = (camera: THREE.PerspectiveCamera, column: number, row: number) => new THREE.Vector3(((column + 0.5) / W) * 2 - 1, 1 - ((row + 0.5) / W) * 2, 0.5).unproject(camera).sub(camera.position).normalize();
+  /** Where the pixel's ray meets the surface y = 0 (null above the horizon or off the bed). */
+  const surfacePoint = (camera: THREE.PerspectiveCamera, column: number, row: number) => {
+    const d = rayOf(camera, column, row);
+    if (d.y >= 0) return null;
+    const p = camera.position.clone().addScaledVector(d, -camera.position.y / d.y);
+    return Math.max(Math.abs(p.x), Math.abs(p.z)) < 150 ? p : null;
+  };
+  /** Where the pixel's straight ray meets the ramp (through the water or not); null above the horizon or off the part of the bed compared. */
+  const bedPoint = (camera: THREE.PerspectiveCamera, column: number, row: number) => {
+    const d = rayOf(camera, column, row);
+    const o = camera.position;
+    const t = (SLOPE * o.x - o.y) / (d.y - SLOPE * d.x);
+    if (!(t > 0)) return null;
+    const point = o.clone().addScaledVector(d, t);
+    return Math.max(Math.abs(point.x), Math.abs(point.z)) < 150 ? point : null;
+  };
+  /** The water's depth the pixel sees through: how far below the surface its straight ray meets the ramp. */
+  const depthSeen = (camera: THREE.PerspectiveCamera, column: number, row: number) => {
+    const p = surfacePoint(camera, column, row)!;
+    const d = rayOf(camera, column, row);
+    const t = (SLOPE * p.x) / (d.y - SLOPE * d.x);
+    return -SLOPE * (p.x + t * d.x);
+  };
+  /** Whether the width spans at least nine pixels' change of depth there (else the shader widens it, which this model leaves out). */
+  const fadesOverWidth = (camera: THREE.PerspectiveCamera, column: number, row: number) => {
+    const depth = depthSeen(camera, column, row);
+    return 9 * (Math.abs(depthSeen(camera, column + 1, row) - depth) + Math.abs(depthSeen(camera, column, row + 1) - depth)) <= WIDTH;
+  };
+  const smoothstep = (x: number) => { const t = Math.min(1, Math.max(0, x / WIDTH)); return t * t * (3 - 2 * t); };
+  const decode = (v: number) => { const s = v / 255; return s <= 0.04045 ? s / 12.92 : ((s + 0.055) / 1.055) ** 2.4; };
+  /** How far half an 8-bit sRGB level moves the linear value at level v. */
+  const halfLevel = (v: number) => Math.abs(decode(Math.min(255, v + 0.5)) - decode(Math.max(0, v - 0.5))) / 2;
+  const frames = (backend: string) => result.shorelines.find((s) => s.backend === backend)!.frames;
+  // the separate refraction ('reuse' refuses the shoreline on WebGPU: tests/webgpu/objects.test.ts)
+  const cases = BACKENDS.map((backend) => [backend, 'separate'] as const);
+
+  it.each(cases)('%s, %s refraction: from 10 units, each pixel fades as smoothstep(0, width, depth) between the bare bed and the water', (backend, refraction) => {
+    const camera = cameraAt(10);
+    const f = frames(backend);
+    const [bare, hard, soft] = ['bare', 'hard', 'soft'].map((name) => f[`10 ${refraction} ${name}`]!.pixels) as [number[], number[], number[]];
+    expect(f[`10 ${refraction} soft`]!.lastFrame).toMatchObject({ softShore: true, refraction: true });
+    expect(f[`10 ${refraction} hard`]!.lastFrame).toMatchObject({ softShore: false });
+    let worst = 0;
+    let compared = 0;
+    let fading = 0;
+    for (let row = 2; row < W - 2; row++) {
+      for (let column = 2; column < W - 2; column++) {
+        const point = surfacePoint(camera, column, row);
+        if (!point || point.x >= 0 || !fadesOverWidth(camera, column, row)) continue;
+        const fade = smoothstep(depthSeen(camera, column, row));
+        if (fade > 0 && fade < 1) fading++;
+        const k = (row * W + column) * 4;
+        for (let c = 0; c < 3; c++) {
+          const expected = decode(bare[k + c]!) + (decode(hard[k + c]!) - decode(bare[k + c]!)) * fade;
+          // each of the three images rounded to 8 bits, and the copy of the bare bed the fade mixes in once more
+          const bound = halfLevel(soft[k + c]!) + 2 * halfLevel(bare[k + c]!) + halfLevel(hard[k + c]!) + 1e-4;
+          const r = Math.abs(decode(soft[k + c]!) - expected) / bound;
+          worst = Math.max(worst, r);
+        }
+        compared++;
+      }
+    }
+    expect(compared).toBeGreaterThan(1000);
+    expect(fading).toBeGreaterThan(20);
+    expect(worst).toBeLessThan(1);
+  });
+
+  it.each(cases)('%s, %s refraction: from 40 units, no hard line: the largest step across the shore and the band is under 30%% of the hard line\'s', (backend, refraction) => {
+    const camera = cameraAt(40);
+    const f = frames(backend);
+    const [hard, soft] = ['hard', 'soft'].map((name) => f[`40 ${refraction} ${name}`]!.pixels) as [number[], number[]];
+    const x = (column: number, row: number) => surfacePoint(camera, column, row)?.x ?? NaN;
+    const straddles = (column: number, row: number) => x(column, row) < 0 && x(column + 1, row) >= 0;
+    const changed = (column: number, row: number) => [0, 1, 2].some((c) => Math.abs(soft[(row * W + column) * 4 + c]! - hard[(row * W + column) * 4 + c]!) > 0);
+    const largestStep = (pixels: number[], pick: (column: number, row: number) => boolean) => {
+      let worst = 0;
+      for (let row = 4; row < W - 4; row++) {
+        for (let column = 2; column < W - 3; column++) {
+          if (!pick(column, row)) continue;
+          for (let c = 0; c < 3; c++) worst = Math.max(worst, Math.abs(decode(pixels[(row * W + column) * 4 + c]!) - decode(pixels[(row * W + column + 1) * 4 + c]!)));
+        }
+      }
+      return worst;
+    };
+    expect(f[`40 ${refraction} soft`]!.lastFrame).toMatchObject({ softShore: true, refraction: true });
+    const before = largestStep(hard, straddles);
+    const onBed = (column: number, row: number) => bedPoint(camera, column, row) !== null && bedPoint(camera, column + 1, row) !== null;
+    const after = largestStep(soft, (column, row) => straddles(column, row) || (onBed(column, row) && (changed(column, row) || changed(column + 1, row))));
+    expect(before).toBeGreaterThan(0.08);
+    expect(after).toBeLessThan(0.3 * before);
+  });
+
+  it.each(BACKENDS)('%s: the foam lies in the band only, and brightens it in patches', (backend) => {
+    const camera = cameraAt(10);
+    const f = frames(backend);
+    const [soft, foamy] = ['soft', 'foam'].map((name) => f[`10 separate ${name}`]!.pixels) as [number[], number[]];
+    const luminance = (p: number[], k: number) => 0.2126 * decode(p[k]!) + 0.7152 * decode(p[k + 1]!) + 0.0722 * decode(p[k + 2]!);
+    let [deepChanged, bandPixels, brighter, foamed] = [0, 0, 0, 0];
+    for (let row = 2; row < W - 2; row++) {
+      for (let column = 2; column < W - 2; column++) {
+        const point = surfacePoint(camera, column, row);
+        if (!point || point.x >= 0 || !fadesOverWidth(camera, column, row)) continue;
+        const depth = depthSeen(camera, column, row);
+        const k = (row * W + column) * 4;
+        const added = luminance(foamy, k) - luminance(soft, k);
+        if (depth > 1.2 * WIDTH) deepChanged = Math.max(deepChanged, Math.abs(added));
+        if (depth >= 0.8 * WIDTH) continue;
+        bandPixels++;
+        brighter += added;
+        if (added > 0.05) foamed++;
+      }
+    }
+    expect(bandPixels).toBeGreaterThan(300);
+    expect(deepChanged).toBe(0);
+    expect(brighter / bandPixels).toBeGreaterThan(0.02);
+    expect(foamed / bandPixels).toBeGreaterThan(0.1);
+    expect(foamed / bandPixels).toBeLessThan(0.9);
   });
 });

@@ -142,12 +142,46 @@ it('the WebGPU water takes absorption, turned on and off through its material, a
   water.dispose();
 });
 
-it('the WebGPU water refuses the soft shoreline and its foam (no depth of what the refraction shows yet), and checks them as the WebGL one does', () => {
-  expect(errorOf(() => new webgpu.WaterSystem({ shorelineWidth: 0.5 }))).toBe("RangeError: WaterMaterial: shorelineWidth is not on WebGPURenderer yet (WebGLRenderer's WaterSystem has it): leave it 0 here");
+it('the WebGPU water takes the soft shoreline and its foam, through its material too, and checks them as the WebGL one does', () => {
   expect(errorOf(() => new webgpu.WaterSystem({ shorelineWidth: -1 }))).toBe(errorOf(() => new webgl.WaterSystem({ shorelineWidth: -1 })));
-  expect(errorOf(() => new webgpu.WaterSystem({ shorelineWidth: 0 }))).toBe('no error');
-  expect(errorOf(() => new webgpu.WaterSystem({ shoreFoam: 0.5 }))).toBe("RangeError: WaterMaterial: shoreFoam is not on WebGPURenderer yet (WebGLRenderer's WaterSystem has it): leave it 0 here");
   expect(errorOf(() => new webgpu.WaterSystem({ shoreFoam: 2 }))).toBe(errorOf(() => new webgl.WaterSystem({ shoreFoam: 2 })));
+  // with the separate refraction only: 'reuse' (the default), the material alone and a switch back to 'reuse' are refused
+  const needsSeparate = "needs the separate refraction on WebGPURenderer (a WaterSystem with refraction: 'separate'): with 'reuse' the copy of the opaque pass's depth is too rough far away and the fade steps; leave it 0 otherwise";
+  expect(errorOf(() => new webgpu.WaterSystem({ shorelineWidth: 0.5 }))).toBe(`RangeError: WaterSystem: shorelineWidth ${needsSeparate}`);
+  expect(errorOf(() => new webgpu.WaterNodeMaterial({ shorelineWidth: 0.5 }))).toBe(`RangeError: WaterMaterial: shorelineWidth ${needsSeparate}`);
+  const reusing = new webgpu.WaterSystem();
+  expect(errorOf(() => { reusing.material.shorelineWidth = 0.5; })).toBe(`RangeError: WaterMaterial: shorelineWidth ${needsSeparate}`);
+  expect([reusing.material.softensShore, reusing.material.shorelineWidth]).toEqual([false, 0]);
+  reusing.dispose();
+  const water = new webgpu.WaterSystem({ refraction: 'separate', shorelineWidth: 0.5, shoreFoam: 0.4 });
+  expect(errorOf(() => { water.refraction = 'reuse'; })).toMatch(/^RangeError: WaterSystem: refraction 'reuse' is refused while shorelineWidth is above 0 .*set material.shorelineWidth to 0 first$/);
+  expect(water.refraction).toBe('separate');
+  // nor a material told to refract no pass at all
+  expect(errorOf(() => water.material.setRefraction(null, false))).toBe(`RangeError: WaterMaterial: shorelineWidth ${needsSeparate}`);
+  // foam alone (no width) is taken and does nothing, as on WebGL
+  const foamOnly = new webgpu.WaterSystem({ shoreFoam: 0.5 });
+  expect([foamOnly.material.softensShore, foamOnly.material.shoreFoam]).toEqual([false, 0.5]);
+  foamOnly.dispose();
+  expect([water.material.softensShore, water.material.shorelineWidth, water.material.shoreFoam]).toEqual([true, 0.5, 0.4]);
+  const shading = water.material.colorNode;
+  water.material.shorelineWidth = 0.8; // on already: the same shading, a new value
+  water.material.shoreFoam = 0.1;
+  expect([water.material.colorNode === shading, water.material.uniforms.shorelineWidth.value, water.material.uniforms.shoreFoam.value]).toEqual([true, 0.8, 0.1]);
+  water.material.shorelineWidth = 0; // off: the shading is built again, without the fade
+  expect([water.material.softensShore, water.material.colorNode === shading]).toEqual([false, false]);
+  expect(errorOf(() => { water.material.shorelineWidth = Number.NaN; })).toBe(errorOf(() => { new webgl.WaterSystem().material.shorelineWidth = Number.NaN; }));
+  expect(errorOf(() => { water.material.shoreFoam = -0.5; })).toBe(errorOf(() => { new webgl.WaterSystem().material.shoreFoam = -0.5; }));
+  water.dispose();
+});
+
+it('the WebGPU water switched between refractions hands its shading the straight lookup of the separate pass, not the rippled one', () => {
+  // (the pass's node takes the rippled lookup when the shading samples it; the shoreline's depth, the absorption's point and the refraction start from the straight one)
+  const water = new webgpu.WaterSystem({ refraction: 'separate' });
+  const straight = (water.material as unknown as { refractionSampler: { uvNode: unknown } }).refractionSampler.uvNode;
+  water.refraction = 'reuse';
+  water.refraction = 'separate';
+  expect((water.material as unknown as { refractionSampler: { uvNode: unknown } }).refractionSampler.uvNode).toBe(straight);
+  water.dispose();
 });
 
 it('the WebGPU terrain refuses caustics (WebGL\'s so far), and checks their strength as the WebGL one does', () => {

@@ -30,6 +30,7 @@ export const TSL_CHUNKS = [
   'water/absorption.glsl',
   'water/absorbed.glsl',
   'water/view-from-depth.glsl',
+  'water/shore-foam.glsl',
 ];
 
 const packageDir = join(dirname(fileURLToPath(import.meta.url)), '..');

@@ -66,16 +66,18 @@ export interface WaterMaterialOptions {
    * pass's with 'reuse', the separate pass's own); from below, or a frame with no depth to be
    * had (a logarithmic or reversed depth buffer, headless-gl's canvas), the line stays hard
    * (WaterSystem.lastFrame.softShore says which). A 'separate' refraction at a fraction of the
-   * view's size leaves a ring a texel wide at the shore (its depth there was clipped away): use
-   * 'reuse' (the default) or resolutionScale 1 with it. Default 0: off. WebGLRenderer so far (the
-   * WebGPU water throws for it).
+   * view's size leaves a ring a texel wide at the shore (its depth there was clipped away): on
+   * WebGLRenderer use 'reuse' (the default) or resolutionScale 1 with it. Default 0: off. On
+   * WebGPURenderer, with refraction 'separate' only (with 'reuse' it throws: the copy of the opaque
+   * pass's depth is too rough there far away), so with resolutionScale 1 there (quality 'auto''s
+   * profile draws at 1/4: the ring shows).
    */
   shorelineWidth?: number;
   /**
    * Foam along the soft shoreline, its cover at the waterline in [0, 1]: patches from the ripples'
    * own noise, drifting with them, solid at the waterline and thinning out across the
    * shoreline's band (none where shorelineWidth is 0, or the line is hard); a white surface lit by
-   * the sun and the sky. Default 0: none. WebGLRenderer so far.
+   * the sun and the sky. Default 0: none.
    */
   shoreFoam?: number;
   sunDirection?: Vector3 | [number, number, number];

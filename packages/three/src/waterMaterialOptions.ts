@@ -9,7 +9,7 @@ import type { FresnelMode, WaterLookups } from './WaterMaterial.js';
 /** The shared water defaults (@shoal/shaders' WATER_DEFAULTS: the Godot pack is generated with the same). */
 export const WATER_MATERIAL_DEFAULTS = { ...WATER_DEFAULTS, fresnel: WATER_DEFAULTS.fresnel as FresnelMode };
 
-// absorption, lookups, samples, shorelineWidth and shoreFoam are not in the shared defaults (the Godot pack's own properties; WebGPU lacks them)
+// absorption, lookups, samples, shorelineWidth and shoreFoam are not in the shared defaults (the Godot pack's own properties; WebGPU lacks some)
 export const WEBGL_WATER_KEYS = ['absorption', 'lookups', 'samples', 'shorelineWidth', 'shoreFoam'] as const;
 const KNOWN = [...Object.keys(WATER_MATERIAL_DEFAULTS), 'environment', ...WEBGL_WATER_KEYS];
 export const LOOKUPS = ['offset', 'traced'] as const;

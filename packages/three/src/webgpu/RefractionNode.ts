@@ -25,7 +25,7 @@ export interface RefractedSurface {
   readonly clipBias: number;
   /** Whether this render needs the refraction (the water's pass policy: something lies beyond the plane). */
   needed(frame: NodeFrame): boolean;
-  /** Whether the shading reads the depth of what the pass draws (the absorption's path). */
+  /** Whether the shading reads the depth of what the pass draws (the absorption's path, the soft shoreline's depth). */
   readonly needsDepth: boolean;
   /** Objects the pass never leaves out (the water surfaces, the sky). */
   ignores(object: Object3D): boolean;
@@ -85,6 +85,7 @@ class RefractionPassNode extends Node {
       if (sky) sky.visible = skyVisible;
     });
     this.output.value = target.texture;
+    this.output.drawnColor.value = target.texture;
     if (target.depthTexture) {
       this.output.drawnDepth.value = target.depthTexture;
       // the projection that drew it (oblique where the plane fit), for the points its depth holds
@@ -105,7 +106,12 @@ export class RefractionNode extends TextureNode {
   /** What it samples before its first pass has drawn. */
   private readonly placeholder: RenderTarget;
   private readonly placeholderDepth = new DepthTexture(1, 1);
-  /** The depth of what the pass drew (where the surface asks for it: `needsDepth`), and the inverse of the projection that drew it. */
+  /**
+   * The pass's image and the depth of what it drew (where the surface asks for it: `needsDepth`),
+   * as texture nodes whose `sample(uv)` may be taken more than once, and the inverse of the
+   * projection that drew them.
+   */
+  readonly drawnColor: TextureNode;
   readonly drawnDepth: TextureNode;
   readonly projectionInverse: { value: Matrix4 };
 
@@ -113,6 +119,7 @@ export class RefractionNode extends TextureNode {
     const placeholder = new RenderTarget(1, 1);
     super(placeholder.texture, viewportUV);
     this.placeholder = placeholder;
+    this.drawnColor = texture(placeholder.texture) as unknown as TextureNode;
     this.drawnDepth = texture(this.placeholderDepth) as unknown as TextureNode;
     this.projectionInverse = uniform(new Matrix4()) as unknown as { value: Matrix4 };
     this.pass = new RefractionPassNode(this, surface);
@@ -126,6 +133,7 @@ export class RefractionNode extends TextureNode {
   /** A pass's target is given up: sample the placeholder if it was this one's image. */
   released(target: RenderTarget): void {
     if (this.value === target.texture) this.value = this.placeholder.texture;
+    if (this.drawnColor.value === target.texture) this.drawnColor.value = this.placeholder.texture;
     if (this.drawnDepth.value === target.depthTexture) this.drawnDepth.value = this.placeholderDepth;
   }
 

@@ -4,12 +4,20 @@
 // only the plumbing water.frag.glsl does for WebGLRenderer: uniforms in, the two lookups, the
 // composite out.
 import { Color, DepthTexture, DoubleSide, Matrix3, Matrix4, MeshBasicNodeMaterial, Vector2, Vector3 } from 'three/webgpu';
-import { cameraProjectionMatrix, cameraViewMatrix, distance, dot, float, floor, fract, fwidth, length, mat3, max, mix, normalize, reflect, refract, screenSize, screenUV, select, uniform, varying, vec2, vec3, vec4, viewport, viewportDepthTexture, viewportTexture, viewportUV, modelWorldMatrix, positionLocal } from 'three/tsl';
+import { cameraProjectionMatrix, cameraViewMatrix, distance, dot, float, floor, fract, fwidth, length, mat3, max, min, mix, smoothstep, normalize, reflect, refract, screenSize, screenUV, select, uniform, varying, vec2, vec3, vec4, viewport, viewportDepthTexture, viewportTexture, viewportUV, modelWorldMatrix, positionLocal } from 'three/tsl';
 import type { WaterEnvironment } from '../WaterEnvironment.js';
 import type { FresnelMode, WaterMaterialOptions } from '../WaterMaterial.js';
 import { checkChoice, checkNumber } from '../options.js';
-import { checkAbsorption, resolveWaterMaterialOptions, WATER_MATERIAL_OWNER } from '../waterMaterialOptions.js';
+import { checkAbsorption, resolveWaterMaterialOptions, SHORE_FOAM_RANGE, SHORELINE_RANGE, WATER_MATERIAL_OWNER } from '../waterMaterialOptions.js';
 import { shoalNodes, shoalNodesByOctaves } from './nodes.generated.js';
+
+/**
+ * Why the soft shoreline waits for the separate refraction here: the copy of the opaque pass's
+ * depth ('reuse') is read out per pixel up to ±0.03 off in water depth at 40 units on SwiftShader
+ * (the pass's own depth, within ±0.01), and the fade, widened by that depth's change per pixel,
+ * steps far away.
+ */
+export const SHORELINE_NEEDS_SEPARATE = "shorelineWidth needs the separate refraction on WebGPURenderer (a WaterSystem with refraction: 'separate'): with 'reuse' the copy of the opaque pass's depth is too rough far away and the fade steps; leave it 0 otherwise";
 
 /** A TSL uniform: a node whose `.value` is read each frame (the WebGL uniforms' `{ value }`, so a GUI binds either the same way). */
 export interface UniformValue<T> {
@@ -66,12 +74,16 @@ export interface WaterNodeUniforms {
   behindNdcFromDepth: UniformValue<Vector2>;
   /** The camera's projection, inverted on the CPU each render (an app may write projectionMatrix without its inverse). */
   cameraProjectionInverse: UniformValue<Matrix4>;
+  /** The soft shoreline's width in water depth, and its foam's cover (set them through the material). */
+  shorelineWidth: UniformValue<number>;
+  shoreFoam: UniformValue<number>;
 }
 
 /** The separate refraction's image, with the depth of what it drew and the inverse of the projection that drew it. */
 export interface RefractionSampler extends ReflectionSampler {
-  /** A node of the pass's depth at `uv` (the image's coordinates). */
+  /** Nodes of the pass's depth and colour at `uv` (the image's coordinates), beside `sample`'s. */
   depthAt(uv: unknown): unknown;
+  colorAt(uv: unknown): unknown;
   readonly projectionInverse: unknown;
 }
 
@@ -103,14 +115,16 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
   private screenSpace = false;
   /** Whether the shading absorbs (absorption is not zero): the graph has the path's nodes. */
   private absorbing = false;
+  /** Whether the shading softens the shoreline (shorelineWidth is not zero). */
+  private softShore = false;
   private readonly copyTextures = new Set<{ dispose(): void }>();
 
   constructor(options: WaterMaterialOptions = {}) {
     const o = resolveWaterMaterialOptions(options);
     if (o.lookups !== 'offset') throw new RangeError(`${WATER_MATERIAL_OWNER}: lookups '${o.lookups}' is not on WebGPURenderer yet (WebGLRenderer's WaterSystem has it): leave it 'offset' here`);
-    if (o.shorelineWidth !== 0) throw new RangeError(`${WATER_MATERIAL_OWNER}: shorelineWidth is not on WebGPURenderer yet (WebGLRenderer's WaterSystem has it): leave it 0 here`);
-    if (o.shoreFoam !== 0) throw new RangeError(`${WATER_MATERIAL_OWNER}: shoreFoam is not on WebGPURenderer yet (WebGLRenderer's WaterSystem has it): leave it 0 here`);
     if (o.samples !== 1) throw new RangeError(`${WATER_MATERIAL_OWNER}: samples ${o.samples} is not on WebGPURenderer yet (WebGLRenderer's WaterSystem has it): leave it 1 here`);
+    // alone, the material refracts the copy of the opaque pass (a WaterSystem sets the width once its refraction is separate)
+    if (o.shorelineWidth > 0) throw new RangeError(`${WATER_MATERIAL_OWNER}: ${SHORELINE_NEEDS_SEPARATE}`);
     super();
     this.name = 'ShoalWaterNodeMaterial';
     this.environment = o.environment;
@@ -152,8 +166,11 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
       behindDepthBound: uniform(0),
       behindNdcFromDepth: uniform(new Vector2(1, 0)),
       cameraProjectionInverse: uniform(new Matrix4()),
+      shorelineWidth: uniform(o.shorelineWidth),
+      shoreFoam: uniform(o.shoreFoam),
     } as unknown as WaterNodeUniforms;
     this.absorbing = o.absorption.lengthSq() > 0;
+    this.softShore = o.shorelineWidth > 0;
     // seen from below too (the shading knows which side the camera is on); faded by scene.fog
     this.side = DoubleSide;
     this.fog = true;
@@ -221,6 +238,36 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
     return this.absorbing;
   }
 
+  /**
+   * The soft shoreline's width in water depth (see WaterMaterial's option): where the bed seen
+   * straight through the surface lies less than this below it, the water fades into that bed;
+   * turning it on or off (0) rebuilds the shading once, changing it does not.
+   */
+  get shorelineWidth(): number {
+    return this.uniforms.shorelineWidth.value;
+  }
+  set shorelineWidth(width: number) {
+    const next = checkNumber(WATER_MATERIAL_OWNER, 'shorelineWidth', width, SHORELINE_RANGE);
+    if (next > 0 && (this.refractionReuses || !this.refractionSampler)) throw new RangeError(`${WATER_MATERIAL_OWNER}: ${SHORELINE_NEEDS_SEPARATE}`);
+    this.uniforms.shorelineWidth.value = next;
+    if (next > 0 === this.softShore) return;
+    this.softShore = next > 0;
+    this.compose();
+  }
+
+  /** The foam's cover at the waterline, in [0, 1], along the soft shoreline's band (none while shorelineWidth is 0). */
+  get shoreFoam(): number {
+    return this.uniforms.shoreFoam.value;
+  }
+  set shoreFoam(cover: number) {
+    this.uniforms.shoreFoam.value = checkNumber(WATER_MATERIAL_OWNER, 'shoreFoam', cover, SHORE_FOAM_RANGE);
+  }
+
+  /** Whether the shading softens the shoreline (shorelineWidth is not zero). */
+  get softensShore(): boolean {
+    return this.softShore;
+  }
+
   /** Samples the reflection from `sampler` (WaterSystem hands over its reflector), or the analytic sky (null). */
   setReflection(sampler: ReflectionSampler | null): void {
     this.reflectionSampler = sampler;
@@ -232,6 +279,7 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
    * the opaque pass where `refractionFromPass` is 0; null: the copy alone.
    */
   setRefraction(sampler: RefractionSampler | null, reuse = sampler === null): void {
+    if ((reuse || !sampler) && this.softShore) throw new RangeError(`${WATER_MATERIAL_OWNER}: ${SHORELINE_NEEDS_SEPARATE}`);
     this.refractionSampler = sampler;
     this.refractionReuses = reuse;
     this.compose();
@@ -307,12 +355,15 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
     let transmittance = select(refracting, float(1).sub(u.waterOpacity), select(below, float(1), float(0)));
     // this point in view space (the camera at the origin)
     const surfaceView: NodeValue = (viewRotation as NodeValue).mul(toEyeVarying.negate());
+    // the view-space point a depth holds at uv (the view's, down the image), through the projection that drew it
+    const pointAt = (uv: NodeValue, depth: NodeValue, projectionInverse: NodeValue): NodeValue => n.shoal_viewFromDepth!(down(uv), depth, u.behindNdcFromDepth, projectionInverse);
+    // Where the refraction shows the copy this frame (else the separate pass's image): 'reuse' with a pass for the frames the copy cannot serve
+    const fromCopy = (copy: NodeValue, pass: () => NodeValue): NodeValue => (this.refractionReuses || !sampler ? (sampler ? select(u.refractionFromPass.lessThan(0.5), copy, pass()) : copy) : pass());
     if (this.absorbing) {
       // From above, Beer–Lambert over the light's path in water (water.frag.glsl): from the point
       // the refraction shows (its depth, through the projection that drew it) to this point of the
       // surface; what lies nearer than the surface (a ripple's lookup landing on an object in
       // front) has none. The depth is the copy's where the copy is refracted, else the pass's.
-      const pointAt = (uv: NodeValue, depth: NodeValue, projectionInverse: NodeValue): NodeValue => n.shoal_viewFromDepth!(down(uv), depth, u.behindNdcFromDepth, projectionInverse);
       const copied = (): NodeValue => {
         const uv = refractedUV(viewportUV);
         return pointAt(uv, opaqueDepth().sample(inCopy(uv)).x, u.cameraProjectionInverse);
@@ -334,11 +385,19 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
         const high = mix(at(vec2(0, texel.y)), at(texel), f.x);
         return mix(low, high, f.y);
       };
-      const behindView = this.refractionReuses || !sampler ? (sampler ? select(u.refractionFromPass.lessThan(0.5), copied(), drawn()) : copied()) : drawn();
+      const behindView = fromCopy(this.refractionReuses || !sampler ? copied() : null, drawn);
       const path = select(length(behindView).lessThan(length(surfaceView)), float(0), distance(surfaceView, behindView));
       const absorbs = refracting.and(below.not()).and(u.behindDepthBound.greaterThan(0.5));
       behind = select(absorbs, n.shoal_waterAbsorbed!(behind, u.waterColor, n.shoal_waterTransmittance!(u.absorption, path, u.waterOpacity)), behind);
       transmittance = select(absorbs, float(1), transmittance);
+    }
+    // The soft shoreline's depth and bare colour straight behind the surface (no ripple offset):
+    // the separate pass's (the setters refuse the shoreline on a water refracting the copy)
+    let shore: { depthBehind: NodeValue; bare: NodeValue; straightBehind: NodeValue } | null = null;
+    if (this.softShore && sampler && !this.refractionReuses) {
+      const depthBehind = (sampler.depthAt(sampler.uvNode) as NodeValue).x;
+      const bare = (sampler.colorAt(sampler.uvNode) as NodeValue).rgb;
+      shore = { depthBehind, bare, straightBehind: pointAt(viewportUV, depthBehind, sampler.projectionInverse) };
     }
     const sky = skyAlong(n.shoal_waterReflectedRay!(facing, toEye, planeNormal, below));
     let reflected: NodeValue = sky;
@@ -361,6 +420,21 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
       // orthographic camera's eye is its plane: the distance is along its axis)
       const eyePath = select(u.orthographic.greaterThan(0.5), surfaceView.z.negate(), length(surfaceView));
       shaded = select(below, n.shoal_waterAbsorbed!(shaded, u.waterColor, n.shoal_waterTransmittance!(u.absorption, eyePath, 0)), shaded);
+    }
+    if (shore) {
+      const { depthBehind, bare, straightBehind } = shore;
+      // The soft shoreline (water.frag.glsl): where the bed seen straight behind the surface (no
+      // ripple offset) lies less than shorelineWidth below it, the water fades into that bed seen
+      // without it; far away over at least six pixels' change of depth (capped at the pixel's own
+      // size on the surface, a 45° bank). From below the line stays hard.
+      const waterDepth = select(depthBehind.greaterThanEqual(1), float(1e20), dot(surfaceView.sub(straightBehind), (viewRotation as NodeValue).mul(planeNormal)));
+      const perPixel = min(fwidth(waterDepth), length(fwidth(ground)));
+      const fade = smoothstep(0, max(u.shorelineWidth, perPixel.mul(6)), waterDepth);
+      let soft: NodeValue = mix(bare, shaded, fade);
+      // foam in patches across the band (water/shore-foam.glsl), a white surface lit by the sun and the sky
+      const foamLit = u.sunColor.mul(max(dot(planeNormal, sun), 0)).add(skyAlong(planeNormal).mul(0.5)).mul(0.85);
+      soft = select(u.shoreFoam.greaterThan(0), mix(soft, foamLit, n.shoal_shoreFoam!(q, clock.y, float(1).sub(fade), footprint, u.shoreFoam)), soft);
+      shaded = select(refracting.and(below.not()).and(u.behindDepthBound.greaterThan(0.5)), soft, shaded);
     }
     this.colorNode = shaded;
     this.needsUpdate = true;

@@ -29,7 +29,8 @@ import { MirrorReflectionNode } from './MirrorReflectionNode.js';
 import { waterPasses } from './passDepth.js';
 import { viewSize } from './viewSize.js';
 import { RefractionNode } from './RefractionNode.js';
-import { WaterNodeMaterial } from './WaterNodeMaterial.js';
+import { SHORELINE_NEEDS_SEPARATE, WaterNodeMaterial } from './WaterNodeMaterial.js';
+import { resolveWaterMaterialOptions } from '../waterMaterialOptions.js';
 
 const OWNER = 'WaterSystem';
 const _size = new Vector2();
@@ -79,8 +80,8 @@ export class WaterSystem extends Object3D implements CoplanarWater {
   readonly qualityProfile: string | null;
   /** Decides which passes each frame needs (as the WebGL water's); replace it to decide otherwise. */
   passPolicy: PassPolicy;
-  /** What the last render of the water did (see the WebGL WaterSystem's): whether it sampled a reflection, the separate refraction, or the opaque pass's image, and whether its absorption had its path (`absorbed`: from below always, from above where the depth of what the refraction shows was readable). */
-  readonly lastFrame = { reflection: false, refraction: false, reusedOpaque: false, reflectionDrawn: false, reflectionDrawCalls: 0, reflectionCulled: 0, reflectionTexels: 0, screenSpaceReflection: false, reflectionShared: false, absorbed: false };
+  /** What the last render of the water did (see the WebGL WaterSystem's): whether it sampled a reflection, the separate refraction, or the opaque pass's image, and whether its absorption had its path (`absorbed`: from below always, from above where the depth of what the refraction shows was readable) and its soft shoreline the depth it fades by (`softShore`, from above). */
+  readonly lastFrame = { reflection: false, refraction: false, reusedOpaque: false, reflectionDrawn: false, reflectionDrawCalls: 0, reflectionCulled: 0, reflectionTexels: 0, screenSpaceReflection: false, reflectionShared: false, absorbed: false, softShore: false };
 
   private readonly plane = new Plane();
   /** The plane this frame's decision and passes use. */
@@ -90,6 +91,8 @@ export class WaterSystem extends Object3D implements CoplanarWater {
   private readonly planeFrame = new Matrix3();
   private refractionMode: RefractionMode;
   private refractionNode: RefractionNode | null = null;
+  /** The pass's lookup straight behind each point, as the node was made (its sample() replaces the node's uvNode with the rippled one). */
+  private refractionStraightUV: unknown = null;
   private bias: number;
   private updateMode: ReflectionUpdate;
   private readonly signature = new SceneSignature();
@@ -125,11 +128,14 @@ export class WaterSystem extends Object3D implements CoplanarWater {
     for (const [key, value, message] of NOT_ON_WEBGPU) {
       if ((shared as Record<string, unknown>)[key] === value || (o as unknown as Record<string, unknown>)[key] === value) throw new RangeError(`${OWNER}: ${message}`);
     }
+    // (checked as the material checks it: the material is built without it, then given it once the refraction is set)
+    const shoreline = resolveWaterMaterialOptions(o.material).shorelineWidth;
+    if (shoreline > 0 && o.refraction !== 'separate') throw new RangeError(`${OWNER}: ${SHORELINE_NEEDS_SEPARATE}`);
     super();
     this.size = o.size;
     this.position.y = o.level;
     this.qualityProfile = o.qualityProfile;
-    this.material = new WaterNodeMaterial(o.material);
+    this.material = new WaterNodeMaterial({ ...o.material, shorelineWidth: 0 });
     this.material.screenSpaceReflection = o.reflectionMethod === 'screenSpace';
     this.reflectionScale = o.resolutionScale;
     this.mirrorLayers.mask = o.reflectionLayers;
@@ -179,6 +185,7 @@ export class WaterSystem extends Object3D implements CoplanarWater {
     };
     this.refractionMode = o.refraction;
     this.useRefraction(o.refraction);
+    if (shoreline > 0) this.material.shorelineWidth = shoreline;
 
     this.surface = new Mesh(new PlaneGeometry(this.size, this.size).rotateX(-Math.PI / 2), this.material);
     this.surface.name = 'ShoalWater.surface';
@@ -260,6 +267,7 @@ export class WaterSystem extends Object3D implements CoplanarWater {
   set refraction(mode: RefractionMode) {
     const next = checkChoice(OWNER, 'refraction', mode, ['separate', 'reuse'] as const);
     if (next === this.refractionMode) return;
+    if (next === 'reuse' && this.material.softensShore) throw new RangeError(`${OWNER}: refraction 'reuse' is refused while shorelineWidth is above 0 on WebGPURenderer (the shoreline needs the separate refraction: with 'reuse' the copy of the opaque pass's depth is too rough far away and the fade steps); set material.shorelineWidth to 0 first`);
     this.refractionMode = next;
     this.useRefraction(next);
   }
@@ -359,11 +367,13 @@ export class WaterSystem extends Object3D implements CoplanarWater {
     const flat = !skyInScene && scene.background !== null && (scene.background as Color).isColor === true;
     uniforms.skyFlat.value = flat ? 1 : 0;
     if (flat) uniforms.skyFlatColor.value.copy(scene.background as Color);
-    // the absorption's path from above ends at the depth of what the refraction shows (none to be
-    // had from a logarithmic or reversed depth buffer: the constant opacity there, as on WebGL)
-    const depthBound = this.material.absorbs && refracting && query.cameraInFront && depthPlain;
+    // the absorption's path from above, and the soft shoreline's water depth, end at the depth of
+    // what the refraction shows (none to be had from a logarithmic or reversed depth buffer: the
+    // constant opacity and a hard line there, as on WebGL)
+    const depthBound = (this.material.absorbs || this.material.softensShore) && refracting && query.cameraInFront && depthPlain;
     uniforms.behindDepthBound.value = depthBound ? 1 : 0;
     this.lastFrame.absorbed = this.material.absorbs && (depthBound || !query.cameraInFront);
+    this.lastFrame.softShore = this.material.softensShore && depthBound;
     this.lastFrame.reflection = reflect;
     this.lastFrame.refraction = refracting && !reuse;
     this.lastFrame.reusedOpaque = refracting && reuse;
@@ -507,7 +517,7 @@ export class WaterSystem extends Object3D implements CoplanarWater {
           return this.lastFrame.refraction;
         },
         get needsDepth() {
-          return water.material.absorbs;
+          return water.material.absorbs || water.material.softensShore;
         },
         ignores: (object) => this.query.ignores(object),
         hideInPlane: (scene) => coplanarWaters.hide(this, scene),
@@ -515,10 +525,12 @@ export class WaterSystem extends Object3D implements CoplanarWater {
       });
     }
     const node = this.refractionNode;
-    this.material.setRefraction({ uvNode: node.uvNode, sample: (uv) => {
+    // (a switch of refraction after the first compose hands over the straight lookup again, not the rippled one)
+    this.refractionStraightUV ??= node.uvNode;
+    this.material.setRefraction({ uvNode: this.refractionStraightUV, sample: (uv) => {
       node.uvNode = uv as never;
       return node;
-    }, depthAt: (uv) => node.drawnDepth.sample(uv as never), projectionInverse: node.projectionInverse }, mode === 'reuse');
+    }, depthAt: (uv) => node.drawnDepth.sample(uv as never), colorAt: (uv) => node.drawnColor.sample(uv as never), projectionInverse: node.projectionInverse }, mode === 'reuse');
   }
 
   /** Height of the water plane's origin in world space (as the WebGL WaterSystem's); setting it sets position.y. */

@@ -917,6 +917,69 @@ async function absorptionFrames(forceWebGL: boolean) {
   return { backend: isWebGPU ? 'WebGPU' : 'WebGL2 fallback', ramps, below, memoryBefore, memoryAfter };
 }
 
+const SHORE = 96;
+/** The soft shoreline's scene (as tests/three/shoreline.test.ts): a plain bed y = 0.15 x rising out of flat, still water along x = 0. */
+const SHORE_SLOPE = 0.15;
+/** The camera `distance` units out (as the WebGL test's cameraAt). */
+function shoreCamera(distance: number): THREE.PerspectiveCamera {
+  const camera = new THREE.PerspectiveCamera(45, 1, 0.1, 500);
+  camera.position.set(-0.3 * distance, 0.4 * distance, distance);
+  camera.lookAt(0, 0, 0);
+  camera.updateMatrixWorld();
+  return camera;
+}
+
+/**
+ * The shore scene drawn by WebGPURenderer on one backend: bare (no water), the water without the
+ * shoreline, with it (width 0.6), and with foam, at 10 and 40 units, separate refraction; rows
+ * top-down, sRGB 8-bit.
+ */
+async function shorelineFrames(forceWebGL: boolean) {
+  const renderer = new WebGPURenderer({ forceWebGL });
+  await renderer.init();
+  renderer.setSize(SHORE, SHORE, false);
+  const isWebGPU = (renderer.backend as { isWebGPUBackend?: boolean }).isWebGPUBackend === true;
+  const target = isWebGPU ? new RenderTarget(SHORE, SHORE) : null;
+  if (target) target.texture.colorSpace = THREE.SRGBColorSpace;
+  const read = async (): Promise<number[]> => {
+    if (target) return Array.from((await renderer.readRenderTargetPixelsAsync(target, 0, 0, SHORE, SHORE)) as Uint8Array);
+    const copy = document.createElement('canvas');
+    copy.width = copy.height = SHORE;
+    const context = copy.getContext('2d')!;
+    context.drawImage(renderer.domElement, 0, 0);
+    return Array.from(context.getImageData(0, 0, SHORE, SHORE).data);
+  };
+  const frames: Record<string, { pixels: number[]; lastFrame: Record<string, unknown> | null }> = {};
+  for (const distance of [10, 40]) {
+    const camera = shoreCamera(distance);
+    // (the separate refraction only: with 'reuse' the WebGPU water refuses the shoreline)
+    for (const refraction of ['separate'] as const) {
+      const looks: Array<[string, Record<string, unknown> | null]> = [['bare', null], ['hard', {}], ['soft', { shorelineWidth: 0.6 }], ['foam', { shorelineWidth: 0.6, shoreFoam: 0.8 }]];
+      for (const [name, options] of looks) {
+        const scene = new THREE.Scene();
+        scene.background = new THREE.Color(0x8fa6bf);
+        // tessellated, as a user's terrain is (two 400-unit triangles, clipped at the near plane, came
+        // out of the opaque pass 0.04 off in water depth at 10 units on SwiftShader)
+        const bed = new THREE.Mesh(new THREE.PlaneGeometry(400, 400, 100, 100).rotateX(-Math.PI / 2).rotateZ(Math.atan(SHORE_SLOPE)), new THREE.MeshBasicMaterial({ color: 0x7a6040 }));
+        scene.add(bed);
+        const w = options ? new GPUWaterSystem({ size: 400, resolutionScale: 1, refraction, normalStrength: 0, rippleStrength: 0, specularStrength: 0, ...options }) : null;
+        if (w) scene.add(w);
+        renderer.setRenderTarget(target);
+        renderer.render(scene, camera);
+        await new Promise(requestAnimationFrame);
+        renderer.render(scene, camera);
+        frames[`${distance} ${refraction} ${name}`] = { pixels: await read(), lastFrame: w ? { ...w.lastFrame } : null };
+        w?.dispose();
+        bed.geometry.dispose();
+        bed.material.dispose();
+      }
+    }
+  }
+  target?.dispose();
+  renderer.dispose();
+  return { backend: isWebGPU ? 'WebGPU' : 'WebGL2 fallback', frames };
+}
+
 const BAD_OPTIONS: Array<Record<string, unknown>> = [
   { size: -1 }, { size: 'big' }, { level: Number.NaN }, { resolutionScale: 2 }, { rippleStrength: 0.5 }, { ior: 0.5 }, { waterOpacity: 1.5 },
   { fresnel: 'wrong' }, { octaves: 7 }, { waterColor: 'not a colour' }, { sunDirection: [0, 0, 0] }, { shininess: 0 }, { unknownOption: 1 },
@@ -956,6 +1019,7 @@ async function run() {
   }
   const lakeLives = [await lakeLife(false), await lakeLife(true)];
   const absorption = [await absorptionFrames(false), await absorptionFrames(true)];
+  const shorelines = [await shorelineFrames(false), await shorelineFrames(true)];
   const wrongRenderer = await wrongRenderers();
   const cameras = [];
   for (const forceWebGL of [false, true]) for (const refraction of ['reuse', 'separate'] as const) cameras.push(await manyCameras(forceWebGL, refraction));
@@ -966,7 +1030,7 @@ async function run() {
   const absorbing = { absorption: [0.45, 0.12, 0.07], waterOpacity: 0 };
   lakes.absorbing = { webgl: lakeWebGL('default', false, absorbing), webgpu: await lakeWebGPU(false, 'default', false, absorbing), fallback: await lakeWebGPU(true, 'default', false, absorbing) };
   for (const view of ['default', 'grazing', 'topDown', 'underwater'] as const) lakes[view] = { webgl: lakeWebGL(view), webgpu: await lakeWebGPU(false, view), fallback: await lakeWebGPU(true, view) };
-  return { size: SIZE, lakeSize: LAKE, frames, errors, unsupported, webgpuOnly, setterErrors, lakes, onChange, policy, mirror, rippledFrames, screenSpaceFrames, screenSpaceBelow: await screenSpaceBelow(), terrain: [await terrainHeights(false), await terrainHeights(true)], terrainProxy: await terrainProxy(), terrainOrthographic: await terrainOrthographic(), terrainShadows: await terrainShadows(), severalWaters: await severalWaters(), sameFrame: await sameFrameAndHeights(), setters: setterChecks(), reuseFallbacks: await reuseFallbacks(), splitScreens, cameras, lakeLives, wrongRenderer, absorption };
+  return { size: SIZE, lakeSize: LAKE, frames, errors, unsupported, webgpuOnly, setterErrors, lakes, onChange, policy, mirror, rippledFrames, screenSpaceFrames, screenSpaceBelow: await screenSpaceBelow(), terrain: [await terrainHeights(false), await terrainHeights(true)], terrainProxy: await terrainProxy(), terrainOrthographic: await terrainOrthographic(), terrainShadows: await terrainShadows(), severalWaters: await severalWaters(), sameFrame: await sameFrameAndHeights(), setters: setterChecks(), reuseFallbacks: await reuseFallbacks(), splitScreens, cameras, lakeLives, wrongRenderer, absorption, shorelines };
 }
 
 run().then(
