@@ -9,7 +9,7 @@ import { join } from 'node:path';
 import * as THREE from 'three';
 import type { Browser } from 'playwright-core';
 import { launchChromium, serveFolder } from '../helpers/browser';
-import { ABSORPTION_VIEW } from './pages/webgpu-water/views';
+import { ABSORPTION_TINT, ABSORPTION_VIEW } from './pages/webgpu-water/views';
 
 interface Frame { backend: string; refraction: string; reflectionPass?: string; pixels: number[]; mirrored: [number, number]; lastFrame?: Record<string, unknown>; memoryBefore?: Record<string, number>; memoryWith?: Record<string, number>; memoryLater?: Record<string, number>; memoryAfter?: Record<string, number> }
 interface Result { size: number; frames: Frame[]; errors: Errors; unsupported: string[]; webgpuOnly: Errors; setterErrors: string[]; lakeSize: number; lakes: Record<string, { webgl: number[]; webgpu: number[]; fallback: number[] }>; onChange: Record<string, Array<[string, boolean]>>; policy: Policy; mirror: Mirror[]; rippledFrames: Frame[]; screenSpaceFrames: Frame[]; screenSpaceBelow: Record<string, unknown>; terrain: TerrainHeights[]; terrainProxy: Record<string, number[]>; terrainOrthographic: number[][]; terrainShadows: { hills: Record<string, number[]>; boxShadow: number[]; boxNotReceived: number[] }; severalWaters: Record<string, WatersFrame> & { size: number }; sameFrame: SameFrame; setters: Record<string, string | number>; reuseFallbacks: Record<string, { lastFrame: Record<string, unknown>; pixel: number[]; greenPixels: number }>; splitScreens: SplitScreen[]; wrongRenderer: Record<string, string>; absorption: AbsorptionFrames[]; shorelines: Array<{ backend: string; frames: Record<string, { pixels: number[]; lastFrame: Record<string, unknown> | null }> }>; lakeLives: Array<{ backend: string; before: Record<string, number>; drawing: Record<string, number>; after: Record<string, number> }>; cameras: Array<{ backend: string; refraction: string; steady: number; crowded: number; after: number; lastFrame: Record<string, unknown> }>; error?: string }
@@ -490,8 +490,12 @@ describe('Beer–Lambert absorption on WebGPURenderer (issue 17), against the la
   // the ramp (flat water: the lookup is the pixel behind), the reflectance the exact Fresnel at the
   // ray's angle; where the reflected ray could meet the box above, the pixel is left out
   const slantedCases = BACKENDS.flatMap((backend) => ['reuse', 'separate'].map((refraction) => [backend, refraction] as const));
-  it.each(slantedCases)('%s, %s refraction, slanted in perspective: each pixel is (1 − F(θ)) exp(−σ·L) over the straight path L to the ramp', (backend, refraction) => {
-    const { pixels, lastFrame } = result.absorption.find((a) => a.backend === backend)!.ramps[`${refraction} perspective`]!;
+  const tintedCases = slantedCases.flatMap(([backend, refraction]) => [[backend, refraction, 'black'], [backend, refraction, 'tinted']] as const);
+  it.each(tintedCases)('%s, %s refraction, slanted in perspective, %s water: each pixel is (1 − F(θ)) mix(water colour, bed, (1 − opacity) exp(−σ·L)) over the straight path L to the ramp', (backend, refraction, water) => {
+    const { pixels, lastFrame } = result.absorption.find((a) => a.backend === backend)!.ramps[`${refraction}${water === 'tinted' ? ' tinted' : ''} perspective`]!;
+    // the water's colour in linear light (three decodes the sRGB hex), and the share the path leaves
+    const colour = water === 'tinted' ? new THREE.Color(ABSORPTION_TINT.waterColor) : new THREE.Color(0x000000);
+    const kept = water === 'tinted' ? 1 - ABSORPTION_TINT.waterOpacity : 1;
     expect(lastFrame).toMatchObject({ absorbed: true, reusedOpaque: refraction === 'reuse', reflectionDrawn: true });
     const camera = new THREE.PerspectiveCamera(ABSORPTION_VIEW.fov, 1, ABSORPTION_VIEW.near, ABSORPTION_VIEW.far);
     camera.position.set(...ABSORPTION_VIEW.position);
@@ -516,7 +520,11 @@ describe('Beer–Lambert absorption on WebGPURenderer (issue 17), against the la
         if (Math.abs(p.x) > 19 || Math.abs(p.z) > 19 || Math.abs(bed.x) > 19 || Math.abs(bed.z) > 19) continue;
         if (new THREE.Ray(p, d.clone().setY(-d.y)).intersectsBox(box)) continue;
         const transmitted = 1 - fresnel(-d.y);
-        for (let c = 0; c < 3; c++) worst = Math.max(worst, Math.abs(pixels[(row * W + column) * 4 + c]! - 255 * encode(transmitted * Math.exp(-SIGMA[c]! * L))));
+        for (let c = 0; c < 3; c++) {
+          const through = kept * Math.exp(-SIGMA[c]! * L);
+          const scattered = [colour.r, colour.g, colour.b][c]!;
+          worst = Math.max(worst, Math.abs(pixels[(row * W + column) * 4 + c]! - 255 * encode(transmitted * (scattered * (1 - through) + through))));
+        }
         compared++;
         longest = Math.max(longest, L);
       }

@@ -4,7 +4,7 @@
 // water's life, and the errors both WaterSystems give for the same bad options.
 import * as THREE from 'three';
 import { RenderTarget, WebGPURenderer } from 'three/webgpu';
-import { ABSORPTION_VIEW } from './views';
+import { ABSORPTION_TINT, ABSORPTION_VIEW } from './views';
 import { createLakeScene as createGLLake, WaterSystem as GLWaterSystem, type LakeView } from '@shoal/three';
 import { createLakeScene as createGPULake, createTerrain as createGPUTerrain, Sky as GPUSky, WaterSystem as GPUWaterSystem } from '@shoal/three/webgpu';
 
@@ -863,13 +863,15 @@ async function absorptionFrames(forceWebGL: boolean) {
   const memoryBefore = { ...renderer.info.memory };
   // each refraction, and the separate pass at half the view's size (its default)
   // and in perspective, slanted (the depth's perspective division), as ABSORPTION_VIEW has it
-  for (const [key, refraction, resolutionScale] of [['reuse', 'reuse', 1], ['separate', 'separate', 1], ['separate half', 'separate', 0.5], ['reuse perspective', 'reuse', 1], ['separate perspective', 'separate', 1]] as const) {
+  for (const [key, refraction, resolutionScale] of [['reuse', 'reuse', 1], ['separate', 'separate', 1], ['separate half', 'separate', 0.5], ['reuse perspective', 'reuse', 1], ['separate perspective', 'separate', 1], ['reuse tinted perspective', 'reuse', 1], ['separate tinted perspective', 'separate', 1]] as const) {
     const scene = new THREE.Scene();
     scene.background = new THREE.Color(0x000000);
     const bed = new THREE.Mesh(new THREE.PlaneGeometry(40, 40).rotateX(-Math.PI / 2), new THREE.MeshBasicMaterial({ color: 0xffffff }));
     bed.geometry.rotateZ(-Math.atan(0.25));
     bed.position.set(0, -(0.2 + 0.25 * 20), 0); // 0.2 deep at x = −20, 0.25 deeper a unit
-    const w = new GPUWaterSystem({ size: 40, resolutionScale, rippleStrength: 0, normalStrength: 0, specularStrength: 0, waterColor: 0x000000, waterOpacity: 0, fresnel: 'exact', refraction, absorption: [0.1, 0.3, 0.6] });
+    // tinted: the water's own colour scattered in (ABSORPTION_TINT) and a constant opacity on top of the path's
+    const tint = key.includes('tinted') ? ABSORPTION_TINT : { waterColor: 0x000000, waterOpacity: 0 };
+    const w = new GPUWaterSystem({ size: 40, resolutionScale, rippleStrength: 0, normalStrength: 0, specularStrength: 0, ...tint, fresnel: 'exact', refraction, absorption: [0.1, 0.3, 0.6] });
     // something above the water, away from the rows compared: the mirror draws this frame too
     const above = new THREE.Mesh(new THREE.BoxGeometry(2, 2, 2), new THREE.MeshBasicMaterial({ color: 0xff0000 }));
     above.position.set(0, 2, -12);

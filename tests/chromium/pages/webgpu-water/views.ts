@@ -2,3 +2,6 @@
 
 /** The slanted view of the absorption's ramp bed: perspective, looking down at about 27°. */
 export const ABSORPTION_VIEW = { fov: 50, near: 0.1, far: 100, position: [-13, 6, 10] as [number, number, number], target: [-13, 0, -2] as [number, number, number] };
+
+/** The tinted water of the slanted absorption frames: its colour (sRGB hex) and constant opacity. */
+export const ABSORPTION_TINT = { waterColor: 0x2a6f8f, waterOpacity: 0.2 };
