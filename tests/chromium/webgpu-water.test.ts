@@ -10,6 +10,7 @@ import * as THREE from 'three';
 import type { Browser } from 'playwright-core';
 import { launchChromium, serveFolder } from '../helpers/browser';
 import { ABSORPTION_TINT, ABSORPTION_VIEW } from './pages/webgpu-water/views';
+import { shoreCamera, shoreRamp } from '../helpers/shoreRamp';
 
 interface Frame { backend: string; refraction: string; reflectionPass?: string; pixels: number[]; mirrored: [number, number]; lastFrame?: Record<string, unknown>; memoryBefore?: Record<string, number>; memoryWith?: Record<string, number>; memoryLater?: Record<string, number>; memoryAfter?: Record<string, number> }
 interface Result { size: number; frames: Frame[]; errors: Errors; unsupported: string[]; webgpuOnly: Errors; setterErrors: string[]; lakeSize: number; lakes: Record<string, { webgl: number[]; webgpu: number[]; fallback: number[] }>; onChange: Record<string, Array<[string, boolean]>>; policy: Policy; mirror: Mirror[]; rippledFrames: Frame[]; screenSpaceFrames: Frame[]; screenSpaceBelow: Record<string, unknown>; terrain: TerrainHeights[]; terrainProxy: Record<string, number[]>; terrainOrthographic: number[][]; terrainShadows: { hills: Record<string, number[]>; boxShadow: number[]; boxNotReceived: number[] }; severalWaters: Record<string, WatersFrame> & { size: number }; sameFrame: SameFrame; setters: Record<string, string | number>; reuseFallbacks: Record<string, { lastFrame: Record<string, unknown>; pixel: number[]; greenPixels: number }>; splitScreens: SplitScreen[]; wrongRenderer: Record<string, string>; absorption: AbsorptionFrames[]; shorelines: Array<{ backend: string; frames: Record<string, { pixels: number[]; lastFrame: Record<string, unknown> | null }> }>; lakeLives: Array<{ backend: string; before: Record<string, number>; drawing: Record<string, number>; after: Record<string, number> }>; cameras: Array<{ backend: string; refraction: string; steady: number; crowded: number; after: number; lastFrame: Record<string, unknown> }>; error?: string }
@@ -556,44 +557,9 @@ describe('the soft shoreline and its foam on WebGPURenderer (issue 17), against 
   // as tests/three/shoreline.test.ts for WebGL: a bed y = 0.15 x rising out of flat, still water;
   // the depth each pixel sees through the water from the ramp's own equation, not a depth buffer
   const W = 96;
-  const SLOPE = 0.15;
   const WIDTH = 0.6;
-  const cameraAt = (distance: number): THREE.PerspectiveCamera => {
-    const camera = new THREE.PerspectiveCamera(45, 1, 0.1, 500);
-    camera.position.set(-0.3 * distance, 0.4 * distance, distance);
-    camera.lookAt(0, 0, 0);
-    camera.updateMatrixWorld();
-    return camera;
-  };
-  const rayOf = (camera: THREE.PerspectiveCamera, column: number, row: number) => new THREE.Vector3(((column + 0.5) / W) * 2 - 1, 1 - ((row + 0.5) / W) * 2, 0.5).unproject(camera).sub(camera.position).normalize();
-  /** Where the pixel's ray meets the surface y = 0 (null above the horizon or off the bed). */
-  const surfacePoint = (camera: THREE.PerspectiveCamera, column: number, row: number) => {
-    const d = rayOf(camera, column, row);
-    if (d.y >= 0) return null;
-    const p = camera.position.clone().addScaledVector(d, -camera.position.y / d.y);
-    return Math.max(Math.abs(p.x), Math.abs(p.z)) < 150 ? p : null;
-  };
-  /** Where the pixel's straight ray meets the ramp (through the water or not); null above the horizon or off the part of the bed compared. */
-  const bedPoint = (camera: THREE.PerspectiveCamera, column: number, row: number) => {
-    const d = rayOf(camera, column, row);
-    const o = camera.position;
-    const t = (SLOPE * o.x - o.y) / (d.y - SLOPE * d.x);
-    if (!(t > 0)) return null;
-    const point = o.clone().addScaledVector(d, t);
-    return Math.max(Math.abs(point.x), Math.abs(point.z)) < 150 ? point : null;
-  };
-  /** The water's depth the pixel sees through: how far below the surface its straight ray meets the ramp. */
-  const depthSeen = (camera: THREE.PerspectiveCamera, column: number, row: number) => {
-    const p = surfacePoint(camera, column, row)!;
-    const d = rayOf(camera, column, row);
-    const t = (SLOPE * p.x) / (d.y - SLOPE * d.x);
-    return -SLOPE * (p.x + t * d.x);
-  };
-  /** Whether the width spans at least nine pixels' change of depth there (else the shader widens it, which this model leaves out). */
-  const fadesOverWidth = (camera: THREE.PerspectiveCamera, column: number, row: number) => {
-    const depth = depthSeen(camera, column, row);
-    return 9 * (Math.abs(depthSeen(camera, column + 1, row) - depth) + Math.abs(depthSeen(camera, column, row + 1) - depth)) <= WIDTH;
-  };
+  const cameraAt = shoreCamera;
+  const { surfacePoint, depthSeen, fadesOverWidth, bedPoint } = shoreRamp(W, WIDTH);
   const smoothstep = (x: number) => { const t = Math.min(1, Math.max(0, x / WIDTH)); return t * t * (3 - 2 * t); };
   const decode = (v: number) => { const s = v / 255; return s <= 0.04045 ? s / 12.92 : ((s + 0.055) / 1.055) ** 2.4; };
   /** How far half an 8-bit sRGB level moves the linear value at level v. */

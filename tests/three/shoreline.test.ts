@@ -7,10 +7,11 @@
 import * as THREE from 'three';
 import { createHeadlessRenderer, type HeadlessRenderer } from '@shoal/testkit';
 import { floatFrame } from '../helpers/images';
+import { SHORE_SLOPE, shoreCamera, shoreRamp } from '../helpers/shoreRamp';
 import { Sky, WaterSystem, type WaterSystemOptions } from '@shoal/three';
 
 const W = 96;
-const SLOPE = 0.15; // the bed is y = SLOPE · x: under the water for x < 0, the shore the line x = 0
+const SLOPE = SHORE_SLOPE; // the bed is y = SLOPE · x: under the water for x < 0, the shore the line x = 0
 const WIDTH = 0.6; // the shoreline's width, in water depth
 
 let kit: HeadlessRenderer;
@@ -19,13 +20,8 @@ beforeAll(() => {
 });
 afterAll(() => kit.dispose());
 
-function cameraAt(distance: number): THREE.PerspectiveCamera {
-  const camera = new THREE.PerspectiveCamera(45, 1, 0.1, 500);
-  camera.position.set(-0.3 * distance, 0.4 * distance, distance);
-  camera.lookAt(0, 0, 0);
-  camera.updateMatrixWorld();
-  return camera;
-}
+const cameraAt = shoreCamera;
+const { rayOf, surfacePoint, depthSeen, fadesOverWidth, bedPoint } = shoreRamp(W, WIDTH);
 
 /** The scene's frame (linear, rows top-down), drawn into a target as a post-processing chain draws (the copy's depth needs one). */
 function shoreFrame(camera: THREE.PerspectiveCamera, water: Partial<WaterSystemOptions> | null, seconds = 0) {
@@ -48,48 +44,6 @@ function shoreFrame(camera: THREE.PerspectiveCamera, water: Partial<WaterSystemO
   bed.geometry.dispose();
   bedMaterial.dispose();
   return { pixels, lastFrame };
-}
-
-function rayOf(camera: THREE.PerspectiveCamera, column: number, row: number): THREE.Vector3 {
-  return new THREE.Vector3(((column + 0.5) / W) * 2 - 1, 1 - ((row + 0.5) / W) * 2, 0.5).unproject(camera).sub(camera.position).normalize();
-}
-
-/** The surface point under pixel (column, row) (rows top-down), where its ray meets y = 0; null above the horizon or off the bed. */
-function surfacePoint(camera: THREE.PerspectiveCamera, column: number, row: number): THREE.Vector3 | null {
-  const direction = rayOf(camera, column, row);
-  if (direction.y >= 0) return null;
-  const point = camera.position.clone().addScaledVector(direction, -camera.position.y / direction.y);
-  return Math.max(Math.abs(point.x), Math.abs(point.z)) < 150 ? point : null;
-}
-
-/** The water's depth the pixel sees through: how far below the surface the bed lies where its straight ray meets it (the ramp's equation). */
-function depthSeen(camera: THREE.PerspectiveCamera, column: number, row: number): number {
-  const p = surfacePoint(camera, column, row)!;
-  const d = rayOf(camera, column, row);
-  // p + t·d on the ramp y = SLOPE·x, with p.y = 0
-  const t = (SLOPE * p.x) / (d.y - SLOPE * d.x);
-  return -SLOPE * (p.x + t * d.x);
-}
-
-/**
- * Whether the water at pixel (column, row) fades over WIDTH itself: where the width spans fewer
- * than nine pixels' change of depth, the shader widens it (not the model these tests use).
- */
-function fadesOverWidth(camera: THREE.PerspectiveCamera, column: number, row: number): boolean {
-  const depth = depthSeen(camera, column, row);
-  const perPixel = Math.abs(depthSeen(camera, column + 1, row) - depth) + Math.abs(depthSeen(camera, column, row + 1) - depth);
-  return 9 * perPixel <= WIDTH;
-}
-
-/** Where pixel (column, row)'s straight ray meets the ramp (through the water or not); null above the horizon or off the part of the bed compared. */
-function bedPoint(camera: THREE.PerspectiveCamera, column: number, row: number): THREE.Vector3 | null {
-  const d = rayOf(camera, column, row);
-  const o = camera.position;
-  // o + t·d on y = SLOPE·x
-  const t = (SLOPE * o.x - o.y) / (d.y - SLOPE * d.x);
-  if (!(t > 0)) return null;
-  const point = o.clone().addScaledVector(d, t);
-  return Math.max(Math.abs(point.x), Math.abs(point.z)) < 150 ? point : null;
 }
 
 /** Largest channel difference between horizontally neighbouring pixels, over pixel pairs `pick` chooses. */

@@ -5,6 +5,7 @@
 import * as THREE from 'three';
 import { RenderTarget, WebGPURenderer } from 'three/webgpu';
 import { ABSORPTION_TINT, ABSORPTION_VIEW } from './views';
+import { SHORE_SLOPE, shoreCamera } from '../../../helpers/shoreRamp';
 import { createLakeScene as createGLLake, WaterSystem as GLWaterSystem, type LakeView } from '@shoal/three';
 import { createLakeScene as createGPULake, createTerrain as createGPUTerrain, Sky as GPUSky, WaterSystem as GPUWaterSystem } from '@shoal/three/webgpu';
 
@@ -816,6 +817,19 @@ async function lakeWebGPU(forceWebGL: boolean, view: LakeView, stretched = false
   return pixels;
 }
 
+/**
+ * The `size` × `size` image drawn, as 8-bit RGBA rows top-down: the target's pixels, or on the
+ * fallback the canvas's (through a 2D canvas: a WebGL canvas's own read-back needs its context).
+ */
+async function readSquare(renderer: WebGPURenderer, target: RenderTarget | null, size: number): Promise<number[]> {
+  if (target) return Array.from((await renderer.readRenderTargetPixelsAsync(target, 0, 0, size, size)) as Uint8Array);
+  const copy = document.createElement('canvas');
+  copy.width = copy.height = size;
+  const context = copy.getContext('2d')!;
+  context.drawImage(renderer.domElement, 0, 0);
+  return Array.from(context.getImageData(0, 0, size, size).data);
+}
+
 const RAMP = 96;
 const RAMP_HALF = 16;
 /**
@@ -829,14 +843,7 @@ async function absorptionFrames(forceWebGL: boolean) {
   await renderer.init();
   renderer.setSize(RAMP, RAMP, false);
   const isWebGPU = (renderer.backend as { isWebGPUBackend?: boolean }).isWebGPUBackend === true;
-  const read = async (target: RenderTarget | null): Promise<number[]> => {
-    if (target) return Array.from((await renderer.readRenderTargetPixelsAsync(target, 0, 0, RAMP, RAMP)) as Uint8Array);
-    const copy = document.createElement('canvas');
-    copy.width = copy.height = RAMP;
-    const context = copy.getContext('2d')!;
-    context.drawImage(renderer.domElement, 0, 0);
-    return Array.from(context.getImageData(0, 0, RAMP, RAMP).data);
-  };
+  const read = (target: RenderTarget | null): Promise<number[]> => readSquare(renderer, target, RAMP);
   const draw = async (scene: THREE.Scene, camera: THREE.Camera, w: GPUWaterSystem) => {
     // on the fallback, the canvas (three r187 leaves a target's copy of the opaque pass empty there)
     const target = isWebGPU ? new RenderTarget(RAMP, RAMP) : null;
@@ -920,17 +927,6 @@ async function absorptionFrames(forceWebGL: boolean) {
 }
 
 const SHORE = 96;
-/** The soft shoreline's scene (as tests/three/shoreline.test.ts): a plain bed y = 0.15 x rising out of flat, still water along x = 0. */
-const SHORE_SLOPE = 0.15;
-/** The camera `distance` units out (as the WebGL test's cameraAt). */
-function shoreCamera(distance: number): THREE.PerspectiveCamera {
-  const camera = new THREE.PerspectiveCamera(45, 1, 0.1, 500);
-  camera.position.set(-0.3 * distance, 0.4 * distance, distance);
-  camera.lookAt(0, 0, 0);
-  camera.updateMatrixWorld();
-  return camera;
-}
-
 /**
  * The shore scene drawn by WebGPURenderer on one backend: bare (no water), the water without the
  * shoreline, with it (width 0.6), and with foam, at 10 and 40 units, separate refraction; rows
@@ -943,14 +939,7 @@ async function shorelineFrames(forceWebGL: boolean) {
   const isWebGPU = (renderer.backend as { isWebGPUBackend?: boolean }).isWebGPUBackend === true;
   const target = isWebGPU ? new RenderTarget(SHORE, SHORE) : null;
   if (target) target.texture.colorSpace = THREE.SRGBColorSpace;
-  const read = async (): Promise<number[]> => {
-    if (target) return Array.from((await renderer.readRenderTargetPixelsAsync(target, 0, 0, SHORE, SHORE)) as Uint8Array);
-    const copy = document.createElement('canvas');
-    copy.width = copy.height = SHORE;
-    const context = copy.getContext('2d')!;
-    context.drawImage(renderer.domElement, 0, 0);
-    return Array.from(context.getImageData(0, 0, SHORE, SHORE).data);
-  };
+  const read = (): Promise<number[]> => readSquare(renderer, target, SHORE);
   const frames: Record<string, { pixels: number[]; lastFrame: Record<string, unknown> | null }> = {};
   for (const distance of [10, 40]) {
     const camera = shoreCamera(distance);
