@@ -292,12 +292,12 @@ describe('the tightened reflection frustum', () => {
 });
 
 describe("a reflection proxy (Terrain's reflectionSegments)", () => {
-  function terrainFrame(reflectionSegments: number | null) {
+  function terrainFrame(reflectionSegments: number | null, eye: THREE.Camera = camera) {
     const water = new WaterSystem({ size: 60, resolutionScale: 1 });
     const terrain = createTerrain({ size: 60, segments: 96, reflectionSegments, amplitude: -4, sigma: [14, 12], base: 2 });
     const scene = sceneWith(water, terrain);
     const draws = watchDraws([terrain, ...(terrain.reflectionProxy ? [terrain.reflectionProxy] : [])]);
-    kit.renderer.render(scene, camera);
+    kit.renderer.render(scene, eye);
     const reflection = kit.readPixels(water.reflectionTarget as THREE.WebGLRenderTarget);
     const result = { reflection, terrainDraws: [...draws.get(terrain)!], proxyDraws: terrain.reflectionProxy ? [...draws.get(terrain.reflectionProxy)!] : [], masks: [terrain.layers.mask, terrain.reflectionProxy?.layers.mask] };
     water.dispose();
@@ -319,8 +319,33 @@ describe("a reflection proxy (Terrain's reflectionSegments)", () => {
     expect(similarity).toBeLessThan(1); // and it is a different mesh
   });
 
+  it('the mirror from below (the bed it totally reflects) draws the terrain itself, not the coarse copy', () => {
+    const below = new THREE.PerspectiveCamera(50, 1, 0.1, 200);
+    below.position.set(0, -1, 12);
+    below.lookAt(0, -0.5, 0);
+    below.updateMatrixWorld();
+    const frame = terrainFrame(16, below);
+    expect(frame.terrainDraws).toHaveLength(2);
+    expect(frame.terrainDraws[0]).toBe(below); // the view's draw, then the mirror's (the water draws last)
+    expect(frame.terrainDraws[1]).not.toBe(below);
+    expect(frame.proxyDraws).toEqual([]);
+    expect(frame.masks).toEqual([1, 0]);
+  });
+
   it('reflectionSegments is checked against segments', () => {
-    expect(() => createTerrain({ segments: 32, reflectionSegments: 64 })).toThrow(/reflectionSegments/);
+    expect(() => createTerrain({ segments: 32, reflectionSegments: 64 })).toThrow(/reflectionSegments must be 'auto', null or an integer in \[1, 32\]/);
     expect(() => createTerrain({ segments: 32, reflectionSegments: 2.5 })).toThrow(/reflectionSegments/);
+    expect(() => createTerrain({ segments: 32, reflectionSegments: 'half' as never })).toThrow(/reflectionSegments must be 'auto'.*got 'half'/);
+  });
+
+  it("'auto' (the default) draws a quarter of the grid in the mirror from 64 cells, the grid itself below that", () => {
+    const cells = (options: Parameters<typeof createTerrain>[0]) => {
+      const terrain = createTerrain(options);
+      const proxy = terrain.reflectionProxy?.geometry.parameters.widthSegments ?? null;
+      terrain.dispose();
+      return proxy;
+    };
+    expect([cells({}), cells({ segments: 192 }), cells({ segments: 255, reflectionSegments: 'auto' }), cells({ segments: 64 }), cells({ segments: 63 }), cells({ segments: 16 })]).toEqual([48, 48, 64, 16, null, null]);
+    expect([cells({ segments: 192, reflectionSegments: null }), cells({ segments: 192, reflectionSegments: 100 })]).toEqual([null, 100]);
   });
 });

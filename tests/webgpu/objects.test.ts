@@ -91,6 +91,12 @@ it.each([['WebGL', webgl.createTerrain], ['WebGPU', webgpu.createTerrain]] as co
   // a shallow copy has no stand-in
   const shallow = (create() as typeof source).copy(source as never, false);
   expect([shallow.reflectionProxy, shallow.userData.shoalReflectionProxy]).toEqual([null, undefined]);
+  // a clone begins as a default terrain, which has a stand-in of its own ('auto'): the source's
+  // replaces it, and a source without one leaves the clone without one
+  expect(create().reflectionProxy).not.toBeNull();
+  const whole = create({ size: 50, segments: 96, reflectionSegments: null, bakeHeights: false });
+  const wholeClone = whole.clone();
+  expect([wholeClone.reflectionProxy, wholeClone.userData.shoalReflectionProxy, wholeClone.children.length]).toEqual([null, undefined, 0]);
 });
 
 it('an older three, or the other kind of renderer, gets an error naming what to use', async () => {

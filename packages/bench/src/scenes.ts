@@ -38,7 +38,8 @@ export function configurations(quick: boolean): Configuration[] {
     shoal('terrain 128', {}, 128),
     shoal('terrain 256', {}, 256),
     shoal('terrain 512', {}, 512),
-    { name: 'terrain 48 in the reflection', kind: 'shoal', water: {}, terrain: { reflectionSegments: 48 } },
+    // the terrain's full grid drawn again in the mirror, where the default draws a quarter of it
+    { name: 'whole terrain in the reflection', kind: 'shoal', water: {}, terrain: { reflectionSegments: null } },
     shoal('screen-space reflection', { reflectionMethod: 'screenSpace' }),
     // the accurate end (issue 11): the facets' own rays followed to the targets' depths, and the
     // pixel shaded at k × k points of its footprint

@@ -67,7 +67,8 @@ export class Terrain extends Mesh<PlaneGeometry, TerrainMaterial> {
    * sun is the terrain's. Each pixel of bed under the water evaluates the ripples' normal five
    * times (docs/bench, "Caustics", gives the cost). `null` turns them off. A clone shares this
    * terrain's material, and with it these caustics; the coarser copy a reflection draws
-   * (reflectionSegments) has none: a mirror shows nothing below the plane.
+   * (reflectionSegments) has none: it is drawn by the mirror from above only, which shows nothing
+   * below the plane (the mirror from below draws the terrain itself, caustics and all).
    */
   setCaustics(water: WaterSystem | null, strength = 1): void {
     const owner = 'Terrain.setCaustics';

@@ -4,9 +4,13 @@ import type { Object3D } from 'three';
  * Object3D.copy for a terrain with a reflection stand-in (`userData.shoalReflectionProxy`, its
  * own child): three deep-copies userData through JSON, which would turn the stand-in into its
  * JSON description, so it is left out of that copy; the clone's stand-in is its own copy of the
- * source's child (a recursive copy), or none. Returns it.
+ * source's child (a recursive copy), or none. The stand-in the target's constructor made (a
+ * clone begins as a default terrain) is removed first, so it has one stand-in, the source's.
+ * Returns it.
  */
 export function copyKeepingProxy<T extends Object3D>(target: T, source: T, recursive: boolean | undefined, copy: () => void): T['children'][number] | null {
+  const made = target.userData.shoalReflectionProxy as Object3D | undefined;
+  if (made && made !== source.userData.shoalReflectionProxy) dropStandIn(target, made);
   const proxy = source.userData.shoalReflectionProxy as Object3D | undefined;
   delete source.userData.shoalReflectionProxy;
   const before = target.children.length;
@@ -20,4 +24,11 @@ export function copyKeepingProxy<T extends Object3D>(target: T, source: T, recur
   if (own) target.userData.shoalReflectionProxy = own;
   else delete target.userData.shoalReflectionProxy;
   return own;
+}
+
+/** A stand-in replaced before it was ever drawn: off the terrain, its own grid freed. */
+function dropStandIn(target: Object3D, standIn: Object3D): void {
+  target.remove(standIn);
+  delete target.userData.shoalReflectionProxy;
+  (standIn as Object3D & { geometry?: { dispose(): void } }).geometry?.dispose();
 }

@@ -28,9 +28,13 @@ export interface TerrainOptions {
   /**
    * Grid cells per side of a coarser copy that a water's reflection draws instead (a rippled,
    * half-resolution mirror needs less detail), an integer in [1, segments]; null: the reflection
-   * draws the terrain itself. Default null.
+   * draws the terrain itself; 'auto': a quarter of `segments` (rounded up) for a grid of 64 cells
+   * or more, none for a smaller one, which costs little to draw again. Default 'auto'. On the
+   * bench's lake (192 cells) the quarter changes the error against the converged reference by
+   * under 0.01 ΔE00 in each view from above (0.02 less under the water) and takes Shoal's GPU
+   * time in Chromium from 1.8× to 1.1× the floor's (docs/bench/README.md).
    */
-  reflectionSegments?: number | null;
+  reflectionSegments?: number | 'auto' | null;
   /**
    * Compute the heights once, on the GPU, and fetch them per vertex instead of evaluating the noise
    * in every vertex of every pass; baked again when a shape uniform (seed, amplitude, base,
@@ -69,7 +73,7 @@ export const TERRAIN_DEFAULTS = {
   noiseScale: 0.035,
   size: 160,
   segments: 192,
-  reflectionSegments: null as number | null,
+  reflectionSegments: 'auto' as number | 'auto' | null,
   bakeHeights: true,
   shoreHeight: 0.6,
   shoreBlend: 0.6,
@@ -117,7 +121,19 @@ export function resolveTerrainOptions(options: unknown): { uniforms: TerrainUnif
   };
   const octaves = checkNumber(OWNER, 'octaves', o.octaves, { min: 1, max: 6, integer: true });
   const bake = checkBoolean(OWNER, 'bakeHeights', o.bakeHeights);
-  const reflectionSegments = o.reflectionSegments === null || o.reflectionSegments === undefined ? null : checkNumber(OWNER, 'reflectionSegments', o.reflectionSegments, { min: 1, max: segments, integer: true });
+  const reflectionSegments = resolveReflectionSegments(o.reflectionSegments, segments);
   return { uniforms, size, segments, octaves, environment, bake, reflectionSegments };
 }
 
+/** Grids this small are drawn again whole: a stand-in would save little and cost a program. */
+const PROXY_FROM_SEGMENTS = 64;
+
+/** The stand-in's cells per side: 'auto' a quarter of the grid's (from 64 cells), null none. */
+function resolveReflectionSegments(value: unknown, segments: number): number | null {
+  if (value === null || value === undefined) return null;
+  if (value === 'auto') return segments >= PROXY_FROM_SEGMENTS ? Math.ceil(segments / 4) : null;
+  if (typeof value === 'number' && Number.isInteger(value) && value >= 1 && value <= segments) return value;
+  const shown = typeof value === 'string' ? `'${value}'` : `${typeof value} ${String(value)}`;
+  const kind = typeof value === 'number' || typeof value === 'string' ? RangeError : TypeError;
+  throw new kind(`${OWNER}: reflectionSegments must be 'auto', null or an integer in [1, ${segments}] (the terrain's segments), got ${shown}`);
+}

@@ -139,8 +139,9 @@ export class ReflectionPass extends TargetPass {
     target.scissorTest = true;
     // With the oblique near plane on the water, three's own frustum test already leaves out what
     // lies wholly beyond it; a clip plane does not cull, so those objects are hidden here.
-    // objects that name a coarser stand-in for the reflection (userData.shoalReflectionProxy) swap to it
-    this.proxies.swap(scene);
+    // objects that name a coarser stand-in for the reflection (userData.shoalReflectionProxy) swap
+    // to it, in the mirror from above only: from below it mirrors the bed, drawn whole (as Godot's)
+    if (cameraInFront) this.proxies.swap(scene);
     this.last.culled = oblique ? 0 : this.cull.hide(scene, plane, cameraInFront, this.clipBias, ignores);
     const callsBefore = renderer.info.render.calls;
     try {

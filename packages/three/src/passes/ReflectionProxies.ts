@@ -4,8 +4,9 @@ import type { Object3D, Scene } from 'three';
  * Swaps, for one pass, each visible object that names a stand-in in
  * `userData.shoalReflectionProxy` (an Object3D, usually its own child with layers.mask = 0) for
  * that stand-in: a coarser copy for what a rippled reflection needs (Shoal's Terrain makes one
- * with `reflectionSegments`). The object's layers go to the proxy and back after. Allocates
- * nothing once its lists have grown.
+ * by default: `reflectionSegments`). The mirror from above the water swaps them; from below it
+ * mirrors the bed, which is drawn whole. The object's layers go to the proxy and back after.
+ * Allocates nothing once its lists have grown.
  */
 export class ReflectionProxies {
   /** How many objects the last swap() replaced. */

@@ -117,7 +117,8 @@ class MirrorPassNode extends Node {
 
     const drawCallsBefore = renderer.info.render.drawCalls;
     drawWaterPass(renderer, scene, mirror, target, material, this.surface, () => {
-      this.proxies.swap(scene);
+      // stand-ins serve the mirror from above only: from below it mirrors the bed, drawn whole
+      if (cameraInFront) this.proxies.swap(scene);
       // with the oblique near plane three's frustum test leaves out what lies wholly beyond the plane
       last.culled = oblique ? 0 : this.cull.hide(scene, plane, cameraInFront, clipBias, this.ignores);
     }, () => {
