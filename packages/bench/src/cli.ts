@@ -43,7 +43,7 @@ const log = (line: string): boolean => process.stderr.write(process.stderr.isTTY
 
 /** The user-like scene's sweep (needs no reference), in headless-gl and Chromium: user-scene.json and user-scene.md in `out`. */
 async function userScene(kit: ReturnType<typeof createHeadlessRenderer>): Promise<{ sweep: UserSweep; chromium: BrowserUserSweep | null; webgpu: WebGPUUserSweep | null; markdown: string }> {
-  const sweep = runUserSweep({ kit, size, time, rounds: quick ? 6 : 24, warmup: quick ? 2 : 4, log });
+  const sweep = runUserSweep({ kit, size, time, rounds: quick ? 6 : 48, warmup: quick ? 2 : 4, log });
   if (process.stderr.isTTY) process.stderr.write('\n');
   const device = deviceRecord(kit);
   let chromium: BrowserUserSweep | null = null;
@@ -114,7 +114,7 @@ const absorbedReference = quick ? null : await traceReference('absorption', BENC
 
 // 2. The sweep, scored in every view.
 const kit = createHeadlessRenderer({ width: size, height: size });
-const results: Measurement[] = runSweep({ kit, views: references.map(({ view, scorer }) => ({ view, scorer })), time, rounds: quick ? 5 : 15, warmup: quick ? 2 : 4, quick, log: (line) => process.stderr.write(process.stderr.isTTY ? `\r${line}   ` : `${line}\n`) });
+const results: Measurement[] = runSweep({ kit, views: references.map(({ view, scorer }) => ({ view, scorer })), time, rounds: quick ? 5 : 45, warmup: quick ? 2 : 5, quick, log: (line) => process.stderr.write(process.stderr.isTTY ? `\r${line}   ` : `${line}\n`) });
 if (process.stderr.isTTY) process.stderr.write('\n');
 const device = deviceRecord(kit);
 /** The default and the absorbing water in the default view, against the absorbing reference. */
@@ -197,7 +197,7 @@ function screenSpaceSection(): string[] {
   return [
     '## The reflection without a second drawing of the scene',
     '',
-    `\`reflectionMethod: 'screenSpace'\` marches the plane's mirror ray against the opaque pass's depth instead of drawing the scene again from the mirrored camera; where the reflected point is off screen or hidden from the camera it reflects the sky. Frames it cannot serve use the planar pass (the underwater view is one: the camera is below the surface). Here: ${screen.ratioToFloor.toFixed(2)}× the floor against the planar pass's ${shoal.ratioToFloor.toFixed(2)}× in headless-gl${cs && cd && cs.gpuRatioToFloor !== null && cd.gpuRatioToFloor !== null ? `, ${cs.gpuRatioToFloor.toFixed(2)}× against ${cd.gpuRatioToFloor.toFixed(2)}× of GPU time in Chromium` : ''}. ${screen.ratioToFloor > shoal.ratioToFloor ? 'In headless-gl the march costs more than the pass it replaces: the lake is cheap to draw again there (its terrain heights are baked, and the mirror culls most of it); where drawing the scene again is dear (SwiftShader, a user\'s scene below) it is the cheaper.' : 'It is the cheaper here: drawing the scene again costs more than the march.'}`,
+    `\`reflectionMethod: 'screenSpace'\` marches the plane's mirror ray against the opaque pass's depth instead of drawing the scene again from the mirrored camera; where the reflected point is off screen or hidden from the camera it reflects the sky. Frames it cannot serve use the planar pass (the underwater view is one: the camera is below the surface). Here: ${screen.ratioToFloor.toFixed(2)}× the floor against the planar pass's ${shoal.ratioToFloor.toFixed(2)}× in headless-gl${cs && cd && cs.gpuRatioToFloor !== null && cd.gpuRatioToFloor !== null ? `, ${cs.gpuRatioToFloor.toFixed(2)}× against ${cd.gpuRatioToFloor.toFixed(2)}× of GPU time in Chromium` : ''}. ${screen.ratioToFloor > shoal.ratioToFloor ? 'In headless-gl the march costs more than the pass it replaces: the lake\'s mirror is cheap to draw (its terrain heights are baked, the mirror culls most of it and draws a quarter of its grid); where drawing the scene again is dear (a user\'s scene below, in SwiftShader) it is the cheaper.' : 'It is the cheaper here: drawing the scene again costs more than the march.'}`,
     '',
     '| view | reflection from | ΔE00 water, screen space | ΔE00 water, planar | ΔE00 frame, screen space | ΔE00 frame, planar |',
     '|---|---|---|---|---|---|',

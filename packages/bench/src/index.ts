@@ -4,6 +4,7 @@
  * @packageDocumentation
  */
 export { referenceSceneFromLake } from './referenceScene.js';
+export { roundOrder } from './roundOrder.js';
 export { runSweep, deviceRecord, meanScore, type Measurement, type SweepOptions } from './sweep.js';
 export { build, configurations, type Built, type Configuration } from './scenes.js';
 export { markPareto, speedAccuracySVG, type ChartPoint } from './chart.js';

@@ -1,13 +1,15 @@
 // The sweep: every configuration renders the same lake, camera and resolution in one process;
-// timings are interleaved (A B C … A B C …, after warm-up rounds) and reduced to medians, and each
-// configuration's image in every view is scored against that view's converged reference. Every
-// configuration draws into the view target (viewTarget.ts).
+// timings are interleaved (A B C … C A B …: each round in its own order, roundOrder.ts, after
+// warm-up rounds) and reduced to medians, and each configuration's image in every view is scored
+// against that view's converged reference. Every configuration draws into the view target
+// (viewTarget.ts).
 import { cpus } from 'node:os';
 import type { WebGLRenderTarget } from 'three';
 import type { HeadlessRenderer } from '@shoal/testkit';
 import type { ImageScore, ImageScorer } from './metrics/ImageScorer.js';
 import { build, configurations, type Built, type Configuration } from './scenes.js';
 import { reflectionSourceOf, type ReflectionSource } from './reflectionSource.js';
+import { roundOrder } from './roundOrder.js';
 import { createViewTarget } from './viewTarget.js';
 import { enterView, type BenchView } from './views.js';
 
@@ -74,10 +76,10 @@ export function runSweep(options: SweepOptions): Measurement[] {
   const times = built.map(() => [] as number[]);
   const target = createViewTarget(kit);
   for (let round = 0; round < options.warmup + options.rounds; round++) {
-    built.forEach((b, i) => {
-      const ms = frame(kit, b, target);
+    for (const i of roundOrder(built.length, round)) {
+      const ms = frame(kit, built[i]!, target);
       if (round >= options.warmup) times[i]!.push(ms);
-    });
+    }
     options.log?.(`round ${round + 1}/${options.warmup + options.rounds}`);
   }
   leave.forEach((undo) => undo());

@@ -8,6 +8,7 @@ import type { WebGLRenderTarget } from 'three';
 import type { HeadlessRenderer, RGBA8Image } from '@shoal/testkit';
 import { ImageScorer } from './metrics/ImageScorer.js';
 import { reflectionSourceOf, type ReflectionSource } from './reflectionSource.js';
+import { roundOrder } from './roundOrder.js';
 import { buildUserScene, userConfigurations, type UserScene } from './userScene.js';
 import { createViewTarget } from './viewTarget.js';
 
@@ -83,7 +84,8 @@ export function runUserSweep(options: { kit: HeadlessRenderer; size: number; tim
   const view = createViewTarget(kit);
   try {
     for (let round = 0; round < options.warmup + options.rounds; round++) {
-      built.forEach((b, i) => {
+      for (const i of roundOrder(built.length, round)) {
+        const b = built[i]!;
         b.place(round);
         const ms = frame(kit, b, view);
         if (round >= options.warmup) times[i]!.push(ms);
@@ -92,7 +94,7 @@ export function runUserSweep(options: { kit: HeadlessRenderer; size: number; tim
           if (b.water) sources[i] = reflectionSourceOf(b.water.lastFrame);
           if (!b.config.still) images.set(b.config.name, kit.readPixels(view));
         }
-      });
+      }
       options.log?.(`user scene: round ${round + 1}/${options.warmup + options.rounds}`);
     }
   } finally {
