@@ -13,7 +13,7 @@ import { ABSORPTION_TINT, ABSORPTION_VIEW } from './pages/webgpu-water/views';
 import { shoreCamera, shoreRamp } from '../helpers/shoreRamp';
 
 interface Frame { backend: string; refraction: string; reflectionPass?: string; pixels: number[]; mirrored: [number, number]; lastFrame?: Record<string, unknown>; memoryBefore?: Record<string, number>; memoryWith?: Record<string, number>; memoryLater?: Record<string, number>; memoryAfter?: Record<string, number> }
-interface Result { size: number; frames: Frame[]; errors: Errors; unsupported: string[]; webgpuOnly: Errors; setterErrors: string[]; lakeSize: number; lakes: Record<string, { webgl: number[]; webgpu: number[]; fallback: number[] }>; onChange: Record<string, Array<[string, boolean]>>; policy: Policy; mirror: Mirror[]; rippledFrames: Frame[]; screenSpaceFrames: Frame[]; screenSpaceBelow: Record<string, unknown>; terrain: TerrainHeights[]; terrainProxy: Record<string, number[]>; terrainOrthographic: number[][]; terrainShadows: { hills: Record<string, number[]>; boxShadow: number[]; boxNotReceived: number[] }; severalWaters: Record<string, WatersFrame> & { size: number }; sameFrame: SameFrame; setters: Record<string, string | number>; reuseFallbacks: Record<string, { lastFrame: Record<string, unknown>; pixel: number[]; greenPixels: number }>; splitScreens: SplitScreen[]; wrongRenderer: Record<string, string>; absorption: AbsorptionFrames[]; shorelines: Array<{ backend: string; frames: Record<string, { pixels: number[]; lastFrame: Record<string, unknown> | null }> }>; lakeLives: Array<{ backend: string; before: Record<string, number>; drawing: Record<string, number>; after: Record<string, number> }>; cameras: Array<{ backend: string; refraction: string; steady: number; crowded: number; after: number; lastFrame: Record<string, unknown> }>; error?: string }
+interface Result { size: number; evenBed: number[]; frames: Frame[]; errors: Errors; unsupported: string[]; webgpuOnly: Errors; setterErrors: string[]; lakeSize: number; lakes: Record<string, { webgl: number[]; webgpu: number[]; fallback: number[] }>; onChange: Record<string, Array<[string, boolean]>>; policy: Policy; mirror: Mirror[]; rippledFrames: Frame[]; screenSpaceFrames: Frame[]; screenSpaceBelow: Record<string, unknown>; terrain: TerrainHeights[]; terrainProxy: Record<string, number[]>; terrainOrthographic: number[][]; terrainShadows: { hills: Record<string, number[]>; boxShadow: number[]; boxNotReceived: number[] }; severalWaters: Record<string, WatersFrame> & { size: number }; sameFrame: SameFrame; setters: Record<string, string | number>; reuseFallbacks: Record<string, { lastFrame: Record<string, unknown>; pixel: number[]; greenPixels: number }>; splitScreens: SplitScreen[]; wrongRenderer: Record<string, string>; absorption: AbsorptionFrames[]; shorelines: Array<{ backend: string; frames: Record<string, { pixels: number[]; lastFrame: Record<string, unknown> | null }> }>; lakeLives: Array<{ backend: string; before: Record<string, number>; drawing: Record<string, number>; after: Record<string, number> }>; cameras: Array<{ backend: string; refraction: string; steady: number; crowded: number; after: number; lastFrame: Record<string, unknown> }>; error?: string }
 interface AbsorptionFrames { backend: string; ramps: Record<string, Drawn>; below: Record<string, Drawn>; memoryBefore: Record<string, number>; memoryAfter: Record<string, number> }
 interface SplitScreen { backend: string; options: string; alone: number[][]; split: number[]; lastFrame: Record<string, unknown> }
 interface SameFrame { moved: number[]; movedFrame: Record<string, unknown>; fresh: number[]; calls: number[] }
@@ -396,14 +396,14 @@ it('reflectionLayers leaves a layer out of the mirror, and only there', () => {
 
 // Bounds per view, from what was measured at 128² (mean levels, share of channels more than 8 off),
 // WebGPU / fallback: default 0.04 / 0.03, 0.07% / 0.002%; stretched 0.01 / 0.03; topDown 0.06 /
-// 0.11, 0.02%; underwater 0.12 / 0.13, none; grazing 0.77 / 0.15, 0.84% / none: its near glints (a
-// Phong lobe of exponent 200, on normals filtered by the pixel footprint) are the steepest function
-// drawn. Before the ripples' offset had its y turned to WebGPU's image coordinates, topDown was
+// 0.11, 0.02%; underwater 0.12 / 0.13, none; caustics (below) 0.0014 / 0.006, none; grazing 0.77 /
+// 0.15, 0.84% / none: its near glints (a Phong lobe of exponent 200, on normals filtered by the
+// pixel footprint) are the steepest function drawn. Before the ripples' offset had its y turned to WebGPU's image coordinates, topDown was
 // 0.33 and underwater 0.77 (the distortion ran the other way); before the second, downward
 // reflector, the underwater view was 80 levels off (it reflected the sky). 'stretched': the default
 // view with the terrain scaled (1.6, 1, 0.7); its normals through the model matrix instead of the
 // normal matrix put it at 1.02 levels mean (tried).
-const LAKE_BOUNDS: Record<string, [number, number]> = { default: [0.25, 0.003], stretched: [0.25, 0.003], absorbing: [0.25, 0.003], topDown: [0.3, 0.003], underwater: [0.4, 0.003], grazing: [1.2, 0.02] };
+const LAKE_BOUNDS: Record<string, [number, number]> = { default: [0.25, 0.003], caustics: [0.05, 0.0005], stretched: [0.25, 0.003], absorbing: [0.25, 0.003], topDown: [0.3, 0.003], underwater: [0.4, 0.003], grazing: [1.2, 0.02] };
 const LAKE_CASES = Object.keys(LAKE_BOUNDS).flatMap((view) => [['WebGPU', 'webgpu', view], ['WebGL2 fallback', 'fallback', view]] as const);
 it.each(LAKE_CASES)('on %s, the lake (water, terrain and sky) matches the WebGL lake on the same camera (%s, %s view)', (_backend, key, view) => {
   const { webgl } = result.lakes[view]!;
@@ -420,6 +420,28 @@ it.each(LAKE_CASES)('on %s, the lake (water, terrain and sky) matches the WebGL 
   const [meanBound, offBound] = LAKE_BOUNDS[view]!;
   expect(sum / channels).toBeLessThan(meanBound);
   expect(off / channels).toBeLessThan(offBound);
+});
+
+// Caustics on the WebGPU terrain (issue 17): the lake from above with rough ripples (normal
+// strength 0.48, the bench's rough water) and the water hidden, so the bed is seen directly. They
+// move the bed by 0.75 levels mean (0.7% of channels by more than 4) from the even light of strength
+// 0, on every path; WebGPU and its fallback are 0.0014 and 0.006 levels from the WebGL terrain's,
+// whose caustics are tested against the sun's rays traced forward (tests/shaders/caustics.test.ts)
+// and for the light they conserve (tests/three/caustics.test.ts). The lake's view of them is
+// checked with the rest, against LAKE_BOUNDS.caustics.
+it('caustics on the WebGPU terrain move its bed from even light as much as the WebGL terrain\'s do', () => {
+  const { webgl, webgpu, fallback } = result.lakes.caustics!;
+  const meanDifference = (a: number[], b: number[]) => {
+    let sum = 0;
+    for (let k = 0; k < a.length; k++) if (k % 4 !== 3) sum += Math.abs(a[k]! - b[k]!);
+    return sum / (a.length * 0.75);
+  };
+  const moved = meanDifference(webgl, result.evenBed);
+  expect(moved).toBeGreaterThan(0.5);
+  for (const drawn of [webgpu, fallback]) {
+    expect(Math.abs(meanDifference(drawn, result.evenBed) - moved)).toBeLessThan(0.05 * moved);
+    expect(meanDifference(drawn, webgl)).toBeLessThan(0.05 * moved);
+  }
 });
 
 it.each(PASSES)("with reflectionUpdate 'onChange' (%s), the reflection is drawn again after a moved object, a moved camera and invalidate(), never on the clock alone", (pass) => {

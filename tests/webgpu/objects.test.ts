@@ -190,18 +190,37 @@ it('the WebGPU water switched between refractions hands its shading the straight
   water.dispose();
 });
 
-it('the WebGPU terrain refuses caustics (WebGL\'s so far), and checks their strength as the WebGL one does', () => {
+it('the WebGPU terrain takes a WebGPU water for caustics, composes them with its octaves, and checks as the WebGL one does', () => {
   const terrain = new webgpu.Terrain({ segments: 4 });
   const lit = new webgl.Terrain({ segments: 4 });
-  const water = new webgpu.WaterSystem({ size: 10 });
-  expect(errorOf(() => terrain.setCaustics(water))).toBe("RangeError: Terrain.setCaustics: caustics are not on WebGPURenderer yet (WebGLRenderer's Terrain has them): pass null here");
+  const water = new webgpu.WaterSystem({ size: 10, octaves: 2 });
+  const webglWater = new webgl.WaterSystem({ size: 10 });
+  const plain = terrain.material.colorNode;
+  expect(errorOf(() => terrain.setCaustics(water, 0.5))).toBe('no error');
+  expect(terrain.material.caustics.strength.value).toBe(0.5);
+  const withCaustics = terrain.material.colorNode;
+  expect(withCaustics).not.toBe(plain);
+  // the water's octaves, followed at the draw: a change composes the shading again
+  water.material.octaves = 4;
+  (terrain as unknown as { followCaustics(camera: object): void }).followCaustics(new THREE.PerspectiveCamera());
+  expect(terrain.material.colorNode).not.toBe(withCaustics);
+  expect(terrain.material.caustics.halfSize.value).toBe(5);
+  // the WebGL water, and anything else, are refused by name; a bad strength as on WebGL
+  expect(errorOf(() => terrain.setCaustics(webglWater as never))).toBe("TypeError: Terrain.setCaustics: water must be a WaterSystem of '@shoal/three/webgpu' (WebGPURenderer's) or null, got WebGLRenderer's WaterSystem (import it from '@shoal/three/webgpu')");
+  expect(errorOf(() => lit.setCaustics(water as never))).toBe("TypeError: Terrain.setCaustics: water must be a WaterSystem of '@shoal/three' (WebGLRenderer's) or null, got WebGPURenderer's WaterSystem (its terrain is @shoal/three/webgpu's)");
+  expect(errorOf(() => terrain.setCaustics({} as never))).toBe("TypeError: Terrain.setCaustics: water must be a WaterSystem of '@shoal/three/webgpu' (WebGPURenderer's) or null, got object");
   expect(errorOf(() => terrain.setCaustics(null, 2))).toBe(errorOf(() => lit.setCaustics(null, 2)));
-  expect(errorOf(() => terrain.setCaustics(null))).toBe('no error');
+  expect(errorOf(() => terrain.setCaustics(water, Number.NaN))).toBe(errorOf(() => lit.setCaustics(null, Number.NaN)));
+  // null turns them off: the shading without caustics again
+  terrain.setCaustics(null);
+  expect(terrain.material.colorNode).not.toBe(withCaustics);
+  expect((terrain.material as unknown as { causticsLight: unknown }).causticsLight).toBeNull();
   for (const t of [terrain, lit]) {
     t.geometry.dispose();
     t.material.dispose();
   }
   water.dispose();
+  webglWater.dispose();
 });
 
 it("the WebGPU water refuses 'traced' lookups and samples above 1 (WebGL's so far), and checks them as the WebGL one does", () => {

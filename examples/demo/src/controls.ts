@@ -116,6 +116,11 @@ export function createControls(lake: DemoLake, renderer: DemoRenderer): GUI {
     ripples.add(waterLook, 'caustics', 0, 1, 0.01).name('caustics').onChange(focus);
     ripples.add(material, 'lookups', ['offset', 'traced']).name('lookups');
     ripples.add(material, 'samples', 1, 6, 1).name('samples per axis');
+  } else {
+    // the WebGPU terrain's caustics (its shoreline needs the separate refraction: not offered here)
+    const gpuBed = bed as WebGPUTerrain;
+    const gpuWater = lit as WebGPUWaterSystem;
+    ripples.add(waterLook, 'caustics', 0, 1, 0.01).name('caustics').onChange(() => gpuBed.setCaustics(waterLook.caustics > 0 ? gpuWater : null, waterLook.caustics));
   }
 
   const light = gui.addFolder('Sun');

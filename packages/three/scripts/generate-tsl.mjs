@@ -31,6 +31,7 @@ export const TSL_CHUNKS = [
   'water/absorbed.glsl',
   'water/view-from-depth.glsl',
   'water/shore-foam.glsl',
+  'caustics/caustics.glsl',
 ];
 
 const packageDir = join(dirname(fileURLToPath(import.meta.url)), '..');

@@ -72,8 +72,9 @@ export class Terrain extends Mesh<PlaneGeometry, TerrainMaterial> {
    */
   setCaustics(water: WaterSystem | null, strength = 1): void {
     const owner = 'Terrain.setCaustics';
-    if (water !== null && !(typeof water === 'object' && water.surface?.material?.uniforms?.rippleScale)) {
-      throw new TypeError(`${owner}: water must be a WaterSystem of '@shoal/three' (WebGLRenderer's) or null, got ${water === undefined ? 'undefined' : typeof water}`);
+    if (water !== null && !(typeof water === 'object' && water.surface?.material?.uniforms?.rippleScale && !(water.surface.material as { isNodeMaterial?: boolean }).isNodeMaterial)) {
+      const webgpu = typeof water === 'object' && (water as { surface?: { material?: { isNodeMaterial?: boolean } } }).surface?.material?.isNodeMaterial === true;
+      throw new TypeError(`${owner}: water must be a WaterSystem of '@shoal/three' (WebGLRenderer's) or null, got ${webgpu ? "WebGPURenderer's WaterSystem (its terrain is @shoal/three/webgpu's)" : water === undefined ? 'undefined' : typeof water}`);
     }
     const u = this.material.uniforms;
     (u.causticsStrength ??= { value: 1 }).value = checkNumber(owner, 'strength', strength, { min: 0, max: 1 });

@@ -5,8 +5,9 @@
 // the fine bump and colour from shoal_fbmGrad, lit by the paper's Phong (eqs 14–15) under the
 // shared sun, in three's shadows. A static shape's heights are computed once (TerrainHeightCompute,
 // bakeHeights) or per vertex; heightAt and raycasts are the WebGL terrain's (terrainQueries.ts).
-import { Box3, LightingModel, Mesh, NodeMaterial, PlaneGeometry, Sphere, Vector3, type Camera, type Intersection, type Raycaster } from 'three/webgpu';
-import { cameraPosition, diffuseColor, float, modelNormalMatrix, modelWorldMatrix, normalize, positionGeometry, select, uniform, varying, vec3, vec4 } from 'three/tsl';
+import { Box3, LightingModel, Matrix3, Mesh, NodeMaterial, PlaneGeometry, Plane, Sphere, Vector2, Vector3, type Camera, type Intersection, type Raycaster } from 'three/webgpu';
+import { abs, cameraPosition, diffuseColor, float, fwidth, length, max, mix, modelNormalMatrix, modelWorldMatrix, normalize, positionGeometry, select, uniform, varying, vec2, vec3, vec4 } from 'three/tsl';
+import { placeSurface } from '../surfacePlane.js';
 import { checkNumber } from '../options.js';
 import { resolveTerrainOptions, type TerrainOptions } from '../terrainOptions.js';
 import type { TerrainUniforms } from '../TerrainMaterial.js';
@@ -14,7 +15,7 @@ import { raycastTerrain, terrainHeightAt } from '../terrainQueries.js';
 import { shapeBounds, terrainParameters } from '../terrainSurface.js';
 import type { WaterEnvironment } from '../WaterEnvironment.js';
 import { shoalNodes, shoalNodesByOctaves } from './nodes.generated.js';
-import type { UniformValue } from './WaterNodeMaterial.js';
+import type { UniformValue, WaterNodeMaterial } from './WaterNodeMaterial.js';
 import { TerrainHeightCompute } from './TerrainHeightCompute.js';
 import { copyKeepingProxy } from '../terrainCopy.js';
 
@@ -90,18 +91,75 @@ export class TerrainNodeMaterial extends NodeMaterial {
     const normal = n.shoal_perturbNormal!(normalize(worldNormal), bump.negate());
     // towards the eye: from the point to the camera, or an orthographic camera's one direction
     const toEye = select(this.view.orthographic.greaterThan(0.5), this.view.viewDirection, normalize((cameraPosition as NodeValue).sub(worldPosition)));
-    const shade = (mask: NodeValue): NodeValue => {
-      const direct = u.sunColor.mul(mask);
+    // the sun's direct light, masked by shadows and (with caustics) focused by the water above
+    this.shade = (mask: NodeValue): NodeValue => {
+      const direct = u.sunColor.mul(mask).mul(this.causticsLight ?? 1);
       return n.shoal_phong!(normal, normalize(u.sunDirection), toEye, albedo, albedo, vec3(0.03), 24, u.ambientColor, direct, direct);
     };
+    this.fromWater = varying(world.xyz.sub(this.caustics.origin));
     // unshadowed where the scene has no lights; in their shadows where it does (SunShadowLighting)
-    this.colorNode = shade(float(1));
-    this.shade = shade;
+    this.colorNode = this.shade(float(1));
     this.lights = true;
     this.fog = true;
   }
 
   private readonly shade: (mask: NodeValue) => NodeValue;
+
+  /**
+   * The water whose ripples focus the sun here (Terrain.setCaustics), followed before each draw:
+   * its plane's frame (along x, normal, along z) and origin, its square (world offsets to its own
+   * coordinates, half its side), its clock and ripples; `strength` from even light (0) to focused (1).
+   */
+  readonly caustics = {
+    planeFrame: uniform(new Matrix3()),
+    toSurface: uniform(new Matrix3()),
+    origin: uniform(new Vector3()),
+    rippleOrigin: uniform(new Vector2()),
+    halfSize: uniform(0),
+    time: uniform(0),
+    rippleScale: uniform(1),
+    rippleSpeed: uniform(0),
+    ripplePeriod: uniform(1),
+    normalStrength: uniform(0),
+    ior: uniform(1.333),
+    strength: uniform(1),
+  };
+
+  /** The point's world offset from the water's origin, from the vertex stage (small numbers, as on WebGL). */
+  private readonly fromWater: NodeValue;
+  /** The caustics' factor on the sun's direct light, or null (none); built for `causticsOctaves`. */
+  private causticsLight: NodeValue | null = null;
+  private causticsOctaves: number | null = null;
+
+  /**
+   * Caustics with the water's octave count, or none (null): the shading is composed again, as
+   * terrain.frag.glsl's SHOAL_CAUSTICS block computes them (caustics/caustics.glsl): 1 above the
+   * plane and outside the water's square, faded towards 1 by `strength`.
+   */
+  useCaustics(octaves: number | null): void {
+    if (octaves === this.causticsOctaves) return;
+    this.causticsOctaves = octaves;
+    this.causticsLight = octaves === null ? null : this.causticsNode(octaves);
+    this.colorNode = this.shade(float(1));
+    this.needsUpdate = true;
+  }
+
+  private causticsNode(octaves: number): NodeValue {
+    const n = shoalNodes as Record<string, NodeFunction>;
+    const causticsOf = (shoalNodesByOctaves as Record<number, Record<string, NodeFunction>>)[octaves]!.shoal_caustics!;
+    const c: Record<string, NodeValue> = this.caustics;
+    // v · M is (v · M's columns): the offset in the plane's frame, and the sun in it
+    const inPlane = this.fromWater.mul(c.planeFrame);
+    const depth = inPlane.y.negate();
+    const onSurface = c.toSurface.mul(this.fromWater);
+    const inside = depth.greaterThan(0).and(max(abs(onSurface.x), abs(onSurface.z)).lessThanEqual(c.halfSize));
+    const ground = inPlane.xz.add(c.rippleOrigin);
+    const clock = n.shoal_rippleClock!(c.time, c.rippleSpeed, c.ripplePeriod);
+    const q = ground.mul(c.rippleScale).add(vec2(clock.x, 0));
+    const sun = (normalize(this.uniforms.sunDirection as NodeValue) as NodeValue).mul(c.planeFrame);
+    const light = causticsOf(q, clock.y, c.normalStrength.mul(c.rippleScale), length(fwidth(ground)).mul(c.rippleScale), depth.mul(c.rippleScale), sun, c.ior);
+    return select(inside, mix(float(1), light, c.strength), float(1));
+  }
 
   /** Without lights in the scene, the unshadowed shading (a lit node material would start from black). */
   override setupOutgoingLight() {
@@ -118,6 +176,23 @@ export class TerrainNodeMaterial extends NodeMaterial {
     super.dispose();
   }
 }
+
+/** What the terrain reads of a WebGPU WaterSystem for its caustics (its surface, square and ripples). */
+export interface CausticsWater {
+  readonly surface: Mesh;
+  readonly size: number;
+  readonly material: WaterNodeMaterial;
+}
+
+/** A WaterSystem of '@shoal/three/webgpu': its material a node material with the ripples' uniforms. */
+function isNodeWater(water: unknown): water is CausticsWater {
+  const w = water as Partial<CausticsWater> | null;
+  return typeof w === 'object' && w !== null && typeof w.size === 'number' && (w.surface as { isMesh?: boolean } | undefined)?.isMesh === true &&
+    (w.material as { isNodeMaterial?: boolean } | undefined)?.isNodeMaterial === true && w.material!.uniforms?.rippleScale !== undefined;
+}
+
+const _plane = new Plane();
+const _eye = new Vector3();
 
 /** The procedural terrain mesh for WebGPURenderer, with bounds that cover every displacement. */
 export class Terrain extends Mesh<PlaneGeometry, TerrainNodeMaterial> {
@@ -164,20 +239,60 @@ export class Terrain extends Mesh<PlaneGeometry, TerrainNodeMaterial> {
     self.environment = source.environment;
     self.reflectionProxy = proxy;
     if (proxy) proxy.onBeforeRender = this.onBeforeRender;
+    this.causticsWater = source.causticsWater;
     return this;
   }
 
   /**
-   * Caustics are WebGLRenderer's so far (its Terrain.setCaustics): `null` (none) is taken, a water
-   * refused with a RangeError; `strength` is checked as there.
+   * Lights the bed under `water` (a WaterSystem of '@shoal/three/webgpu') with caustics, as the
+   * WebGL Terrain.setCaustics does: the sun as the water's ripples focus it
+   * (caustics/caustics.glsl, through the same generated TSL), `strength` in [0, 1] of the way from
+   * even light (0) to that (1), where the bed lies below the water's plane within its square. The
+   * ripples are the water's own, followed at each draw (plane, clock, scale, speed, normal
+   * strength, octaves and index). `null` turns them off. A clone shares this terrain's material,
+   * and with it these caustics; the coarser copy the mirror from above draws has none (it shows
+   * nothing below the plane).
    */
-  setCaustics(water: object | null, strength = 1): void {
-    checkNumber('Terrain.setCaustics', 'strength', strength, { min: 0, max: 1 });
-    if (water !== null) throw new RangeError("Terrain.setCaustics: caustics are not on WebGPURenderer yet (WebGLRenderer's Terrain has them): pass null here");
+  setCaustics(water: CausticsWater | null, strength = 1): void {
+    const owner = 'Terrain.setCaustics';
+    if (water !== null && !isNodeWater(water)) {
+      const webgl = typeof water === 'object' && (water as { surface?: { material?: { uniforms?: { rippleScale?: unknown } } } }).surface?.material?.uniforms?.rippleScale !== undefined;
+      throw new TypeError(`${owner}: water must be a WaterSystem of '@shoal/three/webgpu' (WebGPURenderer's) or null, got ${webgl ? "WebGLRenderer's WaterSystem (import it from '@shoal/three/webgpu')" : water === undefined ? 'undefined' : typeof water}`);
+    }
+    this.material.caustics.strength.value = checkNumber(owner, 'strength', strength, { min: 0, max: 1 });
+    this.causticsWater = water;
+    this.material.useCaustics(water === null ? null : water.material.octaves);
+  }
+
+  /** The water whose ripples focus the sun on this terrain (setCaustics), or null. */
+  private causticsWater: CausticsWater | null = null;
+
+  /** Before each draw with caustics: the water's plane, square, clock and ripples, as it places itself for this camera. */
+  private followCaustics(camera: Camera): void {
+    const water = this.causticsWater;
+    if (!water) return;
+    const c = this.material.caustics;
+    const w = water.material.uniforms;
+    // the ripples' octaves are the water's (its fbm), not the terrain's colour noise's
+    this.material.useCaustics(water.material.octaves);
+    water.surface.updateWorldMatrix(true, false);
+    const world = water.surface.matrixWorld;
+    placeSurface(world, camera, w.rippleScale.value, _plane, c.planeFrame.value, _eye, c.rippleOrigin.value);
+    c.origin.value.setFromMatrixPosition(world);
+    // world offsets → the surface's own (x, z), to keep the caustics within its square
+    c.toSurface.value.setFromMatrix4(world).invert();
+    c.halfSize.value = water.size / 2;
+    c.time.value = w.time.value;
+    c.rippleScale.value = w.rippleScale.value;
+    c.rippleSpeed.value = w.rippleSpeed.value;
+    c.ripplePeriod.value = w.ripplePeriod.value;
+    c.normalStrength.value = w.normalStrength.value;
+    c.ior.value = w.ior.value;
   }
 
   /** The view the lighting needs from this draw's camera (an orthographic one has one direction). */
   private viewFrom(camera: Camera): void {
+    this.followCaustics(camera);
     const proxy = this.reflectionProxy?.material;
     for (const material of proxy && proxy !== this.material ? [this.material, proxy] : [this.material]) {
       const orthographic = (camera as { isOrthographicCamera?: boolean }).isOrthographicCamera === true;

@@ -767,14 +767,28 @@ async function wrongRenderers() {
 
 const LAKE = 128;
 
+/**
+ * How a lake is changed before it is drawn: its terrain stretched unevenly, its water's options,
+ * or caustics of this strength on its bed with the water hidden (the bed seen directly).
+ */
+interface LakeLook { stretched?: boolean; water?: Record<string, unknown>; caustics?: number }
+
+function lookAs(lake: { terrain: { scale: THREE.Vector3; setCaustics(water: never, strength?: number): void }; water: THREE.Object3D }, look: LakeLook): void {
+  if (look.stretched) lake.terrain.scale.set(1.6, 1, 0.7);
+  if (look.caustics !== undefined) {
+    lake.terrain.setCaustics(lake.water as never, look.caustics);
+    lake.water.visible = false;
+  }
+}
+
 /** The paper's lake at t = 2 s in the default view, by each path; rows top-down. */
-function lakeWebGL(view: LakeView, stretched = false, water: Record<string, unknown> = {}): number[] {
+function lakeWebGL(view: LakeView, look: LakeLook = {}): number[] {
   const renderer = new THREE.WebGLRenderer();
   renderer.setSize(LAKE, LAKE, false);
   const target = new THREE.WebGLRenderTarget(LAKE, LAKE);
   target.texture.colorSpace = THREE.SRGBColorSpace;
-  const lake = createGLLake({ time: 2, view, water });
-  if (stretched) lake.terrain.scale.set(1.6, 1, 0.7);
+  const lake = createGLLake({ time: 2, view, water: look.water ?? {} });
+  lookAs(lake, look);
   renderer.setRenderTarget(target);
   renderer.render(lake.scene, lake.camera);
   renderer.render(lake.scene, lake.camera);
@@ -788,15 +802,15 @@ function lakeWebGL(view: LakeView, stretched = false, water: Record<string, unkn
   return out;
 }
 
-async function lakeWebGPU(forceWebGL: boolean, view: LakeView, stretched = false, water: Record<string, unknown> = {}): Promise<number[]> {
+async function lakeWebGPU(forceWebGL: boolean, view: LakeView, look: LakeLook = {}): Promise<number[]> {
   const renderer = new WebGPURenderer({ forceWebGL });
   await renderer.init();
   renderer.setSize(LAKE, LAKE, false);
   const isWebGPU = (renderer.backend as { isWebGPUBackend?: boolean }).isWebGPUBackend === true;
   const target = isWebGPU ? new RenderTarget(LAKE, LAKE) : null;
   if (target) target.texture.colorSpace = THREE.SRGBColorSpace;
-  const lake = createGPULake({ time: 2, view, water });
-  if (stretched) lake.terrain.scale.set(1.6, 1, 0.7);
+  const lake = createGPULake({ time: 2, view, water: look.water ?? {} });
+  lookAs(lake, look);
   renderer.setRenderTarget(target);
   renderer.render(lake.scene, lake.camera);
   await new Promise(requestAnimationFrame);
@@ -1016,12 +1030,18 @@ async function run() {
   for (const forceWebGL of [false, true]) for (const refraction of ['reuse', 'separate'] as const) cameras.push(await manyCameras(forceWebGL, refraction));
   const lakes: Record<string, { webgl: number[]; webgpu: number[]; fallback: number[] }> = {};
   // and the default view with the terrain stretched unevenly (its normals through the normal matrix)
-  lakes.stretched = { webgl: lakeWebGL('default', true), webgpu: await lakeWebGPU(false, 'default', true), fallback: await lakeWebGPU(true, 'default', true) };
+  const stretched = { stretched: true };
+  lakes.stretched = { webgl: lakeWebGL('default', stretched), webgpu: await lakeWebGPU(false, 'default', stretched), fallback: await lakeWebGPU(true, 'default', stretched) };
   // and the clear lake's absorption (perspective, the opaque copy's depth, the mirror drawing too)
-  const absorbing = { absorption: [0.45, 0.12, 0.07], waterOpacity: 0 };
-  lakes.absorbing = { webgl: lakeWebGL('default', false, absorbing), webgpu: await lakeWebGPU(false, 'default', false, absorbing), fallback: await lakeWebGPU(true, 'default', false, absorbing) };
+  const absorbing = { water: { absorption: [0.45, 0.12, 0.07], waterOpacity: 0 } };
+  lakes.absorbing = { webgl: lakeWebGL('default', absorbing), webgpu: await lakeWebGPU(false, 'default', absorbing), fallback: await lakeWebGPU(true, 'default', absorbing) };
+  // caustics on the bed (issue 17), the water hidden so the bed is seen directly; and that bed
+  // without them, to show what they change
+  const caustics = { caustics: 1, water: { normalStrength: 0.48 } };
+  lakes.caustics = { webgl: lakeWebGL('topDown', caustics), webgpu: await lakeWebGPU(false, 'topDown', caustics), fallback: await lakeWebGPU(true, 'topDown', caustics) };
+  const evenBed = lakeWebGL('topDown', { ...caustics, caustics: 0 });
   for (const view of ['default', 'grazing', 'topDown', 'underwater'] as const) lakes[view] = { webgl: lakeWebGL(view), webgpu: await lakeWebGPU(false, view), fallback: await lakeWebGPU(true, view) };
-  return { size: SIZE, lakeSize: LAKE, frames, errors, unsupported, webgpuOnly, setterErrors, lakes, onChange, policy, mirror, rippledFrames, screenSpaceFrames, screenSpaceBelow: await screenSpaceBelow(), terrain: [await terrainHeights(false), await terrainHeights(true)], terrainProxy: await terrainProxy(), terrainOrthographic: await terrainOrthographic(), terrainShadows: await terrainShadows(), severalWaters: await severalWaters(), sameFrame: await sameFrameAndHeights(), setters: setterChecks(), reuseFallbacks: await reuseFallbacks(), splitScreens, cameras, lakeLives, wrongRenderer, absorption, shorelines };
+  return { size: SIZE, lakeSize: LAKE, evenBed, frames, errors, unsupported, webgpuOnly, setterErrors, lakes, onChange, policy, mirror, rippledFrames, screenSpaceFrames, screenSpaceBelow: await screenSpaceBelow(), terrain: [await terrainHeights(false), await terrainHeights(true)], terrainProxy: await terrainProxy(), terrainOrthographic: await terrainOrthographic(), terrainShadows: await terrainShadows(), severalWaters: await severalWaters(), sameFrame: await sameFrameAndHeights(), setters: setterChecks(), reuseFallbacks: await reuseFallbacks(), splitScreens, cameras, lakeLives, wrongRenderer, absorption, shorelines };
 }
 
 run().then(
