@@ -33,8 +33,10 @@ it('bench --quick writes well-formed results.json, chart (SVG and PNG) and table
   expect(lake(results.results, 'three Water2')).toBeNull();
   if (results.chromium) expect(lake(results.chromium.results, 'screen-space reflection')).toBe('screen space');
   expect(results.pareto.length).toBeGreaterThan(0);
-  // --quick scores the default view only: its water accuracy goal, and the three speed/error goals
-  expect(Object.keys(results.goals).sort()).toEqual(['atLeast2_5xFasterThanWater2', 'defaultCostAtMost1_35xFloor', 'errorAtMostWater2s', 'waterAccuracyDefaultView']);
+  // --quick scores the default view only: its water accuracy goal, the three speed/error goals,
+  // and the two speed goals in Chromium (GPU time where it has timer queries)
+  expect(Object.keys(results.goals).sort()).toEqual(['atLeast2_5xFasterThanWater2', 'chromiumAtLeast2_5xFasterThanWater2', 'chromiumDefaultCostAtMost1_35xFloor', 'defaultCostAtMost1_35xFloor', 'errorAtMostWater2s', 'waterAccuracyDefaultView']);
+  expect(results.goals.chromiumDefaultCostAtMost1_35xFloor).toMatchObject({ value: expect.any(Number), time: 'GPU', met: expect.any(Boolean) });
   // the user-like scene (three's standard materials, a moving camera): its configurations, the breakdown and its goals
   expect(results.userScene.results.map((r: { name: string }) => r.name)).toEqual(expect.arrayContaining(['floor (no water)', 'Shoal default', 'three Water2', "Shoal 'onChange', still camera"]));
   for (const r of results.userScene.results) expect(Number.isFinite(r.medianMs) && r.medianMs > 0).toBe(true);
@@ -52,7 +54,7 @@ it('bench --quick writes well-formed results.json, chart (SVG and PNG) and table
   expect(printed).toMatch(/user scene goal: ≤ 1\.35× the floor, moving camera: [\d.]+ (met|NOT met)/);
   // the WebGPU path on WebGPURenderer in Chromium, beside three's TSL waters, scored with the same metric
   expect(results.webgpu.renderer).toMatch(/^WebGPU: /);
-  expect(results.webgpu.results.map((r: { name: string }) => r.name)).toEqual(['floor (no water)', 'Shoal (WebGPU)', "Shoal (WebGPU), three's reflector()", 'Shoal (WebGPU), screen-space reflection', 'three WaterMesh', 'three Water2Mesh']);
+  expect(results.webgpu.results.map((r: { name: string }) => r.name)).toEqual(['floor (no water)', 'Shoal (WebGPU)', "Shoal (WebGPU), three's reflector()", 'Shoal (WebGPU), screen-space reflection', 'Shoal (WebGPU), caustics', 'three WaterMesh', 'three Water2Mesh']);
   // the WebGPU screen-space configuration measures the screen-space path, not the mirror
   expect(results.webgpu.results.find((r: { name: string }) => r.name === 'Shoal (WebGPU), screen-space reflection').reflectionSource).toBe('screen space');
   expect(results.webgpu.results.find((r: { name: string }) => r.name === 'Shoal (WebGPU)').reflectionSource).toBe('planar pass');

@@ -45,9 +45,10 @@ function createPeer(kind: 'WaterMesh' | 'Water2Mesh', size: number, sunDirection
 
 /** Each configuration: the lake, and what stands in for its water (nothing, Shoal's, or a peer). */
 function configurations(time: number) {
-  const lake = (stand: 'none' | 'shoal' | 'shoal reflector' | 'shoal screen space' | 'WaterMesh' | 'Water2Mesh') => {
+  const lake = (stand: 'none' | 'shoal' | 'shoal reflector' | 'shoal screen space' | 'shoal caustics' | 'WaterMesh' | 'Water2Mesh') => {
     const water = stand === 'shoal reflector' ? { reflectionPass: 'reflector' as const } : stand === 'shoal screen space' ? { reflectionMethod: 'screenSpace' as const } : {};
     const built = createLakeScene({ time, water });
+    if (stand === 'shoal caustics') built.terrain.setCaustics(built.water, 1);
     const peer = stand === 'WaterMesh' || stand === 'Water2Mesh' ? createPeer(stand, built.terrain.size, built.sky.environment.sunDirection) : null;
     if (!stand.startsWith('shoal')) built.water.visible = false;
     if (peer) built.scene.add(peer.object);
@@ -65,6 +66,8 @@ function configurations(time: number) {
     // the same water with three's reflector() node drawing its reflection instead of Shoal's own mirror
     { name: "Shoal (WebGPU), three's reflector()", kind: 'shoal', build: () => lake('shoal reflector') },
     { name: 'Shoal (WebGPU), screen-space reflection', kind: 'shoal', build: () => lake('shoal screen space') },
+    // caustics on the lake bed (issue 17), what they cost here
+    { name: 'Shoal (WebGPU), caustics', kind: 'shoal', build: () => lake('shoal caustics') },
     { name: 'three WaterMesh', kind: 'peer', build: () => lake('WaterMesh') },
     { name: 'three Water2Mesh', kind: 'peer', build: () => lake('Water2Mesh') },
   ] as const;

@@ -175,7 +175,31 @@ const goals = {
   defaultCostAtMost1_35xFloor: { value: shoal.ratioToFloor, met: shoal.ratioToFloor <= 1.35 },
   atLeast2_5xFasterThanWater2: { value: water2.medianMs / shoal.medianMs, met: water2.medianMs / shoal.medianMs >= 2.5 },
   errorAtMostWater2s: { value: shoal.score.frame.deltaE - water2.score.frame.deltaE, met: shoal.score.frame.deltaE <= water2.score.frame.deltaE },
+  ...chromiumLakeGoals(browserSweep),
 };
+
+type ChromiumGoal = { value: number; time: string; met: boolean } | undefined;
+function chromiumGoalLines(cost: ChromiumGoal, faster: ChromiumGoal): string[] {
+  if (!cost || !faster) return [];
+  return [
+    `- In Chromium, Shoal's default costs ${cost.value.toFixed(2)}× the floor's ${cost.time} time (goal ≤ 1.35×): ${cost.met ? 'met' : 'not met'}.`,
+    `- In Chromium, Water2 takes ${faster.value.toFixed(2)}× Shoal's default ${faster.time} time (goal ≥ 2.5×): ${faster.met ? 'met' : 'not met'}.`,
+  ];
+}
+
+/** The lake's speed goals in Chromium, on GPU time where there are timer queries (CPU time where not). */
+function chromiumLakeGoals(sweep: BrowserSweep | null) {
+  const shoalThere = sweep?.results.find((r) => r.name === 'Shoal default');
+  const water2There = sweep?.results.find((r) => r.name === 'three Water2');
+  if (!shoalThere || !water2There) return {};
+  const gpu = shoalThere.gpuMedianMs !== null && water2There.gpuMedianMs !== null;
+  const ratio = gpu ? shoalThere.gpuRatioToFloor! : shoalThere.ratioToFloor;
+  const faster = gpu ? water2There.gpuMedianMs! / shoalThere.gpuMedianMs! : water2There.cpuMedianMs / shoalThere.cpuMedianMs;
+  return {
+    chromiumDefaultCostAtMost1_35xFloor: { value: ratio, time: gpu ? 'GPU' : 'CPU', met: ratio <= 1.35 },
+    chromiumAtLeast2_5xFasterThanWater2: { value: faster, time: gpu ? 'GPU' : 'CPU', met: faster >= 2.5 },
+  };
+}
 /** Why the underwater view is held to the bound of the views from above (the README's goals say it). */
 const UNDERWATER_BOUND =
   "The underwater view is held to the same bound as the views from above, since the water draws every part of the model it shows: every ray meets the surface first (the water is the whole frame), and what it shows there is Snell's window (the refraction looked up along the bent ray, exact for the sky, off by parallax for near objects) and, past the critical angle of 48.6°, the lake bed's total reflection. The reference's residual there (0.17/255) is the smallest of the five views, so a looser bound would excuse error, not the reference's noise.";
@@ -216,11 +240,13 @@ function lookAgainstDefault(look: Measurement): string {
 /** The soft shoreline's cost and how far it moves the picture from the reference's hard line. */
 function shorelineSection(): string[] {
   const soft = find('soft shoreline 0.25');
+  const foam = find('shore foam 0.6');
   if (!soft) return [];
   return [
     '## The soft shoreline',
     '',
     `\`shorelineWidth: 0.25\` fades the water into the bed it covers where that bed lies less than 0.25 below the surface (issue 17). The reference's model meets the land in a hard line, so what the bench shows is how far the fade moves the picture from it, and what the depth it reads costs: ${lookAgainstDefault(soft)}. It is a look, not accuracy: off by default.`,
+    ...(foam ? ['', `With \`shoreFoam: 0.6\` (the demo's clear lake's foam along that band, from the ripples' own noise: water/shore-foam.glsl): ${lookAgainstDefault(foam)}. The reference has no foam: a look too, off by default.`] : []),
     '',
   ];
 }
@@ -353,6 +379,7 @@ const table = [
   `- Shoal's default costs ${shoal.ratioToFloor.toFixed(2)}× the floor (goal ≤ 1.35×): ${goals.defaultCostAtMost1_35xFloor.met ? 'met' : 'not met'}.`,
   `- Water2 takes ${(water2.medianMs / shoal.medianMs).toFixed(2)}× Shoal's default frame time (goal ≥ 2.5×): ${goals.atLeast2_5xFasterThanWater2.met ? 'met' : 'not met'}.`,
   `- Whole-frame ΔE00: Shoal ${shoal.score.frame.deltaE.toFixed(2)}, Water2 ${water2.score.frame.deltaE.toFixed(2)} (goal: equal or better): ${goals.errorAtMostWater2s.met ? 'met' : 'not met'}.`,
+  ...chromiumGoalLines(goals.chromiumDefaultCostAtMost1_35xFloor, goals.chromiumAtLeast2_5xFasterThanWater2),
   '',
   user.markdown,
 ].join('\n');

@@ -50,6 +50,8 @@ export function configurations(quick: boolean): Configuration[] {
     // the soft shoreline (issue 17): what fading the water into the bed by the shore costs, and how
     // far it moves the picture from the reference's hard line
     shoal('soft shoreline 0.25', { shorelineWidth: 0.25 }),
+    // and the foam along its band (the demo's clear lake's), a look the reference does not model
+    shoal('shore foam 0.6', { shorelineWidth: 0.25, shoreFoam: 0.6 }),
     // Beer–Lambert absorption (issue 17), the demo's clear lake's: its cost, and (cli.ts) its
     // error against a reference traced with the same absorption over each ray's own path
     shoal(ABSORPTION_CONFIG, { absorption: [0.45, 0.12, 0.07], waterOpacity: 0 }),

@@ -7,9 +7,15 @@ export const QUALITY_PROFILES_MEASURED = {"date":"2026-12-24","device":"ANGLE on
 
 export const QUALITY_PROFILES: readonly QualityProfile[] = [
   {
+    "name": "Shoal default",
+    "error": 1.498,
+    "ratio": 1.084,
+    "options": {}
+  },
+  {
     "name": "targets 1/4",
     "error": 1.452,
-    "ratio": 1.308,
+    "ratio": 1.084,
     "options": {
       "resolutionScale": 0.25
     }
