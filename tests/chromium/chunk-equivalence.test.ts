@@ -47,12 +47,13 @@ it('runs on both of WebGPURenderer\'s backends', () => {
 it('checks every generated function (the one with an out parameter through its caller)', () => {
   expect(result.functions.length).toBeGreaterThan(20);
   expect(result.generated.filter((name) => !result.functions.includes(name))).toEqual(['shoal_fbmGradFiltered']);
-  // the terrain's fBm and the ripple normal at every octave count the materials allow (1–6), each its own generated copy
+  // the terrain's fBm, the ripple normal and the caustics (which call it) at every octave count the
+  // materials allow (1–6), each its own generated copy
   // the screen-space reflection's march (its inputs a camera over water and a depth map) both hits and misses
   expect(result.functions).toContain('shoal_screenSpaceReflection');
   expect(result.screenSpaceHits).toBeGreaterThan(0.1);
   expect(result.screenSpaceHits).toBeLessThan(0.9);
-  expect(result.octaveCases).toEqual([1, 2, 3, 4, 5, 6].flatMap((n) => [`shoal_fbmGrad (${n} octaves)`, `shoal_rippleNormal (${n} octaves)`]));
+  expect(result.octaveCases).toEqual([1, 2, 3, 4, 5, 6].flatMap((n) => [`shoal_fbmGrad (${n} octaves)`, `shoal_caustics (${n} octaves)`, `shoal_rippleNormal (${n} octaves)`, `shoal_causticRun (${n} octaves)`]));
 });
 
 // Measured here (SwiftShader on both sides): bit-identical but for 1.2e-7 in the terrain colour on

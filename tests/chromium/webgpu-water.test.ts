@@ -184,12 +184,14 @@ it.each(BACKENDS)('on %s, the lake\'s dispose() (water, terrain, sky) returns ev
   expect(after).toEqual(before);
 });
 
-it('the terrain\'s reflectionSegments stand-in is drawn by the mirror only', () => {
+it('the terrain\'s reflectionSegments stand-in is drawn by the mirror from above only', () => {
   const f = result.terrainProxy;
   // the lake without its water is the same frame: the stand-in is never drawn in the view
   expect(maxDifference(f['none no water']!, f['2 no water']!)).toBe(0);
   // the water's reflection shows the two-segment terrain instead
   expect(maxDifference(f['none water']!, f['2 water']!)).toBeGreaterThan(20);
+  // from below the mirror shows the bed, and draws the terrain itself: the same frame
+  expect(maxDifference(f['none underwater']!, f['2 underwater']!)).toBe(0);
 });
 
 it('lights the terrain along an orthographic camera\'s one view direction: its image does not change as the camera backs away along it', () => {
@@ -403,7 +405,7 @@ it('reflectionLayers leaves a layer out of the mirror, and only there', () => {
 // reflector, the underwater view was 80 levels off (it reflected the sky). 'stretched': the default
 // view with the terrain scaled (1.6, 1, 0.7); its normals through the model matrix instead of the
 // normal matrix put it at 1.02 levels mean (tried).
-const LAKE_BOUNDS: Record<string, [number, number]> = { default: [0.25, 0.003], caustics: [0.05, 0.0005], stretched: [0.25, 0.003], absorbing: [0.25, 0.003], topDown: [0.3, 0.003], underwater: [0.4, 0.003], grazing: [1.2, 0.02] };
+const LAKE_BOUNDS: Record<string, [number, number]> = { default: [0.25, 0.003], caustics: [0.05, 0.0005], causticsMoved: [0.05, 0.0005], stretched: [0.25, 0.003], absorbing: [0.25, 0.003], topDown: [0.3, 0.003], underwater: [0.4, 0.003], grazing: [1.2, 0.02] };
 const LAKE_CASES = Object.keys(LAKE_BOUNDS).flatMap((view) => [['WebGPU', 'webgpu', view], ['WebGL2 fallback', 'fallback', view]] as const);
 it.each(LAKE_CASES)('on %s, the lake (water, terrain and sky) matches the WebGL lake on the same camera (%s, %s view)', (_backend, key, view) => {
   const { webgl } = result.lakes[view]!;
@@ -428,7 +430,10 @@ it.each(LAKE_CASES)('on %s, the lake (water, terrain and sky) matches the WebGL 
 // 0, on every path; WebGPU and its fallback are 0.0014 and 0.006 levels from the WebGL terrain's,
 // whose caustics are tested against the sun's rays traced forward (tests/shaders/caustics.test.ts)
 // and for the light they conserve (tests/three/caustics.test.ts). The lake's view of them is
-// checked with the rest, against LAKE_BOUNDS.caustics.
+// checked with the rest, against LAKE_BOUNDS.caustics; and again with the water moved by (3, −2)
+// and turned 30°, a light in the scene (the terrain shaded through its lighting model): 0.0014 and
+// 0.006 levels from WebGL's, where the unmoved pattern is 0.93 off (the plane's frame transposed
+// in the port fails it, shown).
 it('caustics on the WebGPU terrain move its bed from even light as much as the WebGL terrain\'s do', () => {
   const { webgl, webgpu, fallback } = result.lakes.caustics!;
   const meanDifference = (a: number[], b: number[]) => {

@@ -374,6 +374,34 @@ describe("the pack's lake scene (addons/shoal/demo/lake.tscn)", () => {
       }, 120_000);
     });
 
+    describe('with shore foam (issue 17: the same foam in the same band in both engines)', () => {
+      const [WIDTH, FOAM] = [0.25, 0.6] as const;
+      let foamy: GodotSceneResult;
+      beforeAll(async () => {
+        foamy = await runGodotScene({ files: project('lake'), args: [`--clock=${CLOCK}`, `--shoreline=${WIDTH}`, `--foam=${FOAM}`], width: SIZE, height: SIZE, timeoutMs: 150_000 });
+      }, 180_000);
+
+      it("matches three.js's lake with the same foam over the foam's pixels, and the foamless shoreline does not", () => {
+        expect(foamy.done).toBe(true);
+        expect(foamy.errors).toEqual([]);
+        const frame = sceneCanvas(foamy, 'frame');
+        const expected = threeLake({ water: { shorelineWidth: WIDTH, shoreFoam: FOAM } });
+        const foamless = threeLake({ water: { shorelineWidth: WIDTH } });
+        // the water pixels the foam changes in three's lake
+        const foam = Uint8Array.from(label, (l, p) => (l === 2 && [0, 1, 2].some((c) => Math.abs(expected.data[p * 4 + c]! - foamless.data[p * 4 + c]!) > 2e-3) ? 2 : l === 2 ? 3 : l));
+        const found = errors(frame, expected);
+        const inFoam = errors(frame, expected, foam);
+        // Over the lake, measured mean 2.51: the shoreline's 1.63 and the foam's patches, white on
+        // the water, whose edges each engine's waterline moves by a pixel. Over the foam's pixels
+        // (3,252 channel values) measured mean 7.9, p99 75, held to 10; three's shoreline without
+        // the foam is 72.6 there (9 times as far), which fails it.
+        expect(found.water.mean).toBeLessThanOrEqual(3);
+        expect(inFoam.water.checked).toBeGreaterThan(2_000);
+        expect(inFoam.water.mean).toBeLessThanOrEqual(10);
+        expect(errors(frame, foamless, foam).water.mean).toBeGreaterThan(50);
+      }, 120_000);
+    });
+
     describe("with caustics (issue 17: the same ripples focus the same sun on the same bed in both engines)", () => {
       const STRENGTH = 1;
       const [TURN, SHIFT] = [30, [3, -2]] as const;

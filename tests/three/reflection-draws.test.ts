@@ -319,6 +319,21 @@ describe("a reflection proxy (Terrain's reflectionSegments)", () => {
     expect(similarity).toBeLessThan(1); // and it is a different mesh
   });
 
+  it("the coarse copy is drawn with the terrain's receiveShadow and castShadow, and gives them back", () => {
+    const water = new WaterSystem({ size: 60, resolutionScale: 1 });
+    const terrain = createTerrain({ size: 60, segments: 96, reflectionSegments: 16, amplitude: -4, sigma: [14, 12], base: 2 });
+    terrain.receiveShadow = true;
+    terrain.castShadow = true;
+    const proxy = terrain.reflectionProxy!;
+    const atDraw: boolean[][] = [];
+    proxy.onBeforeRender = () => atDraw.push([proxy.receiveShadow, proxy.castShadow]);
+    kit.renderer.render(sceneWith(water, terrain), camera);
+    expect(atDraw).toEqual([[true, true]]);
+    expect([proxy.receiveShadow, proxy.castShadow]).toEqual([false, false]);
+    water.dispose();
+    terrain.dispose();
+  });
+
   it('the mirror from below (the bed it totally reflects) draws the terrain itself, not the coarse copy', () => {
     const below = new THREE.PerspectiveCamera(50, 1, 0.1, 200);
     below.position.set(0, -1, 12);
@@ -336,6 +351,8 @@ describe("a reflection proxy (Terrain's reflectionSegments)", () => {
     expect(() => createTerrain({ segments: 32, reflectionSegments: 64 })).toThrow(/reflectionSegments must be 'auto', null or an integer in \[1, 32\]/);
     expect(() => createTerrain({ segments: 32, reflectionSegments: 2.5 })).toThrow(/reflectionSegments/);
     expect(() => createTerrain({ segments: 32, reflectionSegments: 'half' as never })).toThrow(/reflectionSegments must be 'auto'.*got 'half'/);
+    // as every option: named undefined is an error, not a silent choice
+    expect(() => createTerrain({ segments: 32, reflectionSegments: undefined })).toThrow(/reflectionSegments must be 'auto'.*got undefined/);
   });
 
   it("'auto' (the default) draws a quarter of the grid in the mirror from 64 cells, the grid itself below that", () => {

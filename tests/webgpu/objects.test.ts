@@ -91,6 +91,12 @@ it.each([['WebGL', webgl.createTerrain], ['WebGPU', webgpu.createTerrain]] as co
   // a shallow copy has no stand-in
   const shallow = (create() as typeof source).copy(source as never, false);
   expect([shallow.reflectionProxy, shallow.userData.shoalReflectionProxy]).toEqual([null, undefined]);
+  // the stand-in's material (its own, for baked heights) shares the terrain's uniforms: a live
+  // change reaches the reflection too
+  const baked = create({ segments: 96 }) as typeof source;
+  const proxyUniforms = (baked.reflectionProxy!.material as { uniforms: Record<string, unknown> }).uniforms;
+  expect(baked.reflectionProxy!.material).not.toBe(baked.material);
+  for (const name of ['amplitude', 'seed', 'noiseScale', 'grassColor']) expect(proxyUniforms[name]).toBe((baked.material.uniforms as Record<string, unknown>)[name]);
   // a clone begins as a default terrain, which has a stand-in of its own ('auto'): the source's
   // replaces it, and a source without one leaves the clone without one
   expect(create().reflectionProxy).not.toBeNull();
@@ -211,9 +217,19 @@ it('the WebGPU terrain takes a WebGPU water for caustics, composes them with its
   expect(errorOf(() => terrain.setCaustics({} as never))).toBe("TypeError: Terrain.setCaustics: water must be a WaterSystem of '@shoal/three/webgpu' (WebGPURenderer's) or null, got object");
   expect(errorOf(() => terrain.setCaustics(null, 2))).toBe(errorOf(() => lit.setCaustics(null, 2)));
   expect(errorOf(() => terrain.setCaustics(water, Number.NaN))).toBe(errorOf(() => lit.setCaustics(null, Number.NaN)));
-  // null turns them off: the shading without caustics again
+  expect((terrain.material as unknown as { causticsOctaves: number }).causticsOctaves).toBe(4);
+  expect(errorOf(() => terrain.material.useCaustics(7))).toBe('RangeError: TerrainNodeMaterial.useCaustics: octaves must be an integer in [1, 6], got 7');
+  // a clone shares the material, and with it the caustics and their water: turned off through
+  // either, they stay off for both at the source's next draw
+  const clone = terrain.clone();
+  expect(clone.material.causticsWater).toBe(water);
+  clone.setCaustics(null);
+  (terrain as unknown as { followCaustics(camera: object): void }).followCaustics(new THREE.PerspectiveCamera());
+  expect((terrain.material as unknown as { causticsLight: unknown }).causticsLight).toBeNull();
+  // null turns them off: the shading without caustics again, the one it began with
+  terrain.setCaustics(water);
   terrain.setCaustics(null);
-  expect(terrain.material.colorNode).not.toBe(withCaustics);
+  expect(terrain.material.colorNode).toBe(plain);
   expect((terrain.material as unknown as { causticsLight: unknown }).causticsLight).toBeNull();
   for (const t of [terrain, lit]) {
     t.geometry.dispose();

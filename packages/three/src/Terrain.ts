@@ -66,9 +66,10 @@ export class Terrain extends Mesh<PlaneGeometry, TerrainMaterial> {
    * followed at each draw (its plane, clock, scale, speed, normal strength, octaves and index); the
    * sun is the terrain's. Each pixel of bed under the water evaluates the ripples' normal five
    * times (docs/bench, "Caustics", gives the cost). `null` turns them off. A clone shares this
-   * terrain's material, and with it these caustics; the coarser copy a reflection draws
-   * (reflectionSegments) has none: it is drawn by the mirror from above only, which shows nothing
-   * below the plane (the mirror from below draws the terrain itself, caustics and all).
+   * terrain's material, and with it these caustics. The coarser copy a reflection draws
+   * (reflectionSegments) is drawn by the mirror from above only, which shows nothing below the
+   * plane (the mirror from below draws the terrain itself, caustics and all): with baked heights,
+   * the default, it has none; with bakeHeights false it shares this material, caustics included.
    */
   setCaustics(water: WaterSystem | null, strength = 1): void {
     const owner = 'Terrain.setCaustics';

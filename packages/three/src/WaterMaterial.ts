@@ -48,6 +48,12 @@ export interface WaterMaterialOptions {
   samples?: number;
   /** Refractive index of the water, in [1, 3]. Default 1.333. */
   ior?: number;
+  /**
+   * The water's own colour, the light its body scatters back towards the eye: what absorption
+   * turns the lost light into (with `absorption`, the scattering colour of L = T·bed + (1 − T)·this,
+   * T = exp(−σ·path)), what waterOpacity lays over the refraction, and what a reflected ray that
+   * turns back into the water meets. Default 0x1b4a52.
+   */
   waterColor?: Color | number | string;
   /** How much of the water colour covers the refracted image, in [0, 1]. Default 0.35. */
   waterOpacity?: number;

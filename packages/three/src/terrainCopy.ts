@@ -26,9 +26,12 @@ export function copyKeepingProxy<T extends Object3D>(target: T, source: T, recur
   return own;
 }
 
-/** A stand-in replaced before it was ever drawn: off the terrain, its own grid freed. */
+/**
+ * The target's stand-in, taken off it. Not disposed: a clone's stand-in shares its grid with its
+ * source's (three's clone shares geometry), and the one a clone's constructor made was never drawn,
+ * so holds nothing on the GPU.
+ */
 function dropStandIn(target: Object3D, standIn: Object3D): void {
   target.remove(standIn);
   delete target.userData.shoalReflectionProxy;
-  (standIn as Object3D & { geometry?: { dispose(): void } }).geometry?.dispose();
 }

@@ -31,8 +31,8 @@ export interface TerrainOptions {
    * draws the terrain itself; 'auto': a quarter of `segments` (rounded up) for a grid of 64 cells
    * or more, none for a smaller one, which costs little to draw again. Default 'auto'. On the
    * bench's lake (192 cells) the quarter changes the error against the converged reference by
-   * under 0.01 ΔE00 in each view from above (0.02 less under the water) and takes Shoal's GPU
-   * time in Chromium from 1.8× to 1.1× the floor's (docs/bench/README.md).
+   * under 0.01 ΔE00 in every view and takes Shoal's GPU time in Chromium from about 2× the
+   * floor's to about 1.15× (docs/bench/README.md).
    */
   reflectionSegments?: number | 'auto' | null;
   /**
@@ -130,7 +130,7 @@ const PROXY_FROM_SEGMENTS = 64;
 
 /** The stand-in's cells per side: 'auto' a quarter of the grid's (from 64 cells), null none. */
 function resolveReflectionSegments(value: unknown, segments: number): number | null {
-  if (value === null || value === undefined) return null;
+  if (value === null) return null;
   if (value === 'auto') return segments >= PROXY_FROM_SEGMENTS ? Math.ceil(segments / 4) : null;
   if (typeof value === 'number' && Number.isInteger(value) && value >= 1 && value <= segments) return value;
   const shown = typeof value === 'string' ? `'${value}'` : `${typeof value} ${String(value)}`;

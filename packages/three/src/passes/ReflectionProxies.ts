@@ -5,7 +5,8 @@ import type { Object3D, Scene } from 'three';
  * `userData.shoalReflectionProxy` (an Object3D, usually its own child with layers.mask = 0) for
  * that stand-in: a coarser copy for what a rippled reflection needs (Shoal's Terrain makes one
  * by default: `reflectionSegments`). The mirror from above the water swaps them; from below it
- * mirrors the bed, which is drawn whole. The object's layers go to the proxy and back after.
+ * mirrors the bed, which is drawn whole. The object's layers and its receiveShadow and
+ * castShadow go to the proxy, and back after.
  * Allocates nothing once its lists have grown.
  */
 export class ReflectionProxies {
@@ -15,6 +16,8 @@ export class ReflectionProxies {
   private readonly proxies: Object3D[] = [];
   private readonly masks: number[] = [];
   private readonly proxyMasks: number[] = [];
+  /** The stand-ins' own receiveShadow and castShadow (bits 1 and 2), put back after. */
+  private readonly proxyShadows: number[] = [];
   private readonly visit = (object: Object3D): void => {
     const proxy = object.userData.shoalReflectionProxy as Object3D | undefined;
     if (!proxy || object.layers.mask === 0) return;
@@ -23,8 +26,12 @@ export class ReflectionProxies {
     this.proxies[i] = proxy;
     this.masks[i] = object.layers.mask;
     this.proxyMasks[i] = proxy.layers.mask;
+    this.proxyShadows[i] = (proxy.receiveShadow ? 1 : 0) | (proxy.castShadow ? 2 : 0);
     proxy.layers.mask = object.layers.mask;
     object.layers.mask = 0;
+    // in the object's shadows, and casting them, as the object itself would in the mirror
+    proxy.receiveShadow = object.receiveShadow;
+    proxy.castShadow = object.castShadow;
   };
 
   swap(scene: Scene): number {
@@ -37,6 +44,8 @@ export class ReflectionProxies {
     for (let i = this.count - 1; i >= 0; i--) {
       this.objects[i]!.layers.mask = this.masks[i]!;
       this.proxies[i]!.layers.mask = this.proxyMasks[i]!;
+      this.proxies[i]!.receiveShadow = (this.proxyShadows[i]! & 1) !== 0;
+      this.proxies[i]!.castShadow = (this.proxyShadows[i]! & 2) !== 0;
       this.objects[i] = this.proxies[i] = null as unknown as Object3D; // hold no reference to the user's objects between frames
     }
     this.count = 0;

@@ -59,12 +59,16 @@ export class TerrainNodeMaterial extends NodeMaterial {
   /** 1 for an orthographic camera, whose one view direction (towards the viewer) is `viewDirection`; set before each draw. */
   readonly view = { orthographic: uniform(0), viewDirection: uniform(new Vector3(0, 0, 1)) };
 
-  /** `grid`: the geometry whose heights to compute once (bakeHeights), or null to compute them per vertex. */
-  constructor(values: TerrainUniforms, octaves: number, grid: PlaneGeometry | null = null) {
+  /**
+   * `grid`: the geometry whose heights to compute once (bakeHeights), or null to compute them per
+   * vertex. `shared`: another material's uniform nodes to use instead of new ones, so a live change
+   * reaches both (the reflection's stand-in takes its terrain's).
+   */
+  constructor(values: TerrainUniforms, octaves: number, grid: PlaneGeometry | null = null, shared: TerrainNodeUniforms | null = null) {
     super();
     this.name = 'ShoalTerrainNodeMaterial';
-    const u: Record<string, NodeValue> = {};
-    for (const [name, { value }] of Object.entries(values)) if (name !== 'shoalHeights' && name !== 'shoalGridColumns') u[name] = uniform(value as never);
+    const u: Record<string, NodeValue> = shared ? { ...shared } : {};
+    if (!shared) for (const [name, { value }] of Object.entries(values)) if (name !== 'shoalHeights' && name !== 'shoalGridColumns') u[name] = uniform(value as never);
     this.uniforms = u as TerrainNodeUniforms;
     const n = shoalNodes as Record<string, NodeFunction>;
     const fbmGrad = (shoalNodesByOctaves as Record<number, Record<string, NodeFunction>>)[octaves]!.shoal_fbmGrad!;
@@ -99,6 +103,7 @@ export class TerrainNodeMaterial extends NodeMaterial {
     this.fromWater = varying(world.xyz.sub(this.caustics.origin));
     // unshadowed where the scene has no lights; in their shadows where it does (SunShadowLighting)
     this.colorNode = this.shade(float(1));
+    this.composed.set(null, { light: null, color: this.colorNode });
     this.lights = true;
     this.fog = true;
   }
@@ -125,22 +130,38 @@ export class TerrainNodeMaterial extends NodeMaterial {
     strength: uniform(1),
   };
 
+  /**
+   * The water whose ripples focus the sun here (Terrain.setCaustics), or null. On the material, so a
+   * terrain and its clones (which share it) follow one water.
+   */
+  causticsWater: CausticsWater | null = null;
+
   /** The point's world offset from the water's origin, from the vertex stage (small numbers, as on WebGL). */
   private readonly fromWater: NodeValue;
   /** The caustics' factor on the sun's direct light, or null (none); built for `causticsOctaves`. */
   private causticsLight: NodeValue | null = null;
   private causticsOctaves: number | null = null;
+  /** The shading composed for each octave count (null: none), so turning caustics off and on again builds nothing new. */
+  private readonly composed = new Map<number | null, { light: NodeValue | null; color: NodeValue }>();
 
   /**
-   * Caustics with the water's octave count, or none (null): the shading is composed again, as
-   * terrain.frag.glsl's SHOAL_CAUSTICS block computes them (caustics/caustics.glsl): 1 above the
-   * plane and outside the water's square, faded towards 1 by `strength`.
+   * Caustics with the water's octave count (an integer in [1, 6]), or none (null): the shading is
+   * composed again, as terrain.frag.glsl's SHOAL_CAUSTICS block computes them
+   * (caustics/caustics.glsl): 1 above the plane and outside the water's square, faded towards 1 by
+   * `strength`. Terrain.setCaustics calls it; the octaves follow the water's at each draw.
    */
   useCaustics(octaves: number | null): void {
+    if (octaves !== null) checkNumber('TerrainNodeMaterial.useCaustics', 'octaves', octaves, { min: 1, max: 6, integer: true });
     if (octaves === this.causticsOctaves) return;
+    let composed = this.composed.get(octaves);
+    if (!composed) {
+      this.causticsLight = octaves === null ? null : this.causticsNode(octaves);
+      composed = { light: this.causticsLight, color: this.shade(float(1)) };
+      this.composed.set(octaves, composed);
+    }
     this.causticsOctaves = octaves;
-    this.causticsLight = octaves === null ? null : this.causticsNode(octaves);
-    this.colorNode = this.shade(float(1));
+    this.causticsLight = composed.light;
+    this.colorNode = composed.color;
     this.needsUpdate = true;
   }
 
@@ -214,7 +235,7 @@ export class Terrain extends Mesh<PlaneGeometry, TerrainNodeMaterial> {
     if (reflectionSegments !== null) {
       // the same shape on a coarser grid, drawn by nothing but Shoal's mirror (its ReflectionProxies);
       // a material of its own when the fine grid's heights are computed once (they are the fine grid's)
-      const material = bake ? new TerrainNodeMaterial(uniforms, octaves) : this.material;
+      const material = bake ? new TerrainNodeMaterial(uniforms, octaves, null, this.material.uniforms) : this.material;
       this.reflectionProxy = new Mesh(new PlaneGeometry(size, size, reflectionSegments, reflectionSegments).rotateX(-Math.PI / 2), material);
       this.reflectionProxy.name = 'ShoalTerrain.reflection';
       this.reflectionProxy.layers.mask = 0;
@@ -239,7 +260,6 @@ export class Terrain extends Mesh<PlaneGeometry, TerrainNodeMaterial> {
     self.environment = source.environment;
     self.reflectionProxy = proxy;
     if (proxy) proxy.onBeforeRender = this.onBeforeRender;
-    this.causticsWater = source.causticsWater;
     return this;
   }
 
@@ -250,8 +270,9 @@ export class Terrain extends Mesh<PlaneGeometry, TerrainNodeMaterial> {
    * even light (0) to that (1), where the bed lies below the water's plane within its square. The
    * ripples are the water's own, followed at each draw (plane, clock, scale, speed, normal
    * strength, octaves and index). `null` turns them off. A clone shares this terrain's material,
-   * and with it these caustics; the coarser copy the mirror from above draws has none (it shows
-   * nothing below the plane).
+   * and with it these caustics and their water. The coarser copy the mirror from above draws
+   * (which shows nothing below the plane) has none with baked heights, the default; with
+   * bakeHeights false it shares this material, caustics included.
    */
   setCaustics(water: CausticsWater | null, strength = 1): void {
     const owner = 'Terrain.setCaustics';
@@ -260,16 +281,13 @@ export class Terrain extends Mesh<PlaneGeometry, TerrainNodeMaterial> {
       throw new TypeError(`${owner}: water must be a WaterSystem of '@shoal/three/webgpu' (WebGPURenderer's) or null, got ${webgl ? "WebGLRenderer's WaterSystem (import it from '@shoal/three/webgpu')" : water === undefined ? 'undefined' : typeof water}`);
     }
     this.material.caustics.strength.value = checkNumber(owner, 'strength', strength, { min: 0, max: 1 });
-    this.causticsWater = water;
+    this.material.causticsWater = water;
     this.material.useCaustics(water === null ? null : water.material.octaves);
   }
 
-  /** The water whose ripples focus the sun on this terrain (setCaustics), or null. */
-  private causticsWater: CausticsWater | null = null;
-
   /** Before each draw with caustics: the water's plane, square, clock and ripples, as it places itself for this camera. */
   private followCaustics(camera: Camera): void {
-    const water = this.causticsWater;
+    const water = this.material.causticsWater;
     if (!water) return;
     const c = this.material.caustics;
     const w = water.material.uniforms;

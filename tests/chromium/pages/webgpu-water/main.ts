@@ -514,6 +514,11 @@ async function terrainProxy() {
       frames[`${reflectionSegments ?? 'none'} ${withWater ? 'water' : 'no water'}`] = Array.from((await renderer.readRenderTargetPixelsAsync(target, 0, 0, LAKE, LAKE)) as Uint8Array);
     }
     lake.dispose();
+    // from below, where the mirror shows the bed: drawn whole, the stand-in left alone
+    const under = createGPULake({ time: 2, view: 'underwater', terrain: { reflectionSegments } });
+    renderer.render(under.scene, under.camera);
+    frames[`${reflectionSegments ?? 'none'} underwater`] = Array.from((await renderer.readRenderTargetPixelsAsync(target, 0, 0, LAKE, LAKE)) as Uint8Array);
+    under.dispose();
   }
   target.dispose();
   renderer.dispose();
@@ -771,10 +776,19 @@ const LAKE = 128;
  * How a lake is changed before it is drawn: its terrain stretched unevenly, its water's options,
  * or caustics of this strength on its bed with the water hidden (the bed seen directly).
  */
-interface LakeLook { stretched?: boolean; water?: Record<string, unknown>; caustics?: number }
+interface LakeLook { stretched?: boolean; water?: Record<string, unknown>; caustics?: number; movedWater?: boolean; light?: boolean }
 
-function lookAs(lake: { terrain: { scale: THREE.Vector3; setCaustics(water: never, strength?: number): void }; water: THREE.Object3D }, look: LakeLook): void {
+function lookAs(lake: { scene: THREE.Scene; terrain: { scale: THREE.Vector3; setCaustics(water: never, strength?: number): void }; water: THREE.Object3D }, look: LakeLook): void {
   if (look.stretched) lake.terrain.scale.set(1.6, 1, 0.7);
+  // the water moved along its plane and turned about the vertical: its frame, origin and square
+  // are then none of the identity's
+  if (look.movedWater) {
+    lake.water.position.x += 3;
+    lake.water.position.z -= 2;
+    lake.water.rotation.y = Math.PI / 6;
+  }
+  // a light in the scene: the terrain is shaded through its lighting model (its shadows' path)
+  if (look.light) lake.scene.add(new THREE.DirectionalLight(0xffffff, 1));
   if (look.caustics !== undefined) {
     lake.terrain.setCaustics(lake.water as never, look.caustics);
     lake.water.visible = false;
@@ -1040,6 +1054,8 @@ async function run() {
   const caustics = { caustics: 1, water: { normalStrength: 0.48 } };
   lakes.caustics = { webgl: lakeWebGL('topDown', caustics), webgpu: await lakeWebGPU(false, 'topDown', caustics), fallback: await lakeWebGPU(true, 'topDown', caustics) };
   const evenBed = lakeWebGL('topDown', { ...caustics, caustics: 0 });
+  const movedCaustics = { ...caustics, movedWater: true, light: true };
+  lakes.causticsMoved = { webgl: lakeWebGL('topDown', movedCaustics), webgpu: await lakeWebGPU(false, 'topDown', movedCaustics), fallback: await lakeWebGPU(true, 'topDown', movedCaustics) };
   for (const view of ['default', 'grazing', 'topDown', 'underwater'] as const) lakes[view] = { webgl: lakeWebGL(view), webgpu: await lakeWebGPU(false, view), fallback: await lakeWebGPU(true, view) };
   return { size: SIZE, lakeSize: LAKE, evenBed, frames, errors, unsupported, webgpuOnly, setterErrors, lakes, onChange, policy, mirror, rippledFrames, screenSpaceFrames, screenSpaceBelow: await screenSpaceBelow(), terrain: [await terrainHeights(false), await terrainHeights(true)], terrainProxy: await terrainProxy(), terrainOrthographic: await terrainOrthographic(), terrainShadows: await terrainShadows(), severalWaters: await severalWaters(), sameFrame: await sameFrameAndHeights(), setters: setterChecks(), reuseFallbacks: await reuseFallbacks(), splitScreens, cameras, lakeLives, wrongRenderer, absorption, shorelines };
 }
