@@ -574,6 +574,35 @@ describe('Beer–Lambert absorption on WebGPURenderer (issue 17), against the la
     }
   });
 
+  // In perspective each pixel's ray meets the surface after its own slant path, 3 / cos θ: the
+  // sky through it is dimmed by exp(−σ · 3 / cos θ), the Fresnel share being the same with and
+  // without absorption. Measured within 1.1% over every pixel (8-bit rounding of the dimmest,
+  // bound 3% as the orthographic check's); the vertical 3 units for every ray fail it by 40% at the
+  // corners (shown).
+  it.each(BACKENDS)('%s: from below in perspective, each pixel is dimmed by exp(−σ L) over its own slant path L to the surface', (backend) => {
+    const { below } = result.absorption.find((a) => a.backend === backend)!;
+    const [clear, absorbed] = [below['clear perspective']!.pixels, below['absorbed perspective']!.pixels];
+    const tanHalf = Math.tan((60 / 2) * Math.PI / 180);
+    let checked = 0;
+    let worst = 0;
+    for (let y = 0; y < W; y++) {
+      for (let x = 0; x < W; x++) {
+        // the ray through the pixel's centre (rows top-down), its length per unit of height
+        const [u, v] = [((x + 0.5) / W * 2 - 1) * tanHalf, (1 - (y + 0.5) / W * 2) * tanHalf];
+        const path = 3 * Math.sqrt(1 + u * u + v * v);
+        for (let c = 0; c < 3; c++) {
+          const k = (y * W + x) * 4 + c;
+          if (clear[k]! < 64) continue;
+          const ratio = decode(absorbed[k]!) / decode(clear[k]!);
+          worst = Math.max(worst, Math.abs(ratio / Math.exp(-path * SIGMA[c]!) - 1));
+          checked++;
+        }
+      }
+    }
+    expect(checked).toBeGreaterThan(0.9 * W * W * 3);
+    expect(worst).toBeLessThan(0.03);
+  });
+
   it.each(BACKENDS)('%s: the waters and the depth their refraction kept are freed', (backend) => {
     const { memoryBefore, memoryAfter } = result.absorption.find((a) => a.backend === backend)!;
     expect(memoryAfter).toEqual(memoryBefore);

@@ -860,6 +860,8 @@ async function readSquare(renderer: WebGPURenderer, target: RenderTarget | null,
 
 const RAMP = 96;
 const RAMP_HALF = 16;
+/** The perspective camera's field of view from below (degrees): its corners' rays 40° from the vertical, inside Snell's window. */
+const BELOW_FOV = 60;
 /**
  * Beer–Lambert absorption (as tests/three/absorption.test.ts draws it for WebGL): flat, still water
  * over a white ramp bed seen straight down (black sky, black water colour), each backend with
@@ -933,17 +935,21 @@ async function absorptionFrames(forceWebGL: boolean) {
     above.material.dispose();
   }
   const below: Record<string, { pixels: number[]; lastFrame: Record<string, unknown> }> = {};
-  for (const absorption of [0, [0.1, 0.3, 0.6]] as const) {
-    const scene = new THREE.Scene();
-    scene.background = new THREE.Color(0xffffff);
-    const w = new GPUWaterSystem({ size: 40, rippleStrength: 0, normalStrength: 0, specularStrength: 0, waterColor: 0x000000, waterOpacity: 0, fresnel: 'exact', absorption: absorption as never });
-    scene.add(w);
-    const camera = new THREE.OrthographicCamera(-RAMP_HALF, RAMP_HALF, RAMP_HALF, -RAMP_HALF, 0.1, 100);
-    camera.position.set(0, -3, 0);
-    camera.up.set(0, 0, 1);
-    camera.lookAt(0, 0, 0);
-    camera.updateMatrixWorld();
-    below[absorption === 0 ? 'clear' : 'absorbed'] = await draw(scene, camera, w);
+  // straight up through an orthographic camera (every ray 3 units of water), and through a
+  // perspective one (each ray its own slant path to the surface, BELOW_FOV wide)
+  for (const perspective of [false, true]) {
+    for (const absorption of [0, [0.1, 0.3, 0.6]] as const) {
+      const scene = new THREE.Scene();
+      scene.background = new THREE.Color(0xffffff);
+      const w = new GPUWaterSystem({ size: 40, rippleStrength: 0, normalStrength: 0, specularStrength: 0, waterColor: 0x000000, waterOpacity: 0, fresnel: 'exact', absorption: absorption as never });
+      scene.add(w);
+      const camera = perspective ? new THREE.PerspectiveCamera(BELOW_FOV, 1, 0.1, 100) : new THREE.OrthographicCamera(-RAMP_HALF, RAMP_HALF, RAMP_HALF, -RAMP_HALF, 0.1, 100);
+      camera.position.set(0, -3, 0);
+      camera.up.set(0, 0, 1);
+      camera.lookAt(0, 0, 0);
+      camera.updateMatrixWorld();
+      below[`${absorption === 0 ? 'clear' : 'absorbed'}${perspective ? ' perspective' : ''}`] = await draw(scene, camera, w);
+    }
   }
   renderer.setRenderTarget(emptyTarget);
   renderer.render(empty, still);
