@@ -374,6 +374,27 @@ describe("the pack's lake scene (addons/shoal/demo/lake.tscn)", () => {
       }, 120_000);
     });
 
+    describe("with other octave counts (ShoalWater.octaves, three.js's octaves)", () => {
+      const frames: Record<number, GodotSceneResult> = {};
+      beforeAll(async () => {
+        for (const n of [1, 6]) frames[n] = await runGodotScene({ files: project('lake'), args: [`--clock=${CLOCK}`, `--octaves=${n}`], width: SIZE, height: SIZE, timeoutMs: 150_000 });
+      }, 330_000);
+
+      it.each([1, 6])("%i octaves match three.js's lake with the same octaves within the water's tolerance, and three's 3 do not", (n) => {
+        const run = frames[n]!;
+        expect(run.done).toBe(true);
+        expect(run.errors).toEqual([]);
+        const frame = sceneCanvas(run, 'frame');
+        // measured: 1 octave mean 1.10 (p99 6.8), 6 octaves 1.04 (p99 6.2); against three's 3
+        // octaves 8.84 and 4.43, which fail the water's tolerance
+        const found = errors(frame, threeLake({ water: { octaves: n } }));
+        expect(found.water.checked).toBeGreaterThan(50_000);
+        expect(found.water.mean).toBeLessThanOrEqual(TOLERANCE.water.mean);
+        expect(found.water.p99).toBeLessThanOrEqual(TOLERANCE.water.p99);
+        expect(errors(frame, truth).water.mean).toBeGreaterThan(TOLERANCE.water.mean);
+      }, 120_000);
+    });
+
     describe('with shore foam (issue 17: the same foam in the same band in both engines)', () => {
       const [WIDTH, FOAM] = [0.25, 0.6] as const;
       let foamy: GodotSceneResult;
@@ -407,14 +428,16 @@ describe("the pack's lake scene (addons/shoal/demo/lake.tscn)", () => {
       const [TURN, SHIFT] = [30, [3, -2]] as const;
       let focused: GodotSceneResult;
       let turned: GodotSceneResult;
+      let oneOctave: GodotSceneResult;
       beforeAll(async () => {
         // the water hidden in both, so the bed is seen directly, not through each engine's refraction
         focused = await runGodotScene({ files: project('lake'), args: [`--clock=${CLOCK}`, `--caustics=${STRENGTH}`, '--hide-water'], width: SIZE, height: SIZE, timeoutMs: 150_000 });
         turned = await runGodotScene({ files: project('lake'), args: [`--clock=${CLOCK}`, `--caustics=${STRENGTH}`, '--hide-water', `--water-turn=${TURN}`, `--water-shift=${SHIFT.join(',')}`], width: SIZE, height: SIZE, timeoutMs: 150_000 });
-      }, 330_000);
+        oneOctave = await runGodotScene({ files: project('lake'), args: [`--clock=${CLOCK}`, `--caustics=${STRENGTH}`, '--hide-water', '--octaves=1'], width: SIZE, height: SIZE, timeoutMs: 150_000 });
+      }, 480_000);
       /** three's lake with the water hidden, its terrain's caustics under it (moved and turned as given), or none. */
-      const threeBed = (caustics: boolean, move: (water: THREE.Object3D) => void = () => {}, time = CLOCK): FloatImage =>
-        threeLake({ time }, ['water'], (lake) => {
+      const threeBed = (caustics: boolean, move: (water: THREE.Object3D) => void = () => {}, time = CLOCK, octaves = 3): FloatImage =>
+        threeLake({ time, water: { octaves } }, ['water'], (lake) => {
           move(lake.water);
           if (caustics) lake.terrain.setCaustics(lake.water, STRENGTH);
         });
@@ -460,6 +483,21 @@ describe("the pack's lake scene (addons/shoal/demo/lake.tscn)", () => {
         expect(found.water.mean).toBeLessThanOrEqual(TOLERANCE.terrain.mean);
         expect(found.water.p99).toBeLessThanOrEqual(TOLERANCE.terrain.p99);
         // three's unmoved water's pattern is off: the frame is what agrees
+        expect(errors(frame, threeBed(true), bed).water.mean).toBeGreaterThan(TOLERANCE.terrain.mean);
+      }, 120_000);
+
+      it("follow the water's octave count (ShoalWater.octaves)", () => {
+        expect(oneOctave.done).toBe(true);
+        expect(oneOctave.errors).toEqual([]);
+        const frame = sceneCanvas(oneOctave, 'frame');
+        const expected = threeBed(true, undefined, CLOCK, 1);
+        const bed = bedOf(expected, threeBed(false, undefined, CLOCK, 1));
+        const found = errors(frame, expected, bed);
+        // measured mean 0.47 (p99 2.8) over 38,115 channel values; against three's pattern of the
+        // water's 3 octaves 4.8, which fails it
+        expect(found.water.checked).toBeGreaterThan(10_000);
+        expect(found.water.mean).toBeLessThanOrEqual(TOLERANCE.terrain.mean);
+        expect(found.water.p99).toBeLessThanOrEqual(TOLERANCE.terrain.p99);
         expect(errors(frame, threeBed(true), bed).water.mean).toBeGreaterThan(TOLERANCE.terrain.mean);
       }, 120_000);
     });
@@ -512,7 +550,7 @@ describe('bad values for the nodes\' properties', () => {
       'ShoalWater.ripple_strength must be in [0, 0.5]', 'ShoalWater.normal_strength must be in [0, 10]', 'ShoalWater.ior must be in [1, 4]',
       'ShoalWater.water_opacity must be in [0, 1]', 'ShoalWater.resolution_scale must be in (0, 1]', 'ShoalWater.clock must be a finite number of seconds',
       'ShoalWater.absorption must be a Vector3 with each channel in [0, 1000] per metre', 'ShoalWater.shoreline_width must be in [0, 1000] metres', 'ShoalWater.shore_foam must be in [0, 1]', 'ShoalWater.sun_direction must be a finite, non-zero Vector3', 'ShoalWater.shininess must be in [1, 10000]',
-      'ShoalWater.specular_strength must be in [0, 100]',
+      'ShoalWater.specular_strength must be in [0, 100]', 'ShoalWater.octaves must be an integer in [1, 6]',
       'ShoalTerrain.size must be > 0', 'ShoalTerrain.segments must be in [1, 2048]', 'ShoalTerrain.noise_strength must be ≥ 0', 'ShoalTerrain.noise_scale must be > 0',
       'ShoalTerrain.caustics_strength must be in [0, 1]',
     ];
@@ -520,7 +558,7 @@ describe('bad values for the nodes\' properties', () => {
     const { water, terrain } = resultOf(run);
     const defaults = (name: string): number => Number(new RegExp(`var ${name} := ([-0-9.e]+)`).exec(readFileSync(`${ADDON}/shoal_water.gd`, 'utf8'))![1]);
     expect(water!.slice(0, 10)).toEqual([40, 40, defaults('ripple_scale'), defaults('ripple_speed'), defaults('ripple_strength'), defaults('normal_strength'), defaults('ior'), defaults('water_opacity'), 0.5, 5]);
-    expect(water!.slice(10)).toEqual([0, 0, 0, 0.45, 0.55, -0.7, defaults('shininess'), defaults('specular_strength')].map((v) => expect.closeTo(v, 6)));
+    expect(water!.slice(10)).toEqual([0, 0, 0, 0.45, 0.55, -0.7, defaults('shininess'), defaults('specular_strength'), defaults('octaves')].map((v) => expect.closeTo(v, 6)));
     expect(terrain).toEqual([160, 192, 0.45, 0.035, 1]);
     // and a clock set past the ripples' period wraps into it
     expect(resultOf(run).wrapped![0]).toBeCloseTo(1.5, 6);

@@ -53,6 +53,15 @@ const MIRROR_CLIPPED_GROUP := &"shoal_mirror_clipped"
 			return
 		normal_strength = value
 		_set_parameter("normal_strength", value)
+## Octaves of the ripples' noise, an integer in [1, 6] (three.js's octaves); the pixel's footprint
+## still fades those it cannot resolve. ShoalTerrain's caustics follow it.
+@export_range(1, 6, 1) var octaves := {{octaves}}:
+	set(value):
+		if not (value >= 1 and value <= 6):
+			push_error("ShoalWater.octaves must be an integer in [1, 6], got %s" % value)
+			return
+		octaves = value
+		_set_parameter("ripple_octaves", value)
 
 @export_group("Optics")
 @export var fresnel_exact := {{fresnelExact}}:
@@ -211,6 +220,7 @@ func _ready() -> void:
 	for property in ["ripple_scale", "ripple_speed", "ripple_strength", "normal_strength", "fresnel_exact", "ior", "water_opacity",
 			"absorption", "shoreline_width", "shore_foam", "sun_direction", "shininess", "specular_strength"]:
 		_set_parameter(property, get(property))
+	_set_parameter("ripple_octaves", octaves)
 	for property in ["water_color", "sun_color", "sky_horizon", "sky_zenith"]:
 		var c: Color = get(property)
 		_set_parameter(property, Vector3(c.r, c.g, c.b))

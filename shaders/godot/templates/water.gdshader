@@ -11,8 +11,10 @@
 shader_type spatial;
 render_mode unshaded, cull_disabled, depth_draw_always;
 
-// Octaves of the ripple normals' noise (compile-time: the loop unrolls).
-#define SHOAL_FBM_OCTAVES {{octaves}}
+// Octaves of the ripple normals' noise, 1–6 (ShoalWater.octaves sets it): the filtered fbm's loop
+// runs to this uniform, so a change needs no new shader (three.js compiles one per count).
+uniform int ripple_octaves : hint_range(1, 6) = {{octaves}};
+#define SHOAL_FBM_FILTERED_OCTAVES ripple_octaves
 #include "res://addons/shoal/lighting.gdshaderinc"
 #include "res://addons/shoal/surface.gdshaderinc"
 #include "res://addons/shoal/water.gdshaderinc"

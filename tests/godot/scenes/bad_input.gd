@@ -27,6 +27,7 @@ func _ready() -> void:
 	water.absorption = Vector3(0.1, -1.0, 0.0)
 	water.shoreline_width = -0.5
 	water.shore_foam = 1.5
+	water.octaves = 7
 	water.sun_direction = Vector3.ZERO
 	water.shininess = 0.0
 	water.specular_strength = -1.0
@@ -38,7 +39,7 @@ func _ready() -> void:
 	var result := {
 		"water": [water.size.x, water.size.y, water.ripple_scale, water.ripple_speed, water.ripple_strength, water.normal_strength,
 			water.ior, water.water_opacity, water.resolution_scale, water.clock,
-			water.absorption.y, water.shoreline_width, water.shore_foam, water.sun_direction.x, water.sun_direction.y, water.sun_direction.z, water.shininess, water.specular_strength],
+			water.absorption.y, water.shoreline_width, water.shore_foam, water.sun_direction.x, water.sun_direction.y, water.sun_direction.z, water.shininess, water.specular_strength, water.octaves],
 		"wrapped": [wrapped],
 		"terrain": [terrain.size, terrain.segments, terrain.noise_strength, terrain.noise_scale, terrain.caustics_strength],
 	}

@@ -2,7 +2,8 @@ extends Node
 ## Runs the pack's lake with the ripples' clock held at --clock=S seconds (default 2), for
 ## --frames=N frames (default 30), and hands over the frame (frame.png: the viewport's image; and
 ## the canvas as shown, "frame"), with --absorption=R,G,B (per metre; default none) on the water
-## and --shoreline=W (metres of water depth; default 0), --foam=F (its foam's cover), --caustics=S
+## and --shoreline=W (metres of water depth; default 0), --foam=F (its foam's cover), --octaves=N
+## (the ripples' octaves; default 3), --caustics=S
 ## (the terrain's caustics under the water, strength S), --hide-water (the water still runs, unseen),
 ## --water-turn=DEG (about y) and --water-shift=X,Z
 ## and, with --view=underwater, the camera where three.js's underwater view puts it.
@@ -34,6 +35,8 @@ func _ready() -> void:
 			$Lake/Camera3D.look_at_from_position(Vector3(-8.0, -2.0, 8.0), Vector3(2.0, 6.0, -2.0), Vector3.UP)
 		elif argument.begins_with("--shoreline="):
 			$Lake/Water.shoreline_width = float(argument.get_slice("=", 1))
+		elif argument.begins_with("--octaves="):
+			$Lake/Water.octaves = int(argument.get_slice("=", 1))
 		elif argument.begins_with("--foam="):
 			$Lake/Water.shore_foam = float(argument.get_slice("=", 1))
 		elif argument.begins_with("--caustics="):

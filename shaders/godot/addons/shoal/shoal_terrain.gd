@@ -88,9 +88,9 @@ const SCALE := 105.0
 
 @export_group("Caustics")
 ## The water whose ripples focus the sun's light on the bed below it (caustics), followed each
-## frame: its plane, square, clock, ripples and index. null: none (even light). Godot's directional
-## lights are focused; the ripples' octaves are the pack's default (3), as water.gdshader's. With a
-## material_override, that material is drawn instead, without them.
+## frame: its plane, square, clock, ripples, octaves and index. null: none (even light). Godot's
+## directional lights are focused. With a material_override, that material is drawn instead,
+## without them.
 @export var caustics_water: ShoalWater:
 	set(value):
 		caustics_water = value
@@ -129,7 +129,7 @@ func _init() -> void:
 	process_priority = 1001
 
 
-## The caustics' water, followed: ShoalWater's plane frame, square, clock and ripples, each frame.
+## The caustics' water, followed: ShoalWater's plane frame, square, clock, ripples and octaves, each frame.
 func _process(_delta: float) -> void:
 	if not is_instance_valid(caustics_water):
 		# the water was freed: back to the even light, not a frozen pattern
@@ -148,6 +148,7 @@ func _process(_delta: float) -> void:
 	_material.set_shader_parameter("caustics_ripple_speed", water.ripple_speed)
 	_material.set_shader_parameter("caustics_normal_strength", water.normal_strength)
 	_material.set_shader_parameter("caustics_ior", water.ior)
+	_material.set_shader_parameter("caustics_octaves", water.octaves)
 
 
 ## terrain_caustics.gdshader while there is a caustics_water, else terrain.gdshader (the shape's

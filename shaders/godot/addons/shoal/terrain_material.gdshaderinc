@@ -7,6 +7,12 @@
 // SHOAL_TERRAIN_CAUSTICS defined first, the directional lights under a ShoalWater are focused by
 // its ripples (caustics/caustics.glsl): ShoalTerrain sets the caustics_ uniforms from its
 // caustics_water each frame.
+#ifdef SHOAL_TERRAIN_CAUSTICS
+// the caustics' ripples have the water's octave count (ShoalTerrain follows ShoalWater.octaves);
+// the terrain's own colour noise keeps SHOAL_FBM_OCTAVES
+uniform int caustics_octaves : hint_range(1, 6) = 3;
+#define SHOAL_FBM_FILTERED_OCTAVES caustics_octaves
+#endif
 #include "res://addons/shoal/noise.gdshaderinc"
 #include "res://addons/shoal/lighting.gdshaderinc"
 #include "res://addons/shoal/surface.gdshaderinc"
