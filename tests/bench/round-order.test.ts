@@ -10,7 +10,7 @@ it('each round is a permutation of every configuration, repeatable, and the roun
   expect(new Set(rounds.map((order) => order.join(','))).size).toBe(rounds.length);
   // over the rounds each configuration is drawn first, and right after the first one, by several
   const firsts = new Set(rounds.map((order) => order[0]));
-  const afterFirst = new Set(rounds.map((order) => order[order.indexOf(0) + 1]));
+  const afterFirst = new Set(rounds.map((order) => order[order.indexOf(0) + 1]).filter((i) => i !== undefined));
   expect(firsts.size).toBeGreaterThan(count / 2);
   expect(afterFirst.size).toBeGreaterThan(count / 2);
 });

@@ -9,7 +9,7 @@ import { join } from 'node:path';
 import * as THREE from 'three';
 import type { Browser } from 'playwright-core';
 import { launchChromium, serveFolder } from '../helpers/browser';
-import { ABSORPTION_TINT, ABSORPTION_VIEW } from './pages/webgpu-water/views';
+import { ABSORPTION_TINT, ABSORPTION_VIEW, BELOW_FOV } from './pages/webgpu-water/views';
 import { shoreCamera, shoreRamp } from '../helpers/shoreRamp';
 
 interface Frame { backend: string; refraction: string; reflectionPass?: string; pixels: number[]; mirrored: [number, number]; lastFrame?: Record<string, unknown>; memoryBefore?: Record<string, number>; memoryWith?: Record<string, number>; memoryLater?: Record<string, number>; memoryAfter?: Record<string, number> }
@@ -582,7 +582,7 @@ describe('Beer–Lambert absorption on WebGPURenderer (issue 17), against the la
   it.each(BACKENDS)('%s: from below in perspective, each pixel is dimmed by exp(−σ L) over its own slant path L to the surface', (backend) => {
     const { below } = result.absorption.find((a) => a.backend === backend)!;
     const [clear, absorbed] = [below['clear perspective']!.pixels, below['absorbed perspective']!.pixels];
-    const tanHalf = Math.tan((60 / 2) * Math.PI / 180);
+    const tanHalf = Math.tan((BELOW_FOV / 2) * Math.PI / 180);
     let checked = 0;
     let worst = 0;
     for (let y = 0; y < W; y++) {

@@ -352,7 +352,7 @@ describe("a reflection proxy (Terrain's reflectionSegments)", () => {
     expect(() => createTerrain({ segments: 32, reflectionSegments: 2.5 })).toThrow(/reflectionSegments/);
     expect(() => createTerrain({ segments: 32, reflectionSegments: 'half' as never })).toThrow(/reflectionSegments must be 'auto'.*got 'half'/);
     // as every option: named undefined is an error, not a silent choice
-    expect(() => createTerrain({ segments: 32, reflectionSegments: undefined })).toThrow(/reflectionSegments must be 'auto'.*got undefined/);
+    expect(() => createTerrain({ segments: 32, reflectionSegments: undefined })).toThrow(/reflectionSegments must be 'auto'.*got undefined$/);
   });
 
   it("'auto' (the default) draws a quarter of the grid in the mirror from 64 cells, the grid itself below that", () => {

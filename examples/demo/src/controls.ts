@@ -92,7 +92,7 @@ export function createControls(lake: DemoLake, renderer: DemoRenderer): GUI {
   ripples.add(waterLook.absorption, 'r', 0, 3, 0.01).name('absorption red').onChange(absorb);
   ripples.add(waterLook.absorption, 'g', 0, 3, 0.01).name('absorption green').onChange(absorb);
   ripples.add(waterLook.absorption, 'b', 0, 3, 0.01).name('absorption blue').onChange(absorb);
-  // what only the WebGL water has so far (the WebGPU one throws for them)
+  // what only the WebGL water has so far (the WebGPU one throws for them; its caustics below)
   const { terrain: bed, water: lit } = lake;
   if (material instanceof WaterMaterial && bed instanceof Terrain && lit instanceof WaterSystem) {
     const looks = { ...WATER_LOOKS, default: { waterColor: state.waterColor, waterOpacity: water.waterOpacity.value, absorption: [start.x, start.y, start.z], shorelineWidth: material.shorelineWidth, shoreFoam: material.shoreFoam, caustics: 0 } };

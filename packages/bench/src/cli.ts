@@ -192,7 +192,7 @@ function chromiumLakeGoals(sweep: BrowserSweep | null) {
   const shoalThere = sweep?.results.find((r) => r.name === 'Shoal default');
   const water2There = sweep?.results.find((r) => r.name === 'three Water2');
   if (!shoalThere || !water2There) return {};
-  const gpu = shoalThere.gpuMedianMs !== null && water2There.gpuMedianMs !== null;
+  const gpu = shoalThere.gpuMedianMs !== null && water2There.gpuMedianMs !== null && shoalThere.gpuRatioToFloor !== null;
   const ratio = gpu ? shoalThere.gpuRatioToFloor! : shoalThere.ratioToFloor;
   const faster = gpu ? water2There.gpuMedianMs! / shoalThere.gpuMedianMs! : water2There.cpuMedianMs / shoalThere.cpuMedianMs;
   return {

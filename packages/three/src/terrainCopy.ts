@@ -28,8 +28,9 @@ export function copyKeepingProxy<T extends Object3D>(target: T, source: T, recur
 
 /**
  * The target's stand-in, taken off it. Not disposed: a clone's stand-in shares its grid with its
- * source's (three's clone shares geometry), and the one a clone's constructor made was never drawn,
- * so holds nothing on the GPU.
+ * source's (three's clone shares geometry). The one a clone's constructor made was never drawn, so
+ * holds nothing on the GPU; a terrain already drawn and then copy()'d over keeps its old
+ * stand-in's GPU resources until three drops them.
  */
 function dropStandIn(target: Object3D, standIn: Object3D): void {
   target.remove(standIn);

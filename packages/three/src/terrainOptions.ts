@@ -133,7 +133,7 @@ function resolveReflectionSegments(value: unknown, segments: number): number | n
   if (value === null) return null;
   if (value === 'auto') return segments >= PROXY_FROM_SEGMENTS ? Math.ceil(segments / 4) : null;
   if (typeof value === 'number' && Number.isInteger(value) && value >= 1 && value <= segments) return value;
-  const shown = typeof value === 'string' ? `'${value}'` : `${typeof value} ${String(value)}`;
+  const shown = typeof value === 'string' ? `'${value}'` : typeof value === 'number' ? String(value) : typeof value;
   const kind = typeof value === 'number' || typeof value === 'string' ? RangeError : TypeError;
   throw new kind(`${OWNER}: reflectionSegments must be 'auto', null or an integer in [1, ${segments}] (the terrain's segments), got ${shown}`);
 }

@@ -155,7 +155,8 @@ export class TerrainNodeMaterial extends NodeMaterial {
     if (octaves === this.causticsOctaves) return;
     let composed = this.composed.get(octaves);
     if (!composed) {
-      this.causticsLight = octaves === null ? null : this.causticsNode(octaves);
+      // (the shading without caustics, null, is composed in the constructor)
+      this.causticsLight = this.causticsNode(octaves!);
       composed = { light: this.causticsLight, color: this.shade(float(1)) };
       this.composed.set(octaves, composed);
     }

@@ -4,7 +4,7 @@
 // water's life, and the errors both WaterSystems give for the same bad options.
 import * as THREE from 'three';
 import { RenderTarget, WebGPURenderer } from 'three/webgpu';
-import { ABSORPTION_TINT, ABSORPTION_VIEW } from './views';
+import { ABSORPTION_TINT, ABSORPTION_VIEW, BELOW_FOV } from './views';
 import { SHORE_SLOPE, shoreCamera } from '../../../helpers/shoreRamp';
 import { createLakeScene as createGLLake, WaterSystem as GLWaterSystem, type LakeView } from '@shoal/three';
 import { createLakeScene as createGPULake, createTerrain as createGPUTerrain, Sky as GPUSky, WaterSystem as GPUWaterSystem } from '@shoal/three/webgpu';
@@ -860,8 +860,6 @@ async function readSquare(renderer: WebGPURenderer, target: RenderTarget | null,
 
 const RAMP = 96;
 const RAMP_HALF = 16;
-/** The perspective camera's field of view from below (degrees): its corners' rays 40° from the vertical, inside Snell's window. */
-const BELOW_FOV = 60;
 /**
  * Beer–Lambert absorption (as tests/three/absorption.test.ts draws it for WebGL): flat, still water
  * over a white ramp bed seen straight down (black sky, black water colour), each backend with
