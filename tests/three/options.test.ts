@@ -71,7 +71,7 @@ describe("quality: 'auto'", () => {
   it('picks the cheapest measured profile within the error budget, the most accurate when none is', async () => {
     const { chooseQualityProfile, QUALITY_PROFILES } = await import('@shoal/three');
     expect(QUALITY_PROFILES.length).toBeGreaterThan(0);
-    const cheapest = QUALITY_PROFILES.reduce((a, b) => (b.ratio < a.ratio ? b : a));
+    const cheapest = QUALITY_PROFILES.reduce((a, b) => (b.ratio < a.ratio || (b.ratio === a.ratio && b.error < a.error) ? b : a));
     const accurate = QUALITY_PROFILES.reduce((a, b) => (b.error < a.error ? b : a));
     expect(chooseQualityProfile(100)).toBe(cheapest); // the largest budget: every profile is within it
     expect(chooseQualityProfile(0)).toBe(accurate);
@@ -82,6 +82,9 @@ describe("quality: 'auto'", () => {
     expect(chooseQualityProfile(0.35, profiles).name).toBe('fast');
     expect(chooseQualityProfile(0.2, profiles).name).toBe('good');
     expect(chooseQualityProfile(0.05, profiles).name).toBe('good');
+    // of two as cheap, the more accurate, whichever is listed first (a run's promotion can tie them)
+    const tied = [{ ...profiles[0]!, name: 'tied, less accurate', error: 0.32 }, ...profiles];
+    expect(chooseQualityProfile(0.35, tied).name).toBe('fast');
   });
 
   it("applies the profile's options, explicit options winning, and validates the budget", () => {

@@ -14,12 +14,14 @@ export interface QualityProfile {
 
 /**
  * "No more than the scene needs", made executable: the cheapest measured configuration whose error
- * is within the budget, or the most accurate one when none is.
+ * is within the budget (of equally cheap ones, the more accurate), or the most accurate one when
+ * none is.
  */
 export function chooseQualityProfile(errorBudget: number, profiles: readonly QualityProfile[] = QUALITY_PROFILES): QualityProfile {
   if (profiles.length === 0) throw new Error('chooseQualityProfile: no measured profiles (run npm run bench, then npm run bench -- --promote)');
   const within = profiles.filter((p) => p.error <= errorBudget);
-  if (within.length > 0) return within.reduce((best, p) => (p.ratio < best.ratio ? p : best));
+  // the cheapest; of equally cheap ones, the more accurate
+  if (within.length > 0) return within.reduce((best, p) => (p.ratio < best.ratio || (p.ratio === best.ratio && p.error < best.error) ? p : best));
   return profiles.reduce((best, p) => (p.error < best.error ? p : best));
 }
 
