@@ -14,7 +14,7 @@ import { markPareto, speedAccuracySVG, type ChartPoint } from './chart.js';
 import { encodeSRGB, renderConverged, type ConvergedImage } from '@shoal/reference';
 import { ImageScorer, type ImageScore } from './metrics/ImageScorer.js';
 import { BENCH_VIEWS, enterView, type BenchView } from './views.js';
-import { ABSORPTION_CONFIG, build, configurations } from './scenes.js';
+import { ABSORPTION_CONFIG, CAUSTICS_CONFIG, build, configurations } from './scenes.js';
 import { createViewTarget } from './viewTarget.js';
 import { referenceSceneFromLake } from './referenceScene.js';
 import { deviceRecord, runSweep, type Measurement } from './sweep.js';
@@ -80,9 +80,10 @@ if (values['user-scene-only']) {
 const views: BenchView[] = quick ? BENCH_VIEWS.slice(0, 1) : [...BENCH_VIEWS];
 const cacheDir = values['cache-dir']!;
 const references: Array<{ view: BenchView; image: ConvergedImage; scorer: ImageScorer }> = [];
-/** The converged reference of a lake in a view, with a progress bar and its residual reported; saved as reference-<name>.png. */
-async function traceReference(name: string, view: BenchView, water: WaterSystemOptions): Promise<{ image: ConvergedImage; scorer: ImageScorer }> {
+/** The converged reference of a lake in a view (its bed lit by caustics of that strength, when given), with a progress bar and its residual reported; saved as reference-<name>.png. */
+async function traceReference(name: string, view: BenchView, water: WaterSystemOptions, caustics?: number): Promise<{ image: ConvergedImage; scorer: ImageScorer }> {
   const lake = createLakeScene({ time, view: view.view, water: { ...water, ...(view.water ?? {}) } });
+  if (caustics !== undefined) lake.terrain.setCaustics(lake.water, caustics);
   const scene = referenceSceneFromLake(lake);
   lake.dispose();
   let shown = '';
@@ -111,22 +112,26 @@ for (const view of views) references.push({ view, ...(await traceReference(view.
 // absorbs over each ray's own path in water, so the metric judges the GPU's path lengths.
 const absorbing = configurations(false).find((c) => c.name === ABSORPTION_CONFIG)!;
 const absorbedReference = quick ? null : await traceReference('absorption', BENCH_VIEWS[0]!, absorbing.water ?? {});
+// 1c. The bed lit by caustics, traced forward through the ripples (issue 17), in the default view:
+// the metric judges the terrain's caustics against the light's own focusing.
+const causticConfig = configurations(false).find((c) => c.name === CAUSTICS_CONFIG)!;
+const causticReference = quick ? null : await traceReference('caustics', BENCH_VIEWS[0]!, causticConfig.water ?? {}, causticConfig.caustics);
 
 // 2. The sweep, scored in every view.
 const kit = createHeadlessRenderer({ width: size, height: size });
 const results: Measurement[] = runSweep({ kit, views: references.map(({ view, scorer }) => ({ view, scorer })), time, rounds: quick ? 5 : 45, warmup: quick ? 2 : 5, quick, log: (line) => process.stderr.write(process.stderr.isTTY ? `\r${line}   ` : `${line}\n`) });
 if (process.stderr.isTTY) process.stderr.write('\n');
 const device = deviceRecord(kit);
-/** The default and the absorbing water in the default view, against the absorbing reference. */
-function scoreAgainstAbsorbed(): Record<string, ImageScore> | null {
-  if (!absorbedReference) return null;
+/** Configurations in the default view, against a reference of their own (absorbing water, a bed with caustics). */
+function scoreAgainst(reference: { scorer: ImageScorer } | null, names: string[]): Record<string, ImageScore> | null {
+  if (!reference) return null;
   const target = createViewTarget(kit);
-  const scores = Object.fromEntries(['Shoal default', ABSORPTION_CONFIG].map((name) => {
+  const scores = Object.fromEntries(names.map((name) => {
     const built = build(configurations(false).find((c) => c.name === name)!, 1, time);
     const undo = enterView(built.lake, BENCH_VIEWS[0]!);
     kit.renderer.setRenderTarget(target);
     kit.renderer.render(built.lake.scene, built.lake.camera);
-    const score = absorbedReference.scorer.score(kit.readPixels(target));
+    const score = reference.scorer.score(kit.readPixels(target));
     undo();
     built.lake.dispose();
     return [name, score];
@@ -135,7 +140,8 @@ function scoreAgainstAbsorbed(): Record<string, ImageScore> | null {
   target.dispose();
   return scores;
 }
-const againstAbsorbed = scoreAgainstAbsorbed();
+const againstAbsorbed = scoreAgainst(absorbedReference, ['Shoal default', ABSORPTION_CONFIG]);
+const againstCaustics = scoreAgainst(causticReference, ['Shoal default', CAUSTICS_CONFIG]);
 const user = await userScene(kit);
 kit.dispose();
 
@@ -156,8 +162,9 @@ try {
 }
 
 // 3. Outputs.
-// the absorbing water is judged against its own reference (absorptionSection), not charted against the others'
-const points = markPareto(results.filter((r) => r.name !== ABSORPTION_CONFIG).map((r): ChartPoint => ({ name: r.name, ratio: r.ratioToFloor, error: r.score.frame.deltaE, kind: r.kind, pareto: false })));
+// the absorbing water and the caustics are judged against references of their own (absorptionSection,
+// causticsSection), not charted against the others'
+const points = markPareto(results.filter((r) => r.name !== ABSORPTION_CONFIG && r.name !== CAUSTICS_CONFIG).map((r): ChartPoint => ({ name: r.name, ratio: r.ratioToFloor, error: r.score.frame.deltaE, kind: r.kind, pareto: false })));
 const find = (name: string): Measurement | undefined => results.find((r) => r.name === name);
 const shoal = find('Shoal default')!;
 const water2 = find('three Water2')!;
@@ -204,7 +211,7 @@ function chromiumLakeGoals(sweep: BrowserSweep | null) {
 const UNDERWATER_BOUND =
   "The underwater view is held to the same bound as the views from above, since the water draws every part of the model it shows: every ray meets the surface first (the water is the whole frame), and what it shows there is Snell's window (the refraction looked up along the bent ray, exact for the sky, off by parallax for near objects) and, past the critical angle of 48.6°, the lake bed's total reflection. The reference's residual there (0.17/255) is the smallest of the five views, so a looser bound would excuse error, not the reference's noise.";
 const referenceSummary = Object.fromEntries(references.map(({ view, image }) => [view.name, { residual: image.residual, seconds: image.seconds, cached: image.cached }]));
-const summary = { generated: new Date().toISOString(), quick, size, time, metric: 'whole-frame mean CIEDE2000, mean over the views', views: views.map((v) => v.name), references: referenceSummary, device, goals, results, pareto: points.filter((p) => p.pareto).map((p) => p.name), chromium: browserSweep, webgpu: webgpuSweep, userScene: { ...user.sweep, chromium: user.chromium, webgpu: user.webgpu }, absorption: absorbedReference && againstAbsorbed ? { reference: absorbedReference.image.residual, againstAbsorbingReference: againstAbsorbed } : null };
+const summary = { generated: new Date().toISOString(), quick, size, time, metric: 'whole-frame mean CIEDE2000, mean over the views', views: views.map((v) => v.name), references: referenceSummary, device, goals, results, pareto: points.filter((p) => p.pareto).map((p) => p.name), chromium: browserSweep, webgpu: webgpuSweep, userScene: { ...user.sweep, chromium: user.chromium, webgpu: user.webgpu }, absorption: absorbedReference && againstAbsorbed ? { reference: absorbedReference.image.residual, againstAbsorbingReference: againstAbsorbed } : null, caustics: causticReference && againstCaustics ? { reference: causticReference.image.residual, againstCausticReference: againstCaustics } : null };
 writeFileSync(join(out, 'results.json'), `${JSON.stringify(summary, null, 2)}\n`);
 const svg = speedAccuracySVG(points, `Shoal: speed against accuracy (${size}², ${String(device.glRenderer)} / ${String(device.cpu)})`);
 writeFileSync(join(out, 'speed-vs-accuracy.svg'), svg);
@@ -264,14 +271,20 @@ function absorptionSection(): string[] {
   ];
 }
 
-/** The caustics' cost and how far they move the picture from the reference's evenly lit bed. */
+/** The caustics' cost, and their error against the reference whose bed the ripples light, beside the evenly lit default's. */
 function causticsSection(): string[] {
-  const lit = find('caustics');
+  const lit = find(CAUSTICS_CONFIG);
   if (!lit) return [];
+  const judged = againstCaustics
+    ? (() => {
+        const [even, focused] = [againstCaustics['Shoal default']!, againstCaustics[CAUSTICS_CONFIG]!];
+        return `Against a reference of the default view whose bed the sun lights through the ripples (the sun's rays traced forward in float64, refracted at the unfiltered normals with Fresnel's transmittance and each facet's catch of the sun, landing on the terrain itself: @shoal/reference's CausticMap), the caustics' ΔE00 is ${focused.water.deltaE.toFixed(2)} on the water (MAE ${focused.water.mae.toFixed(4)}; whole frame ${focused.frame.deltaE.toFixed(2)}), and the default's evenly lit bed ${even.water.deltaE.toFixed(2)} (MAE ${even.water.mae.toFixed(4)}; whole frame ${even.frame.deltaE.toFixed(2)}). `;
+      })()
+    : '';
   return [
     '## Caustics',
     '',
-    `\`terrain.setCaustics(water)\` lights the lake bed with the sun as the ripples focus it (issue 17; caustics/caustics.glsl, tested against the sun's rays traced forward in float64). The reference lights the bed evenly, so what the bench shows is how far they move the picture from it, and what they cost: ${lookAgainstDefault(lit)}. The bed is seen through the default water's opacity, which hides most of the pattern. A look, not accuracy, until the reference models them: off by default.`,
+    `\`terrain.setCaustics(water)\` lights the lake bed with the sun as the ripples focus it (issue 17; caustics/caustics.glsl, tested against the sun's rays traced forward in float64). ${judged}Its cost: ${lit.ratioToFloor.toFixed(2)}× the floor against the default's ${shoal.ratioToFloor.toFixed(2)}× (one run). The bed is seen through the default water's opacity, which hides most of the pattern. It is left out of the chart and the tables' Pareto front, whose references light the bed evenly: off by default.${causticReference ? ' The reference: ![caustics](reference-caustics.png)' : ''}`,
     '',
   ];
 }

@@ -46,6 +46,8 @@ export function referenceSceneFromLake(lake: LakeScene): ReferenceScene {
       octaves: lake.water.material.octaves,
       // only when set: a scene without it is described as it was
       ...(w.absorption.value.lengthSq() > 0 ? { absorption: w.absorption.value.toArray() as Vec3 } : {}),
+      // the terrain's caustics (Terrain.setCaustics), only when on: the bench lights the lake's bed by the lake's own water
+      ...(lake.terrain.material.defines.SHOAL_CAUSTICS !== undefined ? { caustics: t.causticsStrength!.value as number } : {}),
     },
     sky: { horizon: rgb(s.skyHorizon), zenith: rgb(s.skyZenith), sun: s.sunDirection.toArray() as Vec3, sunColor: rgb(s.sunColor) },
     camera: { position: lake.camera.position.toArray() as Vec3, inverseViewProjection: inverse.elements.slice() },

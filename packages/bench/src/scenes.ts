@@ -18,6 +18,8 @@ export interface Configuration {
 
 /** The configuration whose water absorbs: the bench traces it a reference of its own. */
 export const ABSORPTION_CONFIG = 'absorption';
+/** The configuration with caustics on the lake bed, judged against its own reference. */
+export const CAUSTICS_CONFIG = 'caustics';
 
 export function configurations(quick: boolean): Configuration[] {
   const shoal = (name: string, water: WaterSystemOptions = {}, segments?: number): Configuration => ({ name, kind: 'shoal', water, ...(segments ? { segments } : {}) });
@@ -55,9 +57,9 @@ export function configurations(quick: boolean): Configuration[] {
     // Beer–Lambert absorption (issue 17), the demo's clear lake's: its cost, and (cli.ts) its
     // error against a reference traced with the same absorption over each ray's own path
     shoal(ABSORPTION_CONFIG, { absorption: [0.45, 0.12, 0.07], waterOpacity: 0 }),
-    // caustics on the lake bed (issue 17): their cost, and how far they move the picture from the
-    // reference, which lights the bed evenly
-    { name: 'caustics', kind: 'shoal', water: {}, caustics: 1 },
+    // caustics on the lake bed (issue 17): their cost, and (cli.ts) their error against a reference
+    // whose bed the ripples light
+    { name: CAUSTICS_CONFIG, kind: 'shoal', water: {}, caustics: 1 },
     // what baking the terrain's heights once buys (the default bakes them)
     { name: 'terrain heights per vertex', kind: 'shoal', water: {}, terrain: { bakeHeights: false } },
   ];

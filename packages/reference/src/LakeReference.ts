@@ -4,13 +4,15 @@
 // sky, the refracted ray bent by Snell's law and traced to the lake bed, the terrain's true
 // height function instead of a mesh, the water's normals without any footprint filter (what the
 // filter must converge to), Beer–Lambert absorption (when the scene has it) over the length of
-// each path the light travels in water, and 2×2 samples per water pixel. The water's composite is
+// each path the light travels in water, caustics on the bed (when the scene has them) from the
+// sun's rays traced forward through the ripples (./causticMap.ts), and 2×2 samples per water pixel. The water's composite is
 // ./waterShade.ts, the mirror of shaders/water/shade.glsl.
 import { fbmGrad } from './simplex.js';
 import { normalize, perturbNormal, phong, skyColor, terrainColor, type Vec3 } from './surface.js';
 import { terrainHeight, type TerrainParameters } from './terrain.js';
 import { waterAbsorbed, waterTransmittance } from './absorption.js';
 import { waterShade } from './waterShade.js';
+import { CausticMap, type CausticMapOptions } from './causticMap.js';
 
 export interface ReferenceScene {
   terrain: TerrainParameters & { size: number; shoreHeight: number; shoreBlend: number; colorNoiseScale: number; detailStrength: number; grass: Vec3; mud: Vec3; sand: Vec3; ambient: Vec3 };
@@ -18,6 +20,8 @@ export interface ReferenceScene {
     size: number; level: number; rippleScale: number; rippleSpeed: number; ripplePeriod: number; normalStrength: number; ior: number; waterColor: Vec3; waterOpacity: number; shininess: number; specularStrength: number; time: number; octaves: number;
     /** Beer–Lambert extinction per unit length per channel (absent: none), over every path the light travels in water. */
     absorption?: Vec3;
+    /** Caustics on the bed (absent: even light), in [0, 1] of the way from even light to the focused sun, as Terrain.setCaustics's strength. */
+    caustics?: number;
   };
   sky: { horizon: Vec3; zenith: Vec3; sun: Vec3; sunColor: Vec3 };
   camera: { position: Vec3; /** column-major 4×4: clip → world direction basis */ inverseViewProjection: number[] };
@@ -54,8 +58,10 @@ export class LakeReference {
   private readonly half: number;
   /** Above this height nothing of the terrain stands (the grid's highest point, with a margin for what lies between its nodes). */
   private readonly top: number;
+  /** The sun's light on the bed under the ripples (null: the scene has no caustics). */
+  readonly caustics: CausticMap | null = null;
 
-  constructor(private readonly scene: ReferenceScene, gridCells = 1024) {
+  constructor(private readonly scene: ReferenceScene, gridCells = 1024, causticOptions: CausticMapOptions = {}) {
     // A fine height grid speeds up the ray march; every hit is then refined on the true function.
     this.cells = gridCells;
     this.half = scene.terrain.size / 2;
@@ -70,6 +76,50 @@ export class LakeReference {
     let top = -Infinity;
     for (const h of this.grid) top = Math.max(top, h);
     this.top = top + 4 * (scene.terrain.size / gridCells);
+    if (scene.water.caustics !== undefined) this.caustics = this.causticMap(causticOptions);
+  }
+
+  /** The caustics over every bed node under the water (see ./causticMap.ts). */
+  private causticMap(options: CausticMapOptions): CausticMap {
+    const w = this.scene.water;
+    const cells = this.cells;
+    const node = (k: number): number => -this.half + (k / cells) * this.scene.terrain.size;
+    const inSquare = (x: number, z: number): boolean => Math.abs(x) <= w.size / 2 && Math.abs(z) <= w.size / 2;
+    const bounds = { x0: Infinity, z0: Infinity, x1: -Infinity, z1: -Infinity };
+    let deepest = 0;
+    for (let j = 0; j <= cells; j++) {
+      for (let i = 0; i <= cells; i++) {
+        const h = this.grid[j * (cells + 1) + i]!;
+        if (h >= w.level || !inSquare(node(i), node(j))) continue;
+        bounds.x0 = Math.min(bounds.x0, node(i));
+        bounds.x1 = Math.max(bounds.x1, node(i));
+        bounds.z0 = Math.min(bounds.z0, node(j));
+        bounds.z1 = Math.max(bounds.z1, node(j));
+        deepest = Math.max(deepest, w.level - h);
+      }
+    }
+    // a grid cell's width around the wet nodes: the true shore lies between nodes
+    const pad = this.scene.terrain.size / cells;
+    return new CausticMap({
+      bounds: { x0: bounds.x0 - pad, z0: bounds.z0 - pad, x1: bounds.x1 + pad, z1: bounds.z1 + pad },
+      level: w.level,
+      depth: deepest,
+      normalAt: (x, z) => this.waterNormal(x, z),
+      wet: (x, z) => inSquare(x, z) && this.height(x, z) < w.level,
+      sun: this.scene.sky.sun,
+      ior: w.ior,
+      bedHit: (origin, dir) => {
+        const t = this.traceTerrain(origin, dir);
+        return t === Infinity ? null : add(origin, scale(dir, t));
+      },
+    }, options);
+  }
+
+  /** The sun's light at terrain point p over even light: the caustics, by the scene's strength, under the water's square; 1 elsewhere. */
+  private sunlightAt(p: Vec3): number {
+    const w = this.scene.water;
+    if (!this.caustics || p[1] >= w.level || Math.abs(p[0]) > w.size / 2 || Math.abs(p[2]) > w.size / 2) return 1;
+    return 1 + w.caustics! * (this.caustics.light(p[0], p[2]) - 1);
   }
 
   height(x: number, z: number): number {
@@ -147,7 +197,8 @@ export class LakeReference {
     const albedo = terrainColor(p[1], t.shoreHeight, t.shoreBlend, 0.45 * detail[0], t.grass, t.mud, t.sand);
     const g: Vec3 = [-t.detailStrength * t.colorNoiseScale * detail[1], 0, -t.detailStrength * t.colorNoiseScale * detail[2]];
     const n = perturbNormal(normalize([-hx, 1, -hz]), g);
-    return phong(n, s.sun, toEye, albedo, albedo, [0.03, 0.03, 0.03], 24, t.ambient, s.sunColor, s.sunColor);
+    const direct = scale(s.sunColor, this.sunlightAt(p));
+    return phong(n, s.sun, toEye, albedo, albedo, [0.03, 0.03, 0.03], 24, t.ambient, direct, direct);
   }
 
   /** Colour seen along a ray leaving the water: terrain or sky. */

@@ -13,5 +13,6 @@ export { SHIFT_X, SHIFT_Y, terrainGradient, terrainHeight, type TerrainParameter
 export { waterShade, type WaterShadeInputs } from './waterShade.js';
 export { viewFromDepth, waterAbsorbed, waterTransmittance } from './absorption.js';
 export { FOAM_DRIFT, FOAM_SCALE, shoreFoam } from './shoreFoam.js';
+export { CausticMap, type CausticLight, type CausticMapOptions } from './causticMap.js';
 export { renderConverged, type ConvergedImage, type ConvergenceOptions, type Residual } from './renderConverged.js';
 export { sampleSeed, seededRandom, stratified } from './stratifiedSamples.js';
