@@ -50,6 +50,9 @@ it('bench --quick writes well-formed results.json, chart (SVG and PNG) and table
   const d = results.userScene.differenceFromPlanar;
   expect(d.screenSpace.water).toBeGreaterThan(0);
   expect(d.screenSpace.water).toBeLessThan(d.skyOnly.water);
+  // the user's grid thinned in the mirror (reflectionGrids 'auto') changes the frame less than any cheaper reflection
+  expect(source('Shoal, whole grids in the reflection')).toBe('planar pass');
+  expect(d.wholeGrids.water).toBeLessThan(d.screenSpace.water);
   expect(readFileSync(join(out, 'user-scene.md'), 'utf8')).toMatch(/\| Shoal default \| [\d.]+ \|/);
   expect(printed).toMatch(/user scene goal: ≤ 1\.35× the floor, moving camera: [\d.]+ (met|NOT met)/);
   // the WebGPU path on WebGPURenderer in Chromium, beside three's TSL waters, scored with the same metric

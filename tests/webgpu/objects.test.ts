@@ -98,11 +98,12 @@ it.each([['WebGL', webgl.createTerrain], ['WebGPU', webgpu.createTerrain]] as co
   expect(baked.reflectionProxy!.material).not.toBe(baked.material);
   for (const name of ['amplitude', 'seed', 'noiseScale', 'grassColor']) expect(proxyUniforms[name]).toBe((baked.material.uniforms as Record<string, unknown>)[name]);
   // a clone begins as a default terrain, which has a stand-in of its own ('auto'): the source's
-  // replaces it, and a source without one leaves the clone without one
+  // replaces it, and a source without one leaves the clone without one, still marked to be drawn
+  // whole (null: no mirror thins it as a user's grid, reflectionGrids)
   expect(create().reflectionProxy).not.toBeNull();
   const whole = create({ size: 50, segments: 96, reflectionSegments: null, bakeHeights: false });
   const wholeClone = whole.clone();
-  expect([wholeClone.reflectionProxy, wholeClone.userData.shoalReflectionProxy, wholeClone.children.length]).toEqual([null, undefined, 0]);
+  expect([wholeClone.reflectionProxy, wholeClone.userData.shoalReflectionProxy, wholeClone.children.length]).toEqual([null, null, 0]);
 });
 
 it('an older three, or the other kind of renderer, gets an error naming what to use', async () => {
@@ -135,6 +136,20 @@ it("with three's reflector() the WebGPU water refuses reflectionLayers, as an op
   expect(mirrored.reflectionLayers.isEnabled(1)).toBe(false);
   water.dispose();
   mirrored.dispose();
+});
+
+it("the WebGPU water thins users' plane grids as the WebGL one does (reflectionGrids), and with three's reflector() refuses the option", () => {
+  const water = new webgpu.WaterSystem();
+  expect(water.reflectionGrids).toBe('auto');
+  water.reflectionGrids = null;
+  expect(water.reflectionGrids).toBeNull();
+  expect(errorOf(() => (water.reflectionGrids = 'on' as never))).toBe(errorOf(() => new webgl.WaterSystem({ reflectionGrids: 'on' as never })));
+  const message = "RangeError: WaterSystem: reflectionGrids needs reflectionPass 'mirror' (the default): three's reflector() has no stand-ins of its own";
+  expect(errorOf(() => new webgpu.WaterSystem({ reflectionPass: 'reflector', reflectionGrids: null }))).toBe(message);
+  const reflector = new webgpu.WaterSystem({ reflectionPass: 'reflector' });
+  expect(errorOf(() => reflector.reflectionGrids)).toBe(message);
+  water.dispose();
+  reflector.dispose();
 });
 
 it('the WebGPU water takes absorption, turned on and off through its material, and checks it as the WebGL one does', () => {

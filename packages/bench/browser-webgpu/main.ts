@@ -183,6 +183,7 @@ function userConfigurations(time: number) {
   return [
     { name: 'floor (no water)', build: () => user('none') },
     { name: 'Shoal (WebGPU)', build: () => user({}) },
+    { name: 'Shoal (WebGPU), whole grids in the reflection', build: () => user({ reflectionGrids: null }) },
     { name: "Shoal (WebGPU), three's reflector()", build: () => user({ reflectionPass: 'reflector' }) },
     { name: 'Shoal (WebGPU), screen-space reflection', build: () => user({ reflectionMethod: 'screenSpace' }) },
     { name: 'three WaterMesh', build: () => user('WaterMesh') },

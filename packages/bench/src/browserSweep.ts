@@ -128,7 +128,7 @@ export async function runBrowserUserSweep(options: { size: number; rounds: numbe
       timerQueries: result.timerQueries,
       userAgent: result.userAgent,
       results: result.results.map((r) => ({ name: r.name, ...ratios(r, floorOf(r.still)), reflectionSource: r.reflectionSource })),
-      differenceFromPlanar: differenceFromPlanar({ floor: image('floor (no water)'), planar: image('Shoal default'), screenSpace: image('Shoal, screen-space reflection'), skyOnly: image('Shoal, sky reflection only') }),
+      differenceFromPlanar: differenceFromPlanar({ floor: image('floor (no water)'), planar: image('Shoal default'), screenSpace: image('Shoal, screen-space reflection'), skyOnly: image('Shoal, sky reflection only'), wholeGrids: image('Shoal, whole grids in the reflection') }),
     };
   });
 }

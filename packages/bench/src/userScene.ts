@@ -27,6 +27,8 @@ export function userConfigurations(): UserConfiguration[] {
     { name: 'Shoal, sky reflection only', water: 'shoal sky only' },
     { name: 'Shoal default', water: 'shoal' },
     { name: 'Shoal, whole-target reflection', water: 'shoal', tightFrustum: false },
+    // the user's 256² terrain drawn whole in the mirror: what thinning it (reflectionGrids 'auto') saves, and changes
+    { name: 'Shoal, whole grids in the reflection', water: 'shoal', options: { reflectionGrids: null } },
     { name: 'Shoal, screen-space reflection', water: 'shoal', options: { reflectionMethod: 'screenSpace' } },
     { name: 'three Water2', water: 'Water2' },
     { name: 'floor, still camera', water: 'none', still: true },

@@ -43,7 +43,7 @@ export function userSceneMarkdown(sweep: UserSweep, device: Record<string, unkno
 /** How far the frames without a mirror pass are from Shoal default's. */
 function differenceLine(d: PlanarDifference): string {
   const pair = (x: { frame: number; water: number }) => `${x.frame.toFixed(2)} over the frame, ${x.water.toFixed(2)} over the water`;
-  return `Difference from Shoal default's frame (the planar pass, the paper's method; mean CIEDE2000, one camera; not an error against the truth, which this scene has no reference for): screen-space reflection ${pair(d.screenSpace)}; no reflection pass at all (sky only) ${pair(d.skyOnly)}.`;
+  return `Difference from Shoal default's frame (the planar pass, the paper's method; mean CIEDE2000, one camera; not an error against the truth, which this scene has no reference for): screen-space reflection ${pair(d.screenSpace)}; no reflection pass at all (sky only) ${pair(d.skyOnly)}; the terrain's grid drawn whole in the mirror (reflectionGrids null; the default draws a quarter of its rows and columns there) ${pair(d.wholeGrids)}.`;
 }
 
 /** Shoal default's GPU time beyond the floor in Chromium, split by the same differences (GPU timer queries per frame). */

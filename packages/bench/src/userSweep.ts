@@ -32,10 +32,12 @@ export interface UserMeasurement {
 export interface PlanarDifference {
   screenSpace: { frame: number; water: number };
   skyOnly: { frame: number; water: number };
+  /** The user's grid drawn whole in the mirror, where the default thins it (reflectionGrids null). */
+  wholeGrids: { frame: number; water: number };
 }
 
 /** The difference of two configurations' frames from Shoal default's (see PlanarDifference). */
-export function differenceFromPlanar(images: { floor: RGBA8Image; planar: RGBA8Image; screenSpace: RGBA8Image; skyOnly: RGBA8Image }): PlanarDifference {
+export function differenceFromPlanar(images: { floor: RGBA8Image; planar: RGBA8Image; screenSpace: RGBA8Image; skyOnly: RGBA8Image; wholeGrids: RGBA8Image }): PlanarDifference {
   const { floor, planar } = images;
   const water = new Uint8Array(planar.width * planar.height);
   for (let k = 0; k < water.length; k++) {
@@ -46,7 +48,7 @@ export function differenceFromPlanar(images: { floor: RGBA8Image; planar: RGBA8I
     const score = scorer.score(image);
     return { frame: score.frame.deltaE, water: score.water.deltaE };
   };
-  return { screenSpace: of(images.screenSpace), skyOnly: of(images.skyOnly) };
+  return { screenSpace: of(images.screenSpace), skyOnly: of(images.skyOnly), wholeGrids: of(images.wholeGrids) };
 }
 
 export interface UserSweep {
@@ -118,7 +120,7 @@ export function runUserSweep(options: { kit: HeadlessRenderer; size: number; tim
     rounds: options.rounds,
     results,
     breakdown: { waterPlane: plane - floor, shadingAndCopy: skyOnly - plane, reflection: shoal - skyOnly, total: shoal - floor },
-    differenceFromPlanar: differenceFromPlanar({ floor: images.get('floor (no water)')!, planar: images.get('Shoal default')!, screenSpace: images.get('Shoal, screen-space reflection')!, skyOnly: images.get('Shoal, sky reflection only')! }),
+    differenceFromPlanar: differenceFromPlanar({ floor: images.get('floor (no water)')!, planar: images.get('Shoal default')!, screenSpace: images.get('Shoal, screen-space reflection')!, skyOnly: images.get('Shoal, sky reflection only')!, wholeGrids: images.get('Shoal, whole grids in the reflection')! }),
     goals: {
       shoalToFloorMoving: goal(ratio('Shoal default'), '≤ 1.35× the floor, moving camera', ratio('Shoal default') <= 1.35),
       water2ToShoal: goal(ms('three Water2') / shoal, "≥ 2.5× faster than three's Water2", ms('three Water2') / shoal >= 2.5),

@@ -46,6 +46,9 @@ export class Terrain extends Mesh<PlaneGeometry, TerrainMaterial> {
       this.reflectionProxy.layers.mask = 0;
       this.add(this.reflectionProxy);
       this.userData.shoalReflectionProxy = this.reflectionProxy;
+    } else {
+      // drawn whole by a mirror, not thinned as a user's grid would be (GridStandIns): the baked heights are per vertex of this grid
+      this.userData.shoalReflectionProxy = null;
     }
     // shadows of the displaced shape, not of the flat grid
     const shadows = createTerrainShadowMaterials(uniforms);

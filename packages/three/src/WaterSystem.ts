@@ -12,7 +12,7 @@ import { viewTargetSize } from './passes/renderTargetSize.js';
 import { placeSurface, surfaceCorners, surfacePlane } from './surfacePlane.js';
 import type { WaterEnvironment } from './WaterEnvironment.js';
 import { WaterMaterial } from './WaterMaterial.js';
-import { resolveWaterSystemOptions, type ReflectionMethod, type RefractionMode, type WaterSystemOptions } from './waterSystemOptions.js';
+import { checkReflectionGrids, resolveWaterSystemOptions, type ReflectionMethod, type RefractionMode, type WaterSystemOptions } from './waterSystemOptions.js';
 import { checkRendererKind } from './rendererCheck.js';
 
 export type { ClipMode, ReflectionUpdate } from './passes/ReflectionPass.js';
@@ -98,6 +98,7 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
     this.reflection.clipBias = o.clipBias;
     this.reflection.update = o.reflectionUpdate;
     this.reflection.layers.mask = o.reflectionLayers;
+    this.reflection.thinGrids = o.reflectionGrids;
     this.reflectionSource = this.reflection;
     this.material.screenSpaceReflection = o.reflectionMethod === 'screenSpace';
     this.refractionPass = new RefractionPass();
@@ -182,6 +183,14 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
   /** The layers the reflection draws, with the camera's own (all by default): enable or disable layers on it. */
   get reflectionLayers(): Layers {
     return this.reflection.layers;
+  }
+
+  /** 'auto': users' large plane grids are drawn by coarser copies in the mirror from above (the option's doc); null: whole. */
+  get reflectionGrids(): 'auto' | null {
+    return this.reflection.thinGrids ? 'auto' : null;
+  }
+  set reflectionGrids(value: 'auto' | null) {
+    this.reflection.thinGrids = checkReflectionGrids(OWNER, value);
   }
 
   /** With reflectionUpdate 'onChange': the next frame renders the reflection anew (for a change it cannot see). */
@@ -354,7 +363,7 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
   shareKey(): string {
     const r = this.reflection;
     // (a traced water needs the pass's depth and its whole image: it shares only with another that traces)
-    return `${this.resolutionScale}|${r.clipMode}|${r.clipBias}|${r.layers.mask}|${r.tightFrustum}|${r.update}|${this.material.lookups}`;
+    return `${this.resolutionScale}|${r.clipMode}|${r.clipBias}|${r.layers.mask}|${r.tightFrustum}|${r.update}|${this.material.lookups}|${r.thinGrids}`;
   }
 
   /** Whether it is drawn in `scene`: in it, and visible with every ancestor (ReflectionSharer). */

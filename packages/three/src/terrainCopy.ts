@@ -11,7 +11,7 @@ import type { Object3D } from 'three';
 export function copyKeepingProxy<T extends Object3D>(target: T, source: T, recursive: boolean | undefined, copy: () => void): T['children'][number] | null {
   const made = target.userData.shoalReflectionProxy as Object3D | undefined;
   if (made && made !== source.userData.shoalReflectionProxy) dropStandIn(target, made);
-  const proxy = source.userData.shoalReflectionProxy as Object3D | undefined;
+  const proxy = source.userData.shoalReflectionProxy as Object3D | null | undefined;
   delete source.userData.shoalReflectionProxy;
   const before = target.children.length;
   try {
@@ -22,6 +22,8 @@ export function copyKeepingProxy<T extends Object3D>(target: T, source: T, recur
   const index = proxy ? source.children.indexOf(proxy) : -1;
   const own = index >= 0 && recursive !== false ? target.children[before + index] ?? null : null;
   if (own) target.userData.shoalReflectionProxy = own;
+  // a terrain drawn whole in the mirror (null) stays so
+  else if (proxy === null) target.userData.shoalReflectionProxy = null;
   else delete target.userData.shoalReflectionProxy;
   return own;
 }

@@ -45,6 +45,15 @@ export interface WaterSystemOptions extends WaterMaterialOptions {
   /** The layers the reflection draws (with the camera's own): a THREE.Layers. Default: all. */
   reflectionLayers?: Layers;
   /**
+   * 'auto' (default): a mesh of yours whose geometry is a three PlaneGeometry of 64 or more
+   * segments a side (a heightfield) is drawn by the mirror from above with every fourth row and
+   * column of its own vertices, as Shoal's terrain is (its reflectionSegments); a rippled
+   * reflection shows no more (docs/bench gives the cost and the difference). `null`: drawn whole.
+   * One mesh is kept whole by `mesh.userData.shoalReflectionProxy = null`, or given a stand-in
+   * of your own there.
+   */
+  reflectionGrids?: 'auto' | null;
+  /**
    * 'auto' picks, from the configurations the benchmark measured (docs/bench), the cheapest whose
    * error against the ray-traced reference is within `errorBudget`; options given explicitly
    * still win. Default 'manual'.
@@ -70,6 +79,7 @@ export const SYSTEM_DEFAULTS = {
   skipEmptyPasses: true,
   reflectionUpdate: 'always' as ReflectionUpdate,
   reflectionLayers: null as Layers | null,
+  reflectionGrids: 'auto' as 'auto' | null,
   quality: 'manual' as 'manual' | 'auto',
   errorBudget: 4,
 };
@@ -89,6 +99,8 @@ export interface ResolvedWaterSystemOptions {
   reflectionUpdate: ReflectionUpdate;
   /** Mask of the layers the reflection draws. */
   reflectionLayers: number;
+  /** Whether users' large plane grids are thinned in the mirror (GridStandIns). */
+  reflectionGrids: boolean;
   /** The measured profile quality 'auto' chose, or null. */
   qualityProfile: string | null;
   material: WaterMaterialOptions;
@@ -119,9 +131,16 @@ export function resolveWaterSystemOptions(options: unknown): ResolvedWaterSystem
     skipEmptyPasses: checkBoolean(OWNER, 'skipEmptyPasses', o.skipEmptyPasses),
     reflectionUpdate: checkChoice(OWNER, 'reflectionUpdate', o.reflectionUpdate, ['always', 'onChange'] as const),
     reflectionLayers: checkLayers(o.reflectionLayers),
+    reflectionGrids: checkReflectionGrids(OWNER, o.reflectionGrids),
     qualityProfile: profile?.name ?? null,
     material: material as WaterMaterialOptions,
   };
+}
+
+/** reflectionGrids: 'auto' (true) or null (false); nothing else. */
+export function checkReflectionGrids(owner: string, value: unknown): boolean {
+  if (value === 'auto' || value === null) return value === 'auto';
+  throw new RangeError(`${owner}: reflectionGrids must be 'auto' or null, got ${typeof value === 'string' ? `'${value}'` : String(value)}`);
 }
 
 /** A THREE.Layers (its mask), or null for all layers. */

@@ -3,6 +3,7 @@ import { applyObliqueNearPlane, obliqueClipFits, reflectCamera, waterClipPlane }
 import { CameraCopies } from './cameraCopies.js';
 import type { RendererState } from './RendererState.js';
 import { ReflectionProxies } from './ReflectionProxies.js';
+import { GridStandIns } from './GridStandIns.js';
 import { SceneSignature } from './SceneSignature.js';
 import { SideCull } from './SideCull.js';
 import { TargetPass } from './TargetPass.js';
@@ -56,6 +57,9 @@ export class ReflectionPass extends TargetPass {
    * so what lies outside is neither drawn nor processed.
    */
   tightFrustum = true;
+  /** Draw users' large plane grids by coarser copies (GridStandIns; WaterSystem's reflectionGrids). Default true. */
+  thinGrids = true;
+  private readonly grids = new GridStandIns();
   private readonly mirrors = new CameraCopies();
   private readonly clipPlane = new Plane();
   private readonly cull = new SideCull();
@@ -79,6 +83,12 @@ export class ReflectionPass extends TargetPass {
     this.target.dispose();
     this.drawnFor.width = this.drawnFor.height = 0;
     this.invalidate();
+  }
+
+  /** Frees the target and the grids' stand-ins. */
+  override dispose(): void {
+    super.dispose();
+    this.grids.dispose();
   }
 
   protected override remade(): void {
@@ -141,6 +151,7 @@ export class ReflectionPass extends TargetPass {
     // lies wholly beyond it; a clip plane does not cull, so those objects are hidden here.
     // objects that name a coarser stand-in for the reflection (userData.shoalReflectionProxy) swap
     // to it, in the mirror from above only: from below it mirrors the bed, drawn whole (as Godot's)
+    this.proxies.grids = this.thinGrids ? this.grids : null;
     if (cameraInFront) this.proxies.swap(scene);
     this.last.culled = oblique ? 0 : this.cull.hide(scene, plane, cameraInFront, this.clipBias, ignores);
     const callsBefore = renderer.info.render.calls;

@@ -1,4 +1,5 @@
-import type { Object3D, Scene } from 'three';
+import type { BufferGeometry, Mesh, Object3D, Scene } from 'three';
+import type { GridStandIns } from './GridStandIns.js';
 
 /**
  * Swaps, for one pass, each visible object that names a stand-in in
@@ -6,12 +7,20 @@ import type { Object3D, Scene } from 'three';
  * that stand-in: a coarser copy for what a rippled reflection needs (Shoal's Terrain makes one
  * by default: `reflectionSegments`). The mirror from above the water swaps them; from below it
  * mirrors the bed, which is drawn whole. The object's layers and its receiveShadow and
- * castShadow go to the proxy, and back after.
+ * castShadow go to the proxy, and back after. With `grids`, a mesh that names none but is a
+ * large plane grid (GridStandIns) is drawn with that grid's coarser copy: its geometry swapped for
+ * the pass and put back after. `userData.shoalReflectionProxy = null` keeps an object whole.
  * Allocates nothing once its lists have grown.
  */
 export class ReflectionProxies {
   /** How many objects the last swap() replaced. */
   count = 0;
+  /** How many meshes the last swap() drew with a grid's stand-in geometry. */
+  gridCount = 0;
+  /** Coarser copies of users' plane grids, or null: none (WaterSystem's reflectionGrids). */
+  grids: GridStandIns | null = null;
+  private readonly gridMeshes: Mesh[] = [];
+  private readonly gridGeometries: BufferGeometry[] = [];
   private readonly objects: Object3D[] = [];
   private readonly proxies: Object3D[] = [];
   private readonly masks: number[] = [];
@@ -19,8 +28,22 @@ export class ReflectionProxies {
   /** The stand-ins' own receiveShadow and castShadow (bits 1 and 2), put back after. */
   private readonly proxyShadows: number[] = [];
   private readonly visit = (object: Object3D): void => {
-    const proxy = object.userData.shoalReflectionProxy as Object3D | undefined;
-    if (!proxy || object.layers.mask === 0) return;
+    const proxy = object.userData.shoalReflectionProxy as Object3D | null | undefined;
+    // null: the object asks to be drawn whole (Shoal's terrain with reflectionSegments null does)
+    if (object.layers.mask === 0 || proxy === null) return;
+    if (!proxy) {
+      // a stand-in swapped in above is drawn as it is
+      for (let i = 0; i < this.count; i++) if (this.proxies[i] === object) return;
+      const standIn = this.grids?.standInFor(object);
+      if (standIn) {
+        const mesh = object as Mesh;
+        this.gridMeshes[this.gridCount] = mesh;
+        this.gridGeometries[this.gridCount] = mesh.geometry;
+        this.gridCount++;
+        mesh.geometry = standIn;
+      }
+      return;
+    }
     const i = this.count++;
     this.objects[i] = object;
     this.proxies[i] = proxy;
@@ -41,6 +64,12 @@ export class ReflectionProxies {
   }
 
   restore(): void {
+    for (let i = this.gridCount - 1; i >= 0; i--) {
+      this.gridMeshes[i]!.geometry = this.gridGeometries[i]!;
+      this.gridMeshes[i] = null as unknown as Mesh;
+      this.gridGeometries[i] = null as unknown as BufferGeometry; // the user's geometry, held no longer than the pass
+    }
+    this.gridCount = 0;
     for (let i = this.count - 1; i >= 0; i--) {
       this.objects[i]!.layers.mask = this.masks[i]!;
       this.proxies[i]!.layers.mask = this.proxyMasks[i]!;

@@ -3,13 +3,15 @@
 // ReflectionPass's behaviour on the node renderer — the camera's side of the plane only, for a
 // camera above or below it; objects wholly beyond the plane left out before any draw; only the
 // target's texels the visible water can sample drawn, through a frustum narrowed to them; the
-// reflection's own layers; stand-ins named by userData.shoalReflectionProxy. A texture node (as
+// reflection's own layers; stand-ins named by userData.shoalReflectionProxy, and users' large plane
+// grids thinned (GridStandIns). A texture node (as
 // three's ReflectorNode is) sampled at the mirrored screen position, whose pass runs before each
 // render that draws the water.
 import { Camera, Layers, Matrix4, Node, NodeUpdateType, Plane, RenderTarget, TextureNode, Vector2, Vector3, Vector4, type Material, type NodeBuilder, type NodeFrame, type Object3D, type Renderer, type Scene, type Texture } from 'three/webgpu';
 import { viewportUV } from 'three/tsl';
 import { applyObliqueNearPlane, obliqueClipFits, reflectCamera, waterClipPlane } from '../mirrorCamera.js';
 import { ReflectionProxies } from '../passes/ReflectionProxies.js';
+import { GridStandIns } from '../passes/GridStandIns.js';
 import { SideCull } from '../passes/SideCull.js';
 import { waterPasses } from './passDepth.js';
 import { drawWaterPass } from './drawWaterPass.js';
@@ -29,6 +31,8 @@ export interface MirroredSurface {
   readonly clipBias: number;
   /** The layers the mirror draws, as well as the camera's own. */
   readonly layers: Layers;
+  /** Whether users' large plane grids are drawn by coarser copies (GridStandIns). */
+  readonly thinGrids: boolean;
   /** The surfaces the image must serve (its own, and coplanar waters sharing it): corners and ripples' reach, this frame. */
   reflected(scene: Scene, camera: Camera): ReflectedSurface | readonly ReflectedSurface[];
   /** Hides, until showInPlane(), the other waters in its plane (none shows in its passes). */
@@ -62,6 +66,7 @@ class MirrorPassNode extends Node {
   private readonly region = new Vector4();
   private readonly cull = new SideCull();
   private readonly proxies = new ReflectionProxies();
+  private readonly grids = new GridStandIns();
   private readonly ignores = (object: Object3D): boolean => this.surface.ignores(object);
 
   constructor(private readonly output: MirrorReflectionNode, private readonly surface: MirroredSurface) {
@@ -118,6 +123,7 @@ class MirrorPassNode extends Node {
     const drawCallsBefore = renderer.info.render.drawCalls;
     drawWaterPass(renderer, scene, mirror, target, material, this.surface, () => {
       // stand-ins serve the mirror from above only: from below it mirrors the bed, drawn whole
+      this.proxies.grids = this.surface.thinGrids ? this.grids : null;
       if (cameraInFront) this.proxies.swap(scene);
       // with the oblique near plane three's frustum test leaves out what lies wholly beyond the plane
       last.culled = oblique ? 0 : this.cull.hide(scene, plane, cameraInFront, clipBias, this.ignores);
@@ -138,6 +144,7 @@ class MirrorPassNode extends Node {
 
   override dispose(): void {
     this.perCamera.dispose();
+    this.grids.dispose();
     super.dispose();
   }
 }

@@ -242,6 +242,9 @@ export class Terrain extends Mesh<PlaneGeometry, TerrainNodeMaterial> {
       this.reflectionProxy.layers.mask = 0;
       this.add(this.reflectionProxy);
       this.userData.shoalReflectionProxy = this.reflectionProxy;
+    } else {
+      // drawn whole by a mirror, not thinned as a user's grid would be (GridStandIns): the baked heights are per vertex of this grid
+      this.userData.shoalReflectionProxy = null;
     }
     this.updateBounds();
     this.onBeforeRender = (_renderer, _scene, camera) => this.viewFrom(camera);

@@ -19,7 +19,7 @@ import { isDrawnIn } from '../drawnIn.js';
 import { checkRendererKind } from '../rendererCheck.js';
 import { placeSurface, surfaceCorners, surfacePlane } from '../surfacePlane.js';
 import type { WaterEnvironment } from '../WaterEnvironment.js';
-import { resolveWaterSystemOptions, type ReflectionMethod, type RefractionMode, type WaterSystemOptions } from '../waterSystemOptions.js';
+import { checkReflectionGrids, resolveWaterSystemOptions, type ReflectionMethod, type RefractionMode, type WaterSystemOptions } from '../waterSystemOptions.js';
 import { isAnalyticBackground, ScenePassPolicy, type PassDecision, type PassPolicy, type PassQuery } from '../passes/PassPolicy.js';
 import { SceneSignature } from '../passes/SceneSignature.js';
 import type { ReflectionUpdate } from '../passes/ReflectionPass.js';
@@ -99,6 +99,8 @@ export class WaterSystem extends Object3D implements CoplanarWater {
   /** What the reflection's image was last drawn for: camera, side, drawing-buffer size, target region (camera -1: draw anew). */
   private readonly drawnFor = { camera: -1, above: true, width: 0, height: 0, region: new Vector4() };
   private readonly mirrorLayers = new Layers();
+  /** Whether the mirror thins users' large plane grids (reflectionGrids 'auto'). */
+  private thinGrids = true;
   /** The surface's world corners and its ripples' reach, for the mirror's narrowed frustum. */
   private readonly reflected: ReflectedSurface & { corners: Vector3[] } = { corners: [new Vector3(), new Vector3(), new Vector3(), new Vector3()], margin: 0 };
   /** The surfaces its mirror serves this render: its own and coplanar waters' sharing it. */
@@ -121,8 +123,9 @@ export class WaterSystem extends Object3D implements CoplanarWater {
     const o = resolveWaterSystemOptions(shared);
     // three's reflector has no clip bias or layers of its own: asking for them there is an error, not a silent no-op
     if (pass === 'reflector') {
-      for (const key of ['clipBias', 'reflectionLayers'] as const) {
-        if ((shared as Record<string, unknown>)[key] !== undefined) throw new RangeError(`${OWNER}: ${key} needs reflectionPass 'mirror' (the default): three's reflector() has no ${key === 'clipBias' ? 'clip bias' : 'layers'} of its own`);
+      const lacks = { clipBias: 'clip bias', reflectionLayers: 'layers', reflectionGrids: 'stand-ins' } as const;
+      for (const key of Object.keys(lacks) as Array<keyof typeof lacks>) {
+        if ((shared as Record<string, unknown>)[key] !== undefined) throw new RangeError(`${OWNER}: ${key} needs reflectionPass 'mirror' (the default): three's reflector() has no ${lacks[key]} of its own`);
       }
     }
     for (const [key, value, message] of NOT_ON_WEBGPU) {
@@ -139,6 +142,7 @@ export class WaterSystem extends Object3D implements CoplanarWater {
     this.material.screenSpaceReflection = o.reflectionMethod === 'screenSpace';
     this.reflectionScale = o.resolutionScale;
     this.mirrorLayers.mask = o.reflectionLayers;
+    this.thinGrids = o.reflectionGrids;
     this.bias = o.clipBias;
     this.updateMode = o.reflectionUpdate;
     this.reflectionPass = pass;
@@ -208,7 +212,7 @@ export class WaterSystem extends Object3D implements CoplanarWater {
   /** What its mirror's image depends on beside the camera and the plane, or '' where it shares none (CoplanarWater). */
   shareKey(): string {
     if (!this.mirror || this.updateMode !== 'always' || this.material.screenSpaceReflection) return '';
-    return `${this.reflectionScale}|${this.bias}|${this.mirrorLayers.mask}|${this.mirror.tightFrustum}`;
+    return `${this.reflectionScale}|${this.bias}|${this.mirrorLayers.mask}|${this.mirror.tightFrustum}|${this.thinGrids}`;
   }
 
   /** Whether it is drawn in `scene`: in it, and visible with every ancestor (CoplanarWater). */
@@ -255,6 +259,19 @@ export class WaterSystem extends Object3D implements CoplanarWater {
   get reflectionLayers(): Layers {
     if (this.reflectors) throw new RangeError(`${OWNER}: reflectionLayers needs reflectionPass 'mirror' (the default): three's reflector() has no layers of its own`);
     return this.mirrorLayers;
+  }
+
+  /**
+   * 'auto': users' large plane grids are drawn by coarser copies in the mirror from above (see the
+   * option); null: whole. With reflectionPass 'reflector' it throws, as reflectionLayers does.
+   */
+  get reflectionGrids(): 'auto' | null {
+    if (this.reflectors) throw new RangeError(`${OWNER}: reflectionGrids needs reflectionPass 'mirror' (the default): three's reflector() has no stand-ins of its own`);
+    return this.thinGrids ? 'auto' : null;
+  }
+  set reflectionGrids(value: 'auto' | null) {
+    if (this.reflectors) throw new RangeError(`${OWNER}: reflectionGrids needs reflectionPass 'mirror' (the default): three's reflector() has no stand-ins of its own`);
+    this.thinGrids = checkReflectionGrids(OWNER, value);
   }
 
   /**
@@ -455,6 +472,9 @@ export class WaterSystem extends Object3D implements CoplanarWater {
         return water.bias;
       },
       layers: this.mirrorLayers,
+      get thinGrids() {
+        return water.thinGrids;
+      },
       reflected: (scene, camera) => coplanarWaters.servedSurfaces(this, scene, camera, this.served),
       ignores: (object) => this.query.ignores(object),
       hideInPlane: (scene) => coplanarWaters.hide(this, scene),
