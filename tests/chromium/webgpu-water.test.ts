@@ -621,14 +621,14 @@ describe('the soft shoreline and its foam on WebGPURenderer (issue 17), against 
   /** How far half an 8-bit sRGB level moves the linear value at level v. */
   const halfLevel = (v: number) => Math.abs(decode(Math.min(255, v + 0.5)) - decode(Math.max(0, v - 0.5))) / 2;
   const frames = (backend: string) => result.shorelines.find((s) => s.backend === backend)!.frames;
-  // the separate refraction ('reuse' refuses the shoreline on WebGPU: tests/webgpu/objects.test.ts)
-  const cases = BACKENDS.map((backend) => [backend, 'separate'] as const);
+  // each refraction: the separate pass's depth, or the copy of the opaque pass's ('reuse')
+  const cases = BACKENDS.flatMap((backend) => [[backend, 'separate'], [backend, 'reuse']] as const);
 
   it.each(cases)('%s, %s refraction: from 10 units, each pixel fades as smoothstep(0, width, depth) between the bare bed and the water', (backend, refraction) => {
     const camera = cameraAt(10);
     const f = frames(backend);
     const [bare, hard, soft] = ['bare', 'hard', 'soft'].map((name) => f[`10 ${refraction} ${name}`]!.pixels) as [number[], number[], number[]];
-    expect(f[`10 ${refraction} soft`]!.lastFrame).toMatchObject({ softShore: true, refraction: true });
+    expect(f[`10 ${refraction} soft`]!.lastFrame).toMatchObject({ softShore: true, ...(refraction === 'separate' ? { refraction: true } : { reusedOpaque: true }) });
     expect(f[`10 ${refraction} hard`]!.lastFrame).toMatchObject({ softShore: false });
     let worst = 0;
     let compared = 0;
@@ -672,7 +672,7 @@ describe('the soft shoreline and its foam on WebGPURenderer (issue 17), against 
       }
       return worst;
     };
-    expect(f[`40 ${refraction} soft`]!.lastFrame).toMatchObject({ softShore: true, refraction: true });
+    expect(f[`40 ${refraction} soft`]!.lastFrame).toMatchObject({ softShore: true, ...(refraction === 'separate' ? { refraction: true } : { reusedOpaque: true }) });
     const before = largestStep(hard, straddles);
     const onBed = (column: number, row: number) => bedPoint(camera, column, row) !== null && bedPoint(camera, column + 1, row) !== null;
     const after = largestStep(soft, (column, row) => straddles(column, row) || (onBed(column, row) && (changed(column, row) || changed(column + 1, row))));

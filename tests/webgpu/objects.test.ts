@@ -172,19 +172,18 @@ it('the WebGPU water takes absorption, turned on and off through its material, a
 it('the WebGPU water takes the soft shoreline and its foam, through its material too, and checks them as the WebGL one does', () => {
   expect(errorOf(() => new webgpu.WaterSystem({ shorelineWidth: -1 }))).toBe(errorOf(() => new webgl.WaterSystem({ shorelineWidth: -1 })));
   expect(errorOf(() => new webgpu.WaterSystem({ shoreFoam: 2 }))).toBe(errorOf(() => new webgl.WaterSystem({ shoreFoam: 2 })));
-  // with the separate refraction only: 'reuse' (the default), the material alone and a switch back to 'reuse' are refused
-  const needsSeparate = "needs the separate refraction on WebGPURenderer (a WaterSystem with refraction: 'separate'): with 'reuse' the copy of the opaque pass's depth is too rough far away and the fade steps; leave it 0 otherwise";
-  expect(errorOf(() => new webgpu.WaterSystem({ shorelineWidth: 0.5 }))).toBe(`RangeError: WaterSystem: shorelineWidth ${needsSeparate}`);
-  expect(errorOf(() => new webgpu.WaterNodeMaterial({ shorelineWidth: 0.5 }))).toBe(`RangeError: WaterMaterial: shorelineWidth ${needsSeparate}`);
-  const reusing = new webgpu.WaterSystem();
-  expect(errorOf(() => { reusing.material.shorelineWidth = 0.5; })).toBe(`RangeError: WaterMaterial: shorelineWidth ${needsSeparate}`);
-  expect([reusing.material.softensShore, reusing.material.shorelineWidth]).toEqual([false, 0]);
+  // with either refraction: 'reuse' (the default, from the copy of the opaque pass's depth), the
+  // material alone, and a switch between them keeps it
+  const reusing = new webgpu.WaterSystem({ shorelineWidth: 0.5 });
+  expect([reusing.refraction, reusing.material.softensShore, reusing.material.shorelineWidth]).toEqual(['reuse', true, 0.5]);
   reusing.dispose();
+  const alone = new webgpu.WaterNodeMaterial({ shorelineWidth: 0.3 });
+  expect([alone.softensShore, alone.shorelineWidth]).toEqual([true, 0.3]);
+  alone.dispose();
   const water = new webgpu.WaterSystem({ refraction: 'separate', shorelineWidth: 0.5, shoreFoam: 0.4 });
-  expect(errorOf(() => { water.refraction = 'reuse'; })).toMatch(/^RangeError: WaterSystem: refraction 'reuse' is refused while shorelineWidth is above 0 .*set material.shorelineWidth to 0 first$/);
-  expect(water.refraction).toBe('separate');
-  // nor a material told to refract no pass at all
-  expect(errorOf(() => water.material.setRefraction(null, false))).toBe(`RangeError: WaterMaterial: shorelineWidth ${needsSeparate}`);
+  water.refraction = 'reuse';
+  expect([water.refraction, water.material.softensShore]).toEqual(['reuse', true]);
+  water.refraction = 'separate';
   // foam alone (no width) is taken and does nothing, as on WebGL
   const foamOnly = new webgpu.WaterSystem({ shoreFoam: 0.5 });
   expect([foamOnly.material.softensShore, foamOnly.material.shoreFoam]).toEqual([false, 0.5]);

@@ -92,35 +92,34 @@ export function createControls(lake: DemoLake, renderer: DemoRenderer): GUI {
   ripples.add(waterLook.absorption, 'r', 0, 3, 0.01).name('absorption red').onChange(absorb);
   ripples.add(waterLook.absorption, 'g', 0, 3, 0.01).name('absorption green').onChange(absorb);
   ripples.add(waterLook.absorption, 'b', 0, 3, 0.01).name('absorption blue').onChange(absorb);
-  // what only the WebGL water has so far (the WebGPU one throws for them; its caustics below)
+  // the water looks, the soft shoreline and the caustics, on either renderer's water and terrain
   const { terrain: bed, water: lit } = lake;
-  if (material instanceof WaterMaterial && bed instanceof Terrain && lit instanceof WaterSystem) {
-    const looks = { ...WATER_LOOKS, default: { waterColor: state.waterColor, waterOpacity: water.waterOpacity.value, absorption: [start.x, start.y, start.z], shorelineWidth: material.shorelineWidth, shoreFoam: material.shoreFoam, caustics: 0 } };
-    // the sun's light on the bed as the ripples focus it (Terrain.setCaustics): off at 0
-    const focus = (): void => bed.setCaustics(waterLook.caustics > 0 ? lit : null, waterLook.caustics);
-    ripples.add(waterLook, 'water', Object.keys(WATER_LOOKS)).name('water look').onChange((name: WaterLook) => {
-      const values = looks[name];
-      state.waterColor = values.waterColor;
-      water.waterColor.value.set(values.waterColor);
-      water.waterOpacity.value = values.waterOpacity;
-      [waterLook.absorption.r, waterLook.absorption.g, waterLook.absorption.b] = values.absorption;
-      absorb();
-      material.shorelineWidth = values.shorelineWidth;
-      material.shoreFoam = values.shoreFoam;
-      waterLook.caustics = values.caustics;
-      focus();
-      gui.controllersRecursive().forEach((controller) => controller.updateDisplay());
-    });
-    ripples.add(material, 'shorelineWidth', 0, 2, 0.01).name('shoreline width');
-    ripples.add(material, 'shoreFoam', 0, 1, 0.01).name('shore foam');
-    ripples.add(waterLook, 'caustics', 0, 1, 0.01).name('caustics').onChange(focus);
+  const looks = { ...WATER_LOOKS, default: { waterColor: state.waterColor, waterOpacity: water.waterOpacity.value, absorption: [start.x, start.y, start.z], shorelineWidth: material.shorelineWidth, shoreFoam: material.shoreFoam, caustics: 0 } };
+  // the sun's light on the bed as the ripples focus it (Terrain.setCaustics): off at 0
+  const focus = (): void => {
+    if (bed instanceof Terrain && lit instanceof WaterSystem) bed.setCaustics(waterLook.caustics > 0 ? lit : null, waterLook.caustics);
+    else (bed as WebGPUTerrain).setCaustics(waterLook.caustics > 0 ? (lit as WebGPUWaterSystem) : null, waterLook.caustics);
+  };
+  ripples.add(waterLook, 'water', Object.keys(WATER_LOOKS)).name('water look').onChange((name: WaterLook) => {
+    const values = looks[name];
+    state.waterColor = values.waterColor;
+    water.waterColor.value.set(values.waterColor);
+    water.waterOpacity.value = values.waterOpacity;
+    [waterLook.absorption.r, waterLook.absorption.g, waterLook.absorption.b] = values.absorption;
+    absorb();
+    material.shorelineWidth = values.shorelineWidth;
+    material.shoreFoam = values.shoreFoam;
+    waterLook.caustics = values.caustics;
+    focus();
+    gui.controllersRecursive().forEach((controller) => controller.updateDisplay());
+  });
+  ripples.add(material, 'shorelineWidth', 0, 2, 0.01).name('shoreline width');
+  ripples.add(material, 'shoreFoam', 0, 1, 0.01).name('shore foam');
+  ripples.add(waterLook, 'caustics', 0, 1, 0.01).name('caustics').onChange(focus);
+  // what only the WebGL water has so far (the WebGPU one throws for them)
+  if (material instanceof WaterMaterial) {
     ripples.add(material, 'lookups', ['offset', 'traced']).name('lookups');
     ripples.add(material, 'samples', 1, 6, 1).name('samples per axis');
-  } else {
-    // the WebGPU terrain's caustics (its shoreline needs the separate refraction: not offered here)
-    const gpuBed = bed as WebGPUTerrain;
-    const gpuWater = lit as WebGPUWaterSystem;
-    ripples.add(waterLook, 'caustics', 0, 1, 0.01).name('caustics').onChange(() => gpuBed.setCaustics(waterLook.caustics > 0 ? gpuWater : null, waterLook.caustics));
   }
 
   const light = gui.addFolder('Sun');

@@ -4,20 +4,13 @@
 // only the plumbing water.frag.glsl does for WebGLRenderer: uniforms in, the two lookups, the
 // composite out.
 import { Color, DepthTexture, DoubleSide, Matrix3, Matrix4, MeshBasicNodeMaterial, Vector2, Vector3 } from 'three/webgpu';
-import { cameraProjectionMatrix, cameraViewMatrix, distance, dot, float, floor, fract, fwidth, length, mat3, max, min, mix, smoothstep, normalize, reflect, refract, screenSize, screenUV, select, uniform, varying, vec2, vec3, vec4, viewport, viewportDepthTexture, viewportTexture, viewportUV, modelWorldMatrix, positionLocal } from 'three/tsl';
+import { abs, cameraProjectionMatrix, cameraViewMatrix, distance, dot, float, floor, fract, fwidth, length, mat3, max, min, mix, smoothstep, normalize, reflect, refract, screenSize, screenUV, select, uniform, varying, vec2, vec3, vec4, viewport, viewportDepthTexture, viewportTexture, viewportUV, modelWorldMatrix, positionLocal } from 'three/tsl';
 import type { WaterEnvironment } from '../WaterEnvironment.js';
 import type { FresnelMode, WaterMaterialOptions } from '../WaterMaterial.js';
 import { checkChoice, checkNumber } from '../options.js';
 import { checkAbsorption, resolveWaterMaterialOptions, SHORE_FOAM_RANGE, SHORELINE_RANGE, WATER_MATERIAL_OWNER } from '../waterMaterialOptions.js';
 import { shoalNodes, shoalNodesByOctaves } from './nodes.generated.js';
 
-/**
- * Why the soft shoreline waits for the separate refraction here: the copy of the opaque pass's
- * depth ('reuse') is read out per pixel up to ±0.03 off in water depth at 40 units on SwiftShader
- * (the pass's own depth, within ±0.01), and the fade, widened by that depth's change per pixel,
- * steps far away.
- */
-export const SHORELINE_NEEDS_SEPARATE = "shorelineWidth needs the separate refraction on WebGPURenderer (a WaterSystem with refraction: 'separate'): with 'reuse' the copy of the opaque pass's depth is too rough far away and the fade steps; leave it 0 otherwise";
 
 /** A TSL uniform: a node whose `.value` is read each frame (the WebGL uniforms' `{ value }`, so a GUI binds either the same way). */
 export interface UniformValue<T> {
@@ -123,8 +116,6 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
     const o = resolveWaterMaterialOptions(options);
     if (o.lookups !== 'offset') throw new RangeError(`${WATER_MATERIAL_OWNER}: lookups '${o.lookups}' is not on WebGPURenderer yet (WebGLRenderer's WaterSystem has it): leave it 'offset' here`);
     if (o.samples !== 1) throw new RangeError(`${WATER_MATERIAL_OWNER}: samples ${o.samples} is not on WebGPURenderer yet (WebGLRenderer's WaterSystem has it): leave it 1 here`);
-    // alone, the material refracts the copy of the opaque pass (a WaterSystem sets the width once its refraction is separate)
-    if (o.shorelineWidth > 0) throw new RangeError(`${WATER_MATERIAL_OWNER}: ${SHORELINE_NEEDS_SEPARATE}`);
     super();
     this.name = 'ShoalWaterNodeMaterial';
     this.environment = o.environment;
@@ -248,7 +239,6 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
   }
   set shorelineWidth(width: number) {
     const next = checkNumber(WATER_MATERIAL_OWNER, 'shorelineWidth', width, SHORELINE_RANGE);
-    if (next > 0 && (this.refractionReuses || !this.refractionSampler)) throw new RangeError(`${WATER_MATERIAL_OWNER}: ${SHORELINE_NEEDS_SEPARATE}`);
     this.uniforms.shorelineWidth.value = next;
     if (next > 0 === this.softShore) return;
     this.softShore = next > 0;
@@ -279,7 +269,6 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
    * the opaque pass where `refractionFromPass` is 0; null: the copy alone.
    */
   setRefraction(sampler: RefractionSampler | null, reuse = sampler === null): void {
-    if ((reuse || !sampler) && this.softShore) throw new RangeError(`${WATER_MATERIAL_OWNER}: ${SHORELINE_NEEDS_SEPARATE}`);
     this.refractionSampler = sampler;
     this.refractionReuses = reuse;
     this.compose();
@@ -357,6 +346,29 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
     const surfaceView: NodeValue = (viewRotation as NodeValue).mul(toEyeVarying.negate());
     // the view-space point a depth holds at uv (the view's, down the image), through the projection that drew it
     const pointAt = (uv: NodeValue, depth: NodeValue, projectionInverse: NodeValue): NodeValue => n.shoal_viewFromDepth!(down(uv), depth, u.behindNdcFromDepth, projectionInverse);
+    // The water depth under this pixel from the copy of the opaque pass's depth, for the soft
+    // shoreline: the mean over the pixel and its four neighbours of those within one shoreline width
+    // of its own (a silhouette's other side is left out). The copy is the opaque pass's depth
+    // buffer, read out on SwiftShader up to ±0.03 off in water depth at 40 units (the separate
+    // pass's float depth, ±0.01), and the fade steps by that much; the mean of a ramp's five is its
+    // centre's, so the fade's shape is kept.
+    const copiedWaterDepth = (underPlane: (depth: NodeValue, point: NodeValue) => NodeValue): NodeValue => {
+      const texel = vec2(1, 1).div((viewport as NodeValue).zw);
+      const at = (uv: NodeValue): NodeValue => {
+        const depth = opaqueDepth().sample(inCopy(uv)).x;
+        return underPlane(depth, pointAt(uv, depth, u.cameraProjectionInverse));
+      };
+      const centre = at(viewportUV);
+      let sum: NodeValue = centre;
+      let count: NodeValue = float(1);
+      for (const [dx, dy] of [[1, 0], [-1, 0], [0, 1], [0, -1]] as const) {
+        const tap = at((viewportUV as NodeValue).add(texel.mul(vec2(dx, dy))));
+        const near = abs(tap.sub(centre)).lessThan(u.shorelineWidth);
+        sum = sum.add(select(near, tap, float(0)));
+        count = count.add(select(near, float(1), float(0)));
+      }
+      return sum.div(count);
+    };
     // Where the refraction shows the copy this frame (else the separate pass's image): 'reuse' with a pass for the frames the copy cannot serve
     const fromCopy = (copy: NodeValue, pass: () => NodeValue): NodeValue => (this.refractionReuses || !sampler ? (sampler ? select(u.refractionFromPass.lessThan(0.5), copy, pass()) : copy) : pass());
     if (this.absorbing) {
@@ -391,13 +403,21 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
       behind = select(absorbs, n.shoal_waterAbsorbed!(behind, u.waterColor, n.shoal_waterTransmittance!(u.absorption, path, u.waterOpacity)), behind);
       transmittance = select(absorbs, float(1), transmittance);
     }
-    // The soft shoreline's depth and bare colour straight behind the surface (no ripple offset):
-    // the separate pass's (the setters refuse the shoreline on a water refracting the copy)
-    let shore: { depthBehind: NodeValue; bare: NodeValue; straightBehind: NodeValue } | null = null;
-    if (this.softShore && sampler && !this.refractionReuses) {
-      const depthBehind = (sampler.depthAt(sampler.uvNode) as NodeValue).x;
-      const bare = (sampler.colorAt(sampler.uvNode) as NodeValue).rgb;
-      shore = { depthBehind, bare, straightBehind: pointAt(viewportUV, depthBehind, sampler.projectionInverse) };
+    // The soft shoreline's water depth and bare colour straight behind the surface (no ripple
+    // offset): the copy's where the copy is refracted this frame, else the separate pass's
+    let shore: { waterDepth: NodeValue; bare: NodeValue } | null = null;
+    if (this.softShore) {
+      const copied = this.refractionReuses || !sampler;
+      // how deep under the plane a view-space point lies (every point of the plane has one offset along its normal)
+      const up = (viewRotation as NodeValue).mul(planeNormal);
+      const underPlane = (depth: NodeValue, point: NodeValue): NodeValue => select(depth.greaterThanEqual(1), float(1e20), dot(surfaceView.sub(point), up));
+      const passWaterDepth = (): NodeValue => {
+        const depth = (sampler!.depthAt(sampler!.uvNode) as NodeValue).x;
+        return underPlane(depth, pointAt(viewportUV, depth, sampler!.projectionInverse));
+      };
+      const waterDepth = fromCopy(copied ? copiedWaterDepth(underPlane) : null, passWaterDepth);
+      const bare = fromCopy(copied ? opaqueCopy().sample(inCopy(viewportUV)).rgb : null, () => (sampler!.colorAt(sampler!.uvNode) as NodeValue).rgb);
+      shore = { waterDepth, bare };
     }
     const sky = skyAlong(n.shoal_waterReflectedRay!(facing, toEye, planeNormal, below));
     let reflected: NodeValue = sky;
@@ -422,12 +442,11 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
       shaded = select(below, n.shoal_waterAbsorbed!(shaded, u.waterColor, n.shoal_waterTransmittance!(u.absorption, eyePath, 0)), shaded);
     }
     if (shore) {
-      const { depthBehind, bare, straightBehind } = shore;
+      const { waterDepth, bare } = shore;
       // The soft shoreline (water.frag.glsl): where the bed seen straight behind the surface (no
       // ripple offset) lies less than shorelineWidth below it, the water fades into that bed seen
       // without it; far away over at least six pixels' change of depth (capped at the pixel's own
       // size on the surface, a 45° bank). From below the line stays hard.
-      const waterDepth = select(depthBehind.greaterThanEqual(1), float(1e20), dot(surfaceView.sub(straightBehind), (viewRotation as NodeValue).mul(planeNormal)));
       const perPixel = min(fwidth(waterDepth), length(fwidth(ground)));
       const fade = smoothstep(0, max(u.shorelineWidth, perPixel.mul(6)), waterDepth);
       let soft: NodeValue = mix(bare, shaded, fade);

@@ -29,7 +29,7 @@ import { MirrorReflectionNode } from './MirrorReflectionNode.js';
 import { waterPasses } from './passDepth.js';
 import { viewSize } from './viewSize.js';
 import { RefractionNode } from './RefractionNode.js';
-import { SHORELINE_NEEDS_SEPARATE, WaterNodeMaterial } from './WaterNodeMaterial.js';
+import { WaterNodeMaterial } from './WaterNodeMaterial.js';
 import { resolveWaterMaterialOptions } from '../waterMaterialOptions.js';
 
 const OWNER = 'WaterSystem';
@@ -131,9 +131,8 @@ export class WaterSystem extends Object3D implements CoplanarWater {
     for (const [key, value, message] of NOT_ON_WEBGPU) {
       if ((shared as Record<string, unknown>)[key] === value || (o as unknown as Record<string, unknown>)[key] === value) throw new RangeError(`${OWNER}: ${message}`);
     }
-    // (checked as the material checks it: the material is built without it, then given it once the refraction is set)
+    // (the material is built without it, then given it once the refraction is set: its shading is composed once, with that refraction's depth)
     const shoreline = resolveWaterMaterialOptions(o.material).shorelineWidth;
-    if (shoreline > 0 && o.refraction !== 'separate') throw new RangeError(`${OWNER}: ${SHORELINE_NEEDS_SEPARATE}`);
     super();
     this.size = o.size;
     this.position.y = o.level;
@@ -284,7 +283,6 @@ export class WaterSystem extends Object3D implements CoplanarWater {
   set refraction(mode: RefractionMode) {
     const next = checkChoice(OWNER, 'refraction', mode, ['separate', 'reuse'] as const);
     if (next === this.refractionMode) return;
-    if (next === 'reuse' && this.material.softensShore) throw new RangeError(`${OWNER}: refraction 'reuse' is refused while shorelineWidth is above 0 on WebGPURenderer (the shoreline needs the separate refraction: with 'reuse' the copy of the opaque pass's depth is too rough far away and the fade steps); set material.shorelineWidth to 0 first`);
     this.refractionMode = next;
     this.useRefraction(next);
   }

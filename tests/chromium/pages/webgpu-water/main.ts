@@ -961,7 +961,7 @@ async function absorptionFrames(forceWebGL: boolean) {
 const SHORE = 96;
 /**
  * The shore scene drawn by WebGPURenderer on one backend: bare (no water), the water without the
- * shoreline, with it (width 0.6), and with foam, at 10 and 40 units, separate refraction; rows
+ * shoreline, with it (width 0.6), and with foam, at 10 and 40 units, each refraction; rows
  * top-down, sRGB 8-bit.
  */
 async function shorelineFrames(forceWebGL: boolean) {
@@ -975,8 +975,7 @@ async function shorelineFrames(forceWebGL: boolean) {
   const frames: Record<string, { pixels: number[]; lastFrame: Record<string, unknown> | null }> = {};
   for (const distance of [10, 40]) {
     const camera = shoreCamera(distance);
-    // (the separate refraction only: with 'reuse' the WebGPU water refuses the shoreline)
-    for (const refraction of ['separate'] as const) {
+    for (const refraction of ['separate', 'reuse'] as const) {
       const looks: Array<[string, Record<string, unknown> | null]> = [['bare', null], ['hard', {}], ['soft', { shorelineWidth: 0.6 }], ['foam', { shorelineWidth: 0.6, shoreFoam: 0.8 }]];
       for (const [name, options] of looks) {
         const scene = new THREE.Scene();
