@@ -9,6 +9,7 @@ import { WaterMesh as Water2Mesh } from 'three/examples/jsm/objects/Water2Mesh.j
 import { createLakeScene, WaterSystem, type WebGPUWaterSystemOptions } from '@shoal/three/webgpu';
 import { proceduralNormalMap } from '../src/peers';
 import { USER_SCENE_SIZE, userSceneContents } from '../src/userScene';
+import { roundOrder } from '../src/roundOrder';
 
 interface RunOptions { size: number; rounds: number; warmup: number; time: number }
 
@@ -102,7 +103,9 @@ async function timeFrames(setup: Awaited<ReturnType<typeof setUp>>, built: Timed
   const cpu = built.map(() => [] as number[]);
   const gpu = built.map(() => [] as number[]);
   for (let round = 0; round < warmup + rounds; round++) {
-    for (const [index, b] of built.entries()) {
+    // each round in its own order, as the headless-gl sweep (../src/roundOrder.ts)
+    for (const index of roundOrder(built.length, round)) {
+      const b = built[index]!;
       b.place?.(round);
       // each frame its own animation frame, as an app draws: three's reflector() draws once per animation frame
       await new Promise(requestAnimationFrame);

@@ -5,6 +5,7 @@ import { WebGLRenderer, type Camera, type Scene } from 'three';
 import { build, configurations } from '../src/scenes';
 import { reflectionSourceOf } from '../src/reflectionSource';
 import { buildUserScene, userConfigurations } from '../src/userScene';
+import { roundOrder } from '../src/roundOrder';
 
 interface RunOptions {
   size: number;
@@ -55,7 +56,9 @@ async function timeFrames(setup: ReturnType<typeof setUp>, items: Timed[], round
   const pending: Array<{ index: number; query: WebGLQuery }> = [];
   const pixel = new Uint8Array(4);
   for (let round = 0; round < warmup + rounds; round++) {
-    items.forEach((item, index) => {
+    // each round in its own order, as the headless-gl sweep (../src/roundOrder.ts)
+    for (const index of roundOrder(items.length, round)) {
+      const item = items[index]!;
       item.place?.(round);
       const query = timer ? gl.createQuery() : null;
       if (timer && query) gl.beginQuery(timer.TIME_ELAPSED_EXT, query);
@@ -67,7 +70,7 @@ async function timeFrames(setup: ReturnType<typeof setUp>, items: Timed[], round
         cpu[index]!.push(performance.now() - start);
         if (query) pending.push({ index, query });
       } else if (query) gl.deleteQuery(query);
-    });
+    }
   }
   // timer results arrive asynchronously
   for (let tries = 0; tries < 200 && pending.some((p) => !gl.getQueryParameter(p.query, gl.QUERY_RESULT_AVAILABLE)); tries++) {
