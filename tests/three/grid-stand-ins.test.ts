@@ -60,7 +60,7 @@ function frame(water: WaterSystem, mesh: THREE.Mesh, eye: THREE.Camera = camera)
   return { drawnWith, triangles, image: kit.readPixels() };
 }
 
-/** The mean channel difference over the pixels where two images differ from the background's. */
+/** The mean channel difference over all pixels of two images. */
 function meanDifference(a: RGBA8Image, b: RGBA8Image): number {
   let sum = 0;
   for (let i = 0; i < a.data.length; i++) if (i % 4 !== 3) sum += Math.abs(a.data[i]! - b.data[i]!);
@@ -148,6 +148,10 @@ describe("reflectionGrids 'auto': a user's plane grid, thinned in the mirror", (
     const terrain = createTerrain({ size: 50, segments: 96, reflectionSegments: null, amplitude: -4, sigma: [14, 12], base: 2 });
     expect(terrain.userData.shoalReflectionProxy).toBeNull();
     expect(terrain.clone().userData.shoalReflectionProxy).toBeNull();
+    // a default terrain (a stand-in of its own) cloned without children has none: drawn whole, not thinned (its heights are read per vertex)
+    const standing = createTerrain({ size: 50, segments: 96 });
+    expect(standing.clone(false).userData.shoalReflectionProxy).toBeNull();
+    standing.dispose();
     expect(drawnWhole(terrain)).toBe(true);
     // the mirror from below shows the bed by total reflection: drawn whole, as Shoal's terrain is
     const below = new THREE.PerspectiveCamera(50, 1, 0.1, 200);
@@ -165,6 +169,74 @@ describe("reflectionGrids 'auto': a user's plane grid, thinned in the mirror", (
       m.material.dispose();
     }
     terrain.dispose();
+  });
+
+  it('makes the stand-in again when an attribute is replaced or added, and drops it when the index changes', () => {
+    const mesh = heightfield(64);
+    const water = new WaterSystem({ size: 60 });
+    const mirrorGeometry = () => frame(water, mesh).drawnWith.find((d) => d.mirror)!.geometry;
+    const first = mirrorGeometry();
+    // a new position attribute (version 0 again) and a colour attribute added after the first frame
+    const moved = mesh.geometry.attributes.position!.clone();
+    for (let i = 0; i < moved.count; i++) moved.setY(i, moved.getY(i) + 2);
+    mesh.geometry.setAttribute('position', moved);
+    mesh.geometry.setAttribute('color', new THREE.BufferAttribute(new Float32Array(moved.count * 3).fill(0.5), 3));
+    const second = mirrorGeometry();
+    expect(second).not.toBe(first);
+    expect(second.attributes.position!.getY(0)).toBe(moved.getY(0));
+    expect(second.attributes.color!.getX(7)).toBe(0.5);
+    // the index rewritten in place (its version moves): no longer the grid its parameters say
+    const index = mesh.geometry.index!;
+    index.setX(0, 5);
+    index.needsUpdate = true;
+    const drawn = frame(water, mesh).drawnWith.filter((d) => d.mirror);
+    expect(drawn.length).toBeGreaterThan(0);
+    expect(drawn.every((d) => d.geometry === mesh.geometry)).toBe(true);
+    water.dispose();
+    mesh.geometry.dispose();
+    mesh.material.dispose();
+  });
+
+  it('draws whole what its material may read by vertex or shows as the grid: a ShaderMaterial, onBeforeCompile, wireframe, flat shading', () => {
+    const water = new WaterSystem({ size: 60 });
+    const grid = heightfield(64);
+    const materials: THREE.Material[] = [
+      new THREE.ShaderMaterial({ vertexShader: 'void main() { gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0); }', fragmentShader: 'void main() { gl_FragColor = vec4(0.3, 0.5, 0.2, 1.0); }' }),
+      Object.assign(new THREE.MeshStandardMaterial(), { onBeforeCompile: () => {} }),
+      new THREE.MeshStandardMaterial({ wireframe: true }),
+      new THREE.MeshStandardMaterial({ flatShading: true }),
+    ];
+    for (const material of materials) {
+      const mesh = new THREE.Mesh(grid.geometry, material);
+      const mirror = frame(water, mesh).drawnWith.filter((d) => d.mirror);
+      expect(mirror.length).toBeGreaterThan(0);
+      expect(mirror.every((d) => d.geometry === grid.geometry)).toBe(true);
+      material.dispose();
+    }
+    water.dispose();
+    grid.geometry.dispose();
+    grid.material.dispose();
+  });
+
+  it('gives the grid its geometry back when the mirror pass throws part-way, and frees its copies when turned off', () => {
+    const mesh = heightfield(64);
+    const source = mesh.geometry;
+    const water = new WaterSystem({ size: 60 });
+    const standIn = frame(water, mesh).drawnWith.find((d) => d.mirror)!.geometry;
+    mesh.onBeforeRender = (_r, _s, drawnFor) => {
+      if (drawnFor !== camera) throw new Error('a user callback that throws in the mirror');
+    };
+    expect(() => kit.renderer.render(sceneWith(water, mesh), camera)).toThrow('a user callback that throws in the mirror');
+    expect(mesh.geometry).toBe(source);
+    kit.renderer.setRenderTarget(null);
+    mesh.onBeforeRender = () => {};
+    let freed = 0;
+    standIn.addEventListener('dispose', () => freed++);
+    water.reflectionGrids = null;
+    expect(freed).toBe(1);
+    water.dispose();
+    source.dispose();
+    mesh.material.dispose();
   });
 
   it("refuses anything but 'auto' and null, naming the option", () => {

@@ -22,8 +22,9 @@ export function copyKeepingProxy<T extends Object3D>(target: T, source: T, recur
   const index = proxy ? source.children.indexOf(proxy) : -1;
   const own = index >= 0 && recursive !== false ? target.children[before + index] ?? null : null;
   if (own) target.userData.shoalReflectionProxy = own;
-  // a terrain drawn whole in the mirror (null) stays so
-  else if (proxy === null) target.userData.shoalReflectionProxy = null;
+  // without a stand-in of its own (none, or a copy without children) the clone is drawn whole:
+  // null, or a mirror would thin its grid as a user's (GridStandIns), and its heights are read per vertex
+  else if (proxy !== undefined) target.userData.shoalReflectionProxy = null;
   else delete target.userData.shoalReflectionProxy;
   return own;
 }

@@ -46,11 +46,13 @@ export interface WaterSystemOptions extends WaterMaterialOptions {
   reflectionLayers?: Layers;
   /**
    * 'auto' (default): a mesh of yours whose geometry is a three PlaneGeometry of 64 or more
-   * segments a side (a heightfield) is drawn by the mirror from above with every fourth row and
-   * column of its own vertices, as Shoal's terrain is (its reflectionSegments); a rippled
-   * reflection shows no more (docs/bench gives the cost and the difference). `null`: drawn whole.
-   * One mesh is kept whole by `mesh.userData.shoalReflectionProxy = null`, or given a stand-in
-   * of your own there.
+   * segments a side (a heightfield), under one of three's built-in materials, is drawn by the
+   * mirror from above with every fourth row and column of its own vertices, as Shoal's terrain is
+   * (its reflectionSegments); a rippled reflection shows no more (docs/bench gives the cost and
+   * the difference). Shader materials, onBeforeCompile, node materials that move vertices,
+   * wireframe and flat shading are drawn whole (packages/three README). `null`: every grid drawn
+   * whole. One mesh is kept whole by `mesh.userData.shoalReflectionProxy = null`, or given a
+   * stand-in of your own there.
    */
   reflectionGrids?: 'auto' | null;
   /**

@@ -57,8 +57,17 @@ export class ReflectionPass extends TargetPass {
    * so what lies outside is neither drawn nor processed.
    */
   tightFrustum = true;
-  /** Draw users' large plane grids by coarser copies (GridStandIns; WaterSystem's reflectionGrids). Default true. */
-  thinGrids = true;
+  /** Draw users' large plane grids by coarser copies (GridStandIns; WaterSystem's reflectionGrids). Default true; turned off, the copies are freed and the next render draws. */
+  get thinGrids(): boolean {
+    return this.thinning;
+  }
+  set thinGrids(on: boolean) {
+    if (on === this.thinning) return;
+    this.thinning = on;
+    if (!on) this.grids.release();
+    this.invalidate();
+  }
+  private thinning = true;
   private readonly grids = new GridStandIns();
   private readonly mirrors = new CameraCopies();
   private readonly clipPlane = new Plane();
@@ -151,11 +160,12 @@ export class ReflectionPass extends TargetPass {
     // lies wholly beyond it; a clip plane does not cull, so those objects are hidden here.
     // objects that name a coarser stand-in for the reflection (userData.shoalReflectionProxy) swap
     // to it, in the mirror from above only: from below it mirrors the bed, drawn whole (as Godot's)
-    this.proxies.grids = this.thinGrids ? this.grids : null;
-    if (cameraInFront) this.proxies.swap(scene);
-    this.last.culled = oblique ? 0 : this.cull.hide(scene, plane, cameraInFront, this.clipBias, ignores);
     const callsBefore = renderer.info.render.calls;
     try {
+      // (inside the try: a swap or hide that throws part-way still gives back what it changed)
+      this.proxies.grids = this.thinGrids ? this.grids : null;
+      if (cameraInFront) this.proxies.swap(scene);
+      this.last.culled = oblique ? 0 : this.cull.hide(scene, plane, cameraInFront, this.clipBias, ignores);
       renderer.setRenderTarget(this.target);
       renderer.render(scene, mirror);
     } finally {

@@ -270,7 +270,11 @@ export class WaterSystem extends Object3D implements CoplanarWater {
   }
   set reflectionGrids(value: 'auto' | null) {
     if (this.reflectors) throw new RangeError(`${OWNER}: reflectionGrids needs reflectionPass 'mirror' (the default): three's reflector() has no stand-ins of its own`);
-    this.thinGrids = checkReflectionGrids(OWNER, value);
+    const on = checkReflectionGrids(OWNER, value);
+    if (on === this.thinGrids) return;
+    this.thinGrids = on;
+    // what the mirror draws changed: 'onChange' draws it again
+    this.invalidate();
   }
 
   /**

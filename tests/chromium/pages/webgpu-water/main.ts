@@ -525,6 +525,47 @@ async function terrainProxy() {
   return frames;
 }
 
+/**
+ * A user's heightfield (a 128-segment PlaneGeometry under three's MeshStandardMaterial, crossing
+ * the water) on each backend, with reflectionGrids 'auto' and null: the frame's triangles, the
+ * mesh's draws with another geometry than its own (the mirror's stand-in), and its geometry after.
+ */
+async function gridStandIns(forceWebGL: boolean) {
+  const { renderer, target, isWebGPU } = await startRenderer({ forceWebGL });
+  const geometry = new THREE.PlaneGeometry(50, 50, 128, 128).rotateX(-Math.PI / 2);
+  const position = geometry.attributes.position!;
+  for (let i = 0; i < position.count; i++) position.setY(i, 2.5 * Math.sin(position.getX(i) * 0.35) * Math.cos(position.getZ(i) * 0.3) - 0.5);
+  geometry.computeVertexNormals();
+  const mesh = new THREE.Mesh(geometry, new THREE.MeshStandardMaterial({ color: 0x5d8a3a }));
+  const { scene, camera } = buildScene();
+  scene.add(mesh);
+  const counts: Record<string, { triangles: number; standInDraws: number; viewDraws: number; restored: boolean }> = {};
+  for (const reflectionGrids of ['auto', null] as const) {
+    const w = new GPUWaterSystem({ ...water, size: 60, reflectionGrids });
+    scene.add(w);
+    let standInDraws = 0;
+    let viewDraws = 0;
+    mesh.onBeforeRender = (_r, _s, drawnFor, drawnWith) => {
+      if (drawnWith !== geometry) standInDraws++;
+      else if (drawnFor === camera) viewDraws++;
+    };
+    renderer.render(scene, camera);
+    renderer.info.autoReset = false;
+    renderer.info.reset();
+    standInDraws = viewDraws = 0;
+    renderer.render(scene, camera);
+    counts[String(reflectionGrids)] = { triangles: renderer.info.render.triangles, standInDraws, viewDraws, restored: mesh.geometry === geometry };
+    renderer.info.autoReset = true;
+    scene.remove(w);
+    w.dispose();
+  }
+  geometry.dispose();
+  mesh.material.dispose();
+  target.dispose();
+  renderer.dispose();
+  return { backend: isWebGPU ? 'WebGPU' : 'WebGL2 fallback', counts };
+}
+
 /** reflectionUpdate 'onChange' on the WebGPU backend: which frames draw the reflection anew. */
 async function onChangeFrames(reflectionPass: Pass): Promise<Array<[string, boolean]>> {
   const { renderer, target } = await startRenderer();
@@ -1042,6 +1083,7 @@ async function run() {
   const lakeLives = [await lakeLife(false), await lakeLife(true)];
   const absorption = [await absorptionFrames(false), await absorptionFrames(true)];
   const shorelines = [await shorelineFrames(false), await shorelineFrames(true)];
+  const gridFrames = [await gridStandIns(false), await gridStandIns(true)];
   const wrongRenderer = await wrongRenderers();
   const cameras = [];
   for (const forceWebGL of [false, true]) for (const refraction of ['reuse', 'separate'] as const) cameras.push(await manyCameras(forceWebGL, refraction));
@@ -1060,7 +1102,7 @@ async function run() {
   const movedCaustics = { ...caustics, movedWater: true, light: true };
   lakes.causticsMoved = { webgl: lakeWebGL('topDown', movedCaustics), webgpu: await lakeWebGPU(false, 'topDown', movedCaustics), fallback: await lakeWebGPU(true, 'topDown', movedCaustics) };
   for (const view of ['default', 'grazing', 'topDown', 'underwater'] as const) lakes[view] = { webgl: lakeWebGL(view), webgpu: await lakeWebGPU(false, view), fallback: await lakeWebGPU(true, view) };
-  return { size: SIZE, lakeSize: LAKE, evenBed, frames, errors, unsupported, webgpuOnly, setterErrors, lakes, onChange, policy, mirror, rippledFrames, screenSpaceFrames, screenSpaceBelow: await screenSpaceBelow(), terrain: [await terrainHeights(false), await terrainHeights(true)], terrainProxy: await terrainProxy(), terrainOrthographic: await terrainOrthographic(), terrainShadows: await terrainShadows(), severalWaters: await severalWaters(), sameFrame: await sameFrameAndHeights(), setters: setterChecks(), reuseFallbacks: await reuseFallbacks(), splitScreens, cameras, lakeLives, wrongRenderer, absorption, shorelines };
+  return { size: SIZE, lakeSize: LAKE, evenBed, frames, errors, unsupported, webgpuOnly, setterErrors, lakes, onChange, policy, mirror, rippledFrames, screenSpaceFrames, screenSpaceBelow: await screenSpaceBelow(), terrain: [await terrainHeights(false), await terrainHeights(true)], terrainProxy: await terrainProxy(), terrainOrthographic: await terrainOrthographic(), terrainShadows: await terrainShadows(), severalWaters: await severalWaters(), sameFrame: await sameFrameAndHeights(), setters: setterChecks(), reuseFallbacks: await reuseFallbacks(), splitScreens, cameras, lakeLives, wrongRenderer, absorption, shorelines, gridFrames };
 }
 
 run().then(
