@@ -689,10 +689,10 @@ describe('the soft shoreline and its foam on WebGPURenderer (issue 17), against 
     expect(after).toBeLessThan(0.3 * before);
   });
 
-  it.each(BACKENDS)('%s: the foam lies in the band only, and brightens it in patches', (backend) => {
+  it.each(cases)('%s, %s refraction: the foam lies in the band only, and brightens it in patches', (backend, refraction) => {
     const camera = cameraAt(10);
     const f = frames(backend);
-    const [soft, foamy] = ['soft', 'foam'].map((name) => f[`10 separate ${name}`]!.pixels) as [number[], number[]];
+    const [soft, foamy] = ['soft', 'foam'].map((name) => f[`10 ${refraction} ${name}`]!.pixels) as [number[], number[]];
     const luminance = (p: number[], k: number) => 0.2126 * decode(p[k]!) + 0.7152 * decode(p[k + 1]!) + 0.0722 * decode(p[k + 2]!);
     let [deepChanged, bandPixels, brighter, foamed] = [0, 0, 0, 0];
     for (let row = 2; row < W - 2; row++) {

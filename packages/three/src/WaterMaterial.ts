@@ -74,9 +74,9 @@ export interface WaterMaterialOptions {
    * (WaterSystem.lastFrame.softShore says which). A 'separate' refraction at a fraction of the
    * view's size leaves a ring a texel wide at the shore (its depth there was clipped away): on
    * WebGLRenderer use 'reuse' (the default) or resolutionScale 1 with it. Default 0: off. On
-   * WebGPURenderer, with refraction 'separate' only (with 'reuse' it throws: the copy of the opaque
-   * pass's depth is too rough there far away), so with resolutionScale 1 there (quality 'auto''s
-   * profile draws at 1/4: the ring shows).
+   * WebGPURenderer with either refraction ('separate' with resolutionScale 1, for the same ring:
+   * quality 'auto''s profile draws at 1/4); with 'reuse' there the copy of the opaque pass's depth
+   * is read at the pixel and its four neighbours (docs/webgpu.md).
    */
   shorelineWidth?: number;
   /**
