@@ -37,8 +37,9 @@ function power(x: number, z: number): number {
   const cosI = Math.max(0, n[0] * SUN[0] + n[1] * SUN[1] + n[2] * SUN[2]);
   return ((cosI / n[1]) * fresnelTransmittance(cosI, 1, IOR)) / (SUN[1] * fresnelTransmittance(SUN[1], 1, IOR));
 }
-// where the bench's first focus lies for this light (caustics/caustics.glsl: 0.0275–0.030 over slope · s · 7, s ≈ 1.2 here)
-const SHALLOW = 0.12;
+// the first focus for this light lies at about 0.13–0.15 noise cells (caustics/caustics.glsl:
+// 0.0275–0.030 over slope · s · 7, s ≈ 0.70 here): half of that, and twenty times it
+const SHALLOW = 0.07;
 const DEEP = 1.2;
 
 /** Mean of the map over the cells at least `inset` (noise cells) inside the patch. */
@@ -70,7 +71,7 @@ describe('the reference\'s caustics, traced forward (issue 17)', () => {
 
   it.each([
     ['before the first focus', SHALLOW],
-    ['ten times deeper, past the folds', DEEP],
+    ['twenty times deeper, past the folds', DEEP],
   ])('conserves the light %s: the bed\'s mean light is the power the surface lets through, within 0.5%%', (_, depth) => {
     const map = new CausticMap(flatBed(depth), { cell: 0.02, raysPerCell: 2 });
     // the light moves sideways by at most a ray's run under this depth: an inset of one noise cell keeps what enters and leaves the inner square in balance
@@ -80,6 +81,19 @@ describe('the reference\'s caustics, traced forward (issue 17)', () => {
     let spread = 0;
     for (let j = 0; j < map.rows; j++) for (let i = 0; i < map.columns; i++) spread = Math.max(spread, Math.abs(map.cellRatio(i, j) - 1));
     expect(spread).toBeGreaterThan(0.2);
+  });
+
+  it('lets through what the surface catches: its facets\' catch averages to the flat plane\'s (the projected area), within 0.3%', () => {
+    // an identity of a height field, not of the map's code: the mean of cos θ / n_y over the plane is the sun's height
+    const k = 300;
+    let catchSum = 0;
+    for (let i = 0; i < k; i++) {
+      for (let j = 0; j < k; j++) {
+        const n = normalAt(((i + 0.5) * 6) / k, ((j + 0.5) * 6) / k);
+        catchSum += (n[0] * SUN[0] + n[1] * SUN[1] + n[2] * SUN[2]) / n[1];
+      }
+    }
+    expect(Math.abs(catchSum / (k * k) / SUN[1] - 1)).toBeLessThan(0.003);
   });
 
   it('before the first focus it is the backward map\'s light, power / |det J| at each bed point: blocks of the bed within 2%', () => {
@@ -97,11 +111,15 @@ describe('the reference\'s caustics, traced forward (issue 17)', () => {
         const [dx, dz] = run(x, z);
         [x, z] = [qx - depth * dx, qz - depth * dz];
       }
+      // a fixed point, one to one here (before the first focus)
+      const [rx, rz] = run(x, z);
+      expect(Math.hypot(x + depth * rx - qx, z + depth * rz - qz)).toBeLessThan(1e-9);
       const h = 1e-5;
       const [ax, az] = run(x + h, z).map((v, c) => (v - run(x - h, z)[c]!) / (2 * h));
       const [bx, bz] = run(x, z + h).map((v, c) => (v - run(x, z - h)[c]!) / (2 * h));
       const det = (1 + depth * ax!) * (1 + depth * bz!) - depth * az! * depth * bx!;
-      return power(x, z) / Math.abs(det);
+      expect(det).toBeGreaterThan(0);
+      return power(x, z) / det;
     };
     // blocks of 10 × 10 cells (0.2 noise cells, about the finest ripple's half wavelength), inside the patch
     const block = 10;
@@ -145,6 +163,33 @@ describe('the lake tracer lights its bed by the map', () => {
   const lit = new LakeReference(scene, 256, options);
   const half = new LakeReference(halfScene, 256, options);
   const plain = new LakeReference(plainScene, 256, options);
+
+  it('refuses a strength outside [0, 1], by name', () => {
+    expect(() => new LakeReference({ ...scene, water: { ...scene.water, caustics: 1.5 } }, 64, options)).toThrow('LakeReference: water.caustics must be in [0, 1], got 1.5');
+  });
+
+  it("lights only the bed under the water's square", () => {
+    // a square smaller than the lake: its bed outside keeps even light
+    const small = { ...scene, water: { ...scene.water, size: 20 } };
+    const smallLit = new LakeReference(small, 256, options);
+    const smallPlain = new LakeReference({ ...small, water: { ...plainScene.water, size: 20 } }, 256, options);
+    const toEye = unit([0.3, 1, 0.2]);
+    let inside = 0;
+    let outside = 0;
+    for (let x = -30; x <= 30; x += 1.5) {
+      for (let z = -30; z <= 30; z += 1.5) {
+        const p: Vec3 = [x, smallLit.height(x, z), z];
+        if (p[1] >= scene.water.level) continue;
+        const [a, c] = [smallPlain.shadeTerrain(p, toEye), smallLit.shadeTerrain(p, toEye)];
+        if (Math.abs(x) > 10 || Math.abs(z) > 10) {
+          expect(c).toEqual(a);
+          outside++;
+        } else if (c.some((v, k) => v !== a[k])) inside++;
+      }
+    }
+    expect(outside).toBeGreaterThan(20);
+    expect(inside).toBeGreaterThan(10);
+  });
 
   it("referenceSceneFromLake reads the terrain's caustic strength, and a terrain without caustics is described as before", () => {
     expect(scene.water.caustics).toBeCloseTo(0.7, 12);

@@ -108,6 +108,20 @@ function leastDeterminant(depth: number, light: Light): number {
   return least;
 }
 
+/** Pearson's correlation of two patterns over the patch's cells. */
+function correlation(a: Float64Array, b: Float64Array): number {
+  const [ma, mb] = [mean(a), mean(b)];
+  let ab = 0;
+  let aa = 0;
+  let bb = 0;
+  for (let i = 0; i < a.length; i++) {
+    ab += (a[i]! - ma) * (b[i]! - mb);
+    aa += (a[i]! - ma) ** 2;
+    bb += (b[i]! - mb) ** 2;
+  }
+  return ab / Math.sqrt(aa * bb);
+}
+
 /** How far the chunk's cells are from the traced ones: mean and worst absolute difference, and the traced pattern's own contrast. */
 function compared(chunk: Float64Array, forward: Float64Array): { mean: number; worst: number; contrast: number; gain: number } {
   let sum = 0;
@@ -150,18 +164,22 @@ describe('shoal_caustics', () => {
     expect(Math.abs(mean(chunk) - 1)).toBeLessThan(0.01);
   });
 
-  it('deeper, holds the pattern of the depth where the light is about to focus, so it makes no light there either', () => {
+  it.each([
+    ['twice the held depth', 2],
+    ['four times', 4],
+  ])('deeper (%s), focuses as at the held depth but lies where the light entered: nearer the light traced to the true depth than that pattern left in place', (_, times) => {
     const held = heldDepth(LAKE);
     // half as deep again, the map folds (float64; here it first does at 1.34 of it): holding is needed
     expect(leastDeterminant(1.5 * held, LAKE)).toBeLessThan(0);
-    const deep = chunkPerCell(1.0, LAKE);
-    const atHeld = chunkPerCell(held, LAKE);
-    for (let i = 0; i < deep.length; i++) expect(Math.abs(deep[i]! - atHeld[i]!)).toBeLessThan(1e-6);
-    const { mean: off, contrast, gain } = compared(deep, tracedForward(held, 0.005, LAKE));
-    // measured 0.12, 0.0125
-    expect(contrast).toBeGreaterThan(0.08);
-    expect(off).toBeLessThan(0.2 * contrast);
-    expect(Math.abs(gain - 1)).toBeLessThan(0.05);
+    const depth = times * held;
+    const deep = chunkPerCell(depth, LAKE);
+    const inPlace = chunkPerCell(held, LAKE);
+    const truth = tracedForward(depth, 0.005, LAKE);
+    // measured 0.97 against 0.38 (twice), 0.86 against −0.09 (four times); the pattern left in place (the chunk before) fails it
+    const [r, r0] = [correlation(deep, truth), correlation(inPlace, truth)];
+    expect(r).toBeGreaterThan(0.8);
+    expect(r).toBeGreaterThan(r0 + 0.4);
+    // and it makes no light and loses none
     expect(Math.abs(mean(deep) - 1)).toBeLessThan(0.01);
   });
 

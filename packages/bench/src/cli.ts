@@ -14,7 +14,7 @@ import { markPareto, speedAccuracySVG, type ChartPoint } from './chart.js';
 import { encodeSRGB, renderConverged, type ConvergedImage } from '@shoal/reference';
 import { ImageScorer, type ImageScore } from './metrics/ImageScorer.js';
 import { BENCH_VIEWS, enterView, type BenchView } from './views.js';
-import { ABSORPTION_CONFIG, CAUSTICS_CONFIG, build, configurations } from './scenes.js';
+import { ABSORPTION_CONFIG, CAUSTICS_CONFIG, CLEAR_CAUSTICS_CONFIG, build, configurations } from './scenes.js';
 import { createViewTarget } from './viewTarget.js';
 import { referenceSceneFromLake } from './referenceScene.js';
 import { deviceRecord, runSweep, type Measurement } from './sweep.js';
@@ -116,6 +116,9 @@ const absorbedReference = quick ? null : await traceReference('absorption', BENC
 // the metric judges the terrain's caustics against the light's own focusing.
 const causticConfig = configurations(false).find((c) => c.name === CAUSTICS_CONFIG)!;
 const causticReference = quick ? null : await traceReference('caustics', BENCH_VIEWS[0]!, causticConfig.water ?? {}, causticConfig.caustics);
+// and under the clear lake's absorbing water, where the bed shows
+const clearCausticConfig = configurations(false).find((c) => c.name === CLEAR_CAUSTICS_CONFIG)!;
+const clearCausticReference = quick ? null : await traceReference('caustics-clear-lake', BENCH_VIEWS[0]!, clearCausticConfig.water ?? {}, clearCausticConfig.caustics);
 
 // 2. The sweep, scored in every view.
 const kit = createHeadlessRenderer({ width: size, height: size });
@@ -142,6 +145,7 @@ function scoreAgainst(reference: { scorer: ImageScorer } | null, names: string[]
 }
 const againstAbsorbed = scoreAgainst(absorbedReference, ['Shoal default', ABSORPTION_CONFIG]);
 const againstCaustics = scoreAgainst(causticReference, ['Shoal default', CAUSTICS_CONFIG]);
+const againstClearCaustics = scoreAgainst(clearCausticReference, [ABSORPTION_CONFIG, CLEAR_CAUSTICS_CONFIG]);
 const user = await userScene(kit);
 kit.dispose();
 
@@ -164,7 +168,7 @@ try {
 // 3. Outputs.
 // the absorbing water and the caustics are judged against references of their own (absorptionSection,
 // causticsSection), not charted against the others'
-const points = markPareto(results.filter((r) => r.name !== ABSORPTION_CONFIG && r.name !== CAUSTICS_CONFIG).map((r): ChartPoint => ({ name: r.name, ratio: r.ratioToFloor, error: r.score.frame.deltaE, kind: r.kind, pareto: false })));
+const points = markPareto(results.filter((r) => ![ABSORPTION_CONFIG, CAUSTICS_CONFIG, CLEAR_CAUSTICS_CONFIG].includes(r.name)).map((r): ChartPoint => ({ name: r.name, ratio: r.ratioToFloor, error: r.score.frame.deltaE, kind: r.kind, pareto: false })));
 const find = (name: string): Measurement | undefined => results.find((r) => r.name === name);
 const shoal = find('Shoal default')!;
 const water2 = find('three Water2')!;
@@ -211,7 +215,7 @@ function chromiumLakeGoals(sweep: BrowserSweep | null) {
 const UNDERWATER_BOUND =
   "The underwater view is held to the same bound as the views from above, since the water draws every part of the model it shows: every ray meets the surface first (the water is the whole frame), and what it shows there is Snell's window (the refraction looked up along the bent ray, exact for the sky, off by parallax for near objects) and, past the critical angle of 48.6°, the lake bed's total reflection. The reference's residual there (0.17/255) is the smallest of the five views, so a looser bound would excuse error, not the reference's noise.";
 const referenceSummary = Object.fromEntries(references.map(({ view, image }) => [view.name, { residual: image.residual, seconds: image.seconds, cached: image.cached }]));
-const summary = { generated: new Date().toISOString(), quick, size, time, metric: 'whole-frame mean CIEDE2000, mean over the views', views: views.map((v) => v.name), references: referenceSummary, device, goals, results, pareto: points.filter((p) => p.pareto).map((p) => p.name), chromium: browserSweep, webgpu: webgpuSweep, userScene: { ...user.sweep, chromium: user.chromium, webgpu: user.webgpu }, absorption: absorbedReference && againstAbsorbed ? { reference: absorbedReference.image.residual, againstAbsorbingReference: againstAbsorbed } : null, caustics: causticReference && againstCaustics ? { reference: causticReference.image.residual, againstCausticReference: againstCaustics } : null };
+const summary = { generated: new Date().toISOString(), quick, size, time, metric: 'whole-frame mean CIEDE2000, mean over the views', views: views.map((v) => v.name), references: referenceSummary, device, goals, results, pareto: points.filter((p) => p.pareto).map((p) => p.name), chromium: browserSweep, webgpu: webgpuSweep, userScene: { ...user.sweep, chromium: user.chromium, webgpu: user.webgpu }, absorption: absorbedReference && againstAbsorbed ? { reference: absorbedReference.image.residual, againstAbsorbingReference: againstAbsorbed } : null, caustics: causticReference && againstCaustics ? { reference: causticReference.image.residual, againstCausticReference: againstCaustics, clearLake: clearCausticReference && againstClearCaustics ? { reference: clearCausticReference.image.residual, againstCausticReference: againstClearCaustics } : null } : null };
 writeFileSync(join(out, 'results.json'), `${JSON.stringify(summary, null, 2)}\n`);
 const svg = speedAccuracySVG(points, `Shoal: speed against accuracy (${size}², ${String(device.glRenderer)} / ${String(device.cpu)})`);
 writeFileSync(join(out, 'speed-vs-accuracy.svg'), svg);
@@ -271,20 +275,29 @@ function absorptionSection(): string[] {
   ];
 }
 
-/** The caustics' cost, and their error against the reference whose bed the ripples light, beside the evenly lit default's. */
+/** The caustics' cost, and their error against the references whose bed the ripples light, beside the evenly lit bed's: under the default water and the clear lake's. */
 function causticsSection(): string[] {
   const lit = find(CAUSTICS_CONFIG);
   if (!lit) return [];
+  const clear = find(CLEAR_CAUSTICS_CONFIG);
+  const clearEven = find(ABSORPTION_CONFIG);
+  const figures = (s: ImageScore): string => `${s.water.deltaE.toFixed(2)} on the water (MAE ${s.water.mae.toFixed(4)}; whole frame ${s.frame.deltaE.toFixed(2)})`;
   const judged = againstCaustics
-    ? (() => {
-        const [even, focused] = [againstCaustics['Shoal default']!, againstCaustics[CAUSTICS_CONFIG]!];
-        return `Against a reference of the default view whose bed the sun lights through the ripples (the sun's rays traced forward in float64, refracted at the unfiltered normals with Fresnel's transmittance and each facet's catch of the sun, landing on the terrain itself: @shoal/reference's CausticMap), the caustics' ΔE00 is ${focused.water.deltaE.toFixed(2)} on the water (MAE ${focused.water.mae.toFixed(4)}; whole frame ${focused.frame.deltaE.toFixed(2)}), and the default's evenly lit bed ${even.water.deltaE.toFixed(2)} (MAE ${even.water.mae.toFixed(4)}; whole frame ${even.frame.deltaE.toFixed(2)}). `;
-      })()
+    ? `Against a reference of the default view whose bed the sun lights through the ripples (the sun's rays traced forward in float64, refracted at the unfiltered normals with Fresnel's transmittance and each facet's catch of the sun, landing on the terrain itself: @shoal/reference's CausticMap), the caustics' ΔE00 is ${figures(againstCaustics[CAUSTICS_CONFIG]!)}, and the evenly lit bed's ${figures(againstCaustics['Shoal default']!)}: the default water's opacity hides most of the pattern. `
     : '';
+  const judgedClear = againstClearCaustics
+    ? `Under the clear lake's absorbing water (\`${ABSORPTION_CONFIG}\`'s), where the bed shows, against a reference traced with it: the caustics ${figures(againstClearCaustics[CLEAR_CAUSTICS_CONFIG]!)}, the evenly lit bed ${figures(againstClearCaustics[ABSORPTION_CONFIG]!)}. `
+    : '';
+  const costs = `Their cost: ${lit.ratioToFloor.toFixed(2)}× the floor against the default's ${shoal.ratioToFloor.toFixed(2)}×${clear && clearEven ? `, and ${clear.ratioToFloor.toFixed(2)}× against ${clearEven.ratioToFloor.toFixed(2)}× under the clear lake` : ''} (one run).`;
+  // what they give: how much nearer the truth the water comes, where the bed shows best
+  const gain = againstClearCaustics ? againstClearCaustics[ABSORPTION_CONFIG]!.water.deltaE - againstClearCaustics[CLEAR_CAUSTICS_CONFIG]!.water.deltaE : againstCaustics ? againstCaustics['Shoal default']!.water.deltaE - againstCaustics[CAUSTICS_CONFIG]!.water.deltaE : null;
+  const verdict = gain === null ? '' : gain < 0.1
+    ? ` They bring the water ${gain.toFixed(2)} ΔE00 nearer the truth, under a tenth of a just-noticeable difference, for that cost: off by default.`
+    : ` They bring the water ${gain.toFixed(2)} ΔE00 nearer the truth for that cost, beyond the default's budget of 1.35× the floor: off by default, a look to choose.`;
   return [
     '## Caustics',
     '',
-    `\`terrain.setCaustics(water)\` lights the lake bed with the sun as the ripples focus it (issue 17; caustics/caustics.glsl, tested against the sun's rays traced forward in float64). ${judged}Its cost: ${lit.ratioToFloor.toFixed(2)}× the floor against the default's ${shoal.ratioToFloor.toFixed(2)}× (one run). The bed is seen through the default water's opacity, which hides most of the pattern. It is left out of the chart and the tables' Pareto front, whose references light the bed evenly: off by default.${causticReference ? ' The reference: ![caustics](reference-caustics.png)' : ''}`,
+    `\`terrain.setCaustics(water)\` lights the lake bed with the sun as the ripples focus it (issue 17; caustics/caustics.glsl, tested against the sun's rays traced forward in float64). ${judged}${judgedClear}${costs}${verdict} They are left out of the chart and the tables' Pareto front, whose references light the bed evenly.${causticReference ? ' The references: ![caustics](reference-caustics.png)' : ''}${clearCausticReference ? ' ![caustics under the clear lake](reference-caustics-clear-lake.png)' : ''}`,
     '',
   ];
 }

@@ -20,6 +20,9 @@ export interface Configuration {
 export const ABSORPTION_CONFIG = 'absorption';
 /** The configuration with caustics on the lake bed, judged against its own reference. */
 export const CAUSTICS_CONFIG = 'caustics';
+/** The same caustics under the absorbing water (ABSORPTION_CONFIG's, the demo's clear lake), where the bed shows: judged against a reference of their own. */
+export const CLEAR_CAUSTICS_CONFIG = 'caustics, clear lake';
+const CLEAR_LAKE = { absorption: [0.45, 0.12, 0.07] as [number, number, number], waterOpacity: 0 };
 
 export function configurations(quick: boolean): Configuration[] {
   const shoal = (name: string, water: WaterSystemOptions = {}, segments?: number): Configuration => ({ name, kind: 'shoal', water, ...(segments ? { segments } : {}) });
@@ -56,10 +59,11 @@ export function configurations(quick: boolean): Configuration[] {
     shoal('shore foam 0.6', { shorelineWidth: 0.25, shoreFoam: 0.6 }),
     // Beer–Lambert absorption (issue 17), the demo's clear lake's: its cost, and (cli.ts) its
     // error against a reference traced with the same absorption over each ray's own path
-    shoal(ABSORPTION_CONFIG, { absorption: [0.45, 0.12, 0.07], waterOpacity: 0 }),
+    shoal(ABSORPTION_CONFIG, CLEAR_LAKE),
     // caustics on the lake bed (issue 17): their cost, and (cli.ts) their error against a reference
     // whose bed the ripples light
     { name: CAUSTICS_CONFIG, kind: 'shoal', water: {}, caustics: 1 },
+    { name: CLEAR_CAUSTICS_CONFIG, kind: 'shoal', water: CLEAR_LAKE, caustics: 1 },
     // what baking the terrain's heights once buys (the default bakes them)
     { name: 'terrain heights per vertex', kind: 'shoal', water: {}, terrain: { bakeHeights: false } },
   ];

@@ -76,7 +76,9 @@ export class LakeReference {
     let top = -Infinity;
     for (const h of this.grid) top = Math.max(top, h);
     this.top = top + 4 * (scene.terrain.size / gridCells);
-    if (scene.water.caustics !== undefined) this.caustics = this.causticMap(causticOptions);
+    const strength = scene.water.caustics;
+    if (strength !== undefined && !(strength >= 0 && strength <= 1)) throw new RangeError(`LakeReference: water.caustics must be in [0, 1], got ${strength}`);
+    if (strength !== undefined) this.caustics = this.causticMap(causticOptions);
   }
 
   /** The caustics over every bed node under the water (see ./causticMap.ts). */
@@ -98,6 +100,7 @@ export class LakeReference {
         deepest = Math.max(deepest, w.level - h);
       }
     }
+    if (deepest === 0) throw new RangeError('LakeReference: water.caustics is set, but no bed lies under the water');
     // a grid cell's width around the wet nodes: the true shore lies between nodes
     const pad = this.scene.terrain.size / cells;
     return new CausticMap({

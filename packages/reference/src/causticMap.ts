@@ -20,7 +20,7 @@ export interface CausticMapOptions {
 
 /** What the map needs of the scene: the surface, the sun and the bed. */
 export interface CausticLight {
-  /** The square of bed to light, world (x, z): everything under the water there. */
+  /** The square of bed to light, world (x, z): it must hold all the water whose light lands there (light entering farther out is not traced). */
   bounds: { x0: number; z0: number; x1: number; z1: number };
   /** The water's plane height. */
   level: number;
@@ -115,6 +115,7 @@ export class CausticMap {
         const n = light.normalAt(x, z);
         const cosI = dot(n, light.sun);
         if (cosI <= 0) continue; // a facet turned from the sun catches none of it
+        // (from air into water a ray always crosses: no total internal reflection)
         const ray = refracted(incident, n, 1 / light.ior)!;
         const length = Math.hypot(ray[0], ray[1], ray[2]);
         const hit = light.bedHit(origin, [ray[0] / length, ray[1] / length, ray[2] / length]);
@@ -123,11 +124,12 @@ export class CausticMap {
         if (hit && splat(rippled, hit[0], hit[2], power)) rippledTotal += power;
       }
     }
-    // where flat water lights a cell only by the tail of a splat, the ratio is noise: below a
-    // hundredth of a full cell's light the cell keeps even light
+    // where flat water lights a cell only in part (the tail of a splat, a shadow's or the grid's
+    // edge), the ratio of two partial sums is noise: below half a full cell's light the cell keeps
+    // even light
     const full = flatPower * per * per;
     this.ratio = new Float64Array(this.columns * this.rows);
-    for (let k = 0; k < this.ratio.length; k++) this.ratio[k] = flat[k]! > 0.01 * full ? rippled[k]! / flat[k]! : 1;
+    for (let k = 0; k < this.ratio.length; k++) this.ratio[k] = flat[k]! > 0.5 * full ? rippled[k]! / flat[k]! : 1;
     this.rippledTotal = rippledTotal;
     this.flatTotal = flatTotal;
   }
