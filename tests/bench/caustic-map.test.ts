@@ -38,7 +38,7 @@ function power(x: number, z: number): number {
   return ((cosI / n[1]) * fresnelTransmittance(cosI, 1, IOR)) / (SUN[1] * fresnelTransmittance(SUN[1], 1, IOR));
 }
 // the first focus for this light lies at about 0.13–0.15 noise cells (caustics/caustics.glsl:
-// 0.0275–0.030 over slope · s · 7, s ≈ 0.70 here): half of that, and twenty times it
+// 0.0275–0.030 over slope · s · 7, s ≈ 0.70 here): half of that, and about nine times it
 const SHALLOW = 0.07;
 const DEEP = 1.2;
 
@@ -71,7 +71,7 @@ describe('the reference\'s caustics, traced forward (issue 17)', () => {
 
   it.each([
     ['before the first focus', SHALLOW],
-    ['twenty times deeper, past the folds', DEEP],
+    ['nine times the first focus deep, past the folds', DEEP],
   ])('conserves the light %s: the bed\'s mean light is the power the surface lets through, within 0.5%%', (_, depth) => {
     const map = new CausticMap(flatBed(depth), { cell: 0.02, raysPerCell: 2 });
     // the light moves sideways by at most a ray's run under this depth: an inset of one noise cell keeps what enters and leaves the inner square in balance

@@ -176,15 +176,24 @@ describe("reflectionGrids 'auto': a user's plane grid, thinned in the mirror", (
     const water = new WaterSystem({ size: 60 });
     const mirrorGeometry = () => frame(water, mesh).drawnWith.find((d) => d.mirror)!.geometry;
     const first = mirrorGeometry();
-    // a new position attribute (version 0 again) and a colour attribute added after the first frame
+    // a colour attribute added after the first frame
+    const count = mesh.geometry.attributes.position!.count;
+    mesh.geometry.setAttribute('color', new THREE.BufferAttribute(new Float32Array(count * 3).fill(0.5), 3));
+    const coloured = mirrorGeometry();
+    expect(coloured).not.toBe(first);
+    expect(coloured.attributes.color!.getX(7)).toBe(0.5);
+    // and taken away again
+    mesh.geometry.deleteAttribute('color');
+    const plain = mirrorGeometry();
+    expect(plain).not.toBe(coloured);
+    expect(plain.attributes.color).toBeUndefined();
+    // a new position attribute (its version 0 again, as the one it replaces may be)
     const moved = mesh.geometry.attributes.position!.clone();
     for (let i = 0; i < moved.count; i++) moved.setY(i, moved.getY(i) + 2);
     mesh.geometry.setAttribute('position', moved);
-    mesh.geometry.setAttribute('color', new THREE.BufferAttribute(new Float32Array(moved.count * 3).fill(0.5), 3));
     const second = mirrorGeometry();
-    expect(second).not.toBe(first);
+    expect(second).not.toBe(plain);
     expect(second.attributes.position!.getY(0)).toBe(moved.getY(0));
-    expect(second.attributes.color!.getX(7)).toBe(0.5);
     // the index rewritten in place (its version moves): no longer the grid its parameters say
     const index = mesh.geometry.index!;
     index.setX(0, 5);
@@ -223,6 +232,15 @@ describe("reflectionGrids 'auto': a user's plane grid, thinned in the mirror", (
     const source = mesh.geometry;
     const water = new WaterSystem({ size: 60 });
     const standIn = frame(water, mesh).drawnWith.find((d) => d.mirror)!.geometry;
+    // while the stand-ins are swapped in: an object met after the grid whose userData throws
+    const trap = new THREE.Object3D();
+    Object.defineProperty(trap.userData, 'shoalReflectionProxy', { get: () => { throw new Error('a userData that throws in the swap'); } });
+    const trapped = sceneWith(water, mesh, trap);
+    expect(() => kit.renderer.render(trapped, camera)).toThrow('a userData that throws in the swap');
+    expect(mesh.geometry).toBe(source);
+    trapped.remove(trap);
+    kit.renderer.setRenderTarget(null);
+    // and while drawing
     mesh.onBeforeRender = (_r, _s, drawnFor) => {
       if (drawnFor !== camera) throw new Error('a user callback that throws in the mirror');
     };

@@ -291,9 +291,11 @@ function causticsSection(): string[] {
   const costs = `Their cost: ${lit.ratioToFloor.toFixed(2)}× the floor against the default's ${shoal.ratioToFloor.toFixed(2)}×${clear && clearEven ? `, and ${clear.ratioToFloor.toFixed(2)}× against ${clearEven.ratioToFloor.toFixed(2)}× under the clear lake` : ''} (one run).`;
   // what they give: how much nearer the truth the water comes, where the bed shows best
   const gain = againstClearCaustics ? againstClearCaustics[ABSORPTION_CONFIG]!.water.deltaE - againstClearCaustics[CLEAR_CAUSTICS_CONFIG]!.water.deltaE : againstCaustics ? againstCaustics['Shoal default']!.water.deltaE - againstCaustics[CAUSTICS_CONFIG]!.water.deltaE : null;
-  const verdict = gain === null ? '' : gain < 0.1
-    ? ` They bring the water ${Math.abs(gain) < 0.005 ? '0.00' : gain.toFixed(2)} ΔE00 nearer the truth, under a tenth of a just-noticeable difference, for that cost: off by default. (From this view, at this size, a pixel of the bed spans most of the pattern: the terrain filters the ripples to its pixel and the reference integrates over it, so both come near even light; a closer view, not yet in the bench, would judge the pattern itself.)`
-    : ` They bring the water ${gain.toFixed(2)} ΔE00 nearer the truth for that cost, beyond the default's budget of 1.35× the floor: off by default, a look to choose.`;
+  const cost = (clear ?? lit).ratioToFloor;
+  const verdict = gain === null ? ''
+    : gain <= -0.1 ? ` They take the water ${(-gain).toFixed(2)} ΔE00 further from the truth, for that cost: off by default.`
+    : gain < 0.1 ? ` They move the water's error by ${Math.abs(gain) < 0.005 ? '0.00' : Math.abs(gain).toFixed(2)} ΔE00, under a tenth of a just-noticeable difference, for that cost: off by default. (From this view, at this size, a pixel of the bed spans most of the pattern: the terrain filters the ripples to its pixel and the reference integrates over it, so both come near even light; a closer view, not yet in the bench, would judge the pattern itself.)`
+    : ` They bring the water ${gain.toFixed(2)} ΔE00 nearer the truth, at ${cost.toFixed(2)}× the floor${cost > 1.35 ? ", beyond the default's budget of 1.35×: off by default, a look to choose" : ': within the default\'s budget of 1.35×'}.`;
   return [
     '## Caustics',
     '',

@@ -46,9 +46,9 @@ const defaultBeforeCompile = Material.prototype.onBeforeCompile;
  */
 function thinnable(material: Material | Material[]): boolean {
   if (Array.isArray(material)) return material.every(thinnable);
-  const m = material as Material & { isShaderMaterial?: boolean; isNodeMaterial?: boolean; positionNode?: unknown; vertexNode?: unknown; wireframe?: boolean; flatShading?: boolean };
+  const m = material as Material & { isShaderMaterial?: boolean; isNodeMaterial?: boolean; positionNode?: unknown; vertexNode?: unknown; geometryNode?: unknown; wireframe?: boolean; flatShading?: boolean };
   if (m.isShaderMaterial || m.onBeforeCompile !== defaultBeforeCompile || m.wireframe || m.flatShading) return false;
-  return !(m.isNodeMaterial && (m.positionNode || m.vertexNode));
+  return !(m.isNodeMaterial && (m.positionNode || m.vertexNode || m.geometryNode));
 }
 
 /**
@@ -62,12 +62,12 @@ function thinnable(material: Material | Material[]): boolean {
  * range, or a skinned mesh, is left whole. The stand-in follows the source: refilled where an
  * attribute's version moves, made again where an attribute or the index is replaced, added or
  * removed (and dropped if the grid no longer qualifies); freed with the source (its 'dispose'
- * event), by release(), or by dispose().
+ * event), by release(), or by dispose(), which also let go of the sources' listeners.
  */
 export class GridStandIns {
   private readonly standIns = new WeakMap<BufferGeometry, StandIn>();
-  /** The stand-in geometries made in this generation, to free them (they hold nothing of the sources). */
-  private readonly made = new Set<BufferGeometry>();
+  /** The stand-in geometries made in this generation, each with its source held weakly, to free them and let go of their sources. */
+  private readonly made = new Map<BufferGeometry, WeakRef<BufferGeometry>>();
   private generation = 0;
 
   /** The stand-in geometry `object` is drawn with in the mirror, or null: it is not such a grid. */
@@ -88,7 +88,15 @@ export class GridStandIns {
   /** Frees every stand-in made so far (their GPU buffers, by three's 'dispose' event on each); the next frames make them again. */
   release(): void {
     if (this.made.size === 0) return;
-    for (const geometry of this.made) geometry.dispose();
+    for (const [geometry, source] of this.made) {
+      const alive = source.deref();
+      const standIn = alive && this.standIns.get(alive);
+      if (alive && standIn) {
+        alive.removeEventListener('dispose', standIn.onDispose as never);
+        this.standIns.delete(alive);
+      }
+      geometry.dispose();
+    }
     this.made.clear();
     this.generation++;
   }
@@ -160,7 +168,7 @@ export class GridStandIns {
     };
     source.addEventListener('dispose', standIn.onDispose as never);
     this.standIns.set(source, standIn);
-    this.made.add(geometry);
+    this.made.set(geometry, new WeakRef(source));
     this.refill(source, standIn);
     return standIn;
   }
@@ -188,11 +196,11 @@ export class GridStandIns {
       standIn.versions[a] = version;
       moved = true;
     }
-    if (!moved) return;
-    if (!source.boundingBox) source.computeBoundingBox();
-    if (!source.boundingSphere) source.computeBoundingSphere();
-    (geometry.boundingBox ??= source.boundingBox!.clone()).copy(source.boundingBox!);
-    (geometry.boundingSphere ??= source.boundingSphere!.clone()).copy(source.boundingSphere!);
+    // the bounds every frame (the user may recompute them later): two copies, nothing allocated
+    if (moved && !source.boundingBox) source.computeBoundingBox();
+    if (moved && !source.boundingSphere) source.computeBoundingSphere();
+    if (source.boundingBox) (geometry.boundingBox ??= source.boundingBox.clone()).copy(source.boundingBox);
+    if (source.boundingSphere) (geometry.boundingSphere ??= source.boundingSphere.clone()).copy(source.boundingSphere);
   }
 }
 
@@ -204,7 +212,11 @@ function gridOf(geometry: BufferGeometry): PlaneParameters | null {
   if (!Number.isInteger(w) || !Number.isInteger(h) || w! < GRID_STAND_IN_MIN_SEGMENTS || h! < GRID_STAND_IN_MIN_SEGMENTS) return null;
   const position = geometry.attributes.position;
   if (!position || position.count !== (w! + 1) * (h! + 1) || geometry.index?.count !== w! * h! * 6) return null;
-  for (const name in geometry.attributes) if (geometry.attributes[name]!.count !== position.count) return null;
+  // every attribute the grid's own per vertex, and on the CPU (a storage attribute is written on the GPU)
+  for (const name in geometry.attributes) {
+    const attribute = geometry.attributes[name] as BufferAttribute & { isStorageBufferAttribute?: boolean };
+    if (attribute.count !== position.count || attribute.isStorageBufferAttribute) return null;
+  }
   if (geometry.groups.length > 0 || Object.keys(geometry.morphAttributes).length > 0) return null;
   if (geometry.drawRange.start !== 0 || geometry.drawRange.count !== Infinity) return null;
   // and its cells are still PlaneGeometry's (read once, as the stand-in is made)

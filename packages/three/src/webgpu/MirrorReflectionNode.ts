@@ -66,7 +66,8 @@ class MirrorPassNode extends Node {
   private readonly region = new Vector4();
   private readonly cull = new SideCull();
   private readonly proxies = new ReflectionProxies();
-  private readonly grids = new GridStandIns();
+  /** Coarser copies of users' plane grids (WaterSystem's reflectionGrids). */
+  readonly grids = new GridStandIns();
   private readonly ignores = (object: Object3D): boolean => this.surface.ignores(object);
 
   constructor(private readonly output: MirrorReflectionNode, private readonly surface: MirroredSurface) {
@@ -174,6 +175,11 @@ export class MirrorReflectionNode extends TextureNode {
   /** A pass's target is given up: sample the placeholder if it was this one's image. */
   released(target: RenderTarget): void {
     if (this.value === target.texture) this.value = this.placeholder.texture;
+  }
+
+  /** Frees the coarser copies of users' plane grids it has made (reflectionGrids turned off); the next pass makes what it needs. */
+  releaseGridStandIns(): void {
+    this.pass.grids.release();
   }
 
   /** What the last pass did (see MirrorPassReport). */

@@ -4,7 +4,7 @@
 // only the plumbing water.frag.glsl does for WebGLRenderer: uniforms in, the two lookups, the
 // composite out.
 import { Color, DepthTexture, DoubleSide, Matrix3, Matrix4, MeshBasicNodeMaterial, Vector2, Vector3 } from 'three/webgpu';
-import { abs, cameraProjectionMatrix, clamp, cameraViewMatrix, distance, dot, float, floor, fract, fwidth, length, mat3, max, min, mix, smoothstep, normalize, reflect, refract, screenSize, screenUV, select, uniform, varying, vec2, vec3, vec4, viewport, viewportDepthTexture, viewportTexture, viewportUV, modelWorldMatrix, positionLocal } from 'three/tsl';
+import { abs, cameraProjectionMatrix, cameraViewMatrix, distance, dot, float, floor, fract, fwidth, length, mat3, max, min, mix, smoothstep, normalize, reflect, refract, screenSize, screenUV, select, uniform, varying, vec2, vec3, vec4, viewport, viewportDepthTexture, viewportTexture, viewportUV, modelWorldMatrix, positionLocal } from 'three/tsl';
 import type { WaterEnvironment } from '../WaterEnvironment.js';
 import type { FresnelMode, WaterMaterialOptions } from '../WaterMaterial.js';
 import { checkChoice, checkNumber } from '../options.js';
@@ -350,12 +350,11 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
     // shoreline: the mean of the pixel's and of each opposite pair of its four neighbours whose two
     // both lie near its own (within the shoreline's width, or a pixel and a half of the surface: a
     // bank up to 45°), so a ramp's mean stays its centre's and a silhouette's far side is left out;
-    // taps kept inside the view. The copy is the opaque pass's depth buffer, read out on
+    // a pair reaching past the view's edge is left out too (a split screen's seam). The copy is the opaque pass's depth buffer, read out on
     // SwiftShader up to ±0.03 off in water depth at 40 units (the separate pass's float depth,
     // ±0.01): read at one pixel, the fade stepped by that much (WebGL's copy reads one pixel).
     const copiedWaterDepth = (underPlane: (depth: NodeValue, point: NodeValue) => NodeValue): NodeValue => {
       const texel = vec2(1, 1).div((viewport as NodeValue).zw);
-      const inView = (uv: NodeValue): NodeValue => clamp(uv, texel.mul(0.5), vec2(1, 1).sub(texel.mul(0.5)));
       const at = (uv: NodeValue): NodeValue => {
         const depth = opaqueDepth().sample(inCopy(uv)).x;
         return underPlane(depth, pointAt(uv, depth, u.cameraProjectionInverse));
@@ -366,9 +365,11 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
       let count: NodeValue = float(1);
       for (const step of [vec2(1, 0), vec2(0, 1)]) {
         const offset = texel.mul(step);
-        const a = at(inView((viewportUV as NodeValue).add(offset)));
-        const b = at(inView((viewportUV as NodeValue).sub(offset)));
-        const both = abs(a.sub(centre)).lessThan(near).and(abs(b.sub(centre)).lessThan(near));
+        const [up, down] = [(viewportUV as NodeValue).add(offset), (viewportUV as NodeValue).sub(offset)];
+        const inView = dot(step, up).lessThan(1).and(dot(step, down).greaterThan(0));
+        const a = at(up);
+        const b = at(down);
+        const both = inView.and(abs(a.sub(centre)).lessThan(near)).and(abs(b.sub(centre)).lessThan(near));
         sum = sum.add(select(both, a.add(b), float(0)));
         count = count.add(select(both, float(2), float(0)));
       }

@@ -273,6 +273,7 @@ export class WaterSystem extends Object3D implements CoplanarWater {
     const on = checkReflectionGrids(OWNER, value);
     if (on === this.thinGrids) return;
     this.thinGrids = on;
+    if (!on) this.mirror?.releaseGridStandIns();
     // what the mirror draws changed: 'onChange' draws it again
     this.invalidate();
   }
