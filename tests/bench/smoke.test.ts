@@ -65,7 +65,7 @@ it('bench --quick writes well-formed results.json, chart (SVG and PNG) and table
   expect(readFileSync(join(out, 'speed-vs-accuracy-webgpu.svg'), 'utf8')).toContain('three Water2Mesh');
   // and the user-like scene on WebGPURenderer, beside WaterMesh and Water2Mesh, with the WebGL scene's goals
   const gpuUser = results.userScene.webgpu;
-  expect(gpuUser.results.map((r: { name: string }) => r.name)).toEqual(['floor (no water)', 'Shoal (WebGPU)', "Shoal (WebGPU), three's reflector()", 'Shoal (WebGPU), screen-space reflection', 'three WaterMesh', 'three Water2Mesh', 'floor, still camera', "Shoal (WebGPU) 'onChange', still camera"]);
+  expect(gpuUser.results.map((r: { name: string }) => r.name)).toEqual(['floor (no water)', 'Shoal (WebGPU)', 'Shoal (WebGPU), whole grids in the reflection', "Shoal (WebGPU), three's reflector()", 'Shoal (WebGPU), screen-space reflection', 'three WaterMesh', 'three Water2Mesh', 'floor, still camera', "Shoal (WebGPU) 'onChange', still camera"]);
   const gpuSource = (name: string) => gpuUser.results.find((r: { name: string }) => r.name === name).reflectionSource;
   expect([gpuSource('Shoal (WebGPU)'), gpuSource('Shoal (WebGPU), screen-space reflection'), gpuSource('three Water2Mesh')]).toEqual(['planar pass', 'screen space', null]);
   for (const r of gpuUser.results) expect(Number.isFinite(r.cpuMedianMs) && r.cpuMedianMs > 0).toBe(true);

@@ -88,9 +88,9 @@ it.each([['WebGL', webgl.createTerrain], ['WebGPU', webgpu.createTerrain]] as co
   expect(clone.userData.shoalReflectionProxy).toBe(clone.reflectionProxy);
   expect(source.userData.shoalReflectionProxy).toBe(source.reflectionProxy);
   expect(clone.children.filter((c) => c.name === 'ShoalTerrain.reflection')).toHaveLength(1);
-  // a shallow copy has no stand-in
+  // a shallow copy has no stand-in: marked to be drawn whole (null), not thinned as a user's grid (its heights are read per vertex)
   const shallow = (create() as typeof source).copy(source as never, false);
-  expect([shallow.reflectionProxy, shallow.userData.shoalReflectionProxy]).toEqual([null, undefined]);
+  expect([shallow.reflectionProxy, shallow.userData.shoalReflectionProxy]).toEqual([null, null]);
   // the stand-in's material (its own, for baked heights) shares the terrain's uniforms: a live
   // change reaches the reflection too
   const baked = create({ segments: 96 }) as typeof source;

@@ -9,13 +9,13 @@ export const QUALITY_PROFILES: readonly QualityProfile[] = [
   {
     "name": "Shoal default",
     "error": 1.498,
-    "ratio": 1.084,
+    "ratio": 1.202,
     "options": {}
   },
   {
     "name": "targets 1/4",
     "error": 1.452,
-    "ratio": 1.084,
+    "ratio": 1.276,
     "options": {
       "resolutionScale": 0.25
     }

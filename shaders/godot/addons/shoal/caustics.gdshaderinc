@@ -13,9 +13,8 @@
 // folds and one x no longer gives the light, so the depth is held below the first focus, at
 // SHOAL_CAUSTICS_FOCUS / (slope · s · (2^octaves − 1)), s the run's change per unit tilt of a flat
 // normal (float64 put the first focus at 0.0275–0.030 over that, for four suns 0°–72° from the
-// zenith), and the held pattern carried on down the rest of the depth by the flat ray's run, so
-// it lies where the light that makes it entered (a rigid shift: no light made or lost). Ripples
-// finer than the pixel are filtered out (water/ripple-normal.glsl): towards 1.
+// zenith), then shifted by the flat run over the rest of the depth. Ripples finer than the pixel
+// are filtered out (water/ripple-normal.glsl): towards 1.
 // in:  q — the bed point in the ripples' noise space (as the water's q); t — their slice; slope —
 //      normalStrength · rippleScale; footprint ≥ 0 — the pixel in noise cells; depth — below the
 //      surface, in noise cells; sun — unit, towards the sun, in the plane's frame (y up); ior ≥ 1
@@ -49,7 +48,6 @@ float shoal_caustics(vec2 q, float t, float slope, float footprint, float depth,
   vec3 tiltedZ = refract(-sun, normalize(vec3(0.0, 1.0, -tilt)), 1.0 / ior);
   float s = max(length(tiltedX.xz / -tiltedX.y - flatRun), length(tiltedZ.xz / -tiltedZ.y - flatRun)) / tilt;
   float held = min(depth, SHOAL_CAUSTICS_FOCUS / max(slope * s * (exp2(float(SHOAL_FBM_FILTERED_OCTAVES)) - 1.0), 1e-9));
-  // where the held pattern's light lands, carried on by the flat run below the held depth
   vec2 p = q - (depth - held) * flatRun;
   vec2 x = q - depth * flatRun;
   for (int i = 0; i < 2; i++) {
