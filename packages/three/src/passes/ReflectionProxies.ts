@@ -15,8 +15,8 @@ import type { GridStandIns } from './GridStandIns.js';
 export class ReflectionProxies {
   /** How many objects the last swap() replaced. */
   count = 0;
-  /** How many meshes the last swap() drew with a grid's stand-in geometry. */
-  gridCount = 0;
+  /** How many meshes the last swap() draws with a grid's stand-in geometry (restore() puts them back). */
+  private gridCount = 0;
   /** Coarser copies of users' plane grids, or null: none (WaterSystem's reflectionGrids). */
   grids: GridStandIns | null = null;
   private readonly gridMeshes: Mesh[] = [];

@@ -124,8 +124,7 @@ class MirrorPassNode extends Node {
     const drawCallsBefore = renderer.info.render.drawCalls;
     drawWaterPass(renderer, scene, mirror, target, material, this.surface, () => {
       // stand-ins serve the mirror from above only: from below it mirrors the bed, drawn whole
-      // (turned off, the copies are freed)
-      if (!this.surface.thinGrids) this.grids.release();
+      // (turned off, WaterSystem.reflectionGrids has freed the copies)
       this.proxies.grids = this.surface.thinGrids ? this.grids : null;
       if (cameraInFront) this.proxies.swap(scene);
       // with the oblique near plane three's frustum test leaves out what lies wholly beyond the plane
