@@ -63,7 +63,7 @@ const smoothstep = (a: number, b: number, x: number): number => {
   return t * t * (3 - 2 * t);
 };
 
-const CASES = [10, 40, 160].flatMap((distance) => [[distance, 'reuse', 0.5], [distance, 'separate', 1]] as const);
+const CASES = [10, 40, 160].flatMap((distance) => [[distance, 'reuse', 0.5], [distance, 'separate', 1], [distance, 'separate', 0.5]] as const);
 describe.each(CASES)('the shoreline seen from %i units away (%s refraction, targets %f)', (distance, refraction, resolutionScale) => {
   const camera = cameraAt(distance);
   // the pixel pairs that straddle the shore (x = 0 between their surface points)
@@ -87,8 +87,10 @@ describe.each(CASES)('the shoreline seen from %i units away (%s refraction, targ
     expect(before).toBeGreaterThan(0.08);
     // the fade spans at least six pixels (smoothstep's steepest step over six: a quarter of the
     // whole change), far away too: measured 26%, 19% and 17% at 10, 40 and 160 ('reuse'; 'separate'
-    // alike). A separate pass at half the view's size leaves a ring a texel wide at the shore
-    // (its texel there was clipped away: nothing drawn, deep water): 100% there, not fixed yet.
+    // alike). A separate pass at half the view's size clips away the land above the water, so its
+    // texels at the shore hold nothing: read as deep water they left a ring a texel wide there
+    // (66–100% of the hard line); the shader counts them as land beside a bank reaching the
+    // surface: measured 25%, 20% and 8%
     expect(after).toBeLessThan(0.3 * before);
   });
 });

@@ -71,12 +71,13 @@ export interface WaterMaterialOptions {
    * the land without a hard line at any distance. The depth is the refraction's (the opaque
    * pass's with 'reuse', the separate pass's own); from below, or a frame with no depth to be
    * had (a logarithmic or reversed depth buffer, headless-gl's canvas), the line stays hard
-   * (WaterSystem.lastFrame.softShore says which). A 'separate' refraction at a fraction of the
-   * view's size leaves a ring a texel wide at the shore (its depth there was clipped away): on
-   * WebGLRenderer use 'reuse' (the default) or resolutionScale 1 with it. Default 0: off. On
-   * WebGPURenderer with either refraction ('separate' with resolutionScale 1, for the same ring:
-   * quality 'auto''s profile draws at 1/4); with 'reuse' there the copy of the opaque pass's depth
-   * is read at the pixel and its four neighbours (docs/webgpu.md).
+   * (WaterSystem.lastFrame.softShore says which). The depth is read at the four texels around the
+   * pixel: a 'separate' refraction at a fraction of the view's size clips away the land above the
+   * water, so its texels at the shore hold nothing, and they count as land beside a bank that
+   * reaches the surface (read as deep water they left a ring a texel wide at the shore). Default
+   * 0: off. On WebGPURenderer with either refraction ('separate' with resolutionScale 1 there, for
+   * that ring: quality 'auto''s profile draws at 1/4); with 'reuse' there the copy of the opaque
+   * pass's depth is read at the pixel and its four neighbours (docs/webgpu.md).
    */
   shorelineWidth?: number;
   /**

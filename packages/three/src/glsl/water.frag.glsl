@@ -140,6 +140,43 @@ vec3 shoal_filteredBehindView(vec2 uv, vec2 texel) {
 }
 #endif
 
+#ifdef SHOAL_SHORELINE
+// The water depth under the surface point `surface` (view space; `up` the plane's normal in it)
+// from the four depth texels around uv, weighted bilinearly, and the bed's colour over the texels
+// that hold one (`bare`). .x: over the texels that hold a bed (1e20 where none does); .y: with
+// those that hold nothing counted as depth 0, as land; .z: the shallowest bed among them. A
+// separate pass clips away the land above the water, so at a fraction of the view's size its
+// texels at the shore hold nothing: read as deep water they left a ring a texel wide there.
+vec3 shoal_shoreDepths(vec2 uv, vec2 texel, vec3 surface, vec3 up, out vec3 bare) {
+  vec2 p = uv / texel - 0.5;
+  vec2 f = fract(p);
+  vec2 base = (floor(p) + 0.5) * texel;
+  vec4 weight;
+  vec4 water;
+  vec4 holds;
+  float shallowest = 1e20;
+  bare = vec3(0.0);
+  for (int k = 0; k < 4; k++) {
+    vec2 corner = vec2(float(k == 1 || k == 3), float(k >= 2));
+    vec2 at = base + corner * texel;
+    float depth = texture2D(behindDepthMap, at).x;
+    vec2 along = mix(1.0 - f, f, corner);
+    weight[k] = along.x * along.y;
+    holds[k] = depth < 1.0 ? 1.0 : 0.0;
+    water[k] = depth < 1.0 ? dot(surface - shoal_viewFromDepth(at, depth, vec2(2.0, -1.0), behindProjectionInverse), up) : 0.0;
+    if (depth < 1.0) shallowest = min(shallowest, water[k]);
+    bare += weight[k] * holds[k] * shoal_refractionColor(at);
+  }
+  float held = dot(weight, holds);
+  if (held < 1e-3) {
+    bare = shoal_refractionColor(uv);
+    return vec3(1e20);
+  }
+  bare /= held;
+  return vec3(dot(weight, water) / held, dot(weight, water), shallowest);
+}
+#endif
+
 #ifdef SHOAL_TRACED_LOOKUPS
 // Where the reflection target holds what the facet's onward reflected ray meets: the ray from this
 // point (`from`, a world offset from the surface origin) is followed to the distance the target's
@@ -358,10 +395,18 @@ void main() {
   if (!below && behindDepthBound > 0.5 && refractionSource > 0.5) {
     vec2 straight = shoal_projectiveUV(vShoalRefractionClip);
     vec3 surfaceView = mat3(viewMatrix) * -vShoalToEye;
-    float depth = texture2D(behindDepthMap, straight).x >= 1.0 ? 1e20 : dot(surfaceView - shoal_behindView(straight), mat3(viewMatrix) * planeNormal);
+    vec3 bare;
+    vec3 depths = shoal_shoreDepths(straight, refractionTexel, surfaceView, mat3(viewMatrix) * planeNormal, bare);
+    // a texel that holds nothing is the land beside the shore where a bed beside it lies within a
+    // texel and a half's change of depth of the surface (the bank reaching 0 there) and within the
+    // fade's widest band; beside deeper beds (a silhouette's far side) it is left out
+    vec2 texelsPerPixel = fwidth(straight) / refractionTexel;
+    float perTexel = fwidth(depths.x) / max(max(texelsPerPixel.x, texelsPerPixel.y), 1e-6);
+    bool land = depths.z < min(1.5 * perTexel, max(shorelineWidth, 6.0 * length(fwidth(vShoalGround))));
+    float depth = land ? depths.y : depths.x;
     float perPixel = min(fwidth(depth), length(fwidth(vShoalGround)));
     float fade = smoothstep(0.0, max(shorelineWidth, 6.0 * perPixel), depth);
-    shaded = mix(shoal_refractionColor(straight), shaded, fade);
+    shaded = mix(bare, shaded, fade);
     // foam in patches across the band (water/shore-foam.glsl), a white surface lit by the sun and the sky
     if (shoreFoam > 0.0) {
       vec3 foamLit = 0.85 * (sunColor * max(dot(planeNormal, sun), 0.0) + 0.5 * shoal_waterSky(planeNormal));
