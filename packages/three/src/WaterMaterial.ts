@@ -71,11 +71,11 @@ export interface WaterMaterialOptions {
    * the land without a hard line at any distance. The depth is the refraction's (the opaque
    * pass's with 'reuse', the separate pass's own); from below, or a frame with no depth to be
    * had (a logarithmic or reversed depth buffer, headless-gl's canvas), the line stays hard
-   * (WaterSystem.lastFrame.softShore says which). The depth is read at the four texels around the
-   * pixel: a 'separate' refraction at a fraction of the view's size clips away the land above the
-   * water, so its texels at the shore hold nothing, and they count as land beside a bank that
-   * reaches the surface (read as deep water they left a ring a texel wide at the shore). Default
-   * 0: off. On WebGPURenderer with either refraction ('separate' with resolutionScale 1 there, for
+   * (WaterSystem.lastFrame.softShore says which). A 'separate' refraction at a fraction of the
+   * view's size clips away the land above the water, so its texels at the shore hold nothing:
+   * there the depth is read at the four texels around the pixel, and one that holds nothing
+   * beside a shallow bed counts as land (read as deep water they left a ring a texel wide at the
+   * shore; measured on a ramp at half size). Default 0: off. On WebGPURenderer with either refraction ('separate' with resolutionScale 1 there, for
    * that ring: quality 'auto''s profile draws at 1/4); with 'reuse' there the copy of the opaque
    * pass's depth is read at the pixel and its four neighbours (docs/webgpu.md).
    */
@@ -123,6 +123,8 @@ export interface WaterUniforms {
   shorelineWidth: IUniform<number>;
   /** The shore foam's cover at the waterline. */
   shoreFoam: IUniform<number>;
+  /** 1 where the depth behind is a separate pass's at a fraction of the view's size, read at the four texels around the pixel. */
+  shoreGathers: IUniform<number>;
   behindDepthMap: IUniform<Texture | null>;
   behindProjectionInverse: IUniform<Matrix4>;
   behindDepthBound: IUniform<number>;
@@ -207,6 +209,7 @@ export class WaterMaterial extends ShaderMaterial {
       absorption: { value: o.absorption },
       shorelineWidth: { value: o.shorelineWidth },
       shoreFoam: { value: o.shoreFoam },
+      shoreGathers: { value: 0 },
       behindDepthMap: { value: null },
       behindProjectionInverse: { value: new Matrix4() },
       behindDepthBound: { value: 0 },

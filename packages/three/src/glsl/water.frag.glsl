@@ -72,6 +72,8 @@ uniform vec3 absorption;
 // and the foam's cover at the waterline
 uniform float shorelineWidth;
 uniform float shoreFoam;
+// 1: the depth behind is a separate pass's at a fraction of the view's size (its texels at the shore hold nothing)
+uniform float shoreGathers;
 #endif
 
 #if defined(SHOAL_ABSORPTION) || defined(SHOAL_TRACED_LOOKUPS) || defined(SHOAL_SHORELINE)
@@ -151,9 +153,9 @@ vec3 shoal_shoreDepths(vec2 uv, vec2 texel, vec3 surface, vec3 up, out vec3 bare
   vec2 p = uv / texel - 0.5;
   vec2 f = fract(p);
   vec2 base = (floor(p) + 0.5) * texel;
-  vec4 weight;
-  vec4 water;
-  vec4 holds;
+  vec4 weight = vec4(0.0);
+  vec4 water = vec4(0.0);
+  vec4 holds = vec4(0.0);
   float shallowest = 1e20;
   bare = vec3(0.0);
   for (int k = 0; k < 4; k++) {
@@ -395,15 +397,19 @@ void main() {
   if (!below && behindDepthBound > 0.5 && refractionSource > 0.5) {
     vec2 straight = shoal_projectiveUV(vShoalRefractionClip);
     vec3 surfaceView = mat3(viewMatrix) * -vShoalToEye;
-    vec3 bare;
-    vec3 depths = shoal_shoreDepths(straight, refractionTexel, surfaceView, mat3(viewMatrix) * planeNormal, bare);
-    // a texel that holds nothing is the land beside the shore where a bed beside it lies within a
-    // texel and a half's change of depth of the surface (the bank reaching 0 there) and within the
-    // fade's widest band; beside deeper beds (a silhouette's far side) it is left out
-    vec2 texelsPerPixel = fwidth(straight) / refractionTexel;
-    float perTexel = fwidth(depths.x) / max(max(texelsPerPixel.x, texelsPerPixel.y), 1e-6);
-    bool land = depths.z < min(1.5 * perTexel, max(shorelineWidth, 6.0 * length(fwidth(vShoalGround))));
-    float depth = land ? depths.y : depths.x;
+    vec3 up = mat3(viewMatrix) * planeNormal;
+    vec3 bare = shoal_refractionColor(straight);
+    float depth = texture2D(behindDepthMap, straight).x >= 1.0 ? 1e20 : dot(surfaceView - shoal_behindView(straight), up);
+    if (shoreGathers > 0.5) {
+      vec3 depths = shoal_shoreDepths(straight, refractionTexel, surfaceView, up, bare);
+      // a texel that holds nothing is the land beside the shore where a bed beside it lies within
+      // the fade's widest band and, where the pixels around see beds too, within a texel and a
+      // half's change of depth of the surface (the bank reaching 0 there)
+      vec2 texelsPerPixel = fwidth(straight) / refractionTexel;
+      float perTexel = fwidth(depths.x) / max(max(texelsPerPixel.x, texelsPerPixel.y), 1e-6);
+      bool land = depths.z < min(1.5 * perTexel, max(shorelineWidth, 6.0 * length(fwidth(vShoalGround))));
+      depth = land ? depths.y : depths.x;
+    }
     float perPixel = min(fwidth(depth), length(fwidth(vShoalGround)));
     float fade = smoothstep(0.0, max(shorelineWidth, 6.0 * perPixel), depth);
     shaded = mix(bare, shaded, fade);
