@@ -664,7 +664,11 @@ describe('the soft shoreline and its foam on WebGPURenderer (issue 17), against 
     expect(worst).toBeLessThan(1);
   });
 
-  it.each(cases)('%s, %s refraction: from 40 units, no hard line: the largest step across the shore and the band is under 30%% of the hard line\'s', (backend, refraction) => {
+  // and a separate pass at half the view's size, whose texels at the shore hold nothing: read as
+  // deep water they left a ring a texel wide there (100% of the hard line's step; measured 22% on
+  // both backends with the four texels read, 20–26% for the others)
+  const farCases = BACKENDS.flatMap((backend) => [[backend, 'separate'], [backend, 'reuse'], [backend, 'separate half']] as const);
+  it.each(farCases)('%s, %s refraction: from 40 units, no hard line: the largest step across the shore and the band is under 30%% of the hard line\'s', (backend, refraction) => {
     const camera = cameraAt(40);
     const f = frames(backend);
     const [hard, soft] = ['hard', 'soft'].map((name) => f[`40 ${refraction} ${name}`]!.pixels) as [number[], number[]];
@@ -681,7 +685,7 @@ describe('the soft shoreline and its foam on WebGPURenderer (issue 17), against 
       }
       return worst;
     };
-    expect(f[`40 ${refraction} soft`]!.lastFrame).toMatchObject({ softShore: true, ...(refraction === 'separate' ? { refraction: true } : { reusedOpaque: true }) });
+    expect(f[`40 ${refraction} soft`]!.lastFrame).toMatchObject({ softShore: true, ...(refraction === 'reuse' ? { reusedOpaque: true } : { refraction: true }) });
     const before = largestStep(hard, straddles);
     const onBed = (column: number, row: number) => bedPoint(camera, column, row) !== null && bedPoint(camera, column + 1, row) !== null;
     const after = largestStep(soft, (column, row) => straddles(column, row) || (onBed(column, row) && (changed(column, row) || changed(column + 1, row))));

@@ -75,9 +75,9 @@ export interface WaterMaterialOptions {
    * view's size clips away the land above the water, so its texels at the shore hold nothing:
    * there the depth is read at the four texels around the pixel, and one that holds nothing
    * beside a shallow bed counts as land (read as deep water they left a ring a texel wide at the
-   * shore; measured on a ramp at half size). Default 0: off. On WebGPURenderer with either refraction ('separate' with resolutionScale 1 there, for
-   * that ring: quality 'auto''s profile draws at 1/4); with 'reuse' there the copy of the opaque
-   * pass's depth is read at the pixel and its four neighbours (docs/webgpu.md).
+   * shore; measured on a ramp at half size). Default 0: off. On WebGPURenderer too, with either
+   * refraction; with 'reuse' there the copy of the opaque pass's depth is read at the pixel and
+   * its four neighbours (docs/webgpu.md).
    */
   shorelineWidth?: number;
   /**

@@ -70,6 +70,8 @@ export interface WaterNodeUniforms {
   /** The soft shoreline's width in water depth, and its foam's cover (set them through the material). */
   shorelineWidth: UniformValue<number>;
   shoreFoam: UniformValue<number>;
+  /** 1 where the refraction is a separate pass at a fraction of the view's size: the shoreline reads its four texels around the pixel. */
+  shoreGathers: UniformValue<number>;
 }
 
 /** The separate refraction's image, with the depth of what it drew and the inverse of the projection that drew it. */
@@ -159,6 +161,7 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
       cameraProjectionInverse: uniform(new Matrix4()),
       shorelineWidth: uniform(o.shorelineWidth),
       shoreFoam: uniform(o.shoreFoam),
+      shoreGathers: uniform(0),
     } as unknown as WaterNodeUniforms;
     this.absorbing = o.absorption.lengthSq() > 0;
     this.softShore = o.shorelineWidth > 0;
@@ -417,12 +420,54 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
       // how deep under the plane a view-space point lies (every point of the plane has one offset along its normal)
       const up = (viewRotation as NodeValue).mul(planeNormal);
       const underPlane = (depth: NodeValue, point: NodeValue): NodeValue => select(depth.greaterThanEqual(1), float(1e20), dot(surfaceView.sub(point), up));
-      const passWaterDepth = (): NodeValue => {
-        const depth = (sampler!.depthAt(sampler!.uvNode) as NodeValue).x;
-        return underPlane(depth, pointAt(viewportUV, depth, sampler!.projectionInverse));
+      // A separate pass at a fraction of the view's size clips away the land above the water, so
+      // its texels at the shore hold nothing (read as deep water, a ring a texel wide stayed hard):
+      // there the four texels around the pixel are read (water.frag.glsl's shoal_shoreDepths), and
+      // one that holds nothing beside a bed within the fade's band (and, where the pixels around
+      // see beds, within a texel and a half's change of depth) counts as land, at depth 0; the
+      // bed's colour is taken over the texels that hold one. Elsewhere the pass is read at one texel.
+      let passRead: { waterDepth: NodeValue; bare: NodeValue } | null = null;
+      const pass = (): { waterDepth: NodeValue; bare: NodeValue } => {
+        if (passRead) return passRead;
+        const uv = sampler!.uvNode as NodeValue;
+        const centre = (sampler!.depthAt(uv) as NodeValue).x;
+        const single = { waterDepth: underPlane(centre, pointAt(uv, centre, sampler!.projectionInverse)), bare: (sampler!.colorAt(uv) as NodeValue).rgb };
+        const texel = u.refractionTexel;
+        const grid = uv.div(texel).sub(0.5);
+        const f: NodeValue = fract(grid);
+        const base = floor(grid).add(0.5).mul(texel);
+        let held: NodeValue = float(0);
+        let heldDepths: NodeValue = float(0);
+        let withLand: NodeValue = float(0);
+        let shallowest: NodeValue = float(1e20);
+        let colour: NodeValue = vec3(0);
+        for (const [cx, cy] of [[0, 0], [1, 0], [0, 1], [1, 1]] as const) {
+          const at = base.add(texel.mul(vec2(cx, cy)));
+          const depth = (sampler!.depthAt(at) as NodeValue).x;
+          const holds = depth.lessThan(1);
+          const weight = (cx ? f.x : float(1).sub(f.x)).mul(cy ? f.y : float(1).sub(f.y));
+          const water = select(holds, dot(surfaceView.sub(pointAt(at, depth, sampler!.projectionInverse)), up), float(0));
+          const heldWeight = select(holds, weight, float(0));
+          held = held.add(heldWeight);
+          heldDepths = heldDepths.add(heldWeight.mul(water));
+          withLand = withLand.add(weight.mul(water));
+          shallowest = select(holds, min(shallowest, water), shallowest);
+          colour = colour.add((sampler!.colorAt(at) as NodeValue).rgb.mul(heldWeight));
+        }
+        const none = held.lessThan(1e-3);
+        const heldDepth = select(none, float(1e20), heldDepths.div(max(held, 1e-3)));
+        const texelsPerPixel: NodeValue = fwidth(uv).div(texel);
+        const perTexel = fwidth(heldDepth).div(max(max(texelsPerPixel.x, texelsPerPixel.y), 1e-6));
+        const land = none.not().and(shallowest.lessThan(min(perTexel.mul(1.5), max(u.shorelineWidth, length(fwidth(ground)).mul(6)))));
+        const gathers = u.shoreGathers.greaterThan(0.5);
+        passRead = {
+          waterDepth: select(gathers, select(land, withLand, heldDepth), single.waterDepth),
+          bare: select(gathers.and(none.not()), colour.div(max(held, 1e-3)), single.bare),
+        };
+        return passRead;
       };
-      const waterDepth = fromCopy(copied ? copiedWaterDepth(underPlane) : null, passWaterDepth);
-      const bare = fromCopy(copied ? opaqueCopy().sample(inCopy(viewportUV)).rgb : null, () => (sampler!.colorAt(sampler!.uvNode) as NodeValue).rgb);
+      const waterDepth = fromCopy(copied ? copiedWaterDepth(underPlane) : null, () => pass().waterDepth);
+      const bare = fromCopy(copied ? opaqueCopy().sample(inCopy(viewportUV)).rgb : null, () => pass().bare);
       shore = { waterDepth, bare };
     }
     const sky = skyAlong(n.shoal_waterReflectedRay!(facing, toEye, planeNormal, below));

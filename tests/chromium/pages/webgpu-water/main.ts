@@ -1014,24 +1014,27 @@ async function shorelineFrames(forceWebGL: boolean) {
   if (target) target.texture.colorSpace = THREE.SRGBColorSpace;
   const read = (): Promise<number[]> => readSquare(renderer, target, SHORE);
   const frames: Record<string, { pixels: number[]; lastFrame: Record<string, unknown> | null }> = {};
-  for (const distance of [10, 40]) {
+  // (a separate pass at half the view's size, whose texels at the shore hold nothing: from 40 units, hard and soft)
+  const kinds = [[10, 'separate', 1], [10, 'reuse', 1], [40, 'separate', 1], [40, 'reuse', 1], [40, 'separate half', 0.5]] as const;
+  for (const [distance, kind, resolutionScale] of kinds) {
     const camera = shoreCamera(distance);
-    for (const refraction of ['separate', 'reuse'] as const) {
+    const refraction = kind === 'reuse' ? 'reuse' : 'separate';
+    {
       const looks: Array<[string, Record<string, unknown> | null]> = [['bare', null], ['hard', {}], ['soft', { shorelineWidth: 0.6 }], ['foam', { shorelineWidth: 0.6, shoreFoam: 0.8 }]];
-      for (const [name, options] of looks) {
+      for (const [name, options] of resolutionScale < 1 ? looks.slice(1, 3) : looks) {
         const scene = new THREE.Scene();
         scene.background = new THREE.Color(0x8fa6bf);
         // tessellated, as a user's terrain is (two 400-unit triangles, clipped at the near plane, came
         // out of the opaque pass 0.04 off in water depth at 10 units on SwiftShader)
         const bed = new THREE.Mesh(new THREE.PlaneGeometry(400, 400, 100, 100).rotateX(-Math.PI / 2).rotateZ(Math.atan(SHORE_SLOPE)), new THREE.MeshBasicMaterial({ color: 0x7a6040 }));
         scene.add(bed);
-        const w = options ? new GPUWaterSystem({ size: 400, resolutionScale: 1, refraction, normalStrength: 0, rippleStrength: 0, specularStrength: 0, ...options }) : null;
+        const w = options ? new GPUWaterSystem({ size: 400, resolutionScale, refraction, normalStrength: 0, rippleStrength: 0, specularStrength: 0, ...options }) : null;
         if (w) scene.add(w);
         renderer.setRenderTarget(target);
         renderer.render(scene, camera);
         await new Promise(requestAnimationFrame);
         renderer.render(scene, camera);
-        frames[`${distance} ${refraction} ${name}`] = { pixels: await read(), lastFrame: w ? { ...w.lastFrame } : null };
+        frames[`${distance} ${kind} ${name}`] = { pixels: await read(), lastFrame: w ? { ...w.lastFrame } : null };
         w?.dispose();
         bed.geometry.dispose();
         bed.material.dispose();
