@@ -523,6 +523,32 @@ describe('Beer–Lambert absorption on WebGPURenderer (issue 17), against the la
     expect(worst).toBeLessThanOrEqual(1.5);
   });
 
+  // At half size with the bed rising out of the water at x = −8: the pass's texels at the shore
+  // hold nothing, whose far plane and clear colour made a ring of deep water there; read over
+  // the texels that hold a bed, each pixel lies between its own depth's colour and that of the
+  // water a texel and a half further out (as tests/three/absorption.test.ts for WebGL)
+  it.each(BACKENDS)('%s, separate refraction at half size: no ring of deep water where the bed leaves the water', (backend) => {
+    const { pixels, lastFrame } = result.absorption.find((a) => a.backend === backend)!.ramps['separate half shore']!;
+    expect(lastFrame).toMatchObject({ absorbed: true, refraction: true });
+    const shoreDepth = (x: number) => 2 + 0.25 * x;
+    const texel = (2 * 2 * HALF) / W;
+    const row = W >> 1;
+    let worst = 0;
+    let compared = 0;
+    for (let column = 4; column < W - 4; column++) {
+      const x = -HALF + (2 * HALF * (column + 0.5)) / W;
+      if (shoreDepth(x) <= 0) continue; // the land
+      for (let c = 0; c < 3; c++) {
+        const lit = (depth: number) => 255 * encode((1 - F) * Math.exp(-SIGMA[c]! * depth));
+        const value = pixels[(row * W + column) * 4 + c]!;
+        worst = Math.max(worst, lit(shoreDepth(x + 1.5 * texel)) - 1.5 - value, value - lit(shoreDepth(x)) - 1.5);
+        compared++;
+      }
+    }
+    expect(compared).toBeGreaterThan(200);
+    expect(worst).toBeLessThanOrEqual(0);
+  });
+
   // Slanted, in perspective (ABSORPTION_VIEW): the path is the straight ray's from the surface to
   // the ramp (flat water: the lookup is the pixel behind), the reflectance the exact Fresnel at the
   // ray's angle; where the reflected ray could meet the box above, the pixel is left out

@@ -22,12 +22,12 @@ beforeAll(() => {
 });
 afterAll(() => kit.dispose());
 
-function rampFrame(absorption: number | readonly number[], refraction: 'reuse' | 'separate' = 'reuse', resolutionScale = 1) {
+function rampFrame(absorption: number | readonly number[], refraction: 'reuse' | 'separate' = 'reuse', resolutionScale = 1, depthAtOrigin = depthAt(0)) {
   const scene = new THREE.Scene();
   scene.background = new THREE.Color(0x000000); // reflects black: the pixel is the refraction alone
   const bed = new THREE.Mesh(new THREE.PlaneGeometry(40, 40).rotateX(-Math.PI / 2), new THREE.MeshBasicMaterial({ color: 0xffffff }));
   bed.geometry.rotateZ(-Math.atan(0.25));
-  bed.position.set(0, -depthAt(0), 0);
+  bed.position.set(0, -depthAtOrigin, 0);
   const water = new WaterSystem({ size: 40, resolutionScale, rippleStrength: 0, normalStrength: 0, specularStrength: 0, waterColor: 0x000000, waterOpacity: 0, fresnel: 'exact', refraction, absorption: absorption as never });
   scene.add(bed, water);
   const camera = new THREE.OrthographicCamera(-HALF, HALF, HALF, -HALF, 0.1, 100);
@@ -83,6 +83,34 @@ describe.each(['reuse', 'separate'] as const)('Beer–Lambert absorption (WebGL,
       for (let c = 0; c < 3; c++) worst = Math.max(worst, Math.abs(image.data[(row * W + column) * 4 + c]! - 255 * encode((1 - F) * Math.exp(-SIGMA[c]! * depthAt(x)))));
     }
     expect(worst).toBeLessThanOrEqual(1.5);
+  });
+
+  // The bed rising out of the water at x = −8: a separate pass at half size clips away the land
+  // above the water, so its texels at the shore hold nothing: their far plane made the water
+  // there absorb as if deep (black, 232 levels off), and their clear colour dimmed the bed's (20
+  // levels with the path mended alone). Both are read over the texels that hold a bed, so each
+  // pixel lies between its own depth's colour and that of the water a texel and a half further
+  // out (measured: within, in every channel)
+  it('at the shore, at half the view\'s resolution: no ring of deep water where the bed leaves the water', () => {
+    const shoreDepth = (x: number) => 2 + 0.25 * x;
+    const { image } = rampFrame([...SIGMA], refraction, 0.5, 2);
+    const texel = (2 * 2 * HALF) / W;
+    const row = W >> 1;
+    let worst = 0;
+    let compared = 0;
+    for (let column = 4; column < W - 4; column++) {
+      const x = -HALF + (2 * HALF * (column + 0.5)) / W;
+      if (shoreDepth(x) <= 0) continue; // the land
+      for (let c = 0; c < 3; c++) {
+        const lit = (depth: number) => 255 * encode((1 - F) * Math.exp(-SIGMA[c]! * depth));
+        const value = image.data[(row * W + column) * 4 + c]!;
+        const [low, high] = [lit(shoreDepth(x + 1.5 * texel)) - 1.5, lit(shoreDepth(x)) + 1.5];
+        worst = Math.max(worst, low - value, value - high);
+        compared++;
+      }
+    }
+    expect(compared).toBeGreaterThan(200);
+    expect(worst).toBeLessThanOrEqual(0);
   });
 
   it('the colour falls as exp(−σ d) along the ramp: its logarithm\'s slope against depth is −σ, per channel', () => {

@@ -123,8 +123,8 @@ export interface WaterUniforms {
   shorelineWidth: IUniform<number>;
   /** The shore foam's cover at the waterline. */
   shoreFoam: IUniform<number>;
-  /** 1 where the depth behind is a separate pass's at a fraction of the view's size, read at the four texels around the pixel. */
-  shoreGathers: IUniform<number>;
+  /** 1 where the depth behind is a separate pass's at a fraction of the view's size: the absorption and the shoreline read what lies behind at the four texels around the pixel, over those that hold something. */
+  behindGathers: IUniform<number>;
   behindDepthMap: IUniform<Texture | null>;
   behindProjectionInverse: IUniform<Matrix4>;
   behindDepthBound: IUniform<number>;
@@ -209,7 +209,7 @@ export class WaterMaterial extends ShaderMaterial {
       absorption: { value: o.absorption },
       shorelineWidth: { value: o.shorelineWidth },
       shoreFoam: { value: o.shoreFoam },
-      shoreGathers: { value: 0 },
+      behindGathers: { value: 0 },
       behindDepthMap: { value: null },
       behindProjectionInverse: { value: new Matrix4() },
       behindDepthBound: { value: 0 },

@@ -72,8 +72,6 @@ uniform vec3 absorption;
 // and the foam's cover at the waterline
 uniform float shorelineWidth;
 uniform float shoreFoam;
-// 1: the depth behind is a separate pass's at a fraction of the view's size (its texels at the shore hold nothing)
-uniform float shoreGathers;
 #endif
 
 #if defined(SHOAL_ABSORPTION) || defined(SHOAL_TRACED_LOOKUPS) || defined(SHOAL_SHORELINE)
@@ -82,6 +80,10 @@ uniform sampler2D behindDepthMap;
 uniform mat4 behindProjectionInverse;
 // 1: that depth is bound this frame
 uniform float behindDepthBound;
+// 1: it is a separate pass's at a fraction of the view's size, whose texels at the shore hold
+// nothing (the land above the water, clipped away): what lies behind is read at the four texels
+// around the pixel, over those that hold something
+uniform float behindGathers;
 #endif
 
 #ifdef SHOAL_TRACED_LOOKUPS
@@ -129,16 +131,42 @@ vec3 shoal_behindView(vec2 uv) {
 #endif
 
 #ifdef SHOAL_ABSORPTION
+// The refraction's colour at uv over the four texels around it that hold something (bilinearly;
+// the filtered lookup where none does): at the shore of a separate pass at a fraction of the
+// view's size the others hold only the pass's clear colour.
+vec3 shoal_heldRefractionColor(vec2 uv, vec2 texel) {
+  vec2 p = uv / texel - 0.5;
+  vec2 f = fract(p);
+  vec2 base = (floor(p) + 0.5) * texel;
+  vec4 held = vec4(0.0);
+  for (int k = 0; k < 4; k++) {
+    vec2 corner = vec2(float(k == 1 || k == 3), float(k >= 2));
+    vec2 at = base + corner * texel;
+    vec2 along = mix(1.0 - f, f, corner);
+    if (texture2D(behindDepthMap, at).x < 1.0) held += along.x * along.y * vec4(shoal_refractionColor(at), 1.0);
+  }
+  return held.w < 1e-3 ? shoal_refractionColor(uv) : held.rgb / held.w;
+}
+
 // The point behind at uv, filtered as the colour is: the four depth texels around it, their
 // points weighted bilinearly (a depth cannot be filtered, and the nearest texel's point lies
-// beside the pixel's, by up to half a texel of a target at a fraction of the view's size).
+// beside the pixel's, by up to half a texel of a target at a fraction of the view's size), over
+// the texels that hold one: a separate pass clips away the land above the water, so at a
+// fraction of the view's size its texels at the shore hold nothing, and their far plane made a
+// ring of deep water there. None holding one: the far plane's point at uv.
 vec3 shoal_filteredBehindView(vec2 uv, vec2 texel) {
   vec2 p = uv / texel - 0.5;
   vec2 f = fract(p);
   vec2 base = (floor(p) + 0.5) * texel;
-  vec3 low = mix(shoal_behindView(base), shoal_behindView(base + vec2(texel.x, 0.0)), f.x);
-  vec3 high = mix(shoal_behindView(base + vec2(0.0, texel.y)), shoal_behindView(base + texel), f.x);
-  return mix(low, high, f.y);
+  vec4 point = vec4(0.0);
+  for (int k = 0; k < 4; k++) {
+    vec2 corner = vec2(float(k == 1 || k == 3), float(k >= 2));
+    vec2 at = base + corner * texel;
+    float depth = texture2D(behindDepthMap, at).x;
+    vec2 along = mix(1.0 - f, f, corner);
+    if (depth < 1.0) point += along.x * along.y * vec4(shoal_viewFromDepth(at, depth, vec2(2.0, -1.0), behindProjectionInverse), 1.0);
+  }
+  return point.w < 1e-3 ? shoal_behindView(uv) : point.xyz / point.w;
 }
 #endif
 
@@ -336,6 +364,7 @@ vec3 shoal_waterAt(vec2 q, float footprint, vec2 clock, vec3 planeNormal, vec3 s
     transmittance = 1.0 - waterOpacity;
 #ifdef SHOAL_ABSORPTION
     if (!below && behindDepthBound > 0.5) {
+      if (behindGathers > 0.5) behind = shoal_heldRefractionColor(refractionUV, refractionTexel);
       // the light's path in water: from the point the refraction shows (its depth, through the
       // projection that drew it) to this point of the surface
       vec3 behindView = shoal_filteredBehindView(refractionUV, refractionTexel);
@@ -400,7 +429,7 @@ void main() {
     vec3 up = mat3(viewMatrix) * planeNormal;
     vec3 bare = shoal_refractionColor(straight);
     float depth = texture2D(behindDepthMap, straight).x >= 1.0 ? 1e20 : dot(surfaceView - shoal_behindView(straight), up);
-    if (shoreGathers > 0.5) {
+    if (behindGathers > 0.5) {
       vec3 depths = shoal_shoreDepths(straight, refractionTexel, surfaceView, up, bare);
       // a texel that holds nothing is the land beside the shore where a bed beside it lies within
       // the fade's widest band and, where the pixels around see beds too, within a texel and a

@@ -70,8 +70,8 @@ export interface WaterNodeUniforms {
   /** The soft shoreline's width in water depth, and its foam's cover (set them through the material). */
   shorelineWidth: UniformValue<number>;
   shoreFoam: UniformValue<number>;
-  /** 1 where the refraction is a separate pass at a fraction of the view's size: the shoreline reads its four texels around the pixel. */
-  shoreGathers: UniformValue<number>;
+  /** 1 where the refraction is a separate pass at a fraction of the view's size: the absorption and the shoreline read what lies behind at its four texels around the pixel, over those that hold something. */
+  behindGathers: UniformValue<number>;
 }
 
 /** The separate refraction's image, with the depth of what it drew and the inverse of the projection that drew it. */
@@ -161,7 +161,7 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
       cameraProjectionInverse: uniform(new Matrix4()),
       shorelineWidth: uniform(o.shorelineWidth),
       shoreFoam: uniform(o.shoreFoam),
-      shoreGathers: uniform(0),
+      behindGathers: uniform(0),
     } as unknown as WaterNodeUniforms;
     this.absorbing = o.absorption.lengthSq() > 0;
     this.softShore = o.shorelineWidth > 0;
@@ -391,24 +391,37 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
       };
       // the pass's target may be a fraction of the view's size: its point is filtered as the
       // colour is (water.frag.glsl's shoal_filteredBehindView: the four depth texels around it,
-      // their points weighted bilinearly; the nearest texel's lies beside the pixel's)
-      const drawn = (): NodeValue => {
+      // their points weighted bilinearly, over those that hold one; the nearest texel's lies
+      // beside the pixel's, and at the shore the others hold nothing but the far plane), and
+      // there the colour too is taken over those texels (shoal_heldRefractionColor)
+      let passRead: { point: NodeValue; colour: NodeValue } | null = null;
+      const pass = (): { point: NodeValue; colour: NodeValue } => {
+        if (passRead) return passRead;
         const uv = refractedUV(sampler!.uvNode);
         const texel = u.refractionTexel;
         const grid = uv.div(texel).sub(0.5);
         const f: NodeValue = fract(grid);
         const base = floor(grid).add(0.5).mul(texel);
-        const at = (step: NodeValue): NodeValue => {
-          const q = base.add(step);
-          return pointAt(q, (sampler!.depthAt(q) as NodeValue).x, sampler!.projectionInverse);
+        let point: NodeValue = vec4(0);
+        let colour: NodeValue = vec4(0);
+        for (const [cx, cy] of [[0, 0], [1, 0], [0, 1], [1, 1]] as const) {
+          const at = base.add(texel.mul(vec2(cx, cy)));
+          const depth = (sampler!.depthAt(at) as NodeValue).x;
+          const weight = select(depth.lessThan(1), (cx ? f.x : float(1).sub(f.x)).mul(cy ? f.y : float(1).sub(f.y)), float(0));
+          point = point.add(vec4(pointAt(at, depth, sampler!.projectionInverse), 1).mul(weight));
+          colour = colour.add(vec4((sampler!.colorAt(at) as NodeValue).rgb, 1).mul(weight));
+        }
+        const none = point.w.lessThan(1e-3);
+        passRead = {
+          point: select(none, pointAt(uv, (sampler!.depthAt(uv) as NodeValue).x, sampler!.projectionInverse), point.xyz.div(max(point.w, 1e-3))),
+          colour: select(none.or(u.behindGathers.lessThan(0.5)), behind, colour.rgb.div(max(colour.w, 1e-3))),
         };
-        const low = mix(at(vec2(0, 0)), at(vec2(texel.x, 0)), f.x);
-        const high = mix(at(vec2(0, texel.y)), at(texel), f.x);
-        return mix(low, high, f.y);
+        return passRead;
       };
-      const behindView = fromCopy(this.refractionReuses || !sampler ? copied() : null, drawn);
+      const behindView = fromCopy(this.refractionReuses || !sampler ? copied() : null, () => pass().point);
       const path = select(length(behindView).lessThan(length(surfaceView)), float(0), distance(surfaceView, behindView));
       const absorbs = refracting.and(below.not()).and(u.behindDepthBound.greaterThan(0.5));
+      if (sampler) behind = select(absorbs.and(u.behindGathers.greaterThan(0.5)), pass().colour, behind);
       behind = select(absorbs, n.shoal_waterAbsorbed!(behind, u.waterColor, n.shoal_waterTransmittance!(u.absorption, path, u.waterOpacity)), behind);
       transmittance = select(absorbs, float(1), transmittance);
     }
@@ -459,7 +472,7 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
         const texelsPerPixel: NodeValue = fwidth(uv).div(texel);
         const perTexel = fwidth(heldDepth).div(max(max(texelsPerPixel.x, texelsPerPixel.y), 1e-6));
         const land = none.not().and(shallowest.lessThan(min(perTexel.mul(1.5), max(u.shorelineWidth, length(fwidth(ground)).mul(6)))));
-        const gathers = u.shoreGathers.greaterThan(0.5);
+        const gathers = u.behindGathers.greaterThan(0.5);
         passRead = {
           waterDepth: select(gathers, select(land, withLand, heldDepth), single.waterDepth),
           bare: select(gathers.and(none.not()), colour.div(max(held, 1e-3)), single.bare),

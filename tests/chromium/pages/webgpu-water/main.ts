@@ -939,12 +939,13 @@ async function absorptionFrames(forceWebGL: boolean) {
   const memoryBefore = { ...renderer.info.memory };
   // each refraction, and the separate pass at half the view's size (its default)
   // and in perspective, slanted (the depth's perspective division), as ABSORPTION_VIEW has it
-  for (const [key, refraction, resolutionScale] of [['reuse', 'reuse', 1], ['separate', 'separate', 1], ['separate half', 'separate', 0.5], ['reuse perspective', 'reuse', 1], ['separate perspective', 'separate', 1], ['reuse tinted perspective', 'reuse', 1], ['separate tinted perspective', 'separate', 1]] as const) {
+  // and at half size with the bed rising out of the water at x = −8 (the shore: texels that hold nothing)
+  for (const [key, refraction, resolutionScale] of [['reuse', 'reuse', 1], ['separate', 'separate', 1], ['separate half', 'separate', 0.5], ['separate half shore', 'separate', 0.5], ['reuse perspective', 'reuse', 1], ['separate perspective', 'separate', 1], ['reuse tinted perspective', 'reuse', 1], ['separate tinted perspective', 'separate', 1]] as const) {
     const scene = new THREE.Scene();
     scene.background = new THREE.Color(0x000000);
     const bed = new THREE.Mesh(new THREE.PlaneGeometry(40, 40).rotateX(-Math.PI / 2), new THREE.MeshBasicMaterial({ color: 0xffffff }));
     bed.geometry.rotateZ(-Math.atan(0.25));
-    bed.position.set(0, -(0.2 + 0.25 * 20), 0); // 0.2 deep at x = −20, 0.25 deeper a unit
+    bed.position.set(0, key.endsWith('shore') ? -2 : -(0.2 + 0.25 * 20), 0); // 0.2 deep at x = −20 (the shore's: 0 at x = −8), 0.25 deeper a unit
     // tinted: the water's own colour scattered in (ABSORPTION_TINT) and a constant opacity on top of the path's
     const tint = key.includes('tinted') ? ABSORPTION_TINT : { waterColor: 0x000000, waterOpacity: 0 };
     const w = new GPUWaterSystem({ size: 40, resolutionScale, rippleStrength: 0, normalStrength: 0, specularStrength: 0, ...tint, fresnel: 'exact', refraction, absorption: [0.1, 0.3, 0.6] });
