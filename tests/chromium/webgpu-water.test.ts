@@ -525,8 +525,9 @@ describe('Beer–Lambert absorption on WebGPURenderer (issue 17), against the la
 
   // At half size with the bed rising out of the water at x = −8: the pass's texels at the shore
   // hold nothing, whose far plane and clear colour made a ring of deep water there; read over
-  // the texels that hold a bed, each pixel lies between its own depth's colour and that of the
-  // water a texel and a half further out (as tests/three/absorption.test.ts for WebGL)
+  // the texels that hold a bed (their centres within a texel of the pixel's), each pixel lies
+  // between its own depth's colour and that of the water a texel further out (as
+  // tests/three/absorption.test.ts for WebGL)
   it.each(BACKENDS)('%s, separate refraction at half size: no ring of deep water where the bed leaves the water', (backend) => {
     const { pixels, lastFrame } = result.absorption.find((a) => a.backend === backend)!.ramps['separate half shore']!;
     expect(lastFrame).toMatchObject({ absorbed: true, refraction: true });
@@ -541,11 +542,11 @@ describe('Beer–Lambert absorption on WebGPURenderer (issue 17), against the la
       for (let c = 0; c < 3; c++) {
         const lit = (depth: number) => 255 * encode((1 - F) * Math.exp(-SIGMA[c]! * depth));
         const value = pixels[(row * W + column) * 4 + c]!;
-        worst = Math.max(worst, lit(shoreDepth(x + 1.5 * texel)) - 1.5 - value, value - lit(shoreDepth(x)) - 1.5);
+        worst = Math.max(worst, lit(shoreDepth(x + texel)) - 1.5 - value, value - lit(shoreDepth(x)) - 1.5);
         compared++;
       }
     }
-    expect(compared).toBeGreaterThan(200);
+    expect(compared).toBe(204);
     expect(worst).toBeLessThanOrEqual(0);
   });
 
@@ -692,12 +693,14 @@ describe('the soft shoreline and its foam on WebGPURenderer (issue 17), against 
 
   // and a separate pass at half the view's size, whose texels at the shore hold nothing: read as
   // deep water they left a ring a texel wide there (100% of the hard line's step; measured 22% on
-  // both backends with the four texels read, 20–26% for the others)
+  // both backends with the four texels read, 20–26% for the others). From 160 units too ('reuse'
+  // 21% and 25%, half size 17%), but not the full-size separate pass: there water wins the depth
+  // test over the land just above it at the shore, and its texel, clipped away, reads as deep (130%)
   const farCases = BACKENDS.flatMap((backend) => [[backend, 'separate'], [backend, 'reuse'], [backend, 'separate half']] as const);
-  it.each(farCases)('%s, %s refraction: from 40 units, no hard line: the largest step across the shore and the band is under 30%% of the hard line\'s', (backend, refraction) => {
-    const camera = cameraAt(40);
+  it.each(farCases.flatMap(([backend, refraction]) => (refraction === 'separate' ? [[backend, refraction, 40]] : [[backend, refraction, 40], [backend, refraction, 160]]) as Array<readonly [string, string, number]>))('%s, %s refraction: from %i units, no hard line: the largest step across the shore and the band is under 30%% of the hard line\'s', (backend, refraction, distance) => {
+    const camera = cameraAt(distance);
     const f = frames(backend);
-    const [hard, soft] = ['hard', 'soft'].map((name) => f[`40 ${refraction} ${name}`]!.pixels) as [number[], number[]];
+    const [hard, soft] = ['hard', 'soft'].map((name) => f[`${distance} ${refraction} ${name}`]!.pixels) as [number[], number[]];
     const x = (column: number, row: number) => surfacePoint(camera, column, row)?.x ?? NaN;
     const straddles = (column: number, row: number) => x(column, row) < 0 && x(column + 1, row) >= 0;
     const changed = (column: number, row: number) => [0, 1, 2].some((c) => Math.abs(soft[(row * W + column) * 4 + c]! - hard[(row * W + column) * 4 + c]!) > 0);
@@ -711,7 +714,7 @@ describe('the soft shoreline and its foam on WebGPURenderer (issue 17), against 
       }
       return worst;
     };
-    expect(f[`40 ${refraction} soft`]!.lastFrame).toMatchObject({ softShore: true, ...(refraction === 'reuse' ? { reusedOpaque: true } : { refraction: true }) });
+    expect(f[`${distance} ${refraction} soft`]!.lastFrame).toMatchObject({ softShore: true, ...(refraction === 'reuse' ? { reusedOpaque: true } : { refraction: true }) });
     const before = largestStep(hard, straddles);
     const onBed = (column: number, row: number) => bedPoint(camera, column, row) !== null && bedPoint(camera, column + 1, row) !== null;
     const after = largestStep(soft, (column, row) => straddles(column, row) || (onBed(column, row) && (changed(column, row) || changed(column + 1, row))));

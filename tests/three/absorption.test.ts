@@ -51,6 +51,38 @@ function rampFrame(absorption: number | readonly number[], refraction: 'reuse' |
   return { image, lastFrame };
 }
 
+describe('Beer–Lambert absorption at the shore (WebGL, a separate refraction at half size)', () => {
+  const F = fresnelExact(1, 1, 1.333);
+  // The bed rising out of the water at x = −8: a separate pass at half size clips away the land
+  // above the water, so its texels at the shore hold nothing: their far plane made the water
+  // there absorb as if deep (black, 232 levels off), and their clear colour dimmed the bed's (20
+  // levels with the path mended alone). Both are read over the texels that hold a bed, whose
+  // centres lie within a texel of the pixel's: so each pixel lies between its own depth's colour
+  // and that of the water a texel further out, to 8-bit rounding (measured: within, in every channel)
+  it('at the shore, at half the view\'s resolution: no ring of deep water where the bed leaves the water', () => {
+    const shoreDepth = (x: number) => 2 + 0.25 * x;
+    const { image, lastFrame } = rampFrame([...SIGMA], 'separate', 0.5, 2);
+    expect(lastFrame).toMatchObject({ refraction: true, absorbed: true });
+    const texel = (2 * 2 * HALF) / W;
+    const row = W >> 1;
+    let worst = 0;
+    let compared = 0;
+    for (let column = 4; column < W - 4; column++) {
+      const x = -HALF + (2 * HALF * (column + 0.5)) / W;
+      if (shoreDepth(x) <= 0) continue; // the land
+      for (let c = 0; c < 3; c++) {
+        const lit = (depth: number) => 255 * encode((1 - F) * Math.exp(-SIGMA[c]! * depth));
+        const value = image.data[(row * W + column) * 4 + c]!;
+        const [low, high] = [lit(shoreDepth(x + texel)) - 1.5, lit(shoreDepth(x)) + 1.5];
+        worst = Math.max(worst, low - value, value - high);
+        compared++;
+      }
+    }
+    expect(compared).toBe(204);
+    expect(worst).toBeLessThanOrEqual(0);
+  });
+});
+
 describe.each(['reuse', 'separate'] as const)('Beer–Lambert absorption (WebGL, %s refraction)', (refraction) => {
   const F = fresnelExact(1, 1, 1.333);
 
@@ -83,34 +115,6 @@ describe.each(['reuse', 'separate'] as const)('Beer–Lambert absorption (WebGL,
       for (let c = 0; c < 3; c++) worst = Math.max(worst, Math.abs(image.data[(row * W + column) * 4 + c]! - 255 * encode((1 - F) * Math.exp(-SIGMA[c]! * depthAt(x)))));
     }
     expect(worst).toBeLessThanOrEqual(1.5);
-  });
-
-  // The bed rising out of the water at x = −8: a separate pass at half size clips away the land
-  // above the water, so its texels at the shore hold nothing: their far plane made the water
-  // there absorb as if deep (black, 232 levels off), and their clear colour dimmed the bed's (20
-  // levels with the path mended alone). Both are read over the texels that hold a bed, so each
-  // pixel lies between its own depth's colour and that of the water a texel and a half further
-  // out (measured: within, in every channel)
-  it('at the shore, at half the view\'s resolution: no ring of deep water where the bed leaves the water', () => {
-    const shoreDepth = (x: number) => 2 + 0.25 * x;
-    const { image } = rampFrame([...SIGMA], refraction, 0.5, 2);
-    const texel = (2 * 2 * HALF) / W;
-    const row = W >> 1;
-    let worst = 0;
-    let compared = 0;
-    for (let column = 4; column < W - 4; column++) {
-      const x = -HALF + (2 * HALF * (column + 0.5)) / W;
-      if (shoreDepth(x) <= 0) continue; // the land
-      for (let c = 0; c < 3; c++) {
-        const lit = (depth: number) => 255 * encode((1 - F) * Math.exp(-SIGMA[c]! * depth));
-        const value = image.data[(row * W + column) * 4 + c]!;
-        const [low, high] = [lit(shoreDepth(x + 1.5 * texel)) - 1.5, lit(shoreDepth(x)) + 1.5];
-        worst = Math.max(worst, low - value, value - high);
-        compared++;
-      }
-    }
-    expect(compared).toBeGreaterThan(200);
-    expect(worst).toBeLessThanOrEqual(0);
   });
 
   it('the colour falls as exp(−σ d) along the ramp: its logarithm\'s slope against depth is −σ, per channel', () => {

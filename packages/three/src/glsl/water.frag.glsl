@@ -150,10 +150,10 @@ vec3 shoal_heldRefractionColor(vec2 uv, vec2 texel) {
 
 // The point behind at uv, filtered as the colour is: the four depth texels around it, their
 // points weighted bilinearly (a depth cannot be filtered, and the nearest texel's point lies
-// beside the pixel's, by up to half a texel of a target at a fraction of the view's size), over
-// the texels that hold one: a separate pass clips away the land above the water, so at a
-// fraction of the view's size its texels at the shore hold nothing, and their far plane made a
-// ring of deep water there. None holding one: the far plane's point at uv.
+// beside the pixel's, by up to half a texel of a target at a fraction of the view's size). With
+// behindGathers, over the texels that hold one: a separate pass clips away the land above the
+// water, so at a fraction of the view's size its texels at the shore hold nothing, and their far
+// plane made a ring of deep water there. None holding one: the far plane's point at uv.
 vec3 shoal_filteredBehindView(vec2 uv, vec2 texel) {
   vec2 p = uv / texel - 0.5;
   vec2 f = fract(p);
@@ -164,7 +164,7 @@ vec3 shoal_filteredBehindView(vec2 uv, vec2 texel) {
     vec2 at = base + corner * texel;
     float depth = texture2D(behindDepthMap, at).x;
     vec2 along = mix(1.0 - f, f, corner);
-    if (depth < 1.0) point += along.x * along.y * vec4(shoal_viewFromDepth(at, depth, vec2(2.0, -1.0), behindProjectionInverse), 1.0);
+    if (depth < 1.0 || behindGathers < 0.5) point += along.x * along.y * vec4(shoal_viewFromDepth(at, depth, vec2(2.0, -1.0), behindProjectionInverse), 1.0);
   }
   return point.w < 1e-3 ? shoal_behindView(uv) : point.xyz / point.w;
 }

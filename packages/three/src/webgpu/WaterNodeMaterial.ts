@@ -391,9 +391,9 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
       };
       // the pass's target may be a fraction of the view's size: its point is filtered as the
       // colour is (water.frag.glsl's shoal_filteredBehindView: the four depth texels around it,
-      // their points weighted bilinearly, over those that hold one; the nearest texel's lies
-      // beside the pixel's, and at the shore the others hold nothing but the far plane), and
-      // there the colour too is taken over those texels (shoal_heldRefractionColor)
+      // their points weighted bilinearly; the nearest texel's lies beside the pixel's), and with
+      // behindGathers over those that hold one (at the shore the others hold nothing but the far
+      // plane), the colour too (shoal_heldRefractionColor)
       let passRead: { point: NodeValue; colour: NodeValue } | null = null;
       const pass = (): { point: NodeValue; colour: NodeValue } => {
         if (passRead) return passRead;
@@ -407,9 +407,11 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
         for (const [cx, cy] of [[0, 0], [1, 0], [0, 1], [1, 1]] as const) {
           const at = base.add(texel.mul(vec2(cx, cy)));
           const depth = (sampler!.depthAt(at) as NodeValue).x;
-          const weight = select(depth.lessThan(1), (cx ? f.x : float(1).sub(f.x)).mul(cy ? f.y : float(1).sub(f.y)), float(0));
-          point = point.add(vec4(pointAt(at, depth, sampler!.projectionInverse), 1).mul(weight));
-          colour = colour.add(vec4((sampler!.colorAt(at) as NodeValue).rgb, 1).mul(weight));
+          const bilinear = (cx ? f.x : float(1).sub(f.x)).mul(cy ? f.y : float(1).sub(f.y));
+          const holds = depth.lessThan(1);
+          // (with behindGathers, the texels that hold something only; the far plane's point is never weighed by 0: it may be infinite)
+          point = point.add(select(holds.or(u.behindGathers.lessThan(0.5)), vec4(pointAt(at, depth, sampler!.projectionInverse), 1).mul(bilinear), vec4(0)));
+          colour = colour.add(select(holds, vec4((sampler!.colorAt(at) as NodeValue).rgb, 1).mul(bilinear), vec4(0)));
         }
         const none = point.w.lessThan(1e-3);
         passRead = {
@@ -471,11 +473,11 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
         const heldDepth = select(none, float(1e20), heldDepths.div(max(held, 1e-3)));
         const texelsPerPixel: NodeValue = fwidth(uv).div(texel);
         const perTexel = fwidth(heldDepth).div(max(max(texelsPerPixel.x, texelsPerPixel.y), 1e-6));
-        const land = none.not().and(shallowest.lessThan(min(perTexel.mul(1.5), max(u.shorelineWidth, length(fwidth(ground)).mul(6)))));
+        const land = shallowest.lessThan(min(perTexel.mul(1.5), max(u.shorelineWidth, length(fwidth(ground)).mul(6))));
         const gathers = u.behindGathers.greaterThan(0.5);
         passRead = {
           waterDepth: select(gathers, select(land, withLand, heldDepth), single.waterDepth),
-          bare: select(gathers.and(none.not()), colour.div(max(held, 1e-3)), single.bare),
+          bare: select(gathers, select(none, single.bare, colour.div(max(held, 1e-3))), single.bare),
         };
         return passRead;
       };

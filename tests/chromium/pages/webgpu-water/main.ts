@@ -1015,14 +1015,14 @@ async function shorelineFrames(forceWebGL: boolean) {
   if (target) target.texture.colorSpace = THREE.SRGBColorSpace;
   const read = (): Promise<number[]> => readSquare(renderer, target, SHORE);
   const frames: Record<string, { pixels: number[]; lastFrame: Record<string, unknown> | null }> = {};
-  // (a separate pass at half the view's size, whose texels at the shore hold nothing: from 40 units, hard and soft)
-  const kinds = [[10, 'separate', 1], [10, 'reuse', 1], [40, 'separate', 1], [40, 'reuse', 1], [40, 'separate half', 0.5]] as const;
+  // (a separate pass at half the view's size, whose texels at the shore hold nothing; from 40 and 160 units, hard and soft)
+  const kinds = [[10, 'separate', 1], [10, 'reuse', 1], [40, 'separate', 1], [40, 'reuse', 1], [40, 'separate half', 0.5], [160, 'reuse', 1], [160, 'separate half', 0.5]] as const;
   for (const [distance, kind, resolutionScale] of kinds) {
     const camera = shoreCamera(distance);
     const refraction = kind === 'reuse' ? 'reuse' : 'separate';
     {
       const looks: Array<[string, Record<string, unknown> | null]> = [['bare', null], ['hard', {}], ['soft', { shorelineWidth: 0.6 }], ['foam', { shorelineWidth: 0.6, shoreFoam: 0.8 }]];
-      for (const [name, options] of resolutionScale < 1 ? looks.slice(1, 3) : looks) {
+      for (const [name, options] of resolutionScale < 1 || distance > 40 ? looks.slice(1, 3) : looks) {
         const scene = new THREE.Scene();
         scene.background = new THREE.Color(0x8fa6bf);
         // tessellated, as a user's terrain is (two 400-unit triangles, clipped at the near plane, came
