@@ -697,7 +697,7 @@ describe('the soft shoreline and its foam on WebGPURenderer (issue 17), against 
   // 21% and 25%, half size 17%), but not the full-size separate pass: there water wins the depth
   // test over the land just above it at the shore, and its texel, clipped away, reads as deep (130%)
   const farCases = BACKENDS.flatMap((backend) => [[backend, 'separate'], [backend, 'reuse'], [backend, 'separate half']] as const);
-  it.each(farCases.flatMap(([backend, refraction]) => (refraction === 'separate' ? [[backend, refraction, 40]] : [[backend, refraction, 40], [backend, refraction, 160]]) as Array<readonly [string, string, number]>))('%s, %s refraction: from %i units, no hard line: the largest step across the shore and the band is under 30%% of the hard line\'s', (backend, refraction, distance) => {
+  it.each(farCases.flatMap(([backend, refraction]) => [[backend, refraction, 40], [backend, refraction, 160]] as const))('%s, %s refraction: from %i units, no hard line: the largest step across the shore and the band is under 30%% of the hard line\'s', (backend, refraction, distance) => {
     const camera = cameraAt(distance);
     const f = frames(backend);
     const [hard, soft] = ['hard', 'soft'].map((name) => f[`${distance} ${refraction} ${name}`]!.pixels) as [number[], number[]];

@@ -63,7 +63,7 @@ const smoothstep = (a: number, b: number, x: number): number => {
   return t * t * (3 - 2 * t);
 };
 
-const CASES = [10, 40, 160].flatMap((distance) => [[distance, 'reuse', 0.5], [distance, 'separate', 1], [distance, 'separate', 0.5]] as const);
+const CASES = [10, 40, 160, 320].flatMap((distance) => [[distance, 'reuse', 0.5], [distance, 'separate', 1], [distance, 'separate', 0.5]] as const);
 describe.each(CASES)('the shoreline seen from %i units away (%s refraction, targets %f)', (distance, refraction, resolutionScale) => {
   const camera = cameraAt(distance);
   // the pixel pairs that straddle the shore (x = 0 between their surface points)
@@ -90,7 +90,9 @@ describe.each(CASES)('the shoreline seen from %i units away (%s refraction, targ
     // alike). A separate pass at half the view's size clips away the land above the water, so its
     // texels at the shore hold nothing: read as deep water they left a ring a texel wide there
     // (66–100% of the hard line); the shader counts them as land beside a bank reaching the
-    // surface: measured 25%, 20% and 8%
+    // surface: measured 25%, 20%, 8% and 8%. From 320 units the water wins the depth test over
+    // land just above it at the shore, and a full-size pass's texel there, clipped away, read as
+    // deep (157%): beside a shallow bed it too is land now (9%)
     expect(after).toBeLessThan(0.3 * before);
   });
 });

@@ -75,7 +75,8 @@ export interface WaterMaterialOptions {
    * view's size clips away the land above the water, so its texels at the shore hold nothing:
    * there the depth is read at the four texels around the pixel, and one that holds nothing
    * beside a shallow bed counts as land (read as deep water they left a ring a texel wide at the
-   * shore; measured on a ramp at half size). Default 0: off. On WebGPURenderer too, with either
+   * shore; measured on a ramp at half size), as does, at the view's size, the texel of a water
+   * pixel that won the depth test over land just above the surface. Default 0: off. On WebGPURenderer too, with either
    * refraction; with 'reuse' there the copy of the opaque pass's depth is read at the pixel and
    * its four neighbours (docs/webgpu.md).
    */
@@ -125,6 +126,8 @@ export interface WaterUniforms {
   shoreFoam: IUniform<number>;
   /** 1 where the depth behind is a separate pass's at a fraction of the view's size: the absorption and the shoreline read what lies behind at the four texels around the pixel, over those that hold something. */
   behindGathers: IUniform<number>;
+  /** 1 where the depth behind is a separate pass's, which clips away the land above the water. */
+  behindClipped: IUniform<number>;
   behindDepthMap: IUniform<Texture | null>;
   behindProjectionInverse: IUniform<Matrix4>;
   behindDepthBound: IUniform<number>;
@@ -210,6 +213,7 @@ export class WaterMaterial extends ShaderMaterial {
       shorelineWidth: { value: o.shorelineWidth },
       shoreFoam: { value: o.shoreFoam },
       behindGathers: { value: 0 },
+      behindClipped: { value: 0 },
       behindDepthMap: { value: null },
       behindProjectionInverse: { value: new Matrix4() },
       behindDepthBound: { value: 0 },

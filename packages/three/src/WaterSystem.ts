@@ -440,6 +440,7 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
     this.lastFrame.absorbed = this.material.absorbs && (depth !== null || !this.query.cameraInFront);
     this.lastFrame.softShore = this.material.softensShore && depth !== null;
     uniforms.behindGathers.value = separate && this.resolutionScale < 1 ? 1 : 0;
+    uniforms.behindClipped.value = separate ? 1 : 0;
     // the traced reflection: the mirror's depth (a coplanar water's shared pass has it only if that water traces too)
     const mirrorDepth = planar && this.tracesWithDepth(renderer) ? mirror.target.depthTexture : null;
     uniforms.reflectionDepthMap.value = mirrorDepth;

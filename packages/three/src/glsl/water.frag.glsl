@@ -84,6 +84,8 @@ uniform float behindDepthBound;
 // nothing (the land above the water, clipped away): what lies behind is read at the four texels
 // around the pixel, over those that hold something
 uniform float behindGathers;
+// 1: it is a separate pass's, which clips away the land above the water
+uniform float behindClipped;
 #endif
 
 #ifdef SHOAL_TRACED_LOOKUPS
@@ -204,6 +206,30 @@ vec3 shoal_shoreDepths(vec2 uv, vec2 texel, vec3 surface, vec3 up, out vec3 bare
   }
   bare /= held;
   return vec3(dot(weight, water) / held, dot(weight, water), shallowest);
+}
+#endif
+
+#ifdef SHOAL_SHORELINE
+// A separate pass at the view's size, where a water pixel's texel holds nothing: the pixel is
+// drawn over land just above the surface (it won the depth test there by the depth's precision,
+// and the pass clipped that land away). Beside a texel that holds a bed within `band` below the
+// surface it is that land (true, `bare` the shallowest such bed's colour); else it is water over
+// nothing (false).
+bool shoal_landBeside(vec2 uv, vec2 texel, vec3 surface, vec3 up, float band, out vec3 bare) {
+  float shallowest = band;
+  bare = vec3(0.0);
+  for (int k = 0; k < 4; k++) {
+    vec2 step = k < 2 ? vec2(float(2 * k - 1), 0.0) : vec2(0.0, float(2 * k - 5));
+    vec2 at = uv + step * texel;
+    float depth = texture2D(behindDepthMap, at).x;
+    if (depth >= 1.0) continue;
+    float water = dot(surface - shoal_viewFromDepth(at, depth, vec2(2.0, -1.0), behindProjectionInverse), up);
+    if (water < shallowest) {
+      shallowest = water;
+      bare = shoal_refractionColor(at);
+    }
+  }
+  return shallowest < band;
 }
 #endif
 
@@ -429,6 +455,8 @@ void main() {
     vec3 up = mat3(viewMatrix) * planeNormal;
     vec3 bare = shoal_refractionColor(straight);
     float depth = texture2D(behindDepthMap, straight).x >= 1.0 ? 1e20 : dot(surfaceView - shoal_behindView(straight), up);
+    // the fade's widest band (below, where the depth's own change is not yet known)
+    float band = max(shorelineWidth, 6.0 * length(fwidth(vShoalGround)));
     if (behindGathers > 0.5) {
       vec3 depths = shoal_shoreDepths(straight, refractionTexel, surfaceView, up, bare);
       // a texel that holds nothing is the land beside the shore where a bed beside it lies within
@@ -436,8 +464,14 @@ void main() {
       // half's change of depth of the surface (the bank reaching 0 there)
       vec2 texelsPerPixel = fwidth(straight) / refractionTexel;
       float perTexel = fwidth(depths.x) / max(max(texelsPerPixel.x, texelsPerPixel.y), 1e-6);
-      bool land = depths.z < min(1.5 * perTexel, max(shorelineWidth, 6.0 * length(fwidth(vShoalGround))));
+      bool land = depths.z < min(1.5 * perTexel, band);
       depth = land ? depths.y : depths.x;
+    } else if (behindClipped > 0.5 && depth > 1e19) {
+      vec3 beside;
+      if (shoal_landBeside(straight, refractionTexel, surfaceView, up, band, beside)) {
+        depth = 0.0;
+        bare = beside;
+      }
     }
     float perPixel = min(fwidth(depth), length(fwidth(vShoalGround)));
     float fade = smoothstep(0.0, max(shorelineWidth, 6.0 * perPixel), depth);

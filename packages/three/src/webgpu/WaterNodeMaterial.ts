@@ -72,6 +72,8 @@ export interface WaterNodeUniforms {
   shoreFoam: UniformValue<number>;
   /** 1 where the refraction is a separate pass at a fraction of the view's size: the absorption and the shoreline read what lies behind at its four texels around the pixel, over those that hold something. */
   behindGathers: UniformValue<number>;
+  /** 1 where the refraction is a separate pass (at any size), which clips away the land above the water. */
+  behindClipped: UniformValue<number>;
 }
 
 /** The separate refraction's image, with the depth of what it drew and the inverse of the projection that drew it. */
@@ -162,6 +164,7 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
       shorelineWidth: uniform(o.shorelineWidth),
       shoreFoam: uniform(o.shoreFoam),
       behindGathers: uniform(0),
+      behindClipped: uniform(0),
     } as unknown as WaterNodeUniforms;
     this.absorbing = o.absorption.lengthSq() > 0;
     this.softShore = o.shorelineWidth > 0;
@@ -473,11 +476,26 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
         const heldDepth = select(none, float(1e20), heldDepths.div(max(held, 1e-3)));
         const texelsPerPixel: NodeValue = fwidth(uv).div(texel);
         const perTexel = fwidth(heldDepth).div(max(max(texelsPerPixel.x, texelsPerPixel.y), 1e-6));
-        const land = shallowest.lessThan(min(perTexel.mul(1.5), max(u.shorelineWidth, length(fwidth(ground)).mul(6))));
+        const band = max(u.shorelineWidth, length(fwidth(ground)).mul(6));
+        const land = shallowest.lessThan(min(perTexel.mul(1.5), band));
+        // At the view's size, a texel that holds nothing under a water pixel is land just above the
+        // surface the water won the depth test over (water.frag.glsl's shoal_landBeside): beside a
+        // texel holding a bed within the band it is that land, at depth 0, in that bed's colour
+        let beside: NodeValue = band;
+        let besideColour: NodeValue = single.bare;
+        for (const step of [vec2(-1, 0), vec2(1, 0), vec2(0, -1), vec2(0, 1)]) {
+          const at = uv.add(texel.mul(step));
+          const depth = (sampler!.depthAt(at) as NodeValue).x;
+          const water = select(depth.lessThan(1), dot(surfaceView.sub(pointAt(at, depth, sampler!.projectionInverse)), up), float(1e20));
+          const nearer = water.lessThan(beside);
+          besideColour = select(nearer, (sampler!.colorAt(at) as NodeValue).rgb, besideColour);
+          beside = select(nearer, water, beside);
+        }
+        const landBeside = u.behindClipped.greaterThan(0.5).and(single.waterDepth.greaterThan(1e19)).and(beside.lessThan(band));
         const gathers = u.behindGathers.greaterThan(0.5);
         passRead = {
-          waterDepth: select(gathers, select(land, withLand, heldDepth), single.waterDepth),
-          bare: select(gathers, select(none, single.bare, colour.div(max(held, 1e-3))), single.bare),
+          waterDepth: select(gathers, select(land, withLand, heldDepth), select(landBeside, float(0), single.waterDepth)),
+          bare: select(gathers, select(none, single.bare, colour.div(max(held, 1e-3))), select(landBeside, besideColour, single.bare)),
         };
         return passRead;
       };

@@ -602,6 +602,7 @@ export class WaterSystem extends Object3D implements CoplanarWater {
     const refractionScale = this.lastFrame.refraction ? this.reflectionScale : 1;
     uniforms.refractionTexel.value.set(1 / Math.max(1, Math.round(width * refractionScale)), 1 / Math.max(1, Math.round(height * refractionScale)));
     uniforms.behindGathers.value = this.lastFrame.refraction && refractionScale < 1 ? 1 : 0;
+    uniforms.behindClipped.value = this.lastFrame.refraction ? 1 : 0;
     // a depth sample to NDC z: WebGPU's clip depth is [0, 1], OpenGL's (the WebGL2 fallback) [−1, 1]
     const zeroToOne = renderer.coordinateSystem === WebGPUCoordinateSystem;
     uniforms.behindNdcFromDepth.value.set(zeroToOne ? 1 : 2, zeroToOne ? 0 : -1);

@@ -1016,7 +1016,7 @@ async function shorelineFrames(forceWebGL: boolean) {
   const read = (): Promise<number[]> => readSquare(renderer, target, SHORE);
   const frames: Record<string, { pixels: number[]; lastFrame: Record<string, unknown> | null }> = {};
   // (a separate pass at half the view's size, whose texels at the shore hold nothing; from 40 and 160 units, hard and soft)
-  const kinds = [[10, 'separate', 1], [10, 'reuse', 1], [40, 'separate', 1], [40, 'reuse', 1], [40, 'separate half', 0.5], [160, 'reuse', 1], [160, 'separate half', 0.5]] as const;
+  const kinds = [[10, 'separate', 1], [10, 'reuse', 1], [40, 'separate', 1], [40, 'reuse', 1], [40, 'separate half', 0.5], [160, 'separate', 1], [160, 'reuse', 1], [160, 'separate half', 0.5]] as const;
   for (const [distance, kind, resolutionScale] of kinds) {
     const camera = shoreCamera(distance);
     const refraction = kind === 'reuse' ? 'reuse' : 'separate';
