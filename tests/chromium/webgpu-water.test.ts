@@ -694,8 +694,9 @@ describe('the soft shoreline and its foam on WebGPURenderer (issue 17), against 
   // and a separate pass at half the view's size, whose texels at the shore hold nothing: read as
   // deep water they left a ring a texel wide there (100% of the hard line's step; measured 22% on
   // both backends with the four texels read, 20–26% for the others). From 160 units too ('reuse'
-  // 21% and 25%, half size 17%), but not the full-size separate pass: there water wins the depth
-  // test over the land just above it at the shore, and its texel, clipped away, reads as deep (130%)
+  // 21% and 25%, half size 17% on both): there the water wins the depth test over the land just
+  // above it at the shore, and the full-size pass's texel, clipped away, read as deep (130% on
+  // both backends); beside a bank rising to the surface it is land (20% on both)
   const farCases = BACKENDS.flatMap((backend) => [[backend, 'separate'], [backend, 'reuse'], [backend, 'separate half']] as const);
   it.each(farCases.flatMap(([backend, refraction]) => [[backend, refraction, 40], [backend, refraction, 160]] as const))('%s, %s refraction: from %i units, no hard line: the largest step across the shore and the band is under 30%% of the hard line\'s', (backend, refraction, distance) => {
     const camera = cameraAt(distance);

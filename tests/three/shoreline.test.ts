@@ -90,10 +90,60 @@ describe.each(CASES)('the shoreline seen from %i units away (%s refraction, targ
     // alike). A separate pass at half the view's size clips away the land above the water, so its
     // texels at the shore hold nothing: read as deep water they left a ring a texel wide there
     // (66–100% of the hard line); the shader counts them as land beside a bank reaching the
-    // surface: measured 25%, 20%, 8% and 8%. From 320 units the water wins the depth test over
+    // surface: measured 25%, 20%, 8% and 8% (at 320 'reuse' 23%). From 320 units the water wins the depth test over
     // land just above it at the shore, and a full-size pass's texel there, clipped away, read as
     // deep (157%): beside a shallow bed it too is land now (9%)
     expect(after).toBeLessThan(0.3 * before);
+  });
+});
+
+// A separate pass at the view's size holds nothing under water over nothing at all, as it does
+// under water drawn over land just above the surface far away (counted as land where a bank
+// beside it rises to the surface). Beside the flat top of a slab under the water (shallower than
+// the width) over nothing, such texels must stay deep water.
+describe('beside something under the water over nothing (separate refraction at full size)', () => {
+  it('the water around a submerged slab\'s edge does not fade: only the water over the slab changes', () => {
+    const camera = cameraAt(40);
+    const frame = (water: Partial<WaterSystemOptions> | null) => {
+      const scene = new THREE.Scene();
+      scene.background = new THREE.Color(0x203040);
+      const slab = new THREE.Mesh(new THREE.BoxGeometry(30, 1, 30), new THREE.MeshBasicMaterial({ color: 0x806040 }));
+      slab.position.set(0, -0.5 - WIDTH / 2, 0); // its top half the width below the surface
+      scene.add(slab);
+      const system = water ? new WaterSystem({ size: 400, refraction: 'separate', resolutionScale: 1, normalStrength: 0, rippleStrength: 0, specularStrength: 0, ...water }) : null;
+      if (system) scene.add(system);
+      system?.update(0);
+      const pixels = floatFrame(kit, scene, camera, 2);
+      const softShore = system?.lastFrame.softShore;
+      system?.dispose();
+      slab.geometry.dispose();
+      slab.material.dispose();
+      return { pixels, softShore };
+    };
+    const bare = frame(null);
+    const hard = frame({});
+    const soft = frame({ shorelineWidth: WIDTH });
+    expect(soft.softShore).toBe(true);
+    const background = new THREE.Color(0x203040);
+    let overSlab = 0;
+    let overNothing = 0;
+    let worst = 0;
+    for (let k = 0; k < W * W * 4; k += 4) {
+      const change = Math.max(...[0, 1, 2].map((c) => Math.abs(soft.pixels[k + c]! - hard.pixels[k + c]!)));
+      const nothing = [background.r, background.g, background.b].every((v, c) => Math.abs(bare.pixels[k + c]! - v) < 1e-4);
+      if (!nothing) {
+        if (change > 1e-3) overSlab++;
+        continue;
+      }
+      overNothing++;
+      worst = Math.max(worst, change);
+    }
+    // the water over the slab fades (its top lies within the width) …
+    expect(overSlab).toBeGreaterThan(100);
+    // … and the water over nothing, beside its edge included, does not (counting those texels as
+    // land beside any shallow bed faded a ring around the slab)
+    expect(overNothing).toBeGreaterThan(2000);
+    expect(worst).toBeLessThan(1e-4);
   });
 });
 

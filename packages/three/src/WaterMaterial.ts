@@ -75,8 +75,9 @@ export interface WaterMaterialOptions {
    * view's size clips away the land above the water, so its texels at the shore hold nothing:
    * there the depth is read at the four texels around the pixel, and one that holds nothing
    * beside a shallow bed counts as land (read as deep water they left a ring a texel wide at the
-   * shore; measured on a ramp at half size), as does, at the view's size, the texel of a water
-   * pixel that won the depth test over land just above the surface. Default 0: off. On WebGPURenderer too, with either
+   * shore; measured on a ramp at half size), as does, at the view's size, the empty texel of a
+   * water pixel that won the depth test over land just above the surface, where a bank beside it
+   * rises to the surface. Default 0: off. On WebGPURenderer too, with either
    * refraction; with 'reuse' there the copy of the opaque pass's depth is read at the pixel and
    * its four neighbours (docs/webgpu.md).
    */

@@ -210,23 +210,29 @@ vec3 shoal_shoreDepths(vec2 uv, vec2 texel, vec3 surface, vec3 up, out vec3 bare
 #endif
 
 #ifdef SHOAL_SHORELINE
+// The water depth of the bed a depth texel holds (1e20 where it holds nothing).
+float shoal_texelWaterDepth(vec2 at, vec3 surface, vec3 up) {
+  float depth = texture2D(behindDepthMap, at).x;
+  return depth < 1.0 ? dot(surface - shoal_viewFromDepth(at, depth, vec2(2.0, -1.0), behindProjectionInverse), up) : 1e20;
+}
+
 // A separate pass at the view's size, where a water pixel's texel holds nothing: the pixel is
 // drawn over land just above the surface (it won the depth test there by the depth's precision,
-// and the pass clipped that land away). Beside a texel that holds a bed within `band` below the
-// surface it is that land (true, `bare` the shallowest such bed's colour); else it is water over
-// nothing (false).
+// and the pass clipped that land away), or over nothing. It is that land (true; `bare` the bed's
+// colour beside it) where a bank beside it rises to the surface: a texel next to it holds a bed
+// within `band` below the surface, and the next one along a bed at least half as deep again (a
+// bank reaching 0 within a texel doubles its depth over one; the flat top of something under the
+// water over nothing does not rise).
 bool shoal_landBeside(vec2 uv, vec2 texel, vec3 surface, vec3 up, float band, out vec3 bare) {
   float shallowest = band;
   bare = vec3(0.0);
   for (int k = 0; k < 4; k++) {
-    vec2 step = k < 2 ? vec2(float(2 * k - 1), 0.0) : vec2(0.0, float(2 * k - 5));
-    vec2 at = uv + step * texel;
-    float depth = texture2D(behindDepthMap, at).x;
-    if (depth >= 1.0) continue;
-    float water = dot(surface - shoal_viewFromDepth(at, depth, vec2(2.0, -1.0), behindProjectionInverse), up);
-    if (water < shallowest) {
-      shallowest = water;
-      bare = shoal_refractionColor(at);
+    vec2 along = k < 2 ? vec2(float(2 * k - 1), 0.0) : vec2(0.0, float(2 * k - 5));
+    float next = shoal_texelWaterDepth(uv + along * texel, surface, up);
+    float after = shoal_texelWaterDepth(uv + 2.0 * along * texel, surface, up);
+    if (next < shallowest && after < 1e19 && after >= 1.5 * next) {
+      shallowest = next;
+      bare = shoal_refractionColor(uv + along * texel);
     }
   }
   return shallowest < band;

@@ -443,7 +443,8 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
       // there the four texels around the pixel are read (water.frag.glsl's shoal_shoreDepths), and
       // one that holds nothing beside a bed within the fade's band (and, where the pixels around
       // see beds, within a texel and a half's change of depth) counts as land, at depth 0; the
-      // bed's colour is taken over the texels that hold one. Elsewhere the pass is read at one texel.
+      // bed's colour is taken over the texels that hold one. At the view's size the pass is read
+      // at one texel, and its neighbours where that one holds nothing (below).
       let passRead: { waterDepth: NodeValue; bare: NodeValue } | null = null;
       const pass = (): { waterDepth: NodeValue; bare: NodeValue } => {
         if (passRead) return passRead;
@@ -479,17 +480,23 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
         const band = max(u.shorelineWidth, length(fwidth(ground)).mul(6));
         const land = shallowest.lessThan(min(perTexel.mul(1.5), band));
         // At the view's size, a texel that holds nothing under a water pixel is land just above the
-        // surface the water won the depth test over (water.frag.glsl's shoal_landBeside): beside a
-        // texel holding a bed within the band it is that land, at depth 0, in that bed's colour
+        // surface the water won the depth test over, or nothing (water.frag.glsl's
+        // shoal_landBeside): where a bank beside it rises to the surface (the next texel's bed
+        // within the band, the one after at least half as deep again) it is that land, at depth 0,
+        // in that bed's colour
+        const texelWater = (at: NodeValue): NodeValue => {
+          const depth = (sampler!.depthAt(at) as NodeValue).x;
+          return select(depth.lessThan(1), dot(surfaceView.sub(pointAt(at, depth, sampler!.projectionInverse)), up), float(1e20));
+        };
         let beside: NodeValue = band;
         let besideColour: NodeValue = single.bare;
-        for (const step of [vec2(-1, 0), vec2(1, 0), vec2(0, -1), vec2(0, 1)]) {
-          const at = uv.add(texel.mul(step));
-          const depth = (sampler!.depthAt(at) as NodeValue).x;
-          const water = select(depth.lessThan(1), dot(surfaceView.sub(pointAt(at, depth, sampler!.projectionInverse)), up), float(1e20));
-          const nearer = water.lessThan(beside);
-          besideColour = select(nearer, (sampler!.colorAt(at) as NodeValue).rgb, besideColour);
-          beside = select(nearer, water, beside);
+        for (const along of [vec2(-1, 0), vec2(1, 0), vec2(0, -1), vec2(0, 1)]) {
+          const at = uv.add(texel.mul(along));
+          const next = texelWater(at);
+          const after = texelWater(uv.add(texel.mul(along).mul(2)));
+          const rises = next.lessThan(beside).and(after.lessThan(1e19)).and(after.greaterThanEqual(next.mul(1.5)));
+          besideColour = select(rises, (sampler!.colorAt(at) as NodeValue).rgb, besideColour);
+          beside = select(rises, next, beside);
         }
         const landBeside = u.behindClipped.greaterThan(0.5).and(single.waterDepth.greaterThan(1e19)).and(beside.lessThan(band));
         const gathers = u.behindGathers.greaterThan(0.5);
