@@ -133,41 +133,29 @@ vec3 shoal_behindView(vec2 uv) {
 #endif
 
 #ifdef SHOAL_ABSORPTION
-// The refraction's colour at uv over the four texels around it that hold something (bilinearly;
-// the filtered lookup where none does): at the shore of a separate pass at a fraction of the
-// view's size the others hold only the pass's clear colour.
-vec3 shoal_heldRefractionColor(vec2 uv, vec2 texel) {
-  vec2 p = uv / texel - 0.5;
-  vec2 f = fract(p);
-  vec2 base = (floor(p) + 0.5) * texel;
-  vec4 held = vec4(0.0);
-  for (int k = 0; k < 4; k++) {
-    vec2 corner = vec2(float(k == 1 || k == 3), float(k >= 2));
-    vec2 at = base + corner * texel;
-    vec2 along = mix(1.0 - f, f, corner);
-    if (texture2D(behindDepthMap, at).x < 1.0) held += along.x * along.y * vec4(shoal_refractionColor(at), 1.0);
-  }
-  return held.w < 1e-3 ? shoal_refractionColor(uv) : held.rgb / held.w;
-}
-
 // The point behind at uv, filtered as the colour is: the four depth texels around it, their
 // points weighted bilinearly (a depth cannot be filtered, and the nearest texel's point lies
 // beside the pixel's, by up to half a texel of a target at a fraction of the view's size). With
 // behindGathers, over the texels that hold one: a separate pass clips away the land above the
 // water, so at a fraction of the view's size its texels at the shore hold nothing, and their far
 // plane made a ring of deep water there. None holding one: the far plane's point at uv.
-vec3 shoal_filteredBehindView(vec2 uv, vec2 texel) {
+// `colour` (with behindGathers): the refraction's colour over the same texels, from the same
+// depth reads (the others hold only the pass's clear colour; none holding one: the lookup at uv).
+vec3 shoal_filteredBehindView(vec2 uv, vec2 texel, out vec3 colour) {
   vec2 p = uv / texel - 0.5;
   vec2 f = fract(p);
   vec2 base = (floor(p) + 0.5) * texel;
   vec4 point = vec4(0.0);
+  vec4 held = vec4(0.0);
   for (int k = 0; k < 4; k++) {
     vec2 corner = vec2(float(k == 1 || k == 3), float(k >= 2));
     vec2 at = base + corner * texel;
     float depth = texture2D(behindDepthMap, at).x;
     vec2 along = mix(1.0 - f, f, corner);
     if (depth < 1.0 || behindGathers < 0.5) point += along.x * along.y * vec4(shoal_viewFromDepth(at, depth, vec2(2.0, -1.0), behindProjectionInverse), 1.0);
+    if (depth < 1.0 && behindGathers > 0.5) held += along.x * along.y * vec4(shoal_refractionColor(at), 1.0);
   }
+  colour = held.w < 1e-3 ? shoal_refractionColor(uv) : held.rgb / held.w;
   return point.w < 1e-3 ? shoal_behindView(uv) : point.xyz / point.w;
 }
 #endif
@@ -396,10 +384,11 @@ vec3 shoal_waterAt(vec2 q, float footprint, vec2 clock, vec3 planeNormal, vec3 s
     transmittance = 1.0 - waterOpacity;
 #ifdef SHOAL_ABSORPTION
     if (!below && behindDepthBound > 0.5) {
-      if (behindGathers > 0.5) behind = shoal_heldRefractionColor(refractionUV, refractionTexel);
       // the light's path in water: from the point the refraction shows (its depth, through the
       // projection that drew it) to this point of the surface
-      vec3 behindView = shoal_filteredBehindView(refractionUV, refractionTexel);
+      vec3 heldColour;
+      vec3 behindView = shoal_filteredBehindView(refractionUV, refractionTexel, heldColour);
+      if (behindGathers > 0.5) behind = heldColour;
       // what lies nearer than the surface (a ripple's lookup landing on an object in front): no water between
       float path = length(behindView) < length(surfaceView) ? 0.0 : distance(surfaceView, behindView);
       behind = shoal_waterAbsorbed(behind, waterColor, shoal_waterTransmittance(absorption, path, waterOpacity));

@@ -396,7 +396,7 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
       // colour is (water.frag.glsl's shoal_filteredBehindView: the four depth texels around it,
       // their points weighted bilinearly; the nearest texel's lies beside the pixel's), and with
       // behindGathers over those that hold one (at the shore the others hold nothing but the far
-      // plane), the colour too (shoal_heldRefractionColor)
+      // plane), the colour too, from the same reads
       let passRead: { point: NodeValue; colour: NodeValue } | null = null;
       const pass = (): { point: NodeValue; colour: NodeValue } => {
         if (passRead) return passRead;
