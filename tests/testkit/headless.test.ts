@@ -74,6 +74,13 @@ describe('createHeadlessRenderer', () => {
     dispose();
   });
 
+  it('refuses a target it cannot read, where three would leave the buffer at zeros', () => {
+    // RGB32F is not colour-renderable in WebGL2: the framebuffer is incomplete
+    const target = new THREE.WebGLRenderTarget(4, 4, { type: THREE.FloatType, format: THREE.RGBFormat });
+    expect(() => kit.readPixels(target, 'float32')).toThrow(/framebuffer is incomplete \(status 0x8cd6\)/);
+    target.dispose();
+  });
+
   it('follows setSize with the drawing buffer', () => {
     const other = createHeadlessRenderer({ width: 4, height: 4 });
     other.setSize(20, 10);

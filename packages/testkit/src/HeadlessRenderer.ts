@@ -80,7 +80,10 @@ export class HeadlessRenderer {
     else if (type === THREE.UnsignedByteType) raw = new Uint8Array(width * height * 4);
     else throw new TypeError(`readPixels: render targets of texture type ${type} are not supported (use UnsignedByteType, HalfFloatType or FloatType)`);
 
+    // errors left by earlier calls are not this read's: clear them, to name only its own below
+    while (this.gl.getError() !== this.gl.NO_ERROR && !this.gl.isContextLost());
     if (target) {
+      this.assertReadable(target);
       if (type === THREE.HalfFloatType) {
         const half = new Uint16Array(width * height * 4);
         this.renderer.readRenderTargetPixels(target, x, glY, width, height, half);
@@ -92,6 +95,8 @@ export class HeadlessRenderer {
       this.renderer.setRenderTarget(null);
       this.gl.readPixels(x, glY, width, height, this.gl.RGBA, this.gl.UNSIGNED_BYTE, raw);
     }
+    const failed = this.gl.getError();
+    if (failed !== this.gl.NO_ERROR) throw new Error(`readPixels: WebGL error 0x${failed.toString(16)} while reading, so the pixels are not the frame's`);
     flipRows(raw, width, height);
 
     if (format === 'float32') {
@@ -138,6 +143,20 @@ export class HeadlessRenderer {
 
   private assertAlive(): void {
     if (this.disposed) throw new Error('HeadlessRenderer: used after dispose()');
+  }
+
+  /**
+   * three's readRenderTargetPixels logs and returns where a target's framebuffer is incomplete,
+   * leaving the buffer at zeros, which a test would read as black (or, divided, as NaN): throw.
+   */
+  private assertReadable(target: THREE.WebGLRenderTarget): void {
+    const { renderer, gl } = this;
+    if (gl.isContextLost()) throw new Error('readPixels: the WebGL context is lost');
+    const previous = [renderer.getRenderTarget(), renderer.getActiveCubeFace(), renderer.getActiveMipmapLevel()] as const;
+    renderer.setRenderTarget(target);
+    const status = gl.checkFramebufferStatus(gl.FRAMEBUFFER);
+    renderer.setRenderTarget(...previous);
+    if (status !== gl.FRAMEBUFFER_COMPLETE) throw new Error(`readPixels: the render target's framebuffer is incomplete (status 0x${status.toString(16)}), so nothing can be read from it`);
   }
 }
 
