@@ -696,9 +696,11 @@ describe('the soft shoreline and its foam on WebGPURenderer (issue 17), against 
   // both backends with the four texels read, 20–26% for the others). From 160 units too ('reuse'
   // 21% and 25%, half size 17% on both): there the water wins the depth test over the land just
   // above it at the shore, and the full-size pass's texel, clipped away, read as deep (130% on
-  // both backends); beside a bank rising to the surface it is land (20% on both)
+  // both backends); beside a bank rising to the surface it is land (20% on both). From 320 units,
+  // 13–21% for each (WebGPU's full-size and half-size separate passes 146% and 100% without
+  // those two rules; the fallback's full-size pass 18% either way)
   const farCases = BACKENDS.flatMap((backend) => [[backend, 'separate'], [backend, 'reuse'], [backend, 'separate half']] as const);
-  it.each(farCases.flatMap(([backend, refraction]) => [[backend, refraction, 40], [backend, refraction, 160]] as const))('%s, %s refraction: from %i units, no hard line: the largest step across the shore and the band is under 30%% of the hard line\'s', (backend, refraction, distance) => {
+  it.each(farCases.flatMap(([backend, refraction]) => [[backend, refraction, 40], [backend, refraction, 160], [backend, refraction, 320]] as const))('%s, %s refraction: from %i units, no hard line: the largest step across the shore and the band is under 30%% of the hard line\'s', (backend, refraction, distance) => {
     const camera = cameraAt(distance);
     const f = frames(backend);
     const [hard, soft] = ['hard', 'soft'].map((name) => f[`${distance} ${refraction} ${name}`]!.pixels) as [number[], number[]];

@@ -1016,8 +1016,8 @@ async function shorelineFrames(forceWebGL: boolean) {
   if (target) target.texture.colorSpace = THREE.SRGBColorSpace;
   const read = (): Promise<number[]> => readSquare(renderer, target, SHORE);
   const frames: Record<string, { pixels: number[]; lastFrame: Record<string, unknown> | null }> = {};
-  // (a separate pass at half the view's size, whose texels at the shore hold nothing; from 40 and 160 units, hard and soft)
-  const kinds = [[10, 'separate', 1], [10, 'reuse', 1], [40, 'separate', 1], [40, 'reuse', 1], [40, 'separate half', 0.5], [160, 'separate', 1], [160, 'reuse', 1], [160, 'separate half', 0.5]] as const;
+  // (a separate pass at half the view's size, whose texels at the shore hold nothing; from 40, 160 and 320 units, hard and soft)
+  const kinds = [[10, 'separate', 1], [10, 'reuse', 1], [40, 'separate', 1], [40, 'reuse', 1], [40, 'separate half', 0.5], [160, 'separate', 1], [160, 'reuse', 1], [160, 'separate half', 0.5], [320, 'separate', 1], [320, 'reuse', 1], [320, 'separate half', 0.5]] as const;
   for (const [distance, kind, resolutionScale] of kinds) {
     const camera = shoreCamera(distance);
     const refraction = kind === 'reuse' ? 'reuse' : 'separate';
