@@ -144,6 +144,46 @@ describe('the reference\'s caustics, traced forward (issue 17)', () => {
     expect(moved).toBeGreaterThan(0.1);
   });
 
+  // The bench's map (cell 0.1, two rays per cell per axis, at the lake's rippleScale 0.35: 0.035
+  // noise cells) against one at half its cell: its own sampling error, over squares of half a world
+  // unit (0.175 noise cells, about a 128² bench pixel's footprint on the lake bed). Measured: before
+  // the first focus 0.25% on average, 1.2% at worst; past the folds, where bright lines cross a
+  // square, 1.6% and 17% (halving the cell again: 0.56% and 9.5%, so it converges, the worst square
+  // as the cell). The lake's bed lies past the folds (down to about 1.6 noise cells).
+  it.each([
+    ['before the first focus', '1%', '2%', SHALLOW, 0.01, 0.02],
+    ['past the folds', '2.5%', '25%', DEEP, 0.025, 0.25],
+  ])('at the bench\'s cell, %s, it is the map at half that cell over squares of half a unit: within %s on average, %s at worst', (_, _mean, _worst, depth, meanBound, worstBound) => {
+    const cell = 0.1 * 0.35;
+    const square = 5;
+    const coarse = new CausticMap(flatBed(depth), { cell, raysPerCell: 2 });
+    const fine = new CausticMap(flatBed(depth), { cell: cell / 2, raysPerCell: 2 });
+    const squareMean = (map: CausticMap, i0: number, j0: number, n: number): number => {
+      let sum = 0;
+      for (let j = j0; j < j0 + n; j++) for (let i = i0; i < i0 + n; i++) sum += map.cellRatio(i, j);
+      return sum / (n * n);
+    };
+    let [worst, total, moved, squares] = [0, 0, 0, 0];
+    // a noise cell's inset from the patch's edge (light entering beyond it is not traced)
+    const first = Math.ceil(1 / cell / square);
+    const last = Math.floor((PATCH.x1 - 1) / cell / square);
+    for (let bj = first; bj < last; bj++) {
+      for (let bi = first; bi < last; bi++) {
+        const a = squareMean(coarse, bi * square, bj * square, square);
+        const b = squareMean(fine, 2 * bi * square, 2 * bj * square, 2 * square);
+        worst = Math.max(worst, Math.abs(a - b) / b);
+        total += Math.abs(a - b) / b;
+        moved = Math.max(moved, Math.abs(b - 1));
+        squares++;
+      }
+    }
+    expect(squares).toBeGreaterThan(400);
+    expect(total / squares).toBeLessThan(meanBound);
+    expect(worst).toBeLessThan(worstBound);
+    // the squares differ from even light by far more than that (measured 0.47 and 2.6)
+    expect(moved).toBeGreaterThan(0.3);
+  });
+
   it('refuses a cell that is not positive and a ray count that is not a whole number ≥ 1, by name', () => {
     expect(() => new CausticMap(flatBed(SHALLOW), { cell: 0 })).toThrow(/cell must be > 0, got 0/);
     expect(() => new CausticMap(flatBed(SHALLOW), { raysPerCell: 1.5 })).toThrow(/raysPerCell must be an integer ≥ 1, got 1.5/);

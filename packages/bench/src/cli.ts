@@ -294,7 +294,7 @@ function causticsSection(): string[] {
   const cost = (clear ?? lit).ratioToFloor;
   const verdict = gain === null ? ''
     : gain <= -0.1 ? ` They take the water ${(-gain).toFixed(2)} ΔE00 further from the truth, for that cost: off by default.`
-    : gain < 0.1 ? ` They move the water's error by ${Math.abs(gain) < 0.005 ? '0.00' : Math.abs(gain).toFixed(2)} ΔE00, under a tenth of a just-noticeable difference, for that cost: off by default. (From this view, at this size, a pixel of the bed spans most of the pattern: the terrain filters the ripples to its pixel and the reference integrates over it, so both come near even light; a closer view, not yet in the bench, would judge the pattern itself.)`
+    : gain < 0.1 ? ` They move the water's error by ${Math.abs(gain) < 0.005 ? '0.00' : Math.abs(gain).toFixed(2)} ΔE00, under a tenth of a just-noticeable difference, for that cost: off by default. (From this view, at this size, a pixel of the bed spans most of the pattern: the terrain filters the ripples to its pixel and the reference integrates over it, so both come near even light; a closer view, not yet in the bench, would judge the pattern itself.) The reference's map is within 1.6% on average of one at half its cell over pixel-sized squares of this bed, 17% at worst where bright lines cross a square (tests/bench/caustic-map.test.ts).`
     : ` They bring the water ${gain.toFixed(2)} ΔE00 nearer the truth, at ${cost.toFixed(2)}× the floor${cost > 1.35 ? ", beyond the default's budget of 1.35×: off by default, a look to choose" : ': within the default\'s budget of 1.35×'}.`;
   return [
     '## Caustics',
