@@ -527,6 +527,32 @@ describe("the pack's lake scene (addons/shoal/demo/lake.tscn)", () => {
       }, 120_000);
     });
 
+    describe('from below with absorption (issue 17: all the surface shows reaches the eye through the water between them)', () => {
+      const SIGMA = [0.3, 0.6, 1.2] as const;
+      let under: GodotSceneResult;
+      beforeAll(async () => {
+        under = await runGodotScene({ files: project('lake'), args: [`--clock=${CLOCK}`, '--view=underwater', `--absorption=${SIGMA.join(',')}`], width: SIZE, height: SIZE, timeoutMs: 150_000 });
+      }, 180_000);
+
+      it("matches three.js's lake seen from below with the same absorption, and fails against it without", () => {
+        expect(under.done).toBe(true);
+        expect(under.errors).toEqual([]);
+        const frame = sceneCanvas(under, 'frame');
+        const options: LakeSceneOptions = { view: 'underwater', water: { absorption: [...SIGMA] } };
+        const expected = threeLake(options);
+        const labels = labelsOf(options, expected, true);
+        const found = errors(frame, expected, labels);
+        // Measured mean 0.37, p99 3.3 (the absorbed light hides most of the edges that make the
+        // p99 of the plain view from below 12.9): the water's mean tolerance, and a p99 of 8
+        expect(found.water.checked).toBeGreaterThan(100_000);
+        expect(found.water.mean).toBeLessThanOrEqual(TOLERANCE.water.mean);
+        expect(found.water.p99).toBeLessThanOrEqual(8);
+        // three's underwater lake without absorption (measured mean 35.7) is far off over the same pixels: the law over
+        // the eye's path to the surface is what agrees
+        expect(errors(frame, threeLake({ view: 'underwater' }), labels).water.mean).toBeGreaterThan(3 * TOLERANCE.water.mean);
+      }, 120_000);
+    });
+
     it('and the comparison can fail: another terrain seed, or the ripples 0.3 s on, break it', () => {
       const seed = errors(sceneCanvas(run, 'frame'), threeLake({ terrain: { seed: 2 } }));
       expect(seed.terrain.mean).toBeGreaterThan(3 * TOLERANCE.terrain.mean);
