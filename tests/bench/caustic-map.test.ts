@@ -144,20 +144,22 @@ describe('the reference\'s caustics, traced forward (issue 17)', () => {
     expect(moved).toBeGreaterThan(0.1);
   });
 
-  // The bench's map (cell 0.1, two rays per cell per axis, at the lake's rippleScale 0.35: 0.035
-  // noise cells) against one at half its cell: its own sampling error, over squares of half a world
-  // unit (0.175 noise cells, about a 128² bench pixel's footprint on the lake bed). Measured: before
-  // the first focus 0.25% on average, 1.2% at worst; past the folds, where bright lines cross a
-  // square, 1.6% and 17% (halving the cell again: 0.56% and 9.5%, so it converges, the worst square
-  // as the cell). The lake's bed lies past the folds (down to about 1.6 noise cells).
+  // The bench's map (CausticMap's default cell, 0.1, and two rays per cell per axis; at the lake's
+  // rippleScale 0.35, 0.035 noise cells) against one at half its cell: its own sampling error, over
+  // squares of half a world unit (0.175 noise cells, about a 128² bench pixel's footprint on the
+  // lake bed), under the lake's ripples over a flat bed. Measured: before the first focus 0.25% on
+  // average and 1.2% at worst; 1.2 noise cells deep (3.4 units), past the folds, where bright lines
+  // cross a square, 1.6% and 17% (halving the cell again: 0.56% and 9.5%, so it converges, the
+  // worst square as the cell); at the lake's deepest (1.6 noise cells) 1.7% and 18%.
   it.each([
     ['before the first focus', '1%', '2%', SHALLOW, 0.01, 0.02],
-    ['past the folds', '2.5%', '25%', DEEP, 0.025, 0.25],
+    ['3.4 units deep, past the folds', '2.5%', '25%', DEEP, 0.025, 0.25],
+    ['at the lake\'s deepest, 4.6 units', '2.5%', '25%', 1.6, 0.025, 0.25],
   ])('at the bench\'s cell, %s, it is the map at half that cell over squares of half a unit: within %s on average, %s at worst', (_, _mean, _worst, depth, meanBound, worstBound) => {
-    const cell = 0.1 * 0.35;
+    const cell = new CausticMap({ ...flatBed(depth), bounds: { x0: 0, z0: 0, x1: 0.1, z1: 0.1 } }).cell * 0.35;
     const square = 5;
-    const coarse = new CausticMap(flatBed(depth), { cell, raysPerCell: 2 });
-    const fine = new CausticMap(flatBed(depth), { cell: cell / 2, raysPerCell: 2 });
+    const coarse = new CausticMap(flatBed(depth), { cell });
+    const fine = new CausticMap(flatBed(depth), { cell: cell / 2 });
     const squareMean = (map: CausticMap, i0: number, j0: number, n: number): number => {
       let sum = 0;
       for (let j = j0; j < j0 + n; j++) for (let i = i0; i < i0 + n; i++) sum += map.cellRatio(i, j);
@@ -180,7 +182,7 @@ describe('the reference\'s caustics, traced forward (issue 17)', () => {
     expect(squares).toBeGreaterThan(400);
     expect(total / squares).toBeLessThan(meanBound);
     expect(worst).toBeLessThan(worstBound);
-    // the squares differ from even light by far more than that (measured 0.47 and 2.6)
+    // the squares differ from even light by far more than that (measured 0.47, 2.6 and 3.3)
     expect(moved).toBeGreaterThan(0.3);
   });
 

@@ -542,9 +542,10 @@ describe("the pack's lake scene (addons/shoal/demo/lake.tscn)", () => {
         const expected = threeLake(options);
         const labels = labelsOf(options, expected, true);
         const found = errors(frame, expected, labels);
-        // Measured mean 0.37, p99 3.3 (the absorbed light hides most of the edges that make the
-        // p99 of the plain view from below 12.9): the water's mean tolerance, and a p99 of 8
-        expect(found.water.checked).toBeGreaterThan(100_000);
+        // Measured mean 0.37, p99 3.3 over 437,772 channel values (the absorbed light is darker and
+        // its edges' steps smaller than the plain view's from below, p99 12.9): the water's mean
+        // tolerance, and a p99 of 8
+        expect(found.water.checked).toBeGreaterThan(400_000);
         expect(found.water.mean).toBeLessThanOrEqual(TOLERANCE.water.mean);
         expect(found.water.p99).toBeLessThanOrEqual(8);
         // three's underwater lake without absorption (measured mean 35.7) is far off over the same pixels: the law over

@@ -65,9 +65,10 @@ it('200 random resizes, 1×1 included: no leak, no error, and the final image eq
   lake.camera.aspect = 1;
   lake.camera.updateProjectionMatrix();
   kit.renderer.render(lake.scene, lake.camera);
+  // before the read, which clears what earlier calls left
+  expect(kit.gl.getError()).toBe(kit.gl.NO_ERROR);
   const after = kit.readPixels();
   expect(kit.renderer.info.memory).toEqual(before);
-  expect(kit.gl.getError()).toBe(kit.gl.NO_ERROR);
   const fresh = createHeadlessRenderer({ width: 64, height: 64 });
   const again = createLakeScene({ time: 1, terrain: { segments: 32 } });
   fresh.renderer.render(again.scene, again.camera);

@@ -75,10 +75,22 @@ describe('createHeadlessRenderer', () => {
   });
 
   it('refuses a target it cannot read, where three would leave the buffer at zeros', () => {
-    // RGB32F is not colour-renderable in WebGL2: the framebuffer is incomplete
-    const target = new THREE.WebGLRenderTarget(4, 4, { type: THREE.FloatType, format: THREE.RGBFormat });
-    expect(() => kit.readPixels(target, 'float32')).toThrow(/framebuffer is incomplete \(status 0x8cd6\)/);
-    target.dispose();
+    // a format other than RGBA (three logs and reads nothing)
+    const rgb = new THREE.WebGLRenderTarget(4, 4, { type: THREE.FloatType, format: THREE.RGBFormat });
+    expect(() => kit.readPixels(rgb, 'float32')).toThrow(`readPixels: render targets of texture format ${THREE.RGBFormat} are not supported (use RGBAFormat)`);
+    rgb.dispose();
+    // one never drawn to (three has no framebuffer for it)
+    const fresh = new THREE.WebGLRenderTarget(4, 4);
+    expect(() => kit.readPixels(fresh)).toThrow(/never drawn to/);
+    fresh.dispose();
+    // one whose framebuffer is incomplete: a second attachment RGB32F, not colour-renderable in WebGL2
+    const incomplete = new THREE.WebGLRenderTarget(4, 4, { type: THREE.FloatType, count: 2 });
+    incomplete.textures[1]!.format = THREE.RGBFormat;
+    kit.renderer.setRenderTarget(incomplete);
+    kit.renderer.render(new THREE.Scene(), new THREE.Camera());
+    kit.renderer.setRenderTarget(null);
+    expect(() => kit.readPixels(incomplete, 'float32')).toThrow(/framebuffer is incomplete \(status 0x8cd6\)/);
+    incomplete.dispose();
   });
 
   it('follows setSize with the drawing buffer', () => {

@@ -133,7 +133,7 @@ describe('Terrain.setCaustics', () => {
         0.9 * ${glslFloat(values.rippleScale)}, vec3(${sun.map(glslFloat).join(', ')}), ${glslFloat(values.ior)}), 0.0, 0.0, 0.0)`,
       inputs,
     });
-    // every bed pixel lit in both frames (a frame that failed to render would divide to NaN)
+    // every bed pixel lit without caustics, and finite in both frames (a frame that failed to render would divide to NaN)
     const unlit = picked.filter(({ k }) => !(without[k]! > 0 && Number.isFinite(without[k]!) && Number.isFinite(lit[k]!)));
     expect(unlit.map(({ k }) => `pixel ${k / 4}: ${lit[k]} / ${without[k]}`)).toEqual([]);
     let worst = 0;

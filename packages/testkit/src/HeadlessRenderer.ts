@@ -79,6 +79,8 @@ export class HeadlessRenderer {
     else if (type === THREE.HalfFloatType) raw = new Float32Array(width * height * 4);
     else if (type === THREE.UnsignedByteType) raw = new Uint8Array(width * height * 4);
     else throw new TypeError(`readPixels: render targets of texture type ${type} are not supported (use UnsignedByteType, HalfFloatType or FloatType)`);
+    // three logs and reads nothing from any other format, and the buffer holds four channels
+    if (target && target.texture.format !== THREE.RGBAFormat) throw new TypeError(`readPixels: render targets of texture format ${target.texture.format} are not supported (use RGBAFormat)`);
 
     // errors left by earlier calls are not this read's: clear them, to name only its own below
     while (this.gl.getError() !== this.gl.NO_ERROR && !this.gl.isContextLost());
@@ -146,12 +148,14 @@ export class HeadlessRenderer {
   }
 
   /**
-   * three's readRenderTargetPixels logs and returns where a target's framebuffer is incomplete,
-   * leaving the buffer at zeros, which a test would read as black (or, divided, as NaN): throw.
+   * What three's readRenderTargetPixels passes over with at most a log, leaving the buffer at zeros
+   * that a test would read as black (or, divided, as NaN): a target never drawn to (no framebuffer
+   * yet: nothing is read) or one whose framebuffer is incomplete (its readPixels fails). Throws.
    */
   private assertReadable(target: THREE.WebGLRenderTarget): void {
     const { renderer, gl } = this;
     if (gl.isContextLost()) throw new Error('readPixels: the WebGL context is lost');
+    if (!(renderer.properties.get(target) as { __webglFramebuffer?: unknown }).__webglFramebuffer) throw new Error('readPixels: the render target was never drawn to, so it holds nothing to read');
     const previous = [renderer.getRenderTarget(), renderer.getActiveCubeFace(), renderer.getActiveMipmapLevel()] as const;
     renderer.setRenderTarget(target);
     const status = gl.checkFramebufferStatus(gl.FRAMEBUFFER);

@@ -1003,8 +1003,9 @@ async function absorptionFrames(forceWebGL: boolean) {
 const SHORE = 96;
 /**
  * The shore scene drawn by WebGPURenderer on one backend: bare (no water), the water without the
- * shoreline, with it (width 0.6), and with foam, at 10 and 40 units, each refraction (and from 40
- * and 160 units the separate pass at half size, and from 160 every refraction, without the foam);
+ * shoreline, with it (width 0.6), and with foam, at 10 and 40 units, each refraction (and from 40,
+ * 160 and 320 units the separate pass at half size, and from 160 and 320 every refraction, without
+ * the foam);
  * rows top-down, sRGB 8-bit.
  */
 async function shorelineFrames(forceWebGL: boolean) {
