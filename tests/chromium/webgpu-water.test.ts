@@ -10,7 +10,7 @@ import * as THREE from 'three';
 import type { Browser } from 'playwright-core';
 import { launchChromium, serveFolder } from '../helpers/browser';
 import { ABSORPTION_TINT, ABSORPTION_VIEW, BELOW_FOV } from './pages/webgpu-water/views';
-import { shoreCamera, shoreRamp } from '../helpers/shoreRamp';
+import { shoreCamera, shoreRamp, shoreSteps } from '../helpers/shoreRamp';
 
 interface Frame { backend: string; refraction: string; reflectionPass?: string; pixels: number[]; mirrored: [number, number]; lastFrame?: Record<string, unknown>; memoryBefore?: Record<string, number>; memoryWith?: Record<string, number>; memoryLater?: Record<string, number>; memoryAfter?: Record<string, number> }
 interface Result { size: number; evenBed: number[]; frames: Frame[]; errors: Errors; unsupported: string[]; webgpuOnly: Errors; setterErrors: string[]; lakeSize: number; lakes: Record<string, { webgl: number[]; webgpu: number[]; fallback: number[] }>; onChange: Record<string, Array<[string, boolean]>>; policy: Policy; mirror: Mirror[]; rippledFrames: Frame[]; screenSpaceFrames: Frame[]; screenSpaceBelow: Record<string, unknown>; terrain: TerrainHeights[]; terrainProxy: Record<string, number[]>; terrainOrthographic: number[][]; terrainShadows: { hills: Record<string, number[]>; boxShadow: number[]; boxNotReceived: number[] }; severalWaters: Record<string, WatersFrame> & { size: number }; sameFrame: SameFrame; setters: Record<string, string | number>; reuseFallbacks: Record<string, { lastFrame: Record<string, unknown>; pixel: number[]; greenPixels: number }>; splitScreens: SplitScreen[]; wrongRenderer: Record<string, string>; absorption: AbsorptionFrames[]; shorelines: Array<{ backend: string; frames: Record<string, { pixels: number[]; lastFrame: Record<string, unknown> | null }> }>; gridFrames: Array<{ backend: string; counts: Record<string, { triangles: number; standInDraws: number; viewDraws: number; restored: boolean }> }>; lakeLives: Array<{ backend: string; before: Record<string, number>; drawing: Record<string, number>; after: Record<string, number> }>; cameras: Array<{ backend: string; refraction: string; steady: number; crowded: number; after: number; lastFrame: Record<string, unknown> }>; error?: string }
@@ -651,7 +651,7 @@ describe('the soft shoreline and its foam on WebGPURenderer (issue 17), against 
   const W = 96;
   const WIDTH = 0.6;
   const cameraAt = shoreCamera;
-  const { surfacePoint, depthSeen, fadesOverWidth, bedPoint } = shoreRamp(W, WIDTH);
+  const { surfacePoint, depthSeen, fadesOverWidth } = shoreRamp(W, WIDTH);
   const smoothstep = (x: number) => { const t = Math.min(1, Math.max(0, x / WIDTH)); return t * t * (3 - 2 * t); };
   const decode = (v: number) => { const s = v / 255; return s <= 0.04045 ? s / 12.92 : ((s + 0.055) / 1.055) ** 2.4; };
   /** How far half an 8-bit sRGB level moves the linear value at level v. */
@@ -692,35 +692,19 @@ describe('the soft shoreline and its foam on WebGPURenderer (issue 17), against 
   });
 
   // and a separate pass at half the view's size, whose texels at the shore hold nothing: read as
-  // deep water they left a ring a texel wide there (100% of the hard line's step; measured 22% on
-  // both backends with the four texels read, 20–26% for the others). From 160 units too ('reuse'
-  // 21% and 25%, half size 17% on both): there the water wins the depth test over the land just
-  // above it at the shore, and the full-size pass's texel, clipped away, read as deep (130% on
-  // both backends); beside a bank rising to the surface it is land (20% on both). From 320 units,
-  // 13–21% for each (WebGPU's full-size and half-size separate passes 146% and 100% without
-  // those two rules; the fallback's full-size pass 18% either way)
+  // deep water they left a ring a texel wide there (100% of the hard line's step, without the four
+  // texels read). From 160 and 320 units the water wins the depth test over the land just above it
+  // at the shore, and the full-size pass's texel, clipped away, read as deep (130% at 160 units and
+  // 146% at 320 on WebGPU) until a texel beside a bank rising to the surface counted as land. With
+  // the fade over at least eight pixels' change of depth, measured on both backends: 19–23% from
+  // 40 units, 14–20% from 160, 9–17% from 320
   const farCases = BACKENDS.flatMap((backend) => [[backend, 'separate'], [backend, 'reuse'], [backend, 'separate half']] as const);
   it.each(farCases.flatMap(([backend, refraction]) => [[backend, refraction, 40], [backend, refraction, 160], [backend, refraction, 320]] as const))('%s, %s refraction: from %i units, no hard line: the largest step across the shore and the band is under 30%% of the hard line\'s', (backend, refraction, distance) => {
     const camera = cameraAt(distance);
     const f = frames(backend);
     const [hard, soft] = ['hard', 'soft'].map((name) => f[`${distance} ${refraction} ${name}`]!.pixels) as [number[], number[]];
-    const x = (column: number, row: number) => surfacePoint(camera, column, row)?.x ?? NaN;
-    const straddles = (column: number, row: number) => x(column, row) < 0 && x(column + 1, row) >= 0;
-    const changed = (column: number, row: number) => [0, 1, 2].some((c) => Math.abs(soft[(row * W + column) * 4 + c]! - hard[(row * W + column) * 4 + c]!) > 0);
-    const largestStep = (pixels: number[], pick: (column: number, row: number) => boolean) => {
-      let worst = 0;
-      for (let row = 4; row < W - 4; row++) {
-        for (let column = 2; column < W - 3; column++) {
-          if (!pick(column, row)) continue;
-          for (let c = 0; c < 3; c++) worst = Math.max(worst, Math.abs(decode(pixels[(row * W + column) * 4 + c]!) - decode(pixels[(row * W + column + 1) * 4 + c]!)));
-        }
-      }
-      return worst;
-    };
     expect(f[`${distance} ${refraction} soft`]!.lastFrame).toMatchObject({ softShore: true, ...(refraction === 'reuse' ? { reusedOpaque: true } : { refraction: true }) });
-    const before = largestStep(hard, straddles);
-    const onBed = (column: number, row: number) => bedPoint(camera, column, row) !== null && bedPoint(camera, column + 1, row) !== null;
-    const after = largestStep(soft, (column, row) => straddles(column, row) || (onBed(column, row) && (changed(column, row) || changed(column + 1, row))));
+    const { before, after } = shoreSteps(camera, W, hard.map(decode), soft.map(decode));
     expect(before).toBeGreaterThan(0.08);
     expect(after).toBeLessThan(0.3 * before);
   });

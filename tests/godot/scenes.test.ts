@@ -7,6 +7,7 @@ import * as THREE from 'three';
 import { compareImages, createHeadlessRenderer, GodotHarness, readPNG, runGodotScene, sceneCanvas, sceneImage, toPNG, type FloatImage, type GodotSceneResult, type PackFile, type RGBA8Image } from '@shoal/testkit';
 import { createLakeScene, type LakeScene, type LakeSceneOptions } from '@shoal/three';
 import { seededRandom } from '../helpers/random';
+import { shoreCamera, shoreSteps } from '../helpers/shoreRamp';
 
 const ADDON = 'shaders/godot/addons/shoal';
 const SCENES = 'tests/godot/scenes';
@@ -358,16 +359,16 @@ describe("the pack's lake scene (addons/shoal/demo/lake.tscn)", () => {
         const band = Uint8Array.from(label, (l, p) => (l === 2 && [0, 1, 2].some((c) => Math.abs(expected.data[p * 4 + c]! - truth.data[p * 4 + c]!) > 2e-3) ? 2 : l === 2 ? 3 : l));
         const inBand = errors(frame, expected, band);
         const hardInBand = errors(frame, truth, band);
-        // Over the lake, measured mean 1.63, p99 13.3: the water's mean tolerance, and a p99 of 16.
+        // Over the lake, measured mean 1.65, p99 13.0: the water's mean tolerance, and a p99 of 16.
         // The fade turns the water's outermost ring (which the hard line's labels keep) into the
         // bed's own colour, terrain against terrain where each engine's depth test puts the
-        // waterline: one pixel further in, the p99 is 9.5.
+        // waterline: one pixel further in, the p99 was 9.5 (with the six-pixel fade).
         expect(found.water.checked).toBeGreaterThan(50_000);
         expect(found.water.mean).toBeLessThanOrEqual(TOLERANCE.water.mean);
         expect(found.water.p99).toBeLessThanOrEqual(16);
-        // Over the band alone (10,677 channel values), measured mean 5.1, p99 23: it is where the
+        // Over the band alone (14,703 channel values), measured mean 3.8, p99 17: it is where the
         // terrain meets the water, pixels whose waterline each engine's depth test places, so
-        // held to 6.5; three's hard line there is 17.4 (3.4 times as far), which fails it.
+        // held to 6.5; three's hard line there is 20.1 (5.2 times as far), which fails it.
         expect(inBand.water.checked).toBeGreaterThan(5_000);
         expect(inBand.water.mean).toBeLessThanOrEqual(6.5);
         expect(hardInBand.water.mean).toBeGreaterThan(6.5);
@@ -412,10 +413,10 @@ describe("the pack's lake scene (addons/shoal/demo/lake.tscn)", () => {
         const foam = Uint8Array.from(label, (l, p) => (l === 2 && [0, 1, 2].some((c) => Math.abs(expected.data[p * 4 + c]! - foamless.data[p * 4 + c]!) > 2e-3) ? 2 : l === 2 ? 3 : l));
         const found = errors(frame, expected);
         const inFoam = errors(frame, expected, foam);
-        // Over the lake, measured mean 2.51: the shoreline's 1.63 and the foam's patches, white on
+        // Over the lake, measured mean 2.49: the shoreline's 1.65 and the foam's patches, white on
         // the water, whose edges each engine's waterline moves by a pixel. Over the foam's pixels
-        // (3,252 channel values) measured mean 7.9, p99 75, held to 10; three's shoreline without
-        // the foam is 72.6 there (9 times as far), which fails it.
+        // (5,754 channel values) measured mean 4.9, p99 70, held to 10; three's shoreline without
+        // the foam is 75.9 there (15 times as far), which fails it.
         expect(found.water.mean).toBeLessThanOrEqual(3);
         expect(inFoam.water.checked).toBeGreaterThan(2_000);
         expect(inFoam.water.mean).toBeLessThanOrEqual(10);
@@ -561,6 +562,33 @@ describe("the pack's lake scene (addons/shoal/demo/lake.tscn)", () => {
       expect(later.water.p99).toBeGreaterThan(TOLERANCE.water.p99);
       expect(later.sky.mean).toBeLessThanOrEqual(TOLERANCE.sky.mean);
     }, 120_000);
+  });
+});
+
+describe('the soft shoreline in a Godot scene, from 10 to 320 units (issue 17: no hard line at any distance)', () => {
+  // as tests/three/shoreline.test.ts and the WebGPU page have it (tests/helpers/shoreRamp.ts): a
+  // ramp bed rising out of flat, still water, a hard line and a 0.6-wide fade, from each distance.
+  // Measured 22%, 18%, 23% and 21% at 10, 40, 160 and 320 units. With the fade's change of depth
+  // per pixel from fwidth (one value per 2×2 quad, up to a fifth off its neighbour's) and over six
+  // pixels, as before, 40 units stepped 38%; by central differences over six pixels, 10 units 30.4%
+  const W = 96;
+  const decode = (v: number): number => { const s = v / 255; return s <= 0.04045 ? s / 12.92 : ((s + 0.055) / 1.055) ** 2.4; };
+  let run: GodotSceneResult;
+  beforeAll(async () => {
+    run = await runGodotScene({ files: project('shore'), width: W, height: W, timeoutMs: 150_000 });
+  }, 180_000);
+
+  it('runs with no script or shader error', () => {
+    expect(run.done).toBe(true);
+    expect(run.errors).toEqual([]);
+  });
+
+  it.each([10, 40, 160, 320])('from %i units: the largest step across the shore and the band is under 30%% of the hard line\'s', (distance) => {
+    const [hard, soft] = ['hard', 'soft'].map((look) => sceneImage(run, `${distance}-${look}.png`));
+    expect([hard!.width, hard!.height]).toEqual([W, W]);
+    const { before, after } = shoreSteps(shoreCamera(distance), W, Array.from(hard!.data, decode), Array.from(soft!.data, decode));
+    expect(before).toBeGreaterThan(0.08);
+    expect(after).toBeLessThan(0.3 * before);
   });
 });
 

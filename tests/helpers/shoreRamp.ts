@@ -51,3 +51,31 @@ export function shoreRamp(size: number, width: number) {
   };
   return { rayOf, surfacePoint, depthSeen, fadesOverWidth, bedPoint };
 }
+
+/**
+ * The largest colour step between horizontally neighbouring pixels of a `size` × `size` view of the
+ * ramp, rows top-down, linear values: across the shore without the fade (`hard`), and with it
+ * (`soft`) across the shore and over the bed pairs where the fade changed either pixel by more than
+ * `changedBy`. A hard line steps the first; a fade spread over pixels keeps the second small.
+ */
+export function shoreSteps(camera: THREE.PerspectiveCamera, size: number, hard: ArrayLike<number>, soft: ArrayLike<number>, changedBy = 0): { before: number; after: number } {
+  const { surfacePoint, bedPoint } = shoreRamp(size, 0);
+  const x = (column: number, row: number): number => surfacePoint(camera, column, row)?.x ?? NaN;
+  const straddles = (column: number, row: number): boolean => x(column, row) < 0 && x(column + 1, row) >= 0;
+  const changed = (column: number, row: number): boolean => [0, 1, 2].some((c) => Math.abs(soft[(row * size + column) * 4 + c]! - hard[(row * size + column) * 4 + c]!) > changedBy);
+  const onBed = (column: number, row: number): boolean => bedPoint(camera, column, row) !== null && bedPoint(camera, column + 1, row) !== null;
+  const largestStep = (pixels: ArrayLike<number>, pick: (column: number, row: number) => boolean): number => {
+    let worst = 0;
+    for (let row = 4; row < size - 4; row++) {
+      for (let column = 2; column < size - 3; column++) {
+        if (!pick(column, row)) continue;
+        for (let c = 0; c < 3; c++) worst = Math.max(worst, Math.abs(pixels[(row * size + column) * 4 + c]! - pixels[(row * size + column + 1) * 4 + c]!));
+      }
+    }
+    return worst;
+  };
+  return {
+    before: largestStep(hard, straddles),
+    after: largestStep(soft, (column, row) => straddles(column, row) || (onBed(column, row) && (changed(column, row) || changed(column + 1, row)))),
+  };
+}

@@ -7,7 +7,7 @@
 import * as THREE from 'three';
 import { createHeadlessRenderer, type HeadlessRenderer } from '@shoal/testkit';
 import { floatFrame } from '../helpers/images';
-import { SHORE_SLOPE, shoreCamera, shoreRamp } from '../helpers/shoreRamp';
+import { SHORE_SLOPE, shoreCamera, shoreRamp, shoreSteps } from '../helpers/shoreRamp';
 import { Sky, WaterSystem, type WaterSystemOptions } from '@shoal/three';
 
 const W = 96;
@@ -21,7 +21,7 @@ beforeAll(() => {
 afterAll(() => kit.dispose());
 
 const cameraAt = shoreCamera;
-const { rayOf, surfacePoint, depthSeen, fadesOverWidth, bedPoint } = shoreRamp(W, WIDTH);
+const { surfacePoint, depthSeen, fadesOverWidth } = shoreRamp(W, WIDTH);
 
 /** The scene's frame (linear, rows top-down), drawn into a target as a post-processing chain draws (the copy's depth needs one). */
 function shoreFrame(camera: THREE.PerspectiveCamera, water: Partial<WaterSystemOptions> | null, seconds = 0) {
@@ -46,18 +46,6 @@ function shoreFrame(camera: THREE.PerspectiveCamera, water: Partial<WaterSystemO
   return { pixels, lastFrame };
 }
 
-/** Largest channel difference between horizontally neighbouring pixels, over pixel pairs `pick` chooses. */
-function largestStep(pixels: Float32Array, pick: (column: number, row: number) => boolean): number {
-  let worst = 0;
-  for (let row = 4; row < W - 4; row++) {
-    for (let column = 2; column < W - 3; column++) {
-      if (!pick(column, row)) continue;
-      for (let c = 0; c < 3; c++) worst = Math.max(worst, Math.abs(pixels[(row * W + column) * 4 + c]! - pixels[(row * W + column + 1) * 4 + c]!));
-    }
-  }
-  return worst;
-}
-
 const smoothstep = (a: number, b: number, x: number): number => {
   const t = Math.min(1, Math.max(0, (x - a) / (b - a)));
   return t * t * (3 - 2 * t);
@@ -66,9 +54,6 @@ const smoothstep = (a: number, b: number, x: number): number => {
 const CASES = [10, 40, 160, 320].flatMap((distance) => [[distance, 'reuse', 0.5], [distance, 'separate', 1], [distance, 'separate', 0.5]] as const);
 describe.each(CASES)('the shoreline seen from %i units away (%s refraction, targets %f)', (distance, refraction, resolutionScale) => {
   const camera = cameraAt(distance);
-  // the pixel pairs that straddle the shore (x = 0 between their surface points)
-  const x = (column: number, row: number): number => surfacePoint(camera, column, row)?.x ?? NaN;
-  const straddles = (column: number, row: number): boolean => x(column, row) < 0 && x(column + 1, row) >= 0;
 
   it('has no hard line where the water meets the land: the largest step across the shore and the band is under 30% of the hard line\'s', () => {
     // still, flat water without glints: the only steps are the bed's, the fade's and the line's
@@ -77,22 +62,18 @@ describe.each(CASES)('the shoreline seen from %i units away (%s refraction, targ
     const soft = shoreFrame(camera, { ...flat, shorelineWidth: WIDTH });
     expect(soft.lastFrame).toMatchObject({ reusedOpaque: refraction === 'reuse', softShore: true });
     // the pairs across the shore, and every pair of the bed in the band (where the fade changed either pixel)
-    const changed = (column: number, row: number): boolean =>
-      [0, 1, 2].some((c) => Math.abs(soft.pixels[(row * W + column) * 4 + c]! - hard.pixels[(row * W + column) * 4 + c]!) > 1e-4);
-    const onBed = (column: number, row: number): boolean => bedPoint(camera, column, row) !== null && bedPoint(camera, column + 1, row) !== null;
-    const acrossOrInBand = (column: number, row: number): boolean => straddles(column, row) || (onBed(column, row) && (changed(column, row) || changed(column + 1, row)));
-    const before = largestStep(hard.pixels, straddles);
-    const after = largestStep(soft.pixels, acrossOrInBand);
+    const { before, after } = shoreSteps(camera, W, hard.pixels, soft.pixels, 1e-4);
     // without the fade the water meets the bed in a step of the sky's reflection and the water's colour
     expect(before).toBeGreaterThan(0.08);
-    // the fade spans at least six pixels (smoothstep's steepest step over six: a quarter of the
-    // whole change), far away too: measured 26%, 19% and 17% at 10, 40 and 160 ('reuse'; 'separate'
-    // alike). A separate pass at half the view's size clips away the land above the water, so its
-    // texels at the shore hold nothing: read as deep water they left a ring a texel wide there
-    // (66–100% of the hard line); the shader counts them as land beside a bank reaching the
-    // surface: measured 25%, 20%, 8% and 8% (at 320 'reuse' 23%). From 320 units the water wins the depth test over
-    // land just above it at the shore, and a full-size pass's texel there, clipped away, read as
-    // deep (157%): beside a shallow bed it too is land now (9%)
+    // the fade spans at least eight pixels (smoothstep's steepest step over eight: under a fifth of
+    // the whole change; over six, as before, 26% at 10 units), far away too: measured 20%, 17%,
+    // 15% and 20% at 10, 40, 160 and 320 ('reuse'; 'separate' 20%, 17%, 12%, 7%). A separate pass
+    // at half the view's size clips away the land above the water, so its texels at the shore hold
+    // nothing: read as deep water they left a ring a texel wide there (66–100% of the hard line);
+    // the shader counts them as land beside a bank reaching the surface: measured 19%, 18%, 6% and
+    // 6%. From 320 units the water wins the depth test over land just above it at the shore, and a
+    // full-size pass's texel there, clipped away, read as deep (157%): beside a shallow bed it too
+    // is land now
     expect(after).toBeLessThan(0.3 * before);
   });
 });

@@ -101,7 +101,7 @@ const MIRROR_CLIPPED_GROUP := &"shoal_mirror_clipped"
 
 ## The soft shoreline: the water depth, in metres in [0, 1000], over which the water fades in from
 ## the shore into the bed it covers, so it meets the land without a hard line (far away over at
-## least six pixels' change of depth). 0: off, a hard line. The same fade as three.js's
+## least eight pixels' change of depth). 0: off, a hard line. The same fade as three.js's
 ## shorelineWidth; from below the line stays hard.
 @export_range(0.0, 1000.0, 0.01) var shoreline_width := 0.0:
 	set(value):

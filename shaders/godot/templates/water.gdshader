@@ -104,6 +104,16 @@ vec3 shoal_godotSceneView(vec2 screen_uv, mat4 inv_projection) {
   return view.xyz / view.w;
 }
 
+// The opaque scene's change of depth below the plane (along `up`, view space) per pixel along
+// `step` (a texel), by central differences; a side that holds nothing (the far plane) is left out.
+float shoal_godotDepthChange(vec2 screen_uv, vec2 step, vec3 up, vec3 centre, mat4 inv_projection) {
+  bool ahead = texture(depth_texture, screen_uv + step).x < 1.0;
+  bool behind = texture(depth_texture, screen_uv - step).x < 1.0;
+  vec3 a = ahead ? shoal_godotSceneView(screen_uv + step, inv_projection) : centre;
+  vec3 b = behind ? shoal_godotSceneView(screen_uv - step, inv_projection) : centre;
+  return abs(dot(a - b, up)) / max(float(ahead) + float(behind), 1.0);
+}
+
 void fragment() {
   // The plane's world frame (along x, normal, along z), from the node's transform; a mirroring
   // transform (negative determinant) flips z × x but not the side local +y maps to.
@@ -176,12 +186,20 @@ void fragment() {
   if (below) shaded = shoal_waterAbsorbed(shaded, water, shoal_waterTransmittance(absorption, PROJECTION_MATRIX[3][3] == 1.0 ? -VERTEX.z : length(VERTEX), 0.0));
   // The soft shoreline (as three.js's): where the bed seen straight through the surface lies less
   // than shoreline_width below it, the water fades into that bed seen without it; far away over at
-  // least six pixels' change of depth (capped at the pixel's size on the surface, a 45° bank)
+  // least eight pixels' change of depth (capped at the pixel's size on the surface, a 45° bank)
   if (!below && shoreline_width > 0.0) {
-    float depth = dot(VERTEX - shoal_godotSceneView(SCREEN_UV, INV_PROJECTION_MATRIX), mat3(VIEW_MATRIX) * plane_normal);
-    float per_pixel = min(fwidth(depth), length(fwidth(ground)));
+    vec3 up = mat3(VIEW_MATRIX) * plane_normal;
+    // that change by central differences of the depth texture (the surface's own term, dot(VERTEX,
+    // up), is the same all over the plane): it varies from pixel to pixel, where fwidth's, one value
+    // per 2×2 quad and here up to a fifth off its neighbour's, stepped the widened band between
+    // quads (38% of the hard line's step from 40 units)
+    vec3 seen = shoal_godotSceneView(SCREEN_UV, INV_PROJECTION_MATRIX);
+    float change = shoal_godotDepthChange(SCREEN_UV, vec2(texel.x, 0.0), up, seen, INV_PROJECTION_MATRIX)
+                   + shoal_godotDepthChange(SCREEN_UV, vec2(0.0, texel.y), up, seen, INV_PROJECTION_MATRIX);
+    float per_pixel = min(change, length(fwidth(ground)));
+    float depth = dot(VERTEX - seen, up);
     vec3 bare = shoal_godotLinear(texture(screen_texture, SCREEN_UV).rgb, encoded);
-    float fade = smoothstep(0.0, max(shoreline_width, 6.0 * per_pixel), depth);
+    float fade = smoothstep(0.0, max(shoreline_width, 8.0 * per_pixel), depth);
     shaded = mix(bare, shaded, fade);
     // foam in patches across the band (water/shore-foam.glsl), a white surface lit by the sun and the sky
     if (shore_foam > 0.0) {

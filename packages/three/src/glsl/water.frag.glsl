@@ -441,9 +441,10 @@ void main() {
   // the refraction's depth) lies less than shorelineWidth below the surface, the water fades into
   // that bed seen without it, so at the shore, where the depth reaches 0, it is what the land
   // beside it continues (from below, the line stays hard). Far away, where that width is less
-  // than a few pixels, the fade spans six pixels' change of depth instead, so no distance leaves a
-  // hard line (the change capped at the pixel's own size on the surface, a 45° bank: a steep
-  // silhouette under deep water widens nothing).
+  // than a few pixels, the fade spans eight pixels' change of depth instead (smoothstep's steepest
+  // step over eight is under a fifth of the whole), so no distance leaves a hard line (the change
+  // capped at the pixel's own size on the surface, a 45° bank: a steep silhouette under deep water
+  // widens nothing).
   if (!below && behindDepthBound > 0.5 && refractionSource > 0.5) {
     vec2 straight = shoal_projectiveUV(vShoalRefractionClip);
     vec3 surfaceView = mat3(viewMatrix) * -vShoalToEye;
@@ -451,7 +452,7 @@ void main() {
     vec3 bare = shoal_refractionColor(straight);
     float depth = texture2D(behindDepthMap, straight).x >= 1.0 ? 1e20 : dot(surfaceView - shoal_behindView(straight), up);
     // the fade's widest band (below, where the depth's own change is not yet known)
-    float band = max(shorelineWidth, 6.0 * length(fwidth(vShoalGround)));
+    float band = max(shorelineWidth, 8.0 * length(fwidth(vShoalGround)));
     if (behindGathers > 0.5) {
       vec3 depths = shoal_shoreDepths(straight, refractionTexel, surfaceView, up, bare);
       // a texel that holds nothing is the land beside the shore where a bed beside it lies within
@@ -469,7 +470,7 @@ void main() {
       }
     }
     float perPixel = min(fwidth(depth), length(fwidth(vShoalGround)));
-    float fade = smoothstep(0.0, max(shorelineWidth, 6.0 * perPixel), depth);
+    float fade = smoothstep(0.0, max(shorelineWidth, 8.0 * perPixel), depth);
     shaded = mix(bare, shaded, fade);
     // foam in patches across the band (water/shore-foam.glsl), a white surface lit by the sun and the sky
     if (shoreFoam > 0.0) {

@@ -477,7 +477,7 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
         const heldDepth = select(none, float(1e20), heldDepths.div(max(held, 1e-3)));
         const texelsPerPixel: NodeValue = fwidth(uv).div(texel);
         const perTexel = fwidth(heldDepth).div(max(max(texelsPerPixel.x, texelsPerPixel.y), 1e-6));
-        const band = max(u.shorelineWidth, length(fwidth(ground)).mul(6));
+        const band = max(u.shorelineWidth, length(fwidth(ground)).mul(8));
         const land = shallowest.lessThan(min(perTexel.mul(1.5), band));
         // At the view's size, a texel that holds nothing under a water pixel is land just above the
         // surface the water won the depth test over, or nothing (water.frag.glsl's
@@ -536,10 +536,10 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
       const { waterDepth, bare } = shore;
       // The soft shoreline (water.frag.glsl): where the bed seen straight behind the surface (no
       // ripple offset) lies less than shorelineWidth below it, the water fades into that bed seen
-      // without it; far away over at least six pixels' change of depth (capped at the pixel's own
+      // without it; far away over at least eight pixels' change of depth (capped at the pixel's own
       // size on the surface, a 45° bank). From below the line stays hard.
       const perPixel = min(fwidth(waterDepth), length(fwidth(ground)));
-      const fade = smoothstep(0, max(u.shorelineWidth, perPixel.mul(6)), waterDepth);
+      const fade = smoothstep(0, max(u.shorelineWidth, perPixel.mul(8)), waterDepth);
       let soft: NodeValue = mix(bare, shaded, fade);
       // foam in patches across the band (water/shore-foam.glsl), a white surface lit by the sun and the sky
       const foamLit = u.sunColor.mul(max(dot(planeNormal, sun), 0)).add(skyAlong(planeNormal).mul(0.5)).mul(0.85);
