@@ -104,13 +104,25 @@ vec3 shoal_godotSceneView(vec2 screen_uv, mat4 inv_projection) {
   return view.xyz / view.w;
 }
 
+// Whether the depth texture holds the scene at a screen position: on screen, and not the far
+// plane (1 on Compatibility; 0 on Forward+ and Mobile, whose depth is reversed).
+bool shoal_godotHoldsScene(vec2 screen_uv) {
+  if (any(lessThan(screen_uv, vec2(0.0))) || any(greaterThan(screen_uv, vec2(1.0)))) return false;
+  float depth = texture(depth_texture, screen_uv).x;
+#if CURRENT_RENDERER == RENDERER_COMPATIBILITY
+  return depth < 1.0;
+#else
+  return depth > 0.0;
+#endif
+}
+
 // The opaque scene's change of depth below the plane (along `up`, view space) per pixel along
-// `step` (a texel), by central differences; a side that holds nothing (the far plane) is left out.
-float shoal_godotDepthChange(vec2 screen_uv, vec2 step, vec3 up, vec3 centre, mat4 inv_projection) {
-  bool ahead = texture(depth_texture, screen_uv + step).x < 1.0;
-  bool behind = texture(depth_texture, screen_uv - step).x < 1.0;
-  vec3 a = ahead ? shoal_godotSceneView(screen_uv + step, inv_projection) : centre;
-  vec3 b = behind ? shoal_godotSceneView(screen_uv - step, inv_projection) : centre;
+// `along` (a texel), by central differences; a side that holds nothing is left out.
+float shoal_godotDepthChange(vec2 screen_uv, vec2 along, vec3 up, vec3 centre, mat4 inv_projection) {
+  bool ahead = shoal_godotHoldsScene(screen_uv + along);
+  bool behind = shoal_godotHoldsScene(screen_uv - along);
+  vec3 a = ahead ? shoal_godotSceneView(screen_uv + along, inv_projection) : centre;
+  vec3 b = behind ? shoal_godotSceneView(screen_uv - along, inv_projection) : centre;
   return abs(dot(a - b, up)) / max(float(ahead) + float(behind), 1.0);
 }
 
