@@ -11,6 +11,7 @@ import type { Browser } from 'playwright-core';
 import { launchChromium, serveFolder } from '../helpers/browser';
 import { ABSORPTION_TINT, ABSORPTION_VIEW, BELOW_FOV } from './pages/webgpu-water/views';
 import { shoreCamera, shoreRamp, shoreSteps } from '../helpers/shoreRamp';
+import { absorptionShoreMiss } from '../helpers/absorptionShore';
 
 interface Frame { backend: string; refraction: string; reflectionPass?: string; pixels: number[]; mirrored: [number, number]; lastFrame?: Record<string, unknown>; memoryBefore?: Record<string, number>; memoryWith?: Record<string, number>; memoryLater?: Record<string, number>; memoryAfter?: Record<string, number> }
 interface Result { size: number; evenBed: number[]; frames: Frame[]; errors: Errors; unsupported: string[]; webgpuOnly: Errors; setterErrors: string[]; lakeSize: number; lakes: Record<string, { webgl: number[]; webgpu: number[]; fallback: number[] }>; onChange: Record<string, Array<[string, boolean]>>; policy: Policy; mirror: Mirror[]; rippledFrames: Frame[]; screenSpaceFrames: Frame[]; screenSpaceBelow: Record<string, unknown>; terrain: TerrainHeights[]; terrainProxy: Record<string, number[]>; terrainOrthographic: number[][]; terrainShadows: { hills: Record<string, number[]>; boxShadow: number[]; boxNotReceived: number[] }; severalWaters: Record<string, WatersFrame> & { size: number }; sameFrame: SameFrame; setters: Record<string, string | number>; reuseFallbacks: Record<string, { lastFrame: Record<string, unknown>; pixel: number[]; greenPixels: number }>; splitScreens: SplitScreen[]; wrongRenderer: Record<string, string>; absorption: AbsorptionFrames[]; shorelines: Array<{ backend: string; frames: Record<string, { pixels: number[]; lastFrame: Record<string, unknown> | null }> }>; gridFrames: Array<{ backend: string; counts: Record<string, { triangles: number; standInDraws: number; viewDraws: number; restored: boolean }> }>; lakeLives: Array<{ backend: string; before: Record<string, number>; drawing: Record<string, number>; after: Record<string, number> }>; cameras: Array<{ backend: string; refraction: string; steady: number; crowded: number; after: number; lastFrame: Record<string, unknown> }>; error?: string }
@@ -531,21 +532,7 @@ describe('Beer–Lambert absorption on WebGPURenderer (issue 17), against the la
   it.each(BACKENDS)('%s, separate refraction at half size: no ring of deep water where the bed leaves the water', (backend) => {
     const { pixels, lastFrame } = result.absorption.find((a) => a.backend === backend)!.ramps['separate half shore']!;
     expect(lastFrame).toMatchObject({ absorbed: true, refraction: true });
-    const shoreDepth = (x: number) => 2 + 0.25 * x;
-    const texel = (2 * 2 * HALF) / W;
-    const row = W >> 1;
-    let worst = 0;
-    let compared = 0;
-    for (let column = 4; column < W - 4; column++) {
-      const x = -HALF + (2 * HALF * (column + 0.5)) / W;
-      if (shoreDepth(x) <= 0) continue; // the land
-      for (let c = 0; c < 3; c++) {
-        const lit = (depth: number) => 255 * encode((1 - F) * Math.exp(-SIGMA[c]! * depth));
-        const value = pixels[(row * W + column) * 4 + c]!;
-        worst = Math.max(worst, lit(shoreDepth(x + texel)) - 1.5 - value, value - lit(shoreDepth(x)) - 1.5);
-        compared++;
-      }
-    }
+    const { worst, compared } = absorptionShoreMiss(pixels, W, HALF, SIGMA, 1 - F);
     expect(compared).toBe(204);
     expect(worst).toBeLessThanOrEqual(0);
   });

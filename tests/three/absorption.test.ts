@@ -7,6 +7,7 @@ import * as THREE from 'three';
 import { createHeadlessRenderer, type HeadlessRenderer } from '@shoal/testkit';
 import { WaterSystem } from '@shoal/three';
 import { fresnelExact } from '@shoal/reference';
+import { absorptionShoreMiss } from '../helpers/absorptionShore';
 
 const W = 96;
 const HALF = 16; // the orthographic view's half-width in world units
@@ -60,24 +61,9 @@ describe('Beer–Lambert absorption at the shore (WebGL, a separate refraction a
   // centres lie within a texel of the pixel's: so each pixel lies between its own depth's colour
   // and that of the water a texel further out, to 8-bit rounding (measured: within, in every channel)
   it('at the shore, at half the view\'s resolution: no ring of deep water where the bed leaves the water', () => {
-    const shoreDepth = (x: number) => 2 + 0.25 * x;
     const { image, lastFrame } = rampFrame([...SIGMA], 'separate', 0.5, 2);
     expect(lastFrame).toMatchObject({ refraction: true, absorbed: true });
-    const texel = (2 * 2 * HALF) / W;
-    const row = W >> 1;
-    let worst = 0;
-    let compared = 0;
-    for (let column = 4; column < W - 4; column++) {
-      const x = -HALF + (2 * HALF * (column + 0.5)) / W;
-      if (shoreDepth(x) <= 0) continue; // the land
-      for (let c = 0; c < 3; c++) {
-        const lit = (depth: number) => 255 * encode((1 - F) * Math.exp(-SIGMA[c]! * depth));
-        const value = image.data[(row * W + column) * 4 + c]!;
-        const [low, high] = [lit(shoreDepth(x + texel)) - 1.5, lit(shoreDepth(x)) + 1.5];
-        worst = Math.max(worst, low - value, value - high);
-        compared++;
-      }
-    }
+    const { worst, compared } = absorptionShoreMiss(image.data, W, HALF, SIGMA, 1 - F);
     expect(compared).toBe(204);
     expect(worst).toBeLessThanOrEqual(0);
   });

@@ -139,9 +139,10 @@ vec3 shoal_behindView(vec2 uv) {
 // behindGathers, over the texels that hold one: a separate pass clips away the land above the
 // water, so at a fraction of the view's size its texels at the shore hold nothing, and their far
 // plane made a ring of deep water there. None holding one: the far plane's point at uv.
-// `colour` (with behindGathers): the refraction's colour over the same texels, from the same
-// depth reads (the others hold only the pass's clear colour; none holding one: the lookup at uv).
-vec3 shoal_filteredBehindView(vec2 uv, vec2 texel, out vec3 colour) {
+// `colour`, the lookup at uv, is replaced (with behindGathers, where a texel holds one) by the
+// refraction's colour over the same texels, from the same depth reads (the others hold only the
+// pass's clear colour).
+vec3 shoal_filteredBehindView(vec2 uv, vec2 texel, inout vec3 colour) {
   vec2 p = uv / texel - 0.5;
   vec2 f = fract(p);
   vec2 base = (floor(p) + 0.5) * texel;
@@ -155,12 +156,22 @@ vec3 shoal_filteredBehindView(vec2 uv, vec2 texel, out vec3 colour) {
     if (depth < 1.0 || behindGathers < 0.5) point += along.x * along.y * vec4(shoal_viewFromDepth(at, depth, vec2(2.0, -1.0), behindProjectionInverse), 1.0);
     if (depth < 1.0 && behindGathers > 0.5) held += along.x * along.y * vec4(shoal_refractionColor(at), 1.0);
   }
-  colour = held.w < 1e-3 ? shoal_refractionColor(uv) : held.rgb / held.w;
+  if (held.w >= 1e-3) colour = held.rgb / held.w;
   return point.w < 1e-3 ? shoal_behindView(uv) : point.xyz / point.w;
 }
 #endif
 
 #ifdef SHOAL_SHORELINE
+// Far away, where shorelineWidth spans fewer pixels, the fade spans this many pixels' change of
+// depth (smoothstep's steepest step over eight is under a fifth of the whole).
+#define SHOAL_SHORE_FADE_PIXELS 8.0
+
+// The water depth of the bed a depth texel holds (1e20 where it holds nothing).
+float shoal_texelWaterDepth(vec2 at, vec3 surface, vec3 up) {
+  float depth = texture2D(behindDepthMap, at).x;
+  return depth < 1.0 ? dot(surface - shoal_viewFromDepth(at, depth, vec2(2.0, -1.0), behindProjectionInverse), up) : 1e20;
+}
+
 // The water depth under the surface point `surface` (view space; `up` the plane's normal in it)
 // from the four depth texels around uv, weighted bilinearly, and the bed's colour over the texels
 // that hold one (`bare`). .x: over the texels that hold a bed (1e20 where none does); .y: with
@@ -179,12 +190,12 @@ vec3 shoal_shoreDepths(vec2 uv, vec2 texel, vec3 surface, vec3 up, out vec3 bare
   for (int k = 0; k < 4; k++) {
     vec2 corner = vec2(float(k == 1 || k == 3), float(k >= 2));
     vec2 at = base + corner * texel;
-    float depth = texture2D(behindDepthMap, at).x;
+    float under = shoal_texelWaterDepth(at, surface, up);
     vec2 along = mix(1.0 - f, f, corner);
     weight[k] = along.x * along.y;
-    holds[k] = depth < 1.0 ? 1.0 : 0.0;
-    water[k] = depth < 1.0 ? dot(surface - shoal_viewFromDepth(at, depth, vec2(2.0, -1.0), behindProjectionInverse), up) : 0.0;
-    if (depth < 1.0) shallowest = min(shallowest, water[k]);
+    holds[k] = under < 1e19 ? 1.0 : 0.0;
+    water[k] = under < 1e19 ? under : 0.0;
+    shallowest = min(shallowest, under);
     bare += weight[k] * holds[k] * shoal_refractionColor(at);
   }
   float held = dot(weight, holds);
@@ -194,14 +205,6 @@ vec3 shoal_shoreDepths(vec2 uv, vec2 texel, vec3 surface, vec3 up, out vec3 bare
   }
   bare /= held;
   return vec3(dot(weight, water) / held, dot(weight, water), shallowest);
-}
-#endif
-
-#ifdef SHOAL_SHORELINE
-// The water depth of the bed a depth texel holds (1e20 where it holds nothing).
-float shoal_texelWaterDepth(vec2 at, vec3 surface, vec3 up) {
-  float depth = texture2D(behindDepthMap, at).x;
-  return depth < 1.0 ? dot(surface - shoal_viewFromDepth(at, depth, vec2(2.0, -1.0), behindProjectionInverse), up) : 1e20;
 }
 
 // A separate pass at the view's size, where a water pixel's texel holds nothing: the pixel is
@@ -386,9 +389,8 @@ vec3 shoal_waterAt(vec2 q, float footprint, vec2 clock, vec3 planeNormal, vec3 s
     if (!below && behindDepthBound > 0.5) {
       // the light's path in water: from the point the refraction shows (its depth, through the
       // projection that drew it) to this point of the surface
-      vec3 heldColour;
-      vec3 behindView = shoal_filteredBehindView(refractionUV, refractionTexel, heldColour);
-      if (behindGathers > 0.5) behind = heldColour;
+      // (from above `behind` is the lookup at refractionUV)
+      vec3 behindView = shoal_filteredBehindView(refractionUV, refractionTexel, behind);
       // what lies nearer than the surface (a ripple's lookup landing on an object in front): no water between
       float path = length(behindView) < length(surfaceView) ? 0.0 : distance(surfaceView, behindView);
       behind = shoal_waterAbsorbed(behind, waterColor, shoal_waterTransmittance(absorption, path, waterOpacity));
@@ -441,9 +443,8 @@ void main() {
   // the refraction's depth) lies less than shorelineWidth below the surface, the water fades into
   // that bed seen without it, so at the shore, where the depth reaches 0, it is what the land
   // beside it continues (from below, the line stays hard). Far away, where that width is less
-  // than a few pixels, the fade spans eight pixels' change of depth instead (smoothstep's steepest
-  // step over eight is under a fifth of the whole), so no distance leaves a hard line (the change
-  // capped at the pixel's own size on the surface, a 45° bank: a steep silhouette under deep water
+  // than a few pixels, the fade spans SHOAL_SHORE_FADE_PIXELS pixels' change of depth instead, so
+  // no distance leaves a hard line (the change capped at the pixel's own size on the surface, a 45° bank: a steep silhouette under deep water
   // widens nothing).
   if (!below && behindDepthBound > 0.5 && refractionSource > 0.5) {
     vec2 straight = shoal_projectiveUV(vShoalRefractionClip);
@@ -452,7 +453,7 @@ void main() {
     vec3 bare = shoal_refractionColor(straight);
     float depth = texture2D(behindDepthMap, straight).x >= 1.0 ? 1e20 : dot(surfaceView - shoal_behindView(straight), up);
     // the fade's widest band (below, where the depth's own change is not yet known)
-    float band = max(shorelineWidth, 8.0 * length(fwidth(vShoalGround)));
+    float band = max(shorelineWidth, SHOAL_SHORE_FADE_PIXELS * length(fwidth(vShoalGround)));
     if (behindGathers > 0.5) {
       vec3 depths = shoal_shoreDepths(straight, refractionTexel, surfaceView, up, bare);
       // a texel that holds nothing is the land beside the shore where a bed beside it lies within
@@ -470,7 +471,7 @@ void main() {
       }
     }
     float perPixel = min(fwidth(depth), length(fwidth(vShoalGround)));
-    float fade = smoothstep(0.0, max(shorelineWidth, 8.0 * perPixel), depth);
+    float fade = smoothstep(0.0, max(shorelineWidth, SHOAL_SHORE_FADE_PIXELS * perPixel), depth);
     shaded = mix(bare, shaded, fade);
     // foam in patches across the band (water/shore-foam.glsl), a white surface lit by the sun and the sky
     if (shoreFoam > 0.0) {

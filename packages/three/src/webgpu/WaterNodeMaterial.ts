@@ -11,6 +11,8 @@ import { checkChoice, checkNumber } from '../options.js';
 import { checkAbsorption, resolveWaterMaterialOptions, SHORE_FOAM_RANGE, SHORELINE_RANGE, WATER_MATERIAL_OWNER } from '../waterMaterialOptions.js';
 import { shoalNodes, shoalNodesByOctaves } from './nodes.generated.js';
 
+/** Far away, where shorelineWidth spans fewer pixels, the fade spans this many pixels' change of depth (water.frag.glsl's SHOAL_SHORE_FADE_PIXELS). */
+const SHORE_FADE_PIXELS = 8;
 
 /** A TSL uniform: a node whose `.value` is read each frame (the WebGL uniforms' `{ value }`, so a GUI binds either the same way). */
 export interface UniformValue<T> {
@@ -477,7 +479,7 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
         const heldDepth = select(none, float(1e20), heldDepths.div(max(held, 1e-3)));
         const texelsPerPixel: NodeValue = fwidth(uv).div(texel);
         const perTexel = fwidth(heldDepth).div(max(max(texelsPerPixel.x, texelsPerPixel.y), 1e-6));
-        const band = max(u.shorelineWidth, length(fwidth(ground)).mul(8));
+        const band = max(u.shorelineWidth, length(fwidth(ground)).mul(SHORE_FADE_PIXELS));
         const land = shallowest.lessThan(min(perTexel.mul(1.5), band));
         // At the view's size, a texel that holds nothing under a water pixel is land just above the
         // surface the water won the depth test over, or nothing (water.frag.glsl's
@@ -539,7 +541,7 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
       // without it; far away over at least eight pixels' change of depth (capped at the pixel's own
       // size on the surface, a 45° bank). From below the line stays hard.
       const perPixel = min(fwidth(waterDepth), length(fwidth(ground)));
-      const fade = smoothstep(0, max(u.shorelineWidth, perPixel.mul(8)), waterDepth);
+      const fade = smoothstep(0, max(u.shorelineWidth, perPixel.mul(SHORE_FADE_PIXELS)), waterDepth);
       let soft: NodeValue = mix(bare, shaded, fade);
       // foam in patches across the band (water/shore-foam.glsl), a white surface lit by the sun and the sky
       const foamLit = u.sunColor.mul(max(dot(planeNormal, sun), 0)).add(skyAlong(planeNormal).mul(0.5)).mul(0.85);
