@@ -555,6 +555,51 @@ describe("the pack's lake scene (addons/shoal/demo/lake.tscn)", () => {
       }, 120_000);
     });
 
+    describe('from below, the bed seen directly through the water (issue 17: the underwater view)', () => {
+      // under the water, looking down the bank: the bed fills the view (the surface is out of it),
+      // so only the underwater view absorbs what is seen
+      const SIGMA = [0.08, 0.15, 0.3] as const;
+      const EYE = [-8, -1, 8] as const;
+      const AT = [-14, -3, 14] as const;
+      let down: GodotSceneResult;
+      beforeAll(async () => {
+        down = await runGodotScene({ files: project('lake'), args: [`--clock=${CLOCK}`, `--camera=${[...EYE, ...AT].join(',')}`, `--absorption=${SIGMA.join(',')}`], width: SIZE, height: SIZE, timeoutMs: 150_000 });
+      }, 180_000);
+
+      it("matches three.js's underwater view of the bed, and fails against the bed unabsorbed", () => {
+        expect(down.done).toBe(true);
+        expect(down.errors).toEqual([]);
+        const frame = sceneCanvas(down, 'frame');
+        const aim = (lake: LakeScene) => {
+          lake.camera.position.set(...EYE);
+          lake.camera.lookAt(...AT);
+          lake.camera.updateMatrixWorld();
+        };
+        const options: LakeSceneOptions = { water: { absorption: [...SIGMA] } };
+        const expected = threeLake(options, [], aim);
+        // the water changes every pixel here: the surface is where hiding it alone changes the frame
+        const noSurface = threeLake(options, [], (lake) => {
+          aim(lake);
+          lake.water.surface.visible = false;
+        });
+        const [noWater, skyOnly] = [threeLake({}, ['water'], aim), threeLake({}, ['water', 'terrain'], aim)];
+        const differ = (a: FloatImage, b: FloatImage, i: number): boolean => Math.abs(a.data[i]! - b.data[i]!) + Math.abs(a.data[i + 1]! - b.data[i + 1]!) + Math.abs(a.data[i + 2]! - b.data[i + 2]!) > 1e-6;
+        const labels = Uint8Array.from({ length: SIZE * SIZE }, (_, p) => (differ(expected, noSurface, p * 4) ? 2 : differ(noWater, skyOnly, p * 4) ? 1 : 0));
+        const found = errors(frame, expected, labels);
+        // Measured: the bed mean 0.30, p99 0.90 output steps over 364,485 channel values; the surface
+        // at the top of the view (total internal reflection) mean 0.57, p99 5.7 over 70,899
+        expect(found.terrain.checked).toBeGreaterThan(300_000);
+        expect(found.terrain.mean).toBeLessThanOrEqual(TOLERANCE.terrain.mean);
+        expect(found.terrain.p99).toBeLessThanOrEqual(TOLERANCE.terrain.p99);
+        expect(found.water.checked).toBeGreaterThan(50_000);
+        expect(found.water.mean).toBeLessThanOrEqual(TOLERANCE.water.mean);
+        expect(found.water.p99).toBeLessThanOrEqual(TOLERANCE.water.p99);
+        // three's view with the bed unabsorbed (as Godot drew it before its underwater view) is far
+        // off over the same pixels (measured mean 16.3)
+        expect(errors(frame, threeLake({}, ['water'], aim), labels).terrain.mean).toBeGreaterThan(3 * TOLERANCE.terrain.mean);
+      }, 120_000);
+    });
+
     it('and the comparison can fail: another terrain seed, or the ripples 0.3 s on, break it', () => {
       const seed = errors(sceneCanvas(run, 'frame'), threeLake({ terrain: { seed: 2 } }));
       expect(seed.terrain.mean).toBeGreaterThan(3 * TOLERANCE.terrain.mean);

@@ -2,7 +2,7 @@
 // texture holds, on the GPU against their float64 definitions (@shoal/reference's absorption.ts).
 import * as THREE from 'three';
 import { resolveChunks } from '@shoal/shaders';
-import { viewFromDepth, waterAbsorbed, waterTransmittance } from '@shoal/reference';
+import { viewFromDepth, waterAbsorbed, waterPathBelow, waterTransmittance } from '@shoal/reference';
 import { useEvaluator } from '../helpers/gpu';
 import { randomInputs } from '../helpers/random';
 import { deviation, EPS32 } from '../helpers/tolerance';
@@ -52,6 +52,58 @@ describe('shoal_waterAbsorbed', () => {
     }
     const bound = (_i: number, e: number) => (Math.abs(e) + 4) * 64 * EPS32;
     expect(deviation(out, expected, bound, (i) => i % 4 < 3)).toMatchObject({ failures: 0 });
+  });
+});
+
+describe('shoal_waterPathBelow (what an eye under the water sees through)', () => {
+  const source = resolveChunks(['water/path-below.glsl']);
+  const n = new THREE.Vector3(0.3, 0.9, -0.2).normalize();
+  const plane = [n.x, n.y, n.z, 0.7].map(Math.fround) as [number, number, number, number];
+  const planeGlsl = `vec4(${plane.map((v) => v.toPrecision(9)).join(', ')})`;
+
+  it('is its float64 definition on 20,000 segments and rays, each side of the plane and across it', () => {
+    // start and end in [−10, 10]³ (about half of each on either side); x.w > 0.5: the ray, not the segment
+    const x = randomInputs(N, [[-10, 10], [-10, 10], [-10, 10], [0, 1]], 175);
+    const x1 = randomInputs(N, [[-10, 10], [-10, 10], [-10, 10]], 176);
+    const out = gpu.evaluate({ source, expression: `vec4(shoal_waterPathBelow(x.xyz, x1.xyz, x.w > 0.5, ${planeGlsl}), 0.0, 0.0, 0.0)`, inputs: x, moreInputs: [x1] });
+    const kinds = { inside: 0, outside: 0, crossing: 0, endless: 0, risingOut: 0 };
+    let failures = 0;
+    for (let i = 0; i < N; i++) {
+      const start = [x[i * 4]!, x[i * 4 + 1]!, x[i * 4 + 2]!] as [number, number, number];
+      const end = [x1[i * 4]!, x1[i * 4 + 1]!, x1[i * 4 + 2]!] as [number, number, number];
+      const endless = x[i * 4 + 3]! > 0.5;
+      const expected = waterPathBelow(start, end, endless, plane);
+      const side = (p: number[]) => plane[0] * p[0]! + plane[1] * p[1]! + plane[2] * p[2]! + plane[3];
+      const [s0, s1] = [side(start), side(end)];
+      if (endless) kinds[expected === Infinity ? 'endless' : 'risingOut']++;
+      else kinds[s0 <= 0 && s1 <= 0 ? 'inside' : s0 > 0 && s1 > 0 ? 'outside' : 'crossing']++;
+      const got = out[i * 4]!;
+      if (expected === Infinity) {
+        if (got !== 1e30 && Math.fround(1e30) !== got) failures++;
+        continue;
+      }
+      const span = Math.hypot(end[0] - start[0], end[1] - start[1], end[2] - start[2]);
+      // float32 rounding of the sides (|p| ≤ 18) through the crossing's s0 / (s0 − s1), which a
+      // nearly level ray's endless path (up to 10⁴ spans) carries whole
+      const bound = 32 * EPS32 * (span + (18 * Math.max(span, expected)) / Math.max(Math.abs(s1 - s0), 1e-6)) + 1e-6;
+      if (!(Math.abs(got - expected) <= bound)) failures++;
+    }
+    expect(failures).toBe(0);
+    for (const count of Object.values(kinds)) expect(count).toBeGreaterThan(1000);
+  });
+
+  it('is the whole segment in the water, none above it, the part on its side across it; a level ray stays where it is', () => {
+    const x = randomInputs(1, [[0, 1]], 177);
+    const flat = 'vec4(0.0, 1.0, 0.0, 0.0)';
+    const out = gpu.evaluate({
+      source,
+      expression: `vec4(shoal_waterPathBelow(vec3(0.0, -2.0, 0.0), vec3(3.0, -6.0, 0.0), false, ${flat}), shoal_waterPathBelow(vec3(0.0, -1.0, 0.0), vec3(0.0, 3.0, 0.0), false, ${flat}), shoal_waterPathBelow(vec3(0.0, -1.0, 0.0), vec3(0.0, 3.0, 0.0), true, ${flat}), shoal_waterPathBelow(vec3(0.0, -1.0, 0.0), vec3(5.0, -1.0, 0.0), true, ${flat}))`,
+      inputs: x,
+    });
+    expect(out[0]).toBeCloseTo(5, 5);
+    expect(out[1]).toBeCloseTo(1, 6);
+    expect(out[2]).toBeCloseTo(1, 6);
+    expect(out[3]).toBe(Math.fround(1e30));
   });
 });
 

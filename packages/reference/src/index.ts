@@ -11,7 +11,7 @@ export { CORRECTED_KERNEL, FBM_SHIFT, LEGACY_KERNEL, SNOISE_GRADIENT_VARIANCE, f
 export { edgeSafe, gaussian2, normalize, perturbNormal, phong, reflectLight, skyColor, smoothstep, terrainColor, type Vec3 } from './surface.js';
 export { SHIFT_X, SHIFT_Y, terrainGradient, terrainHeight, type TerrainParameters } from './terrain.js';
 export { waterShade, type WaterShadeInputs } from './waterShade.js';
-export { viewFromDepth, waterAbsorbed, waterTransmittance } from './absorption.js';
+export { viewFromDepth, waterAbsorbed, waterPathBelow, waterTransmittance } from './absorption.js';
 export { FOAM_DRIFT, FOAM_SCALE, shoreFoam } from './shoreFoam.js';
 export { CausticMap, type CausticLight, type CausticMapOptions } from './causticMap.js';
 export { renderConverged, type ConvergedImage, type ConvergenceOptions, type Residual } from './renderConverged.js';

@@ -8,6 +8,7 @@ import { ReflectionPass, type ClipMode, type ReflectedSurface, type ReflectionUp
 import { reflectionShare, type ReflectionSharer } from './passes/ReflectionShare.js';
 import { RefractionPass } from './passes/RefractionPass.js';
 import { RendererState } from './passes/RendererState.js';
+import { UnderwaterPass } from './passes/UnderwaterPass.js';
 import { viewTargetSize } from './passes/renderTargetSize.js';
 import { placeSurface, surfaceCorners, surfacePlane } from './surfacePlane.js';
 import type { WaterEnvironment } from './WaterEnvironment.js';
@@ -24,6 +25,7 @@ const _frame = new Matrix3();
 const _frustum = new Frustum();
 const _viewProjection = new Matrix4();
 const _bounds = new Box3();
+const _underwaterPlane = new Plane();
 
 /**
  * A water surface that renders its own reflection and refraction: add it to a scene and render as
@@ -62,11 +64,23 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
    * the depths they follow the rays to (`traced`: from above, the reflection pass's and the
    * refraction's; not with the screen-space reflection, which marches the flat mirror ray; where
    * not, the lookups were the paper's offsets); and whether the material's soft shoreline had the
-   * depth it fades by (`softShore`: from above, where the refraction's depth could be had).
+   * depth it fades by (`softShore`: from above, where the refraction's depth could be had); and
+   * whether what the eye under the water meets directly was absorbed through the water
+   * (`underwater`: with absorption, from below, where the opaque pass's colour and depth could be
+   * copied — not from a multisampled target, a logarithmic or reversed depth buffer, a canvas
+   * with a custom tone mapping, nor headless-gl's canvas).
    */
-  readonly lastFrame = { reflection: false, refraction: false, reusedOpaque: false, reflectionDrawn: false, reflectionDrawCalls: 0, reflectionCulled: 0, refractionCulled: 0, reflectionTexels: 0, screenSpaceReflection: false, reflectionShared: false, absorbed: false, traced: false, softShore: false };
+  readonly lastFrame = { reflection: false, refraction: false, reusedOpaque: false, reflectionDrawn: false, reflectionDrawCalls: 0, reflectionCulled: 0, refractionCulled: 0, reflectionTexels: 0, screenSpaceReflection: false, reflectionShared: false, absorbed: false, traced: false, softShore: false, underwater: false };
 
   private readonly state = new RendererState();
+  /** What the eye under the water meets directly, absorbed (drawn just before the surface). */
+  private readonly underwater = new UnderwaterPass();
+  /**
+   * The renderer whose opaque pass the underwater pass copied in this render, before drawing over
+   * it (the triangle draws just before the surface in every render while the water absorbs, so it
+   * is this render's until the surface takes it).
+   */
+  private underwaterCopyFor: WebGLRenderer | null = null;
   private readonly plane = new Plane();
   private readonly surfaceBounds = new Box3();
   private readonly targetSize = new Vector2();
@@ -115,6 +129,16 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
     this.surface.userData.shoalWater = true;
     this.surface.onBeforeRender = (renderer, scene, camera) => this.beforeSurfaceRender(renderer, scene, camera);
     this.add(this.surface);
+    // Drawn after the other opaque objects and just before the surface, in every view (the eye
+    // under the water may see none of the surface), while the water absorbs; hidden with it.
+    const triangle = this.underwater.mesh;
+    triangle.renderOrder = this.surface.renderOrder - 0.5;
+    triangle.layers = this.surface.layers;
+    triangle.userData.shoalWater = true;
+    let shown = true;
+    Object.defineProperty(triangle, 'visible', { get: () => shown && this.material.absorbs, set: (visible: boolean) => { shown = visible; } });
+    triangle.onBeforeRender = (renderer, _scene, camera) => this.beforeUnderwaterRender(renderer, camera);
+    this.add(triangle);
     reflectionShare.join(this);
     const environment = this.environment;
     this.query = {
@@ -229,6 +253,7 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
     this.reflection.dispose();
     this.refractionPass.dispose();
     this.opaqueCopy.dispose();
+    this.underwater.dispose();
     this.surface.geometry.dispose();
     this.material.dispose();
     this.removeFromParent();
@@ -240,9 +265,12 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
     const skyInScene = this.skyInScene(scene);
     this.describeSky(scene, skyInScene);
     if (insidePasses(renderer)) return; // inside a water pass (this one's or another's): draw with what we have
+    const copiedUnderwater = this.underwaterCopyFor === renderer && this.material.absorbs;
+    this.underwaterCopyFor = null;
     const decision = this.decide(scene, camera, skyInScene);
     const last = this.lastFrame;
     last.reflectionDrawn = false;
+    if (!copiedUnderwater) last.underwater = false;
     last.reflectionDrawCalls = last.reflectionCulled = last.refractionCulled = last.reflectionTexels = 0;
     if (!decision.inView) {
       last.reflection = last.refraction = last.reusedOpaque = last.screenSpaceReflection = last.absorbed = last.traced = last.softShore = false;
@@ -270,7 +298,7 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
       beginPass(renderer);
       // this water and every other in its plane lie in the plane: none shows in its passes
       reflectionShare.coplanarWith(this, this.reflectedSurface(), this.plane, scene, camera, this.coplanarWaters, this.servedSurfaces);
-      this.surface.visible = false;
+      this.showSurface(false);
       for (const water of this.coplanarWaters) water.showSurface(false);
       try {
         if (planar && !shared) {
@@ -293,7 +321,7 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
           last.refractionCulled = this.refractionPass.last.culled;
         }
       } finally {
-        this.surface.visible = true;
+        this.showSurface(true);
         for (const water of this.coplanarWaters) water.showSurface(true);
         endPass(renderer);
         this.state.leavePasses(renderer, camera);
@@ -302,8 +330,10 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
       reflectionShare.carry(renderer, framesBefore, renderer.info.render.frame);
       if (planar && !shared) reflectionShare.publish(renderer, camera, this.plane, this, this.reflection);
     }
-    // the absorption and the traced lookups need the depth of what the copy shows (where it cannot be had, the copy alone)
-    if (reuse && !onScreen && !(this.needsBehindDepth(renderer) && this.opaqueCopy.copyWithDepth(renderer, current, this.frameViewport))) this.opaqueCopy.copy(renderer, current, this.frameViewport);
+    // the absorption and the traced lookups need the depth of what the copy shows (where it cannot be had, the copy alone);
+    // under the water, the underwater pass took the copy before it drew over the frame
+    if (copiedUnderwater) { /* kept: the frame now holds what that pass drew */ }
+    else if (reuse && !onScreen && !(this.needsBehindDepth(renderer) && this.opaqueCopy.copyWithDepth(renderer, current, this.frameViewport))) this.opaqueCopy.copy(renderer, current, this.frameViewport);
     else if (!reuse && !onScreen) this.opaqueCopy.release();
     if (!separate) this.refractionPass.release();
     if (onScreen || shared) this.reflection.release();
@@ -314,6 +344,37 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
     last.reusedOpaque = reuse;
     last.screenSpaceReflection = onScreen;
     last.reflectionShared = shared !== null;
+  }
+
+  /**
+   * Before the underwater pass's triangle is drawn (after the opaque objects, before the surface):
+   * with the eye under the water, the opaque pass's colour and depth are copied (the surface's
+   * refraction samples the same copy), and the triangle draws them back absorbed; otherwise it
+   * draws nothing.
+   */
+  private beforeUnderwaterRender(renderer: WebGLRenderer, camera: Camera): void {
+    checkRendererKind(renderer, false);
+    this.underwater.skip();
+    // inside a water pass (this one's hides it; another's): nothing, and this render's copy stays the surface's
+    if (insidePasses(renderer)) return;
+    this.underwaterCopyFor = null;
+    this.lastFrame.underwater = false;
+    const current = renderer.getRenderTarget();
+    const eyeBelow = this.worldPlane(_underwaterPlane).distanceToPoint(_eye.setFromMatrixPosition(camera.matrixWorld)) < 0;
+    if (!eyeBelow || !WaterSystem.depthReadable(renderer) || !OpaqueCopy.canReuse(renderer, current)) return;
+    renderer.getCurrentViewport(this.frameViewport);
+    if (!this.opaqueCopy.copyWithDepth(renderer, current, this.frameViewport)) return;
+    this.underwaterCopyFor = renderer;
+    const uniforms = this.material.uniforms;
+    this.underwater.prepare(camera, _underwaterPlane, {
+      color: this.opaqueCopy.texture!,
+      depth: this.opaqueCopy.depthTexture!,
+      absorption: uniforms.absorption.value,
+      waterColor: uniforms.waterColor.value,
+      encoded: OpaqueCopy.isEncoded(renderer, current),
+      toneMapping: OpaqueCopy.isToneMapped(renderer, current) ? renderer.toneMapping : null,
+    });
+    this.lastFrame.underwater = true;
   }
 
   /**
@@ -356,7 +417,7 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
 
   /** ReflectionSharer: a coplanar water's passes hide this one's surface. */
   showSurface(visible: boolean): void {
-    this.surface.visible = visible;
+    this.surface.visible = this.underwater.mesh.visible = visible;
   }
 
   /** What a water must have alike to sample this one's reflection target (ReflectionSharer). */

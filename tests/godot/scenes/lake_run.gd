@@ -6,7 +6,8 @@ extends Node
 ## (the ripples' octaves; default 3), --caustics=S
 ## (the terrain's caustics under the water, strength S), --hide-water (the water still runs, unseen),
 ## --water-turn=DEG (about y) and --water-shift=X,Z
-## and, with --view=underwater, the camera where three.js's underwater view puts it.
+## and, with --view=underwater, the camera where three.js's underwater view puts it; with
+## --camera=PX,PY,PZ,TX,TY,TZ, at P looking at T (up +Y).
 ## Then Godot's output transfer through the same viewport and
 ## environment: a screen-filling unshaded quad whose ALBEDO is a grey ramp, level
 ## floor((x + ½)·256 / width) / 255 in column x (ramp.png and canvas "ramp").
@@ -33,6 +34,9 @@ func _ready() -> void:
 		elif argument == "--view=underwater":
 			# three's createLakeScene({ view: 'underwater' }): in the lake, looking up
 			$Lake/Camera3D.look_at_from_position(Vector3(-8.0, -2.0, 8.0), Vector3(2.0, 6.0, -2.0), Vector3.UP)
+		elif argument.begins_with("--camera="):
+			var at := argument.get_slice("=", 1).split(",")
+			$Lake/Camera3D.look_at_from_position(Vector3(float(at[0]), float(at[1]), float(at[2])), Vector3(float(at[3]), float(at[4]), float(at[5])), Vector3.UP)
 		elif argument.begins_with("--shoreline="):
 			$Lake/Water.shoreline_width = float(argument.get_slice("=", 1))
 		elif argument.begins_with("--octaves="):

@@ -43,6 +43,11 @@ export class RendererState {
     this.infoAutoReset = renderer.info.autoReset;
     this.clippingPlanes = renderer.clippingPlanes;
     renderer.autoClear = true; // each pass clears its own target, whatever the caller does with the canvas
+    // three r163 (the lowest supported) clears only what the write masks let through; the last material drawn
+    // (one with depthWrite or colorWrite off, as the underwater pass's) may have left them off;
+    // every material sets them again when drawn
+    renderer.state.buffers.depth.setMask(true);
+    renderer.state.buffers.color.setMask(true);
     renderer.xr.enabled = false; // the mirrored camera is not an XR camera
     renderer.shadowMap.autoUpdate = false; // shadows were rendered for this frame already
     renderer.info.autoReset = false; // keep counting this frame's calls through the passes

@@ -11,6 +11,7 @@ extends MeshInstance3D
 ## Godot has no oblique near plane: what lies below the water is drawn into the mirror too.
 
 const WATER_SHADER := preload("res://addons/shoal/water.gdshader")
+const UNDERWATER_SHADER := preload("res://addons/shoal/underwater.gdshader")
 ## The visual layer the water is drawn on; the mirror never draws it (the water would hide its own reflection).
 const WATER_LAYER := 1 << 19
 ## Nodes in this group get the water plane each frame — through their set_mirror_clip_plane(plane)
@@ -92,7 +93,8 @@ const MIRROR_CLIPPED_GROUP := &"shoal_mirror_clipped"
 ## Beer–Lambert absorption: the extinction per metre of the light's path in water, per colour
 ## channel (x, y, z: red, green, blue), each in [0, 1000]; the light lost becomes water_color.
 ## Zero leaves water_opacity alone. The same law and path as three.js's absorption (from the
-## surface to what the refraction shows; from below, from the surface to the eye).
+## surface to what the refraction shows; from below, from the surface to the eye), and with the
+## camera under the water, what it sees directly, over its line of sight below the plane.
 @export var absorption := Vector3.ZERO:
 	set(value):
 		if not (value.is_finite() and value.x >= 0.0 and value.y >= 0.0 and value.z >= 0.0 and value.x <= 1000.0 and value.y <= 1000.0 and value.z <= 1000.0):
@@ -193,6 +195,8 @@ var clock: float:
 var _material: ShaderMaterial
 var _viewport: SubViewport
 var _mirror: Camera3D
+## What the eye under the water meets directly, seen through it: a quad over the view (underwater.gdshader).
+var _underwater: MeshInstance3D
 var _clock := 0.0
 
 
@@ -239,6 +243,27 @@ func _ready() -> void:
 	_material.set_shader_parameter("reflection_texture", _viewport.get_texture())
 	_material.set_shader_parameter("reflection_projected", true)
 	_material.set_shader_parameter("use_reflection_texture", true)
+	_underwater = _make_underwater()
+	add_child(_underwater, false, Node.INTERNAL_MODE_BACK)
+
+
+## The underwater view's quad: clip space's whole square (its vertex shader ignores the camera),
+## never culled, drawn before the water (both read the screen texture: the transparent pass, in
+## render_priority order), on the water's layers (the mirror never draws it), hidden until needed.
+func _make_underwater() -> MeshInstance3D:
+	var quad := QuadMesh.new()
+	quad.size = Vector2(2.0, 2.0)
+	var material := ShaderMaterial.new()
+	material.shader = UNDERWATER_SHADER
+	material.render_priority = _material.render_priority - 1
+	var node := MeshInstance3D.new()
+	node.name = "ShoalUnderwater"
+	node.mesh = quad
+	node.material_override = material
+	node.cast_shadow = GeometryInstance3D.SHADOW_CASTING_SETTING_OFF
+	node.custom_aabb = AABB(Vector3(-1e6, -1e6, -1e6), Vector3(2e6, 2e6, 2e6))
+	node.visible = false
+	return node
 
 
 func _process(delta: float) -> void:
@@ -248,6 +273,8 @@ func _process(delta: float) -> void:
 	if _viewport == null:
 		return
 	var camera := get_viewport().get_camera_3d()
+	# (under the water the plane may be out of view while the bed is not)
+	_follow_underwater(camera)
 	# no reflection is drawn while the whole plane is out of view
 	var visible_now := camera != null and is_visible_in_tree() and _in_view(camera)
 	_viewport.render_target_update_mode = SubViewport.UPDATE_ALWAYS if visible_now else SubViewport.UPDATE_DISABLED
@@ -293,6 +320,22 @@ func _follow(camera: Camera3D) -> void:
 	# world → the mirror's clip space, so the shader samples where the mirror sees each point
 	var view_projection := _mirror.get_camera_projection() * Projection(_mirror.global_transform.affine_inverse())
 	_material.set_shader_parameter("reflection_view_projection", view_projection)
+
+
+## With the camera under the water and absorption set, the underwater view is drawn, with the
+## water's absorption, colour and plane (the water on its side below: dot(normal, p) + offset < 0).
+func _follow_underwater(camera: Camera3D) -> void:
+	var normal := plane_frame().y
+	var point := global_position
+	var under := camera != null and is_visible_in_tree() and absorption != Vector3.ZERO and normal.dot(camera.global_position - point) < 0.0
+	_underwater.visible = under
+	if not under:
+		return
+	_underwater.layers = layers
+	var material := _underwater.material_override as ShaderMaterial
+	material.set_shader_parameter("absorption", absorption)
+	material.set_shader_parameter("water_color", Vector3(water_color.r, water_color.g, water_color.b))
+	material.set_shader_parameter("water_plane", Vector4(normal.x, normal.y, normal.z, -normal.dot(point)))
 
 
 ## The plane the group's materials discard beyond (Vector4.ZERO: nothing). One clipping water per

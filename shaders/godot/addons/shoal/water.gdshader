@@ -20,6 +20,7 @@ uniform int ripple_octaves : hint_range(1, 6) = 3;
 #include "res://addons/shoal/lighting.gdshaderinc"
 #include "res://addons/shoal/surface.gdshaderinc"
 #include "res://addons/shoal/water.gdshaderinc"
+#include "res://addons/shoal/scene_depth.gdshaderinc"
 
 group_uniforms ripples;
 uniform float ripple_scale : hint_range(0.01, 4.0, 0.01) = 0.35;
@@ -94,37 +95,13 @@ void vertex() {
   v_world = (MODEL_MATRIX * vec4(VERTEX, 1.0)).xyz;
 }
 
-// The view-space point of the opaque scene at a screen position (what the depth texture holds).
-vec3 shoal_godotSceneView(vec2 screen_uv, mat4 inv_projection) {
-  float depth = texture(depth_texture, screen_uv).x;
-#if CURRENT_RENDERER == RENDERER_COMPATIBILITY
-  vec3 ndc = vec3(screen_uv * 2.0 - 1.0, depth * 2.0 - 1.0);
-#else
-  vec3 ndc = vec3(screen_uv * 2.0 - 1.0, depth);
-#endif
-  vec4 view = inv_projection * vec4(ndc, 1.0);
-  return view.xyz / view.w;
-}
-
-// Whether the depth texture holds the scene at a screen position: on screen, and not the far
-// plane (1 on Compatibility; 0 on Forward+ and Mobile, whose depth is reversed).
-bool shoal_godotHoldsScene(vec2 screen_uv) {
-  if (any(lessThan(screen_uv, vec2(0.0))) || any(greaterThan(screen_uv, vec2(1.0)))) return false;
-  float depth = texture(depth_texture, screen_uv).x;
-#if CURRENT_RENDERER == RENDERER_COMPATIBILITY
-  return depth < 1.0;
-#else
-  return depth > 0.0;
-#endif
-}
-
 // The opaque scene's change of depth below the plane (along `up`, view space) per pixel along
 // `along` (a texel), by central differences; a side that holds nothing is left out.
 float shoal_godotDepthChange(vec2 screen_uv, vec2 along, vec3 up, vec3 centre, mat4 inv_projection) {
-  bool ahead = shoal_godotHoldsScene(screen_uv + along);
-  bool behind = shoal_godotHoldsScene(screen_uv - along);
-  vec3 a = ahead ? shoal_godotSceneView(screen_uv + along, inv_projection) : centre;
-  vec3 b = behind ? shoal_godotSceneView(screen_uv - along, inv_projection) : centre;
+  bool ahead = shoal_godotHoldsScene(depth_texture, screen_uv + along);
+  bool behind = shoal_godotHoldsScene(depth_texture, screen_uv - along);
+  vec3 a = ahead ? shoal_godotSceneView(depth_texture, screen_uv + along, inv_projection) : centre;
+  vec3 b = behind ? shoal_godotSceneView(depth_texture, screen_uv - along, inv_projection) : centre;
   return abs(dot(a - b, up)) / max(float(ahead) + float(behind), 1.0);
 }
 
@@ -187,7 +164,7 @@ void fragment() {
   vec3 water = shoal_godotLinear(water_color, encoded);
   float path = 0.0;
   if (!below) {
-    vec3 behind_view = shoal_godotSceneView(refract_uv, INV_PROJECTION_MATRIX);
+    vec3 behind_view = shoal_godotSceneView(depth_texture, refract_uv, INV_PROJECTION_MATRIX);
     path = length(behind_view) < length(VERTEX) ? 0.0 : distance(VERTEX, behind_view);
   }
   behind = shoal_waterAbsorbed(behind, water, shoal_waterTransmittance(absorption, path, water_opacity));
@@ -207,7 +184,7 @@ void fragment() {
     // up), is the same all over the plane): it varies from pixel to pixel, where fwidth's, one value
     // per 2×2 quad and here up to a fifth off its neighbour's, stepped the widened band between
     // quads (38% of the hard line's step from 40 units)
-    vec3 seen = shoal_godotSceneView(SCREEN_UV, INV_PROJECTION_MATRIX);
+    vec3 seen = shoal_godotSceneView(depth_texture, SCREEN_UV, INV_PROJECTION_MATRIX);
     float change = shoal_godotDepthChange(SCREEN_UV, vec2(texel.x, 0.0), up, seen, INV_PROJECTION_MATRIX)
                    + shoal_godotDepthChange(SCREEN_UV, vec2(0.0, texel.y), up, seen, INV_PROJECTION_MATRIX);
     float per_pixel = min(change, length(fwidth(ground)));
