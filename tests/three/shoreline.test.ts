@@ -24,7 +24,7 @@ const cameraAt = shoreCamera;
 const { surfacePoint, depthSeen, fadesOverWidth } = shoreRamp(W, WIDTH);
 
 /** The scene's frame (linear, rows top-down), drawn into a target as a post-processing chain draws (the copy's depth needs one). */
-function shoreFrame(camera: THREE.PerspectiveCamera, water: Partial<WaterSystemOptions> | null, seconds = 0) {
+function shoreFrame(camera: THREE.PerspectiveCamera, water: Partial<WaterSystemOptions> | null, seconds = 0, slope = SLOPE) {
   const scene = new THREE.Scene();
   const sky = new Sky();
   // the bed: a smooth colour over its (x, z), so neighbouring pixels differ little away from the edge
@@ -32,7 +32,7 @@ function shoreFrame(camera: THREE.PerspectiveCamera, water: Partial<WaterSystemO
     vertexShader: 'varying vec3 vWorld; void main() { vec4 w = modelMatrix * vec4(position, 1.0); vWorld = w.xyz; gl_Position = projectionMatrix * viewMatrix * w; }',
     fragmentShader: 'varying vec3 vWorld; void main() { gl_FragColor = vec4(0.35 + 0.05 * sin(0.02 * vWorld.x), 0.28 + 0.05 * sin(0.02 * vWorld.z), 0.18, 1.0); }',
   });
-  const bed = new THREE.Mesh(new THREE.PlaneGeometry(400, 400).rotateX(-Math.PI / 2).rotateZ(Math.atan(SLOPE)), bedMaterial);
+  const bed = new THREE.Mesh(new THREE.PlaneGeometry(400, 400).rotateX(-Math.PI / 2).rotateZ(Math.atan(slope)), bedMaterial);
   scene.add(sky, bed);
   const system = water ? new WaterSystem({ size: 400, resolutionScale: 1, environment: sky.environment, ...water }) : null;
   if (system) scene.add(system);
@@ -246,10 +246,60 @@ describe('shorelineWidth: the option and the setter', () => {
   });
 
   it('from below it is off (the line stays hard), and lastFrame says so', () => {
-    const camera = new THREE.PerspectiveCamera(45, 1, 0.1, 500);
-    camera.position.set(-20, -1, 10); // under the water, above the bed (y = -3 there)
-    camera.lookAt(0, 0, 0);
-    camera.updateMatrixWorld();
-    expect(shoreFrame(camera, { shorelineWidth: WIDTH }).lastFrame).toMatchObject({ softShore: false });
+    expect(shoreFrame(belowCamera(20), { shorelineWidth: WIDTH }).lastFrame).toMatchObject({ softShore: false });
+  });
+});
+
+/** Under the water `distance` units from the shore's point (0, 0, 0), 4° below it, above the bank there, looking at it. */
+function belowCamera(distance: number): THREE.PerspectiveCamera {
+  const camera = new THREE.PerspectiveCamera(45, 1, 0.1, 500);
+  const [across, down] = [Math.cos((4 * Math.PI) / 180) * distance, Math.sin((4 * Math.PI) / 180) * distance];
+  camera.position.set(-0.9 * across, -down, 0.44 * across);
+  camera.lookAt(0, 0, 0);
+  camera.updateMatrixWorld();
+  return camera;
+}
+
+/** Whether pixel (column, row)'s ray from under the water meets the surface before the ramp (null: neither, near enough). */
+function seesSurfaceFrom(camera: THREE.PerspectiveCamera, column: number, row: number): boolean | null {
+  const d = new THREE.Vector3(((column + 0.5) / W) * 2 - 1, 1 - ((row + 0.5) / W) * 2, 0.5).unproject(camera).sub(camera.position).normalize();
+  const o = camera.position;
+  const tPlane = d.y > 0 ? -o.y / d.y : Infinity;
+  const tBed = (SLOPE * o.x - o.y) / (d.y - SLOPE * d.x);
+  const tFirst = Math.min(tPlane, tBed > 0 ? tBed : Infinity);
+  if (!(tFirst < 300)) return null; // off the part compared
+  return tPlane === tFirst;
+}
+
+/** The largest colour step (linear) between horizontally neighbouring pixels seen from below where one sees the surface and the other the bank. */
+function stepAcrossFromBelow(camera: THREE.PerspectiveCamera, pixels: ArrayLike<number>): number {
+  let worst = 0;
+  for (let row = 4; row < W - 4; row++) {
+    for (let column = 2; column < W - 3; column++) {
+      const [a, b] = [seesSurfaceFrom(camera, column, row), seesSurfaceFrom(camera, column + 1, row)];
+      if (a === null || b === null || a === b) continue;
+      for (let c = 0; c < 3; c++) worst = Math.max(worst, Math.abs(pixels[(row * W + column) * 4 + c]! - pixels[(row * W + column + 1) * 4 + c]!));
+    }
+  }
+  return worst;
+}
+
+describe.each([10, 20])('the shore seen from below, %i units out, with absorption (the underwater view)', (distance) => {
+  it('the bank met directly and the surface beside it are seen through the same water: no step where they meet', () => {
+    // Looking at the line from below a bank of slope 0.15, past the critical angle: the surface
+    // shows the bank by total reflection, which meets the bank itself at the line. The eye sees
+    // both through the water between: the surface absorbs its colour over it, and the underwater
+    // view the bank's. Before that view, the bank was drawn as if in air: that frame is this
+    // one's surface with the unabsorbed frame's bank (measured steps across the line, linear:
+    // 0.00085 now against 0.29 before, 10 units out; 0.00032 against 0.33, 20 units out)
+    const camera = belowCamera(distance);
+    const flat = { normalStrength: 0, rippleStrength: 0, specularStrength: 0 };
+    const absorbed = shoreFrame(camera, { ...flat, absorption: 0.15 });
+    expect(absorbed.lastFrame).toMatchObject({ reusedOpaque: true, absorbed: true, underwater: true });
+    const inAir = shoreFrame(camera, flat).pixels;
+    const before = Float32Array.from(absorbed.pixels, (v, i) => (seesSurfaceFrom(camera, (i >> 2) % W, Math.floor(i / 4 / W)) === false ? inAir[i]! : v));
+    const [now, then] = [stepAcrossFromBelow(camera, absorbed.pixels), stepAcrossFromBelow(camera, before)];
+    expect(then).toBeGreaterThan(0.05);
+    expect(now).toBeLessThan(0.1 * then);
   });
 });
