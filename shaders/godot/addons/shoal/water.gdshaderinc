@@ -168,16 +168,14 @@ float shoal_waterPathBelow(vec3 start, vec3 end, bool endless, vec4 plane) {
   float s0 = dot(plane.xyz, start) + plane.w;
   float s1 = dot(plane.xyz, end) + plane.w;
   float span = length(end - start);
-  if (endless) {
-    // sinking or level, it stays on its side for ever: in the water (or entering it), endless
-    if (s1 <= s0) return s0 < 0.0 || s1 < s0 ? 1e30 : 0.0;
-    return s0 < 0.0 ? span * -s0 / (s1 - s0) : 0.0;
-  }
-  if (s0 <= 0.0 && s1 <= 0.0) return span;
-  if (s0 > 0.0 && s1 > 0.0) return 0.0;
-  // it crosses the plane at t along it: the part from the start, or the part to the end
-  float t = s0 / (s0 - s1);
-  return s0 <= 0.0 ? span * t : span * (1.0 - t);
+  // where the line meets the plane, as a share of the segment (unused where it runs level)
+  float t = s0 == s1 ? 0.0 : s0 / (s0 - s1);
+  // a segment: all of it in the water, none, or the part on the water's side of t
+  float part = s0 <= 0.0 ? (s1 <= 0.0 ? 1.0 : t) : (s1 <= 0.0 ? 1.0 - t : 0.0);
+  // a ray: rising, in the water up to the plane; sinking or level, for ever where it is in the
+  // water or enters it
+  float ray = s1 > s0 ? (s0 < 0.0 ? span * t : 0.0) : (s0 < 0.0 || s1 < s0 ? 1e30 : 0.0);
+  return endless ? ray : span * part;
 }
 #endif
 
