@@ -14,7 +14,8 @@ const W = 64;
 const SIGMA = [0.1, 0.2, 0.4] as const; // per world unit
 const WALL_Z = -10;
 const WALL = { x: 6, bottom: -30, top: 6 }; // half-width and height span of the wall
-const SIZE = 6; // the water square's side, around the origin
+const SIZE = 6; // the water square's side, around (0, 0, WATER_Z): the eye is in it
+const WATER_Z = 6;
 const WALL_COLOUR = [0.8, 0.5, 0.2] as const; // linear
 const SKY_COLOUR = [0.2, 0.4, 0.9] as const;
 
@@ -40,7 +41,10 @@ function frame(options: { absorption?: number | readonly number[]; water?: boole
   wall.position.set(0, (WALL.top + WALL.bottom) / 2, WALL_Z);
   scene.add(wall);
   const water = options.water === false ? null : new WaterSystem({ size: SIZE, rippleStrength: 0, normalStrength: 0, specularStrength: 0, waterColor: 0x10304a, refraction: options.refraction ?? 'reuse', absorption: (options.absorption ?? [...SIGMA]) as never });
-  if (water) scene.add(water);
+  if (water) {
+    water.position.z = WATER_Z;
+    scene.add(water);
+  }
   const camera = options.camera ?? makeCamera();
   const view = new THREE.WebGLRenderTarget(W, W, { depthBuffer: true, type: THREE.HalfFloatType });
   kit.renderer.setRenderTarget(view);
@@ -69,11 +73,11 @@ function trace(camera: THREE.PerspectiveCamera, column: number, row: number): Se
   const onWall = tWall > 0 && Math.abs(hit.x) <= WALL.x && hit.y >= WALL.bottom && hit.y <= WALL.top;
   const tPlane = -eye.y / dir.y > 0 ? -eye.y / dir.y : Infinity;
   const crossing = eye.clone().addScaledVector(dir, tPlane);
-  if (tPlane < (onWall ? tWall : Infinity) && Math.abs(crossing.x) <= SIZE / 2 && Math.abs(crossing.z) <= SIZE / 2) return { kind: 'surface' };
+  if (tPlane < (onWall ? tWall : Infinity) && Math.abs(crossing.x) <= SIZE / 2 && Math.abs(crossing.z - WATER_Z) <= SIZE / 2) return { kind: 'surface' };
   // within a pixel's angle (≈ 1/W of the view) of the wall's or the square's edges: left out
   const margin = (2 / W) * Math.max(tWall, 1);
   const nearWallEdge = Math.abs(Math.abs(hit.x) - WALL.x) < margin || Math.abs(hit.y - WALL.bottom) < margin || Math.abs(hit.y - WALL.top) < margin;
-  const nearSquare = Number.isFinite(tPlane) && Math.max(Math.abs(crossing.x), Math.abs(crossing.z)) < SIZE / 2 + (2 / W) * tPlane * 2;
+  const nearSquare = Number.isFinite(tPlane) && Math.max(Math.abs(crossing.x), Math.abs(crossing.z - WATER_Z)) < SIZE / 2 + (2 / W) * tPlane * 2;
   const end = onWall ? tWall : Infinity;
   return { kind: onWall ? 'wall' : 'sky', path: Math.min(end, tPlane), clipped: tPlane < end, edge: nearWallEdge || nearSquare };
 }
@@ -140,11 +144,21 @@ describe('what the eye under the water meets directly is seen through the water 
     expect(offBeside(frame().image, frame({ water: false }).image, clear.camera)).toBeGreaterThan(0.1);
   });
 
-  it('takes one copy of the opaque pass a frame, which the surface refracts too; without absorption its triangle is not drawn', () => {
+  it('below the plane but beside the water\'s square (another water\'s, elsewhere), the eye is not in this water: nothing drawn', () => {
+    const beside = makeCamera();
+    beside.position.x = SIZE; // below the plane, outside the square
+    beside.updateMatrixWorld();
+    const frameBeside = frame({ camera: beside });
+    expect(frameBeside.lastFrame).toMatchObject({ underwater: false });
+    expect(offBeside(frameBeside.image, frame({ camera: beside, water: false }).image, beside)).toBe(0);
+  });
+
+  it('takes one copy of the opaque pass a frame, which the surface refracts too; not in an override-material render nor to a raycast; without absorption its triangle is not drawn', () => {
     const scene = new THREE.Scene();
     const wall = new THREE.Mesh(new THREE.PlaneGeometry(12, 36), new THREE.MeshBasicMaterial({ color: 0xffffff }));
     wall.position.set(0, -12, WALL_Z);
     const water = new WaterSystem({ size: SIZE, absorption: [...SIGMA] });
+    water.position.z = WATER_Z;
     scene.add(wall, water);
     const camera = makeCamera();
     const view = new THREE.WebGLRenderTarget(W, W, { depthBuffer: true });
@@ -167,6 +181,16 @@ describe('what the eye under the water meets directly is seen through the water 
         kit.renderer.render(scene, camera);
         return kit.renderer.info.render.calls;
       };
+      // not in a render of the scene with one material for all (a normal or depth pre-pass), nor to a raycast after
+      scene.overrideMaterial = new THREE.MeshNormalMaterial();
+      kit.renderer.render(scene, camera);
+      expect(water.lastFrame.underwater).toBe(false);
+      scene.overrideMaterial.dispose();
+      scene.overrideMaterial = null;
+      kit.renderer.render(scene, camera);
+      expect(water.lastFrame.underwater).toBe(true);
+      const hits = new THREE.Raycaster(camera.position, new THREE.Vector3(0, 0, -1)).intersectObject(water, true);
+      expect(hits.map((hit) => hit.object.name)).not.toContain('ShoalWater.underwater');
       const absorbing = calls();
       water.material.absorption = 0;
       expect(calls()).toBe(absorbing - 1);

@@ -62,9 +62,10 @@ export interface WaterMaterialOptions {
    * number for every channel or [r, g, b], each in [0, 1000]; the light lost becomes waterColor
    * (the water's scattered colour). Multiplies the constant 1 − waterOpacity (set that to 0 for
    * the law alone). Default 0: none. On WebGLRenderer and WebGPURenderer alike. With a
-   * WaterSystem on WebGLRenderer, an eye under the water sees what it meets directly (the bed, the
-   * scene's opaque objects, the sky beside the water) through the water too: the underwater pass
-   * absorbs each pixel over its line of sight below the plane (WaterSystem.lastFrame.underwater).
+   * WaterSystem on WebGLRenderer, an eye in the water (below its plane, within its square) sees
+   * what it meets directly (the bed, the scene's opaque objects, the sky beside the water) through
+   * the water too: the underwater pass absorbs each pixel over its line of sight below the plane
+   * (WaterSystem.lastFrame.underwater).
    */
   absorption?: number | [number, number, number] | Vector3;
   /**

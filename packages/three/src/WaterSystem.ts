@@ -26,6 +26,7 @@ const _frustum = new Frustum();
 const _viewProjection = new Matrix4();
 const _bounds = new Box3();
 const _underwaterPlane = new Plane();
+const _toLocal = new Matrix4();
 
 /**
  * A water surface that renders its own reflection and refraction: add it to a scene and render as
@@ -66,9 +67,10 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
    * not, the lookups were the paper's offsets); and whether the material's soft shoreline had the
    * depth it fades by (`softShore`: from above, where the refraction's depth could be had); and
    * whether what the eye under the water meets directly was absorbed through the water
-   * (`underwater`: with absorption, from below, where the opaque pass's colour and depth could be
-   * copied — not from a multisampled target, a logarithmic or reversed depth buffer, a canvas
-   * with a custom tone mapping, nor headless-gl's canvas).
+   * (`underwater`: with absorption, the eye in this water — below its plane, within its square —
+   * where the opaque pass's colour and depth could be copied: not from a multisampled target, a
+   * logarithmic or reversed depth buffer, a canvas with a custom tone mapping, nor headless-gl's
+   * canvas; not in a render with scene.overrideMaterial).
    */
   readonly lastFrame = { reflection: false, refraction: false, reusedOpaque: false, reflectionDrawn: false, reflectionDrawCalls: 0, reflectionCulled: 0, refractionCulled: 0, reflectionTexels: 0, screenSpaceReflection: false, reflectionShared: false, absorbed: false, traced: false, softShore: false, underwater: false };
 
@@ -128,17 +130,21 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
     // Other water systems leave this surface out of their pass decisions.
     this.surface.userData.shoalWater = true;
     this.surface.onBeforeRender = (renderer, scene, camera) => this.beforeSurfaceRender(renderer, scene, camera);
-    this.add(this.surface);
-    // Drawn after the other opaque objects and just before the surface, in every view (the eye
-    // under the water may see none of the surface), while the water absorbs; hidden with it.
+    // Drawn after the other opaque objects and just before the surface (added before it too, for a
+    // renderer that does not sort), in every view (the eye under the water may see none of the
+    // surface), while the water absorbs; hidden with it. Never picked, and its draw range is
+    // emptied after each draw, so nothing else (a raycast, a shadow pass) finds it prepared.
     const triangle = this.underwater.mesh;
     triangle.renderOrder = this.surface.renderOrder - 0.5;
     triangle.layers = this.surface.layers;
     triangle.userData.shoalWater = true;
+    triangle.raycast = () => {};
     let shown = true;
     Object.defineProperty(triangle, 'visible', { get: () => shown && this.material.absorbs, set: (visible: boolean) => { shown = visible; } });
-    triangle.onBeforeRender = (renderer, _scene, camera) => this.beforeUnderwaterRender(renderer, camera);
+    triangle.onBeforeRender = (renderer, scene, camera) => this.beforeUnderwaterRender(renderer, scene, camera);
+    triangle.onAfterRender = () => this.underwater.skip();
     this.add(triangle);
+    this.add(this.surface);
     reflectionShare.join(this);
     const environment = this.environment;
     this.query = {
@@ -352,16 +358,16 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
    * refraction samples the same copy), and the triangle draws them back absorbed; otherwise it
    * draws nothing.
    */
-  private beforeUnderwaterRender(renderer: WebGLRenderer, camera: Camera): void {
+  private beforeUnderwaterRender(renderer: WebGLRenderer, scene: Scene, camera: Camera): void {
     checkRendererKind(renderer, false);
     this.underwater.skip();
-    // inside a water pass (this one's hides it; another's): nothing, and this render's copy stays the surface's
-    if (insidePasses(renderer)) return;
+    // inside a water pass (this one's hides it; another's), or a render of the scene with one
+    // material for all (a normal or depth pre-pass): nothing, and this render's copy stays the surface's
+    if (insidePasses(renderer) || scene.overrideMaterial !== null) return;
     this.underwaterCopyFor = null;
     this.lastFrame.underwater = false;
     const current = renderer.getRenderTarget();
-    const eyeBelow = this.worldPlane(_underwaterPlane).distanceToPoint(_eye.setFromMatrixPosition(camera.matrixWorld)) < 0;
-    if (!eyeBelow || !WaterSystem.depthReadable(renderer) || !OpaqueCopy.canReuse(renderer, current)) return;
+    if (!this.holdsEye(camera) || !WaterSystem.depthReadable(renderer) || !OpaqueCopy.canReuse(renderer, current)) return;
     renderer.getCurrentViewport(this.frameViewport);
     if (!this.opaqueCopy.copyWithDepth(renderer, current, this.frameViewport)) return;
     this.underwaterCopyFor = renderer;
@@ -375,6 +381,17 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
       toneMapping: OpaqueCopy.isToneMapped(renderer, current) ? renderer.toneMapping : null,
     });
     this.lastFrame.underwater = true;
+  }
+
+  /**
+   * Whether the eye is in this water: below its plane, within its square (a water elsewhere,
+   * above a camera beside it, is not the one it looks through); the plane is left in _underwaterPlane.
+   */
+  private holdsEye(camera: Camera): boolean {
+    _eye.setFromMatrixPosition(camera.matrixWorld);
+    if (this.worldPlane(_underwaterPlane).distanceToPoint(_eye) >= 0) return false;
+    _eye.applyMatrix4(_toLocal.copy(this.surface.matrixWorld).invert());
+    return Math.abs(_eye.x) <= this.size / 2 && Math.abs(_eye.z) <= this.size / 2;
   }
 
   /**

@@ -322,12 +322,16 @@ func _follow(camera: Camera3D) -> void:
 	_material.set_shader_parameter("reflection_view_projection", view_projection)
 
 
-## With the camera under the water and absorption set, the underwater view is drawn, with the
-## water's absorption, colour and plane (the water on its side below: dot(normal, p) + offset < 0).
+## With the camera in the water (below its plane, within its square: a water elsewhere, above a
+## camera beside it, is not the one it looks through) and absorption set, the underwater view is
+## drawn, with the water's absorption, colour and plane (the water below: dot(normal, p) + offset < 0).
 func _follow_underwater(camera: Camera3D) -> void:
 	var normal := plane_frame().y
 	var point := global_position
 	var under := camera != null and is_visible_in_tree() and absorption != Vector3.ZERO and normal.dot(camera.global_position - point) < 0.0
+	if under:
+		var local := global_transform.affine_inverse() * camera.global_position
+		under = absf(local.x) <= size.x * 0.5 and absf(local.z) <= size.y * 0.5
 	_underwater.visible = under
 	if not under:
 		return
