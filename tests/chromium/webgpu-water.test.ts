@@ -41,11 +41,13 @@ beforeAll(async () => {
     if (message.type() === 'error') errors.push(message.text());
   });
   await page.goto(server.url);
-  await page.waitForFunction(() => (window as unknown as { shoalWebGPUWater?: unknown }).shoalWebGPUWater !== undefined, undefined, { timeout: 240_000 });
+  // the page draws some sixty scenes on SwiftShader, each WebGL one with a renderer (and programs)
+  // of its own: about 200 s alone on a 2-core machine, where a 240 s wait left under a minute
+  await page.waitForFunction(() => (window as unknown as { shoalWebGPUWater?: unknown }).shoalWebGPUWater !== undefined, undefined, { timeout: 400_000 });
   result = await page.evaluate(() => (window as unknown as { shoalWebGPUWater: Result }).shoalWebGPUWater);
   if (result.error) throw new Error(result.error);
   expect(errors).toEqual([]);
-}, 300_000);
+}, 460_000);
 
 afterAll(async () => {
   await browser?.close();

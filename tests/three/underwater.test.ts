@@ -193,7 +193,8 @@ describe('what the eye under the water meets directly is seen through the water 
       expect(hits.map((hit) => hit.object.name)).not.toContain('ShoalWater.underwater');
       const absorbing = calls();
       water.material.absorption = 0;
-      expect(calls()).toBe(absorbing - 1);
+      // (the pass's triangle and the mesh's own empty draw)
+      expect(calls()).toBe(absorbing - 2);
       expect(water.lastFrame.underwater).toBe(false);
     } finally {
       kit.renderer.setRenderTarget(null);

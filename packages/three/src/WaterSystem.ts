@@ -132,8 +132,8 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
     this.surface.onBeforeRender = (renderer, scene, camera) => this.beforeSurfaceRender(renderer, scene, camera);
     // Drawn after the other opaque objects and just before the surface (added before it too, for a
     // renderer that does not sort), in every view (the eye under the water may see none of the
-    // surface), while the water absorbs; hidden with it. Never picked, and its draw range is
-    // emptied after each draw, so nothing else (a raycast, a shadow pass) finds it prepared.
+    // surface), while the water absorbs; hidden with it. It draws nothing itself (the pass draws
+    // from its onBeforeRender), and is never picked.
     const triangle = this.underwater.mesh;
     triangle.renderOrder = this.surface.renderOrder - 0.5;
     triangle.layers = this.surface.layers;
@@ -142,7 +142,6 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
     let shown = true;
     Object.defineProperty(triangle, 'visible', { get: () => shown && this.material.absorbs, set: (visible: boolean) => { shown = visible; } });
     triangle.onBeforeRender = (renderer, scene, camera) => this.beforeUnderwaterRender(renderer, scene, camera);
-    triangle.onAfterRender = () => this.underwater.skip();
     this.add(triangle);
     this.add(this.surface);
     reflectionShare.join(this);
@@ -360,7 +359,6 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
    */
   private beforeUnderwaterRender(renderer: WebGLRenderer, scene: Scene, camera: Camera): void {
     checkRendererKind(renderer, false);
-    this.underwater.skip();
     // inside a water pass (this one's hides it; another's), or a render of the scene with one
     // material for all (a normal or depth pre-pass): nothing, and this render's copy stays the surface's
     if (insidePasses(renderer) || scene.overrideMaterial !== null) return;
@@ -372,7 +370,7 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
     if (!this.opaqueCopy.copyWithDepth(renderer, current, this.frameViewport)) return;
     this.underwaterCopyFor = renderer;
     const uniforms = this.material.uniforms;
-    this.underwater.prepare(camera, _underwaterPlane, {
+    this.underwater.draw(renderer, scene, camera, _underwaterPlane, {
       color: this.opaqueCopy.texture!,
       depth: this.opaqueCopy.depthTexture!,
       absorption: uniforms.absorption.value,

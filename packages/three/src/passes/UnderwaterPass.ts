@@ -1,4 +1,4 @@
-import { BufferGeometry, Color, Float32BufferAttribute, Matrix4, Mesh, NoBlending, Plane, ShaderMaterial, Vector3, Vector4, type Camera, type Texture, type ToneMapping } from 'three';
+import { BufferGeometry, Color, Float32BufferAttribute, Matrix4, Mesh, NoBlending, Plane, ShaderMaterial, Vector3, Vector4, type Camera, type Scene, type Texture, type ToneMapping, type WebGLRenderer } from 'three';
 import { glsl } from '../glsl.generated.js';
 import { resolveShoalIncludes } from '../shaderSource.js';
 
@@ -21,14 +21,18 @@ export interface UnderwaterInputs {
  * objects and before the surface, this pass draws the opaque pass's copy back over the view, each
  * pixel absorbed along the part of its line of sight below the plane (glsl/underwater.frag.glsl).
  * The surface, drawn next, covers the pixels whose sight crosses it (it absorbs its own colour
- * over the eye's distance). The pass is one triangle over the view, `mesh`, which the water adds
- * to the scene to be drawn in the frame's own order, target and viewport (no render of its own:
- * no clear, no shadow update), with no depth test or write; it draws nothing until prepared for
- * the frame. Transparent objects, which three draws after the water, are not absorbed.
+ * over the eye's distance). `mesh`, which the water adds to the scene, is drawn in the frame's own
+ * order, target and viewport and draws nothing itself; from its onBeforeRender the pass draws one
+ * triangle over the view (renderBufferDirect: no render of its own, no clear, no shadow update),
+ * with no depth test or write. Transparent objects, which three draws after the water, are not
+ * absorbed.
  */
 export class UnderwaterPass {
   readonly mesh: Mesh;
   private readonly geometry = new BufferGeometry();
+  /** What the mesh draws itself: nothing, through a trivial program (the pass's own compiles only when first drawn). */
+  private readonly emptyGeometry = new BufferGeometry();
+  private readonly placeholder = new ShaderMaterial({ name: 'ShoalUnderwaterPlaceholder', vertexShader: 'void main() { gl_Position = vec4(0.0); }', fragmentShader: 'void main() { gl_FragColor = vec4(0.0); }', colorWrite: false, depthWrite: false, depthTest: false });
   private readonly material: ShaderMaterial;
   private readonly uniforms = {
     colorMap: { value: null as Texture | null },
@@ -53,14 +57,19 @@ export class UnderwaterPass {
       depthWrite: false,
       blending: NoBlending,
     });
-    this.geometry.setDrawRange(0, 0);
-    this.mesh = new Mesh(this.geometry, this.material);
+    this.emptyGeometry.setAttribute('position', this.geometry.getAttribute('position'));
+    this.emptyGeometry.setDrawRange(0, 0);
+    this.mesh = new Mesh(this.emptyGeometry, this.placeholder);
     this.mesh.frustumCulled = false;
     this.mesh.name = 'ShoalWater.underwater';
   }
 
-  /** The next draw of the mesh absorbs with these; `plane` is the water's, in world space (the water below it). */
-  prepare(camera: Camera, plane: Plane, inputs: UnderwaterInputs): void {
+  /**
+   * Draws the pass now, into the bound target's viewport (called from the mesh's onBeforeRender,
+   * in the frame's own render: no render of its own); `plane` is the water's, in world space (the
+   * water below it).
+   */
+  draw(renderer: WebGLRenderer, scene: Scene, camera: Camera, plane: Plane, inputs: UnderwaterInputs): void {
     const uniforms = this.uniforms;
     uniforms.colorMap.value = inputs.color;
     uniforms.depthMap.value = inputs.depth;
@@ -79,17 +88,15 @@ export class UnderwaterPass {
     // the plane in the camera's space, formed in double precision (far from the origin too)
     _plane.copy(plane).applyMatrix4(camera.matrixWorldInverse);
     uniforms.planeView.value.set(_plane.normal.x, _plane.normal.y, _plane.normal.z, _plane.constant);
-    this.geometry.setDrawRange(0, 3);
-  }
-
-  /** The next draw of the mesh draws nothing (and holds no reference to a frame's textures). */
-  skip(): void {
-    this.geometry.setDrawRange(0, 0);
-    this.uniforms.colorMap.value = this.uniforms.depthMap.value = null;
+    renderer.renderBufferDirect(camera, scene, this.geometry, this.material, this.mesh, null as never);
+    // hold no reference to the frame's textures between frames
+    uniforms.colorMap.value = uniforms.depthMap.value = null;
   }
 
   dispose(): void {
     this.geometry.dispose();
+    this.emptyGeometry.dispose();
     this.material.dispose();
+    this.placeholder.dispose();
   }
 }
