@@ -6,6 +6,7 @@
 import * as THREE from 'three';
 import { createHeadlessRenderer, type HeadlessRenderer } from '@shoal/testkit';
 import { WaterSystem } from '@shoal/three';
+import { floatFrame } from '../helpers/images';
 import { fresnelExact } from '@shoal/reference';
 import { absorptionShoreMiss } from '../helpers/absorptionShore';
 
@@ -168,14 +169,8 @@ describe('Beer–Lambert absorption seen from below', () => {
       camera.up.set(0, 0, 1);
       camera.lookAt(0, 0, 0);
       camera.updateMatrixWorld();
-      const view = new THREE.WebGLRenderTarget(W, W, { depthBuffer: true, type: THREE.HalfFloatType });
-      kit.renderer.setRenderTarget(view);
-      kit.renderer.render(scene, camera);
-      kit.renderer.render(scene, camera);
-      const image = kit.readPixels(view, 'float32');
-      kit.renderer.setRenderTarget(null);
+      const image = { data: floatFrame(kit, scene, camera, 2) };
       const lastFrame = { ...water.lastFrame };
-      view.dispose();
       water.dispose();
       return { image, lastFrame };
     };

@@ -24,7 +24,7 @@ const cameraAt = shoreCamera;
 const { surfacePoint, depthSeen, fadesOverWidth } = shoreRamp(W, WIDTH);
 
 /** The scene's frame (linear, rows top-down), drawn into a target as a post-processing chain draws (the copy's depth needs one). */
-function shoreFrame(camera: THREE.PerspectiveCamera, water: Partial<WaterSystemOptions> | null, seconds = 0, slope = SLOPE) {
+function shoreFrame(camera: THREE.PerspectiveCamera, water: Partial<WaterSystemOptions> | null, seconds = 0) {
   const scene = new THREE.Scene();
   const sky = new Sky();
   // the bed: a smooth colour over its (x, z), so neighbouring pixels differ little away from the edge
@@ -32,7 +32,7 @@ function shoreFrame(camera: THREE.PerspectiveCamera, water: Partial<WaterSystemO
     vertexShader: 'varying vec3 vWorld; void main() { vec4 w = modelMatrix * vec4(position, 1.0); vWorld = w.xyz; gl_Position = projectionMatrix * viewMatrix * w; }',
     fragmentShader: 'varying vec3 vWorld; void main() { gl_FragColor = vec4(0.35 + 0.05 * sin(0.02 * vWorld.x), 0.28 + 0.05 * sin(0.02 * vWorld.z), 0.18, 1.0); }',
   });
-  const bed = new THREE.Mesh(new THREE.PlaneGeometry(400, 400).rotateX(-Math.PI / 2).rotateZ(Math.atan(slope)), bedMaterial);
+  const bed = new THREE.Mesh(new THREE.PlaneGeometry(400, 400).rotateX(-Math.PI / 2).rotateZ(Math.atan(SLOPE)), bedMaterial);
   scene.add(sky, bed);
   const system = water ? new WaterSystem({ size: 400, resolutionScale: 1, environment: sky.environment, ...water }) : null;
   if (system) scene.add(system);

@@ -9,6 +9,7 @@
 import * as THREE from 'three';
 import { createHeadlessRenderer, type HeadlessRenderer } from '@shoal/testkit';
 import { WaterSystem } from '@shoal/three';
+import { floatFrame } from '../helpers/images';
 
 const W = 64;
 const SIGMA = [0.1, 0.2, 0.4] as const; // per world unit
@@ -46,13 +47,7 @@ function frame(options: { absorption?: number | readonly number[]; water?: boole
     scene.add(water);
   }
   const camera = options.camera ?? makeCamera();
-  const view = new THREE.WebGLRenderTarget(W, W, { depthBuffer: true, type: THREE.HalfFloatType });
-  kit.renderer.setRenderTarget(view);
-  kit.renderer.render(scene, camera);
-  kit.renderer.render(scene, camera);
-  const image = kit.readPixels(view, 'float32');
-  kit.renderer.setRenderTarget(null);
-  view.dispose();
+  const image = { data: floatFrame(kit, scene, camera, 2) };
   const lastFrame = water ? { ...water.lastFrame } : null;
   const scatter = water ? water.material.uniforms.waterColor.value.toArray() as number[] : [0, 0, 0];
   water?.dispose();

@@ -8,7 +8,7 @@ import { ReflectionPass, type ClipMode, type ReflectedSurface, type ReflectionUp
 import { reflectionShare, type ReflectionSharer } from './passes/ReflectionShare.js';
 import { RefractionPass } from './passes/RefractionPass.js';
 import { RendererState } from './passes/RendererState.js';
-import { UnderwaterPass } from './passes/UnderwaterPass.js';
+import { UnderwaterPass, type UnderwaterInputs } from './passes/UnderwaterPass.js';
 import { viewTargetSize } from './passes/renderTargetSize.js';
 import { placeSurface, surfaceCorners, surfacePlane } from './surfacePlane.js';
 import type { WaterEnvironment } from './WaterEnvironment.js';
@@ -77,6 +77,8 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
   private readonly state = new RendererState();
   /** What the eye under the water meets directly, absorbed (drawn just before the surface). */
   private readonly underwater = new UnderwaterPass();
+  /** What the underwater pass absorbs with (one object, filled each frame it draws; the material's own uniform values). */
+  private readonly underwaterInputs: UnderwaterInputs;
   /**
    * The renderer whose opaque pass the underwater pass copied in this render, before drawing over
    * it (the triangle draws just before the surface in every render while the water absorbs, so it
@@ -109,6 +111,7 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
     this.refraction = o.refraction;
     this.qualityProfile = o.qualityProfile;
     this.material = new WaterMaterial(o.material);
+    this.underwaterInputs = { absorption: this.material.uniforms.absorption.value, waterColor: this.material.uniforms.waterColor.value, encoded: false, toneMapping: null };
     this.reflection = new ReflectionPass();
     this.reflection.clipMode = o.clipMode;
     this.reflection.clipBias = o.clipBias;
@@ -369,15 +372,10 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
     renderer.getCurrentViewport(this.frameViewport);
     if (!this.opaqueCopy.copyWithDepth(renderer, current, this.frameViewport)) return;
     this.underwaterCopyFor = renderer;
-    const uniforms = this.material.uniforms;
-    this.underwater.draw(renderer, scene, camera, _underwaterPlane, {
-      color: this.opaqueCopy.texture!,
-      depth: this.opaqueCopy.depthTexture!,
-      absorption: uniforms.absorption.value,
-      waterColor: uniforms.waterColor.value,
-      encoded: OpaqueCopy.isEncoded(renderer, current),
-      toneMapping: OpaqueCopy.isToneMapped(renderer, current) ? renderer.toneMapping : null,
-    });
+    const inputs = this.underwaterInputs;
+    inputs.encoded = OpaqueCopy.isEncoded(renderer, current);
+    inputs.toneMapping = OpaqueCopy.isToneMapped(renderer, current) ? renderer.toneMapping : null;
+    this.underwater.draw(renderer, scene, camera, _underwaterPlane, this.opaqueCopy.texture!, this.opaqueCopy.depthTexture!, inputs);
     this.lastFrame.underwater = true;
   }
 

@@ -6,8 +6,6 @@ const _plane = new Plane();
 
 /** What the pass absorbs with: the water's absorption and scattered colour, and the copy's encoding. */
 export interface UnderwaterInputs {
-  color: Texture;
-  depth: Texture;
   absorption: Vector3;
   waterColor: Color;
   /** The copy holds sRGB-encoded colours (a copy of the canvas). */
@@ -67,12 +65,12 @@ export class UnderwaterPass {
   /**
    * Draws the pass now, into the bound target's viewport (called from the mesh's onBeforeRender,
    * in the frame's own render: no render of its own); `plane` is the water's, in world space (the
-   * water below it).
+   * water below it); `color` and `depth`, the copy of the opaque pass.
    */
-  draw(renderer: WebGLRenderer, scene: Scene, camera: Camera, plane: Plane, inputs: UnderwaterInputs): void {
+  draw(renderer: WebGLRenderer, scene: Scene, camera: Camera, plane: Plane, color: Texture, depth: Texture, inputs: UnderwaterInputs): void {
     const uniforms = this.uniforms;
-    uniforms.colorMap.value = inputs.color;
-    uniforms.depthMap.value = inputs.depth;
+    uniforms.colorMap.value = color;
+    uniforms.depthMap.value = depth;
     uniforms.absorption.value.copy(inputs.absorption);
     uniforms.waterColor.value.copy(inputs.waterColor);
     uniforms.copyEncoded.value = inputs.encoded ? 1 : 0;
