@@ -14,7 +14,7 @@ import { shoreCamera, shoreRamp, shoreSteps } from '../helpers/shoreRamp';
 import { absorptionShoreMiss } from '../helpers/absorptionShore';
 
 interface Frame { backend: string; refraction: string; reflectionPass?: string; pixels: number[]; mirrored: [number, number]; lastFrame?: Record<string, unknown>; memoryBefore?: Record<string, number>; memoryWith?: Record<string, number>; memoryLater?: Record<string, number>; memoryAfter?: Record<string, number> }
-interface Result { size: number; evenBed: number[]; frames: Frame[]; errors: Errors; unsupported: string[]; webgpuOnly: Errors; setterErrors: string[]; lakeSize: number; lakes: Record<string, { webgl: number[]; webgpu: number[]; fallback: number[] }>; onChange: Record<string, Array<[string, boolean]>>; policy: Policy; mirror: Mirror[]; rippledFrames: Frame[]; screenSpaceFrames: Frame[]; screenSpaceBelow: Record<string, unknown>; terrain: TerrainHeights[]; terrainProxy: Record<string, number[]>; terrainOrthographic: number[][]; terrainShadows: { hills: Record<string, number[]>; boxShadow: number[]; boxNotReceived: number[] }; severalWaters: Record<string, WatersFrame> & { size: number }; sameFrame: SameFrame; setters: Record<string, string | number>; reuseFallbacks: Record<string, { lastFrame: Record<string, unknown>; pixel: number[]; greenPixels: number }>; splitScreens: SplitScreen[]; wrongRenderer: Record<string, string>; absorption: AbsorptionFrames[]; shorelines: Array<{ backend: string; frames: Record<string, { pixels: number[]; lastFrame: Record<string, unknown> | null }> }>; gridFrames: Array<{ backend: string; counts: Record<string, { triangles: number; standInDraws: number; viewDraws: number; restored: boolean }> }>; lakeLives: Array<{ backend: string; before: Record<string, number>; drawing: Record<string, number>; after: Record<string, number> }>; cameras: Array<{ backend: string; refraction: string; steady: number; crowded: number; after: number; lastFrame: Record<string, unknown> }>; error?: string }
+interface Result { size: number; evenBed: number[]; frames: Frame[]; errors: Errors; unsupported: string[]; webgpuOnly: Errors; setterErrors: string[]; lakeSize: number; lakes: Record<string, { webgl: number[]; webgpu: number[]; fallback: number[]; inAir?: number[] }>; onChange: Record<string, Array<[string, boolean]>>; policy: Policy; mirror: Mirror[]; rippledFrames: Frame[]; screenSpaceFrames: Frame[]; screenSpaceBelow: Record<string, unknown>; terrain: TerrainHeights[]; terrainProxy: Record<string, number[]>; terrainOrthographic: number[][]; terrainShadows: { hills: Record<string, number[]>; boxShadow: number[]; boxNotReceived: number[] }; severalWaters: Record<string, WatersFrame> & { size: number }; sameFrame: SameFrame; setters: Record<string, string | number>; reuseFallbacks: Record<string, { lastFrame: Record<string, unknown>; pixel: number[]; greenPixels: number }>; underwaterDraws: Record<'above' | 'below' | 'overridden' | 'clear', { draws: number; underwater: boolean }> & { hits: number }; splitScreens: SplitScreen[]; wrongRenderer: Record<string, string>; absorption: AbsorptionFrames[]; shorelines: Array<{ backend: string; frames: Record<string, { pixels: number[]; lastFrame: Record<string, unknown> | null }> }>; gridFrames: Array<{ backend: string; counts: Record<string, { triangles: number; standInDraws: number; viewDraws: number; restored: boolean }> }>; lakeLives: Array<{ backend: string; before: Record<string, number>; drawing: Record<string, number>; after: Record<string, number> }>; cameras: Array<{ backend: string; refraction: string; steady: number; crowded: number; after: number; lastFrame: Record<string, unknown> }>; timings: Array<[string, number]>; error?: string }
 interface AbsorptionFrames { backend: string; ramps: Record<string, Drawn>; below: Record<string, Drawn>; memoryBefore: Record<string, number>; memoryAfter: Record<string, number> }
 interface SplitScreen { backend: string; options: string; alone: number[][]; split: number[]; lastFrame: Record<string, unknown> }
 interface SameFrame { moved: number[]; movedFrame: Record<string, unknown>; fresh: number[]; calls: number[] }
@@ -42,10 +42,12 @@ beforeAll(async () => {
   });
   await page.goto(server.url);
   // the page draws some sixty scenes on SwiftShader, each WebGL one with a renderer (and programs)
-  // of its own: about 200 s alone on a 2-core machine, where a 240 s wait left under a minute
+  // of its own: about 190 s alone on a 2-core machine (SHOAL_PAGE_TIMINGS=1 prints each group's),
+  // where a 240 s wait left under a minute
   await page.waitForFunction(() => (window as unknown as { shoalWebGPUWater?: unknown }).shoalWebGPUWater !== undefined, undefined, { timeout: 400_000 });
   result = await page.evaluate(() => (window as unknown as { shoalWebGPUWater: Result }).shoalWebGPUWater);
   if (result.error) throw new Error(result.error);
+  if (process.env.SHOAL_PAGE_TIMINGS === '1') process.stderr.write(`webgpu-water page, seconds per group: ${result.timings.map(([name, seconds]) => `${name} ${seconds}`).join(', ')}\n`);
   expect(errors).toEqual([]);
 }, 460_000);
 
@@ -417,7 +419,7 @@ it('reflectionLayers leaves a layer out of the mirror, and only there', () => {
 // reflector, the underwater view was 80 levels off (it reflected the sky). 'stretched': the default
 // view with the terrain scaled (1.6, 1, 0.7); its normals through the model matrix instead of the
 // normal matrix put it at 1.02 levels mean (tried).
-const LAKE_BOUNDS: Record<string, [number, number]> = { default: [0.25, 0.003], caustics: [0.05, 0.0005], causticsMoved: [0.05, 0.0005], stretched: [0.25, 0.003], absorbing: [0.25, 0.003], topDown: [0.3, 0.003], underwater: [0.4, 0.003], grazing: [1.2, 0.02] };
+const LAKE_BOUNDS: Record<string, [number, number]> = { default: [0.25, 0.003], absorbingBelow: [0.25, 0.003], caustics: [0.05, 0.0005], causticsMoved: [0.05, 0.0005], stretched: [0.25, 0.003], absorbing: [0.25, 0.003], topDown: [0.3, 0.003], underwater: [0.4, 0.003], grazing: [1.2, 0.02] };
 const LAKE_CASES = Object.keys(LAKE_BOUNDS).flatMap((view) => [['WebGPU', 'webgpu', view], ['WebGL2 fallback', 'fallback', view]] as const);
 it.each(LAKE_CASES)('on %s, the lake (water, terrain and sky) matches the WebGL lake on the same camera (%s, %s view)', (_backend, key, view) => {
   const { webgl } = result.lakes[view]!;
@@ -434,6 +436,34 @@ it.each(LAKE_CASES)('on %s, the lake (water, terrain and sky) matches the WebGL 
   const [meanBound, offBound] = LAKE_BOUNDS[view]!;
   expect(sum / channels).toBeLessThan(meanBound);
   expect(off / channels).toBeLessThan(offBound);
+});
+
+// The underwater view (issue 17): under the water looking down the bank, absorbing, the bed is
+// seen directly through the water. WebGPU and its fallback are 0.023 and 0.12 levels from the
+// WebGL water's (checked with the rest, against LAKE_BOUNDS.absorbingBelow), whose underwater pass
+// is tested against the law over each pixel's path (tests/three/underwater.test.ts); the bed drawn
+// as if in air, as WebGPU drew it before its underwater view, is far from all three.
+it('under the water, the bed seen directly is absorbed on WebGPU as on WebGL: as in air it would be far off', () => {
+  const { webgl, webgpu, fallback, inAir } = result.lakes.absorbingBelow!;
+  const meanDifference = (a: number[], b: number[]) => {
+    let sum = 0;
+    for (let k = 0; k < a.length; k++) if (k % 4 !== 3) sum += Math.abs(a[k]! - b[k]!);
+    return sum / (a.length * 0.75);
+  };
+  for (const drawn of [webgl, webgpu, fallback]) expect(meanDifference(drawn, inAir!)).toBeGreaterThan(40 * LAKE_BOUNDS.absorbingBelow![0]);
+});
+
+// The underwater view is drawn only for an eye in the water: from above the triangle is never
+// drawn (three would build its pipeline for each absorbing water: on SwiftShader that slowed this
+// page past its wait), nor in a render with an override material, nor without absorption; a
+// raycast never meets it.
+it('on WebGPU, the underwater view is drawn only for an eye under the absorbing water, and never in an override pass', () => {
+  const { above, below, overridden, clear, hits } = result.underwaterDraws;
+  expect(below).toEqual({ draws: 2, underwater: true });
+  expect(above).toEqual({ draws: 0, underwater: false });
+  expect(overridden).toEqual({ draws: 0, underwater: false });
+  expect(clear).toEqual({ draws: 0, underwater: false });
+  expect(hits).toBe(0);
 });
 
 // Caustics on the WebGPU terrain (issue 17): the lake from above with rough ripples (normal

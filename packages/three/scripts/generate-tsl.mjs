@@ -30,6 +30,7 @@ export const TSL_CHUNKS = [
   'water/absorption.glsl',
   'water/absorbed.glsl',
   'water/view-from-depth.glsl',
+  'water/path-below.glsl',
   'water/shore-foam.glsl',
   'caustics/caustics.glsl',
 ];

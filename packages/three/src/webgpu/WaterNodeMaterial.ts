@@ -314,12 +314,10 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
     // What lies beyond the surface: the opaque pass's image (three copies the target being drawn, per
     // water). Built before the reflection, so three copies the image before the reflector draws: its
     // WebGL2 backend (r187) would otherwise copy from the reflector's framebuffer, still bound.
-    // one copy node for the material's life (a new one per rebuild would keep a texture each), for
-    // 'reuse' and the screen-space reflection
-    const opaqueCopy = (): NodeValue => (this.viewportCopy ??= viewportTexture(screenUV) as NodeValue);
-    // and of its depth, for the screen-space reflection and the absorption's path: a depth texture
-    // of its own (three shares one among all such nodes otherwise), freed with the material
-    const opaqueDepth = (): NodeValue => (this.depthCopy ??= (viewportDepthTexture as (...args: unknown[]) => NodeValue)(screenUV, null, new DepthTexture(1, 1)) as NodeValue);
+    // (one copy node for the material's life, for 'reuse' and the screen-space reflection; and of
+    // its depth, for the screen-space reflection and the absorption's path)
+    const opaqueCopy = (): NodeValue => this.opaqueCopyNode();
+    const opaqueDepth = (): NodeValue => this.opaqueDepthNode();
     // three copies the whole target or drawing buffer: a point of the view (a split screen's part)
     // is looked up at its place in it
     const inCopy = (uv: NodeValue): NodeValue => (viewport as NodeValue).xy.add(uv.mul((viewport as NodeValue).zw)).div(screenSize);
@@ -566,6 +564,20 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
     this.viewportCopy = this.depthCopy = null;
     this.copyTextures.clear();
     super.dispose();
+  }
+
+  /**
+   * The node that copies the opaque pass (made once, for the material's life: a new one per
+   * rebuild would keep a texture each): the 'reuse' refraction, the screen-space reflection and
+   * the underwater view sample it, so three copies once where the first of them draws.
+   */
+  opaqueCopyNode(): NodeValue {
+    return (this.viewportCopy ??= viewportTexture(screenUV) as NodeValue);
+  }
+
+  /** And of its depth: a depth texture of its own (three shares one among all such nodes otherwise), freed with the material. */
+  opaqueDepthNode(): NodeValue {
+    return (this.depthCopy ??= (viewportDepthTexture as (...args: unknown[]) => NodeValue)(screenUV, null, new DepthTexture(1, 1)) as NodeValue);
   }
 
   /** Notes the textures the copies of the opaque pass drew into this frame (WaterSystem calls it after each draw), for dispose(). */

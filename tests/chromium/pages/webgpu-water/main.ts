@@ -817,7 +817,7 @@ const LAKE = 128;
  * How a lake is changed before it is drawn: its terrain stretched unevenly, its water's options,
  * or caustics of this strength on its bed with the water hidden (the bed seen directly).
  */
-interface LakeLook { stretched?: boolean; water?: Record<string, unknown>; caustics?: number; movedWater?: boolean; light?: boolean }
+interface LakeLook { stretched?: boolean; water?: Record<string, unknown>; caustics?: number; movedWater?: boolean; light?: boolean; camera?: { position: [number, number, number]; target: [number, number, number] } }
 
 function lookAs(lake: { scene: THREE.Scene; terrain: { scale: THREE.Vector3; setCaustics(water: never, strength?: number): void }; water: THREE.Object3D }, look: LakeLook): void {
   if (look.stretched) lake.terrain.scale.set(1.6, 1, 0.7);
@@ -830,6 +830,12 @@ function lookAs(lake: { scene: THREE.Scene; terrain: { scale: THREE.Vector3; set
   }
   // a light in the scene: the terrain is shaded through its lighting model (its shadows' path)
   if (look.light) lake.scene.add(new THREE.DirectionalLight(0xffffff, 1));
+  if (look.camera) {
+    const camera = (lake as unknown as { camera: THREE.PerspectiveCamera }).camera;
+    camera.position.set(...look.camera.position);
+    camera.lookAt(...look.camera.target);
+    camera.updateMatrixWorld();
+  }
   if (look.caustics !== undefined) {
     lake.terrain.setCaustics(lake.water as never, look.caustics);
     lake.water.visible = false;
@@ -884,6 +890,56 @@ async function lakeWebGPU(forceWebGL: boolean, view: LakeView, look: LakeLook = 
   target?.dispose();
   renderer.dispose();
   return pixels;
+}
+
+/**
+ * When the underwater view's triangle is drawn (WebGPU; issue 17): counted by its onBeforeRender
+ * over two renders of the absorbing lake, from above, from below, from below without absorption
+ * and from below with an override material (a depth or normal pre-pass), and what a raycast
+ * through the view meets of it. Above the water it must not be drawn at all, so its pipeline is
+ * never built there.
+ */
+async function underwaterDraws(): Promise<Record<string, unknown>> {
+  const renderer = new WebGPURenderer();
+  await renderer.init();
+  renderer.setSize(32, 32, false);
+  const target = new RenderTarget(32, 32);
+  const lake = createGPULake({ time: 2, view: 'default', water: { absorption: [0.08, 0.15, 0.3] } });
+  const water = lake.water as unknown as InstanceType<typeof GPUWaterSystem>;
+  const triangle = water.getObjectByName('ShoalWater.underwater')!;
+  let draws = 0;
+  const draw = triangle.onBeforeRender.bind(triangle);
+  triangle.onBeforeRender = (...args) => {
+    draws++;
+    draw(...args);
+  };
+  const frames = (): { draws: number; underwater: boolean } => {
+    draws = 0;
+    renderer.setRenderTarget(target);
+    renderer.render(lake.scene, lake.camera);
+    renderer.render(lake.scene, lake.camera);
+    return { draws, underwater: water.lastFrame.underwater };
+  };
+  const above = frames();
+  lake.camera.position.set(-8, -1, 8);
+  lake.camera.lookAt(-14, -3, 14);
+  lake.camera.updateMatrixWorld();
+  const below = frames();
+  const override = new THREE.MeshBasicMaterial();
+  lake.scene.overrideMaterial = override;
+  const overridden = frames();
+  lake.scene.overrideMaterial = null;
+  water.material.absorption = 0;
+  const clear = frames();
+  water.material.absorption = [0.08, 0.15, 0.3];
+  const raycaster = new THREE.Raycaster();
+  raycaster.setFromCamera(new THREE.Vector2(0, 0), lake.camera);
+  const hits = raycaster.intersectObject(lake.scene, true).filter((hit) => hit.object === triangle).length;
+  lake.dispose();
+  override.dispose();
+  target.dispose();
+  renderer.dispose();
+  return { above, below, overridden, clear, hits };
 }
 
 /**
@@ -1017,33 +1073,40 @@ async function shorelineFrames(forceWebGL: boolean) {
   if (target) target.texture.colorSpace = THREE.SRGBColorSpace;
   const read = (): Promise<number[]> => readSquare(renderer, target, SHORE);
   const frames: Record<string, { pixels: number[]; lastFrame: Record<string, unknown> | null }> = {};
-  // (a separate pass at half the view's size, whose texels at the shore hold nothing; from 40, 160 and 320 units, hard and soft)
-  const kinds = [[10, 'separate', 1], [10, 'reuse', 1], [40, 'separate', 1], [40, 'reuse', 1], [40, 'separate half', 0.5], [160, 'separate', 1], [160, 'reuse', 1], [160, 'separate half', 0.5], [320, 'separate', 1], [320, 'reuse', 1], [320, 'separate half', 0.5]] as const;
-  for (const [distance, kind, resolutionScale] of kinds) {
-    const camera = shoreCamera(distance);
+  const scene = new THREE.Scene();
+  scene.background = new THREE.Color(0x8fa6bf);
+  // tessellated, as a user's terrain is (two 400-unit triangles, clipped at the near plane, came
+  // out of the opaque pass 0.04 off in water depth at 10 units on SwiftShader)
+  const bed = new THREE.Mesh(new THREE.PlaneGeometry(400, 400, 100, 100).rotateX(-Math.PI / 2).rotateZ(Math.atan(SHORE_SLOPE)), new THREE.MeshBasicMaterial({ color: 0x7a6040 }));
+  scene.add(bed);
+  // each refraction from 10, 40, 160 and 320 units, hard and soft (bare and foamy up to 40), and a
+  // separate pass at half the view's size, whose texels at the shore hold nothing, from 40 up; one
+  // water for each refraction and look, seen from each distance in turn (building a water is most
+  // of a frame's time here)
+  const looks: Array<[string, Record<string, unknown> | null]> = [['bare', null], ['hard', {}], ['soft', { shorelineWidth: 0.6 }], ['foam', { shorelineWidth: 0.6, shoreFoam: 0.8 }]];
+  for (const [kind, resolutionScale] of [['separate', 1], ['reuse', 1], ['separate half', 0.5]] as const) {
     const refraction = kind === 'reuse' ? 'reuse' : 'separate';
-    {
-      const looks: Array<[string, Record<string, unknown> | null]> = [['bare', null], ['hard', {}], ['soft', { shorelineWidth: 0.6 }], ['foam', { shorelineWidth: 0.6, shoreFoam: 0.8 }]];
-      for (const [name, options] of resolutionScale < 1 || distance > 40 ? looks.slice(1, 3) : looks) {
-        const scene = new THREE.Scene();
-        scene.background = new THREE.Color(0x8fa6bf);
-        // tessellated, as a user's terrain is (two 400-unit triangles, clipped at the near plane, came
-        // out of the opaque pass 0.04 off in water depth at 10 units on SwiftShader)
-        const bed = new THREE.Mesh(new THREE.PlaneGeometry(400, 400, 100, 100).rotateX(-Math.PI / 2).rotateZ(Math.atan(SHORE_SLOPE)), new THREE.MeshBasicMaterial({ color: 0x7a6040 }));
-        scene.add(bed);
-        const w = options ? new GPUWaterSystem({ size: 400, resolutionScale, refraction, normalStrength: 0, rippleStrength: 0, specularStrength: 0, ...options }) : null;
-        if (w) scene.add(w);
+    for (const [name, options] of resolutionScale < 1 ? looks.slice(1, 3) : looks) {
+      if (kind === 'reuse' && options === null) continue; // (the bare bed is the same for every kind)
+      const w = options ? new GPUWaterSystem({ size: 400, resolutionScale, refraction, normalStrength: 0, rippleStrength: 0, specularStrength: 0, ...options }) : null;
+      if (w) scene.add(w);
+      for (const distance of [10, 40, 160, 320]) {
+        if (resolutionScale < 1 && distance < 40) continue;
+        if ((options === null || name === 'foam') && distance > 40) continue;
+        const camera = shoreCamera(distance);
         renderer.setRenderTarget(target);
         renderer.render(scene, camera);
         await new Promise(requestAnimationFrame);
         renderer.render(scene, camera);
-        frames[`${distance} ${kind} ${name}`] = { pixels: await read(), lastFrame: w ? { ...w.lastFrame } : null };
-        w?.dispose();
-        bed.geometry.dispose();
-        bed.material.dispose();
+        const frame = { pixels: await read(), lastFrame: w ? { ...w.lastFrame } : null };
+        frames[`${distance} ${kind} ${name}`] = frame;
+        if (options === null) frames[`${distance} reuse ${name}`] = frame;
       }
+      w?.dispose();
     }
   }
+  bed.geometry.dispose();
+  bed.material.dispose();
   target?.dispose();
   renderer.dispose();
   return { backend: isWebGPU ? 'WebGPU' : 'WebGL2 fallback', frames };
@@ -1067,18 +1130,33 @@ function errorOf(make: () => unknown): string {
 }
 
 async function run() {
+  // each group's seconds on the page, for whoever sizes its wait (SHOAL_PAGE_TIMINGS=1 prints them)
+  const timings: Array<[string, number]> = [];
+  let since = performance.now();
+  const mark = (name: string): void => {
+    const now = performance.now();
+    timings.push([name, Math.round((now - since) / 100) / 10]);
+    since = now;
+  };
   const frames = [];
   for (const refraction of ['reuse', 'separate'] as const) frames.push(drawWebGL(refraction), await drawWebGPU(false, refraction), await drawWebGPU(true, refraction));
+  mark('frames');
   // and with three's reflector() drawing the reflection
   for (const refraction of ['reuse', 'separate'] as const) frames.push(await drawWebGPU(false, refraction, 'reflector'), await drawWebGPU(true, refraction, 'reflector'));
+  mark('reflectorFrames');
   const mirror = [await mirrorPass(false), await mirrorPass(true)];
+  mark('mirror');
   // the ripples' offset strong: the WebGL water, then the WebGPU one on each backend ('separate' on the fallback, which cannot copy a target)
   // the reflection found on screen, by the WebGL water and the WebGPU one on each backend
   const screenSpaceFrames = [drawWebGL('reuse', screenSpace), await drawWebGPU(false, 'reuse', 'mirror', screenSpace), await drawWebGPU(true, 'reuse', 'mirror', screenSpace)];
+  mark('screenSpaceFrames');
   const rippledFrames = [drawWebGL('reuse', rippled), drawWebGL('separate', rippled), await drawWebGPU(false, 'reuse', 'mirror', rippled), await drawWebGPU(true, 'separate', 'mirror', rippled)];
+  mark('rippledFrames');
   const errors = BAD_OPTIONS.map((options) => ({ options: JSON.stringify(options), webgl: errorOf(() => new GLWaterSystem(options)), webgpu: errorOf(() => new GPUWaterSystem(options)) }));
   const onChange = { mirror: await onChangeFrames('mirror'), reflector: await onChangeFrames('reflector') };
+  mark('onChange');
   const policy = await policyAndLife();
+  mark('policy');
   const unsupported = [{ clipMode: 'clipPlane' }].map((options) => errorOf(() => new GPUWaterSystem(options as never)));
   const webgpuOnly = BAD_WEBGPU_OPTIONS.map((options) => ({ options: JSON.stringify(options), webgl: errorOf(() => new GLWaterSystem(options)), webgpu: errorOf(() => new GPUWaterSystem(options as never)) }));
   const setterErrors = [errorOf(() => { new GPUWaterSystem().clipBias = -1; })];
@@ -1087,28 +1165,61 @@ async function run() {
     splitScreens.push(await splitScreen(forceWebGL, rippled, 'reuse'), await splitScreen(forceWebGL, rippled, 'separate'), await splitScreen(forceWebGL, screenSpace, 'reuse'), await splitScreen(forceWebGL, rippled, 'reuse', 'reflector'));
   }
   const lakeLives = [await lakeLife(false), await lakeLife(true)];
+  mark('lakeLives');
   const absorption = [await absorptionFrames(false), await absorptionFrames(true)];
+  mark('absorption');
   const shorelines = [await shorelineFrames(false), await shorelineFrames(true)];
+  mark('shorelines');
   const gridFrames = [await gridStandIns(false), await gridStandIns(true)];
+  mark('gridFrames');
   const wrongRenderer = await wrongRenderers();
+  mark('wrongRenderer');
   const cameras = [];
   for (const forceWebGL of [false, true]) for (const refraction of ['reuse', 'separate'] as const) cameras.push(await manyCameras(forceWebGL, refraction));
-  const lakes: Record<string, { webgl: number[]; webgpu: number[]; fallback: number[] }> = {};
+  mark('splitScreens');
+  const lakes: Record<string, { webgl: number[]; webgpu: number[]; fallback: number[]; inAir?: number[] }> = {};
   // and the default view with the terrain stretched unevenly (its normals through the normal matrix)
   const stretched = { stretched: true };
   lakes.stretched = { webgl: lakeWebGL('default', stretched), webgpu: await lakeWebGPU(false, 'default', stretched), fallback: await lakeWebGPU(true, 'default', stretched) };
+  mark('stretched');
   // and the clear lake's absorption (perspective, the opaque copy's depth, the mirror drawing too)
   const absorbing = { water: { absorption: [0.45, 0.12, 0.07], waterOpacity: 0 } };
   lakes.absorbing = { webgl: lakeWebGL('default', absorbing), webgpu: await lakeWebGPU(false, 'default', absorbing), fallback: await lakeWebGPU(true, 'default', absorbing) };
+  mark('absorbing');
+  // under the water looking down the bank, absorbing: the bed seen directly through the water (the underwater view)
+  const absorbingBelow = { water: { absorption: [0.08, 0.15, 0.3] }, camera: { position: [-8, -1, 8] as [number, number, number], target: [-14, -3, 14] as [number, number, number] } };
+  lakes.absorbingBelow = { webgl: lakeWebGL('underwater', absorbingBelow), webgpu: await lakeWebGPU(false, 'underwater', absorbingBelow), fallback: await lakeWebGPU(true, 'underwater', absorbingBelow), inAir: lakeWebGL('underwater', { camera: absorbingBelow.camera }) };
+  mark('absorbingBelow');
   // caustics on the bed (issue 17), the water hidden so the bed is seen directly; and that bed
   // without them, to show what they change
   const caustics = { caustics: 1, water: { normalStrength: 0.48 } };
   lakes.caustics = { webgl: lakeWebGL('topDown', caustics), webgpu: await lakeWebGPU(false, 'topDown', caustics), fallback: await lakeWebGPU(true, 'topDown', caustics) };
+  mark('caustics');
   const evenBed = lakeWebGL('topDown', { ...caustics, caustics: 0 });
   const movedCaustics = { ...caustics, movedWater: true, light: true };
   lakes.causticsMoved = { webgl: lakeWebGL('topDown', movedCaustics), webgpu: await lakeWebGPU(false, 'topDown', movedCaustics), fallback: await lakeWebGPU(true, 'topDown', movedCaustics) };
+  mark('causticsMoved');
   for (const view of ['default', 'grazing', 'topDown', 'underwater'] as const) lakes[view] = { webgl: lakeWebGL(view), webgpu: await lakeWebGPU(false, view), fallback: await lakeWebGPU(true, view) };
-  return { size: SIZE, lakeSize: LAKE, evenBed, frames, errors, unsupported, webgpuOnly, setterErrors, lakes, onChange, policy, mirror, rippledFrames, screenSpaceFrames, screenSpaceBelow: await screenSpaceBelow(), terrain: [await terrainHeights(false), await terrainHeights(true)], terrainProxy: await terrainProxy(), terrainOrthographic: await terrainOrthographic(), terrainShadows: await terrainShadows(), severalWaters: await severalWaters(), sameFrame: await sameFrameAndHeights(), setters: setterChecks(), reuseFallbacks: await reuseFallbacks(), splitScreens, cameras, lakeLives, wrongRenderer, absorption, shorelines, gridFrames };
+  mark('lakeViews');
+  const screenSpaceBelowFrames = await screenSpaceBelow();
+  mark('screenSpaceBelow');
+  const terrain = [await terrainHeights(false), await terrainHeights(true)];
+  mark('terrain');
+  const terrainProxyFrames = await terrainProxy();
+  mark('terrainProxy');
+  const terrainOrthographicFrames = await terrainOrthographic();
+  mark('terrainOrthographic');
+  const terrainShadowFrames = await terrainShadows();
+  mark('terrainShadows');
+  const severalWaterFrames = await severalWaters();
+  mark('severalWaters');
+  const sameFrame = await sameFrameAndHeights();
+  mark('sameFrame');
+  const reuseFallbackFrames = await reuseFallbacks();
+  mark('reuseFallbacks');
+  const underwaterDrawCounts = await underwaterDraws();
+  mark('underwaterDraws');
+  return { size: SIZE, lakeSize: LAKE, evenBed, frames, errors, unsupported, webgpuOnly, setterErrors, lakes, onChange, policy, mirror, rippledFrames, screenSpaceFrames, screenSpaceBelow: screenSpaceBelowFrames, terrain, terrainProxy: terrainProxyFrames, terrainOrthographic: terrainOrthographicFrames, terrainShadows: terrainShadowFrames, severalWaters: severalWaterFrames, sameFrame, setters: setterChecks(), reuseFallbacks: reuseFallbackFrames, underwaterDraws: underwaterDrawCounts, splitScreens, cameras, lakeLives, wrongRenderer, absorption, shorelines, gridFrames, timings };
 }
 
 run().then(
