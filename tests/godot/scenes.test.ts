@@ -563,7 +563,7 @@ describe("the pack's lake scene (addons/shoal/demo/lake.tscn)", () => {
       const AT = [-14, -3, 14] as const;
       let down: GodotSceneResult;
       beforeAll(async () => {
-        down = await runGodotScene({ files: project('lake'), args: [`--clock=${CLOCK}`, `--camera=${[...EYE, ...AT].join(',')}`, `--absorption=${SIGMA.join(',')}`], width: SIZE, height: SIZE, timeoutMs: 150_000 });
+        down = await runGodotScene({ files: project('lake'), args: [`--clock=${CLOCK}`, `--camera=${[...EYE, ...AT].join(',')}`, `--absorption=${SIGMA.join(',')}`, '--water-priority=5'], width: SIZE, height: SIZE, timeoutMs: 150_000 });
       }, 180_000);
 
       it("matches three.js's underwater view of the bed, and fails against the bed unabsorbed", () => {
@@ -598,6 +598,11 @@ describe("the pack's lake scene (addons/shoal/demo/lake.tscn)", () => {
         // off over the same pixels (measured mean 16.3)
         expect(errors(frame, threeLake({}, ['water'], aim), labels).terrain.mean).toBeGreaterThan(3 * TOLERANCE.terrain.mean);
       }, 120_000);
+
+      it("draws the underwater view just before the water, following the water's render_priority", () => {
+        // the water's set to 5 while it draws (frame 5 of 30): its view follows, one below
+        expect(down.prints.filter((line) => line.startsWith('SHOAL_PRIORITIES'))).toEqual(['SHOAL_PRIORITIES 5 4']);
+      });
     });
 
     it('and the comparison can fail: another terrain seed, or the ripples 0.3 s on, break it', () => {

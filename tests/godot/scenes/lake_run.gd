@@ -7,7 +7,9 @@ extends Node
 ## (the terrain's caustics under the water, strength S), --hide-water (the water still runs, unseen),
 ## --water-turn=DEG (about y) and --water-shift=X,Z
 ## and, with --view=underwater, the camera where three.js's underwater view puts it; with
-## --camera=PX,PY,PZ,TX,TY,TZ, at P looking at T (up +Y).
+## --camera=PX,PY,PZ,TX,TY,TZ, at P looking at T (up +Y). --water-priority=N sets the water
+## material's render_priority once the water is drawing (at frame 5), and SHOAL_PRIORITIES W U
+## prints its own and its underwater view's at the end.
 ## Then Godot's output transfer through the same viewport and
 ## environment: a screen-filling unshaded quad whose ALBEDO is a grey ramp, level
 ## floor((x + ½)·256 / width) / 255 in column x (ramp.png and canvas "ramp").
@@ -23,6 +25,7 @@ void fragment() { ALBEDO = vec3(floor(FRAGCOORD.x * 256.0 / VIEWPORT_SIZE.x) / 2
 var frames := 30
 var clock := 2.0
 var frame := 0
+var water_priority = null
 
 
 func _ready() -> void:
@@ -51,6 +54,8 @@ func _ready() -> void:
 		elif argument.begins_with("--water-shift="):
 			var shift := argument.get_slice("=", 1).split(",")
 			$Lake/Water.position += Vector3(float(shift[0]), 0.0, float(shift[1]))
+		elif argument.begins_with("--water-priority="):
+			water_priority = int(argument.get_slice("=", 1))
 		elif argument == "--hide-water":
 			$Lake/Water.visible = false
 		elif argument.begins_with("--absorption="):
@@ -62,6 +67,8 @@ func _ready() -> void:
 
 func _process(_delta: float) -> void:
 	frame += 1
+	if frame == 5 and water_priority != null:
+		$Lake/Water.material_override.render_priority = water_priority
 	if frame == frames:
 		_finish()
 
@@ -84,4 +91,7 @@ func _finish() -> void:
 		await RenderingServer.frame_post_draw
 	HandOver.image("ramp.png", get_viewport().get_texture().get_image())
 	await HandOver.canvas("ramp")
+	for child in $Lake/Water.get_children(true):
+		if child.name == "ShoalUnderwater":
+			print("SHOAL_PRIORITIES %d %d" % [$Lake/Water.material_override.render_priority, child.material_override.render_priority])
 	print("SHOAL_DONE")

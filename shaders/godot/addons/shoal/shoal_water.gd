@@ -337,6 +337,8 @@ func _follow_underwater(camera: Camera3D) -> void:
 		return
 	_underwater.layers = layers
 	var material := _underwater.material_override as ShaderMaterial
+	# one below the water's, followed each frame (an app may reorder the water's transparent draw)
+	material.render_priority = maxi(_material.render_priority - 1, Material.RENDER_PRIORITY_MIN)
 	material.set_shader_parameter("absorption", absorption)
 	material.set_shader_parameter("water_color", Vector3(water_color.r, water_color.g, water_color.b))
 	material.set_shader_parameter("water_plane", Vector4(normal.x, normal.y, normal.z, -normal.dot(point)))
