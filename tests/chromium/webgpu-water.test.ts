@@ -12,9 +12,10 @@ import { launchChromium, serveFolder } from '../helpers/browser';
 import { ABSORPTION_TINT, ABSORPTION_VIEW, BELOW_FOV } from './pages/webgpu-water/views';
 import { shoreCamera, shoreRamp, shoreSteps } from '../helpers/shoreRamp';
 import { absorptionShoreMiss } from '../helpers/absorptionShore';
+import { channelDifference } from '../helpers/images';
 
 interface Frame { backend: string; refraction: string; reflectionPass?: string; pixels: number[]; mirrored: [number, number]; lastFrame?: Record<string, unknown>; memoryBefore?: Record<string, number>; memoryWith?: Record<string, number>; memoryLater?: Record<string, number>; memoryAfter?: Record<string, number> }
-interface Result { size: number; evenBed: number[]; frames: Frame[]; errors: Errors; unsupported: string[]; webgpuOnly: Errors; setterErrors: string[]; lakeSize: number; lakes: Record<string, { webgl: number[]; webgpu: number[]; fallback: number[]; inAir?: number[] }>; onChange: Record<string, Array<[string, boolean]>>; policy: Policy; mirror: Mirror[]; rippledFrames: Frame[]; screenSpaceFrames: Frame[]; screenSpaceBelow: Record<string, unknown>; terrain: TerrainHeights[]; terrainProxy: Record<string, number[]>; terrainOrthographic: number[][]; terrainShadows: { hills: Record<string, number[]>; boxShadow: number[]; boxNotReceived: number[] }; severalWaters: Record<string, WatersFrame> & { size: number }; sameFrame: SameFrame; setters: Record<string, string | number>; reuseFallbacks: Record<string, { lastFrame: Record<string, unknown>; pixel: number[]; greenPixels: number }>; underwaterDraws: Record<'above' | 'below' | 'overridden' | 'clear', { draws: number; underwater: boolean }> & { hits: number }; splitScreens: SplitScreen[]; wrongRenderer: Record<string, string>; absorption: AbsorptionFrames[]; shorelines: Array<{ backend: string; frames: Record<string, { pixels: number[]; lastFrame: Record<string, unknown> | null }> }>; gridFrames: Array<{ backend: string; counts: Record<string, { triangles: number; standInDraws: number; viewDraws: number; restored: boolean }> }>; lakeLives: Array<{ backend: string; before: Record<string, number>; drawing: Record<string, number>; after: Record<string, number> }>; cameras: Array<{ backend: string; refraction: string; steady: number; crowded: number; after: number; lastFrame: Record<string, unknown> }>; timings: Array<[string, number]>; error?: string }
+interface Result { size: number; evenBed: number[]; frames: Frame[]; errors: Errors; unsupported: string[]; webgpuOnly: Errors; setterErrors: string[]; lakeSize: number; lakes: Record<string, { webgl: number[]; webgpu: number[]; fallback: number[]; inAir?: number[] }>; onChange: Record<string, Array<[string, boolean]>>; policy: Policy; mirror: Mirror[]; rippledFrames: Frame[]; screenSpaceFrames: Frame[]; screenSpaceBelow: Record<string, unknown>; terrain: TerrainHeights[]; terrainProxy: Record<string, number[]>; terrainOrthographic: number[][]; terrainShadows: { hills: Record<string, number[]>; boxShadow: number[]; boxNotReceived: number[] }; severalWaters: Record<string, WatersFrame> & { size: number }; sameFrame: SameFrame; setters: Record<string, string | number>; reuseFallbacks: Record<string, { lastFrame: Record<string, unknown>; pixel: number[]; greenPixels: number }>; underwaterDraws: Record<'above' | 'below' | 'overridden' | 'clear', { draws: number; underwater: boolean }> & { hits: number; unsortedOff: number; bounds: boolean; belowPixels: number }; underwaterCanvases: Record<'aces' | 'none', { canvas: number[]; expected: number[]; inAir: number[]; underwater: boolean[] }>; splitScreens: SplitScreen[]; wrongRenderer: Record<string, string>; absorption: AbsorptionFrames[]; shorelines: Array<{ backend: string; frames: Record<string, { pixels: number[]; lastFrame: Record<string, unknown> | null }> }>; gridFrames: Array<{ backend: string; counts: Record<string, { triangles: number; standInDraws: number; viewDraws: number; restored: boolean }> }>; lakeLives: Array<{ backend: string; before: Record<string, number>; drawing: Record<string, number>; after: Record<string, number> }>; cameras: Array<{ backend: string; refraction: string; steady: number; crowded: number; after: number; lastFrame: Record<string, unknown> }>; timings: Array<[string, number]>; error?: string }
 interface AbsorptionFrames { backend: string; ramps: Record<string, Drawn>; below: Record<string, Drawn>; memoryBefore: Record<string, number>; memoryAfter: Record<string, number> }
 interface SplitScreen { backend: string; options: string; alone: number[][]; split: number[]; lastFrame: Record<string, unknown> }
 interface SameFrame { moved: number[]; movedFrame: Record<string, unknown>; fresh: number[]; calls: number[] }
@@ -110,23 +111,13 @@ it.each(CASES)('on %s (%s refraction, %s), the reflected ball lands where the mi
 });
 
 it.each(CASES)('on %s (%s refraction, %s), the image matches the WebGL WaterSystem\'s on the same scene and camera', (backend, refraction, pass) => {
-  const [a, b] = [frame('WebGLRenderer', refraction).pixels, frame(backend, refraction, pass).pixels];
-  let sum = 0;
-  let worst = 0;
-  let off = 0;
-  for (let k = 0; k < a.length; k++) {
-    if (k % 4 === 3) continue;
-    const d = Math.abs(a[k]! - b[k]!);
-    sum += d;
-    worst = Math.max(worst, d);
-    if (d > 3) off++;
-  }
+  const { mean, worst, off } = channelDifference(frame('WebGLRenderer', refraction).pixels, frame(backend, refraction, pass).pixels, 3);
   // measured: 'reuse' 0.06 levels mean on both backends, 0.19% of the channels more than 3 levels
   // off (the edges of the ball and box, rasterised apart; at most 27); 'separate' 0.24 (WebGPU) and
   // 0.03 (fallback), at most 0.33% off; with the refraction off and the mirror 0.5 below the plane,
   // 11 levels mean, and 'separate' with OpenGL's oblique formula on WebGPU fails too (tried)
-  expect(sum / (a.length * 0.75)).toBeLessThan(0.5);
-  expect(off / (a.length * 0.75)).toBeLessThan(0.01);
+  expect(mean).toBeLessThan(0.5);
+  expect(off).toBeLessThan(0.01);
   expect(worst).toBeGreaterThan(0);
 });
 
@@ -423,47 +414,56 @@ const LAKE_BOUNDS: Record<string, [number, number]> = { default: [0.25, 0.003], 
 const LAKE_CASES = Object.keys(LAKE_BOUNDS).flatMap((view) => [['WebGPU', 'webgpu', view], ['WebGL2 fallback', 'fallback', view]] as const);
 it.each(LAKE_CASES)('on %s, the lake (water, terrain and sky) matches the WebGL lake on the same camera (%s, %s view)', (_backend, key, view) => {
   const { webgl } = result.lakes[view]!;
-  const drawn = result.lakes[view]![key];
-  let sum = 0;
-  let off = 0;
-  for (let k = 0; k < drawn.length; k++) {
-    if (k % 4 === 3) continue;
-    const d = Math.abs(drawn[k]! - webgl[k]!);
-    sum += d;
-    if (d > 8) off++;
-  }
-  const channels = drawn.length * 0.75;
+  const { mean, off } = channelDifference(result.lakes[view]![key], webgl, 8);
   const [meanBound, offBound] = LAKE_BOUNDS[view]!;
-  expect(sum / channels).toBeLessThan(meanBound);
-  expect(off / channels).toBeLessThan(offBound);
+  expect(mean).toBeLessThan(meanBound);
+  expect(off).toBeLessThan(offBound);
 });
 
 // The underwater view (issue 17): under the water looking down the bank, absorbing, the bed is
 // seen directly through the water. WebGPU and its fallback are 0.023 and 0.12 levels from the
 // WebGL water's (checked with the rest, against LAKE_BOUNDS.absorbingBelow), whose underwater pass
-// is tested against the law over each pixel's path (tests/three/underwater.test.ts); the bed drawn
-// as if in air, as WebGPU drew it before its underwater view, is far from all three.
+// is tested against the law over each pixel's path (tests/three/underwater.test.ts). The same lake
+// with no absorption at all (the bed and the surface as if in air) is 16.8 levels from all three.
 it('under the water, the bed seen directly is absorbed on WebGPU as on WebGL: as in air it would be far off', () => {
   const { webgl, webgpu, fallback, inAir } = result.lakes.absorbingBelow!;
-  const meanDifference = (a: number[], b: number[]) => {
-    let sum = 0;
-    for (let k = 0; k < a.length; k++) if (k % 4 !== 3) sum += Math.abs(a[k]! - b[k]!);
-    return sum / (a.length * 0.75);
-  };
+  const meanDifference = (a: number[], b: number[]) => channelDifference(a, b).mean;
   for (const drawn of [webgl, webgpu, fallback]) expect(meanDifference(drawn, inAir!)).toBeGreaterThan(40 * LAKE_BOUNDS.absorbingBelow![0]);
 });
 
 // The underwater view is drawn only for an eye in the water: from above the triangle is never
 // drawn (three would build its pipeline for each absorbing water: on SwiftShader that slowed this
-// page past its wait), nor in a render with an override material, nor without absorption; a
-// raycast never meets it.
+// page past its wait), nor in a render with an override material, nor without absorption; a ray
+// through its own plane never meets it, and it adds nothing to the water's bounds. With
+// sortObjects off, three draws in the scene's order: the view is added before the surface, or it
+// would cover it.
 it('on WebGPU, the underwater view is drawn only for an eye under the absorbing water, and never in an override pass', () => {
-  const { above, below, overridden, clear, hits } = result.underwaterDraws;
+  const { above, below, overridden, clear, hits, unsortedOff, bounds, belowPixels } = result.underwaterDraws;
   expect(below).toEqual({ draws: 2, underwater: true });
   expect(above).toEqual({ draws: 0, underwater: false });
   expect(overridden).toEqual({ draws: 0, underwater: false });
   expect(clear).toEqual({ draws: 0, underwater: false });
   expect(hits).toBe(0);
+  // the water's bounds are its surface's; unsorted, the surface still draws after the view
+  expect(bounds).toBe(true);
+  expect(belowPixels).toBe(32 * 32 * 4);
+  expect(unsortedOff).toBeLessThanOrEqual(1);
+});
+
+// The WebGL water's underwater view on a tone-mapped sRGB canvas, as most apps draw: the pass
+// undoes the canvas copy's encoding and curve, absorbs, and three applies them again. Expected:
+// the same lake drawn linear into a half-float target, carried to the canvas by three's own tone
+// mapping and encoding. Measured: 0.096 levels mean with ACES and with no curve, at most 1 level
+// off anywhere (the canvas copy is 8-bit); the same canvas with the view hidden (the bed as if in
+// air) is 16.0 (ACES) and 13.4 levels off.
+it.each(['aces', 'none'] as const)('on WebGL, under the water, the underwater view on a tone-mapped sRGB canvas (%s) is the linear frame tone-mapped and encoded', (curve) => {
+  const { canvas, expected, inAir, underwater } = result.underwaterCanvases[curve];
+  expect(underwater).toEqual([true, true]);
+  const compare = (a: number[], b: number[]) => channelDifference(a, b, 4);
+  const found = compare(canvas, expected);
+  expect(found.mean).toBeLessThan(0.3);
+  expect(found.worst).toBeLessThanOrEqual(3);
+  expect(compare(inAir, expected).mean).toBeGreaterThan(10 * 0.3);
 });
 
 // Caustics on the WebGPU terrain (issue 17): the lake from above with rough ripples (normal
@@ -478,11 +478,7 @@ it('on WebGPU, the underwater view is drawn only for an eye under the absorbing 
 // in the port fails it, shown).
 it('caustics on the WebGPU terrain move its bed from even light as much as the WebGL terrain\'s do', () => {
   const { webgl, webgpu, fallback } = result.lakes.caustics!;
-  const meanDifference = (a: number[], b: number[]) => {
-    let sum = 0;
-    for (let k = 0; k < a.length; k++) if (k % 4 !== 3) sum += Math.abs(a[k]! - b[k]!);
-    return sum / (a.length * 0.75);
-  };
+  const meanDifference = (a: number[], b: number[]) => channelDifference(a, b).mean;
   const moved = meanDifference(webgl, result.evenBed);
   expect(moved).toBeGreaterThan(0.5);
   for (const drawn of [webgpu, fallback]) {
@@ -708,6 +704,15 @@ describe('the soft shoreline and its foam on WebGPURenderer (issue 17), against 
     expect(compared).toBeGreaterThan(1000);
     expect(fading).toBeGreaterThan(20);
     expect(worst).toBeLessThan(1);
+  });
+
+  // each water is drawn from 10 (or 40) units first, then farther: a fresh water's first frames at
+  // 320 units draw the same image (state kept from a nearer camera would show here)
+  it.each(BACKENDS)('%s: a fresh water at 320 units draws what the water seen nearer first draws there', (backend) => {
+    const f = frames(backend);
+    const [fresh, reused] = [f['320 separate half soft, fresh']!, f['320 separate half soft']!];
+    expect(fresh.lastFrame).toEqual(reused.lastFrame);
+    expect(fresh.pixels.reduce((worst, value, k) => Math.max(worst, Math.abs(value - reused.pixels[k]!)), 0)).toBeLessThanOrEqual(1);
   });
 
   // and a separate pass at half the view's size, whose texels at the shore hold nothing: read as

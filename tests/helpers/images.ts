@@ -10,6 +10,26 @@ export function maxDiff(a: RGBA8Image, b: RGBA8Image): number {
 }
 
 /**
+ * How two RGBA images (flat arrays of one layout) differ over their colour channels, alpha left
+ * out: the mean and largest difference, and the share of channels off by more than `over`.
+ */
+export function channelDifference(a: ArrayLike<number>, b: ArrayLike<number>, over = 4): { mean: number; worst: number; off: number } {
+  let sum = 0;
+  let worst = 0;
+  let off = 0;
+  let channels = 0;
+  for (let k = 0; k < a.length; k++) {
+    if (k % 4 === 3) continue;
+    const d = Math.abs(a[k]! - b[k]!);
+    sum += d;
+    worst = Math.max(worst, d);
+    if (d > over) off++;
+    channels++;
+  }
+  return { mean: sum / channels, worst, off: off / channels };
+}
+
+/**
  * The code three compiled for a material's vertex or fragment shader (after a render), as the
  * compiler keeps it (preprocessor resolved), comments stripped.
  */

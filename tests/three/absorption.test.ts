@@ -178,10 +178,11 @@ describe('Beer–Lambert absorption seen from below', () => {
     const absorbed = frame([...SIGMA]);
     expect(absorbed.lastFrame.absorbed).toBe(true);
     const k = ((W >> 1) * W + (W >> 1)) * 4;
-    // a linear half-float target: the ratio of the two frames is the transmittance alone (no F, no sky)
+    // a linear float target: the ratio of the two frames is the transmittance alone (no F, no sky);
+    // measured within 1.3e-7 of it on llvmpipe (float32), held to 2e-6
     for (let c = 0; c < 3; c++) {
       const ratio = absorbed.image.data[k + c]! / clear.image.data[k + c]!;
-      expect(Math.abs(ratio - Math.exp(-SIGMA[c]! * 3)) / Math.exp(-SIGMA[c]! * 3)).toBeLessThan(2e-3);
+      expect(Math.abs(ratio - Math.exp(-SIGMA[c]! * 3)) / Math.exp(-SIGMA[c]! * 3)).toBeLessThan(2e-6);
     }
   });
 });

@@ -90,6 +90,26 @@ describe('several water planes', () => {
     disposeMeshes(both);
   });
 
+  it('a coplanar water whose surface the app hid stays hidden after the other\'s passes, as does a hidden underwater view', () => {
+    const [left, right] = [pool(-10), pool(10)];
+    const both = scene(left, right);
+    right.surface.visible = false;
+    const view = left.getObjectByName('ShoalWater.underwater')!;
+    left.material.absorption = 0.1;
+    view.visible = false;
+    frame(both);
+    // the left water's passes hid both surfaces (they lie in the mirror's plane), then gave them back
+    expect(left.lastFrame.reflectionDrawn).toBe(true);
+    expect(right.surface.visible).toBe(false);
+    expect(left.surface.visible).toBe(true);
+    expect(view.visible).toBe(false);
+    view.visible = true;
+    expect(view.visible).toBe(true);
+    left.dispose();
+    right.dispose();
+    disposeMeshes(both);
+  });
+
   it('water at another height gets its own reflection', () => {
     const [low, high] = [pool(-10), pool(10, 0.5)];
     const s = scene(low, high);

@@ -34,7 +34,7 @@ function makeCamera(y = -2): THREE.PerspectiveCamera {
   return camera;
 }
 
-/** A frame of the scene into a linear half-float target (the pass's output unencoded), with what the water's last frame did. */
+/** A frame of the scene into a linear float target (the pass's output unencoded), with what the water's last frame did. */
 function frame(options: { absorption?: number | readonly number[]; water?: boolean; refraction?: 'reuse' | 'separate'; camera?: THREE.PerspectiveCamera } = {}) {
   const scene = new THREE.Scene();
   scene.background = new THREE.Color().setRGB(...SKY_COLOUR, THREE.LinearSRGBColorSpace);
@@ -108,9 +108,10 @@ describe('what the eye under the water meets directly is seen through the water 
     expect(counts.endless).toBeGreaterThan(50);
     expect(counts.wall).toBeGreaterThan(500);
     expect(counts.clipped).toBeGreaterThan(50);
-    // within half-float's rounding of the float64 law (measured 3.1e-4; an 8-bit level is 0.004).
-    // Absorbed over the whole distance, not clipped at the plane, it is 0.124 off (shown).
-    expect(worst).toBeLessThan(2e-3);
+    // within float32's rounding of the float64 law (measured 3.3e-6 on llvmpipe with a float target
+    // and copy; an 8-bit level is 0.004). Absorbed over the whole distance, not clipped at the
+    // plane, it is 0.124 off (shown).
+    expect(worst).toBeLessThan(3e-5);
   });
 
   /** The largest difference from the frame without water, over the pixels that do not see the surface. */

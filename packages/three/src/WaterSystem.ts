@@ -10,7 +10,7 @@ import { RefractionPass } from './passes/RefractionPass.js';
 import { RendererState } from './passes/RendererState.js';
 import { UnderwaterPass, type UnderwaterInputs } from './passes/UnderwaterPass.js';
 import { viewTargetSize } from './passes/renderTargetSize.js';
-import { placeSurface, surfaceCorners, surfacePlane } from './surfacePlane.js';
+import { placeSurface, surfaceCorners, surfacePlane, withinSquare } from './surfacePlane.js';
 import type { WaterEnvironment } from './WaterEnvironment.js';
 import { WaterMaterial } from './WaterMaterial.js';
 import { checkReflectionGrids, resolveWaterSystemOptions, type ReflectionMethod, type RefractionMode, type WaterSystemOptions } from './waterSystemOptions.js';
@@ -26,7 +26,6 @@ const _frustum = new Frustum();
 const _viewProjection = new Matrix4();
 const _bounds = new Box3();
 const _underwaterPlane = new Plane();
-const _toLocal = new Matrix4();
 
 /**
  * A water surface that renders its own reflection and refraction: add it to a scene and render as
@@ -77,6 +76,10 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
   private readonly state = new RendererState();
   /** What the eye under the water meets directly, absorbed (drawn just before the surface). */
   private readonly underwater = new UnderwaterPass();
+  /** Whether the underwater view's triangle is shown (its `visible`, which also needs absorption). */
+  private underwaterShown = true;
+  /** The surface's and the view's visibility a pass hid (showSurface), to give back after it. */
+  private hiddenForPasses: [boolean, boolean] | null = null;
   /** What the underwater pass absorbs with (one object, filled each frame it draws; the material's own uniform values). */
   private readonly underwaterInputs: UnderwaterInputs;
   /**
@@ -142,8 +145,7 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
     triangle.layers = this.surface.layers;
     triangle.userData.shoalWater = true;
     triangle.raycast = () => {};
-    let shown = true;
-    Object.defineProperty(triangle, 'visible', { get: () => shown && this.material.absorbs, set: (visible: boolean) => { shown = visible; } });
+    Object.defineProperty(triangle, 'visible', { get: () => this.underwaterShown && this.material.absorbs, set: (visible: boolean) => { this.underwaterShown = visible; } });
     triangle.onBeforeRender = (renderer, scene, camera) => this.beforeUnderwaterRender(renderer, scene, camera);
     this.add(triangle);
     this.add(this.surface);
@@ -385,9 +387,7 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
    */
   private holdsEye(camera: Camera): boolean {
     _eye.setFromMatrixPosition(camera.matrixWorld);
-    if (this.worldPlane(_underwaterPlane).distanceToPoint(_eye) >= 0) return false;
-    _eye.applyMatrix4(_toLocal.copy(this.surface.matrixWorld).invert());
-    return Math.abs(_eye.x) <= this.size / 2 && Math.abs(_eye.z) <= this.size / 2;
+    return this.worldPlane(_underwaterPlane).distanceToPoint(_eye) < 0 && withinSquare(this.surface.matrixWorld, this.size, _eye);
   }
 
   /**
@@ -428,9 +428,18 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
     return target;
   }
 
-  /** ReflectionSharer: a coplanar water's passes hide this one's surface. */
+  /**
+   * ReflectionSharer: a coplanar water's passes hide this one's surface (and its underwater view)
+   * for their renders, then give back what they hid: a surface or view the app had hidden stays hidden.
+   */
   showSurface(visible: boolean): void {
-    this.surface.visible = this.underwater.mesh.visible = visible;
+    if (!visible) {
+      this.hiddenForPasses ??= [this.surface.visible, this.underwaterShown];
+      this.surface.visible = this.underwaterShown = false;
+    } else if (this.hiddenForPasses) {
+      [this.surface.visible, this.underwaterShown] = this.hiddenForPasses;
+      this.hiddenForPasses = null;
+    }
   }
 
   /** What a water must have alike to sample this one's reflection target (ReflectionSharer). */

@@ -1,9 +1,11 @@
-import { Vector3, type Matrix3, type Matrix4, type Plane } from 'three';
+import { Matrix4, Vector3, type Matrix3, type Plane } from 'three';
 
 const _origin = new Vector3();
 const _alongX = new Vector3();
 const _alongZ = new Vector3();
 const _normal = new Vector3();
+const _local = new Vector3();
+const _toLocal = new Matrix4();
 
 /**
  * The world plane of a water surface whose local plane is y = 0 (a PlaneGeometry rotated onto xz),
@@ -56,4 +58,14 @@ export function placeSurface(matrixWorld: Matrix4, camera: { matrixWorld: Matrix
   const v = e[12]! * f[6]! + e[13]! * f[7]! + e[14]! * f[8]!;
   const period = NOISE_PERIOD / rippleScale;
   rippleOrigin.set(u - Math.floor(u / period) * period, v - Math.floor(v / period) * period);
+}
+
+/**
+ * Whether the world point lies within the surface's square, seen along its normal: its local x
+ * and z within ±size/2 (an eye there, below the plane, is in this water; a water elsewhere,
+ * above an eye beside it, is not the one it looks through).
+ */
+export function withinSquare(matrixWorld: Matrix4, size: number, point: Vector3): boolean {
+  _local.copy(point).applyMatrix4(_toLocal.copy(matrixWorld).invert());
+  return Math.abs(_local.x) <= size / 2 && Math.abs(_local.z) <= size / 2;
 }

@@ -2,7 +2,7 @@
 // what an eye under the water meets directly — the bed, the scene's opaque objects, the sky beside
 // the water — seen through the water its line of sight crosses (water/path-below.glsl), by the
 // law the surface absorbs its own colour by from below.
-import { BufferGeometry, Float32BufferAttribute, LOD, Matrix4, Mesh, MeshBasicNodeMaterial, Object3D, Plane, Vector2, Vector4, type Camera } from 'three/webgpu';
+import { Box3, BufferGeometry, Float32BufferAttribute, Matrix4, Mesh, MeshBasicNodeMaterial, Plane, Sphere, Vector2, Vector4, type Camera } from 'three/webgpu';
 import { float, positionGeometry, screenSize, select, uniform, vec2, vec3, vec4, viewport, viewportUV } from 'three/tsl';
 import { shoalNodes as n } from './nodes.generated.js';
 import type { WaterNodeMaterial } from './WaterNodeMaterial.js';
@@ -31,6 +31,9 @@ export class UnderwaterView {
   constructor(water: WaterNodeMaterial) {
     this.geometry.setAttribute('position', new Float32BufferAttribute([-1, -1, 0, 3, -1, 0, -1, 3, 0], 3));
     this.geometry.setDrawRange(0, 0);
+    // it stands for no volume in the world: the water's bounds (Box3.setFromObject) leave it out
+    this.geometry.boundingBox = new Box3();
+    this.geometry.boundingSphere = new Sphere(undefined, -1);
     const u = water.uniforms;
     const material = this.material;
     material.name = 'ShoalUnderwaterNodeMaterial';
@@ -42,14 +45,16 @@ export class UnderwaterView {
     // three copies the whole target or drawing buffer: the view's point at its place in it (the
     // copies run down the image; the chunks' coordinates up it)
     const inCopy = (viewport as NodeValue).xy.add((viewportUV as NodeValue).mul((viewport as NodeValue).zw)).div(screenSize);
-    const seen = (water.opaqueCopyNode() as NodeValue).sample(inCopy).rgb;
+    const copied = (water.opaqueCopyNode() as NodeValue).sample(inCopy);
+    const seen = copied.rgb;
     const depth = (water.opaqueDepthNode() as NodeValue).sample(inCopy).x;
     const up = vec2((viewportUV as NodeValue).x, float(1).sub((viewportUV as NodeValue).y));
     const end = n.shoal_viewFromDepth!(up, depth, this.ndcFromDepth, this.projectionInverse);
     // the line of sight starts at the eye (an orthographic view's at the camera's plane)
     const start = select(this.orthographic.greaterThan(0.5), vec3(end.xy, 0), vec3(0));
     const path = n.shoal_waterPathBelow!(start, end, depth.greaterThanEqual(1), this.planeView);
-    material.colorNode = vec4(n.shoal_waterAbsorbed!(seen, u.waterColor, n.shoal_waterTransmittance!(u.absorption, path, 0)), 1);
+    // (the copy's alpha kept: a transparent target stays as it was, as on WebGL)
+    material.colorNode = vec4(n.shoal_waterAbsorbed!(seen, u.waterColor, n.shoal_waterTransmittance!(u.absorption, path, 0)), copied.a);
     this.mesh = new Mesh(this.geometry, material);
     this.mesh.frustumCulled = false;
     this.mesh.name = 'ShoalWater.underwater';
@@ -79,20 +84,3 @@ export class UnderwaterView {
   }
 }
 
-/**
- * Holds a view drawn only for some cameras, and decides for each render's camera: three (WebGL
- * and WebGPU renderers alike) calls an LOD's update with the camera before it gathers the LOD's
- * children, so a view hidden there is neither drawn nor built. It has no levels: never chosen by
- * distance, and a raycast meets nothing in it.
- */
-export class EyeHeldView extends LOD {
-  constructor(private readonly view: Object3D, private readonly shows: (camera: Camera) => boolean) {
-    super();
-    this.name = 'ShoalWater.underwaterHolder';
-    this.add(view);
-  }
-
-  override update(camera: Camera): void {
-    this.view.visible = this.shows(camera);
-  }
-}

@@ -12,12 +12,12 @@
 // - the refraction is the opaque pass's image (viewportTexture: a copy of what was drawn before
 //   the water; 'reuse', the default), or what lies beyond the plane drawn into a target of its own
 //   with an oblique near plane (RefractionNode; 'separate').
-import { Box3, Layers, Matrix3, Matrix4, Mesh, Object3D, PlaneGeometry, Plane, RenderTarget, Vector2, Vector3, Vector4, WebGPUCoordinateSystem, type Camera, type Color, type NodeFrame, type Renderer, type Scene } from 'three/webgpu';
+import { Box3, Layers, Matrix3, Mesh, Object3D, PlaneGeometry, Plane, RenderTarget, Vector2, Vector3, Vector4, WebGPUCoordinateSystem, type Camera, type Color, type NodeFrame, type Renderer, type Scene } from 'three/webgpu';
 import { reflector, select, viewportUV } from 'three/tsl';
 import { checkChoice, checkNumber, checkOptionsObject } from '../options.js';
 import { isDrawnIn } from '../drawnIn.js';
 import { checkRendererKind } from '../rendererCheck.js';
-import { placeSurface, surfaceCorners, surfacePlane } from '../surfacePlane.js';
+import { placeSurface, surfaceCorners, surfacePlane, withinSquare } from '../surfacePlane.js';
 import type { WaterEnvironment } from '../WaterEnvironment.js';
 import { checkReflectionGrids, resolveWaterSystemOptions, type ReflectionMethod, type RefractionMode, type WaterSystemOptions } from '../waterSystemOptions.js';
 import { isAnalyticBackground, ScenePassPolicy, type PassDecision, type PassPolicy, type PassQuery } from '../passes/PassPolicy.js';
@@ -29,14 +29,14 @@ import { MirrorReflectionNode } from './MirrorReflectionNode.js';
 import { waterPasses } from './passDepth.js';
 import { viewSize } from './viewSize.js';
 import { RefractionNode } from './RefractionNode.js';
-import { EyeHeldView, UnderwaterView } from './UnderwaterView.js';
+import { EyeHeldView } from './EyeHeldView.js';
+import { UnderwaterView } from './UnderwaterView.js';
 import { WaterNodeMaterial } from './WaterNodeMaterial.js';
 import { resolveWaterMaterialOptions } from '../waterMaterialOptions.js';
 
 const OWNER = 'WaterSystem';
 const _size = new Vector2();
 const _eye = new Vector3();
-const _toLocal = new Matrix4();
 const isWaterSurface = (object: Object3D): boolean => object.userData.shoalWater === true;
 
 /** The option values the WebGPU path does not have yet, each with what to use instead. */
@@ -82,8 +82,7 @@ export class WaterSystem extends Object3D implements CoplanarWater {
   readonly qualityProfile: string | null;
   /** Decides which passes each frame needs (as the WebGL water's); replace it to decide otherwise. */
   passPolicy: PassPolicy;
-  /** What the last render of the water did (see the WebGL WaterSystem's): whether it sampled a reflection, the separate refraction, or the opaque pass's image, and whether its absorption had its path (`absorbed`: from below always, from above where the depth of what the refraction shows was readable) and its soft shoreline the depth it fades by (`softShore`, from above). */
-  /** …and whether what the eye under the water meets directly was absorbed (`underwater`: with absorption, from below, where the opaque pass's copy could be had). */
+  /** What the last render of the water did (see the WebGL WaterSystem's): whether it sampled a reflection, the separate refraction, or the opaque pass's image, whether its absorption had its path (`absorbed`: from below always, from above where the depth of what the refraction shows was readable) and its soft shoreline the depth it fades by (`softShore`, from above), and whether what the eye under the water meets directly was absorbed (`underwater`: with absorption, the eye below the plane and within the square, no override material, where the opaque pass's copy could be had). */
   readonly lastFrame = { reflection: false, refraction: false, reusedOpaque: false, reflectionDrawn: false, reflectionDrawCalls: 0, reflectionCulled: 0, reflectionTexels: 0, screenSpaceReflection: false, reflectionShared: false, absorbed: false, softShore: false, underwater: false };
   /** What the eye under the water meets directly, absorbed: one triangle drawn just before the surface. */
   private readonly underwater: UnderwaterView;
@@ -203,19 +202,23 @@ export class WaterSystem extends Object3D implements CoplanarWater {
     if (this.reflectors) this.surface.add(this.reflectors.above.target, this.reflectors.below.target);
     this.surface.onBeforeRender = (renderer, _scene, camera) => this.beforeSurfaceRender(renderer as unknown as Renderer, camera);
     this.surface.onAfterRender = () => this.material.noteCopies();
-    this.add(this.surface);
     // drawn after the other opaque objects and just before the surface, in every view (the eye
-    // under the water may see none of the surface), while the water absorbs and holds the eye
+    // under the water may see none of the surface), while the water absorbs and holds the eye;
+    // added before the surface, for a renderer that does not sort
     this.underwater = new UnderwaterView(this.material);
     const triangle = this.underwater.mesh;
     triangle.renderOrder = this.surface.renderOrder - 0.5;
     triangle.layers = this.surface.layers;
     triangle.userData.shoalWater = true;
-    triangle.onBeforeRender = (renderer, _scene, camera) => this.beforeUnderwaterRender(renderer as unknown as Renderer, camera);
-    triangle.onAfterRender = () => this.material.noteCopies();
-    const holder = new EyeHeldView(triangle, (camera) => this.showsUnderwater(camera));
+    triangle.onBeforeRender = (renderer, scene, camera) => this.beforeUnderwaterRender(renderer as unknown as Renderer, scene as Scene, camera);
+    triangle.onAfterRender = () => {
+      this.material.noteCopies();
+      // (prepared for no draw but the next: a shadow pass or a raycast finds it empty)
+      this.underwater.skip();
+    };
+    const holder = new EyeHeldView(triangle, (camera) => this.decideUnderwater(camera));
     holder.layers = this.surface.layers;
-    this.add(holder);
+    this.add(holder, this.surface);
     this.coplanarRef = coplanarWaters.add(this);
   }
 
@@ -609,10 +612,10 @@ export class WaterSystem extends Object3D implements CoplanarWater {
    * copy); otherwise, inside a water pass, or where the copy cannot be had (a logarithmic or
    * reversed depth buffer, an app's target on the WebGL2 fallback), nothing.
    */
-  private beforeUnderwaterRender(renderer: Renderer, camera: Camera): void {
+  private beforeUnderwaterRender(renderer: Renderer, scene: Scene, camera: Camera): void {
     checkRendererKind(renderer, true);
     this.underwater.skip();
-    if (waterPasses.inside()) return;
+    if (waterPasses.inside() || scene.overrideMaterial) return;
     if (renderer.logarithmicDepthBuffer || renderer.reversedDepthBuffer === true) return;
     const current = renderer.getRenderTarget() as { isPostProcessingRenderTarget?: boolean } | null;
     if ((renderer.backend as { isWebGLBackend?: boolean }).isWebGLBackend === true && current !== null && current.isPostProcessingRenderTarget !== true) return;
@@ -621,22 +624,23 @@ export class WaterSystem extends Object3D implements CoplanarWater {
   }
 
   /**
-   * Whether this render shows the underwater view's triangle (asked with each render's camera,
-   * before three gathers what it draws, so an eye above the water never builds its pipeline): the
-   * water absorbs, the render is the frame's own (no water pass, no override material) and the eye
-   * is in this water — below its plane and within its square.
+   * Decides, with each render's camera and before three gathers what it draws, whether the
+   * underwater view's triangle is shown (so an eye above the water never builds its pipeline),
+   * and clears lastFrame.underwater outside the water's passes: shown where the water absorbs,
+   * the render is the frame's own (no water pass, no override material) and the eye is in this
+   * water — below its plane and within its square.
    */
-  private showsUnderwater(camera: Camera): boolean {
+  private decideUnderwater(camera: Camera): boolean {
     if (waterPasses.inside()) return false;
+    // (each render of the scene outside the water's passes, an override render too, is a "last
+    // render" of the water, as on WebGL, whose surface says so)
     this.lastFrame.underwater = false;
-    if (!this.material.absorbs || !this.material.visible) return false;
     let root: Object3D = this;
     while (root.parent !== null) root = root.parent;
     if ((root as Partial<Scene>).overrideMaterial) return false;
+    if (!this.material.absorbs || !this.material.visible) return false;
     _eye.setFromMatrixPosition(camera.matrixWorld);
-    if (this.worldPlane().distanceToPoint(_eye) >= 0) return false;
-    _eye.applyMatrix4(_toLocal.copy(this.surface.matrixWorld).invert());
-    return Math.abs(_eye.x) <= this.size / 2 && Math.abs(_eye.z) <= this.size / 2;
+    return this.worldPlane().distanceToPoint(_eye) < 0 && withinSquare(this.surface.matrixWorld, this.size, _eye);
   }
 
   private beforeSurfaceRender(renderer: Renderer, camera: Camera): void {

@@ -863,6 +863,64 @@ function lakeWebGL(view: LakeView, look: LakeLook = {}): number[] {
   return out;
 }
 
+/**
+ * The WebGL water's underwater view drawn straight to a tone-mapped sRGB canvas (as most apps
+ * draw): the pass copies the canvas, undoes its encoding and curve, absorbs, and the curve and
+ * encoding are applied again. Beside it, the expected frame: the same lake drawn into a linear
+ * half-float target (the pass's plain path), which three's own tone mapping and encoding then
+ * carry to the canvas on a quad; and the canvas frame with the view hidden (the bed as if in air).
+ * Each as 8-bit RGBA rows top-down, with lastFrame.underwater.
+ */
+function underwaterCanvas(toneMapping: THREE.ToneMapping): { canvas: number[]; expected: number[]; inAir: number[]; underwater: boolean[] } {
+  const renderer = new THREE.WebGLRenderer();
+  renderer.setSize(LAKE, LAKE, false);
+  renderer.toneMapping = toneMapping;
+  renderer.outputColorSpace = THREE.SRGBColorSpace;
+  const lake = createGLLake({ time: 2, view: 'underwater', water: { absorption: [0.08, 0.15, 0.3] } });
+  lookAs(lake, { camera: { position: [-8, -1, 8], target: [-14, -3, 14] } });
+  const triangle = lake.water.getObjectByName('ShoalWater.underwater')!;
+  const toCanvas = (): number[] => {
+    renderer.setRenderTarget(null);
+    renderer.render(lake.scene, lake.camera);
+    renderer.render(lake.scene, lake.camera);
+    return canvasPixels(renderer.domElement);
+  };
+  const canvas = toCanvas();
+  const underwater = [lake.water.lastFrame.underwater];
+  const linear = new THREE.WebGLRenderTarget(LAKE, LAKE, { type: THREE.HalfFloatType });
+  renderer.setRenderTarget(linear);
+  renderer.render(lake.scene, lake.camera);
+  renderer.render(lake.scene, lake.camera);
+  underwater.push(lake.water.lastFrame.underwater);
+  const quad = new THREE.Mesh(new THREE.PlaneGeometry(2, 2), new THREE.ShaderMaterial({
+    uniforms: { linear: { value: linear.texture } },
+    vertexShader: 'varying vec2 vUv; void main() { vUv = uv; gl_Position = vec4(position.xy, 0.0, 1.0); }',
+    fragmentShader: 'uniform sampler2D linear; varying vec2 vUv; void main() { gl_FragColor = vec4(texture2D(linear, vUv).rgb, 1.0);\n#include <tonemapping_fragment>\n#include <colorspace_fragment>\n}',
+  }));
+  quad.frustumCulled = false;
+  renderer.setRenderTarget(null);
+  renderer.render(new THREE.Scene().add(quad), lake.camera);
+  const expected = canvasPixels(renderer.domElement);
+  triangle.visible = false;
+  const inAir = toCanvas();
+  quad.geometry.dispose();
+  quad.material.dispose();
+  linear.dispose();
+  lake.dispose();
+  renderer.dispose();
+  return { canvas, expected, inAir, underwater };
+}
+
+/** A WebGL canvas's image, read in the task that drew it, through a 2D canvas: 8-bit RGBA rows top-down. */
+function canvasPixels(source: HTMLCanvasElement): number[] {
+  const copy = document.createElement('canvas');
+  copy.width = source.width;
+  copy.height = source.height;
+  const context = copy.getContext('2d')!;
+  context.drawImage(source, 0, 0);
+  return Array.from(context.getImageData(0, 0, source.width, source.height).data);
+}
+
 async function lakeWebGPU(forceWebGL: boolean, view: LakeView, look: LakeLook = {}): Promise<number[]> {
   const renderer = new WebGPURenderer({ forceWebGL });
   await renderer.init();
@@ -925,6 +983,12 @@ async function underwaterDraws(): Promise<Record<string, unknown>> {
   lake.camera.lookAt(-14, -3, 14);
   lake.camera.updateMatrixWorld();
   const below = frames();
+  // and unsorted (three then draws in the scene's order): the surface must still come after the view
+  const belowPixels = Array.from((await renderer.readRenderTargetPixelsAsync(target, 0, 0, 32, 32)) as Uint8Array);
+  renderer.sortObjects = false;
+  frames();
+  const unsortedPixels = Array.from((await renderer.readRenderTargetPixelsAsync(target, 0, 0, 32, 32)) as Uint8Array);
+  renderer.sortObjects = true;
   const override = new THREE.MeshBasicMaterial();
   lake.scene.overrideMaterial = override;
   const overridden = frames();
@@ -932,14 +996,20 @@ async function underwaterDraws(): Promise<Record<string, unknown>> {
   water.material.absorption = 0;
   const clear = frames();
   water.material.absorption = [0.08, 0.15, 0.3];
-  const raycaster = new THREE.Raycaster();
-  raycaster.setFromCamera(new THREE.Vector2(0, 0), lake.camera);
+  // a ray through the triangle's own plane, where its corners (water-local, z = 0) would be met,
+  // after a frame below the water prepared it
+  frames();
+  const raycaster = new THREE.Raycaster(water.localToWorld(new THREE.Vector3(0.5, 0.5, 5)), water.localToWorld(new THREE.Vector3(0.5, 0.5, -5)).sub(water.localToWorld(new THREE.Vector3(0.5, 0.5, 5))).normalize());
   const hits = raycaster.intersectObject(lake.scene, true).filter((hit) => hit.object === triangle).length;
+  // and the water's bounds: those of its surface alone
+  const bounds = new THREE.Box3().setFromObject(water);
+  const surfaceBounds = new THREE.Box3().setFromObject(water.getObjectByName('ShoalWater.surface')!);
   lake.dispose();
   override.dispose();
   target.dispose();
   renderer.dispose();
-  return { above, below, overridden, clear, hits };
+  const unsortedOff = belowPixels.reduce((worst, value, k) => Math.max(worst, Math.abs(value - unsortedPixels[k]!)), 0);
+  return { above, below, overridden, clear, hits, unsortedOff, bounds: bounds.equals(surfaceBounds), belowPixels: belowPixels.length };
 }
 
 /**
@@ -1105,6 +1175,18 @@ async function shorelineFrames(forceWebGL: boolean) {
       w?.dispose();
     }
   }
+  // and a fresh water at 320 units, its first frames there (the others were drawn nearer first)
+  {
+    const w = new GPUWaterSystem({ size: 400, resolutionScale: 0.5, refraction: 'separate', normalStrength: 0, rippleStrength: 0, specularStrength: 0, shorelineWidth: 0.6 });
+    scene.add(w);
+    const camera = shoreCamera(320);
+    renderer.setRenderTarget(target);
+    renderer.render(scene, camera);
+    await new Promise(requestAnimationFrame);
+    renderer.render(scene, camera);
+    frames['320 separate half soft, fresh'] = { pixels: await read(), lastFrame: { ...w.lastFrame } };
+    w.dispose();
+  }
   bed.geometry.dispose();
   bed.material.dispose();
   target?.dispose();
@@ -1219,7 +1301,9 @@ async function run() {
   mark('reuseFallbacks');
   const underwaterDrawCounts = await underwaterDraws();
   mark('underwaterDraws');
-  return { size: SIZE, lakeSize: LAKE, evenBed, frames, errors, unsupported, webgpuOnly, setterErrors, lakes, onChange, policy, mirror, rippledFrames, screenSpaceFrames, screenSpaceBelow: screenSpaceBelowFrames, terrain, terrainProxy: terrainProxyFrames, terrainOrthographic: terrainOrthographicFrames, terrainShadows: terrainShadowFrames, severalWaters: severalWaterFrames, sameFrame, setters: setterChecks(), reuseFallbacks: reuseFallbackFrames, underwaterDraws: underwaterDrawCounts, splitScreens, cameras, lakeLives, wrongRenderer, absorption, shorelines, gridFrames, timings };
+  const underwaterCanvases = { aces: underwaterCanvas(THREE.ACESFilmicToneMapping), none: underwaterCanvas(THREE.NoToneMapping) };
+  mark('underwaterCanvases');
+  return { size: SIZE, lakeSize: LAKE, evenBed, frames, errors, unsupported, webgpuOnly, setterErrors, lakes, onChange, policy, mirror, rippledFrames, screenSpaceFrames, screenSpaceBelow: screenSpaceBelowFrames, terrain, terrainProxy: terrainProxyFrames, terrainOrthographic: terrainOrthographicFrames, terrainShadows: terrainShadowFrames, severalWaters: severalWaterFrames, sameFrame, setters: setterChecks(), reuseFallbacks: reuseFallbackFrames, underwaterDraws: underwaterDrawCounts, underwaterCanvases, splitScreens, cameras, lakeLives, wrongRenderer, absorption, shorelines, gridFrames, timings };
 }
 
 run().then(
