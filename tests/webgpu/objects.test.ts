@@ -259,3 +259,30 @@ it("the WebGPU water refuses 'traced' lookups and samples above 1 (WebGL's so fa
   expect(errorOf(() => new webgpu.WaterSystem({ samples: 9 }))).toBe(errorOf(() => new webgl.WaterSystem({ samples: 9 })));
   expect(errorOf(() => new webgpu.WaterSystem({ lookups: 'offset', samples: 1 }))).toBe('no error');
 });
+
+// The underwater view's holder is an LOD (three calls its update with each render's camera): a
+// clone of the water clones it without its triangle (LOD.copy copies no children), and rendering
+// the clone asks it to update; it must not throw there, and it decides per camera in the original
+it('the WebGPU water clones with its underwater view\'s holder, which shows the view only to an eye in the water', () => {
+  const water = new webgpu.WaterSystem({ size: 10, absorption: 0.2 });
+  water.updateMatrixWorld(true);
+  const holder = water.getObjectByName('ShoalWater.underwaterHolder') as THREE.LOD;
+  const triangle = water.getObjectByName('ShoalWater.underwater')!;
+  const camera = new THREE.PerspectiveCamera();
+  const at = (x: number, y: number) => {
+    camera.position.set(x, y, 0);
+    camera.updateMatrixWorld();
+    holder.update(camera);
+    return triangle.visible;
+  };
+  expect([at(0, -1), at(0, 1), at(8, -1), at(4.9, -0.01)]).toEqual([true, false, false, true]);
+  const copy = water.clone();
+  const holders: THREE.LOD[] = [];
+  copy.traverse((object) => {
+    if (object.name === 'ShoalWater.underwaterHolder') holders.push(object as THREE.LOD);
+  });
+  // the clone's own (made by its constructor) and the copy of the original's
+  expect(holders.length).toBe(2);
+  for (const h of holders) expect(() => h.update(camera)).not.toThrow();
+  water.dispose();
+});
