@@ -83,3 +83,20 @@ it('bench --quick writes well-formed results.json, chart (SVG and PNG) and table
   expect(readFileSync('packages/three/src/qualityProfiles.generated.ts', 'utf8')).toBe(profiles);
   if (existsSync('/usr/bin/chromium')) expect(readFileSync(join(out, 'speed-vs-accuracy.png')).subarray(1, 4).toString()).toBe('PNG');
 }, 180_000);
+
+// `--underwater-view-only` (issue 17's underwater view, its rows alone), on the quick reference:
+// under the absorbing water looking down the bank, the water with its underwater view is nearer
+// the float64 reference (which absorbs each ray's path below the plane) than the same water with
+// the view hidden, the bed as if in air
+it('bench --underwater-view-only writes the underwater view\'s rows: the view drawn is nearer the reference than the bed as if in air', () => {
+  const out = mkdtempSync(join(tmpdir(), 'shoal-bench-underwater-'));
+  const printed = execFileSync(process.execPath, ['packages/bench/dist/cli.js', '--quick', '--underwater-view-only', '--out', out, '--size', '64'], { encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] });
+  expect(printed).toMatch(/bench: reference absorption-bank-from-below (converged|NOT converged)/);
+  const record = JSON.parse(readFileSync(join(out, 'underwater-view.json'), 'utf8'));
+  expect(record.rows.map((r: { name: string }) => r.name)).toEqual(['floor (no water)', 'absorption, bed as if in air', 'absorption, underwater view']);
+  expect(record.rows.map((r: { underwater: boolean }) => r.underwater)).toEqual([false, false, true]);
+  const [, inAir, seen] = record.rows as Array<{ score: { frame: { deltaE: number } }; ratioToFloor: number }>;
+  for (const r of record.rows) expect(Number.isFinite(r.ratioToFloor) && r.ratioToFloor > 0).toBe(true);
+  expect(seen!.score.frame.deltaE).toBeLessThan(inAir!.score.frame.deltaE);
+  expect(readFileSync(join(out, 'underwater-view.md'), 'utf8')).toMatch(/the bed as if in air/);
+}, 300_000);

@@ -5,6 +5,8 @@
 // through Chromium where it is installed) and a markdown table — its own outputs only.
 // npm run bench -- --promote [--from docs/bench/results.json]: turns a full run's results into
 // @shoal/three's quality profiles (see promote.ts), and measures nothing.
+// npm run bench -- --user-scene-only | --underwater-view-only: that part alone (user-scene.md;
+// underwater-view.md: the underwater view's cost and error under the absorbing water, issue 17).
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { parseArgs } from 'node:util';
@@ -13,7 +15,9 @@ import { createLakeScene, type WaterSystemOptions } from '@shoal/three';
 import { markPareto, speedAccuracySVG, type ChartPoint } from './chart.js';
 import { encodeSRGB, renderConverged, type ConvergedImage } from '@shoal/reference';
 import { ImageScorer, type ImageScore } from './metrics/ImageScorer.js';
-import { BENCH_VIEWS, enterView, type BenchView } from './views.js';
+import { BANK_FROM_BELOW, BENCH_VIEWS, enterView, type BenchView } from './views.js';
+import { measureUnderwaterView } from './underwaterView.js';
+import { underwaterViewMarkdown, writeUnderwaterView } from './underwaterViewReport.js';
 import { ABSORPTION_CONFIG, CAUSTICS_CONFIG, CLEAR_CAUSTICS_CONFIG, build, configurations } from './scenes.js';
 import { createViewTarget } from './viewTarget.js';
 import { referenceSceneFromLake } from './referenceScene.js';
@@ -24,7 +28,7 @@ import { runUserSweep, type UserSweep } from './userSweep.js';
 import { runWebGPUSweep, runWebGPUUserSweep, type WebGPUUserSweep } from './webgpuSweep.js';
 import { userSceneMarkdown } from './userSceneReport.js';
 
-const { values } = parseArgs({ options: { quick: { type: 'boolean', default: false }, out: { type: 'string', default: 'docs/bench' }, size: { type: 'string' }, promote: { type: 'boolean', default: false }, from: { type: 'string', default: 'docs/bench/results.json' }, 'cache-dir': { type: 'string', default: 'node_modules/.cache/shoal-bench' }, 'user-scene-only': { type: 'boolean', default: false } } });
+const { values } = parseArgs({ options: { quick: { type: 'boolean', default: false }, out: { type: 'string', default: 'docs/bench' }, size: { type: 'string' }, promote: { type: 'boolean', default: false }, from: { type: 'string', default: 'docs/bench/results.json' }, 'cache-dir': { type: 'string', default: 'node_modules/.cache/shoal-bench' }, 'user-scene-only': { type: 'boolean', default: false }, 'underwater-view-only': { type: 'boolean', default: false } } });
 if (values.promote) {
   const written = promote(values.from!, 'packages/three/src/qualityProfiles.generated.ts');
   console.log(`bench: promoted the profiles of ${values.from} to ${written}`);
@@ -83,6 +87,8 @@ const references: Array<{ view: BenchView; image: ConvergedImage; scorer: ImageS
 /** The converged reference of a lake in a view (its bed lit by caustics of that strength, when given), with a progress bar and its residual reported; saved as reference-<name>.png. */
 async function traceReference(name: string, view: BenchView, water: WaterSystemOptions, caustics?: number): Promise<{ image: ConvergedImage; scorer: ImageScorer }> {
   const lake = createLakeScene({ time, view: view.view, water: { ...water, ...(view.water ?? {}) } });
+  // (its camera too, where the view has its own)
+  enterView(lake, view);
   if (caustics !== undefined) lake.terrain.setCaustics(lake.water, caustics);
   const scene = referenceSceneFromLake(lake);
   lake.dispose();
@@ -107,11 +113,28 @@ async function traceReference(name: string, view: BenchView, water: WaterSystemO
   console.log(`bench: reference ${name} ${r.converged ? 'converged' : 'NOT converged'}: the two sample sets differ on the water by ${(255 * r.waterMean).toFixed(2)}/255 mean (bound ${(255 * r.meanBound).toFixed(1)}), ${(255 * r.waterP99).toFixed(2)}/255 at the 99th percentile (bound ${(255 * r.p99Bound).toFixed(1)}); whole frame ${(255 * r.frameMean).toFixed(2)}/255; ${r.samplesMin}–${r.samplesMax} samples a pixel; ${image.cached ? 'from the cache' : `${image.seconds.toFixed(0)} s`}`);
   return { image, scorer: new ImageScorer(encoded, image.waterMask) };
 }
+// --underwater-view-only: the underwater view's reference and rows alone (the full run has them too)
+async function underwaterViewOnly(): Promise<void> {
+  const absorbingConfig = configurations(false).find((c) => c.name === ABSORPTION_CONFIG)!;
+  const reference = await traceReference('absorption-bank-from-below', BANK_FROM_BELOW, absorbingConfig.water ?? {});
+  const kit = createHeadlessRenderer({ width: size, height: size });
+  const rows = measureUnderwaterView({ kit, absorbing: absorbingConfig, scorer: reference.scorer, time, rounds: quick ? 5 : 45, warmup: quick ? 2 : 5 });
+  const device = deviceRecord(kit);
+  kit.dispose();
+  writeUnderwaterView(out, { generated: new Date().toISOString(), size, device, view: BANK_FROM_BELOW, reference: reference.image.residual, rows });
+  for (const r of rows) console.log(`  underwater view: ${r.name.padEnd(32)} ΔE00 ${r.score.frame.deltaE.toFixed(2)}  ${r.ratioToFloor.toFixed(2)}×`);
+}
+if (values['underwater-view-only']) {
+  await underwaterViewOnly();
+  process.exit(0);
+}
 for (const view of views) references.push({ view, ...(await traceReference(view.name, view, {})) });
 // 1b. The absorbing water's own reference (issue 17), in the default view: the float64 model
 // absorbs over each ray's own path in water, so the metric judges the GPU's path lengths.
 const absorbing = configurations(false).find((c) => c.name === ABSORPTION_CONFIG)!;
 const absorbedReference = quick ? null : await traceReference('absorption', BENCH_VIEWS[0]!, absorbing.water ?? {});
+// and under the water looking down the bank, where the eye sees the bed directly through it
+const absorbedBelowReference = quick ? null : await traceReference('absorption-bank-from-below', BANK_FROM_BELOW, absorbing.water ?? {});
 // 1c. The bed lit by caustics, traced forward through the ripples (issue 17), in the default view:
 // the metric judges the terrain's caustics against the light's own focusing.
 const causticConfig = configurations(false).find((c) => c.name === CAUSTICS_CONFIG)!;
@@ -146,6 +169,7 @@ function scoreAgainst(reference: { scorer: ImageScorer } | null, names: string[]
 const againstAbsorbed = scoreAgainst(absorbedReference, ['Shoal default', ABSORPTION_CONFIG]);
 const againstCaustics = scoreAgainst(causticReference, ['Shoal default', CAUSTICS_CONFIG]);
 const againstClearCaustics = scoreAgainst(clearCausticReference, [ABSORPTION_CONFIG, CLEAR_CAUSTICS_CONFIG]);
+const underwaterView = absorbedBelowReference ? measureUnderwaterView({ kit, absorbing, scorer: absorbedBelowReference.scorer, time, rounds: 45, warmup: 5 }) : null;
 const user = await userScene(kit);
 kit.dispose();
 
@@ -215,8 +239,9 @@ function chromiumLakeGoals(sweep: BrowserSweep | null) {
 const UNDERWATER_BOUND =
   "The underwater view is held to the same bound as the views from above, since the water draws every part of the model it shows: every ray meets the surface first (the water is the whole frame), and what it shows there is Snell's window (the refraction looked up along the bent ray, exact for the sky, off by parallax for near objects) and, past the critical angle of 48.6°, the lake bed's total reflection. The reference's residual there (0.17/255) is the smallest of the five views, so a looser bound would excuse error, not the reference's noise.";
 const referenceSummary = Object.fromEntries(references.map(({ view, image }) => [view.name, { residual: image.residual, seconds: image.seconds, cached: image.cached }]));
-const summary = { generated: new Date().toISOString(), quick, size, time, metric: 'whole-frame mean CIEDE2000, mean over the views', views: views.map((v) => v.name), references: referenceSummary, device, goals, results, pareto: points.filter((p) => p.pareto).map((p) => p.name), chromium: browserSweep, webgpu: webgpuSweep, userScene: { ...user.sweep, chromium: user.chromium, webgpu: user.webgpu }, absorption: absorbedReference && againstAbsorbed ? { reference: absorbedReference.image.residual, againstAbsorbingReference: againstAbsorbed } : null, caustics: causticReference && againstCaustics ? { reference: causticReference.image.residual, againstCausticReference: againstCaustics, clearLake: clearCausticReference && againstClearCaustics ? { reference: clearCausticReference.image.residual, againstCausticReference: againstClearCaustics } : null } : null };
+const summary = { generated: new Date().toISOString(), quick, size, time, metric: 'whole-frame mean CIEDE2000, mean over the views', views: views.map((v) => v.name), references: referenceSummary, device, goals, results, pareto: points.filter((p) => p.pareto).map((p) => p.name), chromium: browserSweep, webgpu: webgpuSweep, userScene: { ...user.sweep, chromium: user.chromium, webgpu: user.webgpu }, absorption: absorbedReference && againstAbsorbed ? { reference: absorbedReference.image.residual, againstAbsorbingReference: againstAbsorbed } : null, underwaterView: absorbedBelowReference && underwaterView ? { view: BANK_FROM_BELOW, reference: absorbedBelowReference.image.residual, rows: underwaterView } : null, caustics: causticReference && againstCaustics ? { reference: causticReference.image.residual, againstCausticReference: againstCaustics, clearLake: clearCausticReference && againstClearCaustics ? { reference: clearCausticReference.image.residual, againstCausticReference: againstClearCaustics } : null } : null };
 writeFileSync(join(out, 'results.json'), `${JSON.stringify(summary, null, 2)}\n`);
+if (underwaterView && absorbedBelowReference) writeUnderwaterView(out, { generated: summary.generated, size, device, view: BANK_FROM_BELOW, reference: absorbedBelowReference.image.residual, rows: underwaterView });
 const svg = speedAccuracySVG(points, `Shoal: speed against accuracy (${size}², ${String(device.glRenderer)} / ${String(device.cpu)})`);
 writeFileSync(join(out, 'speed-vs-accuracy.svg'), svg);
 // the WebGPU page's chart: CPU time per frame (each waited for: the whole frame; the timestamp
@@ -273,6 +298,12 @@ function absorptionSection(): string[] {
     `\`absorption: [0.45, 0.12, 0.07], waterOpacity: 0\` (the absorption of the demo's clear lake, with the default water colour) dims what the water shows by Beer–Lambert's law over the light's path in it, the rest becoming the water's colour (issue 17). The float64 reference absorbs over each traced ray's own path in water; in this view, from above, that is the refracted ray's path to the bed, so here the metric judges the GPU's path length (the opaque pass's depth behind the surface): against a reference of the default view traced with that absorption, the absorbing water's ΔE00 is ${law.water.deltaE.toFixed(2)} on the water (MAE ${law.water.mae.toFixed(4)}; whole frame ${law.frame.deltaE.toFixed(2)}), and the default's constant opacity of 0.35 ${opaque.water.deltaE.toFixed(2)} (MAE ${opaque.water.mae.toFixed(4)}; whole frame ${opaque.frame.deltaE.toFixed(2)}). Its cost: ${absorbed.ratioToFloor.toFixed(2)}× the floor against the default's ${shoal.ratioToFloor.toFixed(2)}× (one run). It is left out of the chart and the tables' Pareto front, whose references do not absorb. The reference: ![absorption](reference-absorption.png)`,
     '',
   ];
+}
+
+/** The underwater view's cost and its error against the absorbing reference under the water, beside the same water with the view hidden. */
+function underwaterViewSection(): string[] {
+  if (!underwaterView || !absorbedBelowReference) return [];
+  return underwaterViewMarkdown({ generated: '', size, device, view: BANK_FROM_BELOW, reference: absorbedBelowReference.image.residual, rows: underwaterView });
 }
 
 /** The caustics' cost, and their error against the references whose bed the ripples light, beside the evenly lit bed's: under the default water and the clear lake's. */
@@ -396,6 +427,7 @@ const table = [
   '',
   ...accurateEndSection(),
   ...absorptionSection(),
+  ...underwaterViewSection(),
   ...shorelineSection(),
   ...causticsSection(),
   '## Goals (reported, not asserted)',

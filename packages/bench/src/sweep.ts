@@ -31,7 +31,7 @@ export interface Measurement {
 }
 
 /** One frame, waited for: a 1-pixel readback makes the GPU finish before the clock stops. */
-function frame(kit: HeadlessRenderer, built: Built, view: WebGLRenderTarget): number {
+export function timedFrame(kit: HeadlessRenderer, built: Built, view: WebGLRenderTarget): number {
   const start = performance.now();
   kit.renderer.setRenderTarget(view);
   kit.renderer.render(built.lake.scene, built.lake.camera);
@@ -39,7 +39,7 @@ function frame(kit: HeadlessRenderer, built: Built, view: WebGLRenderTarget): nu
   return performance.now() - start;
 }
 
-const median = (values: number[]): number => {
+export const median = (values: number[]): number => {
   const sorted = [...values].sort((a, b) => a - b);
   const mid = sorted.length >> 1;
   return sorted.length % 2 ? sorted[mid]! : (sorted[mid - 1]! + sorted[mid]!) / 2;
@@ -77,7 +77,7 @@ export function runSweep(options: SweepOptions): Measurement[] {
   const target = createViewTarget(kit);
   for (let round = 0; round < options.warmup + options.rounds; round++) {
     for (const i of roundOrder(built.length, round)) {
-      const ms = frame(kit, built[i]!, target);
+      const ms = timedFrame(kit, built[i]!, target);
       if (round >= options.warmup) times[i]!.push(ms);
     }
     options.log?.(`round ${round + 1}/${options.warmup + options.rounds}`);

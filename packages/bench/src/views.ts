@@ -8,6 +8,8 @@ export interface BenchView {
   view: LakeView;
   /** Uniform values of the water for this view (rough water), applied over each configuration's. */
   water?: { normalStrength?: number; rippleStrength?: number };
+  /** A camera of its own in the view's scene (the lake's camera moved), where the named view's will not do. */
+  camera?: { position: [number, number, number]; target: [number, number, number] };
 }
 
 export const BENCH_VIEWS: readonly BenchView[] = [
@@ -19,9 +21,22 @@ export const BENCH_VIEWS: readonly BenchView[] = [
   { name: 'rough', view: 'default', water: { normalStrength: 0.48, rippleStrength: 0.036 } },
 ];
 
+/**
+ * Under the water looking down the lake's bank (issue 17's underwater view): the bed and the bank
+ * seen directly through the water, the surface above the view. Not among BENCH_VIEWS (in the
+ * lake's own underwater view the surface fills the frame): the absorbing water is judged in it
+ * against a reference of its own.
+ */
+export const BANK_FROM_BELOW: BenchView = { name: 'bank from below', view: 'underwater', camera: { position: [-8, -1, 8], target: [-14, -3, 14] } };
+
 /** Puts the lake in the view; returns what undoes the view's water overrides. */
 export function enterView(lake: LakeScene, view: BenchView): () => void {
   lake.setView(view.view);
+  if (view.camera) {
+    lake.camera.position.set(...view.camera.position);
+    lake.camera.lookAt(...view.camera.target);
+    lake.camera.updateMatrixWorld();
+  }
   const uniforms = lake.water.material.uniforms;
   const saved = { normalStrength: uniforms.normalStrength.value, rippleStrength: uniforms.rippleStrength.value };
   if (view.water?.normalStrength !== undefined) uniforms.normalStrength.value = view.water.normalStrength;
