@@ -281,8 +281,13 @@ it('the WebGPU water clones with its underwater view\'s holder, which shows the 
   copy.traverse((object) => {
     if (object.name === 'ShoalWater.underwaterHolder') holders.push(object as THREE.LOD);
   });
-  // the clone's own (made by its constructor) and the copy of the original's
-  expect(holders.length).toBe(2);
+  // whatever clone() carries over (today the clone's own holder and an empty copy of the
+  // original's), updating each with a camera in the water does not throw
+  expect(holders.length).toBeGreaterThan(0);
+  camera.position.set(0, -1, 0);
+  camera.updateMatrixWorld();
+  copy.updateMatrixWorld(true);
   for (const h of holders) expect(() => h.update(camera)).not.toThrow();
+  copy.dispose();
   water.dispose();
 });

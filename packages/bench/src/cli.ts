@@ -114,14 +114,16 @@ async function traceReference(name: string, view: BenchView, water: WaterSystemO
   return { image, scorer: new ImageScorer(encoded, image.waterMask) };
 }
 // --underwater-view-only: the underwater view's reference and rows alone (the full run has them too)
+const UNDERWATER_REFERENCE = 'absorption-bank-from-below';
+const UNDERWATER_ROUNDS = quick ? { rounds: 5, warmup: 2 } : { rounds: 45, warmup: 5 };
 async function underwaterViewOnly(): Promise<void> {
   const absorbingConfig = configurations(false).find((c) => c.name === ABSORPTION_CONFIG)!;
-  const reference = await traceReference('absorption-bank-from-below', BANK_FROM_BELOW, absorbingConfig.water ?? {});
+  const reference = await traceReference(UNDERWATER_REFERENCE, BANK_FROM_BELOW, absorbingConfig.water ?? {});
   const kit = createHeadlessRenderer({ width: size, height: size });
-  const rows = measureUnderwaterView({ kit, absorbing: absorbingConfig, scorer: reference.scorer, time, rounds: quick ? 5 : 45, warmup: quick ? 2 : 5 });
+  const rows = measureUnderwaterView({ kit, absorbing: absorbingConfig, scorer: reference.scorer, time, ...UNDERWATER_ROUNDS });
   const device = deviceRecord(kit);
   kit.dispose();
-  writeUnderwaterView(out, { generated: new Date().toISOString(), size, device, view: BANK_FROM_BELOW, reference: reference.image.residual, rows });
+  writeUnderwaterView(out, { generated: new Date().toISOString(), quick, size, ...UNDERWATER_ROUNDS, device, view: BANK_FROM_BELOW, referenceName: UNDERWATER_REFERENCE, reference: reference.image.residual, rows });
   for (const r of rows) console.log(`  underwater view: ${r.name.padEnd(32)} ΔE00 ${r.score.frame.deltaE.toFixed(2)}  ${r.ratioToFloor.toFixed(2)}×`);
 }
 if (values['underwater-view-only']) {
@@ -134,7 +136,7 @@ for (const view of views) references.push({ view, ...(await traceReference(view.
 const absorbing = configurations(false).find((c) => c.name === ABSORPTION_CONFIG)!;
 const absorbedReference = quick ? null : await traceReference('absorption', BENCH_VIEWS[0]!, absorbing.water ?? {});
 // and under the water looking down the bank, where the eye sees the bed directly through it
-const absorbedBelowReference = quick ? null : await traceReference('absorption-bank-from-below', BANK_FROM_BELOW, absorbing.water ?? {});
+const absorbedBelowReference = quick ? null : await traceReference(UNDERWATER_REFERENCE, BANK_FROM_BELOW, absorbing.water ?? {});
 // 1c. The bed lit by caustics, traced forward through the ripples (issue 17), in the default view:
 // the metric judges the terrain's caustics against the light's own focusing.
 const causticConfig = configurations(false).find((c) => c.name === CAUSTICS_CONFIG)!;
@@ -169,7 +171,7 @@ function scoreAgainst(reference: { scorer: ImageScorer } | null, names: string[]
 const againstAbsorbed = scoreAgainst(absorbedReference, ['Shoal default', ABSORPTION_CONFIG]);
 const againstCaustics = scoreAgainst(causticReference, ['Shoal default', CAUSTICS_CONFIG]);
 const againstClearCaustics = scoreAgainst(clearCausticReference, [ABSORPTION_CONFIG, CLEAR_CAUSTICS_CONFIG]);
-const underwaterView = absorbedBelowReference ? measureUnderwaterView({ kit, absorbing, scorer: absorbedBelowReference.scorer, time, rounds: 45, warmup: 5 }) : null;
+const underwaterView = absorbedBelowReference ? measureUnderwaterView({ kit, absorbing, scorer: absorbedBelowReference.scorer, time, ...UNDERWATER_ROUNDS }) : null;
 const user = await userScene(kit);
 kit.dispose();
 
@@ -241,7 +243,7 @@ const UNDERWATER_BOUND =
 const referenceSummary = Object.fromEntries(references.map(({ view, image }) => [view.name, { residual: image.residual, seconds: image.seconds, cached: image.cached }]));
 const summary = { generated: new Date().toISOString(), quick, size, time, metric: 'whole-frame mean CIEDE2000, mean over the views', views: views.map((v) => v.name), references: referenceSummary, device, goals, results, pareto: points.filter((p) => p.pareto).map((p) => p.name), chromium: browserSweep, webgpu: webgpuSweep, userScene: { ...user.sweep, chromium: user.chromium, webgpu: user.webgpu }, absorption: absorbedReference && againstAbsorbed ? { reference: absorbedReference.image.residual, againstAbsorbingReference: againstAbsorbed } : null, underwaterView: absorbedBelowReference && underwaterView ? { view: BANK_FROM_BELOW, reference: absorbedBelowReference.image.residual, rows: underwaterView } : null, caustics: causticReference && againstCaustics ? { reference: causticReference.image.residual, againstCausticReference: againstCaustics, clearLake: clearCausticReference && againstClearCaustics ? { reference: clearCausticReference.image.residual, againstCausticReference: againstClearCaustics } : null } : null };
 writeFileSync(join(out, 'results.json'), `${JSON.stringify(summary, null, 2)}\n`);
-if (underwaterView && absorbedBelowReference) writeUnderwaterView(out, { generated: summary.generated, size, device, view: BANK_FROM_BELOW, reference: absorbedBelowReference.image.residual, rows: underwaterView });
+if (underwaterView && absorbedBelowReference) writeUnderwaterView(out, { generated: summary.generated, quick, size, ...UNDERWATER_ROUNDS, device, view: BANK_FROM_BELOW, referenceName: UNDERWATER_REFERENCE, reference: absorbedBelowReference.image.residual, rows: underwaterView });
 const svg = speedAccuracySVG(points, `Shoal: speed against accuracy (${size}², ${String(device.glRenderer)} / ${String(device.cpu)})`);
 writeFileSync(join(out, 'speed-vs-accuracy.svg'), svg);
 // the WebGPU page's chart: CPU time per frame (each waited for: the whole frame; the timestamp
@@ -303,7 +305,7 @@ function absorptionSection(): string[] {
 /** The underwater view's cost and its error against the absorbing reference under the water, beside the same water with the view hidden. */
 function underwaterViewSection(): string[] {
   if (!underwaterView || !absorbedBelowReference) return [];
-  return underwaterViewMarkdown({ generated: '', size, device, view: BANK_FROM_BELOW, reference: absorbedBelowReference.image.residual, rows: underwaterView });
+  return underwaterViewMarkdown({ generated: '', quick, size, ...UNDERWATER_ROUNDS, device, view: BANK_FROM_BELOW, referenceName: UNDERWATER_REFERENCE, reference: absorbedBelowReference.image.residual, rows: underwaterView });
 }
 
 /** The caustics' cost, and their error against the references whose bed the ripples light, beside the evenly lit bed's: under the default water and the clear lake's. */

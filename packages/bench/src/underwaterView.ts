@@ -5,7 +5,7 @@
 // with its underwater view hidden (the bed as if in air, as before the view), and with it.
 import type { HeadlessRenderer } from '@shoal/testkit';
 import type { ImageScore, ImageScorer } from './metrics/ImageScorer.js';
-import { build, type Configuration } from './scenes.js';
+import { build, configurations, type Configuration } from './scenes.js';
 import { median, timedFrame } from './sweep.js';
 import { roundOrder } from './roundOrder.js';
 import { createViewTarget } from './viewTarget.js';
@@ -32,11 +32,13 @@ export interface UnderwaterViewOptions {
 
 export function measureUnderwaterView(options: UnderwaterViewOptions): UnderwaterViewRow[] {
   const { kit } = options;
-  const floor = build({ name: 'floor (no water)', kind: 'floor' }, 1, options.time);
+  const floor = build(configurations(false).find((c) => c.kind === 'floor')!, 1, options.time);
   const hidden = build(options.absorbing, 1, options.time);
   const shown = build(options.absorbing, 1, options.time);
   // the view's triangle left out of the frame: what the same water drew before it had the view
-  hidden.lake.water.getObjectByName('ShoalWater.underwater')!.visible = false;
+  const view = hidden.lake.water.getObjectByName('ShoalWater.underwater');
+  if (!view) throw new Error("bench: the water has no object named 'ShoalWater.underwater' (its underwater view) to hide");
+  view.visible = false;
   const built = [floor, hidden, shown];
   const names = ['floor (no water)', 'absorption, bed as if in air', 'absorption, underwater view'];
   for (const b of built) enterView(b.lake, BANK_FROM_BELOW);

@@ -8,9 +8,15 @@ import type { BenchView } from './views.js';
 
 export interface UnderwaterViewRecord {
   generated: string;
+  /** Whether the run was --quick: a reference of a few samples and few rounds, a smoke check only. */
+  quick: boolean;
   size: number;
+  rounds: number;
+  warmup: number;
   device: Record<string, unknown>;
   view: BenchView;
+  /** The reference's name: its image is reference-<name>.png beside the record. */
+  referenceName: string;
   reference: ConvergedImage['residual'];
   rows: UnderwaterViewRow[];
 }
@@ -22,7 +28,7 @@ export function underwaterViewMarkdown(record: UnderwaterViewRecord): string[] {
   return [
     '## The underwater view',
     '',
-    `Under the absorbing water (the clear lake's \`absorption\`) looking down the lake's bank from (${camera.position.join(', ')}) towards (${camera.target.join(', ')}), the eye sees the bed directly through the water, the surface only at the top of the view. The float64 reference absorbs each traced ray over its own path below the plane (issue 17); its two sample sets differ by ${(255 * record.reference.frameMean).toFixed(2)}/255 mean over the frame. With the underwater view (\`lastFrame.underwater\`: ${seen.underwater}) the water's frame scores ${figures(seen)}; the same water with the view hidden, the bed as if in air (as it drew before the view), ${figures(inAir)}. The floor is the lake without water in the same view (${floor.medianMs.toFixed(2)} ms; headless-gl, ${record.size}², one run, interleaved). The reference: ![bank from below](reference-absorption-bank-from-below.png)`,
+    `Under the absorbing water (the clear lake's \`absorption\`) looking down the lake's bank from (${camera.position.join(', ')}) towards (${camera.target.join(', ')}), the eye sees the bed directly through the water, the surface only at the top of the view. The float64 reference absorbs each traced ray over its own path below the plane (issue 17); its two sample sets differ by ${(255 * record.reference.frameMean).toFixed(2)}/255 mean over the frame. With the underwater view (\`lastFrame.underwater\`: ${seen.underwater}) the water's frame scores ${figures(seen)}; the same water with the view hidden, the bed as if in air (as it drew before the view), ${figures(inAir)}. The floor is the lake without water in the same view (${floor.medianMs.toFixed(2)} ms; ${String(record.device.backend)}, ${record.size}², ${record.rounds} interleaved rounds after ${record.warmup} of warm-up, one run${record.quick ? '; --quick: a smoke check, not figures to quote' : ''}). The reference: ![${record.view.name}](reference-${record.referenceName}.png)`,
     '',
   ];
 }
