@@ -2,6 +2,7 @@ import { Box3, Color, Frustum, Matrix3, Matrix4, Mesh, type Layers, Object3D, Pl
 import { checkChoice, checkNumber } from './options.js';
 import { isDrawnIn } from './drawnIn.js';
 import { OpaqueCopy } from './passes/OpaqueCopy.js';
+import { UnchangedView } from './passes/UnchangedView.js';
 import { beginPass, endPass, insidePasses } from './passes/passGuard.js';
 import { isAnalyticBackground, ScenePassPolicy, type PassDecision, type PassPolicy, type PassQuery } from './passes/PassPolicy.js';
 import { ReflectionPass, type ClipMode, type ReflectedSurface, type ReflectionUpdate } from './passes/ReflectionPass.js';
@@ -69,9 +70,11 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
    * (`underwater`: with absorption, the eye in this water — below its plane, within its square —
    * where the opaque pass's colour and depth could be copied: not from a multisampled target, a
    * logarithmic or reversed depth buffer, a canvas with a custom tone mapping, nor headless-gl's
-   * canvas; not in a render with scene.overrideMaterial).
+   * canvas; not in a render with scene.overrideMaterial); and whether, with reflectionUpdate
+   * 'onChange', the copy of the opaque pass the surface sampled was one taken in an earlier frame
+   * (`opaqueCopyKept`: nothing it shows, nor the renderer's settings for it, had changed since).
    */
-  readonly lastFrame = { reflection: false, refraction: false, reusedOpaque: false, reflectionDrawn: false, reflectionDrawCalls: 0, reflectionCulled: 0, refractionCulled: 0, reflectionTexels: 0, screenSpaceReflection: false, reflectionShared: false, absorbed: false, traced: false, softShore: false, underwater: false };
+  readonly lastFrame = { reflection: false, refraction: false, reusedOpaque: false, reflectionDrawn: false, reflectionDrawCalls: 0, reflectionCulled: 0, refractionCulled: 0, reflectionTexels: 0, screenSpaceReflection: false, reflectionShared: false, absorbed: false, traced: false, softShore: false, underwater: false, opaqueCopyKept: false };
 
   private readonly state = new RendererState();
   /** What the eye under the water meets directly, absorbed (drawn just before the surface). */
@@ -88,6 +91,10 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
    * is this render's until the surface takes it).
    */
   private underwaterCopyFor: WebGLRenderer | null = null;
+  /** With reflectionUpdate 'onChange': whether the view the opaque copy was taken of is unchanged (the copy is then kept). */
+  private readonly opaqueView = new UnchangedView();
+  /** What the opaque copy's view leaves out: this water's own parts, drawn after the copy is taken. */
+  private readonly drawnAfterCopy = (object: Object3D): boolean => object === this.surface || object === this.underwater.mesh;
   private readonly plane = new Plane();
   private readonly surfaceBounds = new Box3();
   private readonly targetSize = new Vector2();
@@ -191,7 +198,11 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
     this.reflection.clipBias = this.refractionPass.clipBias = checkNumber(OWNER, 'clipBias', bias, { min: 0, max: 1e3 });
   }
 
-  /** 'always': the reflection is rendered every frame; 'onChange': only when what it shows changed. */
+  /**
+   * 'always': the reflection is rendered every frame; 'onChange': only when what it shows changed,
+   * and the copy of the opaque pass ('reuse', the screen-space reflection) is kept while the view
+   * it was taken of is unchanged (lastFrame.opaqueCopyKept).
+   */
   get reflectionUpdate(): ReflectionUpdate {
     return this.reflection.update;
   }
@@ -227,9 +238,13 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
     this.reflection.thinGrids = checkReflectionGrids(OWNER, value);
   }
 
-  /** With reflectionUpdate 'onChange': the next frame renders the reflection anew (for a change it cannot see). */
+  /**
+   * With reflectionUpdate 'onChange': the next frame renders the reflection anew and copies the
+   * opaque pass again (for a change they cannot see).
+   */
   invalidate(): void {
     this.reflection.invalidate();
+    this.opaqueView.reset();
   }
 
   /** With the default pass policy: whether passes that add nothing are skipped. */
@@ -281,6 +296,7 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
     const last = this.lastFrame;
     last.reflectionDrawn = false;
     if (!copiedUnderwater) last.underwater = false;
+    last.opaqueCopyKept = false;
     last.reflectionDrawCalls = last.reflectionCulled = last.refractionCulled = last.reflectionTexels = 0;
     if (!decision.inView) {
       last.reflection = last.refraction = last.reusedOpaque = last.screenSpaceReflection = last.absorbed = last.traced = last.softShore = false;
@@ -289,12 +305,16 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
     const current = renderer.getRenderTarget();
     renderer.getCurrentViewport(this.frameViewport);
     const inFront = this.query.cameraInFront;
+    // with 'onChange', the copy of the opaque pass this water holds is kept while nothing it shows changed (written every frame)
+    const unchanged = this.reflection.update === 'onChange' ? !this.opaqueView.changed(renderer, scene, camera, this.plane, this.frameViewport, this.drawnAfterCopy) : (this.opaqueView.reset(), false);
+    const keepsColour = unchanged && !copiedUnderwater && this.opaqueCopy.texture !== null;
+    const keepsDepth = keepsColour && this.opaqueCopy.depthTexture !== null;
     // the opaque pass's copy lacks transparent objects (three draws them after the water): where one
     // would show in it, this frame draws the pass that has it
     const reuse = decision.refraction && this.refraction === 'reuse' && OpaqueCopy.canReuse(renderer, current) && decision.transparentBeyond !== true;
     const separate = decision.refraction && !reuse;
     // the opaque pass's colour and depth, before any pass binds a target of its own
-    const onScreen = decision.reflection && decision.transparentNear !== true && this.canFindReflectionOnScreen(renderer, current) && this.opaqueCopy.copyWithDepth(renderer, current, this.frameViewport);
+    const onScreen = decision.reflection && decision.transparentNear !== true && this.canFindReflectionOnScreen(renderer, current) && (keepsDepth || this.opaqueCopy.copyWithDepth(renderer, current, this.frameViewport));
     const planar = decision.reflection && !onScreen;
     // a coplanar water drawn earlier this frame may have rendered this reflection already (ReflectionShare)
     const shared = planar ? reflectionShare.find(renderer, camera, this.plane, this) : null;
@@ -342,9 +362,11 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
     }
     // the absorption and the traced lookups need the depth of what the copy shows (where it cannot be had, the copy alone);
     // under the water, the underwater pass took the copy before it drew over the frame
+    const needsDepth = this.needsBehindDepth(renderer);
     if (copiedUnderwater) { /* kept: the frame now holds what that pass drew */ }
-    else if (reuse && !onScreen && !(this.needsBehindDepth(renderer) && this.opaqueCopy.copyWithDepth(renderer, current, this.frameViewport))) this.opaqueCopy.copy(renderer, current, this.frameViewport);
+    else if (reuse && !onScreen && !(needsDepth ? keepsDepth : keepsColour) && !(needsDepth && this.opaqueCopy.copyWithDepth(renderer, current, this.frameViewport))) this.opaqueCopy.copy(renderer, current, this.frameViewport);
     else if (!reuse && !onScreen) this.opaqueCopy.release();
+    last.opaqueCopyKept = (reuse || onScreen) && !copiedUnderwater && (onScreen || needsDepth ? keepsDepth : keepsColour);
     if (!separate) this.refractionPass.release();
     if (onScreen || shared) this.reflection.release();
     if (planar) this.reflectionSource.lookupMatrix(this.surface.matrixWorld, this.material.uniforms.shoalReflectionMatrix.value);
