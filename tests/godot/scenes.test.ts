@@ -543,13 +543,15 @@ describe("the pack's lake scene (addons/shoal/demo/lake.tscn)", () => {
         const expected = threeLake(options);
         const labels = labelsOf(options, expected, true);
         const found = errors(frame, expected, labels);
-        // Measured mean 0.37, p99 3.3 over 437,772 channel values (the absorbed light is darker and
+        // Measured mean 0.27, p99 2.3 over 437,772 channel values (the absorbed light is darker and
         // its edges' steps smaller than the plain view's from below, p99 12.9): the water's mean
-        // tolerance, and a p99 of 8
+        // tolerance, and a p99 of 8. Past the critical angle both absorb what the mirror shows over
+        // its own distance to the surface too (Godot through mirror_reach.gdshader); without it
+        // Godot's mean was 3.08, over the tolerance (shown)
         expect(found.water.checked).toBeGreaterThan(400_000);
         expect(found.water.mean).toBeLessThanOrEqual(TOLERANCE.water.mean);
         expect(found.water.p99).toBeLessThanOrEqual(8);
-        // three's underwater lake without absorption (measured mean 35.7) is far off over the same pixels: the law over
+        // three's underwater lake without absorption (measured mean 38.6) is far off over the same pixels: the law over
         // the eye's path to the surface is what agrees
         expect(errors(frame, threeLake({ view: 'underwater' }), labels).water.mean).toBeGreaterThan(3 * TOLERANCE.water.mean);
       }, 120_000);
@@ -587,7 +589,9 @@ describe("the pack's lake scene (addons/shoal/demo/lake.tscn)", () => {
         const labels = Uint8Array.from({ length: SIZE * SIZE }, (_, p) => (differ(expected, noSurface, p * 4) ? 2 : differ(noWater, skyOnly, p * 4) ? 1 : 0));
         const found = errors(frame, expected, labels);
         // Measured: the bed mean 0.30, p99 0.90 output steps over 364,485 channel values; the surface
-        // at the top of the view (total internal reflection) mean 0.57, p99 5.7 over 70,899
+        // at the top of the view (total internal reflection: the mirrored bed, absorbed over its
+        // own distance to the surface as well as the eye's) mean 0.52, p99 4.0 over 70,899 (without
+        // the mirror's reach in Godot, 3.99: over the tolerance, shown)
         expect(found.terrain.checked).toBeGreaterThan(300_000);
         expect(found.terrain.mean).toBeLessThanOrEqual(TOLERANCE.terrain.mean);
         expect(found.terrain.p99).toBeLessThanOrEqual(TOLERANCE.terrain.p99);

@@ -59,7 +59,9 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
    * the plane; and whether the reflection was found in the opaque pass's image instead
    * (`screenSpaceReflection`: reflectionMethod 'screenSpace', no pass drawn), or sampled from a
    * coplanar water's pass drawn earlier in the same frame (`reflectionShared`: none of its own);
-   * and whether the material's absorption had its path this frame (`absorbed`: from below always,
+   * and whether the material's absorption had its path this frame (`absorbed`: from below always
+   * — and there what the mirror shows is absorbed over its own distance where its depth could be
+   * had, not from a logarithmic or reversed depth buffer — and
    * from above where the refraction's depth could be had — not from a logarithmic or reversed
    * depth buffer, nor from headless-gl's canvas); and whether the material's 'traced' lookups had
    * the depths they follow the rays to (`traced`: from above, the reflection pass's and the
@@ -333,9 +335,10 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
       try {
         if (planar && !shared) {
           this.reflection.setSize(this.targetSize.x, this.targetSize.y);
-          // the traced lookups follow the reflected ray to the depth the mirror drew
-          // (decided without the eye's side, so crossing the surface does not make the target anew)
-          this.reflection.keepsDepth = this.material.lookups === 'traced' && WaterSystem.depthReadable(renderer);
+          // the traced lookups follow the reflected ray to the depth the mirror drew, and from below the
+          // absorption takes what it shows over its distance (decided without the eye's side, so
+          // crossing the surface does not make the target anew)
+          this.reflection.keepsDepth = (this.material.lookups === 'traced' || this.material.absorbs) && WaterSystem.depthReadable(renderer);
           // drawn once for every coplanar water alike that draws this frame: over all their regions
           this.reflection.render(renderer, scene, camera, this.plane, inFront, this.state, this.query.ignores, this.servedSurfaces);
           last.reflectionDrawn = this.reflection.last.drawn;
@@ -546,8 +549,10 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
     this.lastFrame.softShore = this.material.softensShore && depth !== null;
     uniforms.behindGathers.value = separate && this.resolutionScale < 1 ? 1 : 0;
     uniforms.behindClipped.value = separate ? 1 : 0;
-    // the traced reflection: the mirror's depth (a coplanar water's shared pass has it only if that water traces too)
-    const mirrorDepth = planar && this.tracesWithDepth(renderer) ? mirror.target.depthTexture : null;
+    // the traced reflection, and from below the absorbed one: the mirror's depth (a coplanar water's
+    // shared pass has it only if that water traces or absorbs too)
+    const absorbsMirror = this.material.absorbs && !this.query.cameraInFront && WaterSystem.depthReadable(renderer);
+    const mirrorDepth = planar && (this.tracesWithDepth(renderer) || absorbsMirror) ? mirror.target.depthTexture : null;
     uniforms.reflectionDepthMap.value = mirrorDepth;
     uniforms.reflectionDepthBound.value = mirrorDepth ? 1 : 0;
     if (mirrorDepth) {

@@ -10,6 +10,7 @@ extends MeshInstance3D
 
 const WATER_SHADER := preload("res://addons/shoal/water.gdshader")
 const UNDERWATER_SHADER := preload("res://addons/shoal/underwater.gdshader")
+const MIRROR_REACH_SHADER := preload("res://addons/shoal/mirror_reach.gdshader")
 ## The visual layer the water is drawn on; the mirror never draws it (the water would hide its own reflection).
 const WATER_LAYER := 1 << 19
 ## Nodes in this group get the water plane each frame — through their set_mirror_clip_plane(plane)
@@ -195,6 +196,8 @@ var _viewport: SubViewport
 var _mirror: Camera3D
 ## What the eye under the water meets directly, seen through it: a quad over the view (underwater.gdshader).
 var _underwater: MeshInstance3D
+## Under an absorbing water, how far what the mirror shows lies from the surface, into its alpha: a quad over the mirror's view (mirror_reach.gdshader).
+var _mirror_reach: MeshInstance3D
 var _clock := 0.0
 
 
@@ -243,6 +246,8 @@ func _ready() -> void:
 	_material.set_shader_parameter("use_reflection_texture", true)
 	_underwater = _make_underwater()
 	add_child(_underwater, false, Node.INTERNAL_MODE_BACK)
+	_mirror_reach = _make_mirror_reach()
+	add_child(_mirror_reach, false, Node.INTERNAL_MODE_BACK)
 
 
 ## The underwater view's quad: clip space's whole square (its vertex shader ignores the camera),
@@ -256,6 +261,25 @@ func _make_underwater() -> MeshInstance3D:
 	material.render_priority = _material.render_priority - 1
 	var node := MeshInstance3D.new()
 	node.name = "ShoalUnderwater"
+	node.mesh = quad
+	node.material_override = material
+	node.cast_shadow = GeometryInstance3D.SHADOW_CASTING_SETTING_OFF
+	node.custom_aabb = AABB(Vector3(-1e6, -1e6, -1e6), Vector3(2e6, 2e6, 2e6))
+	node.visible = false
+	return node
+
+
+## The mirror reach's quad: clip space's whole square for the mirror's camera only (its vertex
+## shader hides it from any other), never culled, drawn last in the mirror's transparent pass,
+## hidden until needed.
+func _make_mirror_reach() -> MeshInstance3D:
+	var quad := QuadMesh.new()
+	quad.size = Vector2(2.0, 2.0)
+	var material := ShaderMaterial.new()
+	material.shader = MIRROR_REACH_SHADER
+	material.render_priority = Material.RENDER_PRIORITY_MAX
+	var node := MeshInstance3D.new()
+	node.name = "ShoalMirrorReach"
 	node.mesh = quad
 	node.material_override = material
 	node.cast_shadow = GeometryInstance3D.SHADOW_CASTING_SETTING_OFF
@@ -280,8 +304,10 @@ func _process(delta: float) -> void:
 		# no mirror renders: a plane left set would cut the clipped materials in the main view
 		# wherever the camera goes below it
 		_set_clip_plane(Vector4.ZERO)
+		_follow_mirror_reach(null)
 		return
 	_follow(camera)
+	_follow_mirror_reach(camera)
 
 
 ## Mirrors the camera in the water's plane and copies what it sees with.
@@ -340,6 +366,26 @@ func _follow_underwater(camera: Camera3D) -> void:
 	material.set_shader_parameter("absorption", absorption)
 	material.set_shader_parameter("water_color", Vector3(water_color.r, water_color.g, water_color.b))
 	material.set_shader_parameter("water_plane", Vector4(normal.x, normal.y, normal.z, -normal.dot(point)))
+
+
+## With the camera below an absorbing water's plane, the mirror stores in its alpha how far what
+## it shows lies from the surface (on a layer the mirror draws), and the water reads it.
+func _follow_mirror_reach(camera: Camera3D) -> void:
+	var normal := plane_frame().y
+	var point := global_position
+	var drawn_layers := _mirror.cull_mask
+	var on := camera != null and absorption != Vector3.ZERO and normal.dot(camera.global_position - point) < 0.0 and drawn_layers != 0
+	_mirror_reach.visible = on
+	_material.set_shader_parameter("mirror_reach_stored", on)
+	# the image keeps the alpha it is drawn with only when its background is transparent (the
+	# background reads as nothing there: deep water, as it is)
+	_viewport.transparent_bg = on
+	if not on:
+		return
+	_mirror_reach.layers = drawn_layers & -drawn_layers  # one layer the mirror draws
+	var material := _mirror_reach.material_override as ShaderMaterial
+	material.set_shader_parameter("water_plane", Vector4(normal.x, normal.y, normal.z, -normal.dot(point)))
+	material.set_shader_parameter("mirror_eye", _mirror.global_position)
 
 
 ## The plane the group's materials discard beyond (Vector4.ZERO: nothing). One clipping water per

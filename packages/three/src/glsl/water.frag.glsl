@@ -88,14 +88,17 @@ uniform float behindGathers;
 uniform float behindClipped;
 #endif
 
-#ifdef SHOAL_TRACED_LOOKUPS
+#if defined(SHOAL_TRACED_LOOKUPS) || defined(SHOAL_ABSORPTION)
 // the reflection target's depth; its inverse: the mirror's normalised device coordinates → world
-// offset from the surface origin (as eyeOffset); and its matrix for directions: world → clip
+// offset from the surface origin (as eyeOffset); 1: that depth is bound this frame
 uniform sampler2D reflectionDepthMap;
 uniform mat4 reflectionUnproject;
-uniform mat4 reflectionDirections;
-// 1: the reflection's depth is bound this frame
 uniform float reflectionDepthBound;
+#endif
+
+#ifdef SHOAL_TRACED_LOOKUPS
+// the reflection's matrix for directions: world → clip
+uniform mat4 reflectionDirections;
 // 1: the depth behind is the opaque pass's, drawn by this camera ('reuse'), with its colour the
 // refraction map: what the mirror cannot show is looked for there; the camera's far distance
 uniform float behindIsOpaque;
@@ -230,6 +233,18 @@ bool shoal_landBeside(vec2 uv, vec2 texel, vec3 surface, vec3 up, float band, ou
 }
 #endif
 
+#if defined(SHOAL_TRACED_LOOKUPS) || defined(SHOAL_ABSORPTION)
+// How far from the surface point `from` (world offset from the surface origin, as eyeOffset)
+// lies what the mirror shows at uv: its depth, unprojected; < 0 where it shows nothing (the sky,
+// or from below, deep water).
+float shoal_reflectionReach(vec2 uv, vec3 from) {
+  float depth = texture2D(reflectionDepthMap, uv).x;
+  if (depth >= 1.0) return -1.0;
+  vec4 met = reflectionUnproject * vec4(uv * 2.0 - 1.0, depth * 2.0 - 1.0, 1.0);
+  return distance(met.xyz / met.w, from);
+}
+#endif
+
 #ifdef SHOAL_TRACED_LOOKUPS
 // Where the reflection target holds what the facet's onward reflected ray meets: the ray from this
 // point (`from`, a world offset from the surface origin) is followed to the distance the target's
@@ -252,14 +267,6 @@ vec3 shoal_tracedReflectionUV(vec3 from, vec3 onward) {
   return vec3(uv, all(lessThanEqual(abs(clip.xy), vec2(clip.w))) ? 1.0 : 0.0);
 }
 
-// How far from the surface point `from` (world offset from the surface origin, as eyeOffset)
-// lies what the mirror shows at uv: its depth, unprojected; < 0 where it shows nothing (the sky).
-float shoal_reflectionReach(vec2 uv, vec3 from) {
-  float depth = texture2D(reflectionDepthMap, uv).x;
-  if (depth >= 1.0) return -1.0;
-  vec4 met = reflectionUnproject * vec4(uv * 2.0 - 1.0, depth * 2.0 - 1.0, 1.0);
-  return distance(met.xyz / met.w, from);
-}
 
 // Where the refraction holds what the facet's refracted ray meets (Snell's law, eq 1): from the
 // surface (`surface`, view space) along `bent` (view space) to the depth behind, by two secant
@@ -355,7 +362,20 @@ vec3 shoal_waterAt(vec2 q, float footprint, vec2 clock, vec3 planeNormal, vec3 s
       }
     } else
 #endif
-    reflected = shoal_sampleEdgeSafe(reflectionMap, shoal_projectiveUV(vShoalReflectionClip), offset, reflectionTexel, margin).rgb;
+    {
+      vec2 mirrorUV = shoal_edgeSafeUV(shoal_projectiveUV(vShoalReflectionClip), offset, reflectionTexel, margin);
+      reflected = texture2D(reflectionMap, mirrorUV).rgb;
+#ifdef SHOAL_ABSORPTION
+      // From below the mirror shows the water's side of the plane: what it shows reaches the
+      // surface through the water too, over its own distance (its depth); where it shows
+      // nothing, the ray runs on through deep water for ever, and the water's colour is all that
+      // is seen (as the float64 reference traces it).
+      if (below && reflectionDepthBound > 0.5) {
+        float reach = shoal_reflectionReach(mirrorUV, eyeOffset - vShoalToEye);
+        reflected = reach < 0.0 ? waterColor : shoal_waterAbsorbed(reflected, waterColor, shoal_waterTransmittance(absorption, reach, 0.0));
+      }
+#endif
+    }
   } else {
     reflected = shoal_waterSky(shoal_waterReflectedRay(facing, toEye, planeNormal, below));
   }

@@ -7,8 +7,8 @@
 // grids thinned (GridStandIns). A texture node (as
 // three's ReflectorNode is) sampled at the mirrored screen position, whose pass runs before each
 // render that draws the water.
-import { Camera, Layers, Matrix4, Node, NodeUpdateType, Plane, RenderTarget, TextureNode, Vector2, Vector3, Vector4, type Material, type NodeBuilder, type NodeFrame, type Object3D, type Renderer, type Scene, type Texture } from 'three/webgpu';
-import { viewportUV } from 'three/tsl';
+import { Camera, DepthTexture, Layers, Matrix4, Node, NodeUpdateType, Plane, RenderTarget, TextureNode, Vector2, Vector3, Vector4, type Material, type NodeBuilder, type NodeFrame, type Object3D, type Renderer, type Scene, type Texture } from 'three/webgpu';
+import { texture, uniform, viewportUV } from 'three/tsl';
 import { applyObliqueNearPlane, obliqueClipFits, reflectCamera, waterClipPlane } from '../mirrorCamera.js';
 import { ReflectionProxies } from '../passes/ReflectionProxies.js';
 import { GridStandIns } from '../passes/GridStandIns.js';
@@ -33,6 +33,8 @@ export interface MirroredSurface {
   readonly layers: Layers;
   /** Whether users' large plane grids are drawn by coarser copies (GridStandIns). */
   readonly thinGrids: boolean;
+  /** Whether the image keeps the depth of what it drew (from below, the absorption's path to it). */
+  readonly keepsDepth: boolean;
   /** The surfaces the image must serve (its own, and coplanar waters sharing it): corners and ripples' reach, this frame. */
   reflected(scene: Scene, camera: Camera): ReflectedSurface | readonly ReflectedSurface[];
   /** Hides, until showInPlane(), the other waters in its plane (none shows in its passes). */
@@ -69,6 +71,8 @@ class MirrorPassNode extends Node {
   /** Coarser copies of users' plane grids (WaterSystem's reflectionGrids). */
   readonly grids = new GridStandIns();
   private readonly ignores = (object: Object3D): boolean => this.surface.ignores(object);
+  /** Each target's depth unprojection, kept with its image ('onChange' samples an image drawn frames ago); held weakly. */
+  private readonly unprojects = new WeakMap<RenderTarget, Matrix4>();
 
   constructor(private readonly output: MirrorReflectionNode, private readonly surface: MirroredSurface) {
     super('void');
@@ -95,15 +99,14 @@ class MirrorPassNode extends Node {
     const region = this.region.set(0, 0, width, height);
     if (this.output.tightFrustum) reflectionRegion(camera, this.surface.reflected(scene, camera), _viewProjection, width, height, region);
     const kept = this.perCamera.targetOf(camera);
-    if (kept) this.output.value = kept.texture;
+    if (kept) this.output.show(kept, this.unprojects.get(kept));
     const wanted = this.surface.wanted(frame, cameraInFront, region);
     if (wanted !== true) {
-      // a coplanar water's image of this render, or this one's kept
-      if (wanted !== false) this.output.value = wanted;
+      // a coplanar water's image of this render (with no depth of its own here), or this one's kept
+      if (wanted !== false) this.output.show(wanted, undefined);
       return undefined;
     }
-    const target = this.perCamera.makeTarget(camera, width, height);
-    this.output.value = target.texture;
+    const target = this.perCamera.makeTarget(camera, width, height, this.surface.keepsDepth);
     if (target.width !== width || target.height !== height) target.setSize(width, height);
 
     mirror.layers.mask &= this.surface.layers.mask;
@@ -112,6 +115,12 @@ class MirrorPassNode extends Node {
     // then the objects wholly beyond the plane are left out here, and the rest drawn whole
     const oblique = obliqueClipFits(camera, plane);
     if (oblique) applyObliqueNearPlane(mirror, this.clip);
+    // the depth's normalised device coordinates → world, through the whole view's projection (the
+    // narrowed window below draws the same texels)
+    let unproject = this.unprojects.get(target);
+    if (!unproject) this.unprojects.set(target, (unproject = new Matrix4()));
+    unproject.multiplyMatrices(mirror.projectionMatrix, mirror.matrixWorldInverse).invert();
+    this.output.show(target, unproject);
     const whole = region.x === 0 && region.y === 0 && region.z === width && region.w === height;
     if (!whole) {
       narrowProjection(mirror, region, width, height);
@@ -161,6 +170,16 @@ export class MirrorReflectionNode extends TextureNode {
   private readonly pass: MirrorPassNode;
   /** What it samples before its first pass has drawn. */
   private readonly placeholder: RenderTarget;
+  private readonly placeholderDepth = new DepthTexture(1, 1);
+  /**
+   * The depth of what the image shows (where the surface keeps it: keepsDepth), as a texture node
+   * whose sample(uv) may be taken more than once; the inverse of the mirror's projection × view it
+   * was drawn with (oblique where it was): normalised device coordinates → world; and 1 where the
+   * image sampled this render has that depth.
+   */
+  readonly drawnDepth: TextureNode;
+  readonly depthUnproject: { value: Matrix4 };
+  readonly depthBound: { value: number };
 
   constructor(surface: MirroredSurface) {
     const placeholder = new RenderTarget(1, 1);
@@ -168,12 +187,29 @@ export class MirrorReflectionNode extends TextureNode {
     // of the view (its part of a split screen, or of an app's target)
     super(placeholder.texture, viewportUV.flipX());
     this.placeholder = placeholder;
+    this.drawnDepth = texture(this.placeholderDepth) as unknown as TextureNode;
+    this.depthUnproject = uniform(new Matrix4()) as unknown as { value: Matrix4 };
+    this.depthBound = uniform(0) as unknown as { value: number };
     this.pass = new MirrorPassNode(this, surface);
+  }
+
+  /** Samples this image: a pass's target (its depth too, with the unprojection it was drawn with) or a coplanar water's texture. */
+  show(image: RenderTarget | Texture, unproject: Matrix4 | undefined): void {
+    const target = (image as RenderTarget).isRenderTarget ? (image as RenderTarget) : null;
+    this.value = target ? target.texture : (image as Texture);
+    const depth = target?.depthTexture && unproject ? target.depthTexture : null;
+    this.drawnDepth.value = depth ?? this.placeholderDepth;
+    this.depthBound.value = depth ? 1 : 0;
+    if (depth) this.depthUnproject.value.copy(unproject!);
   }
 
   /** A pass's target is given up: sample the placeholder if it was this one's image. */
   released(target: RenderTarget): void {
     if (this.value === target.texture) this.value = this.placeholder.texture;
+    if (this.drawnDepth.value === target.depthTexture) {
+      this.drawnDepth.value = this.placeholderDepth;
+      this.depthBound.value = 0;
+    }
   }
 
   /** Frees the coarser copies of users' plane grids it has made (reflectionGrids turned off); the next pass makes what it needs. */
@@ -194,6 +230,7 @@ export class MirrorReflectionNode extends TextureNode {
   override dispose(): void {
     this.pass.dispose();
     this.placeholder.dispose();
+    this.placeholderDepth.dispose();
     super.dispose();
   }
 }

@@ -4,7 +4,7 @@
 // only the plumbing water.frag.glsl does for WebGLRenderer: uniforms in, the two lookups, the
 // composite out.
 import { Color, DepthTexture, DoubleSide, Matrix3, Matrix4, MeshBasicNodeMaterial, Vector2, Vector3 } from 'three/webgpu';
-import { abs, cameraProjectionMatrix, cameraViewMatrix, distance, dot, float, floor, fract, fwidth, length, mat3, max, min, mix, smoothstep, normalize, reflect, refract, screenSize, screenUV, select, uniform, varying, vec2, vec3, vec4, viewport, viewportDepthTexture, viewportTexture, viewportUV, modelWorldMatrix, positionLocal } from 'three/tsl';
+import { abs, cameraProjectionMatrix, cameraViewMatrix, distance, dot, float, floor, fract, fwidth, length, mat3, max, min, mix, smoothstep, normalize, reflect, refract, screenSize, screenUV, select, uniform, varying, vec2, vec3, vec4, viewport, viewportDepthTexture, viewportTexture, viewportUV, modelWorldMatrix, positionLocal, positionWorld } from 'three/tsl';
 import type { WaterEnvironment } from '../WaterEnvironment.js';
 import type { FresnelMode, WaterMaterialOptions } from '../WaterMaterial.js';
 import { checkChoice, checkNumber } from '../options.js';
@@ -92,6 +92,14 @@ export interface ReflectionSampler {
   readonly uvNode: unknown;
   /** A texture node of the image at `uv` (`below`: the camera is under the water, a TSL bool). */
   sample(uv: unknown, below: unknown): unknown;
+  /**
+   * Where the image keeps its depth (Shoal's mirror, for the absorption from below): a node of it
+   * at `uv`, the inverse of the projection × view it was drawn with (normalised device
+   * coordinates → world), and a uniform that is 1 where this render's image has it.
+   */
+  depthAt?(uv: unknown): unknown;
+  readonly depthUnproject?: unknown;
+  readonly depthBound?: unknown;
 }
 
 type NodeValue = any;
@@ -514,8 +522,18 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
     let reflected: NodeValue = sky;
     if (this.reflectionSampler) {
       const sampler = this.reflectionSampler;
-      const mirrored = sampler.sample(n.shoal_edgeSafeUV!(sampler.uvNode, offset, u.reflectionTexel, margin), below) as NodeValue;
-      reflected = select(u.reflectionSource.greaterThan(0.5), mirrored.rgb, sky);
+      const mirrorUV = n.shoal_edgeSafeUV!(sampler.uvNode, offset, u.reflectionTexel, margin);
+      const mirrored = sampler.sample(mirrorUV, below) as NodeValue;
+      let fromMirror: NodeValue = mirrored.rgb;
+      if (this.absorbing && sampler.depthAt) {
+        // From below (water.frag.glsl): what the mirror shows crossed the water to the surface over
+        // its own distance (its depth, unprojected); where it shows nothing, deep water for ever
+        const depth = (sampler.depthAt(mirrorUV) as NodeValue).x;
+        const met = n.shoal_viewFromDepth!(down(mirrorUV), depth, u.behindNdcFromDepth, sampler.depthUnproject);
+        const absorbed = n.shoal_waterAbsorbed!(fromMirror, u.waterColor, n.shoal_waterTransmittance!(u.absorption, distance(met, positionWorld), 0));
+        fromMirror = select(below.and((sampler.depthBound as NodeValue).greaterThan(0.5)), select(depth.lessThan(1), absorbed, u.waterColor), fromMirror);
+      }
+      reflected = select(u.reflectionSource.greaterThan(0.5), fromMirror, sky);
     }
     if (this.screenSpace) {
       const depth = opaqueDepth();

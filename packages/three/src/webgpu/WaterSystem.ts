@@ -156,7 +156,7 @@ export class WaterSystem extends Object3D implements CoplanarWater {
       this.material.setReflection({ uvNode: mirror.uvNode, sample: (uv) => {
         mirror.uvNode = uv as never;
         return mirror;
-      } });
+      }, depthAt: (uv) => mirror.drawnDepth.sample(uv as never), depthUnproject: mirror.depthUnproject, depthBound: mirror.depthBound });
     } else {
       this.mirror = null;
       // each with a placeholder image of its own: three binds texture nodes by their texture, and the
@@ -497,6 +497,9 @@ export class WaterSystem extends Object3D implements CoplanarWater {
       layers: this.mirrorLayers,
       get thinGrids() {
         return water.thinGrids;
+      },
+      get keepsDepth() {
+        return water.material.absorbs;
       },
       reflected: (scene, camera) => coplanarWaters.servedSurfaces(this, scene, camera, this.served),
       ignores: (object) => this.query.ignores(object),

@@ -21,6 +21,7 @@ uniform int ripple_octaves : hint_range(1, 6) = 3;
 #include "res://addons/shoal/surface.gdshaderinc"
 #include "res://addons/shoal/water.gdshaderinc"
 #include "res://addons/shoal/scene_depth.gdshaderinc"
+#include "res://addons/shoal/mirror_reach.gdshaderinc"
 
 group_uniforms ripples;
 uniform float ripple_scale : hint_range(0.01, 4.0, 0.01) = 0.35;
@@ -66,6 +67,10 @@ uniform bool reflection_flip_x = true;
 // Where the mirror camera's projection is known (ShoalWater sets it): the texture is sampled where
 // that camera sees this point, whatever its orientation, instead of at the screen position.
 uniform bool reflection_projected = false;
+// The mirror's alpha holds how far what it shows lies from the surface (mirror_reach.gdshader;
+// ShoalWater sets it while the eye is under an absorbing water): from below, that light crossed
+// the water on its way to the surface too.
+uniform bool mirror_reach_stored = false;
 uniform mat4 reflection_view_projection;
 uniform vec3 sky_horizon : source_color = vec3(0.7372549, 0.827451, 0.9019608);
 uniform vec3 sky_zenith : source_color = vec3(0.2470588, 0.4352941, 0.6901961);
@@ -141,7 +146,15 @@ void fragment() {
       vec4 clip = reflection_view_projection * vec4(v_world, 1.0);
       uv = vec2(0.5, 0.5) + vec2(0.5, -0.5) * clip.xy / clip.w;
     }
-    reflected = shoal_godotLinear(texture(reflection_texture, shoal_edgeSafeUV(uv, offset, texel, margin)).rgb, encoded);
+    vec4 mirrored = texture(reflection_texture, shoal_edgeSafeUV(uv, offset, texel, margin));
+    reflected = shoal_godotLinear(mirrored.rgb, encoded);
+    // From below the mirror shows the water's side of the plane: absorbed over its own distance to
+    // the surface; where it shows nothing, deep water for ever (as three.js's, and the reference)
+    if (below && mirror_reach_stored) {
+      float reach = shoal_mirrorReachRead(mirrored.a);
+      vec3 deep = shoal_godotLinear(water_color, encoded);
+      reflected = reach < 0.0 ? deep : shoal_waterAbsorbed(reflected, deep, shoal_waterTransmittance(absorption, reach, 0.0));
+    }
   } else {
     reflected = shoal_godotSky(shoal_waterReflectedRay(facing, to_eye, plane_normal, below), encoded);
   }
