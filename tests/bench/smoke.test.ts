@@ -97,9 +97,10 @@ it('bench --underwater-view-only writes the underwater view\'s rows: the view dr
   expect(record.rows.map((r: { underwater: boolean }) => r.underwater)).toEqual([false, false, true]);
   const [, inAir, seen] = record.rows as Array<{ score: { frame: { deltaE: number } }; ratioToFloor: number }>;
   for (const r of record.rows) expect(Number.isFinite(r.ratioToFloor) && r.ratioToFloor > 0).toBe(true);
-  // measured at 64², quick: 0.72 ΔE00 with the view, 20.4 as if in air (the images are
+  // measured at 64², quick: 0.44 ΔE00 with the view (0.72 before the mirrored bed at the top of
+  // the view was absorbed over its own path too), 20.1 as if in air (the images are
   // deterministic; only the costs vary between runs)
-  expect(seen!.score.frame.deltaE).toBeLessThan(1.5);
+  expect(seen!.score.frame.deltaE).toBeLessThan(1.0);
   expect(inAir!.score.frame.deltaE).toBeGreaterThan(10 * 1.5);
   expect(record).toMatchObject({ quick: true, rounds: 5, warmup: 2, referenceName: 'absorption-bank-from-below' });
   expect(readFileSync(join(out, 'underwater-view.md'), 'utf8')).toMatch(/the bed as if in air.*--quick: a smoke check/s);
