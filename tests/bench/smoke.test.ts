@@ -105,3 +105,23 @@ it('bench --underwater-view-only writes the underwater view\'s rows: the view dr
   expect(record).toMatchObject({ quick: true, rounds: 5, warmup: 2, referenceName: 'absorption-bank-from-below' });
   expect(readFileSync(join(out, 'underwater-view.md'), 'utf8')).toMatch(/the bed as if in air.*--quick: a smoke check/s);
 }, 300_000);
+
+// `--caustics-close-only` (issue 17's caustics up close, its rows alone), on the quick reference:
+// over the clear lake's shallows the water is far nearer the reference than the lake without
+// water, and the caustics' frame is not the evenly lit one's
+it("bench --caustics-close-only writes the close caustics' rows against the reference whose bed the ripples light", () => {
+  const out = mkdtempSync(join(tmpdir(), 'shoal-bench-caustics-'));
+  const printed = execFileSync(process.execPath, ['packages/bench/dist/cli.js', '--quick', '--caustics-close-only', '--out', out, '--size', '64'], { encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] });
+  expect(printed).toMatch(/bench: reference caustics-close (converged|NOT converged)/);
+  const record = JSON.parse(readFileSync(join(out, 'caustics-close.json'), 'utf8'));
+  expect(record.rows.map((r: { name: string }) => r.name)).toEqual(['floor (no water)', 'clear lake, bed evenly lit', 'clear lake, caustics']);
+  const [floor, even, lit] = record.rows as Array<{ score: { frame: { deltaE: number } }; ratioToFloor: number }>;
+  for (const r of record.rows) expect(Number.isFinite(r.ratioToFloor) && r.ratioToFloor > 0).toBe(true);
+  // measured at 64², quick: the floor 19.8 ΔE00, the evenly lit bed 4.09, the caustics 4.04
+  expect(floor!.score.frame.deltaE).toBeGreaterThan(15);
+  expect(even!.score.frame.deltaE).toBeLessThan(6);
+  expect(lit!.score.frame.deltaE).toBeLessThan(6);
+  expect(Math.abs(even!.score.frame.deltaE - lit!.score.frame.deltaE)).toBeGreaterThan(0.01);
+  expect(record).toMatchObject({ quick: true, rounds: 5, warmup: 2, referenceName: 'caustics-close' });
+  expect(readFileSync(join(out, 'caustics-close.md'), 'utf8')).toMatch(/evenly lit bed.*--quick: a smoke check/s);
+}, 300_000);

@@ -5,8 +5,10 @@
 // through Chromium where it is installed) and a markdown table — its own outputs only.
 // npm run bench -- --promote [--from docs/bench/results.json]: turns a full run's results into
 // @shoal/three's quality profiles (see promote.ts), and measures nothing.
-// npm run bench -- --user-scene-only | --underwater-view-only: that part alone (user-scene.md;
-// underwater-view.md: the underwater view's cost and error under the absorbing water, issue 17).
+// npm run bench -- --user-scene-only | --underwater-view-only | --caustics-close-only: that part
+// alone (user-scene.md; underwater-view.md: the underwater view's cost and error under the
+// absorbing water, issue 17; caustics-close.md: the caustics up close against the light's own
+// focusing, issue 17).
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { parseArgs } from 'node:util';
@@ -15,9 +17,11 @@ import { createLakeScene, type WaterSystemOptions } from '@shoal/three';
 import { markPareto, speedAccuracySVG, type ChartPoint } from './chart.js';
 import { encodeSRGB, renderConverged, type ConvergedImage } from '@shoal/reference';
 import { ImageScorer, type ImageScore } from './metrics/ImageScorer.js';
-import { BANK_FROM_BELOW, BENCH_VIEWS, enterView, type BenchView } from './views.js';
+import { BANK_FROM_BELOW, BENCH_VIEWS, CAUSTICS_CLOSE, enterView, type BenchView } from './views.js';
 import { measureUnderwaterView } from './underwaterView.js';
 import { underwaterViewMarkdown, writeUnderwaterView } from './underwaterViewReport.js';
+import { measureCloseCaustics } from './closeCaustics.js';
+import { closeCausticsMarkdown, writeCloseCaustics } from './closeCausticsReport.js';
 import { ABSORPTION_CONFIG, CAUSTICS_CONFIG, CLEAR_CAUSTICS_CONFIG, build, configurations } from './scenes.js';
 import { createViewTarget } from './viewTarget.js';
 import { referenceSceneFromLake } from './referenceScene.js';
@@ -28,7 +32,7 @@ import { runUserSweep, type UserSweep } from './userSweep.js';
 import { runWebGPUSweep, runWebGPUUserSweep, type WebGPUUserSweep } from './webgpuSweep.js';
 import { userSceneMarkdown } from './userSceneReport.js';
 
-const { values } = parseArgs({ options: { quick: { type: 'boolean', default: false }, out: { type: 'string', default: 'docs/bench' }, size: { type: 'string' }, promote: { type: 'boolean', default: false }, from: { type: 'string', default: 'docs/bench/results.json' }, 'cache-dir': { type: 'string', default: 'node_modules/.cache/shoal-bench' }, 'user-scene-only': { type: 'boolean', default: false }, 'underwater-view-only': { type: 'boolean', default: false } } });
+const { values } = parseArgs({ options: { quick: { type: 'boolean', default: false }, out: { type: 'string', default: 'docs/bench' }, size: { type: 'string' }, promote: { type: 'boolean', default: false }, from: { type: 'string', default: 'docs/bench/results.json' }, 'cache-dir': { type: 'string', default: 'node_modules/.cache/shoal-bench' }, 'user-scene-only': { type: 'boolean', default: false }, 'underwater-view-only': { type: 'boolean', default: false }, 'caustics-close-only': { type: 'boolean', default: false } } });
 if (values.promote) {
   const written = promote(values.from!, 'packages/three/src/qualityProfiles.generated.ts');
   console.log(`bench: promoted the profiles of ${values.from} to ${written}`);
@@ -126,6 +130,24 @@ async function underwaterViewOnly(): Promise<void> {
   writeUnderwaterView(out, { generated: new Date().toISOString(), quick, size, ...UNDERWATER_ROUNDS, device, view: BANK_FROM_BELOW, referenceName: UNDERWATER_REFERENCE, reference: reference.image.residual, rows });
   for (const r of rows) console.log(`  underwater view: ${r.name.padEnd(32)} ΔE00 ${r.score.frame.deltaE.toFixed(2)}  ${r.ratioToFloor.toFixed(2)}×`);
 }
+// --caustics-close-only: the close caustics' reference and rows alone (the full run has them too)
+const CLOSE_CAUSTICS_REFERENCE = 'caustics-close';
+const CLOSE_CAUSTICS_ROUNDS = UNDERWATER_ROUNDS;
+const clearLakeConfigs = () => ({ evenlyLit: configurations(false).find((c) => c.name === ABSORPTION_CONFIG)!, withCaustics: configurations(false).find((c) => c.name === CLEAR_CAUSTICS_CONFIG)! });
+async function closeCausticsOnly(): Promise<void> {
+  const { evenlyLit, withCaustics } = clearLakeConfigs();
+  const reference = await traceReference(CLOSE_CAUSTICS_REFERENCE, CAUSTICS_CLOSE, withCaustics.water ?? {}, withCaustics.caustics);
+  const kit = createHeadlessRenderer({ width: size, height: size });
+  const rows = measureCloseCaustics({ kit, evenlyLit, withCaustics, scorer: reference.scorer, time, ...CLOSE_CAUSTICS_ROUNDS });
+  const device = deviceRecord(kit);
+  kit.dispose();
+  writeCloseCaustics(out, { generated: new Date().toISOString(), quick, size, ...CLOSE_CAUSTICS_ROUNDS, device, view: CAUSTICS_CLOSE, referenceName: CLOSE_CAUSTICS_REFERENCE, reference: reference.image.residual, rows });
+  for (const r of rows) console.log(`  caustics close: ${r.name.padEnd(32)} ΔE00 ${r.score.frame.deltaE.toFixed(2)}  ${r.ratioToFloor.toFixed(2)}×`);
+}
+if (values['caustics-close-only']) {
+  await closeCausticsOnly();
+  process.exit(0);
+}
 if (values['underwater-view-only']) {
   await underwaterViewOnly();
   process.exit(0);
@@ -144,6 +166,8 @@ const causticReference = quick ? null : await traceReference('caustics', BENCH_V
 // and under the clear lake's absorbing water, where the bed shows
 const clearCausticConfig = configurations(false).find((c) => c.name === CLEAR_CAUSTICS_CONFIG)!;
 const clearCausticReference = quick ? null : await traceReference('caustics-clear-lake', BENCH_VIEWS[0]!, clearCausticConfig.water ?? {}, clearCausticConfig.caustics);
+// and up close over the shallows, where a pixel is far finer than the pattern
+const closeCausticReference = quick ? null : await traceReference(CLOSE_CAUSTICS_REFERENCE, CAUSTICS_CLOSE, clearCausticConfig.water ?? {}, clearCausticConfig.caustics);
 
 // 2. The sweep, scored in every view.
 const kit = createHeadlessRenderer({ width: size, height: size });
@@ -172,6 +196,7 @@ const againstAbsorbed = scoreAgainst(absorbedReference, ['Shoal default', ABSORP
 const againstCaustics = scoreAgainst(causticReference, ['Shoal default', CAUSTICS_CONFIG]);
 const againstClearCaustics = scoreAgainst(clearCausticReference, [ABSORPTION_CONFIG, CLEAR_CAUSTICS_CONFIG]);
 const underwaterView = absorbedBelowReference ? measureUnderwaterView({ kit, absorbing, scorer: absorbedBelowReference.scorer, time, ...UNDERWATER_ROUNDS }) : null;
+const closeCaustics = closeCausticReference ? measureCloseCaustics({ kit, ...clearLakeConfigs(), scorer: closeCausticReference.scorer, time, ...CLOSE_CAUSTICS_ROUNDS }) : null;
 const user = await userScene(kit);
 kit.dispose();
 
@@ -241,8 +266,10 @@ function chromiumLakeGoals(sweep: BrowserSweep | null) {
 const UNDERWATER_BOUND =
   "The underwater view is held to the same bound as the views from above, since the water draws every part of the model it shows: every ray meets the surface first (the water is the whole frame), and what it shows there is Snell's window (the refraction looked up along the bent ray, exact for the sky, off by parallax for near objects) and, past the critical angle of 48.6°, the lake bed's total reflection. The reference's residual there (0.17/255) is the smallest of the five views, so a looser bound would excuse error, not the reference's noise.";
 const referenceSummary = Object.fromEntries(references.map(({ view, image }) => [view.name, { residual: image.residual, seconds: image.seconds, cached: image.cached }]));
-const summary = { generated: new Date().toISOString(), quick, size, time, metric: 'whole-frame mean CIEDE2000, mean over the views', views: views.map((v) => v.name), references: referenceSummary, device, goals, results, pareto: points.filter((p) => p.pareto).map((p) => p.name), chromium: browserSweep, webgpu: webgpuSweep, userScene: { ...user.sweep, chromium: user.chromium, webgpu: user.webgpu }, absorption: absorbedReference && againstAbsorbed ? { reference: absorbedReference.image.residual, againstAbsorbingReference: againstAbsorbed } : null, underwaterView: absorbedBelowReference && underwaterView ? { view: BANK_FROM_BELOW, reference: absorbedBelowReference.image.residual, rows: underwaterView } : null, caustics: causticReference && againstCaustics ? { reference: causticReference.image.residual, againstCausticReference: againstCaustics, clearLake: clearCausticReference && againstClearCaustics ? { reference: clearCausticReference.image.residual, againstCausticReference: againstClearCaustics } : null } : null };
+const summary = { generated: new Date().toISOString(), quick, size, time, metric: 'whole-frame mean CIEDE2000, mean over the views', views: views.map((v) => v.name), references: referenceSummary, device, goals, results, pareto: points.filter((p) => p.pareto).map((p) => p.name), chromium: browserSweep, webgpu: webgpuSweep, userScene: { ...user.sweep, chromium: user.chromium, webgpu: user.webgpu }, absorption: absorbedReference && againstAbsorbed ? { reference: absorbedReference.image.residual, againstAbsorbingReference: againstAbsorbed } : null, underwaterView: absorbedBelowReference && underwaterView ? { view: BANK_FROM_BELOW, reference: absorbedBelowReference.image.residual, rows: underwaterView } : null, closeCaustics: closeCausticReference && closeCaustics ? { view: CAUSTICS_CLOSE, reference: closeCausticReference.image.residual, rows: closeCaustics } : null, caustics: causticReference && againstCaustics ? { reference: causticReference.image.residual, againstCausticReference: againstCaustics, clearLake: clearCausticReference && againstClearCaustics ? { reference: clearCausticReference.image.residual, againstCausticReference: againstClearCaustics } : null } : null };
 writeFileSync(join(out, 'results.json'), `${JSON.stringify(summary, null, 2)}\n`);
+const closeCausticsRecord = closeCaustics && closeCausticReference ? { generated: summary.generated, quick, size, ...CLOSE_CAUSTICS_ROUNDS, device, view: CAUSTICS_CLOSE, referenceName: CLOSE_CAUSTICS_REFERENCE, reference: closeCausticReference.image.residual, rows: closeCaustics } : null;
+if (closeCausticsRecord) writeCloseCaustics(out, closeCausticsRecord);
 if (underwaterView && absorbedBelowReference) writeUnderwaterView(out, { generated: summary.generated, quick, size, ...UNDERWATER_ROUNDS, device, view: BANK_FROM_BELOW, referenceName: UNDERWATER_REFERENCE, reference: absorbedBelowReference.image.residual, rows: underwaterView });
 const svg = speedAccuracySVG(points, `Shoal: speed against accuracy (${size}², ${String(device.glRenderer)} / ${String(device.cpu)})`);
 writeFileSync(join(out, 'speed-vs-accuracy.svg'), svg);
@@ -327,7 +354,7 @@ function causticsSection(): string[] {
   const cost = (clear ?? lit).ratioToFloor;
   const verdict = gain === null ? ''
     : gain <= -0.1 ? ` They take the water ${(-gain).toFixed(2)} ΔE00 further from the truth, for that cost: off by default.`
-    : gain < 0.1 ? ` They move the water's error by ${Math.abs(gain) < 0.005 ? '0.00' : Math.abs(gain).toFixed(2)} ΔE00, under a tenth of a just-noticeable difference, for that cost: off by default. (From this view, at this size, a pixel of the bed spans most of the pattern: the terrain filters the ripples to its pixel and the reference integrates over it, so both come near even light; a closer view, not yet in the bench, would judge the pattern itself.) The reference's map, under the lake's ripples over a flat bed 3.4 to 4.6 units deep (its deepest), is within 1.7% on average of one at half its cell over pixel-sized squares, 18% at worst where bright lines cross a square (tests/bench/caustic-map.test.ts).`
+    : gain < 0.1 ? ` They move the water's error by ${Math.abs(gain) < 0.005 ? '0.00' : Math.abs(gain).toFixed(2)} ΔE00, under a tenth of a just-noticeable difference, for that cost: off by default. (From this view, at this size, a pixel of the bed spans most of the pattern: the terrain filters the ripples to its pixel and the reference integrates over it, so both come near even light; up close, where a pixel is far finer than the pattern, the bench judges it in caustics-close.md.) The reference's map, under the lake's ripples over a flat bed 3.4 to 4.6 units deep (its deepest), is within 1.7% on average of one at half its cell over pixel-sized squares, 18% at worst where bright lines cross a square (tests/bench/caustic-map.test.ts).`
     : ` They bring the water ${gain.toFixed(2)} ΔE00 nearer the truth, at ${cost.toFixed(2)}× the floor${cost > 1.35 ? ", beyond the default's budget of 1.35×: off by default, a look to choose" : ': within the default\'s budget of 1.35×'}.`;
   return [
     '## Caustics',
@@ -430,6 +457,7 @@ const table = [
   ...accurateEndSection(),
   ...absorptionSection(),
   ...underwaterViewSection(),
+  ...(closeCausticsRecord ? closeCausticsMarkdown(closeCausticsRecord) : []),
   ...shorelineSection(),
   ...causticsSection(),
   '## Goals (reported, not asserted)',

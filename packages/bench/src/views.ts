@@ -46,3 +46,12 @@ export function enterView(lake: LakeScene, view: BenchView): () => void {
     uniforms.rippleStrength.value = saved.rippleStrength;
   };
 }
+
+/**
+ * Close over the clear lake's shallows, looking down at the bed about 2 units under the surface
+ * (issue 17's caustics): near enough that a pixel of the bed is a few centimetres, far finer than
+ * the pattern the ripples focus, so the metric judges the pattern itself (from the default view a
+ * pixel of the bed spans most of it). Not among BENCH_VIEWS: the caustics are judged in it against a
+ * reference of their own.
+ */
+export const CAUSTICS_CLOSE: BenchView = { name: 'caustics close', view: 'default', camera: { position: [6, 2.5, 9.5], target: [6, -2.1, 5.5] } };
