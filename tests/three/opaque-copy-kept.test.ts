@@ -35,14 +35,29 @@ function setup(options: WaterSystemOptions = {}) {
   camera.lookAt(0, -1, 0);
   camera.updateMatrixWorld();
   const view = new THREE.WebGLRenderTarget(SIZE, SIZE, { depthBuffer: true });
-  const frame = (): boolean => {
+  // the copies the GL context is asked for (colour: copyTexSubImage2D; with the depth, a blit)
+  const gl = kit.renderer.getContext() as WebGL2RenderingContext;
+  const originals = { copyTexSubImage2D: gl.copyTexSubImage2D, blitFramebuffer: gl.blitFramebuffer };
+  const copyColour = originals.copyTexSubImage2D.bind(gl);
+  const blit = originals.blitFramebuffer.bind(gl);
+  let copies = 0;
+  Object.assign(gl, {
+    copyTexSubImage2D: (...args: Parameters<WebGL2RenderingContext['copyTexSubImage2D']>) => { copies++; copyColour(...args); },
+    blitFramebuffer: (...args: Parameters<WebGL2RenderingContext['blitFramebuffer']>) => { copies++; blit(...args); },
+  });
+  /** Renders a frame from `eye`; whether it kept the copy, checked against the copies the context was asked for. */
+  const frame = (eye: THREE.Camera = camera): boolean => {
+    copies = 0;
     kit.renderer.setRenderTarget(view);
-    kit.renderer.render(scene, camera);
+    kit.renderer.render(scene, eye);
     kit.renderer.setRenderTarget(null);
-    return water.lastFrame.opaqueCopyKept;
+    const kept = water.lastFrame.opaqueCopyKept;
+    if (water.lastFrame.reusedOpaque || water.lastFrame.screenSpaceReflection) expect(copies === 0).toBe(kept);
+    return kept;
   };
   const image = () => kit.readPixels(view);
   const dispose = () => {
+    Object.assign(gl, originals);
     water.dispose();
     for (const mesh of [bed, above, under]) {
       mesh.geometry.dispose();
@@ -91,7 +106,8 @@ describe("reflectionUpdate 'onChange' keeps the opaque pass's copy", () => {
       water.invalidate();
       expect(frame()).toBe(false);
       expect(frame()).toBe(true);
-      // a renderer that does not clear holds what earlier renders left: copied every frame
+      // a renderer that does not clear holds what earlier renders left: copied every frame, and
+      // once the clear is back, copied again (what was copied without it is not kept)
       kit.renderer.autoClear = false;
       try {
         expect(frame()).toBe(false);
@@ -99,6 +115,8 @@ describe("reflectionUpdate 'onChange' keeps the opaque pass's copy", () => {
       } finally {
         kit.renderer.autoClear = true;
       }
+      expect(frame()).toBe(false);
+      expect(frame()).toBe(true);
       water.reflectionUpdate = 'always';
       expect(frame()).toBe(false);
       expect(frame()).toBe(false);
@@ -129,6 +147,32 @@ describe("reflectionUpdate 'onChange' keeps the opaque pass's copy", () => {
       under.position.x += 1.5;
       frame();
       expect(maxDiff(kept, image())).toBeGreaterThan(20);
+    } finally {
+      dispose();
+    }
+  });
+
+  it("after a frame from a camera under the water, the still camera's is the one 'always' draws", () => {
+    // under the absorbing water, looking down at the bed: its underwater view copies the opaque
+    // pass into the same copy. (Here its surface is drawn too, so the view's signature differs
+    // next frame anyway; where it is not, WaterSystem forgets the kept view whenever the
+    // underwater view copies: that path is not reached here.)
+    const { water, frame, image, dispose } = setup({ absorption: [0.4, 0.15, 0.08], waterOpacity: 0 });
+    const below = new THREE.PerspectiveCamera(50, 1, 0.1, 200);
+    below.position.set(0, -1, 0);
+    below.lookAt(0, -5, 0.5);
+    below.updateMatrixWorld();
+    try {
+      frame();
+      expect(frame()).toBe(true);
+      kit.renderer.setRenderTarget(null);
+      frame(below);
+      expect(water.lastFrame.underwater).toBe(true);
+      expect(frame()).toBe(false);
+      const after = image();
+      water.reflectionUpdate = 'always';
+      frame();
+      expect(maxDiff(after, image())).toBe(0);
     } finally {
       dispose();
     }

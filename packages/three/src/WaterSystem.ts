@@ -398,6 +398,8 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
     if (!this.holdsEye(camera) || !WaterSystem.depthReadable(renderer) || !OpaqueCopy.canReuse(renderer, current)) return;
     renderer.getCurrentViewport(this.frameViewport);
     if (!this.opaqueCopy.copyWithDepth(renderer, current, this.frameViewport)) return;
+    // the copy now holds this view's image: one kept for another camera's view ('onChange') is gone
+    this.opaqueView.reset();
     this.underwaterCopyFor = renderer;
     const inputs = this.underwaterInputs;
     inputs.encoded = OpaqueCopy.isEncoded(renderer, current);
@@ -470,8 +472,9 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
   /** What a water must have alike to sample this one's reflection target (ReflectionSharer). */
   shareKey(): string {
     const r = this.reflection;
-    // (a traced water needs the pass's depth and its whole image: it shares only with another that traces)
-    return `${this.resolutionScale}|${r.clipMode}|${r.clipBias}|${r.layers.mask}|${r.tightFrustum}|${r.update}|${this.material.lookups}|${r.thinGrids}`;
+    // (a traced water needs the pass's depth and its whole image: it shares only with another that
+    // traces; an absorbing one needs the depth too, from below)
+    return `${this.resolutionScale}|${r.clipMode}|${r.clipBias}|${r.layers.mask}|${r.tightFrustum}|${r.update}|${this.material.lookups}|${r.thinGrids}|${this.material.absorbs}`;
   }
 
   /** Whether it is drawn in `scene`: in it, and visible with every ancestor (ReflectionSharer). */

@@ -42,8 +42,11 @@ export interface WaterSystemOptions extends WaterMaterialOptions {
    * re-renders it. On WebGLRenderer, 'onChange' also keeps the copy of the opaque pass ('reuse'
    * refraction, the screen-space reflection), not taking it again, while neither the view it was
    * taken of nor the renderer's settings for it changed; a renderer that does not clear before
-   * each render (autoClear off, as an EffectComposer's passes set it) copies every frame. (On
-   * WebGPURenderer that copy is three's own, taken every frame.)
+   * each render (autoClear off, as an EffectComposer's passes set it) copies every frame, as do
+   * an eye under the water, views that alternate (a split screen, XR) and a scene with another
+   * water whose clock runs; what the signature cannot see (see invalidate()) leaves the
+   * refraction, not only the reflection, as it was until then. (On WebGPURenderer that copy is
+   * three's own, taken every frame.)
    */
   reflectionUpdate?: ReflectionUpdate;
   /** The layers the reflection draws (with the camera's own): a THREE.Layers. Default: all. */

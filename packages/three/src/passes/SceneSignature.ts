@@ -12,7 +12,13 @@ type Drawable = Object3D & {
   isSprite?: boolean;
   color?: { r: number; g: number; b: number };
   intensity?: number;
+  angle?: number;
+  penumbra?: number;
+  distance?: number;
+  decay?: number;
 };
+type Rotation = { x: number; y: number; z: number };
+type Lit = Scene & { backgroundIntensity?: number; backgroundBlurriness?: number; backgroundRotation?: Rotation; environmentIntensity?: number; environmentRotation?: Rotation };
 type UniformValue = { elements?: ArrayLike<number>; x?: number; y?: number; z?: number; w?: number; r?: number; g?: number; b?: number; isTexture?: boolean };
 
 /**
@@ -20,11 +26,13 @@ type UniformValue = { elements?: ArrayLike<number>; x?: number; y?: number; z?: 
  * list of numbers, to tell whether a view needs rendering again ('onChange' reflections): the
  * camera's matrices and layers, the plane; for each visible object its id, world matrix, layers,
  * geometry (id, draw range, attribute versions: instances and morphs included), morph influences,
- * materials (id, version, their numeric, colour, vector and texture parameters, and a
- * ShaderMaterial's uniforms, so an animated uniform counts), lights' colours and intensities; the background,
- * environment and fog. Compared exactly, so no change is missed by a hash collision.
+ * materials (id, version, their numeric, colour, vector and texture parameters, clipping planes,
+ * and a ShaderMaterial's uniforms, so an animated uniform counts), shadow flags, lights' colours,
+ * intensities, cones and reaches; the background, environment (their intensities and rotations)
+ * and fog. Compared exactly, so no change is missed by a hash collision.
  * What it cannot see — a texture whose pixels change without a version bump, a shader reading a
- * uniform object shared from elsewhere — is what WaterSystem.invalidate() is for.
+ * uniform object shared from elsewhere, a BatchedMesh's own matrices, a light's shadow settings or
+ * a target object outside the scene — is what WaterSystem.invalidate() is for.
  */
 export class SceneSignature {
   private values = new Float64Array(1024);
@@ -54,6 +62,10 @@ export class SceneSignature {
     this.add(plane.normal.x); this.add(plane.normal.y); this.add(plane.normal.z); this.add(plane.constant);
     this.addBackground(scene.background as never);
     this.addBackground(scene.environment as never);
+    // (r163 has none of these: absent, they count as 0)
+    const lit = scene as Lit;
+    this.add(lit.backgroundIntensity ?? 0); this.add(lit.backgroundBlurriness ?? 0); this.add(lit.environmentIntensity ?? 0);
+    for (const r of [lit.backgroundRotation, lit.environmentRotation]) { this.add(r?.x ?? 0); this.add(r?.y ?? 0); this.add(r?.z ?? 0); }
     const fog = scene.fog as (Scene['fog'] & { near?: number; far?: number; density?: number }) | null;
     if (fog) { this.add(fog.color.r); this.add(fog.color.g); this.add(fog.color.b); this.add(fog.near ?? fog.density ?? 0); this.add(fog.far ?? 0); }
     this.ignores = ignores;
@@ -77,10 +89,13 @@ export class SceneSignature {
 
   private addObject(object: Drawable): void {
     this.add(object.id); this.add(object.layers.mask); this.add(object.renderOrder);
+    this.add(object.castShadow ? 1 : 0); this.add(object.receiveShadow ? 1 : 0);
     this.addArray(object.matrixWorld.elements);
     if (object.isLight) {
       if (object.color) { this.add(object.color.r); this.add(object.color.g); this.add(object.color.b); }
       this.add(object.intensity ?? 0);
+      // a spot's cone, a point's or spot's reach
+      this.add(object.angle ?? 0); this.add(object.penumbra ?? 0); this.add(object.distance ?? 0); this.add(object.decay ?? 0);
     }
     // geometry and materials only where three draws them (a group may hold a material of its own, as WaterSystem does)
     if (!(object.isMesh || object.isPoints || object.isLine || object.isSprite)) return;
@@ -111,6 +126,8 @@ export class SceneSignature {
       const value = properties[key];
       if (key !== 'uniforms' && key !== 'userData' && (typeof value !== 'object' || value === null || (value as UniformValue).isTexture || (value as UniformValue).r !== undefined || (value as UniformValue).x !== undefined)) this.addValue(value);
     }
+    // its own clipping planes (an array, left out above)
+    for (const plane of material.clippingPlanes ?? []) { this.add(plane.normal.x); this.add(plane.normal.y); this.add(plane.normal.z); this.add(plane.constant); }
     const uniforms = (material as Material & { uniforms?: Record<string, { value: unknown }> }).uniforms;
     if (uniforms) for (const name in uniforms) this.addValue(uniforms[name]!.value);
   }

@@ -2,6 +2,14 @@ import { Color, type Camera, type Object3D, type Plane, type Scene, type Vector4
 import { SceneSignature } from './SceneSignature.js';
 
 const _clear = new Color();
+/** A number per renderer (one water may be drawn by two: each context holds its own images). */
+const rendererIds = new WeakMap<WebGLRenderer, number>();
+let nextRendererId = 0;
+const idOf = (renderer: WebGLRenderer): number => {
+  let id = rendererIds.get(renderer);
+  if (id === undefined) rendererIds.set(renderer, (id = nextRendererId++));
+  return id;
+};
 
 /**
  * Whether what a camera's render has drawn into the framebuffer, by the time the water draws, is
@@ -36,7 +44,10 @@ export class UnchangedView {
     const s = this.settings;
     const target = renderer.getRenderTarget();
     renderer.getClearColor(_clear);
-    s.push(target?.texture.id ?? -1, viewport.x, viewport.y, viewport.z, viewport.w);
+    // without the clear, the framebuffer holds what earlier renders left there, which no signature
+    // of this one sees (and a copy taken so stays unfit once the clear is back)
+    const cleared = renderer.autoClear && renderer.autoClearColor && renderer.autoClearDepth;
+    s.push(idOf(renderer), cleared, target?.texture.id ?? -1, viewport.x, viewport.y, viewport.z, viewport.w);
     s.push(_clear.r, _clear.g, _clear.b, renderer.getClearAlpha());
     s.push(renderer.toneMapping, renderer.toneMappingExposure, renderer.outputColorSpace, renderer.localClippingEnabled);
     s.push(renderer.shadowMap.enabled, renderer.shadowMap.type);
@@ -45,8 +56,6 @@ export class UnchangedView {
     s.push(override?.id ?? -1, override?.version ?? -1);
     const wasKnown = this.known;
     this.known = true;
-    // without the clear, the framebuffer holds what earlier renders left there, which no signature of this one sees
-    const cleared = renderer.autoClear && renderer.autoClearColor && renderer.autoClearDepth;
     if (sceneChanged || !wasKnown || !cleared || s.length !== this.previous.length) return true;
     for (let i = 0; i < s.length; i++) if (s[i] !== this.previous[i]) return true;
     return false;

@@ -100,13 +100,17 @@ class MirrorPassNode extends Node {
     if (this.output.tightFrustum) reflectionRegion(camera, this.surface.reflected(scene, camera), _viewProjection, width, height, region);
     const kept = this.perCamera.targetOf(camera);
     if (kept) this.output.show(kept, this.unprojects.get(kept));
-    const wanted = this.surface.wanted(frame, cameraInFront, region);
+    // the depth is kept where the shader can undo it (not a logarithmic or reversed buffer)
+    const keepsDepth = this.surface.keepsDepth && !renderer.logarithmicDepthBuffer && (renderer as Renderer & { reversedDepthBuffer?: boolean }).reversedDepthBuffer !== true;
+    let wanted = this.surface.wanted(frame, cameraInFront, region);
+    // an image kept without the depth now asked for ('onChange', absorption turned on) is drawn anew
+    if (wanted === false && keepsDepth && kept && !kept.depthTexture) wanted = true;
     if (wanted !== true) {
       // a coplanar water's image of this render (with no depth of its own here), or this one's kept
       if (wanted !== false) this.output.show(wanted, undefined);
       return undefined;
     }
-    const target = this.perCamera.makeTarget(camera, width, height, this.surface.keepsDepth);
+    const target = this.perCamera.makeTarget(camera, width, height, keepsDepth);
     if (target.width !== width || target.height !== height) target.setSize(width, height);
 
     mirror.layers.mask &= this.surface.layers.mask;

@@ -380,8 +380,10 @@ func _follow_mirror_reach(camera: Camera3D) -> void:
 	_mirror_reach.visible = on
 	_material.set_shader_parameter("mirror_reach_stored", on)
 	# the image keeps the alpha it is drawn with only when its background is transparent (the
-	# background reads as nothing there: deep water, as it is)
-	_viewport.transparent_bg = on
+	# background reads as nothing there: deep water, as it is); set only on a change (older 4.x
+	# releases make the render target anew on every set)
+	if _viewport.transparent_bg != on:
+		_viewport.transparent_bg = on
 	if not on:
 		return
 	_mirror_reach.layers = drawn_layers & -drawn_layers  # one layer the mirror draws
