@@ -65,7 +65,8 @@ export class SceneSignature {
     // (r163 has none of these: absent, they count as 0)
     const lit = scene as Lit;
     this.add(lit.backgroundIntensity ?? 0); this.add(lit.backgroundBlurriness ?? 0); this.add(lit.environmentIntensity ?? 0);
-    for (const r of [lit.backgroundRotation, lit.environmentRotation]) { this.add(r?.x ?? 0); this.add(r?.y ?? 0); this.add(r?.z ?? 0); }
+    this.addRotation(lit.backgroundRotation);
+    this.addRotation(lit.environmentRotation);
     const fog = scene.fog as (Scene['fog'] & { near?: number; far?: number; density?: number }) | null;
     if (fog) { this.add(fog.color.r); this.add(fog.color.g); this.add(fog.color.b); this.add(fog.near ?? fog.density ?? 0); this.add(fog.far ?? 0); }
     this.ignores = ignores;
@@ -127,7 +128,7 @@ export class SceneSignature {
       if (key !== 'uniforms' && key !== 'userData' && (typeof value !== 'object' || value === null || (value as UniformValue).isTexture || (value as UniformValue).r !== undefined || (value as UniformValue).x !== undefined)) this.addValue(value);
     }
     // its own clipping planes (an array, left out above)
-    for (const plane of material.clippingPlanes ?? []) { this.add(plane.normal.x); this.add(plane.normal.y); this.add(plane.normal.z); this.add(plane.constant); }
+    if (material.clippingPlanes) for (const plane of material.clippingPlanes) { this.add(plane.normal.x); this.add(plane.normal.y); this.add(plane.normal.z); this.add(plane.constant); }
     const uniforms = (material as Material & { uniforms?: Record<string, { value: unknown }> }).uniforms;
     if (uniforms) for (const name in uniforms) this.addValue(uniforms[name]!.value);
   }
@@ -153,6 +154,10 @@ export class SceneSignature {
 
   private addAttribute(attribute: BufferAttribute | InterleavedBufferAttribute): void {
     this.add((attribute as InterleavedBufferAttribute).isInterleavedBufferAttribute ? (attribute as InterleavedBufferAttribute).data.version : (attribute as BufferAttribute).version);
+  }
+
+  private addRotation(rotation: Rotation | undefined): void {
+    this.add(rotation?.x ?? 0); this.add(rotation?.y ?? 0); this.add(rotation?.z ?? 0);
   }
 
   private addArray(values: ArrayLike<number>): void {

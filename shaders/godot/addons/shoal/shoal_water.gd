@@ -256,32 +256,26 @@ func _ready() -> void:
 ## never culled, drawn before the water (both read the screen texture: the transparent pass, in
 ## render_priority order), on the water's layers (the mirror never draws it), hidden until needed.
 func _make_underwater() -> MeshInstance3D:
-	var quad := QuadMesh.new()
-	quad.size = Vector2(2.0, 2.0)
-	var material := ShaderMaterial.new()
-	material.shader = UNDERWATER_SHADER
-	material.render_priority = _material.render_priority - 1
-	var node := MeshInstance3D.new()
-	node.name = "ShoalUnderwater"
-	node.mesh = quad
-	node.material_override = material
-	node.cast_shadow = GeometryInstance3D.SHADOW_CASTING_SETTING_OFF
-	node.custom_aabb = AABB(Vector3(-1e6, -1e6, -1e6), Vector3(2e6, 2e6, 2e6))
-	node.visible = false
-	return node
+	return _make_screen_quad("ShoalUnderwater", UNDERWATER_SHADER, _material.render_priority - 1)
 
 
 ## The mirror reach's quad: clip space's whole square for the mirror's camera only (its vertex
 ## shader hides it from any other), never culled, drawn last in the mirror's transparent pass,
 ## hidden until needed.
 func _make_mirror_reach() -> MeshInstance3D:
+	return _make_screen_quad("ShoalMirrorReach", MIRROR_REACH_SHADER, Material.RENDER_PRIORITY_MAX)
+
+
+## A quad of side 2 whose shader places it over the whole view: never culled, casting no shadow,
+## hidden until needed.
+func _make_screen_quad(node_name: String, shader: Shader, priority: int) -> MeshInstance3D:
 	var quad := QuadMesh.new()
 	quad.size = Vector2(2.0, 2.0)
 	var material := ShaderMaterial.new()
-	material.shader = MIRROR_REACH_SHADER
-	material.render_priority = Material.RENDER_PRIORITY_MAX
+	material.shader = shader
+	material.render_priority = priority
 	var node := MeshInstance3D.new()
-	node.name = "ShoalMirrorReach"
+	node.name = node_name
 	node.mesh = quad
 	node.material_override = material
 	node.cast_shadow = GeometryInstance3D.SHADOW_CASTING_SETTING_OFF
