@@ -39,8 +39,10 @@ module.exports = {
   // GPU work on llvmpipe is slow on 2 cores; no test here measures time.
   testTimeout: 120000,
   // On 2 cores jest would run every suite in band, in one process, so headless-gl's native state
-  // (ANGLE over llvmpipe) lives through ~190 suites, and three suites that pass alone each failed
-  // once there with pixels gone wrong (shader-chunks, post-processing, caustics). A worker
-  // restarted once it holds this much keeps each suite's GL from what ran long before it.
-  workerIdleMemoryLimit: '300MB',
+  // (ANGLE over llvmpipe) lives through ~190 suites, and suites that pass alone each failed once
+  // there with pixels gone wrong (shader-chunks, post-processing, caustics, and on 2026-12-25 the
+  // ArrayCamera test of passes.test.ts with a 300MB limit). jest measures only a worker's JS heap,
+  // never that native memory, so a memory limit cannot see it: 0 restarts the worker after every
+  // suite, and each runs in a fresh process as it does alone (about 0.8 s a suite).
+  workerIdleMemoryLimit: 0,
 };
