@@ -65,7 +65,7 @@ function setup(options: WaterSystemOptions = {}) {
     }
     view.dispose();
   };
-  return { water, scene, camera, under, above, frame, image, dispose };
+  return { water, scene, camera, view, under, above, frame, image, dispose };
 }
 
 describe("reflectionUpdate 'onChange' keeps the opaque pass's copy", () => {
@@ -156,7 +156,7 @@ describe("reflectionUpdate 'onChange' keeps the opaque pass's copy", () => {
     // under the absorbing water, looking down at the bed: its underwater view copies the opaque
     // pass into the same copy. (Here its surface is drawn too, so the view's signature differs
     // next frame anyway; where it is not, WaterSystem forgets the kept view whenever the
-    // underwater view copies: that path is not reached here.)
+    // underwater view copies: the next test.)
     const { water, frame, image, dispose } = setup({ absorption: [0.4, 0.15, 0.08], waterOpacity: 0 });
     const below = new THREE.PerspectiveCamera(50, 1, 0.1, 200);
     below.position.set(0, -1, 0);
@@ -176,5 +176,44 @@ describe("reflectionUpdate 'onChange' keeps the opaque pass's copy", () => {
     } finally {
       dispose();
     }
+  });
+
+  it("after a frame under the water whose surface that camera does not draw, the still camera's is the one 'always' draws after the same frames", () => {
+    // a small water (its bounding sphere 2.1 units round its centre) seen from 2.5 units under it,
+    // looking straight down: the surface lies wholly behind the near plane and three culls it, so
+    // only the underwater view runs that frame, and its copy overwrites the one kept for the still
+    // camera. Without forgetting the kept view there, the still camera's next frame keeps that
+    // overwritten copy, its own view being unchanged (shown). Compared with 'always' after the
+    // same frames: on three 0.163 the frame after one drawn from below differs from the frames
+    // before it at two pixels, by 11 levels, with 'always' as well (not the kept copy's doing).
+    const below = new THREE.PerspectiveCamera(50, 1, 0.1, 200);
+    below.position.set(0.2, -2.5, 0.3);
+    below.lookAt(0.2, -6, 0.35);
+    below.updateMatrixWorld();
+    const afterBelow = (reflectionUpdate: 'onChange' | 'always') => {
+      const { water, scene, view, frame, image, dispose } = setup({ size: 3, absorption: [0.4, 0.15, 0.08], waterOpacity: 0, reflectionUpdate });
+      let surfaceDrawn = 0;
+      const onBefore = water.surface.onBeforeRender;
+      water.surface.onBeforeRender = function (...args) {
+        surfaceDrawn++;
+        onBefore.apply(this, args);
+      };
+      try {
+        frame();
+        expect(frame()).toBe(reflectionUpdate === 'onChange');
+        surfaceDrawn = 0;
+        // (drawn directly: the surface's own figures in lastFrame are its last drawn frame's)
+        kit.renderer.setRenderTarget(view);
+        kit.renderer.render(scene, below);
+        kit.renderer.setRenderTarget(null);
+        expect(water.lastFrame.underwater).toBe(true);
+        expect(surfaceDrawn).toBe(0);
+        expect(frame()).toBe(false);
+        return image();
+      } finally {
+        dispose();
+      }
+    };
+    expect(maxDiff(afterBelow('onChange'), afterBelow('always'))).toBe(0);
   });
 });
