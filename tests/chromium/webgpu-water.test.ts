@@ -9,7 +9,7 @@ import { join } from 'node:path';
 import * as THREE from 'three';
 import type { Browser } from 'playwright-core';
 import { launchChromium, serveFolder } from '../helpers/browser';
-import { ABSORPTION_TINT, ABSORPTION_VIEW, BELOW_FOV } from './pages/webgpu-water/views';
+import { ABSORPTION_TINT, ABSORPTION_VIEW, BELOW_FOV, BELOW_SLANT } from './pages/webgpu-water/views';
 import { shoreCamera, shoreRamp, shoreSteps } from '../helpers/shoreRamp';
 import { absorptionShoreMiss } from '../helpers/absorptionShore';
 import { channelDifference } from '../helpers/images';
@@ -219,6 +219,22 @@ it('on WebGPU, the terrain receives the shadow of an object over it, only where 
   expect(Math.abs(open2! - shade2!)).toBeLessThan(3);
 });
 
+/**
+ * On each water's own pixels (where it alone differs from the dry frame, and `other` alone does
+ * not), the largest difference of the shared frame from the lone one.
+ */
+function worstFromAlone(dry: WatersFrame, both: WatersFrame, alone: WatersFrame, other?: WatersFrame): { worst: number; pixels: number } {
+  let worst = 0;
+  let pixels = 0;
+  const differs = (frame: WatersFrame, k: number) => [0, 1, 2].some((c) => frame.pixels[k + c] !== dry.pixels[k + c]);
+  for (let k = 0; k < alone.pixels.length; k += 4) {
+    if (!differs(alone, k) || (other && differs(other, k))) continue;
+    pixels++;
+    for (let c = 0; c < 3; c++) worst = Math.max(worst, Math.abs(both.pixels[k + c]! - alone.pixels[k + c]!));
+  }
+  return { worst, pixels };
+}
+
 it('on WebGPU, coplanar waters share one mirror per render, and each looks as it does alone', () => {
   const { dry, both, leftAlone, rightAlone } = result.severalWaters as unknown as Record<string, WatersFrame>;
   // the frame and one mirror pass ('reuse' refraction copies the frame: no pass of its own)
@@ -227,16 +243,25 @@ it('on WebGPU, coplanar waters share one mirror per render, and each looks as it
   expect(both!.lastFrames[1]).toMatchObject({ reflection: true, reflectionDrawn: false, reflectionShared: true });
   expect(leftAlone!.renders).toBe(2);
   expect(rightAlone!.renders).toBe(2);
-  // on each water's own pixels (where it alone differs from the dry frame), the shared frame is the lone one
   for (const alone of [leftAlone!, rightAlone!]) {
-    let worst = 0;
-    let pixels = 0;
-    for (let k = 0; k < alone.pixels.length; k += 4) {
-      if (![0, 1, 2].some((c) => alone.pixels[k + c] !== dry!.pixels[k + c])) continue;
-      pixels++;
-      for (let c = 0; c < 3; c++) worst = Math.max(worst, Math.abs(both!.pixels[k + c]! - alone.pixels[k + c]!));
-    }
+    const { worst, pixels } = worstFromAlone(dry!, both!, alone);
     expect(pixels).toBeGreaterThan(500);
+    expect(worst).toBeLessThanOrEqual(1);
+  }
+});
+
+// From below, past the critical angle, each absorbing pool mirrors the bed absorbed over the
+// mirror's depth (issue 17): the pool sampling the other's mirror takes that depth with its image.
+// Before, the shared image came without it, and that pool's mirrored bed was absorbed over the
+// eye's path only (shown: the right pool's pixels 85 levels off their lone frame's).
+it('on WebGPU, absorbing coplanar waters seen from below share the mirror with its depth: each looks as it does alone', () => {
+  const { dry, both, leftAlone, rightAlone } = (result.severalWaters as unknown as { below: Record<string, WatersFrame> }).below;
+  expect(both!.lastFrames.map((f) => [f.reflectionDrawn, f.reflectionShared, f.absorbed, f.underwater])).toEqual([[true, false, true, true], [false, true, true, false]]);
+  // (the eye is under the left pool, whose underwater view absorbs all it sees directly: the
+  // whole frame differs from the dry one there, so the right pool's own pixels are left out)
+  for (const [alone, other] of [[leftAlone!, rightAlone!], [rightAlone!, undefined]] as const) {
+    const { worst, pixels } = worstFromAlone(dry!, both!, alone, other);
+    expect(pixels).toBeGreaterThan(2000);
     expect(worst).toBeLessThanOrEqual(1);
   }
 });
@@ -614,6 +639,18 @@ describe('Beer–Lambert absorption on WebGPURenderer (issue 17), against the la
     expect(worst).toBeLessThanOrEqual(1.5);
   });
 
+  // From below, the surface reflects the water's own side, where nothing stands (no mirror drawn):
+  // the clear water reflects the background there (white, as the transmitted sky), the absorbing
+  // one deep water (its colour, black here). So the absorbing pixel is the transmitted share,
+  // 1 − F(θ), of the sky dimmed over the eye's path, against the clear pixel's whole white.
+  /** The exact Fresnel reflectance of the surface seen from below at `cosWater`, the ray's cosine to the normal in the water (inside Snell's window). */
+  const reflectanceBelow = (cosWater: number): number => {
+    const cosAir = Math.sqrt(1 - 1.333 ** 2 * (1 - cosWater * cosWater));
+    const rs = (1.333 * cosWater - cosAir) / (1.333 * cosWater + cosAir);
+    const rp = (cosWater - 1.333 * cosAir) / (cosWater + 1.333 * cosAir);
+    return 0.5 * (rs * rs + rp * rp);
+  };
+
   it.each(BACKENDS)('%s: from below, all the surface shows is dimmed by exp(−σ L) over the eye\'s 3 units of water', (backend) => {
     const { below } = result.absorption.find((a) => a.backend === backend)!;
     expect([below.clear!.lastFrame.absorbed, below.absorbed!.lastFrame.absorbed]).toEqual([false, true]);
@@ -621,15 +658,15 @@ describe('Beer–Lambert absorption on WebGPURenderer (issue 17), against the la
     for (let c = 0; c < 3; c++) {
       const ratio = decode(below.absorbed!.pixels[k + c]!) / decode(below.clear!.pixels[k + c]!);
       // 8-bit sRGB: half a level is ≤ 1.5% of the dimmest (exp(−1.8) of the clear pixel) in linear light
-      expect(Math.abs(ratio / Math.exp(-3 * SIGMA[c]!) - 1)).toBeLessThan(0.03);
+      expect(Math.abs(ratio / ((1 - reflectanceBelow(1)) * Math.exp(-3 * SIGMA[c]!)) - 1)).toBeLessThan(0.03);
     }
   });
 
   // In perspective each pixel's ray meets the surface after its own slant path, 3 / cos θ: the
-  // sky through it is dimmed by exp(−σ · 3 / cos θ), the Fresnel share being the same with and
-  // without absorption. Measured within 1.1% over every pixel (8-bit rounding of the dimmest,
-  // bound 3% as the orthographic check's); the vertical 3 units for every ray fail it by 40% at the
-  // corners (shown).
+  // sky through it is dimmed by exp(−σ · 3 / cos θ), its transmitted share 1 − F(θ) (as above).
+  // Bound 3% as the orthographic check's (8-bit rounding of the dimmest); the vertical 3 units
+  // for every ray fail it by 40% at the corners (shown), and the reflected share taken as the
+  // sky's (as before deep water was reflected) by 5.9%.
   it.each(BACKENDS)('%s: from below in perspective, each pixel is dimmed by exp(−σ L) over its own slant path L to the surface', (backend) => {
     const { below } = result.absorption.find((a) => a.backend === backend)!;
     const [clear, absorbed] = [below['clear perspective']!.pixels, below['absorbed perspective']!.pixels];
@@ -641,17 +678,50 @@ describe('Beer–Lambert absorption on WebGPURenderer (issue 17), against the la
         // the ray through the pixel's centre (rows top-down), its length per unit of height
         const [u, v] = [((x + 0.5) / W * 2 - 1) * tanHalf, (1 - (y + 0.5) / W * 2) * tanHalf];
         const path = 3 * Math.sqrt(1 + u * u + v * v);
+        const transmitted = 1 - reflectanceBelow(3 / path);
         for (let c = 0; c < 3; c++) {
           const k = (y * W + x) * 4 + c;
           if (clear[k]! < 64) continue;
           const ratio = decode(absorbed[k]!) / decode(clear[k]!);
-          worst = Math.max(worst, Math.abs(ratio / Math.exp(-path * SIGMA[c]!) - 1));
+          worst = Math.max(worst, Math.abs(ratio / (transmitted * Math.exp(-path * SIGMA[c]!)) - 1));
           checked++;
         }
       }
     }
     expect(checked).toBeGreaterThan(0.9 * W * W * 3);
     expect(worst).toBeLessThan(0.03);
+  });
+
+  // Past the critical angle the surface seen from below mirrors the water's own side; with nothing
+  // there no mirror is drawn, and what it mirrors is deep water: the water's colour (black here),
+  // as the drawn mirror gives where it shows nothing. Before, the sky along the reflected ray (the
+  // white background, dimmed by the eye's path) was taken there: 144 levels and more off (shown).
+  it.each(BACKENDS)('%s: from below with nothing under the water, the surface past the critical angle mirrors deep water (no mirror drawn)', (backend) => {
+    const { below } = result.absorption.find((a) => a.backend === backend)!;
+    const slanted = below['absorbed slanted']!;
+    expect(slanted.lastFrame).toMatchObject({ reflection: false, absorbed: true });
+    const camera = new THREE.PerspectiveCamera(BELOW_FOV, 1, 0.1, 100);
+    const up = (BELOW_SLANT.elevation * Math.PI) / 180;
+    camera.position.set(0, -BELOW_SLANT.depth, 0);
+    camera.lookAt(0, -BELOW_SLANT.depth + Math.sin(up), -Math.cos(up));
+    camera.updateMatrixWorld();
+    const critical = Math.sqrt(1 - 1 / (1.333 * 1.333)); // the ray's cosine to the vertical where reflection becomes total
+    let mirrored = 0;
+    let worst = 0;
+    for (let y = 0; y < W; y++) {
+      for (let x = 0; x < W; x++) {
+        const d = new THREE.Vector3(((x + 0.5) / W) * 2 - 1, 1 - ((y + 0.5) / W) * 2, 0.5).unproject(camera).sub(camera.position).normalize();
+        // rays that meet the surface past the critical angle by a pixel's spread and more, inside
+        // the water's square (40 wide) by a unit
+        if (d.y <= 0 || d.y > critical - 0.04) continue;
+        const met = camera.position.clone().addScaledVector(d, BELOW_SLANT.depth / d.y);
+        if (Math.max(Math.abs(met.x), Math.abs(met.z)) > 19) continue;
+        for (let c = 0; c < 3; c++) worst = Math.max(worst, slanted.pixels[(y * W + x) * 4 + c]!);
+        mirrored++;
+      }
+    }
+    expect(mirrored).toBeGreaterThan(0.2 * W * W);
+    expect(worst).toBeLessThanOrEqual(1);
   });
 
   it.each(BACKENDS)('%s: the waters and the depth their refraction kept are freed', (backend) => {

@@ -158,7 +158,7 @@ describe.each(['reuse', 'separate'] as const)('Beer–Lambert absorption (WebGL,
 });
 
 describe('Beer–Lambert absorption seen from below', () => {
-  it('all the surface shows is dimmed by exp(−σ L) over the eye\'s distance L below it', () => {
+  it('all the surface shows is dimmed by exp(−σ L) over the eye\'s distance L below it, and it reflects deep water', () => {
     const frame = (absorption: number | readonly number[]) => {
       const scene = new THREE.Scene();
       scene.background = new THREE.Color(0xffffff); // the sky seen up through the surface
@@ -171,18 +171,25 @@ describe('Beer–Lambert absorption seen from below', () => {
       camera.updateMatrixWorld();
       const image = { data: floatFrame(kit, scene, camera, 2) };
       const lastFrame = { ...water.lastFrame };
+      const ior = water.material.uniforms.ior.value as number;
       water.dispose();
-      return { image, lastFrame };
+      return { image, lastFrame, ior };
     };
     const clear = frame(0);
     const absorbed = frame([...SIGMA]);
-    expect(absorbed.lastFrame.absorbed).toBe(true);
+    expect(absorbed.lastFrame).toMatchObject({ absorbed: true, reflection: false });
     const k = ((W >> 1) * W + (W >> 1)) * 4;
-    // a linear float target: the ratio of the two frames is the transmittance alone (no F, no sky);
-    // measured within 1.3e-7 of it on llvmpipe (float32), held to 2e-6
+    // Straight up, the surface reflects F₀ = ((n − 1)/(n + 1))² of the water's own side, where
+    // nothing stands (no mirror drawn): the clear water reflects the background there (white, as
+    // the sky it transmits), the absorbing one deep water (its colour, black). So the ratio of the
+    // two frames (linear float targets) is the transmitted share times the transmittance,
+    // (1 − F₀) exp(−σ·3); measured within 1.3e-7 of it on llvmpipe (float32), held to 2e-6. Taking
+    // the reflected share as the sky's, as before deep water was reflected, is 2% off (shown).
+    const f0 = ((absorbed.ior - 1) / (absorbed.ior + 1)) ** 2;
     for (let c = 0; c < 3; c++) {
       const ratio = absorbed.image.data[k + c]! / clear.image.data[k + c]!;
-      expect(Math.abs(ratio - Math.exp(-SIGMA[c]! * 3)) / Math.exp(-SIGMA[c]! * 3)).toBeLessThan(2e-6);
+      const expected = (1 - f0) * Math.exp(-SIGMA[c]! * 3);
+      expect(Math.abs(ratio - expected) / expected).toBeLessThan(2e-6);
     }
   });
 });

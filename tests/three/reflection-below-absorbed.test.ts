@@ -30,13 +30,14 @@ camera.position.set(0, -EYE_DEPTH, 0);
 camera.lookAt(0, -EYE_DEPTH + Math.tan((18 * Math.PI) / 180) * 10, -10);
 camera.updateMatrixWorld();
 
-function frame(absorption: readonly number[]) {
+/** The view from below, over the bed or (`withBed` false) over nothing at all. */
+function frame(absorption: readonly number[], { withBed = true, skipEmptyPasses = true } = {}) {
   const scene = new THREE.Scene();
   scene.background = new THREE.Color(0.3, 0.5, 0.9);
   const bed = new THREE.Mesh(new THREE.PlaneGeometry(2 * BED_HALF, 2 * BED_HALF).rotateX(-Math.PI / 2), new THREE.MeshBasicMaterial({ color: new THREE.Color().setRGB(...BED_COLOUR, THREE.LinearSRGBColorSpace) }));
   bed.position.y = -BED_DEPTH;
-  scene.add(bed);
-  const water = new WaterSystem({ size: 300, rippleStrength: 0, normalStrength: 0, specularStrength: 0, ior: IOR, waterColor: 0x10304a, resolutionScale: 1, absorption: absorption as never });
+  if (withBed) scene.add(bed);
+  const water = new WaterSystem({ size: 300, rippleStrength: 0, normalStrength: 0, specularStrength: 0, ior: IOR, waterColor: 0x10304a, resolutionScale: 1, absorption: absorption as never, skipEmptyPasses });
   scene.add(water);
   const image = floatFrame(kit, scene, camera, 2);
   const scatter = water.material.uniforms.waterColor.value.toArray() as number[];
@@ -45,6 +46,21 @@ function frame(absorption: readonly number[]) {
   bed.geometry.dispose();
   bed.material.dispose();
   return { image, scatter, lastFrame };
+}
+
+/** The largest channel difference from the water's colour over the pixels that look up past the critical angle. */
+function worstFromDeepWater(image: Float32Array | number[], scatter: number[]): { worst: number; count: number } {
+  let worst = 0;
+  let count = 0;
+  for (let row = 0; row < W; row++) {
+    for (let column = 0; column < W; column++) {
+      if (trace(column, row).kind === 'other') continue;
+      const k = (row * W + column) * 4;
+      for (let c = 0; c < 3; c++) worst = Math.max(worst, Math.abs(image[k + c]! - scatter[c]!));
+      count++;
+    }
+  }
+  return { worst, count };
 }
 
 type Seen = { kind: 'mirrored bed'; path: number } | { kind: 'deep water' } | { kind: 'other' };
@@ -92,5 +108,22 @@ describe('from below, the mirrored lake bed is absorbed over its own path as wel
     // target; an 8-bit level is 0.004). The mirror's image unabsorbed over its own path, as before,
     // is 0.42 off (shown).
     expect(worst).toBeLessThan(1e-3);
+  });
+
+  it('with nothing under the water the mirror is skipped, and every pixel past the critical angle is deep water, as the drawn mirror gives', () => {
+    // skipEmptyPasses (the default) draws no mirror: nothing stands on the eye's side of the plane.
+    // Before, the shading then took the sky along the reflected ray, which from below points down
+    // into the water (the background's blue here: 0.60 off; shown).
+    const skipped = frame([...SIGMA], { withBed: false });
+    expect(skipped.lastFrame).toMatchObject({ reflection: false, absorbed: true });
+    const drawn = frame([...SIGMA], { withBed: false, skipEmptyPasses: false });
+    expect(drawn.lastFrame).toMatchObject({ reflection: true, absorbed: true });
+    for (const { image, scatter } of [skipped, drawn]) {
+      const { worst, count } = worstFromDeepWater(image, scatter);
+      expect(count).toBeGreaterThan(500);
+      // deep water is the water's colour exactly (absorbed by itself on the way to the eye): a
+      // float target, so only float32 rounding
+      expect(worst).toBeLessThan(1e-3);
+    }
   });
 });

@@ -65,7 +65,10 @@ export interface WaterMaterialOptions {
    * WaterSystem on WebGLRenderer, an eye in the water (below its plane, within its square) sees
    * what it meets directly (the bed, the scene's opaque objects, the sky beside the water) through
    * the water too: the underwater pass absorbs each pixel over its line of sight below the plane
-   * (WaterSystem.lastFrame.underwater).
+   * (WaterSystem.lastFrame.underwater). Seen from below past the critical angle, the surface
+   * mirrors the water's own side: what the mirror shows is absorbed over its own distance to the
+   * surface, and where it shows nothing (or no mirror was drawn, nothing standing below the
+   * plane), the reflected ray runs on through deep water, and waterColor is what it meets.
    */
   absorption?: number | [number, number, number] | Vector3;
   /**

@@ -378,6 +378,11 @@ vec3 shoal_waterAt(vec2 q, float footprint, vec2 clock, vec3 planeNormal, vec3 s
     }
   } else {
     reflected = shoal_waterSky(shoal_waterReflectedRay(facing, toEye, planeNormal, below));
+#ifdef SHOAL_ABSORPTION
+    // no mirror drawn from below: nothing stands on the water's side of the plane, so every
+    // reflected ray runs on through deep water (as the drawn mirror shows where it holds nothing)
+    if (below) reflected = waterColor;
+#endif
   }
 
   // Nothing rendered beyond the surface: from above that is deep water (nothing transmitted);

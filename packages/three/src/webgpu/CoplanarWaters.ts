@@ -2,9 +2,10 @@
 // water shows in the passes of a water in its plane (each would mirror the other's surface), and
 // coplanar waters alike in what their reflection holds share one mirror per render: the first one
 // drawn renders it over all their screen regions, the others sample its image.
-import { Box3, Frustum, Matrix4, type Camera, type Object3D, type Plane, type Renderer, type Scene, type Texture } from 'three/webgpu';
+import { Box3, Frustum, Matrix4, type Camera, type Object3D, type Plane, type Renderer, type Scene } from 'three/webgpu';
 import { isCoplanar } from '../passes/ReflectionShare.js';
 import type { ReflectedSurface } from '../passes/visibleRegion.js';
+import type { DrawnMirror } from './MirrorReflectionNode.js';
 
 /** What a water offers the others in its plane. */
 export interface CoplanarWater {
@@ -27,7 +28,7 @@ interface Published {
   key: string;
   owner: WeakRef<CoplanarWater>;
   plane: Plane;
-  texture: Texture;
+  drawn: DrawnMirror;
 }
 
 const _frustum = new Frustum();
@@ -99,8 +100,8 @@ export class CoplanarWaters {
     return out;
   }
 
-  /** Notes the mirror `owner` just drew for `camera` (its image `texture`), for the others in its plane this render. */
-  publish(renderer: Renderer, owner: WeakRef<CoplanarWater>, camera: Camera, texture: Texture): void {
+  /** Notes the mirror `owner` just drew for `camera` (its target and depth), for the others in its plane this render. */
+  publish(renderer: Renderer, owner: WeakRef<CoplanarWater>, camera: Camera, drawn: DrawnMirror): void {
     const water = owner.deref();
     if (!water || water.shareKey() === '') return;
     let list = this.published.get(renderer);
@@ -108,11 +109,11 @@ export class CoplanarWaters {
     const calls = renderer.info.calls;
     // what was published before another render() is stale
     for (let i = list.length - 1; i >= 0; i--) if (list[i]!.calls !== calls || list[i]!.owner === owner) list.splice(i, 1);
-    list.push({ calls, camera: camera.id, key: water.shareKey(), owner, plane: water.worldPlane().clone(), texture });
+    list.push({ calls, camera: camera.id, key: water.shareKey(), owner, plane: water.worldPlane().clone(), drawn });
   }
 
-  /** The image a water alike in `water`'s plane drew for `camera` in this render, or null. */
-  find(renderer: Renderer, water: CoplanarWater, camera: Camera): Texture | null {
+  /** The mirror a water alike in `water`'s plane drew for `camera` in this render, or null. */
+  find(renderer: Renderer, water: CoplanarWater, camera: Camera): DrawnMirror | null {
     const list = this.published.get(renderer);
     if (!list) return null;
     const key = water.shareKey();
@@ -120,7 +121,7 @@ export class CoplanarWaters {
     const plane = water.worldPlane();
     for (const p of list) {
       const owner = p.owner.deref();
-      if (owner && owner !== water && this.members.has(p.owner) && p.calls === renderer.info.calls && p.camera === camera.id && p.key === key && isCoplanar(p.plane, plane)) return p.texture;
+      if (owner && owner !== water && this.members.has(p.owner) && p.calls === renderer.info.calls && p.camera === camera.id && p.key === key && isCoplanar(p.plane, plane)) return p.drawn;
     }
     return null;
   }

@@ -7,7 +7,7 @@
 // grids thinned (GridStandIns). A texture node (as
 // three's ReflectorNode is) sampled at the mirrored screen position, whose pass runs before each
 // render that draws the water.
-import { Camera, DepthTexture, Layers, Matrix4, Node, NodeUpdateType, Plane, RenderTarget, TextureNode, Vector2, Vector3, Vector4, type Material, type NodeBuilder, type NodeFrame, type Object3D, type Renderer, type Scene, type Texture } from 'three/webgpu';
+import { Camera, DepthTexture, Layers, Matrix4, Node, NodeUpdateType, Plane, RenderTarget, TextureNode, Vector2, Vector3, Vector4, type Material, type NodeBuilder, type NodeFrame, type Object3D, type Renderer, type Scene } from 'three/webgpu';
 import { texture, uniform, viewportUV } from 'three/tsl';
 import { applyObliqueNearPlane, obliqueClipFits, reflectCamera, waterClipPlane } from '../mirrorCamera.js';
 import { ReflectionProxies } from '../passes/ReflectionProxies.js';
@@ -44,12 +44,18 @@ export interface MirroredSurface {
   ignores(object: Object3D): boolean;
   /**
    * Whether this render draws the reflection anew (the pass policy, the update policy): `region`
-   * is the part of the target it would draw, for 'onChange' to compare. A texture: the image a
-   * coplanar water drew this render, to sample instead.
+   * is the part of the target it would draw, for 'onChange' to compare. A drawn mirror: the one a
+   * coplanar water drew this render, to sample instead (its depth too, where it kept one).
    */
-  wanted(frame: NodeFrame, cameraInFront: boolean, region: Vector4): boolean | Texture;
-  /** Told what each pass that drew did, for which camera, and the image it drew. */
-  reported(report: Readonly<MirrorPassReport>, renderer: Renderer, camera: Camera, image: Texture): void;
+  wanted(frame: NodeFrame, cameraInFront: boolean, region: Vector4): boolean | DrawnMirror;
+  /** Told what each pass that drew did, for which camera, and the mirror it drew. */
+  reported(report: Readonly<MirrorPassReport>, renderer: Renderer, camera: Camera, drawn: DrawnMirror): void;
+}
+
+/** A mirror a pass drew: its target (with its depth, where it kept one) and that depth's unprojection (normalised device coordinates → world). */
+export interface DrawnMirror {
+  readonly target: RenderTarget;
+  readonly unproject: Matrix4;
 }
 
 /** What the last pass did: drawn or not, its draw calls, the objects it left out itself, and the target's texels drawn. */
@@ -106,8 +112,8 @@ class MirrorPassNode extends Node {
     // an image kept without the depth now asked for ('onChange', absorption turned on) is drawn anew
     if (wanted === false && keepsDepth && kept && !kept.depthTexture) wanted = true;
     if (wanted !== true) {
-      // a coplanar water's image of this render (with no depth of its own here), or this one's kept
-      if (wanted !== false) this.output.show(wanted, undefined);
+      // a coplanar water's mirror of this render (its depth with it), or this one's kept
+      if (wanted !== false) this.output.show(wanted.target, wanted.unproject);
       return undefined;
     }
     const target = this.perCamera.makeTarget(camera, width, height, keepsDepth);
@@ -153,7 +159,7 @@ class MirrorPassNode extends Node {
     last.drawCalls = renderer.info.render.drawCalls - drawCallsBefore;
     last.texels = region.z * region.w;
     // (the frame's camera is the mirror's after its render: the one this pass was for is passed)
-    this.surface.reported(last, renderer, camera, target.texture);
+    this.surface.reported(last, renderer, camera, { target, unproject });
     return undefined;
   }
 
@@ -197,11 +203,10 @@ export class MirrorReflectionNode extends TextureNode {
     this.pass = new MirrorPassNode(this, surface);
   }
 
-  /** Samples this image: a pass's target (its depth too, with the unprojection it was drawn with) or a coplanar water's texture. */
-  show(image: RenderTarget | Texture, unproject: Matrix4 | undefined): void {
-    const target = (image as RenderTarget).isRenderTarget ? (image as RenderTarget) : null;
-    this.value = target ? target.texture : (image as Texture);
-    const depth = target?.depthTexture && unproject ? target.depthTexture : null;
+  /** Samples a pass's target, this water's or a coplanar one's (its depth too, with the unprojection it was drawn with). */
+  show(target: RenderTarget, unproject: Matrix4 | undefined): void {
+    this.value = target.texture;
+    const depth = target.depthTexture && unproject ? target.depthTexture : null;
     this.drawnDepth.value = depth ?? this.placeholderDepth;
     this.depthBound.value = depth ? 1 : 0;
     if (depth) this.depthUnproject.value.copy(unproject!);

@@ -519,7 +519,10 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
       shore = { waterDepth, bare };
     }
     const sky = skyAlong(n.shoal_waterReflectedRay!(facing, toEye, planeNormal, below));
-    let reflected: NodeValue = sky;
+    // no mirror drawn from below (nothing on the water's side of the plane): with absorption every
+    // reflected ray runs on through deep water, as the drawn mirror gives where it shows nothing
+    const unmirrored: NodeValue = this.absorbing ? select(below, u.waterColor, sky) : sky;
+    let reflected: NodeValue = unmirrored;
     if (this.reflectionSampler) {
       const sampler = this.reflectionSampler;
       const mirrorUV = n.shoal_edgeSafeUV!(sampler.uvNode, offset, u.reflectionTexel, margin);
@@ -533,7 +536,7 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
         const absorbed = n.shoal_waterAbsorbed!(fromMirror, u.waterColor, n.shoal_waterTransmittance!(u.absorption, distance(met, positionWorld), 0));
         fromMirror = select(below.and((sampler.depthBound as NodeValue).greaterThan(0.5)), select(depth.lessThan(1), absorbed, u.waterColor), fromMirror);
       }
-      reflected = select(u.reflectionSource.greaterThan(0.5), fromMirror, sky);
+      reflected = select(u.reflectionSource.greaterThan(0.5), fromMirror, unmirrored);
     }
     if (this.screenSpace) {
       const depth = opaqueDepth();

@@ -231,7 +231,8 @@ export class WaterSystem extends Object3D implements CoplanarWater {
   /** What its mirror's image depends on beside the camera and the plane, or '' where it shares none (CoplanarWater). */
   shareKey(): string {
     if (!this.mirror || this.updateMode !== 'always' || this.material.screenSpaceReflection) return '';
-    return `${this.reflectionScale}|${this.bias}|${this.mirrorLayers.mask}|${this.mirror.tightFrustum}|${this.thinGrids}`;
+    // (an absorbing water samples the mirror's depth too: only one that keeps it serves it)
+    return `${this.reflectionScale}|${this.bias}|${this.mirrorLayers.mask}|${this.mirror.tightFrustum}|${this.thinGrids}|${this.material.absorbs}`;
   }
 
   /** Whether it is drawn in `scene`: in it, and visible with every ancestor (CoplanarWater). */
@@ -520,12 +521,12 @@ export class WaterSystem extends Object3D implements CoplanarWater {
         drawnOnce ||= wanted;
         return wanted;
       },
-      reported: (report, renderer, camera, image) => {
+      reported: (report, renderer, camera, drawn) => {
         const last = this.lastFrame;
         last.reflectionDrawCalls = report.drawCalls;
         last.reflectionCulled = report.culled;
         last.reflectionTexels = report.texels;
-        coplanarWaters.publish(renderer, this.coplanarRef, camera, image);
+        coplanarWaters.publish(renderer, this.coplanarRef, camera, drawn);
       },
     });
     return mirror;

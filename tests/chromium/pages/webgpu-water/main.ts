@@ -4,7 +4,7 @@
 // water's life, and the errors both WaterSystems give for the same bad options.
 import * as THREE from 'three';
 import { RenderTarget, WebGPURenderer } from 'three/webgpu';
-import { ABSORPTION_TINT, ABSORPTION_VIEW, BELOW_FOV } from './views';
+import { ABSORPTION_TINT, ABSORPTION_VIEW, BELOW_FOV, BELOW_SLANT } from './views';
 import { SHORE_SLOPE, shoreCamera } from '../../../helpers/shoreRamp';
 import { createLakeScene as createGLLake, WaterSystem as GLWaterSystem, type LakeView } from '@shoal/three';
 import { createLakeScene as createGPULake, createTerrain as createGPUTerrain, Sky as GPUSky, WaterSystem as GPUWaterSystem } from '@shoal/three/webgpu';
@@ -371,32 +371,55 @@ async function severalWaters() {
     return mesh;
   };
   const markers = [box([-10, 3, -2], 0xff3030), box([10, 3, -2], 0x30ff30)];
-  const frame = async (...waters: GPUWaterSystem[]) => {
+  const frame = async (waters: GPUWaterSystem[], view: THREE.Camera = camera, props: THREE.Object3D[] = markers) => {
     const scene = new THREE.Scene();
     scene.background = new THREE.Color(0x7090b0);
-    scene.add(...markers, ...waters);
+    scene.add(...props, ...waters);
     const before = renderer.info.calls;
-    renderer.render(scene, camera);
+    renderer.render(scene, view);
     const renders = renderer.info.calls - before;
     const pixels = Array.from((await renderer.readRenderTargetPixelsAsync(target, 0, 0, W, W)) as Uint8Array);
-    scene.remove(...markers, ...waters);
+    scene.remove(...props, ...waters);
     return { renders, pixels, lastFrames: waters.map((w) => ({ ...w.lastFrame })) };
   };
   const [left, right] = [pool(-10), pool(10)];
-  const dry = await frame();
-  const both = await frame(left, right);
-  const leftAlone = await frame(left);
-  const rightAlone = await frame(right);
+  const dry = await frame([]);
+  const both = await frame([left, right]);
+  const leftAlone = await frame([left]);
+  const rightAlone = await frame([right]);
   const [low, high] = [pool(-10), pool(10, 0.5)];
-  const heights = await frame(low, high);
-  for (const w of [left, right, low, high]) w.dispose();
-  for (const m of markers) {
+  const heights = await frame([low, high]);
+  // from below two absorbing pools side by side, the eye under the left one looking along the
+  // surface: past the critical angle each mirrors the bed and its stones, absorbed over the
+  // mirror's depth, which the pool sampling the other's mirror takes with its image
+  const bed = new THREE.Mesh(new THREE.PlaneGeometry(60, 30).rotateX(-Math.PI / 2), new THREE.MeshBasicMaterial({ color: 0xd0b080 }));
+  bed.position.y = -4;
+  const under = [bed, box([6, -3, -3], 0xff3030), box([14, -3, 3], 0x3030ff), box([-12, -3, 2], 0x30ff30)];
+  const deep = (x: number) => {
+    const w = new GPUWaterSystem({ size: 18, absorption: [0.08, 0.15, 0.3], rippleStrength: 0, normalStrength: 0 });
+    w.position.set(x, 0, 0);
+    w.update(1.5);
+    return w;
+  };
+  const belowCamera = new THREE.PerspectiveCamera(60, 1, 0.1, 200);
+  belowCamera.position.set(-4, -1.5, 0.5);
+  belowCamera.lookAt(10, -0.2, 0);
+  belowCamera.updateMatrixWorld();
+  const [deepLeft, deepRight] = [deep(-9), deep(9)];
+  const below = {
+    dry: await frame([], belowCamera, under),
+    both: await frame([deepLeft, deepRight], belowCamera, under),
+    leftAlone: await frame([deepLeft], belowCamera, under),
+    rightAlone: await frame([deepRight], belowCamera, under),
+  };
+  for (const w of [left, right, low, high, deepLeft, deepRight]) w.dispose();
+  for (const m of [...markers, ...under]) {
     m.geometry.dispose();
-    m.material.dispose();
+    (m.material as THREE.Material).dispose();
   }
   target.dispose();
   renderer.dispose();
-  return { size: W, dry, both, leftAlone, rightAlone, heights };
+  return { size: W, dry, both, leftAlone, rightAlone, heights, below };
 }
 
 /**
@@ -1116,6 +1139,20 @@ async function absorptionFrames(forceWebGL: boolean) {
       camera.updateMatrixWorld();
       below[`${absorption === 0 ? 'clear' : 'absorbed'}${perspective ? ' perspective' : ''}`] = await draw(scene, camera, w);
     }
+  }
+  {
+    // looking up at a slant with nothing under the water: no mirror is drawn (skipEmptyPasses), and
+    // past the critical angle the surface mirrors deep water
+    const scene = new THREE.Scene();
+    scene.background = new THREE.Color(0xffffff);
+    const w = new GPUWaterSystem({ size: 40, rippleStrength: 0, normalStrength: 0, specularStrength: 0, waterColor: 0x000000, waterOpacity: 0, fresnel: 'exact', absorption: [0.1, 0.3, 0.6] });
+    scene.add(w);
+    const camera = new THREE.PerspectiveCamera(BELOW_FOV, 1, 0.1, 100);
+    const up = (BELOW_SLANT.elevation * Math.PI) / 180;
+    camera.position.set(0, -BELOW_SLANT.depth, 0);
+    camera.lookAt(0, -BELOW_SLANT.depth + Math.sin(up), -Math.cos(up));
+    camera.updateMatrixWorld();
+    below['absorbed slanted'] = await draw(scene, camera, w);
   }
   renderer.setRenderTarget(emptyTarget);
   renderer.render(empty, still);

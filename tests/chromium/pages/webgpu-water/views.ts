@@ -7,3 +7,5 @@ export const ABSORPTION_VIEW = { fov: 50, near: 0.1, far: 100, position: [-13, 6
 export const ABSORPTION_TINT = { waterColor: 0x2a6f8f, waterOpacity: 0.2 };
 /** The perspective camera's field of view from below (degrees), 3 units under the surface looking straight up: its corners' rays 40° from the vertical, inside Snell's window. */
 export const BELOW_FOV = 60;
+/** From below with nothing under the water, looking up 35° above the horizon (BELOW_FOV wide): its upper rows meet the surface past the critical angle. */
+export const BELOW_SLANT = { elevation: 35, depth: 3 };
