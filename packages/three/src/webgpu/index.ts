@@ -13,7 +13,7 @@ import { checkWebGPURevision } from '../rendererCheck.js';
 checkWebGPURevision(REVISION);
 
 export { WaterSystem, type ReflectionPassKind, type WebGPUWaterSystemOptions } from './WaterSystem.js';
-export { MirrorReflectionNode, type MirroredSurface, type MirrorPassReport } from './MirrorReflectionNode.js';
+export { MirrorReflectionNode, type MirroredSurface, type MirrorPassReport, type DrawnMirror } from './MirrorReflectionNode.js';
 export { WaterNodeMaterial, type WaterNodeUniforms, type UniformValue, type ReflectionSampler } from './WaterNodeMaterial.js';
 export { Sky } from './Sky.js';
 export { Terrain, TerrainNodeMaterial, createTerrain, type TerrainNodeUniforms } from './Terrain.js';
