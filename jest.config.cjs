@@ -43,6 +43,7 @@ module.exports = {
   // there with pixels gone wrong (shader-chunks, post-processing, caustics, and on 2026-12-25 the
   // ArrayCamera test of passes.test.ts with a 300MB limit). jest measures only a worker's JS heap,
   // never that native memory, so a memory limit cannot see it: 0 restarts the worker after every
-  // suite, and each runs in a fresh process as it does alone (about 0.8 s a suite).
+  // suite, and each runs in a fresh process as it does alone (about 0.8 s a suite). (Child-process
+  // workers only, jest's default; --runInBand / -i runs every suite in one process regardless.)
   workerIdleMemoryLimit: 0,
 };

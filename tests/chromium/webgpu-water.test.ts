@@ -654,11 +654,14 @@ describe('Beer–Lambert absorption on WebGPURenderer (issue 17), against the la
   it.each(BACKENDS)('%s: from below, all the surface shows is dimmed by exp(−σ L) over the eye\'s 3 units of water', (backend) => {
     const { below } = result.absorption.find((a) => a.backend === backend)!;
     expect([below.clear!.lastFrame.absorbed, below.absorbed!.lastFrame.absorbed]).toEqual([false, true]);
+    expect(below.absorbed!.lastFrame).toMatchObject({ reflection: false });
     const k = ((W >> 1) * W + (W >> 1)) * 4;
     for (let c = 0; c < 3; c++) {
       const ratio = decode(below.absorbed!.pixels[k + c]!) / decode(below.clear!.pixels[k + c]!);
-      // 8-bit sRGB: half a level is ≤ 1.5% of the dimmest (exp(−1.8) of the clear pixel) in linear light
-      expect(Math.abs(ratio / ((1 - reflectanceBelow(1)) * Math.exp(-3 * SIGMA[c]!)) - 1)).toBeLessThan(0.03);
+      // 8-bit sRGB: half a level of the absorbed pixel (levels 221, 169, 112) is 0.5%, 0.7% and
+      // 1.1% in linear light: bounds 1.2% and, for blue, 1.6% (measured 0.37%, 0.38%, 0.06% on
+      // both backends); F₀ left out (the sky reflected, as before) is 2.4%, 2.4% and 2.0% off
+      expect(Math.abs(ratio / ((1 - reflectanceBelow(1)) * Math.exp(-3 * SIGMA[c]!)) - 1)).toBeLessThan(c === 2 ? 0.016 : 0.012);
     }
   });
 
@@ -696,10 +699,10 @@ describe('Beer–Lambert absorption on WebGPURenderer (issue 17), against the la
   // there no mirror is drawn, and what it mirrors is deep water: the water's colour (black here),
   // as the drawn mirror gives where it shows nothing. Before, the sky along the reflected ray (the
   // white background, dimmed by the eye's path) was taken there: 144 levels and more off (shown).
-  it.each(BACKENDS)('%s: from below with nothing under the water, the surface past the critical angle mirrors deep water (no mirror drawn)', (backend) => {
+  it.each(BACKENDS.flatMap((backend) => [[backend, 'skipped'], [backend, 'drawn anyway']] as const))('%s: from below with nothing under the water, the surface past the critical angle mirrors deep water (mirror %s)', (backend, mirror) => {
     const { below } = result.absorption.find((a) => a.backend === backend)!;
-    const slanted = below['absorbed slanted']!;
-    expect(slanted.lastFrame).toMatchObject({ reflection: false, absorbed: true });
+    const slanted = below[mirror === 'skipped' ? 'absorbed slanted' : 'absorbed slanted drawn']!;
+    expect(slanted.lastFrame).toMatchObject({ reflection: mirror !== 'skipped', absorbed: true });
     const camera = new THREE.PerspectiveCamera(BELOW_FOV, 1, 0.1, 100);
     const up = (BELOW_SLANT.elevation * Math.PI) / 180;
     camera.position.set(0, -BELOW_SLANT.depth, 0);

@@ -65,10 +65,13 @@ export interface WaterMaterialOptions {
    * WaterSystem on WebGLRenderer, an eye in the water (below its plane, within its square) sees
    * what it meets directly (the bed, the scene's opaque objects, the sky beside the water) through
    * the water too: the underwater pass absorbs each pixel over its line of sight below the plane
-   * (WaterSystem.lastFrame.underwater). Seen from below past the critical angle, the surface
-   * mirrors the water's own side: what the mirror shows is absorbed over its own distance to the
-   * surface, and where it shows nothing (or no mirror was drawn, nothing standing below the
-   * plane), the reflected ray runs on through deep water, and waterColor is what it meets.
+   * (WaterSystem.lastFrame.underwater). Seen from below, the surface reflects the water's own
+   * side (wholly past the critical angle): where the mirror keeps its depth (Shoal's own mirror,
+   * not three's reflector(), nor a logarithmic or reversed depth buffer) what it shows is absorbed
+   * over its own distance to the surface; where it shows nothing, or no reflection is sampled at
+   * all (skipEmptyPasses with nothing below the plane, a pass policy that skips it, the material
+   * without a WaterSystem), the reflected ray runs on through deep water and meets waterColor.
+   * Without the mirror's depth it shows what it drew, unabsorbed (the background where nothing).
    */
   absorption?: number | [number, number, number] | Vector3;
   /**

@@ -418,12 +418,6 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
   }
 
   /**
-   * Whether this frame's reflection may be found in the opaque pass's image: asked for, the eye
-   * above the water (the march follows the mirror ray upward), the opaque pass copyable as 'reuse'
-   * copies it, its depth stored plainly (a logarithmic or reversed buffer is not), and a sky the
-   * shader can draw where the march finds nothing.
-   */
-  /**
    * Whether this frame's refraction needs the depth of what it shows (the absorption's path from
    * above, the traced refracted ray, the soft shoreline's water depth): not from below, and not from a logarithmic or reversed depth
    * buffer, which holds no depth the shader undoes (the constant opacity, the offset lookup there).
@@ -443,6 +437,12 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
     return !capabilities.logarithmicDepthBuffer && capabilities.reversedDepthBuffer !== true;
   }
 
+  /**
+   * Whether this frame's reflection may be found in the opaque pass's image: asked for, the eye
+   * above the water (the march follows the mirror ray upward), the opaque pass copyable as 'reuse'
+   * copies it, its depth stored plainly (a logarithmic or reversed buffer is not), and a sky the
+   * shader can draw where the march finds nothing.
+   */
   private canFindReflectionOnScreen(renderer: WebGLRenderer, current: WebGLRenderTarget | null): boolean {
     const capabilities = renderer.capabilities as { logarithmicDepthBuffer: boolean; reversedDepthBuffer?: boolean };
     return this.material.screenSpaceReflection && this.query.cameraInFront && this.query.skyIsAnalytic && OpaqueCopy.canReuse(renderer, current)

@@ -39,6 +39,8 @@ const _box = new Box3();
 export class CoplanarWaters {
   private readonly members = new Set<WeakRef<CoplanarWater>>();
   private readonly published = new WeakMap<Renderer, Published[]>();
+  /** The lists of published mirrors, to withdraw a disposed water's (the map cannot be walked). */
+  private readonly lists = new Set<WeakRef<Published[]>>();
   private readonly hidden: Object3D[] = [];
 
   add(water: CoplanarWater): WeakRef<CoplanarWater> {
@@ -47,9 +49,17 @@ export class CoplanarWaters {
     return ref;
   }
 
-  /** A disposed water: it neither hides others nor is sampled any more. */
+  /** A disposed water: it neither hides others nor is sampled any more, nor are its targets held here. */
   remove(ref: WeakRef<CoplanarWater>): void {
     this.members.delete(ref);
+    for (const listRef of this.lists) {
+      const list = listRef.deref();
+      if (!list) {
+        this.lists.delete(listRef);
+        continue;
+      }
+      for (let i = list.length - 1; i >= 0; i--) if (list[i]!.owner === ref) list.splice(i, 1);
+    }
   }
 
   /** The other waters drawn in `scene` in `water`'s plane (any settings). */
@@ -105,7 +115,10 @@ export class CoplanarWaters {
     const water = owner.deref();
     if (!water || water.shareKey() === '') return;
     let list = this.published.get(renderer);
-    if (!list) this.published.set(renderer, (list = []));
+    if (!list) {
+      this.published.set(renderer, (list = []));
+      this.lists.add(new WeakRef(list));
+    }
     const calls = renderer.info.calls;
     // what was published before another render() is stale
     for (let i = list.length - 1; i >= 0; i--) if (list[i]!.calls !== calls || list[i]!.owner === owner) list.splice(i, 1);

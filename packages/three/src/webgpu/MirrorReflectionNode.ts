@@ -77,8 +77,8 @@ class MirrorPassNode extends Node {
   /** Coarser copies of users' plane grids (WaterSystem's reflectionGrids). */
   readonly grids = new GridStandIns();
   private readonly ignores = (object: Object3D): boolean => this.surface.ignores(object);
-  /** Each target's depth unprojection, kept with its image ('onChange' samples an image drawn frames ago); held weakly. */
-  private readonly unprojects = new WeakMap<RenderTarget, Matrix4>();
+  /** Each target with its depth's unprojection, kept with its image ('onChange' samples an image drawn frames ago); held weakly. */
+  private readonly drawnMirrors = new WeakMap<RenderTarget, DrawnMirror>();
 
   constructor(private readonly output: MirrorReflectionNode, private readonly surface: MirroredSurface) {
     super('void');
@@ -105,7 +105,10 @@ class MirrorPassNode extends Node {
     const region = this.region.set(0, 0, width, height);
     if (this.output.tightFrustum) reflectionRegion(camera, this.surface.reflected(scene, camera), _viewProjection, width, height, region);
     const kept = this.perCamera.targetOf(camera);
-    if (kept) this.output.show(kept, this.unprojects.get(kept));
+    // this camera's own image, or none: never a coplanar water's of an earlier render, whose
+    // target its owner may have freed since
+    if (kept) this.output.show(kept, this.drawnMirrors.get(kept)?.unproject);
+    else this.output.showNothing();
     // the depth is kept where the shader can undo it (not a logarithmic or reversed buffer)
     const keepsDepth = this.surface.keepsDepth && !renderer.logarithmicDepthBuffer && (renderer as Renderer & { reversedDepthBuffer?: boolean }).reversedDepthBuffer !== true;
     let wanted = this.surface.wanted(frame, cameraInFront, region);
@@ -127,8 +130,9 @@ class MirrorPassNode extends Node {
     if (oblique) applyObliqueNearPlane(mirror, this.clip);
     // the depth's normalised device coordinates → world, through the whole view's projection (the
     // narrowed window below draws the same texels)
-    let unproject = this.unprojects.get(target);
-    if (!unproject) this.unprojects.set(target, (unproject = new Matrix4()));
+    let drawn = this.drawnMirrors.get(target);
+    if (!drawn) this.drawnMirrors.set(target, (drawn = { target, unproject: new Matrix4() }));
+    const unproject = drawn.unproject;
     unproject.multiplyMatrices(mirror.projectionMatrix, mirror.matrixWorldInverse).invert();
     this.output.show(target, unproject);
     const whole = region.x === 0 && region.y === 0 && region.z === width && region.w === height;
@@ -159,7 +163,7 @@ class MirrorPassNode extends Node {
     last.drawCalls = renderer.info.render.drawCalls - drawCallsBefore;
     last.texels = region.z * region.w;
     // (the frame's camera is the mirror's after its render: the one this pass was for is passed)
-    this.surface.reported(last, renderer, camera, { target, unproject });
+    this.surface.reported(last, renderer, camera, drawn);
     return undefined;
   }
 
@@ -210,6 +214,13 @@ export class MirrorReflectionNode extends TextureNode {
     this.drawnDepth.value = depth ?? this.placeholderDepth;
     this.depthBound.value = depth ? 1 : 0;
     if (depth) this.depthUnproject.value.copy(unproject!);
+  }
+
+  /** Samples the placeholder (no image drawn for this camera yet, nor shared this render). */
+  showNothing(): void {
+    this.value = this.placeholder.texture;
+    this.drawnDepth.value = this.placeholderDepth;
+    this.depthBound.value = 0;
   }
 
   /** A pass's target is given up: sample the placeholder if it was this one's image. */

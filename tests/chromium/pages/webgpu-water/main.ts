@@ -1140,19 +1140,19 @@ async function absorptionFrames(forceWebGL: boolean) {
       below[`${absorption === 0 ? 'clear' : 'absorbed'}${perspective ? ' perspective' : ''}`] = await draw(scene, camera, w);
     }
   }
-  {
-    // looking up at a slant with nothing under the water: no mirror is drawn (skipEmptyPasses), and
-    // past the critical angle the surface mirrors deep water
+  // looking up at a slant with nothing under the water: no mirror is drawn (skipEmptyPasses), and
+  // past the critical angle the surface mirrors deep water, as the mirror drawn anyway shows it
+  for (const skipEmptyPasses of [true, false]) {
     const scene = new THREE.Scene();
     scene.background = new THREE.Color(0xffffff);
-    const w = new GPUWaterSystem({ size: 40, rippleStrength: 0, normalStrength: 0, specularStrength: 0, waterColor: 0x000000, waterOpacity: 0, fresnel: 'exact', absorption: [0.1, 0.3, 0.6] });
+    const w = new GPUWaterSystem({ size: 40, rippleStrength: 0, normalStrength: 0, specularStrength: 0, waterColor: 0x000000, waterOpacity: 0, fresnel: 'exact', absorption: [0.1, 0.3, 0.6], skipEmptyPasses });
     scene.add(w);
     const camera = new THREE.PerspectiveCamera(BELOW_FOV, 1, 0.1, 100);
     const up = (BELOW_SLANT.elevation * Math.PI) / 180;
     camera.position.set(0, -BELOW_SLANT.depth, 0);
     camera.lookAt(0, -BELOW_SLANT.depth + Math.sin(up), -Math.cos(up));
     camera.updateMatrixWorld();
-    below['absorbed slanted'] = await draw(scene, camera, w);
+    below[skipEmptyPasses ? 'absorbed slanted' : 'absorbed slanted drawn'] = await draw(scene, camera, w);
   }
   renderer.setRenderTarget(emptyTarget);
   renderer.render(empty, still);
