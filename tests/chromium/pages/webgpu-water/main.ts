@@ -1251,95 +1251,76 @@ function errorOf(make: () => unknown): string {
 async function run() {
   // each group's seconds on the page, for whoever sizes its wait (SHOAL_PAGE_TIMINGS=1 prints them)
   const timings: Array<[string, number]> = [];
-  let since = performance.now();
-  const mark = (name: string): void => {
-    const now = performance.now();
-    timings.push([name, Math.round((now - since) / 100) / 10]);
-    since = now;
+  const timed = async <T>(name: string, group: () => T | Promise<T>): Promise<T> => {
+    const start = performance.now();
+    const value = await group();
+    timings.push([name, Math.round((performance.now() - start) / 100) / 10]);
+    return value;
   };
-  const frames = [];
-  for (const refraction of ['reuse', 'separate'] as const) frames.push(drawWebGL(refraction), await drawWebGPU(false, refraction), await drawWebGPU(true, refraction));
-  mark('frames');
-  // and with three's reflector() drawing the reflection
-  for (const refraction of ['reuse', 'separate'] as const) frames.push(await drawWebGPU(false, refraction, 'reflector'), await drawWebGPU(true, refraction, 'reflector'));
-  mark('reflectorFrames');
-  const mirror = [await mirrorPass(false), await mirrorPass(true)];
-  mark('mirror');
-  // the ripples' offset strong: the WebGL water, then the WebGPU one on each backend ('separate' on the fallback, which cannot copy a target)
+  const frames = await timed('frames', async () => {
+    const drawn = [];
+    for (const refraction of ['reuse', 'separate'] as const) drawn.push(drawWebGL(refraction), await drawWebGPU(false, refraction), await drawWebGPU(true, refraction));
+    // and with three's reflector() drawing the reflection
+    for (const refraction of ['reuse', 'separate'] as const) drawn.push(await drawWebGPU(false, refraction, 'reflector'), await drawWebGPU(true, refraction, 'reflector'));
+    return drawn;
+  });
+  const mirror = await timed('mirror', async () => [await mirrorPass(false), await mirrorPass(true)]);
   // the reflection found on screen, by the WebGL water and the WebGPU one on each backend
-  const screenSpaceFrames = [drawWebGL('reuse', screenSpace), await drawWebGPU(false, 'reuse', 'mirror', screenSpace), await drawWebGPU(true, 'reuse', 'mirror', screenSpace)];
-  mark('screenSpaceFrames');
-  const rippledFrames = [drawWebGL('reuse', rippled), drawWebGL('separate', rippled), await drawWebGPU(false, 'reuse', 'mirror', rippled), await drawWebGPU(true, 'separate', 'mirror', rippled)];
-  mark('rippledFrames');
+  const screenSpaceFrames = await timed('screenSpaceFrames', async () => [drawWebGL('reuse', screenSpace), await drawWebGPU(false, 'reuse', 'mirror', screenSpace), await drawWebGPU(true, 'reuse', 'mirror', screenSpace)]);
+  // the ripples' offset strong: the WebGL water, then the WebGPU one on each backend ('separate' on the fallback, which cannot copy a target)
+  const rippledFrames = await timed('rippledFrames', async () => [drawWebGL('reuse', rippled), drawWebGL('separate', rippled), await drawWebGPU(false, 'reuse', 'mirror', rippled), await drawWebGPU(true, 'separate', 'mirror', rippled)]);
   const errors = BAD_OPTIONS.map((options) => ({ options: JSON.stringify(options), webgl: errorOf(() => new GLWaterSystem(options)), webgpu: errorOf(() => new GPUWaterSystem(options)) }));
-  const onChange = { mirror: await onChangeFrames('mirror'), reflector: await onChangeFrames('reflector') };
-  mark('onChange');
-  const policy = await policyAndLife();
-  mark('policy');
+  const onChange = await timed('onChange', async () => ({ mirror: await onChangeFrames('mirror'), reflector: await onChangeFrames('reflector') }));
+  const policy = await timed('policy', policyAndLife);
   const unsupported = [{ clipMode: 'clipPlane' }].map((options) => errorOf(() => new GPUWaterSystem(options as never)));
   const webgpuOnly = BAD_WEBGPU_OPTIONS.map((options) => ({ options: JSON.stringify(options), webgl: errorOf(() => new GLWaterSystem(options)), webgpu: errorOf(() => new GPUWaterSystem(options as never)) }));
   const setterErrors = [errorOf(() => { new GPUWaterSystem().clipBias = -1; })];
-  const splitScreens = [];
-  for (const forceWebGL of [false, true]) {
-    splitScreens.push(await splitScreen(forceWebGL, rippled, 'reuse'), await splitScreen(forceWebGL, rippled, 'separate'), await splitScreen(forceWebGL, screenSpace, 'reuse'), await splitScreen(forceWebGL, rippled, 'reuse', 'reflector'));
-  }
-  const lakeLives = [await lakeLife(false), await lakeLife(true)];
-  mark('lakeLives');
-  const absorption = [await absorptionFrames(false), await absorptionFrames(true)];
-  mark('absorption');
-  const shorelines = [await shorelineFrames(false), await shorelineFrames(true)];
-  mark('shorelines');
-  const gridFrames = [await gridStandIns(false), await gridStandIns(true)];
-  mark('gridFrames');
-  const wrongRenderer = await wrongRenderers();
-  mark('wrongRenderer');
-  const cameras = [];
-  for (const forceWebGL of [false, true]) for (const refraction of ['reuse', 'separate'] as const) cameras.push(await manyCameras(forceWebGL, refraction));
-  mark('splitScreens');
+  const splitScreens = await timed('splitScreens', async () => {
+    const drawn = [];
+    for (const forceWebGL of [false, true]) {
+      drawn.push(await splitScreen(forceWebGL, rippled, 'reuse'), await splitScreen(forceWebGL, rippled, 'separate'), await splitScreen(forceWebGL, screenSpace, 'reuse'), await splitScreen(forceWebGL, rippled, 'reuse', 'reflector'));
+    }
+    return drawn;
+  });
+  const lakeLives = await timed('lakeLives', async () => [await lakeLife(false), await lakeLife(true)]);
+  const absorption = await timed('absorption', async () => [await absorptionFrames(false), await absorptionFrames(true)]);
+  const shorelines = await timed('shorelines', async () => [await shorelineFrames(false), await shorelineFrames(true)]);
+  const gridFrames = await timed('gridFrames', async () => [await gridStandIns(false), await gridStandIns(true)]);
+  const wrongRenderer = await timed('wrongRenderer', wrongRenderers);
+  const cameras = await timed('cameras', async () => {
+    const drawn = [];
+    for (const forceWebGL of [false, true]) for (const refraction of ['reuse', 'separate'] as const) drawn.push(await manyCameras(forceWebGL, refraction));
+    return drawn;
+  });
   const lakes: Record<string, { webgl: number[]; webgpu: number[]; fallback: number[]; inAir?: number[] }> = {};
+  /** The lake in `view` with `look`, drawn by the WebGL water, the WebGPU one and its fallback. */
+  const lakeOn = async (view: LakeView, look?: LakeLook) => ({ webgl: lakeWebGL(view, look), webgpu: await lakeWebGPU(false, view, look), fallback: await lakeWebGPU(true, view, look) });
   // and the default view with the terrain stretched unevenly (its normals through the normal matrix)
-  const stretched = { stretched: true };
-  lakes.stretched = { webgl: lakeWebGL('default', stretched), webgpu: await lakeWebGPU(false, 'default', stretched), fallback: await lakeWebGPU(true, 'default', stretched) };
-  mark('stretched');
+  lakes.stretched = await timed('stretched', () => lakeOn('default', { stretched: true }));
   // and the clear lake's absorption (perspective, the opaque copy's depth, the mirror drawing too)
-  const absorbing = { water: { absorption: [0.45, 0.12, 0.07], waterOpacity: 0 } };
-  lakes.absorbing = { webgl: lakeWebGL('default', absorbing), webgpu: await lakeWebGPU(false, 'default', absorbing), fallback: await lakeWebGPU(true, 'default', absorbing) };
-  mark('absorbing');
+  lakes.absorbing = await timed('absorbing', () => lakeOn('default', { water: { absorption: [0.45, 0.12, 0.07], waterOpacity: 0 } }));
   // under the water looking down the bank, absorbing: the bed seen directly through the water (the underwater view)
   const absorbingBelow = { water: { absorption: [0.08, 0.15, 0.3] }, camera: { position: [-8, -1, 8] as [number, number, number], target: [-14, -3, 14] as [number, number, number] } };
-  lakes.absorbingBelow = { webgl: lakeWebGL('underwater', absorbingBelow), webgpu: await lakeWebGPU(false, 'underwater', absorbingBelow), fallback: await lakeWebGPU(true, 'underwater', absorbingBelow), inAir: lakeWebGL('underwater', { camera: absorbingBelow.camera }) };
-  mark('absorbingBelow');
+  lakes.absorbingBelow = await timed('absorbingBelow', async () => ({ ...(await lakeOn('underwater', absorbingBelow)), inAir: lakeWebGL('underwater', { camera: absorbingBelow.camera }) }));
   // caustics on the bed (issue 17), the water hidden so the bed is seen directly; and that bed
   // without them, to show what they change
   const caustics = { caustics: 1, water: { normalStrength: 0.48 } };
-  lakes.caustics = { webgl: lakeWebGL('topDown', caustics), webgpu: await lakeWebGPU(false, 'topDown', caustics), fallback: await lakeWebGPU(true, 'topDown', caustics) };
-  mark('caustics');
+  lakes.caustics = await timed('caustics', () => lakeOn('topDown', caustics));
   const evenBed = lakeWebGL('topDown', { ...caustics, caustics: 0 });
-  const movedCaustics = { ...caustics, movedWater: true, light: true };
-  lakes.causticsMoved = { webgl: lakeWebGL('topDown', movedCaustics), webgpu: await lakeWebGPU(false, 'topDown', movedCaustics), fallback: await lakeWebGPU(true, 'topDown', movedCaustics) };
-  mark('causticsMoved');
-  for (const view of ['default', 'grazing', 'topDown', 'underwater'] as const) lakes[view] = { webgl: lakeWebGL(view), webgpu: await lakeWebGPU(false, view), fallback: await lakeWebGPU(true, view) };
-  mark('lakeViews');
-  const screenSpaceBelowFrames = await screenSpaceBelow();
-  mark('screenSpaceBelow');
-  const terrain = [await terrainHeights(false), await terrainHeights(true)];
-  mark('terrain');
-  const terrainProxyFrames = await terrainProxy();
-  mark('terrainProxy');
-  const terrainOrthographicFrames = await terrainOrthographic();
-  mark('terrainOrthographic');
-  const terrainShadowFrames = await terrainShadows();
-  mark('terrainShadows');
-  const severalWaterFrames = await severalWaters();
-  mark('severalWaters');
-  const sameFrame = await sameFrameAndHeights();
-  mark('sameFrame');
-  const reuseFallbackFrames = await reuseFallbacks();
-  mark('reuseFallbacks');
-  const underwaterDrawCounts = await underwaterDraws();
-  mark('underwaterDraws');
-  const underwaterCanvases = { aces: underwaterCanvas(THREE.ACESFilmicToneMapping), none: underwaterCanvas(THREE.NoToneMapping) };
-  mark('underwaterCanvases');
+  lakes.causticsMoved = await timed('causticsMoved', () => lakeOn('topDown', { ...caustics, movedWater: true, light: true }));
+  await timed('lakeViews', async () => {
+    for (const view of ['default', 'grazing', 'topDown', 'underwater'] as const) lakes[view] = await lakeOn(view);
+  });
+  const screenSpaceBelowFrames = await timed('screenSpaceBelow', screenSpaceBelow);
+  const terrain = await timed('terrain', async () => [await terrainHeights(false), await terrainHeights(true)]);
+  const terrainProxyFrames = await timed('terrainProxy', terrainProxy);
+  const terrainOrthographicFrames = await timed('terrainOrthographic', terrainOrthographic);
+  const terrainShadowFrames = await timed('terrainShadows', terrainShadows);
+  const severalWaterFrames = await timed('severalWaters', severalWaters);
+  const sameFrame = await timed('sameFrame', sameFrameAndHeights);
+  const reuseFallbackFrames = await timed('reuseFallbacks', reuseFallbacks);
+  const underwaterDrawCounts = await timed('underwaterDraws', underwaterDraws);
+  const underwaterCanvases = await timed('underwaterCanvases', () => ({ aces: underwaterCanvas(THREE.ACESFilmicToneMapping), none: underwaterCanvas(THREE.NoToneMapping) }));
   return { size: SIZE, lakeSize: LAKE, evenBed, frames, errors, unsupported, webgpuOnly, setterErrors, lakes, onChange, policy, mirror, rippledFrames, screenSpaceFrames, screenSpaceBelow: screenSpaceBelowFrames, terrain, terrainProxy: terrainProxyFrames, terrainOrthographic: terrainOrthographicFrames, terrainShadows: terrainShadowFrames, severalWaters: severalWaterFrames, sameFrame, setters: setterChecks(), reuseFallbacks: reuseFallbackFrames, underwaterDraws: underwaterDrawCounts, underwaterCanvases, splitScreens, cameras, lakeLives, wrongRenderer, absorption, shorelines, gridFrames, timings };
 }
 
