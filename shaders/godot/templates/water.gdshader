@@ -154,10 +154,10 @@ void fragment() {
       reflected = reach < 0.0 ? deep : shoal_waterAbsorbed(reflected, deep, shoal_waterTransmittance(absorption, reach, 0.0));
     }
   } else {
-    reflected = shoal_godotSky(shoal_waterReflectedRay(facing, to_eye, plane_normal, below), encoded);
     // no mirror (the material alone, as in the editor): from below an absorbing water reflects
     // deep water, as three.js's does where it samples no reflection
     if (below && any(greaterThan(absorption, vec3(0.0)))) reflected = shoal_godotLinear(water_color, encoded);
+    else reflected = shoal_godotSky(shoal_waterReflectedRay(facing, to_eye, plane_normal, below), encoded);
   }
 
   // Refraction: the opaque scene behind the surface. From above, through the water on the light's

@@ -377,11 +377,12 @@ vec3 shoal_waterAt(vec2 q, float footprint, vec2 clock, vec3 planeNormal, vec3 s
 #endif
     }
   } else {
-    reflected = shoal_waterSky(shoal_waterReflectedRay(facing, toEye, planeNormal, below));
 #ifdef SHOAL_ABSORPTION
     // no mirror drawn from below: nothing stands on the water's side of the plane, so every
     // reflected ray runs on through deep water (as the drawn mirror shows where it holds nothing)
-    if (below) reflected = waterColor;
+    reflected = below ? waterColor : shoal_waterSky(shoal_waterReflectedRay(facing, toEye, planeNormal, below));
+#else
+    reflected = shoal_waterSky(shoal_waterReflectedRay(facing, toEye, planeNormal, below));
 #endif
   }
 

@@ -2,7 +2,7 @@
 // water shows in the passes of a water in its plane (each would mirror the other's surface), and
 // coplanar waters alike in what their reflection holds share one mirror per render: the first one
 // drawn renders it over all their screen regions, the others sample its image.
-import { Box3, Frustum, Matrix4, type Camera, type Object3D, type Plane, type Renderer, type Scene } from 'three/webgpu';
+import { Box3, Frustum, Matrix4, Plane, type Camera, type Object3D, type Renderer, type Scene } from 'three/webgpu';
 import { isCoplanar } from '../passes/ReflectionShare.js';
 import type { ReflectedSurface } from '../passes/visibleRegion.js';
 import type { DrawnMirror } from './MirrorReflectionNode.js';
@@ -119,10 +119,15 @@ export class CoplanarWaters {
       this.published.set(renderer, (list = []));
       this.lists.add(new WeakRef(list));
     }
-    const calls = renderer.info.calls;
-    // what was published before another render() is stale
-    for (let i = list.length - 1; i >= 0; i--) if (list[i]!.calls !== calls || list[i]!.owner === owner) list.splice(i, 1);
-    list.push({ calls, camera: camera.id, key: water.shareKey(), owner, plane: water.worldPlane().clone(), drawn });
+    // one entry per owner, rewritten each render (a steady frame allocates nothing); what was
+    // published before another render() is never matched (find() compares the call count)
+    let entry = list.find((p) => p.owner === owner);
+    if (!entry) list.push((entry = { calls: 0, camera: 0, key: '', owner, plane: new Plane(), drawn }));
+    entry.calls = renderer.info.calls;
+    entry.camera = camera.id;
+    entry.key = water.shareKey();
+    entry.plane.copy(water.worldPlane());
+    entry.drawn = drawn;
   }
 
   /** The mirror a water alike in `water`'s plane drew for `camera` in this render, or null. */
