@@ -105,6 +105,48 @@ it('from below, the surface reflects the lake bed past the critical angle and sh
   expect(grazing.colour[2]).toBeLessThan(0.5 * zenith[2]!); // the brownish bed or deep water, not the blue sky
 });
 
+it('from below, a totally reflected ray that meets nothing shows the sky\'s lower half along it without absorption (as the shaders\' background), deep water with it', () => {
+  const lake = createLakeScene({ view: 'underwater', water: { normalStrength: 0, specularStrength: 0 } });
+  const scene = referenceSceneFromLake(lake);
+  lake.dispose();
+  // the bed far below: nothing the reflected ray can meet within the tracer's reach
+  const bottomless = { ...scene, terrain: { ...scene.terrain, base: -5000, amplitude: 0, noiseStrength: 0 } };
+  const level = scene.water.level;
+  const a = (70 * Math.PI) / 180; // past the 48.6° critical angle: all reflected
+  const dir: Vec3 = [Math.sin(a), Math.cos(a), 0];
+  const mirrored: Vec3 = [dir[0], -dir[1], dir[2]];
+  const sky = skyColor(mirrored, scene.sky.sun, scene.sky.horizon, scene.sky.zenith, scene.sky.sunColor);
+  const clear = new LakeReference(bottomless, 64).tracePrimary([0, level - 0.5, 0], dir);
+  expect(clear.water).toBe(true);
+  for (let c = 0; c < 3; c++) expect(clear.colour[c]).toBeCloseTo(sky[c]!, 9);
+  const murky = new LakeReference({ ...bottomless, water: { ...bottomless.water, absorption: [0.45, 0.12, 0.07] } }, 64).tracePrimary([0, level - 0.5, 0], dir);
+  for (let c = 0; c < 3; c++) expect(murky.colour[c]).toBeCloseTo(scene.water.waterColor[c]!, 9);
+});
+
+it('a hidden water (water.hidden): the camera sees the bed straight through its plane, still lit by the ripples\' caustics, and its pixels still marked as water', () => {
+  const lake = createLakeScene({ water: { waterOpacity: 0 } });
+  const scene = referenceSceneFromLake(lake);
+  lake.dispose();
+  const level = scene.water.level;
+  const hidden = { ...scene, water: { ...scene.water, hidden: true } };
+  const plain = new LakeReference(hidden, 256);
+  const lit = new LakeReference({ ...hidden, water: { ...hidden.water, caustics: 1 } }, 256, { cell: 1 });
+  let differ = 0;
+  for (const [x, z] of [[0, 0], [2, -3], [-4, 1], [3, 3]] as Array<[number, number]>) {
+    const origin: Vec3 = [x, level + 10, z];
+    const seen = plain.tracePrimary(origin, [0, -1, 0]);
+    expect(seen.water).toBe(true);
+    const bed: Vec3 = [x, origin[1] - plain.traceTerrain(origin, [0, -1, 0]), z];
+    expect(bed[1]).toBeLessThan(level - 0.5);
+    const direct = plain.shadeTerrain(bed, [0, 1, 0]);
+    for (let c = 0; c < 3; c++) expect(seen.colour[c]).toBeCloseTo(direct[c]!, 12);
+    const litColour = lit.tracePrimary(origin, [0, -1, 0]).colour;
+    if (Math.abs(litColour[1] - seen.colour[1]) > 1e-3) differ++;
+  }
+  // the focused sun lights the bed unevenly: not every point as under still water
+  expect(differ).toBeGreaterThanOrEqual(2);
+});
+
 describe('absorption (issue 17): Beer–Lambert over each path the light travels in water', () => {
   // Flat water, the rays vertical: the refracted ray runs straight down, so its path to the bed is
   // the water's depth there, level − terrainHeight(x, z), known without the tracer's march. With

@@ -106,22 +106,27 @@ it('bench --underwater-view-only writes the underwater view\'s rows: the view dr
   expect(readFileSync(join(out, 'underwater-view.md'), 'utf8')).toMatch(/the bed as if in air.*--quick: a smoke check/s);
 }, 300_000);
 
-// `--caustics-close-only` (issue 17's caustics up close, its rows alone), on the quick reference:
-// over the clear lake's shallows the water is far nearer the reference than the lake without
-// water, and the caustics' frame is not the evenly lit one's
-it("bench --caustics-close-only writes the close caustics' rows against the reference whose bed the ripples light", () => {
+// `--caustics-close-only` (issue 17's caustics up close, its rows alone), on the quick references:
+// over the clear lake's shallows the water is near the reference and the caustics' frame is not
+// the evenly lit one's; the bed alone (the water not drawn) is nearer the bed the ripples light
+// with the caustics than evenly lit, and the evenly lit bed is near its own evenly lit reference
+it("bench --caustics-close-only writes the close caustics' rows against the references whose bed the ripples light, through the water and alone", () => {
   const out = mkdtempSync(join(tmpdir(), 'shoal-bench-caustics-'));
   const printed = execFileSync(process.execPath, ['packages/bench/dist/cli.js', '--quick', '--caustics-close-only', '--out', out, '--size', '64'], { encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] });
-  expect(printed).toMatch(/bench: reference caustics-close (converged|NOT converged)/);
+  for (const name of ['caustics-close', 'caustics-close-bed', 'caustics-close-bed-even']) expect(printed).toMatch(new RegExp(`bench: reference ${name} (converged|NOT converged)`));
   const record = JSON.parse(readFileSync(join(out, 'caustics-close.json'), 'utf8'));
-  expect(record.rows.map((r: { name: string }) => r.name)).toEqual(['floor (no water)', 'clear lake, bed evenly lit', 'clear lake, caustics']);
-  const [floor, even, lit] = record.rows as Array<{ score: { frame: { deltaE: number } }; ratioToFloor: number }>;
+  expect(record.rows.map((r: { name: string }) => r.name)).toEqual(['floor (no water): the bed alone, evenly lit', 'clear lake, bed evenly lit', 'clear lake, caustics', 'the bed alone, caustics', 'the bed alone, evenly lit, against even light']);
+  const [bedEven, even, lit, bedLit, bedOwn] = record.rows as Array<{ score: { frame: { deltaE: number } }; ratioToFloor: number }>;
   for (const r of record.rows) expect(Number.isFinite(r.ratioToFloor) && r.ratioToFloor > 0).toBe(true);
-  // measured at 64², quick: the floor 19.8 ΔE00, the evenly lit bed 4.09, the caustics 4.04
-  expect(floor!.score.frame.deltaE).toBeGreaterThan(15);
+  // measured at 64², quick: through the water the evenly lit bed 4.09, the caustics 4.04; the bed
+  // alone evenly lit 5.10 and with the caustics 4.53 against the bed the ripples light, and the
+  // evenly lit bed 0.24 against even light (so the rest is the pattern's)
   expect(even!.score.frame.deltaE).toBeLessThan(6);
   expect(lit!.score.frame.deltaE).toBeLessThan(6);
   expect(Math.abs(even!.score.frame.deltaE - lit!.score.frame.deltaE)).toBeGreaterThan(0.01);
-  expect(record).toMatchObject({ quick: true, rounds: 5, warmup: 2, referenceName: 'caustics-close' });
-  expect(readFileSync(join(out, 'caustics-close.md'), 'utf8')).toMatch(/evenly lit bed.*--quick: a smoke check/s);
+  expect(bedOwn!.score.frame.deltaE).toBeLessThan(1);
+  expect(bedEven!.score.frame.deltaE).toBeGreaterThan(bedOwn!.score.frame.deltaE + 3);
+  expect(bedLit!.score.frame.deltaE).toBeLessThan(bedEven!.score.frame.deltaE - 0.2);
+  expect(record).toMatchObject({ quick: true, rounds: 5, warmup: 2, referenceName: 'caustics-close', bedReferenceName: 'caustics-close-bed', bedEvenReferenceName: 'caustics-close-bed-even' });
+  expect(readFileSync(join(out, 'caustics-close.md'), 'utf8')).toMatch(/evenly lit bed.*--quick: a smoke check.*the bed is also judged alone.*The bound: the caustics' bed within 1 ΔE00/s);
 }, 300_000);

@@ -88,12 +88,13 @@ if (values['user-scene-only']) {
 const views: BenchView[] = quick ? BENCH_VIEWS.slice(0, 1) : [...BENCH_VIEWS];
 const cacheDir = values['cache-dir']!;
 const references: Array<{ view: BenchView; image: ConvergedImage; scorer: ImageScorer }> = [];
-/** The converged reference of a lake in a view (its bed lit by caustics of that strength, when given), with a progress bar and its residual reported; saved as reference-<name>.png. */
-async function traceReference(name: string, view: BenchView, water: WaterSystemOptions, caustics?: number): Promise<{ image: ConvergedImage; scorer: ImageScorer }> {
+/** The converged reference of a lake in a view (its bed lit by caustics of that strength, when given; its water not drawn, when hidden), with a progress bar and its residual reported; saved as reference-<name>.png. */
+async function traceReference(name: string, view: BenchView, water: WaterSystemOptions, caustics?: number, hidden = false): Promise<{ image: ConvergedImage; scorer: ImageScorer }> {
   const lake = createLakeScene({ time, view: view.view, water: { ...water, ...(view.water ?? {}) } });
   // (its camera too, where the view has its own)
   enterView(lake, view);
   if (caustics !== undefined) lake.terrain.setCaustics(lake.water, caustics);
+  if (hidden) lake.scene.remove(lake.water);
   const scene = referenceSceneFromLake(lake);
   lake.dispose();
   let shown = '';
@@ -132,16 +133,29 @@ async function underwaterViewOnly(): Promise<void> {
 }
 // --caustics-close-only: the close caustics' reference and rows alone (the full run has them too)
 const CLOSE_CAUSTICS_REFERENCE = 'caustics-close';
+const CLOSE_BED_REFERENCE = 'caustics-close-bed';
+const CLOSE_BED_EVEN_REFERENCE = 'caustics-close-bed-even';
 const CLOSE_CAUSTICS_ROUNDS = UNDERWATER_ROUNDS;
 const clearLakeConfigs = () => ({ evenlyLit: configurations(false).find((c) => c.name === ABSORPTION_CONFIG)!, withCaustics: configurations(false).find((c) => c.name === CLEAR_CAUSTICS_CONFIG)! });
+type TracedReference = Awaited<ReturnType<typeof traceReference>>;
+/** The close caustics' three references: seen through the clear lake; its bed alone with the water hidden; and that bed lit evenly. */
+async function closeCausticReferences(): Promise<{ through: TracedReference; bed: TracedReference; bedEven: TracedReference }> {
+  const { evenlyLit, withCaustics } = clearLakeConfigs();
+  const through = await traceReference(CLOSE_CAUSTICS_REFERENCE, CAUSTICS_CLOSE, withCaustics.water ?? {}, withCaustics.caustics);
+  const bed = await traceReference(CLOSE_BED_REFERENCE, CAUSTICS_CLOSE, withCaustics.water ?? {}, withCaustics.caustics, true);
+  const bedEven = await traceReference(CLOSE_BED_EVEN_REFERENCE, CAUSTICS_CLOSE, evenlyLit.water ?? {}, undefined, true);
+  return { through, bed, bedEven };
+}
+/** What the close caustics' record says of its references. */
+const closeReferencesRecord = (r: { through: TracedReference; bed: TracedReference; bedEven: TracedReference }) => ({ referenceName: CLOSE_CAUSTICS_REFERENCE, reference: r.through.image.residual, bedReferenceName: CLOSE_BED_REFERENCE, bedReference: r.bed.image.residual, bedEvenReferenceName: CLOSE_BED_EVEN_REFERENCE, bedEvenReference: r.bedEven.image.residual });
 async function closeCausticsOnly(): Promise<void> {
   const { evenlyLit, withCaustics } = clearLakeConfigs();
-  const reference = await traceReference(CLOSE_CAUSTICS_REFERENCE, CAUSTICS_CLOSE, withCaustics.water ?? {}, withCaustics.caustics);
+  const references = await closeCausticReferences();
   const kit = createHeadlessRenderer({ width: size, height: size });
-  const rows = measureCloseCaustics({ kit, evenlyLit, withCaustics, scorer: reference.scorer, time, ...CLOSE_CAUSTICS_ROUNDS });
+  const rows = measureCloseCaustics({ kit, evenlyLit, withCaustics, scorer: references.through.scorer, bedScorer: references.bed.scorer, bedEvenScorer: references.bedEven.scorer, time, ...CLOSE_CAUSTICS_ROUNDS });
   const device = deviceRecord(kit);
   kit.dispose();
-  writeCloseCaustics(out, { generated: new Date().toISOString(), quick, size, ...CLOSE_CAUSTICS_ROUNDS, device, view: CAUSTICS_CLOSE, referenceName: CLOSE_CAUSTICS_REFERENCE, reference: reference.image.residual, rows });
+  writeCloseCaustics(out, { generated: new Date().toISOString(), quick, size, ...CLOSE_CAUSTICS_ROUNDS, device, view: CAUSTICS_CLOSE, ...closeReferencesRecord(references), rows });
   for (const r of rows) console.log(`  caustics close: ${r.name.padEnd(32)} ΔE00 ${r.score.frame.deltaE.toFixed(2)}  ${r.ratioToFloor.toFixed(2)}×`);
 }
 if (values['caustics-close-only']) {
@@ -166,8 +180,8 @@ const causticReference = quick ? null : await traceReference('caustics', BENCH_V
 // and under the clear lake's absorbing water, where the bed shows
 const clearCausticConfig = configurations(false).find((c) => c.name === CLEAR_CAUSTICS_CONFIG)!;
 const clearCausticReference = quick ? null : await traceReference('caustics-clear-lake', BENCH_VIEWS[0]!, clearCausticConfig.water ?? {}, clearCausticConfig.caustics);
-// and up close over the shallows, where a pixel is far finer than the pattern
-const closeCausticReference = quick ? null : await traceReference(CLOSE_CAUSTICS_REFERENCE, CAUSTICS_CLOSE, clearCausticConfig.water ?? {}, clearCausticConfig.caustics);
+// and up close over the shallows, where a pixel is far finer than the pattern: seen through the water, and the bed alone
+const closeCausticRefs = quick ? null : await closeCausticReferences();
 
 // 2. The sweep, scored in every view.
 const kit = createHeadlessRenderer({ width: size, height: size });
@@ -196,7 +210,7 @@ const againstAbsorbed = scoreAgainst(absorbedReference, ['Shoal default', ABSORP
 const againstCaustics = scoreAgainst(causticReference, ['Shoal default', CAUSTICS_CONFIG]);
 const againstClearCaustics = scoreAgainst(clearCausticReference, [ABSORPTION_CONFIG, CLEAR_CAUSTICS_CONFIG]);
 const underwaterView = absorbedBelowReference ? measureUnderwaterView({ kit, absorbing, scorer: absorbedBelowReference.scorer, time, ...UNDERWATER_ROUNDS }) : null;
-const closeCaustics = closeCausticReference ? measureCloseCaustics({ kit, ...clearLakeConfigs(), scorer: closeCausticReference.scorer, time, ...CLOSE_CAUSTICS_ROUNDS }) : null;
+const closeCaustics = closeCausticRefs ? measureCloseCaustics({ kit, ...clearLakeConfigs(), scorer: closeCausticRefs.through.scorer, bedScorer: closeCausticRefs.bed.scorer, bedEvenScorer: closeCausticRefs.bedEven.scorer, time, ...CLOSE_CAUSTICS_ROUNDS }) : null;
 const user = await userScene(kit);
 kit.dispose();
 
@@ -266,9 +280,9 @@ function chromiumLakeGoals(sweep: BrowserSweep | null) {
 const UNDERWATER_BOUND =
   "The underwater view is held to the same bound as the views from above, since the water draws every part of the model it shows: every ray meets the surface first (the water is the whole frame), and what it shows there is Snell's window (the refraction looked up along the bent ray, exact for the sky, off by parallax for near objects) and, past the critical angle of 48.6°, the lake bed's total reflection. The reference's residual there (0.17/255) is the smallest of the five views, so a looser bound would excuse error, not the reference's noise.";
 const referenceSummary = Object.fromEntries(references.map(({ view, image }) => [view.name, { residual: image.residual, seconds: image.seconds, cached: image.cached }]));
-const summary = { generated: new Date().toISOString(), quick, size, time, metric: 'whole-frame mean CIEDE2000, mean over the views', views: views.map((v) => v.name), references: referenceSummary, device, goals, results, pareto: points.filter((p) => p.pareto).map((p) => p.name), chromium: browserSweep, webgpu: webgpuSweep, userScene: { ...user.sweep, chromium: user.chromium, webgpu: user.webgpu }, absorption: absorbedReference && againstAbsorbed ? { reference: absorbedReference.image.residual, againstAbsorbingReference: againstAbsorbed } : null, underwaterView: absorbedBelowReference && underwaterView ? { view: BANK_FROM_BELOW, reference: absorbedBelowReference.image.residual, rows: underwaterView } : null, closeCaustics: closeCausticReference && closeCaustics ? { view: CAUSTICS_CLOSE, reference: closeCausticReference.image.residual, rows: closeCaustics } : null, caustics: causticReference && againstCaustics ? { reference: causticReference.image.residual, againstCausticReference: againstCaustics, clearLake: clearCausticReference && againstClearCaustics ? { reference: clearCausticReference.image.residual, againstCausticReference: againstClearCaustics } : null } : null };
+const summary = { generated: new Date().toISOString(), quick, size, time, metric: 'whole-frame mean CIEDE2000, mean over the views', views: views.map((v) => v.name), references: referenceSummary, device, goals, results, pareto: points.filter((p) => p.pareto).map((p) => p.name), chromium: browserSweep, webgpu: webgpuSweep, userScene: { ...user.sweep, chromium: user.chromium, webgpu: user.webgpu }, absorption: absorbedReference && againstAbsorbed ? { reference: absorbedReference.image.residual, againstAbsorbingReference: againstAbsorbed } : null, underwaterView: absorbedBelowReference && underwaterView ? { view: BANK_FROM_BELOW, reference: absorbedBelowReference.image.residual, rows: underwaterView } : null, closeCaustics: closeCausticRefs && closeCaustics ? { view: CAUSTICS_CLOSE, ...closeReferencesRecord(closeCausticRefs), rows: closeCaustics } : null, caustics: causticReference && againstCaustics ? { reference: causticReference.image.residual, againstCausticReference: againstCaustics, clearLake: clearCausticReference && againstClearCaustics ? { reference: clearCausticReference.image.residual, againstCausticReference: againstClearCaustics } : null } : null };
 writeFileSync(join(out, 'results.json'), `${JSON.stringify(summary, null, 2)}\n`);
-const closeCausticsRecord = closeCaustics && closeCausticReference ? { generated: summary.generated, quick, size, ...CLOSE_CAUSTICS_ROUNDS, device, view: CAUSTICS_CLOSE, referenceName: CLOSE_CAUSTICS_REFERENCE, reference: closeCausticReference.image.residual, rows: closeCaustics } : null;
+const closeCausticsRecord = closeCaustics && closeCausticRefs ? { generated: summary.generated, quick, size, ...CLOSE_CAUSTICS_ROUNDS, device, view: CAUSTICS_CLOSE, ...closeReferencesRecord(closeCausticRefs), rows: closeCaustics } : null;
 if (closeCausticsRecord) writeCloseCaustics(out, closeCausticsRecord);
 if (underwaterView && absorbedBelowReference) writeUnderwaterView(out, { generated: summary.generated, quick, size, ...UNDERWATER_ROUNDS, device, view: BANK_FROM_BELOW, referenceName: UNDERWATER_REFERENCE, reference: absorbedBelowReference.image.residual, rows: underwaterView });
 const svg = speedAccuracySVG(points, `Shoal: speed against accuracy (${size}², ${String(device.glRenderer)} / ${String(device.cpu)})`);

@@ -1,8 +1,18 @@
-import { Matrix4, type Color } from 'three';
+import { Matrix4, type Color, type Object3D } from 'three';
 import type { LakeScene } from '@shoal/three';
 import type { ReferenceScene, Vec3 } from '@shoal/reference';
 
 const rgb = (c: Color): Vec3 => [c.r, c.g, c.b];
+
+/** Whether the lake's water is drawn: visible, in the lake's scene. */
+function drawn(lake: LakeScene): boolean {
+  let root: Object3D = lake.water;
+  for (let o: Object3D | null = lake.water; o; o = o.parent) {
+    if (!o.visible) return false;
+    root = o;
+  }
+  return root === lake.scene;
+}
 
 /** The reference's description of a lake scene, read from the very uniforms the GPU renders with. */
 export function referenceSceneFromLake(lake: LakeScene): ReferenceScene {
@@ -48,6 +58,8 @@ export function referenceSceneFromLake(lake: LakeScene): ReferenceScene {
       ...(w.absorption.value.lengthSq() > 0 ? { absorption: w.absorption.value.toArray() as Vec3 } : {}),
       // the terrain's caustics (Terrain.setCaustics), only when on: the bench lights the lake's bed by the lake's own water
       ...(lake.terrain.material.defines.SHOAL_CAUSTICS !== undefined ? { caustics: t.causticsStrength!.value as number } : {}),
+      // only when the water is not drawn (taken out of the scene, or hidden): the bed's light judged alone
+      ...(drawn(lake) ? {} : { hidden: true }),
     },
     sky: { horizon: rgb(s.skyHorizon), zenith: rgb(s.skyZenith), sun: s.sunDirection.toArray() as Vec3, sunColor: rgb(s.sunColor) },
     camera: { position: lake.camera.position.toArray() as Vec3, inverseViewProjection: inverse.elements.slice() },

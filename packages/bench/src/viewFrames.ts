@@ -22,8 +22,8 @@ export interface ViewFrameRow {
 export interface ViewFramesOptions {
   kit: HeadlessRenderer;
   view: BenchView;
-  /** The frames, the floor first; each row is also handed its scene after the scored frame (`inspect`). */
-  frames: Array<{ name: string; built: Built }>;
+  /** The frames, the floor first; each row is also handed its scene after the scored frame (`inspect`). A frame with its own scorer is scored against that reference instead. */
+  frames: Array<{ name: string; built: Built; scorer?: ImageScorer }>;
   scorer: ImageScorer;
   rounds: number;
   warmup: number;
@@ -46,7 +46,7 @@ export function measureViewFrames<Row extends ViewFrameRow>(options: ViewFramesO
     return frames.map((f, i) => {
       kit.renderer.setRenderTarget(target);
       kit.renderer.render(f.built.lake.scene, f.built.lake.camera);
-      const row = { name: f.name, medianMs: median(times[i]!), ratioToFloor: median(times[i]!) / floorMs, score: options.scorer.score(kit.readPixels(target)) };
+      const row = { name: f.name, medianMs: median(times[i]!), ratioToFloor: median(times[i]!) / floorMs, score: (f.scorer ?? options.scorer).score(kit.readPixels(target)) };
       return inspect(row, f.built);
     });
   } finally {

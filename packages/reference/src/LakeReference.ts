@@ -22,6 +22,8 @@ export interface ReferenceScene {
     absorption?: Vec3;
     /** Caustics on the bed (absent: even light), in [0, 1] of the way from even light to the focused sun, as Terrain.setCaustics's strength. */
     caustics?: number;
+    /** The water not drawn (absent: drawn): the camera's rays pass its plane unbent and unabsorbed, while the sun's light on the bed stays the ripples' (the caustics): the bed's light judged alone. Pixels whose ray crosses the square before the terrain are still marked as water. */
+    hidden?: boolean;
   };
   sky: { horizon: Vec3; zenith: Vec3; sun: Vec3; sunColor: Vec3 };
   camera: { position: Vec3; /** column-major 4×4: clip → world direction basis */ inverseViewProjection: number[] };
@@ -217,10 +219,10 @@ export class LakeReference {
     return sigma ? waterAbsorbed(seen, this.scene.water.waterColor, waterTransmittance(sigma, pathLength, 0)) : seen;
   }
 
-  /** Colour along a ray under the water, started just off the surface point `surface`: the lake bed it meets (seen through the water from there), else deep water. */
+  /** Colour along a ray under the water, started just off the surface point `surface`: the lake bed it meets (seen through the water from there); meeting nothing, deep water where the water absorbs (all of an endless path), else the sky's lower half along it (nothing dims it: what the shaders' background shows there). */
   private traceUnderwater(origin: Vec3, dir: Vec3, surface: Vec3): Vec3 {
     const t = this.traceTerrain(origin, dir);
-    if (t === Infinity) return this.scene.water.waterColor;
+    if (t === Infinity) return this.scene.water.absorption ? this.scene.water.waterColor : skyColor(dir, this.scene.sky.sun, this.scene.sky.horizon, this.scene.sky.zenith, this.scene.sky.sunColor);
     const bed = add(origin, scale(dir, t));
     return this.absorbed(this.shadeTerrain(bed, scale(dir, -1)), distance(bed, surface));
   }
@@ -244,6 +246,10 @@ export class LakeReference {
       return Math.abs(p[0]) <= w.size / 2 && Math.abs(p[2]) <= w.size / 2;
     })();
     const below = origin[1] < w.level;
+    if (w.hidden) {
+      const seen = tTerrain === Infinity ? skyColor(dir, this.scene.sky.sun, this.scene.sky.horizon, this.scene.sky.zenith, this.scene.sky.sunColor) : this.shadeTerrain(add(origin, scale(dir, tTerrain)), scale(dir, -1));
+      return { colour: seen, water: onWater };
+    }
     if (!onWater) {
       const seen = tTerrain === Infinity ? skyColor(dir, this.scene.sky.sun, this.scene.sky.horizon, this.scene.sky.zenith, this.scene.sky.sunColor) : this.shadeTerrain(add(origin, scale(dir, tTerrain)), scale(dir, -1));
       // from below, what is met is seen through the water up to it, or up to the plane, where the
