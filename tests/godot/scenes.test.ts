@@ -555,6 +555,33 @@ describe("the pack's lake scene (addons/shoal/demo/lake.tscn)", () => {
         // the eye's path to the surface is what agrees
         expect(errors(frame, threeLake({ view: 'underwater' }), labels).water.mean).toBeGreaterThan(3 * TOLERANCE.water.mean);
       }, 120_000);
+
+      describe('split into two coplanar waters side by side (each mirror draws its reach once)', () => {
+        // Coplanar waters' mirrors share one eye, and a reach quad shows in every mirror at its eye:
+        // one quad among them, on a layer of each mirror, or each mirror multiplies its alpha once a
+        // water. The second half's mirror leaves out layer 1 (the scene is on layer 2 too), so the
+        // one quad must be on both mirrors' lowest layers
+        let split: GodotSceneResult;
+        beforeAll(async () => {
+          split = await runGodotScene({ files: project('lake'), args: [`--clock=${CLOCK}`, '--view=underwater', `--absorption=${SIGMA.join(',')}`, '--split-water'], width: SIZE, height: SIZE, timeoutMs: 150_000 });
+        }, 180_000);
+
+        it('draws the frame of the one water', () => {
+          expect(split.done).toBe(true);
+          expect(split.errors).toEqual([]);
+          const [one, two] = [sceneCanvas(under, 'frame'), sceneCanvas(split, 'frame')];
+          const steps: number[] = [];
+          for (let i = 0; i < one.data.length; i += 4) for (let c = 0; c < 3; c++) steps.push(Math.abs(one.data[i + c]! - two.data[i + c]!));
+          steps.sort((a, b) => a - b);
+          const mean = steps.reduce((sum, v) => sum + v, 0) / steps.length;
+          const p99 = steps[Math.floor(0.99 * (steps.length - 1))]!;
+          // Measured: mean 0.011, p99 0 output steps (the largest, 21, along the seam). With each
+          // water's quad drawn in both mirrors, as before, mean 0.76, p99 8 (shown, with both
+          // mirrors on layer 1); with the one quad on the first water's layer only, p99 2 (shown)
+          expect(mean).toBeLessThanOrEqual(0.1);
+          expect(p99).toBeLessThanOrEqual(1);
+        }, 120_000);
+      });
     });
 
     describe('from below, the bed seen directly through the water (issue 17: the underwater view)', () => {

@@ -270,7 +270,7 @@ export class LakeReference {
     const side: Vec3 = [0, below ? -1e-4 : 1e-4, 0];
     const beyond: Vec3 = [0, below ? 1e-4 : -1e-4, 0];
     // The reflected ray stays on the viewer's side: in the air, terrain or sky; under the water,
-    // the lake bed (or, meeting nothing, deep water).
+    // the lake bed (or, meeting nothing, deep water where it absorbs, else the sky's lower half).
     const mirrored = normalize(reflectRay(dir, n));
     // A tilted facet can send the reflected ray across the mean plane (into the water from above,
     // out of it from below): it meets the surface again, at grazing incidence, beside this point,

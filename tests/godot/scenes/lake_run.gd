@@ -5,7 +5,10 @@ extends Node
 ## and --shoreline=W (metres of water depth; default 0), --foam=F (its foam's cover), --octaves=N
 ## (the ripples' octaves; default 3), --caustics=S
 ## (the terrain's caustics under the water, strength S), --hide-water (the water still runs, unseen),
-## --water-turn=DEG (about y) and --water-shift=X,Z
+## --water-turn=DEG (about y) and --water-shift=X,Z, --split-water (the water as two coplanar
+## halves side by side, split along x, each a ShoalWater with the same properties, but that the
+## second's mirror leaves out layer 1 while the lake's other nodes are drawn on layer 2 as well:
+## both mirrors draw the same scene, whose lowest layers differ)
 ## and, with --view=underwater, the camera where three.js's underwater view puts it; with
 ## --camera=PX,PY,PZ,TX,TY,TZ, at P looking at T (up +Y). --water-priority=N sets the water
 ## material's render_priority once the water is drawing (at frame 5), and SHOAL_PRIORITIES W U
@@ -26,6 +29,7 @@ var frames := 30
 var clock := 2.0
 var frame := 0
 var water_priority = null
+var split_water := false
 
 
 func _ready() -> void:
@@ -58,11 +62,40 @@ func _ready() -> void:
 			water_priority = int(argument.get_slice("=", 1))
 		elif argument == "--hide-water":
 			$Lake/Water.visible = false
+		elif argument == "--split-water":
+			split_water = true
 		elif argument.begins_with("--absorption="):
 			var sigma := argument.get_slice("=", 1).split(",")
 			$Lake/Water.absorption = Vector3(float(sigma[0]), float(sigma[1]), float(sigma[2]))
-	$Lake/Water.clock = clock
-	$Lake/Water.clock_paused = true
+	if split_water:
+		_split_water()
+	for water in [$Lake/Water, get_node_or_null("Lake/WaterTwin")]:
+		if water != null:
+			water.clock = clock
+			water.clock_paused = true
+
+
+## The water's square as two halves along its x, the second a new ShoalWater with the first's
+## exported properties: together they cover what the one did.
+func _split_water() -> void:
+	var water: ShoalWater = $Lake/Water
+	var twin := ShoalWater.new()
+	for property in water.get_property_list():
+		if property.usage & PROPERTY_USAGE_SCRIPT_VARIABLE and property.usage & PROPERTY_USAGE_STORAGE:
+			twin.set(property.name, water.get(property.name))
+	twin.name = "WaterTwin"
+	for node in $Lake.find_children("*", "VisualInstance3D", true, false):
+		if not (node is ShoalWater):
+			node.layers |= 2
+	twin.reflection_layers = water.reflection_layers & ~1
+	var half := Vector2(water.size.x * 0.5, water.size.y)
+	var along := water.global_basis.x.normalized() * half.x * 0.5
+	water.size = half
+	twin.size = half
+	twin.transform = water.transform
+	water.global_position -= along
+	$Lake.add_child(twin)
+	twin.global_position += along
 
 
 func _process(_delta: float) -> void:

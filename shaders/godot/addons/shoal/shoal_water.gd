@@ -19,6 +19,8 @@ const WATER_LAYER := 1 << 19
 ## (ShoalTerrain has one), or as `uniform vec4 mirror_clip_plane` of their material_override — and
 ## discard what lies on the mirror's side of it (terrain_material.gdshaderinc shows how).
 const MIRROR_CLIPPED_GROUP := &"shoal_mirror_clipped"
+## Every ShoalWater that draws a mirror: coplanar ones find each other here (one mirror reach quad among them).
+const WATERS_GROUP := &"shoal_waters"
 
 @export var size := Vector2(40.0, 40.0):
 	set(value):
@@ -250,6 +252,7 @@ func _ready() -> void:
 	add_child(_underwater, false, Node.INTERNAL_MODE_BACK)
 	_mirror_reach = _make_mirror_reach()
 	add_child(_mirror_reach, false, Node.INTERNAL_MODE_BACK)
+	add_to_group(WATERS_GROUP)
 
 
 ## The underwater view's quad: clip space's whole square (its vertex shader ignores the camera),
@@ -328,8 +331,7 @@ func _follow(camera: Camera3D) -> void:
 	_mirror.far = camera.far
 	_mirror.environment = camera.environment
 	_mirror.attributes = camera.attributes
-	# never this water's own layers: the water would hide (and sample) its own reflection
-	_mirror.cull_mask = reflection_layers & camera.cull_mask & ~layers & ~WATER_LAYER
+	_mirror.cull_mask = _mirror_mask(camera)
 	# the view's rendered size (under content scaling its visible rect is the base size, not this)
 	var view_size := Vector2(get_viewport().get_texture().get_size())
 	_viewport.size = Vector2i(maxi(1, int(view_size.x * resolution_scale)), maxi(1, int(view_size.y * resolution_scale)))
@@ -364,14 +366,33 @@ func _follow_underwater(camera: Camera3D) -> void:
 	material.set_shader_parameter("water_plane", Vector4(normal.x, normal.y, normal.z, -normal.dot(point)))
 
 
+## What the mirror draws for this camera: never this water's own layers (the water would hide,
+## and sample, its own reflection).
+func _mirror_mask(camera: Camera3D) -> int:
+	return reflection_layers & camera.cull_mask & ~layers & ~WATER_LAYER
+
+
+## The camera's eye mirrored in this water's plane: where its mirror looks from.
+func _mirrored_eye(camera: Camera3D) -> Vector3:
+	var normal := plane_frame().y
+	var eye := camera.global_position
+	return eye - 2.0 * normal.dot(eye - global_position) * normal
+
+
+## Whether this water's mirror stores its reach for this camera: it renders (the plane in view),
+## the water absorbs, the eye is below the plane, and the mirror draws some layer.
+func _reach_wanted(camera: Camera3D) -> bool:
+	return _viewport != null and camera != null and is_visible_in_tree() and absorption != Vector3.ZERO \
+			and plane_frame().y.dot(camera.global_position - global_position) < 0.0 and _mirror_mask(camera) != 0 and _in_view(camera)
+
+
 ## With the camera below an absorbing water's plane, the mirror stores in its alpha how far what
 ## it shows lies from the surface (on a layer the mirror draws), and the water reads it.
+## A reach quad shows in every mirror whose eye is its own, and coplanar waters' mirrors share
+## the eye: each would multiply the alpha once more. So among them one quad is drawn, the first
+## water's (by instance id), on one layer of each of their mirrors.
 func _follow_mirror_reach(camera: Camera3D) -> void:
-	var normal := plane_frame().y
-	var point := global_position
-	var drawn_layers := _mirror.cull_mask
-	var on := camera != null and absorption != Vector3.ZERO and normal.dot(camera.global_position - point) < 0.0 and drawn_layers != 0
-	_mirror_reach.visible = on
+	var on := camera != null and _reach_wanted(camera)
 	_material.set_shader_parameter("mirror_reach_stored", on)
 	# the image keeps the alpha it is drawn with only when its background is transparent (the
 	# background reads as nothing there: deep water, as it is); set only on a change (older 4.x
@@ -379,10 +400,30 @@ func _follow_mirror_reach(camera: Camera3D) -> void:
 	if _viewport.transparent_bg != on:
 		_viewport.transparent_bg = on
 	if not on:
+		_mirror_reach.visible = false
 		return
-	_mirror_reach.layers = drawn_layers & -drawn_layers  # one layer the mirror draws
+	var eye := _mirrored_eye(camera)
+	var own_mask := _mirror_mask(camera)
+	var quad_layers := own_mask & -own_mask  # one layer the mirror draws
+	var first := true
+	for other in get_tree().get_nodes_in_group(WATERS_GROUP):
+		if other == self or not (other is ShoalWater) or other.is_queued_for_deletion() or not other._reach_wanted(camera):
+			continue
+		if other._mirrored_eye(camera).distance_to(eye) > 1e-4 * maxf(1.0, eye.length()):
+			continue
+		if other.get_instance_id() < get_instance_id():
+			first = false
+			break
+		var mask: int = other._mirror_mask(camera)
+		quad_layers |= mask & -mask
+	_mirror_reach.visible = first
+	if not first:
+		return
+	_mirror_reach.layers = quad_layers
+	var normal := plane_frame().y
 	var material := _mirror_reach.material_override as ShaderMaterial
-	material.set_shader_parameter("water_plane", Vector4(normal.x, normal.y, normal.z, -normal.dot(point)))
+	material.set_shader_parameter("water_plane", Vector4(normal.x, normal.y, normal.z, -normal.dot(global_position)))
+	# (the mirror's own position: what the quad's shader compares its eye with)
 	material.set_shader_parameter("mirror_eye", _mirror.global_position)
 
 
