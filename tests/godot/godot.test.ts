@@ -355,3 +355,35 @@ describe('the generated water.gdshader computes what the three.js material compu
     expect(wrong.worst).toBeGreaterThan(6);
   });
 });
+
+describe("the mirror's reach in an 8-bit alpha (mirror_reach.gdshaderinc, issue 17)", () => {
+  // From below, the Godot water absorbs its mirrored bed over the reach the mirror stored in its
+  // alpha, an 8-bit channel. Evaluated as the pack has it, stored, rounded to 8 bits, read back:
+  // the transmittance over the read reach, exp(−σ r'), against the true exp(−σ r), over reaches
+  // from 1 cm to 1 km and extinctions from clear water's 0.01 to 1.2 (the tests' reddest).
+  const include = readFileSync(`${PACK}/mirror_reach.gdshaderinc`, 'utf8');
+  const reaches = Array.from({ length: 241 }, (_, k) => 0.01 * 10 ** (k / 48));
+  const SIGMAS = [0.01, 0.02, 0.05, 0.1, 0.3, 1.2];
+
+  it('reads back a reach whose transmittance is within 5/255 of the true one, at every reach to 1 km', () => {
+    const stored = gpu.evaluate({ source: include, expression: 'shoal_mirrorReachStored(x.x)', inputs: reaches.map((r) => [r, 0, 0, 0]) });
+    const quantized = reaches.map((_, k) => Math.round(stored[4 * k]! * 255) / 255);
+    const read = gpu.evaluate({ source: include, expression: 'shoal_mirrorReachRead(x.x)', inputs: quantized.map((q) => [q, 0, 0, 0]) });
+    let worst = 0;
+    reaches.forEach((r, k) => {
+      const back = read[4 * k]!;
+      // nothing read (< 0) is deep water: no light through
+      for (const sigma of SIGMAS) worst = Math.max(worst, Math.abs(Math.exp(-sigma * r) - (back < 0 ? 0 : Math.exp(-sigma * back))));
+    });
+    // Measured 4.7/255, at σ = 1.2 just off the surface, where an alpha step is 0.03 units (the
+    // exponential before was as fine there). That exponential read nothing past about 50 units:
+    // 0.60 off at σ = 0.01, 51 units down (shown)
+    expect(worst).toBeLessThanOrEqual(5 / 255);
+  });
+
+  it('keeps 0, the transparent background, as nothing there', () => {
+    const read = gpu.evaluate({ source: include, expression: 'shoal_mirrorReachRead(x.x)', inputs: [[0, 0, 0, 0], [1, 0, 0, 0]] });
+    expect(read[0]).toBeLessThan(0);
+    expect(read[4]).toBeCloseTo(0, 5);
+  });
+});

@@ -3,7 +3,7 @@
 // mirror shows over its own path through the water (three.js reads its mirror's depth texture;
 // Godot's SubViewport hands over no depth). Drawn last in the mirror's render, over its whole
 // view, from the depth of what it drew: along each pixel's ray, from where it crosses the plane
-// to the point the depth holds, stored as exp(−reach / SHOAL_MIRROR_REACH_SCALE) (0: nothing
+// to the point the depth holds, stored as scale / (scale + reach) (mirror_reach.gdshaderinc; 0: nothing
 // there). blend_mul keeps the colour (× 1) and multiplies the alpha, 1 in the opaque image, by
 // it. Only the mirror's camera draws it (mirror_eye); ShoalWater shows it while the eye is under an
 // absorbing water.
