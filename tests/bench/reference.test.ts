@@ -123,7 +123,7 @@ it('from below, a totally reflected ray that meets nothing shows the sky\'s lowe
   for (let c = 0; c < 3; c++) expect(murky.colour[c]).toBeCloseTo(scene.water.waterColor[c]!, 9);
 });
 
-it('a hidden water (water.hidden): the camera sees the bed straight through its plane, still lit by the ripples\' caustics, and its pixels still marked as water', () => {
+it('a hidden water (water.hidden): the camera sees straight through its plane from above and below, the bed still lit by the ripples\' caustics, and its pixels still marked as water', () => {
   const lake = createLakeScene({ water: { waterOpacity: 0 } });
   const scene = referenceSceneFromLake(lake);
   lake.dispose();
@@ -145,6 +145,16 @@ it('a hidden water (water.hidden): the camera sees the bed straight through its 
   }
   // the focused sun lights the bed unevenly: not every point as under still water
   expect(differ).toBeGreaterThanOrEqual(2);
+  // and from below, with absorption set, nothing dims what is seen: the bed below and the sky above as in air
+  const murky = new LakeReference({ ...hidden, water: { ...hidden.water, absorption: [0.45, 0.12, 0.07] } }, 256);
+  const eye: Vec3 = [0, level - 0.3, 0];
+  const down = murky.tracePrimary(eye, [0, -1, 0]);
+  const bed = murky.shadeTerrain([0, eye[1] - murky.traceTerrain(eye, [0, -1, 0]), 0], [0, 1, 0]);
+  for (let c = 0; c < 3; c++) expect(down.colour[c]).toBeCloseTo(bed[c]!, 12);
+  const up = murky.tracePrimary(eye, [0, 1, 0]);
+  expect(up.water).toBe(true);
+  const sky = skyColor([0, 1, 0], scene.sky.sun, scene.sky.horizon, scene.sky.zenith, scene.sky.sunColor);
+  for (let c = 0; c < 3; c++) expect(up.colour[c]).toBeCloseTo(sky[c]!, 12);
 });
 
 describe('absorption (issue 17): Beer–Lambert over each path the light travels in water', () => {
