@@ -399,7 +399,7 @@ vec3 shoal_waterAt(vec2 q, float footprint, vec2 clock, vec3 planeNormal, vec3 s
   if (refractionSource > 0.5) {
     vec2 refractionUV = shoal_edgeSafeUV(shoal_projectiveUV(vShoalRefractionClip), offset, refractionTexel, margin);
 #ifdef SHOAL_TRACED_LOOKUPS
-    // from above (from below, Snell's window's bent ray is followed below)
+    // from above (from below, what the refraction shows is the sky's, with no depth)
     if (behindDepthBound > 0.5 && !below)
       refractionUV = shoal_edgeSafeUV(shoal_tracedRefractionUV(surfaceView, mat3(viewMatrix) * refract(-toEye, facing, 1.0 / ior), mat3(viewMatrix) * planeNormal), vec2(0.0), refractionTexel, margin);
 #endif
@@ -408,14 +408,6 @@ vec3 shoal_waterAt(vec2 q, float footprint, vec2 clock, vec3 planeNormal, vec3 s
     // (water/direction-uv.glsl), and the sky taken along it where the image does not hold it.
     // (Past the critical angle nothing leaves, and the reflectance is 1.)
     vec3 along = below && !isOrthographic ? shoal_directionUV(leaving, mat3(viewMatrix), cameraProjection) : vec3(refractionUV, 1.0);
-#ifdef SHOAL_TRACED_LOOKUPS
-    // From below, with a depth beyond the surface (what stands above the water, in 'reuse'): the
-    // window's bent ray followed to it, since near things (a bank at the waterline) are off by
-    // their parallax in the direction alone; where nothing lies straight beyond (the sky), the
-    // direction, as above. (The water's side of the plane is the eye's: what lies there is not followed.)
-    if (below && !isOrthographic && behindDepthBound > 0.5 && dot(leaving, leaving) > 0.0 && texture2D(behindDepthMap, shoal_projectiveUV(vShoalRefractionClip)).x < 1.0)
-      along = vec3(shoal_edgeSafeUV(shoal_tracedRefractionUV(surfaceView, mat3(viewMatrix) * leaving, -(mat3(viewMatrix) * planeNormal)), vec2(0.0), refractionTexel, margin), 1.0);
-#endif
     behind = shoal_refractionColor(along.xy);
     if (along.z < 0.5 && dot(leaving, leaving) > 0.0) behind = shoal_waterSky(leaving);
     transmittance = 1.0 - waterOpacity;
