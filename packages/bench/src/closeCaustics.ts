@@ -36,7 +36,8 @@ export interface CloseCausticsOptions {
 }
 
 export function measureCloseCaustics(options: CloseCausticsOptions): ViewFrameRow[] {
-  const floor = build(configurations(false).find((c) => c.kind === 'floor')!, 1, options.time);
+  const floorConfig = configurations(false).find((c) => c.kind === 'floor')!;
+  const floor = build(floorConfig, 1, options.time);
   // the caustics' bed with its water taken out of the scene (the terrain still follows that water's ripples)
   const bedAlone = build(options.withCaustics, 1, options.time);
   bedAlone.lake.scene.remove(bedAlone.lake.water);
@@ -45,7 +46,7 @@ export function measureCloseCaustics(options: CloseCausticsOptions): ViewFrameRo
     { name: 'clear lake, bed evenly lit', built: build(options.evenlyLit, 1, options.time) },
     { name: 'clear lake, caustics', built: build(options.withCaustics, 1, options.time) },
     { name: CLOSE_BED_CAUSTICS, built: bedAlone, scorer: options.bedScorer },
-    { name: CLOSE_BED_OWN, built: build(configurations(false).find((c) => c.kind === 'floor')!, 1, options.time), scorer: options.bedEvenScorer },
+    { name: CLOSE_BED_OWN, built: build(floorConfig, 1, options.time), scorer: options.bedEvenScorer },
   ];
   return measureViewFrames({ kit: options.kit, view: CAUSTICS_CLOSE, frames, scorer: options.scorer, rounds: options.rounds, warmup: options.warmup }, (row) => row);
 }

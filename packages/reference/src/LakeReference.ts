@@ -208,7 +208,11 @@ export class LakeReference {
 
   /** Colour seen along a ray leaving the water: terrain or sky. */
   private traceOut(origin: Vec3, dir: Vec3): Vec3 {
-    const t = this.traceTerrain(origin, dir);
+    return this.seenAlong(origin, dir, this.traceTerrain(origin, dir));
+  }
+
+  /** What a ray meets at distance t along it (Infinity: nothing, the sky), unabsorbed. */
+  private seenAlong(origin: Vec3, dir: Vec3, t: number): Vec3 {
     if (t === Infinity) return skyColor(dir, this.scene.sky.sun, this.scene.sky.horizon, this.scene.sky.zenith, this.scene.sky.sunColor);
     return this.shadeTerrain(add(origin, scale(dir, t)), scale(dir, -1));
   }
@@ -246,12 +250,9 @@ export class LakeReference {
       return Math.abs(p[0]) <= w.size / 2 && Math.abs(p[2]) <= w.size / 2;
     })();
     const below = origin[1] < w.level;
-    if (w.hidden) {
-      const seen = tTerrain === Infinity ? skyColor(dir, this.scene.sky.sun, this.scene.sky.horizon, this.scene.sky.zenith, this.scene.sky.sunColor) : this.shadeTerrain(add(origin, scale(dir, tTerrain)), scale(dir, -1));
-      return { colour: seen, water: onWater };
-    }
+    if (w.hidden) return { colour: this.seenAlong(origin, dir, tTerrain), water: onWater };
     if (!onWater) {
-      const seen = tTerrain === Infinity ? skyColor(dir, this.scene.sky.sun, this.scene.sky.horizon, this.scene.sky.zenith, this.scene.sky.sunColor) : this.shadeTerrain(add(origin, scale(dir, tTerrain)), scale(dir, -1));
+      const seen = this.seenAlong(origin, dir, tTerrain);
       // from below, what is met is seen through the water up to it, or up to the plane, where the
       // ray leaves the water beside the square
       return { colour: below ? this.absorbed(seen, tWater > 0 ? Math.min(tTerrain, tWater) : tTerrain) : seen, water: false };

@@ -318,7 +318,7 @@ func _follow(camera: Camera3D) -> void:
 	var eye := camera.global_position
 	var forward := -camera.global_basis.z
 	var up := camera.global_basis.y
-	var mirrored_eye := eye - 2.0 * normal.dot(eye - point) * normal
+	var mirrored_eye := _mirrored_eye(camera)
 	var mirrored_forward := forward - 2.0 * normal.dot(forward) * normal
 	# the camera's own up, mirrored: the mirror keeps its roll, and straight-down views stay square
 	var mirrored_up := up - 2.0 * normal.dot(up) * normal
@@ -392,7 +392,7 @@ func _reach_wanted(camera: Camera3D) -> bool:
 ## the eye: each would multiply the alpha once more. So among them one quad is drawn, the first
 ## water's (by instance id), on one layer of each of their mirrors.
 func _follow_mirror_reach(camera: Camera3D) -> void:
-	var on := camera != null and _reach_wanted(camera)
+	var on := _reach_wanted(camera)
 	_material.set_shader_parameter("mirror_reach_stored", on)
 	# the image keeps the alpha it is drawn with only when its background is transparent (the
 	# background reads as nothing there: deep water, as it is); set only on a change (older 4.x
