@@ -31,7 +31,11 @@ export interface WaterMaterialOptions {
    * distortion is the normals' and its size follows the distance (rippleStrength then only sets
    * the margin at the targets' edges); with refraction 'reuse', a reflected ray that meets only
    * sky in the mirror is also marched through the opaque pass's image, which holds what the
-   * mirrored eye cannot see (a bank's face a tilted facet looks at). 'traced' keeps the reflection's depth and the refraction's
+   * mirrored eye cannot see (a bank's face a tilted facet looks at); from below, the ray leaving
+   * through Snell's window is marched to the depth of what stands above the water (the opaque
+   * pass's, or the separate refraction's), so a bank standing
+   * out of the water meets its own image at the waterline (the paper's lookup takes that ray's
+   * direction as if what it meets were far away). 'traced' keeps the reflection's depth and the refraction's
    * (the opaque copy takes the depth with it); a frame that cannot have a depth — a logarithmic
    * or reversed depth buffer, or a canvas whose depth cannot be copied — uses 'offset'
    * (WaterSystem.lastFrame.traced says which). WebGLRenderer only so far.

@@ -66,7 +66,9 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
    * depth buffer, nor from headless-gl's canvas); and whether the material's 'traced' lookups had
    * the depths they follow the rays to (`traced`: from above, the reflection pass's and the
    * refraction's; not with the screen-space reflection, which marches the flat mirror ray; where
-   * not, the lookups were the paper's offsets); and whether the material's soft shoreline had the
+   * not, the lookups were the paper's offsets; from below, the depth of what stands above the
+   * water, the opaque copy's or the separate refraction's, which Snell's window's bent ray is
+   * marched to); and whether the material's soft shoreline had the
    * depth it fades by (`softShore`: from above, where the refraction's depth could be had); and
    * whether what the eye under the water meets directly was absorbed through the water
    * (`underwater`: with absorption, the eye in this water — below its plane, within its square —
@@ -418,12 +420,15 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
   }
 
   /**
-   * Whether this frame's refraction needs the depth of what it shows (the absorption's path from
-   * above, the traced refracted ray, the soft shoreline's water depth): not from below, and not from a logarithmic or reversed depth
+   * Whether this frame's refraction needs the depth of what it shows (from above: the absorption's
+   * path, the traced refracted ray, the soft shoreline's water depth; from below: the traced ray
+   * leaving through Snell's window): not from a logarithmic or reversed depth
    * buffer, which holds no depth the shader undoes (the constant opacity, the offset lookup there).
    */
   private needsBehindDepth(renderer: WebGLRenderer): boolean {
-    return (this.material.absorbs || this.material.lookups === 'traced' || this.material.softensShore) && this.query.cameraInFront && WaterSystem.depthReadable(renderer);
+    if (!WaterSystem.depthReadable(renderer)) return false;
+    if (this.query.cameraInFront) return this.material.absorbs || this.material.lookups === 'traced' || this.material.softensShore;
+    return this.material.lookups === 'traced';
   }
 
   /** Whether this frame's reflection keeps its depth for the traced lookups (readable as the refraction's is). */
@@ -549,7 +554,7 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
     if (depth && reuse) uniforms.behindProjectionInverse.value.copy(camera.projectionMatrix).invert();
     else if (depth) uniforms.behindProjectionInverse.value.copy(this.refractionPass.projectionInverse);
     this.lastFrame.absorbed = this.material.absorbs && (depth !== null || !this.query.cameraInFront);
-    this.lastFrame.softShore = this.material.softensShore && depth !== null;
+    this.lastFrame.softShore = this.material.softensShore && depth !== null && this.query.cameraInFront;
     uniforms.behindGathers.value = separate && this.resolutionScale < 1 ? 1 : 0;
     uniforms.behindClipped.value = separate ? 1 : 0;
     // the traced reflection, and from below the absorbed one: the mirror's depth (a coplanar water's
@@ -571,7 +576,7 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
     uniforms.behindIsOpaque.value = depth && reuse && mirrorDraws === camera.layers.mask ? 1 : 0;
     const far = (camera as Camera & { far?: number }).far;
     uniforms.tracedRayReach.value = typeof far === 'number' && far > 0 ? far : 1e4;
-    this.lastFrame.traced = this.material.lookups === 'traced' && this.query.cameraInFront && !onScreen && (!planar || mirrorDepth !== null) && (!(reuse || separate) || depth !== null);
+    this.lastFrame.traced = this.material.lookups === 'traced' && (this.query.cameraInFront ? !onScreen && (!planar || mirrorDepth !== null) && (!(reuse || separate) || depth !== null) : depth !== null);
     if (reuse) {
       const size = this.opaqueCopy.size;
       uniforms.refractionMap.value = this.opaqueCopy.texture;

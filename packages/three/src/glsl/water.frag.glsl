@@ -295,6 +295,100 @@ vec2 shoal_tracedRefractionUV(vec3 surface, vec3 bent, vec3 up) {
   }
   return shoal_projectiveUV(cameraProjection * vec4(surface + t1 * bent, 1.0));
 }
+
+#define SHOAL_WINDOW_STEPS 32
+#define SHOAL_WINDOW_REFINE 8
+
+// Whether the view-space ray point x lies behind what the depth beyond the surface holds where
+// x is seen. Whatever it is hidden behind counts, the water's side too: in 'reuse' the bank
+// under the water hides what lies past the line, where a ray near it meets the bank above.
+// The depth is interpolated between the four texels around: a surface seen edge-on steps far
+// from texel to texel, and window depth is affine over a plane's image, so this follows a plane
+// exactly (and extends it over texels that hold nothing). .x: 1 behind, 0 not, -1 off the image; .y: how far behind (view depth); .zw: the
+// image point.
+vec4 shoal_windowBehind(vec3 x) {
+  vec4 clip = cameraProjection * vec4(x, 1.0);
+  vec2 uv = shoal_projectiveUV(clip);
+  if (clip.w <= 0.0 || any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0)))) return vec4(-1.0, 0.0, uv);
+  vec2 cell = uv / refractionTexel - 0.5;
+  vec2 f = fract(cell);
+  vec2 c0 = (floor(cell) + 0.5) * refractionTexel;
+  vec2 c1 = c0 + refractionTexel;
+  vec4 d = vec4(texture2D(behindDepthMap, c0).x, texture2D(behindDepthMap, vec2(c1.x, c0.y)).x,
+                texture2D(behindDepthMap, vec2(c0.x, c1.y)).x, texture2D(behindDepthMap, c1).x);
+  // over the texels that hold something (a separate pass clipped at the plane holds nothing
+  // below the waterline's image, where a ray near the line passes)
+  vec4 w = vec4((1.0 - f.x) * (1.0 - f.y), f.x * (1.0 - f.y), (1.0 - f.x) * f.y, f.x * f.y) * step(d, vec4(0.9999999));
+  float held = dot(w, vec4(1.0));
+  float depth = held > 0.0 ? dot(w, d) / held : 1.0;
+  float beyond = shoal_viewFromDepth(uv, depth, vec2(2.0, -1.0), behindProjectionInverse).z - x.z; // > 0: x lies farther from the eye
+  return vec4(depth < 1.0 && beyond > 0.0 ? 1.0 : 0.0, beyond, uv);
+}
+
+// Where between ray lengths `before` (in front of what is seen) and `after` (behind it) the ray
+// passes what the image shows, halved down to it; (-1, -1) where that is the edge of something
+// nearer, not met (the march's comment below says how that is told).
+vec2 shoal_windowMetUV(vec3 surface, vec3 bent, float before, float after) {
+  vec4 met = shoal_windowBehind(surface + after * bent);
+  for (int k = 0; k < SHOAL_WINDOW_REFINE; k++) {
+    float mid = 0.5 * (before + after);
+    vec4 at = shoal_windowBehind(surface + mid * bent);
+    if (at.x > 0.5) {
+      after = mid;
+      met = at;
+    } else {
+      before = mid;
+    }
+  }
+  // one texel along the ray's image there
+  float nudge = 0.01 * (after + length(surface));
+  vec4 onward = cameraProjection * vec4(surface + (after + nudge) * bent, 1.0);
+  vec2 along = onward.w > 0.0 ? onward.xy / onward.w * 0.5 + 0.5 - met.zw : vec2(0.0);
+  vec2 inTexels = along / refractionTexel;
+  vec2 ahead = refractionTexel * (dot(along, along) > 0.0 ? inTexels / max(abs(inTexels.x), abs(inTexels.y)) : vec2(1.0, 0.0));
+  float next = shoal_behindView(met.zw + ahead).z;
+  float back = shoal_behindView(met.zw - ahead).z;
+  // onto nothing (a separate pass holds nothing past the waterline's image) is no silhouette;
+  // from nothing onto something is one
+  float jump = texture2D(behindDepthMap, met.zw + ahead).x >= 1.0 ? 0.0 : abs(next - back);
+  float slope = max(abs(shoal_behindView(met.zw + 2.0 * ahead).z - next), abs(back - shoal_behindView(met.zw - 2.0 * ahead).z));
+  float depth = -(surface.z + after * bent.z);
+  return met.x > 0.5 && met.y < 0.02 * depth && jump < 3.0 * slope + 0.02 * depth ? met.zw : vec2(-1.0);
+}
+
+// From below, where the ray leaving through Snell's window meets what stands above the water: the
+// ray from the surface (`surface`, view space) along `bent` (unit, view space) in geometric
+// steps, from a thousandth of the eye's distance (a bank at the waterline is met that near) to
+// `reach`, against the depth beyond the surface; from each step that goes behind what is seen
+// there, halved back to where it passes it. A ray passing behind the edge of something nearer (a
+// silhouette in the image) is not met there: across the texel it crosses, the depth jumps by more
+// than three times its change over the next texel along the ray's image on either side (a
+// surface's own slope), and 2% of the depth; or from nothing (clear) onto something. The march
+// goes on past it. (x, y): its image point; z: 1 met; 0.5 not, the ray's far end hidden behind
+// something nearer it did not meet (whatever it meets, the image does not show: the image point
+// of its direction shows that nearer thing); 0 not (the ray left the image, or met nothing the
+// image holds: the caller looks its direction up).
+vec3 shoal_windowMarchUV(vec3 surface, vec3 bent, float reach) {
+  float first = 1e-3 * length(surface);
+  float grow = pow(max(reach / first, 1.0), 1.0 / float(SHOAL_WINDOW_STEPS));
+  float before = 0.0;
+  bool hidden = false;
+  float t = first;
+  for (int k = 0; k < SHOAL_WINDOW_STEPS; k++) {
+    vec4 at = shoal_windowBehind(surface + t * bent);
+    if (at.x < 0.0) break;
+    bool behind = at.x > 0.5;
+    if (behind && !hidden) {
+      vec2 met = shoal_windowMetUV(surface, bent, before, t);
+      if (met.x >= 0.0) return vec3(met, 1.0);
+    }
+    // past the edge of something nearer, the ray stays hidden behind it until its image leaves it
+    hidden = behind;
+    before = t;
+    t *= grow;
+  }
+  return vec3(0.0, 0.0, hidden ? 0.5 : 0.0);
+}
 #endif
 
 #ifndef SHOAL_SAMPLES
@@ -408,6 +502,17 @@ vec3 shoal_waterAt(vec2 q, float footprint, vec2 clock, vec3 planeNormal, vec3 s
     // (water/direction-uv.glsl), and the sky taken along it where the image does not hold it.
     // (Past the critical angle nothing leaves, and the reflectance is 1.)
     vec3 along = below && !isOrthographic ? shoal_directionUV(leaving, mat3(viewMatrix), cameraProjection) : vec3(refractionUV, 1.0);
+#ifdef SHOAL_TRACED_LOOKUPS
+    // From below, with the depth of what stands above the water (the opaque pass's, or the
+    // separate refraction's): the window's bent ray marched to it, since what is near (a bank at
+    // the waterline) is off by its parallax in the direction alone; where the march meets nothing,
+    // the direction, as above (exact for the sky).
+    if (below && !isOrthographic && behindDepthBound > 0.5 && dot(leaving, leaving) > 0.0) {
+      vec3 met = shoal_windowMarchUV(surfaceView, normalize(mat3(viewMatrix) * leaving), tracedRayReach);
+      if (met.z > 0.75) along = met;
+      else if (met.z > 0.25) along.z = 0.0; // the sky along it, below
+    }
+#endif
     behind = shoal_refractionColor(along.xy);
     if (along.z < 0.5 && dot(leaving, leaving) > 0.0) behind = shoal_waterSky(leaving);
     transmittance = 1.0 - waterOpacity;
