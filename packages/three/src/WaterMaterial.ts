@@ -31,11 +31,15 @@ export interface WaterMaterialOptions {
    * distortion is the normals' and its size follows the distance (rippleStrength then only sets
    * the margin at the targets' edges); with refraction 'reuse', a reflected ray that meets only
    * sky in the mirror is also marched through the opaque pass's image, which holds what the
-   * mirrored eye cannot see (a bank's face a tilted facet looks at); from below, the ray leaving
-   * through Snell's window is marched to the depth of what stands above the water (the opaque
-   * pass's, or the separate refraction's), so a bank standing
+   * mirrored eye cannot see (a bank's face a tilted facet looks at); from below, with a
+   * perspective camera, the ray leaving through Snell's window is marched to the depth of what
+   * stands above the water (the opaque pass's, or the separate refraction's), so a bank standing
    * out of the water meets its own image at the waterline (the paper's lookup takes that ray's
-   * direction as if what it meets were far away). 'traced' keeps the reflection's depth and the refraction's
+   * direction as if what it meets were far away). Its limits: with refraction 'separate' the
+   * pixels at the line keep the direction's lookup (that pass holds nothing past the line); a ray
+   * that stays hidden behind something it does not meet takes the sky along it (what it meets is
+   * not in the image); a ray whose image runs along an object's edge can take that object's
+   * colour. 'traced' keeps the reflection's depth and the refraction's
    * (the opaque copy takes the depth with it); a frame that cannot have a depth — a logarithmic
    * or reversed depth buffer, or a canvas whose depth cannot be copied — uses 'offset'
    * (WaterSystem.lastFrame.traced says which). WebGLRenderer only so far.

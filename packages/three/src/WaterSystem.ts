@@ -66,9 +66,9 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
    * depth buffer, nor from headless-gl's canvas); and whether the material's 'traced' lookups had
    * the depths they follow the rays to (`traced`: from above, the reflection pass's and the
    * refraction's; not with the screen-space reflection, which marches the flat mirror ray; where
-   * not, the lookups were the paper's offsets; from below, the depth of what stands above the
-   * water, the opaque copy's or the separate refraction's, which Snell's window's bent ray is
-   * marched to); and whether the material's soft shoreline had the
+   * not, the lookups were the paper's offsets; from below, for a perspective camera, the depth of
+   * what stands above the water, the opaque copy's or the separate refraction's, which Snell's
+   * window's bent ray is marched to); and whether the material's soft shoreline had the
    * depth it fades by (`softShore`: from above, where the refraction's depth could be had); and
    * whether what the eye under the water meets directly was absorbed through the water
    * (`underwater`: with absorption, the eye in this water — below its plane, within its square —
@@ -351,7 +351,7 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
         if (separate) {
           this.refractionPass.setSize(this.targetSize.x, this.targetSize.y);
           // the absorption's path, and the traced refracted ray, end at the depth of what the pass draws
-          this.refractionPass.keepsDepth = this.needsBehindDepth(renderer);
+          this.refractionPass.keepsDepth = this.needsBehindDepth(renderer, camera);
           this.refractionPass.render(renderer, scene, camera, this.plane, inFront, this.material.uniforms.waterColor.value, this.environment.sky, this.state, this.query.ignores);
           last.refractionCulled = this.refractionPass.last.culled;
         }
@@ -367,7 +367,7 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
     }
     // the absorption and the traced lookups need the depth of what the copy shows (where it cannot be had, the copy alone);
     // under the water, the underwater pass took the copy before it drew over the frame
-    const needsDepth = this.needsBehindDepth(renderer);
+    const needsDepth = this.needsBehindDepth(renderer, camera);
     if (copiedUnderwater) { /* kept: the frame now holds what that pass drew */ }
     else if (reuse && !onScreen && !(needsDepth ? keepsDepth : keepsColour) && !(needsDepth && this.opaqueCopy.copyWithDepth(renderer, current, this.frameViewport))) this.opaqueCopy.copy(renderer, current, this.frameViewport);
     else if (!reuse && !onScreen) this.opaqueCopy.release();
@@ -422,13 +422,14 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
   /**
    * Whether this frame's refraction needs the depth of what it shows (from above: the absorption's
    * path, the traced refracted ray, the soft shoreline's water depth; from below: the traced ray
-   * leaving through Snell's window): not from a logarithmic or reversed depth
+   * leaving through Snell's window, for a perspective camera): not from a logarithmic or reversed depth
    * buffer, which holds no depth the shader undoes (the constant opacity, the offset lookup there).
    */
-  private needsBehindDepth(renderer: WebGLRenderer): boolean {
+  private needsBehindDepth(renderer: WebGLRenderer, camera: Camera): boolean {
     if (!WaterSystem.depthReadable(renderer)) return false;
     if (this.query.cameraInFront) return this.material.absorbs || this.material.lookups === 'traced' || this.material.softensShore;
-    return this.material.lookups === 'traced';
+    // (an orthographic camera's image holds no direction to bend through the window: no march)
+    return this.material.lookups === 'traced' && !(camera as Camera & { isOrthographicCamera?: boolean }).isOrthographicCamera;
   }
 
   /** Whether this frame's reflection keeps its depth for the traced lookups (readable as the refraction's is). */
@@ -547,7 +548,7 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
     }
     // the depth the absorption's path and the traced refracted ray end at: the copy's (drawn by
     // this camera, where it has one), or the separate pass's (drawn through its own, oblique, projection)
-    const depth = !this.needsBehindDepth(renderer) ? null : reuse ? this.opaqueCopy.depthTexture : separate ? this.refractionPass.target.depthTexture : null;
+    const depth = !this.needsBehindDepth(renderer, camera) ? null : reuse ? this.opaqueCopy.depthTexture : separate ? this.refractionPass.target.depthTexture : null;
     uniforms.behindDepthMap.value = depth;
     uniforms.behindDepthBound.value = depth ? 1 : 0;
     // (the camera's projection inverted here: an app may write projectionMatrix without its inverse)

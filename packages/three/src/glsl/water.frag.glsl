@@ -346,14 +346,15 @@ vec2 shoal_windowMetUV(vec3 surface, vec3 bent, float before, float after) {
   vec2 along = onward.w > 0.0 ? onward.xy / onward.w * 0.5 + 0.5 - met.zw : vec2(0.0);
   vec2 inTexels = along / refractionTexel;
   vec2 ahead = refractionTexel * (dot(along, along) > 0.0 ? inTexels / max(abs(inTexels.x), abs(inTexels.y)) : vec2(1.0, 0.0));
+  // How far the ray lies behind what the next texel onwards shows (nearest, not interpolated): a
+  // ray meeting a surface lies on it, within the surface's own change over a texel; one passing
+  // behind the edge of something nearer lies well behind it. Onto nothing (a separate pass holds
+  // nothing past the waterline's image, and its oblique projection no depth to compare) is no edge.
   float next = shoal_behindView(met.zw + ahead).z;
-  float back = shoal_behindView(met.zw - ahead).z;
-  // onto nothing (a separate pass holds nothing past the waterline's image) is no silhouette;
-  // from nothing onto something is one
-  float jump = texture2D(behindDepthMap, met.zw + ahead).x >= 1.0 ? 0.0 : abs(next - back);
-  float slope = max(abs(shoal_behindView(met.zw + 2.0 * ahead).z - next), abs(back - shoal_behindView(met.zw - 2.0 * ahead).z));
+  float slope = abs(shoal_behindView(met.zw + 2.0 * ahead).z - next);
   float depth = -(surface.z + after * bent.z);
-  return met.x > 0.5 && met.y < 0.02 * depth && jump < 3.0 * slope + 0.02 * depth ? met.zw : vec2(-1.0);
+  float gap = texture2D(behindDepthMap, met.zw + ahead).x >= 1.0 ? 0.0 : depth + next;
+  return met.x > 0.5 && met.y < 0.02 * depth && gap < 3.0 * slope + 0.02 * depth ? met.zw : vec2(-1.0);
 }
 
 // From below, where the ray leaving through Snell's window meets what stands above the water: the
@@ -361,16 +362,17 @@ vec2 shoal_windowMetUV(vec3 surface, vec3 bent, float before, float after) {
 // steps, from a thousandth of the eye's distance (a bank at the waterline is met that near) to
 // `reach`, against the depth beyond the surface; from each step that goes behind what is seen
 // there, halved back to where it passes it. A ray passing behind the edge of something nearer (a
-// silhouette in the image) is not met there: across the texel it crosses, the depth jumps by more
-// than three times its change over the next texel along the ray's image on either side (a
-// surface's own slope), and 2% of the depth; or from nothing (clear) onto something. The march
-// goes on past it. (x, y): its image point; z: 1 met; 0.5 not, the ray's far end hidden behind
-// something nearer it did not meet (whatever it meets, the image does not show: the image point
-// of its direction shows that nearer thing); 0 not (the ray left the image, or met nothing the
-// image holds: the caller looks its direction up).
+// silhouette in the image) is not met there: it lies behind what the next texel along its image
+// shows by more than three times that thing's change over a texel (its own slope) and 2% of the
+// depth. The march goes on past it. (A ray whose image runs along such an edge is not told from
+// one that crosses it.)
+// (x, y): its image point; z: 1 met; 0.5 not, the ray's far end hidden behind something nearer
+// that it did not meet (what it meets, the image does not show, and its direction's image point
+// shows that nearer thing: the caller takes the sky along it, a guess); 0 not (the ray left the
+// image, or met nothing the image holds: the caller looks its direction up).
 vec3 shoal_windowMarchUV(vec3 surface, vec3 bent, float reach) {
   float first = 1e-3 * length(surface);
-  float grow = pow(max(reach / first, 1.0), 1.0 / float(SHOAL_WINDOW_STEPS));
+  float grow = pow(max(reach / first, 1.0), 1.0 / float(SHOAL_WINDOW_STEPS - 1)); // the last step at reach
   float before = 0.0;
   bool hidden = false;
   float t = first;
@@ -507,7 +509,7 @@ vec3 shoal_waterAt(vec2 q, float footprint, vec2 clock, vec3 planeNormal, vec3 s
     // separate refraction's): the window's bent ray marched to it, since what is near (a bank at
     // the waterline) is off by its parallax in the direction alone; where the march meets nothing,
     // the direction, as above (exact for the sky).
-    if (below && !isOrthographic && behindDepthBound > 0.5 && dot(leaving, leaving) > 0.0) {
+    if (below && !isOrthographic && behindDepthBound > 0.5 && dot(leaving, leaving) > 0.0 && waterOpacity < 1.0) {
       vec3 met = shoal_windowMarchUV(surfaceView, normalize(mat3(viewMatrix) * leaving), tracedRayReach);
       if (met.z > 0.75) along = met;
       else if (met.z > 0.25) along.z = 0.0; // the sky along it, below
