@@ -192,7 +192,7 @@ describe("from below a 58° bank inside Snell's window", () => {
     const [offset, traced] = [get('separate', 'offset'), get('separate', 'traced')];
     expect(traced.lastFrame).toMatchObject({ traced: true, reflection: true, refraction: true });
     const [before, after] = [againstTruth(eye, offset.pixels), againstTruth(eye, traced.pixels)];
-    // Measured: 0.33 mean off with the paper's lookup, 0.042 traced: the two rows of pixels at the
+    // Measured: 0.33 mean off with the paper's lookup, 0.049 traced: the two rows of pixels at the
     // line keep the direction's lookup (the march meets nothing there: the pass shows nothing of
     // the bank below the water, so a ray near the line leaves its image before it meets the bank
     // above), and the line still steps there
@@ -293,4 +293,9 @@ it("an orthographic camera under the water: no march (its image holds no directi
   eye.lookAt(0, 0, 0);
   eye.updateMatrixWorld();
   expect(frame(eye, { refraction: 'reuse', lookups: 'traced' }).lastFrame).toMatchObject({ traced: false, reusedOpaque: true });
+});
+
+it('an opaque water (waterOpacity 1) under a perspective camera: nothing is transmitted, so no march, and lastFrame.traced says so', () => {
+  expect(frame(camera(), { refraction: 'reuse', lookups: 'traced', waterOpacity: 1 }).lastFrame).toMatchObject({ traced: false, reusedOpaque: true });
+  expect(frame(camera(), { refraction: 'reuse', lookups: 'traced', waterOpacity: 0.99 }).lastFrame).toMatchObject({ traced: true });
 });

@@ -38,8 +38,9 @@ export interface WaterMaterialOptions {
    * direction as if what it meets were far away). Its limits: with refraction 'separate' the
    * pixels at the line keep the direction's lookup (that pass holds nothing past the line); a ray
    * that stays hidden behind something it does not meet takes the sky along it (what it meets is
-   * not in the image); a ray whose image runs along an object's edge can take that object's
-   * colour. 'traced' keeps the reflection's depth and the refraction's
+   * not in the image); a ray whose image runs along an object's edge, or passes behind an object
+   * under about three texels across (a rail, a pole), can take that object's colour; a surface
+   * seen nearly edge-on can be taken for an edge and its hits shown as sky. 'traced' keeps the reflection's depth and the refraction's
    * (the opaque copy takes the depth with it); a frame that cannot have a depth — a logarithmic
    * or reversed depth buffer, or a canvas whose depth cannot be copied — uses 'offset'
    * (WaterSystem.lastFrame.traced says which). WebGLRenderer only so far.

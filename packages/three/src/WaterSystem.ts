@@ -66,9 +66,9 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
    * depth buffer, nor from headless-gl's canvas); and whether the material's 'traced' lookups had
    * the depths they follow the rays to (`traced`: from above, the reflection pass's and the
    * refraction's; not with the screen-space reflection, which marches the flat mirror ray; where
-   * not, the lookups were the paper's offsets; from below, for a perspective camera, the depth of
-   * what stands above the water, the opaque copy's or the separate refraction's, which Snell's
-   * window's bent ray is marched to); and whether the material's soft shoreline had the
+   * not, the lookups were the paper's offsets; from below, for a perspective camera and a water
+   * not wholly opaque, the depth of what stands above the water, the opaque copy's or the
+   * separate refraction's, which Snell's window's bent ray is marched to); and whether the material's soft shoreline had the
    * depth it fades by (`softShore`: from above, where the refraction's depth could be had); and
    * whether what the eye under the water meets directly was absorbed through the water
    * (`underwater`: with absorption, the eye in this water — below its plane, within its square —
@@ -428,8 +428,9 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
   private needsBehindDepth(renderer: WebGLRenderer, camera: Camera): boolean {
     if (!WaterSystem.depthReadable(renderer)) return false;
     if (this.query.cameraInFront) return this.material.absorbs || this.material.lookups === 'traced' || this.material.softensShore;
-    // (an orthographic camera's image holds no direction to bend through the window: no march)
-    return this.material.lookups === 'traced' && !(camera as Camera & { isOrthographicCamera?: boolean }).isOrthographicCamera;
+    // (an orthographic camera's image holds no direction to bend through the window, and an
+    // opaque water transmits nothing through it: no march)
+    return this.material.lookups === 'traced' && !(camera as Camera & { isOrthographicCamera?: boolean }).isOrthographicCamera && this.material.uniforms.waterOpacity.value < 1;
   }
 
   /** Whether this frame's reflection keeps its depth for the traced lookups (readable as the refraction's is). */

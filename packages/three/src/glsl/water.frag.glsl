@@ -306,8 +306,8 @@ vec2 shoal_tracedRefractionUV(vec3 surface, vec3 bent, vec3 up) {
 // from texel to texel, and window depth is affine over a plane's image, so this follows a plane
 // exactly (and extends it over texels that hold nothing). .x: 1 behind, 0 not, -1 off the image; .y: how far behind (view depth); .zw: the
 // image point.
-vec4 shoal_windowBehind(vec3 x) {
-  vec4 clip = cameraProjection * vec4(x, 1.0);
+// (x given by its clip coordinates, linear along the ray, and its view z.)
+vec4 shoal_windowBehind(vec4 clip, float z) {
   vec2 uv = shoal_projectiveUV(clip);
   if (clip.w <= 0.0 || any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0)))) return vec4(-1.0, 0.0, uv);
   vec2 cell = uv / refractionTexel - 0.5;
@@ -321,18 +321,22 @@ vec4 shoal_windowBehind(vec3 x) {
   vec4 w = vec4((1.0 - f.x) * (1.0 - f.y), f.x * (1.0 - f.y), (1.0 - f.x) * f.y, f.x * f.y) * step(d, vec4(0.9999999));
   float held = dot(w, vec4(1.0));
   float depth = held > 0.0 ? dot(w, d) / held : 1.0;
-  float beyond = shoal_viewFromDepth(uv, depth, vec2(2.0, -1.0), behindProjectionInverse).z - x.z; // > 0: x lies farther from the eye
+  // the view z the depth holds there: rows 2 and 3 of the inverse projection, applied to its NDC
+  vec4 ndc = vec4(uv * 2.0 - 1.0, depth * 2.0 - 1.0, 1.0);
+  mat4 inv = behindProjectionInverse;
+  float seen = dot(vec4(inv[0][2], inv[1][2], inv[2][2], inv[3][2]), ndc) / dot(vec4(inv[0][3], inv[1][3], inv[2][3], inv[3][3]), ndc);
+  float beyond = seen - z; // > 0: x lies farther from the eye
   return vec4(depth < 1.0 && beyond > 0.0 ? 1.0 : 0.0, beyond, uv);
 }
 
 // Where between ray lengths `before` (in front of what is seen) and `after` (behind it) the ray
 // passes what the image shows, halved down to it; (-1, -1) where that is the edge of something
 // nearer, not met (the march's comment below says how that is told).
-vec2 shoal_windowMetUV(vec3 surface, vec3 bent, float before, float after) {
-  vec4 met = shoal_windowBehind(surface + after * bent);
+vec2 shoal_windowMetUV(vec3 surface, vec3 bent, vec4 clipStart, vec4 clipAlong, float before, float after) {
+  vec4 met = shoal_windowBehind(clipStart + after * clipAlong, surface.z + after * bent.z);
   for (int k = 0; k < SHOAL_WINDOW_REFINE; k++) {
     float mid = 0.5 * (before + after);
-    vec4 at = shoal_windowBehind(surface + mid * bent);
+    vec4 at = shoal_windowBehind(clipStart + mid * clipAlong, surface.z + mid * bent.z);
     if (at.x > 0.5) {
       after = mid;
       met = at;
@@ -342,7 +346,7 @@ vec2 shoal_windowMetUV(vec3 surface, vec3 bent, float before, float after) {
   }
   // one texel along the ray's image there
   float nudge = 0.01 * (after + length(surface));
-  vec4 onward = cameraProjection * vec4(surface + (after + nudge) * bent, 1.0);
+  vec4 onward = clipStart + (after + nudge) * clipAlong;
   vec2 along = onward.w > 0.0 ? onward.xy / onward.w * 0.5 + 0.5 - met.zw : vec2(0.0);
   vec2 inTexels = along / refractionTexel;
   vec2 ahead = refractionTexel * (dot(along, along) > 0.0 ? inTexels / max(abs(inTexels.x), abs(inTexels.y)) : vec2(1.0, 0.0));
@@ -364,8 +368,9 @@ vec2 shoal_windowMetUV(vec3 surface, vec3 bent, float before, float after) {
 // there, halved back to where it passes it. A ray passing behind the edge of something nearer (a
 // silhouette in the image) is not met there: it lies behind what the next texel along its image
 // shows by more than three times that thing's change over a texel (its own slope) and 2% of the
-// depth. The march goes on past it. (A ray whose image runs along such an edge is not told from
-// one that crosses it.)
+// depth. The march goes on past it. (Not told apart: a ray whose image runs along such an edge;
+// one behind something under about three texels across, whose next texels show what lies beyond;
+// a surface seen within a few degrees of edge-on, which changes faster than that.)
 // (x, y): its image point; z: 1 met; 0.5 not, the ray's far end hidden behind something nearer
 // that it did not meet (what it meets, the image does not show, and its direction's image point
 // shows that nearer thing: the caller takes the sky along it, a guess); 0 not (the ray left the
@@ -373,15 +378,18 @@ vec2 shoal_windowMetUV(vec3 surface, vec3 bent, float before, float after) {
 vec3 shoal_windowMarchUV(vec3 surface, vec3 bent, float reach) {
   float first = 1e-3 * length(surface);
   float grow = pow(max(reach / first, 1.0), 1.0 / float(SHOAL_WINDOW_STEPS - 1)); // the last step at reach
+  // the ray's clip coordinates are linear in its length
+  vec4 clipStart = cameraProjection * vec4(surface, 1.0);
+  vec4 clipAlong = cameraProjection * vec4(bent, 0.0);
   float before = 0.0;
   bool hidden = false;
   float t = first;
   for (int k = 0; k < SHOAL_WINDOW_STEPS; k++) {
-    vec4 at = shoal_windowBehind(surface + t * bent);
+    vec4 at = shoal_windowBehind(clipStart + t * clipAlong, surface.z + t * bent.z);
     if (at.x < 0.0) break;
     bool behind = at.x > 0.5;
     if (behind && !hidden) {
-      vec2 met = shoal_windowMetUV(surface, bent, before, t);
+      vec2 met = shoal_windowMetUV(surface, bent, clipStart, clipAlong, before, t);
       if (met.x >= 0.0) return vec3(met, 1.0);
     }
     // past the edge of something nearer, the ray stays hidden behind it until its image leaves it
