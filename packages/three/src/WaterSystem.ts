@@ -68,8 +68,8 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
    * refraction's; not with the screen-space reflection, which marches the flat mirror ray; where
    * not, the lookups were the paper's offsets; from below, for a perspective camera and a water
    * not wholly opaque, the depth of what stands above the water, the opaque copy's or the
-   * separate refraction's, which Snell's window's bent ray is marched to); and whether the material's soft shoreline had the
-   * depth it fades by (`softShore`: from above, where the refraction's depth could be had); and
+   * separate refraction's, which Snell's window's bent ray is marched to); and whether the
+   * material's soft shoreline had the depth it fades by (`softShore`: from above, where the refraction's depth could be had); and
    * whether what the eye under the water meets directly was absorbed through the water
    * (`underwater`: with absorption, the eye in this water — below its plane, within its square —
    * where the opaque pass's colour and depth could be copied: not from a multisampled target, a
@@ -422,8 +422,9 @@ export class WaterSystem extends Object3D implements ReflectionSharer {
   /**
    * Whether this frame's refraction needs the depth of what it shows (from above: the absorption's
    * path, the traced refracted ray, the soft shoreline's water depth; from below: the traced ray
-   * leaving through Snell's window, for a perspective camera): not from a logarithmic or reversed depth
-   * buffer, which holds no depth the shader undoes (the constant opacity, the offset lookup there).
+   * leaving through Snell's window, for a perspective camera): not from a logarithmic or reversed
+   * depth buffer, which holds no depth the shader undoes (the constant opacity, the offset lookup
+   * there).
    */
   private needsBehindDepth(renderer: WebGLRenderer, camera: Camera): boolean {
     if (!WaterSystem.depthReadable(renderer)) return false;

@@ -304,9 +304,9 @@ vec2 shoal_tracedRefractionUV(vec3 surface, vec3 bent, vec3 up) {
 // under the water hides what lies past the line, where a ray near it meets the bank above.
 // The depth is interpolated between the four texels around: a surface seen edge-on steps far
 // from texel to texel, and window depth is affine over a plane's image, so this follows a plane
-// exactly (and extends it over texels that hold nothing). .x: 1 behind, 0 not, -1 off the image; .y: how far behind (view depth); .zw: the
-// image point.
-// (x given by its clip coordinates, linear along the ray, and its view z.)
+// exactly (and extends it over texels that hold nothing). x is given by its clip coordinates
+// (linear along the ray) and its view z. .x: 1 behind, 0 not, -1 off the image; .y: how far
+// behind (view depth); .zw: the image point.
 vec4 shoal_windowBehind(vec4 clip, float z) {
   vec2 uv = shoal_projectiveUV(clip);
   if (clip.w <= 0.0 || any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0)))) return vec4(-1.0, 0.0, uv);
