@@ -188,16 +188,23 @@ describe("from below a 58° bank inside Snell's window", () => {
     expect(after.worst).toBeLessThan(0.1 * before.worst);
   });
 
-  it("refraction 'separate': the same but at the line itself, where the pass clipped at the plane holds nothing past it", () => {
+  it("refraction 'separate': the same, at the line too, where the pass clipped at the plane holds nothing past it", () => {
     const [offset, traced] = [get('separate', 'offset'), get('separate', 'traced')];
     expect(traced.lastFrame).toMatchObject({ traced: true, reflection: true, refraction: true });
     const [before, after] = [againstTruth(eye, offset.pixels), againstTruth(eye, traced.pixels)];
-    // Measured: 0.33 mean off with the paper's lookup, 0.049 traced: the two rows of pixels at the
-    // line keep the direction's lookup (the march meets nothing there: the pass shows nothing of
-    // the bank below the water, so a ray near the line leaves its image before it meets the bank
-    // above), and the line still steps there
+    expect(after.count).toBeGreaterThan(500);
+    // Measured: 0.33 mean off with the paper's lookup; traced 0.00093 mean, 0.0072 at the 99th
+    // percentile (0.049 before the march looked for the short stretch a step jumps, where the
+    // ray lies behind the bank just above the line, and took what it went into nothing just in
+    // front of as met; 0.019 with the first alone). Bounds as for 'reuse'
     expect(before.mean).toBeGreaterThan(0.1);
-    expect(after.mean).toBeLessThan(0.2 * before.mean);
+    expect(after.mean).toBeLessThan(0.005);
+    expect(after.p99).toBeLessThan(0.02);
+    // and the line: measured 0.33 with the paper's lookup, 0.031 traced (the last row at the line
+    // is met where the ray goes into nothing, a step coarser than the bank's part 'reuse' holds)
+    const [stepBefore, stepAfter] = [stepAcross(eye, offset.pixels), stepAcross(eye, traced.pixels)];
+    expect(stepBefore.worst).toBeGreaterThan(0.2);
+    expect(stepAfter.worst).toBeLessThan(0.15 * stepBefore.worst);
   });
 
   it("a post nearer the eye: a ray passing behind it is not met at its edge, one hidden behind it for good takes the sky, one meeting it shows it", () => {

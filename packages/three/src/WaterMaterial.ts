@@ -35,12 +35,14 @@ export interface WaterMaterialOptions {
    * perspective camera, the ray leaving through Snell's window is marched to the depth of what
    * stands above the water (the opaque pass's, or the separate refraction's), so a bank standing
    * out of the water meets its own image at the waterline (the paper's lookup takes that ray's
-   * direction as if what it meets were far away). Its limits: with refraction 'separate' the
-   * pixels at the line keep the direction's lookup (that pass holds nothing past the line); a ray
-   * that stays hidden behind something it does not meet takes the sky along it (what it meets is
-   * not in the image); a ray whose image runs along an object's edge, or passes behind an object
-   * under about three texels across (a rail, a pole), can take that object's colour; a surface
-   * seen nearly edge-on can be taken for an edge and its hits shown as sky. 'traced' keeps the reflection's depth and the refraction's
+   * direction as if what it meets were far away). Its limits: a ray that stays hidden behind
+   * something it does not meet takes the sky along it (what it meets is not in the image); a ray
+   * that goes into nothing the image holds within 2% of its depth in front of a surface is taken
+   * to meet it (at the line, where the 'separate' pass holds nothing of the bank below the water;
+   * also just past a ridge's top, into the sky); a ray whose image runs along an object's edge,
+   * or passes behind an object under about three texels across (a rail, a pole), can take that
+   * object's colour; a surface seen nearly edge-on can be taken for an edge and its hits shown
+   * as sky. 'traced' keeps the reflection's depth and the refraction's
    * (the opaque copy takes the depth with it); a frame that cannot have a depth — a logarithmic
    * or reversed depth buffer, or a canvas whose depth cannot be copied — uses 'offset'
    * (WaterSystem.lastFrame.traced says which). WebGLRenderer only so far.

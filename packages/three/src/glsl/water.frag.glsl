@@ -305,8 +305,8 @@ vec2 shoal_tracedRefractionUV(vec3 surface, vec3 bent, vec3 up) {
 // The depth is interpolated between the four texels around: a surface seen edge-on steps far
 // from texel to texel, and window depth is affine over a plane's image, so this follows a plane
 // exactly (and extends it over texels that hold nothing). x is given by its clip coordinates
-// (linear along the ray) and its view z. .x: 1 behind, 0 not, -1 off the image; .y: how far
-// behind (view depth); .zw: the image point.
+// (linear along the ray) and its view z. .x: 1 behind, 0 in front of what is seen, 0.25 nothing
+// seen there, -1 off the image; .y: how far behind (view depth); .zw: the image point.
 vec4 shoal_windowBehind(vec4 clip, float z) {
   vec2 uv = shoal_projectiveUV(clip);
   if (clip.w <= 0.0 || any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0)))) return vec4(-1.0, 0.0, uv);
@@ -326,7 +326,7 @@ vec4 shoal_windowBehind(vec4 clip, float z) {
   mat4 inv = behindProjectionInverse;
   float seen = dot(vec4(inv[0][2], inv[1][2], inv[2][2], inv[3][2]), ndc) / dot(vec4(inv[0][3], inv[1][3], inv[2][3], inv[3][3]), ndc);
   float beyond = seen - z; // > 0: x lies farther from the eye
-  return vec4(depth < 1.0 && beyond > 0.0 ? 1.0 : 0.0, beyond, uv);
+  return vec4(held > 0.0 ? (depth < 1.0 && beyond > 0.0 ? 1.0 : 0.0) : 0.25, beyond, uv);
 }
 
 // Where between ray lengths `before` (in front of what is seen) and `after` (behind it) the ray
@@ -361,6 +361,23 @@ vec2 shoal_windowMetUV(vec3 surface, vec3 bent, vec4 clipStart, vec4 clipAlong, 
   return met.x > 0.5 && met.y < 0.02 * depth && gap < 3.0 * slope + 0.02 * depth ? met.zw : vec2(-1.0);
 }
 
+// The colour at a point the march met, over the four texels around that hold something: a
+// separate pass clipped at the plane holds nothing past the waterline's image, which a point met
+// just above the line lies within half a texel of (bilinear filtering would mix its clear colour in).
+vec3 shoal_windowMetColour(vec2 uv) {
+  vec2 cell = uv / refractionTexel - 0.5;
+  vec2 f = fract(cell);
+  vec2 c0 = (floor(cell) + 0.5) * refractionTexel;
+  vec4 held = vec4(0.0);
+  for (int k = 0; k < 4; k++) {
+    vec2 corner = vec2(float(k == 1 || k == 3), float(k >= 2));
+    vec2 at = c0 + corner * refractionTexel;
+    vec2 along = mix(1.0 - f, f, corner);
+    if (texture2D(behindDepthMap, at).x < 1.0) held += along.x * along.y * vec4(shoal_refractionColor(at), 1.0);
+  }
+  return held.w > 0.0 ? held.rgb / held.w : shoal_refractionColor(uv);
+}
+
 // From below, where the ray leaving through Snell's window meets what stands above the water: the
 // ray from the surface (`surface`, view space) along `bent` (unit, view space) in geometric
 // steps, from a thousandth of the eye's distance (a bank at the waterline is met that near) to
@@ -371,6 +388,11 @@ vec2 shoal_windowMetUV(vec3 surface, vec3 bent, vec4 clipStart, vec4 clipAlong, 
 // depth. The march goes on past it. (Not told apart: a ray whose image runs along such an edge;
 // one behind something under about three texels across, whose next texels show what lies beyond;
 // a surface seen within a few degrees of edge-on, which changes faster than that.)
+// A step that sees nothing where the one before it lay in front of something may have jumped a
+// short stretch behind it: a ray near the line rises into the bank just above it, and a little
+// further on it lies behind the bank's part under the water, which a separate pass clipped at the
+// plane does not hold. That span is halved for such a stretch (nothing there: the ray passed
+// over an edge into what the image holds nothing of, the sky).
 // (x, y): its image point; z: 1 met; 0.5 not, the ray's far end hidden behind something nearer
 // that it did not meet (what it meets, the image does not show, and its direction's image point
 // shows that nearer thing: the caller takes the sky along it, a guess); 0 not (the ray left the
@@ -383,15 +405,43 @@ vec3 shoal_windowMarchUV(vec3 surface, vec3 bent, float reach) {
   vec4 clipAlong = cameraProjection * vec4(bent, 0.0);
   float before = 0.0;
   bool hidden = false;
+  bool inFront = false;
   float t = first;
   for (int k = 0; k < SHOAL_WINDOW_STEPS; k++) {
     vec4 at = shoal_windowBehind(clipStart + t * clipAlong, surface.z + t * bent.z);
     if (at.x < 0.0) break;
     bool behind = at.x > 0.5;
+    float after = t;
+    if (!behind && at.x > 0.1 && inFront) {
+      // in front of something, then nothing: halved for a stretch behind it in between
+      float lo = before;
+      float hi = t;
+      vec4 last = vec4(0.0, -1e20, 0.0, 0.0);
+      for (int j = 0; j < SHOAL_WINDOW_REFINE; j++) {
+        float mid = 0.5 * (lo + hi);
+        vec4 seen = shoal_windowBehind(clipStart + mid * clipAlong, surface.z + mid * bent.z);
+        if (seen.x > 0.5) {
+          behind = true;
+          after = mid;
+          break;
+        }
+        if (seen.x > 0.1) {
+          hi = mid;
+        } else {
+          lo = mid;
+          last = seen;
+        }
+      }
+      if (behind) before = lo;
+      // none: where the ray goes into nothing within 2% of its depth of what it was in front of,
+      // it met that (at the line the stretch behind the bank is too short for any step)
+      else if (-last.y < 0.02 * -(surface.z + lo * bent.z)) return vec3(last.zw, 1.0);
+    }
     if (behind && !hidden) {
-      vec2 met = shoal_windowMetUV(surface, bent, clipStart, clipAlong, before, t);
+      vec2 met = shoal_windowMetUV(surface, bent, clipStart, clipAlong, before, after);
       if (met.x >= 0.0) return vec3(met, 1.0);
     }
+    inFront = at.x < 0.1;
     // past the edge of something nearer, the ray stays hidden behind it until its image leaves it
     hidden = behind;
     before = t;
@@ -512,6 +562,7 @@ vec3 shoal_waterAt(vec2 q, float footprint, vec2 clock, vec3 planeNormal, vec3 s
     // (water/direction-uv.glsl), and the sky taken along it where the image does not hold it.
     // (Past the critical angle nothing leaves, and the reflectance is 1.)
     vec3 along = below && !isOrthographic ? shoal_directionUV(leaving, mat3(viewMatrix), cameraProjection) : vec3(refractionUV, 1.0);
+    bool marched = false;
 #ifdef SHOAL_TRACED_LOOKUPS
     // From below, with the depth of what stands above the water (the opaque pass's, or the
     // separate refraction's): the window's bent ray marched to it, since what is near (a bank at
@@ -519,11 +570,16 @@ vec3 shoal_waterAt(vec2 q, float footprint, vec2 clock, vec3 planeNormal, vec3 s
     // the direction, as above (exact for the sky).
     if (below && !isOrthographic && behindDepthBound > 0.5 && dot(leaving, leaving) > 0.0 && waterOpacity < 1.0) {
       vec3 met = shoal_windowMarchUV(surfaceView, normalize(mat3(viewMatrix) * leaving), tracedRayReach);
-      if (met.z > 0.75) along = met;
+      marched = met.z > 0.75;
+      if (marched) along = met;
       else if (met.z > 0.25) along.z = 0.0; // the sky along it, below
     }
 #endif
+#ifdef SHOAL_TRACED_LOOKUPS
+    behind = marched && behindClipped > 0.5 ? shoal_windowMetColour(along.xy) : shoal_refractionColor(along.xy);
+#else
     behind = shoal_refractionColor(along.xy);
+#endif
     if (along.z < 0.5 && dot(leaving, leaving) > 0.0) behind = shoal_waterSky(leaving);
     transmittance = 1.0 - waterOpacity;
 #ifdef SHOAL_ABSORPTION
