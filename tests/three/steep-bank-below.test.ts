@@ -207,7 +207,7 @@ describe("from below a 58° bank inside Snell's window", () => {
     expect(stepAfter.worst).toBeLessThan(0.15 * stepBefore.worst);
   });
 
-  it("a post nearer the eye: a ray passing behind it is not met at its edge, one hidden behind it for good takes the sky, one meeting it shows it", () => {
+  it.each(['reuse', 'separate'] as const)("refraction '%s': a post nearer the eye: a ray passing behind it is not met at its edge, one hidden behind it for good takes the sky, one meeting it shows it", (refraction) => {
     // A red post standing out of the water between the eye and the bank. Window pixels whose bent
     // ray misses it must not take its colour: some rays pass behind its top in the image and go
     // on to meet the bank (the march must not stop at the post's edge), some stay behind it for
@@ -215,7 +215,7 @@ describe("from below a 58° bank inside Snell's window", () => {
     // show, and the sky along the ray is taken)
     const post = new THREE.Mesh(new THREE.BoxGeometry(POST.max.x - POST.min.x, POST.max.y - POST.min.y, POST.max.z - POST.min.z), new THREE.MeshBasicMaterial({ color: 0xff0000 }));
     POST.getCenter(post.position);
-    const [plain, traced] = [frame(eye, { refraction: 'reuse' }, post), frame(eye, { refraction: 'reuse', lookups: 'traced' }, post)];
+    const [plain, traced] = [frame(eye, { refraction }, post), frame(eye, { refraction, lookups: 'traced' }, post)];
     post.geometry.dispose();
     (post.material as THREE.Material).dispose();
     let missed = 0;
@@ -255,21 +255,72 @@ describe("from below a 58° bank inside Snell's window", () => {
       }
     }
     expect(missed).toBeGreaterThan(2000);
-    // Measured: 574 of 3,804 such pixels show the post with the paper's lookup; traced, 548 when
-    // the march stops at the post's edge, 522 when a ray hidden for good takes its direction's
-    // lookup, and 56 as it is: pixels at the post's sides, whose rays' images run along the edge
-    expect(red.plain).toBeGreaterThan(0.1 * missed);
+    // Measured, 'reuse': 574 of 3,804 such pixels show the post with the paper's lookup; traced,
+    // 548 when the march stops at the post's edge, 522 when a ray hidden for good takes its
+    // direction's lookup, and 56 as it is: pixels at the post's sides, whose rays' images run
+    // along the edge. 'separate': 76 with the paper's lookup (the pass holds nothing of the post
+    // below the water, where most of those lookups land), 42 traced
+    if (refraction === 'reuse') expect(red.plain).toBeGreaterThan(0.1 * missed);
     expect(red.traced).toBeLessThan(0.02 * missed);
-    // of 210 rays meeting the post where the image shows it, 202 show it (the rest at its top edge)
+    // of 210 rays meeting the post where the image shows it, 'reuse' shows 202 (the rest at its
+    // top edge); 'separate' 160: the rest meet it at its foot, about 0.05 over the water, and show
+    // the bank behind it (so before the march's handling of the line, too: a stated limit)
     expect(onPost).toBeGreaterThan(100);
-    expect(postShown).toBeGreaterThan(0.9 * onPost);
-    // of 448 meeting the bank where the image shows it, off the closed form by 0.0053 mean; 8 by
-    // more than 0.1 (beside the post's image)
+    expect(postShown).toBeGreaterThan((refraction === 'reuse' ? 0.9 : 0.7) * onPost);
+    // of 448 meeting the bank where the image shows it, off the closed form by 0.0053 mean with
+    // 'reuse', 8 by more than 0.1 (beside the post's image); 0.0021 with 'separate', none over
+    // 0.1 (0.080 and 106 before the march met the bank at the line there)
     expect(bankErrors.length).toBeGreaterThan(200);
     expect(bankErrors.reduce((a, b) => a + b, 0) / bankErrors.length).toBeLessThan(0.01);
     expect(bankErrors.filter((e) => e > 0.1).length).toBeLessThan(0.03 * bankErrors.length);
   });
+
+  it("refraction 'separate': a deck above the water, with sky below it in the window, is not met by the rays that pass under it", () => {
+    // The march takes a ray that goes into nothing just in front of a surface as meeting it, and
+    // reads the colour there over the texels that hold something: right at the line, where the
+    // clipped pass holds nothing of the bank below the water. A red deck 1 to 1.3 over the water
+    // has sky beyond its lower edge in the image instead: rays rising past that edge must show
+    // what lies beyond, not the deck
+    const deck = new THREE.Mesh(new THREE.BoxGeometry(DECK.max.x - DECK.min.x, DECK.max.y - DECK.min.y, DECK.max.z - DECK.min.z), new THREE.MeshBasicMaterial({ color: 0xff0000 }));
+    DECK.getCenter(deck.position);
+    const traced = frame(eye, { refraction: 'separate', lookups: 'traced' }, deck);
+    deck.geometry.dispose();
+    (deck.material as THREE.Material).dispose();
+    let missed = 0;
+    let red = 0;
+    let onDeck = 0;
+    let deckShown = 0;
+    const meets = (o: THREE.Vector3, d: THREE.Vector3): boolean => new THREE.Ray(o, d).intersectBox(DECK, new THREE.Vector3()) !== null;
+    for (let row = 0; row < W; row++) {
+      for (let column = 0; column < W; column++) {
+        const d = pixelRay(eye, column, row);
+        if (d.y <= 0) continue;
+        const at = eye.position.clone().addScaledVector(d, -eye.position.y / d.y);
+        const s2 = IOR * IOR * (1 - d.y * d.y);
+        if (at.x > 0 || s2 >= 1) continue;
+        const i0 = (row * W + column) * 4;
+        const shows = traced.pixels[i0]! > 0.5 && traced.pixels[i0 + 2]! < 0.15;
+        if (meets(at, new THREE.Vector3(d.x * IOR, Math.sqrt(1 - s2), d.z * IOR))) {
+          onDeck++;
+          if (shows) deckShown++;
+        } else if (!meets(at, new THREE.Vector3(d.x, -d.y, d.z))) {
+          missed++;
+          if (shows) red++;
+        }
+      }
+    }
+    // measured: of 3,264 rays that miss it, none show it (82 when every point met took the colour
+    // of the texels that hold something; 34 when a ray going into nothing just in front of any
+    // surface, not only one at the plane, was taken as meeting it); of 1,344 that meet it, 1,260
+    expect(missed).toBeGreaterThan(1000);
+    expect(red).toBeLessThan(0.005 * missed);
+    expect(onDeck).toBeGreaterThan(500);
+    expect(deckShown).toBeGreaterThan(0.9 * onDeck);
+  });
 });
+
+/** The deck: a slab over the water in front of the bank, with sky beyond its lower edge in the window. */
+const DECK = new THREE.Box3(new THREE.Vector3(-9, 1, -6), new THREE.Vector3(-2, 1.3, 6));
 
 /** The post: a box standing out of the water in front of the bank. */
 const POST = new THREE.Box3(new THREE.Vector3(-1.2, -3, -1.5), new THREE.Vector3(-0.9, 0.4, 1.5));

@@ -36,13 +36,15 @@ export interface WaterMaterialOptions {
    * stands above the water (the opaque pass's, or the separate refraction's), so a bank standing
    * out of the water meets its own image at the waterline (the paper's lookup takes that ray's
    * direction as if what it meets were far away). Its limits: a ray that stays hidden behind
-   * something it does not meet takes the sky along it (what it meets is not in the image); a ray
-   * that goes into nothing the image holds within 2% of its depth in front of a surface is taken
-   * to meet it (at the line, where the 'separate' pass holds nothing of the bank below the water;
-   * also just past a ridge's top, into the sky); a ray whose image runs along an object's edge,
-   * or passes behind an object under about three texels across (a rail, a pole), can take that
-   * object's colour; a surface seen nearly edge-on can be taken for an edge and its hits shown
-   * as sky. 'traced' keeps the reflection's depth and the refraction's
+   * something it does not meet takes the sky along it (what it meets is not in the image); with
+   * refraction 'separate', whose pass holds nothing of what lies below the water, a ray that goes
+   * into nothing within 2% of its depth in front of a surface at the plane (within 2% of the
+   * depth of it) is taken to meet it (at the line, where the stretch behind the bank's part under
+   * the water, missing from the pass, is too short to step into), and an object's foot at the
+   * line can show what lies behind it (a post's, 0.05 over the water); a ray whose image runs
+   * along an object's edge, or passes behind an object under about three texels across (a rail,
+   * a pole), can take that object's colour; a surface seen nearly edge-on can be taken for an edge
+   * and its hits shown as sky. 'traced' keeps the reflection's depth and the refraction's
    * (the opaque copy takes the depth with it); a frame that cannot have a depth — a logarithmic
    * or reversed depth buffer, or a canvas whose depth cannot be copied — uses 'offset'
    * (WaterSystem.lastFrame.traced says which). WebGLRenderer only so far.

@@ -306,7 +306,8 @@ vec2 shoal_tracedRefractionUV(vec3 surface, vec3 bent, vec3 up) {
 // from texel to texel, and window depth is affine over a plane's image, so this follows a plane
 // exactly (and extends it over texels that hold nothing). x is given by its clip coordinates
 // (linear along the ray) and its view z. .x: 1 behind, 0 in front of what is seen, 0.25 nothing
-// seen there, -1 off the image; .y: how far behind (view depth); .zw: the image point.
+// seen there, -1 off the image; .y: how far behind (view depth; meaningless where .x is 0.25 or
+// -1); .zw: the image point.
 vec4 shoal_windowBehind(vec4 clip, float z) {
   vec2 uv = shoal_projectiveUV(clip);
   if (clip.w <= 0.0 || any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0)))) return vec4(-1.0, 0.0, uv);
@@ -388,16 +389,21 @@ vec3 shoal_windowMetColour(vec2 uv) {
 // depth. The march goes on past it. (Not told apart: a ray whose image runs along such an edge;
 // one behind something under about three texels across, whose next texels show what lies beyond;
 // a surface seen within a few degrees of edge-on, which changes faster than that.)
-// A step that sees nothing where the one before it lay in front of something may have jumped a
+// With a separate pass (clipped at the plane: it holds nothing of what lies below the water), a
+// step that sees nothing where the one before it lay in front of something may have jumped a
 // short stretch behind it: a ray near the line rises into the bank just above it, and a little
-// further on it lies behind the bank's part under the water, which a separate pass clipped at the
-// plane does not hold. That span is halved for such a stretch (nothing there: the ray passed
-// over an edge into what the image holds nothing of, the sky).
-// (x, y): its image point; z: 1 met; 0.5 not, the ray's far end hidden behind something nearer
+// further on it lies behind the bank's part under the water, which the pass does not hold. That
+// span is halved for such a stretch. Where there is none, and the ray went into nothing within 2%
+// of its depth in front of a surface that reaches the plane there (within 2% of the depth too: a
+// bank at the line, not a deck or a branch with sky below it), that is taken as met: at the line
+// the stretch is too short for any step. `up`: the plane's normal, in view space.
+// (x, y): its image point; z: 1 met, 0.875 met at the line (within a few texels' height of the
+// plane: a separate pass holds nothing just past it, so the caller reads the colour there over
+// the texels that hold something); 0.5 not, the ray's far end hidden behind something nearer
 // that it did not meet (what it meets, the image does not show, and its direction's image point
 // shows that nearer thing: the caller takes the sky along it, a guess); 0 not (the ray left the
 // image, or met nothing the image holds: the caller looks its direction up).
-vec3 shoal_windowMarchUV(vec3 surface, vec3 bent, float reach) {
+vec3 shoal_windowMarchUV(vec3 surface, vec3 bent, vec3 up, float reach) {
   float first = 1e-3 * length(surface);
   float grow = pow(max(reach / first, 1.0), 1.0 / float(SHOAL_WINDOW_STEPS - 1)); // the last step at reach
   // the ray's clip coordinates are linear in its length
@@ -406,17 +412,18 @@ vec3 shoal_windowMarchUV(vec3 surface, vec3 bent, float reach) {
   float before = 0.0;
   bool hidden = false;
   bool inFront = false;
+  vec4 previous = vec4(0.0);
   float t = first;
   for (int k = 0; k < SHOAL_WINDOW_STEPS; k++) {
     vec4 at = shoal_windowBehind(clipStart + t * clipAlong, surface.z + t * bent.z);
     if (at.x < 0.0) break;
     bool behind = at.x > 0.5;
     float after = t;
-    if (!behind && at.x > 0.1 && inFront) {
+    if (behindClipped > 0.5 && !behind && at.x > 0.1 && inFront) {
       // in front of something, then nothing: halved for a stretch behind it in between
       float lo = before;
       float hi = t;
-      vec4 last = vec4(0.0, -1e20, 0.0, 0.0);
+      vec4 last = previous;
       for (int j = 0; j < SHOAL_WINDOW_REFINE; j++) {
         float mid = 0.5 * (lo + hi);
         vec4 seen = shoal_windowBehind(clipStart + mid * clipAlong, surface.z + mid * bent.z);
@@ -432,16 +439,24 @@ vec3 shoal_windowMarchUV(vec3 surface, vec3 bent, float reach) {
           last = seen;
         }
       }
-      if (behind) before = lo;
-      // none: where the ray goes into nothing within 2% of its depth of what it was in front of,
-      // it met that (at the line the stretch behind the bank is too short for any step)
-      else if (-last.y < 0.02 * -(surface.z + lo * bent.z)) return vec3(last.zw, 1.0);
+      if (behind) {
+        before = lo;
+      } else {
+        // none: gone into nothing just in front of a surface at the plane, which it met
+        vec3 x = surface + lo * bent;
+        vec3 seenPoint = x * ((last.y + x.z) / x.z); // on x's sight line, at the depth seen there
+        if (-last.y < 0.02 * -x.z && abs(dot(seenPoint - surface, up)) < 0.02 * -x.z) return vec3(last.zw, 0.875);
+      }
     }
     if (behind && !hidden) {
       vec2 met = shoal_windowMetUV(surface, bent, clipStart, clipAlong, before, after);
-      if (met.x >= 0.0) return vec3(met, 1.0);
+      // met at the line: within four texels' height of the plane (a bank seen nearly edge-on
+      // there spans less of the image than its height)
+      float texelHeight = 2.0 * -(surface.z + after * bent.z) * refractionTexel.y / cameraProjection[1][1];
+      if (met.x >= 0.0) return vec3(met, after * dot(bent, up) < 4.0 * texelHeight ? 0.875 : 1.0);
     }
     inFront = at.x < 0.1;
+    previous = at;
     // past the edge of something nearer, the ray stays hidden behind it until its image leaves it
     hidden = behind;
     before = t;
@@ -569,14 +584,14 @@ vec3 shoal_waterAt(vec2 q, float footprint, vec2 clock, vec3 planeNormal, vec3 s
     // the waterline) is off by its parallax in the direction alone; where the march meets nothing,
     // the direction, as above (exact for the sky).
     if (below && !isOrthographic && behindDepthBound > 0.5 && dot(leaving, leaving) > 0.0 && waterOpacity < 1.0) {
-      vec3 met = shoal_windowMarchUV(surfaceView, normalize(mat3(viewMatrix) * leaving), tracedRayReach);
+      vec3 met = shoal_windowMarchUV(surfaceView, normalize(mat3(viewMatrix) * leaving), mat3(viewMatrix) * planeNormal, tracedRayReach);
       marched = met.z > 0.75;
       if (marched) along = met;
       else if (met.z > 0.25) along.z = 0.0; // the sky along it, below
     }
 #endif
 #ifdef SHOAL_TRACED_LOOKUPS
-    behind = marched && behindClipped > 0.5 ? shoal_windowMetColour(along.xy) : shoal_refractionColor(along.xy);
+    behind = marched && behindClipped > 0.5 && along.z < 0.95 ? shoal_windowMetColour(along.xy) : shoal_refractionColor(along.xy);
 #else
     behind = shoal_refractionColor(along.xy);
 #endif
