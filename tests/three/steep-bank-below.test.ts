@@ -261,7 +261,8 @@ describe("from below a 58° bank inside Snell's window", () => {
     // along the edge. 'separate': 76 with the paper's lookup (the pass holds nothing of the post
     // below the water, where most of those lookups land), 42 traced
     if (refraction === 'reuse') expect(red.plain).toBeGreaterThan(0.1 * missed);
-    expect(red.traced).toBeLessThan(0.02 * missed);
+    // (with 'separate' under the paper's lookup's own 76: 0.015 × 3,804 is 57)
+    expect(red.traced).toBeLessThan((refraction === 'reuse' ? 0.02 : 0.015) * missed);
     // of 210 rays meeting the post where the image shows it, 'reuse' shows 202 (the rest at its
     // top edge); 'separate' 160: the rest meet it at its foot, about 0.05 over the water, and show
     // the bank behind it (so before the march's handling of the line, too: a stated limit)

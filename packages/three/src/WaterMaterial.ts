@@ -35,16 +35,18 @@ export interface WaterMaterialOptions {
    * perspective camera, the ray leaving through Snell's window is marched to the depth of what
    * stands above the water (the opaque pass's, or the separate refraction's), so a bank standing
    * out of the water meets its own image at the waterline (the paper's lookup takes that ray's
-   * direction as if what it meets were far away). Its limits: a ray that stays hidden behind
-   * something it does not meet takes the sky along it (what it meets is not in the image); with
-   * refraction 'separate', whose pass holds nothing of what lies below the water, a ray that goes
-   * into nothing within 2% of its depth in front of a surface at the plane (within 2% of the
-   * depth of it) is taken to meet it (at the line, where the stretch behind the bank's part under
-   * the water, missing from the pass, is too short to step into), and an object's foot at the
-   * line can show what lies behind it (a post's, 0.05 over the water); a ray whose image runs
-   * along an object's edge, or passes behind an object under about three texels across (a rail,
-   * a pole), can take that object's colour; a surface seen nearly edge-on can be taken for an edge
-   * and its hits shown as sky. 'traced' keeps the reflection's depth and the refraction's
+   * direction as if what it meets were far away), with either refraction. With 'separate', whose
+   * pass holds nothing of what lies below the water, a ray that passes from in front of a surface
+   * to where the pass drew nothing, within 2% of the ray point's view depth of that surface and
+   * of the water's plane, is taken to meet it: that is how the bank is met at the line, where the
+   * stretch behind its part under the water is too short to step into; the band grows with the
+   * distance, so a low object far off (a jetty's underside) can be met by rays passing just
+   * under it. Its limits: a ray that stays hidden behind something it does not meet takes the
+   * sky along it (what it meets is not in the image); with 'separate' an object's foot at the
+   * line can show what lies behind it (measured on a post: rays meeting it 0.05 over the water);
+   * a ray whose image runs along an object's edge, or passes behind an object under about three
+   * texels across (a rail, a pole), can take that object's colour; a surface seen nearly edge-on
+   * can be taken for an edge and its hits shown as sky. 'traced' keeps the reflection's depth and the refraction's
    * (the opaque copy takes the depth with it); a frame that cannot have a depth — a logarithmic
    * or reversed depth buffer, or a canvas whose depth cannot be copied — uses 'offset'
    * (WaterSystem.lastFrame.traced says which). WebGLRenderer only so far.

@@ -374,7 +374,7 @@ vec3 shoal_windowMetColour(vec2 uv) {
     vec2 corner = vec2(float(k == 1 || k == 3), float(k >= 2));
     vec2 at = c0 + corner * refractionTexel;
     vec2 along = mix(1.0 - f, f, corner);
-    if (texture2D(behindDepthMap, at).x < 1.0) held += along.x * along.y * vec4(shoal_refractionColor(at), 1.0);
+    if (texture2D(behindDepthMap, at).x <= 0.9999999) held += along.x * along.y * vec4(shoal_refractionColor(at), 1.0);
   }
   return held.w > 0.0 ? held.rgb / held.w : shoal_refractionColor(uv);
 }
@@ -397,9 +397,10 @@ vec3 shoal_windowMetColour(vec2 uv) {
 // of its depth in front of a surface that reaches the plane there (within 2% of the depth too: a
 // bank at the line, not a deck or a branch with sky below it), that is taken as met: at the line
 // the stretch is too short for any step. `up`: the plane's normal, in view space.
-// (x, y): its image point; z: 1 met, 0.875 met at the line (within a few texels' height of the
-// plane: a separate pass holds nothing just past it, so the caller reads the colour there over
-// the texels that hold something); 0.5 not, the ray's far end hidden behind something nearer
+// (x, y): its image point; z: 1 met, 0.875 met at the line (within four texels' height of the
+// plane, a heuristic measured along the view's y; or taken as met just in front of a surface at
+// the plane, as above): a separate pass holds nothing just past it, so the caller reads the
+// colour there over the texels that hold something; 0.5 not, the ray's far end hidden behind something nearer
 // that it did not meet (what it meets, the image does not show, and its direction's image point
 // shows that nearer thing: the caller takes the sky along it, a guess); 0 not (the ray left the
 // image, or met nothing the image holds: the caller looks its direction up).
@@ -418,6 +419,7 @@ vec3 shoal_windowMarchUV(vec3 surface, vec3 bent, vec3 up, float reach) {
     vec4 at = shoal_windowBehind(clipStart + t * clipAlong, surface.z + t * bent.z);
     if (at.x < 0.0) break;
     bool behind = at.x > 0.5;
+    bool stepBehind = behind; // (the halving below may find a stretch behind; this step's own is what hides the next)
     float after = t;
     if (behindClipped > 0.5 && !behind && at.x > 0.1 && inFront) {
       // in front of something, then nothing: halved for a stretch behind it in between
@@ -458,7 +460,7 @@ vec3 shoal_windowMarchUV(vec3 surface, vec3 bent, vec3 up, float reach) {
     inFront = at.x < 0.1;
     previous = at;
     // past the edge of something nearer, the ray stays hidden behind it until its image leaves it
-    hidden = behind;
+    hidden = stepBehind;
     before = t;
     t *= grow;
   }
