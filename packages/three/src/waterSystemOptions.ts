@@ -39,14 +39,14 @@ export interface WaterSystemOptions extends WaterMaterialOptions {
    * 'always' (default): the reflection is rendered every frame. 'onChange': only when the camera
    * or anything the scene shows changed (matrices, geometry, materials and their uniforms, lights,
    * background); call `invalidate()` for what it cannot see. The ripples' clock alone never
-   * re-renders it. On WebGLRenderer, 'onChange' also keeps the copy of the opaque pass ('reuse'
-   * refraction, the screen-space reflection), not taking it again, while neither the view it was
-   * taken of nor the renderer's settings for it changed; a renderer that does not clear before
-   * each render (autoClear off, as an EffectComposer's passes set it) copies every frame, as do
-   * an eye under the water, views that alternate (a split screen, XR) and a scene with another
-   * water whose clock runs; what the signature cannot see (see invalidate()) leaves the
-   * refraction, not only the reflection, as it was until then. (On WebGPURenderer that copy is
-   * three's own, taken every frame.)
+   * re-renders it. 'onChange' also keeps the copy of the opaque pass ('reuse' refraction, the
+   * screen-space reflection; on WebGPURenderer three's copy nodes, the colour's and the depth's),
+   * not taking it again, while neither the view it was taken of nor the renderer's settings for
+   * it changed; a renderer that does not clear before each render (autoClear off, as an
+   * EffectComposer's passes set it) copies every frame, as do views that alternate (a split
+   * screen, XR), a scene with another water whose clock runs, and on WebGLRenderer an eye under
+   * the water; what the signature cannot see (see invalidate()) leaves the refraction, not only
+   * the reflection, as it was until then.
    */
   reflectionUpdate?: ReflectionUpdate;
   /** The layers the reflection draws (with the camera's own): a THREE.Layers. Default: all. */

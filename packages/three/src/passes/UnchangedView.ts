@@ -1,11 +1,27 @@
-import { Color, type Camera, type Object3D, type Plane, type Scene, type Vector4, type WebGLRenderer } from 'three';
+import { Color, type Camera, type Object3D, type Plane, type Scene, type Vector4 } from 'three';
 import { SceneSignature } from './SceneSignature.js';
+
+/** What the check reads of a renderer: WebGLRenderer's settings, and WebGPURenderer's (which has no clipping planes of its own). */
+export interface ViewRenderer {
+  getRenderTarget(): { texture: { id: number } } | null;
+  getClearColor(target: Color): Color;
+  getClearAlpha(): number;
+  autoClear: boolean;
+  autoClearColor: boolean;
+  autoClearDepth: boolean;
+  toneMapping: number;
+  toneMappingExposure: number;
+  outputColorSpace: string;
+  localClippingEnabled?: boolean;
+  shadowMap: { enabled: boolean; type: number };
+  clippingPlanes?: readonly Plane[];
+}
 
 const _clear = new Color();
 /** A number per renderer (one water may be drawn by two: each context holds its own images). */
-const rendererIds = new WeakMap<WebGLRenderer, number>();
+const rendererIds = new WeakMap<ViewRenderer, number>();
 let nextRendererId = 0;
-const idOf = (renderer: WebGLRenderer): number => {
+const idOf = (renderer: ViewRenderer): number => {
   let id = rendererIds.get(renderer);
   if (id === undefined) rendererIds.set(renderer, (id = nextRendererId++));
   return id;
@@ -34,7 +50,7 @@ export class UnchangedView {
    * own) and tells whether it differs from the last one written; the first call, and the first
    * after reset(), differ.
    */
-  changed(renderer: WebGLRenderer, scene: Scene, camera: Camera, plane: Plane, viewport: Vector4, ignores: (object: Object3D) => boolean): boolean {
+  changed(renderer: ViewRenderer, scene: Scene, camera: Camera, plane: Plane, viewport: Vector4, ignores: (object: Object3D) => boolean): boolean {
     // both are written every call, so the next call compares with this one
     const sceneChanged = this.signature.changed(scene, camera, plane, ignores);
     const last = this.previous;
@@ -49,9 +65,9 @@ export class UnchangedView {
     const cleared = renderer.autoClear && renderer.autoClearColor && renderer.autoClearDepth;
     s.push(idOf(renderer), cleared, target?.texture.id ?? -1, viewport.x, viewport.y, viewport.z, viewport.w);
     s.push(_clear.r, _clear.g, _clear.b, renderer.getClearAlpha());
-    s.push(renderer.toneMapping, renderer.toneMappingExposure, renderer.outputColorSpace, renderer.localClippingEnabled);
+    s.push(renderer.toneMapping, renderer.toneMappingExposure, renderer.outputColorSpace, renderer.localClippingEnabled === true);
     s.push(renderer.shadowMap.enabled, renderer.shadowMap.type);
-    for (const p of renderer.clippingPlanes) s.push(p.normal.x, p.normal.y, p.normal.z, p.constant);
+    for (const p of renderer.clippingPlanes ?? []) s.push(p.normal.x, p.normal.y, p.normal.z, p.constant);
     const override = scene.overrideMaterial;
     s.push(override?.id ?? -1, override?.version ?? -1);
     const wasKnown = this.known;

@@ -3,7 +3,7 @@
 // generated from the GLSL chunks (nodes.generated.ts), never written again by hand. This file is
 // only the plumbing water.frag.glsl does for WebGLRenderer: uniforms in, the two lookups, the
 // composite out.
-import { Color, DepthTexture, DoubleSide, Matrix3, Matrix4, MeshBasicNodeMaterial, Vector2, Vector3 } from 'three/webgpu';
+import { Color, DepthTexture, DoubleSide, Matrix3, Matrix4, MeshBasicNodeMaterial, Vector2, Vector3, type NodeFrame } from 'three/webgpu';
 import { abs, cameraProjectionMatrix, cameraViewMatrix, distance, dot, float, floor, fract, fwidth, length, mat3, max, min, mix, smoothstep, normalize, reflect, refract, screenSize, screenUV, select, uniform, varying, vec2, vec3, vec4, viewport, viewportDepthTexture, viewportTexture, viewportUV, modelWorldMatrix, positionLocal, positionWorld } from 'three/tsl';
 import type { WaterEnvironment } from '../WaterEnvironment.js';
 import type { FresnelMode, WaterMaterialOptions } from '../WaterMaterial.js';
@@ -125,6 +125,13 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
   /** Whether the shading softens the shoreline (shorelineWidth is not zero). */
   private softShore = false;
   private readonly copyTextures = new Set<{ dispose(): void }>();
+
+  /**
+   * Whether a render may sample the copies of the opaque pass an earlier render took instead of
+   * copying again (WaterSystem's, with reflectionUpdate 'onChange': nothing they show changed);
+   * null: copied every render.
+   */
+  keepsOpaqueCopy: ((frame: NodeFrame) => boolean) | null = null;
 
   constructor(options: WaterMaterialOptions = {}) {
     const o = resolveWaterMaterialOptions(options);
@@ -593,12 +600,20 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
    * the underwater view sample it, so three copies once where the first of them draws.
    */
   opaqueCopyNode(): NodeValue {
-    return (this.viewportCopy ??= viewportTexture(screenUV) as NodeValue);
+    return (this.viewportCopy ??= this.gatedCopy(viewportTexture(screenUV) as NodeValue));
   }
 
   /** And of its depth: a depth texture of its own (three shares one among all such nodes otherwise), freed with the material. */
   opaqueDepthNode(): NodeValue {
-    return (this.depthCopy ??= (viewportDepthTexture as (...args: unknown[]) => NodeValue)(screenUV, null, new DepthTexture(1, 1)) as NodeValue);
+    return (this.depthCopy ??= this.gatedCopy((viewportDepthTexture as (...args: unknown[]) => NodeValue)(screenUV, null, new DepthTexture(1, 1)) as NodeValue));
+  }
+
+  /** A copy node that copies (three does it before the first draw that samples it) only where keepsOpaqueCopy says it may not keep its last. */
+  private gatedCopy(node: NodeValue): NodeValue {
+    const copying = node as unknown as { updateBefore(frame: NodeFrame): unknown };
+    const copy = copying.updateBefore.bind(copying);
+    copying.updateBefore = (frame: NodeFrame): unknown => (this.keepsOpaqueCopy?.(frame) === true ? undefined : copy(frame));
+    return node;
   }
 
   /** Notes the textures the copies of the opaque pass drew into this frame (WaterSystem calls it after each draw), for dispose(). */

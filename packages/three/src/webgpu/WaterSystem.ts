@@ -22,12 +22,13 @@ import type { WaterEnvironment } from '../WaterEnvironment.js';
 import { checkReflectionGrids, resolveWaterSystemOptions, type ReflectionMethod, type RefractionMode, type WaterSystemOptions } from '../waterSystemOptions.js';
 import { isAnalyticBackground, ScenePassPolicy, type PassDecision, type PassPolicy, type PassQuery } from '../passes/PassPolicy.js';
 import { SceneSignature } from '../passes/SceneSignature.js';
+import { UnchangedView } from '../passes/UnchangedView.js';
 import type { ReflectionUpdate } from '../passes/ReflectionPass.js';
 import type { ReflectedSurface } from '../passes/visibleRegion.js';
 import { coplanarWaters, type CoplanarWater } from './CoplanarWaters.js';
 import { MirrorReflectionNode } from './MirrorReflectionNode.js';
 import { waterPasses } from './passDepth.js';
-import { viewSize } from './viewSize.js';
+import { viewRectangle, viewSize } from './viewSize.js';
 import { RefractionNode } from './RefractionNode.js';
 import { EyeHeldView } from './EyeHeldView.js';
 import { UnderwaterView } from './UnderwaterView.js';
@@ -37,6 +38,7 @@ import { resolveWaterMaterialOptions } from '../waterMaterialOptions.js';
 const OWNER = 'WaterSystem';
 const _size = new Vector2();
 const _eye = new Vector3();
+const _view = new Vector4();
 const isWaterSurface = (object: Object3D): boolean => object.userData.shoalWater === true;
 
 /** The option values the WebGPU path does not have yet, each with what to use instead. */
@@ -82,8 +84,8 @@ export class WaterSystem extends Object3D implements CoplanarWater {
   readonly qualityProfile: string | null;
   /** Decides which passes each frame needs (as the WebGL water's); replace it to decide otherwise. */
   passPolicy: PassPolicy;
-  /** What the last render of the water did (see the WebGL WaterSystem's): whether it sampled a reflection, the separate refraction, or the opaque pass's image, whether its absorption had its path (`absorbed`: from below always, from above where the depth of what the refraction shows was readable) and its soft shoreline the depth it fades by (`softShore`, from above), and whether what the eye under the water meets directly was absorbed (`underwater`: with absorption, the eye below the plane and within the square, no override material, where the opaque pass's copy could be had). */
-  readonly lastFrame = { reflection: false, refraction: false, reusedOpaque: false, reflectionDrawn: false, reflectionDrawCalls: 0, reflectionCulled: 0, reflectionTexels: 0, screenSpaceReflection: false, reflectionShared: false, absorbed: false, softShore: false, underwater: false };
+  /** What the last render of the water did (see the WebGL WaterSystem's): whether it sampled a reflection, the separate refraction, or the opaque pass's image, whether its absorption had its path (`absorbed`: from below always, from above where the depth of what the refraction shows was readable) and its soft shoreline the depth it fades by (`softShore`, from above), and whether what the eye under the water meets directly was absorbed (`underwater`: with absorption, the eye below the plane and within the square, no override material, where the opaque pass's copy could be had); and whether, with reflectionUpdate 'onChange', the copies of the opaque pass this render sampled were taken in an earlier one (`opaqueCopyKept`: nothing they show, nor the renderer's settings for them, had changed since). */
+  readonly lastFrame = { reflection: false, refraction: false, reusedOpaque: false, reflectionDrawn: false, reflectionDrawCalls: 0, reflectionCulled: 0, reflectionTexels: 0, screenSpaceReflection: false, reflectionShared: false, absorbed: false, softShore: false, underwater: false, opaqueCopyKept: false };
   /** What the eye under the water meets directly, absorbed: one triangle drawn just before the surface. */
   private readonly underwater: UnderwaterView;
 
@@ -102,6 +104,12 @@ export class WaterSystem extends Object3D implements CoplanarWater {
   private readonly signature = new SceneSignature();
   /** What the reflection's image was last drawn for: camera, side, drawing-buffer size, target region (camera -1: draw anew). */
   private readonly drawnFor = { camera: -1, above: true, width: 0, height: 0, region: new Vector4() };
+  /** With reflectionUpdate 'onChange': whether the view the opaque pass's copies were taken of is unchanged (they are then kept). */
+  private readonly opaqueView = new UnchangedView();
+  /** The render (NodeFrame.renderId) and camera the copies were last decided for, and what was decided: both copies ask, once. */
+  private readonly copiesFor = { render: -1, camera: -1, kept: false };
+  /** What the copies' view leaves out: this water's own parts, drawn after the copies are taken. */
+  private readonly drawnAfterCopy = (object: Object3D): boolean => object === this.surface || object === this.underwater.mesh;
   private readonly mirrorLayers = new Layers();
   /** Whether the mirror thins users' large plane grids (reflectionGrids 'auto'). */
   private thinGrids = true;
@@ -143,6 +151,7 @@ export class WaterSystem extends Object3D implements CoplanarWater {
     this.qualityProfile = o.qualityProfile;
     this.material = new WaterNodeMaterial({ ...o.material, shorelineWidth: 0 });
     this.material.screenSpaceReflection = o.reflectionMethod === 'screenSpace';
+    this.material.keepsOpaqueCopy = (frame) => this.keepsOpaqueCopy(frame);
     this.reflectionScale = o.resolutionScale;
     this.mirrorLayers.mask = o.reflectionLayers;
     this.thinGrids = o.reflectionGrids;
@@ -331,8 +340,10 @@ export class WaterSystem extends Object3D implements CoplanarWater {
   /**
    * When the reflection is drawn: 'always' (the default) every frame; 'onChange' only when the
    * camera, the drawing buffer or anything the scene shows changed (SceneSignature, as the WebGL
-   * pass), or after invalidate() — the ripples' clock alone never needs a new image. Values it
-   * cannot see (a node material's own TSL uniforms among them) need invalidate().
+   * pass), or after invalidate() — the ripples' clock alone never needs a new image. The copies of
+   * the opaque pass ('reuse', the screen-space reflection) are kept likewise, while nothing they
+   * show nor the renderer's settings for them changed (lastFrame.opaqueCopyKept). Values it cannot
+   * see (a node material's own TSL uniforms among them) need invalidate().
    */
   get reflectionUpdate(): ReflectionUpdate {
     return this.updateMode;
@@ -433,6 +444,26 @@ export class WaterSystem extends Object3D implements CoplanarWater {
   /** With reflectionUpdate 'onChange': the next frame draws the reflection anew (for a change it cannot see). */
   invalidate(): void {
     this.drawnFor.camera = -1;
+    this.opaqueView.reset();
+  }
+
+  /**
+   * Whether this render samples the copies of the opaque pass taken in an earlier one: with
+   * 'onChange', where nothing they show changed (UnchangedView, as the WebGL water decides; written
+   * every render, so the next compares with this one). Each copy asks; decided once per render.
+   */
+  private keepsOpaqueCopy(frame: NodeFrame): boolean {
+    const { renderer, scene, camera, renderId } = frame as unknown as { renderer: Renderer; scene: Scene; camera: Camera; renderId: number };
+    const decided = this.copiesFor;
+    if (decided.render === renderId && decided.camera === camera.id) return decided.kept;
+    decided.render = renderId;
+    decided.camera = camera.id;
+    let kept = false;
+    if (this.updateMode === 'onChange') kept = !this.opaqueView.changed(renderer, scene, camera, this.worldPlane(), viewRectangle(renderer, _view), this.drawnAfterCopy);
+    else this.opaqueView.reset();
+    decided.kept = kept;
+    this.lastFrame.opaqueCopyKept = kept;
+    return kept;
   }
 
   /**
@@ -639,6 +670,7 @@ export class WaterSystem extends Object3D implements CoplanarWater {
     // (each render of the scene outside the water's passes, an override render too, is a "last
     // render" of the water, as on WebGL, whose surface says so)
     this.lastFrame.underwater = false;
+    this.lastFrame.opaqueCopyKept = false;
     let root: Object3D = this;
     while (root.parent !== null) root = root.parent;
     if ((root as Partial<Scene>).overrideMaterial) return false;

@@ -8,9 +8,13 @@ const _viewport = new Vector4();
  * 1×1. A split-screen view, or an app's target unlike the canvas, gets passes the size it shows.
  */
 export function viewSize(renderer: Renderer, scale: number, size: { x: number; y: number }): void {
-  const target = renderer.getRenderTarget();
-  if (target) _viewport.copy(target.viewport);
-  else renderer.getViewport(_viewport).multiplyScalar(renderer.getPixelRatio());
+  viewRectangle(renderer, _viewport);
   size.x = Math.max(1, Math.round(Math.floor(_viewport.z) * scale));
   size.y = Math.max(1, Math.round(Math.floor(_viewport.w) * scale));
+}
+
+/** The view being drawn, in pixels: the bound render target's viewport, or the canvas's times its pixel ratio. */
+export function viewRectangle(renderer: Renderer, out: Vector4): Vector4 {
+  const target = renderer.getRenderTarget();
+  return target ? out.copy(target.viewport) : renderer.getViewport(out).multiplyScalar(renderer.getPixelRatio());
 }

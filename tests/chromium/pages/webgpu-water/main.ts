@@ -622,6 +622,54 @@ async function onChangeFrames(reflectionPass: Pass): Promise<Array<[string, bool
 }
 
 /**
+ * reflectionUpdate 'onChange' on the WebGPU backend: which renders keep the copy of the opaque
+ * pass ('reuse') taken in an earlier one, and how far a kept copy's frame is from one copied anew
+ * (the largest channel difference, 8-bit): the first frame against the next (kept), and the frame
+ * kept after the ball moved against the same view with 'always' (copied).
+ */
+async function onChangeCopies(): Promise<{ kept: Array<[string, boolean]>; keptAgainstFirst: number; keptAgainstCopied: number }> {
+  const { renderer, target } = await startRenderer();
+  const { scene, camera } = buildScene();
+  const w = new GPUWaterSystem({ ...water, reflectionUpdate: 'onChange' });
+  scene.add(w);
+  renderer.setRenderTarget(target);
+  const ball = scene.children[0]!;
+  const pixels = async () => Array.from((await renderer.readRenderTargetPixelsAsync(target, 0, 0, SIZE, SIZE)) as Uint8Array);
+  const largest = (a: number[], b: number[]) => a.reduce((m, v, k) => (k % 4 === 3 ? m : Math.max(m, Math.abs(v - b[k]!))), 0);
+  const steps: Array<[string, () => void]> = [
+    ['first frame', () => {}],
+    ['nothing changed', () => {}],
+    ['the ripple clock advanced', () => w.update(1.5)],
+    ['the ball moved', () => ball.position.x += 0.5],
+    ['nothing changed again', () => {}],
+    ['invalidate()', () => w.invalidate()],
+    ['the camera moved', () => { camera.position.y += 0.2; camera.updateMatrixWorld(); }],
+  ];
+  const kept: Array<[string, boolean]> = [];
+  const frames = new Map<string, number[]>();
+  for (const [label, change] of steps) {
+    await new Promise(requestAnimationFrame);
+    change();
+    renderer.render(scene, camera);
+    kept.push([label, w.lastFrame.opaqueCopyKept]);
+    if (label === 'first frame' || label === 'nothing changed' || label === 'nothing changed again') frames.set(label, await pixels());
+  }
+  // the view of 'nothing changed again', copied: the camera back, every render copying
+  camera.position.y -= 0.2;
+  camera.updateMatrixWorld();
+  w.reflectionUpdate = 'always';
+  await new Promise(requestAnimationFrame);
+  renderer.render(scene, camera);
+  const copied = await pixels();
+  const keptAgainstFirst = largest(frames.get('nothing changed')!, frames.get('first frame')!);
+  const keptAgainstCopied = largest(frames.get('nothing changed again')!, copied);
+  w.dispose();
+  target.dispose();
+  renderer.dispose();
+  return { kept, keptAgainstFirst, keptAgainstCopied };
+}
+
+/**
  * The pass policy and the material's life on the WebGPU backend: water under a sky with nothing
  * else above it (no reflection needed), the same with skipEmptyPasses off, water under a plain
  * background colour; and the textures after twenty octave changes.
@@ -1271,6 +1319,7 @@ async function run() {
   const rippledFrames = await timed('rippledFrames', async () => [drawWebGL('reuse', rippled), drawWebGL('separate', rippled), await drawWebGPU(false, 'reuse', 'mirror', rippled), await drawWebGPU(true, 'separate', 'mirror', rippled)]);
   const errors = BAD_OPTIONS.map((options) => ({ options: JSON.stringify(options), webgl: errorOf(() => new GLWaterSystem(options)), webgpu: errorOf(() => new GPUWaterSystem(options)) }));
   const onChange = await timed('onChange', async () => ({ mirror: await onChangeFrames('mirror'), reflector: await onChangeFrames('reflector') }));
+  const onChangeCopied = await timed('onChangeCopies', onChangeCopies);
   const policy = await timed('policy', policyAndLife);
   const unsupported = [{ clipMode: 'clipPlane' }].map((options) => errorOf(() => new GPUWaterSystem(options as never)));
   const webgpuOnly = BAD_WEBGPU_OPTIONS.map((options) => ({ options: JSON.stringify(options), webgl: errorOf(() => new GLWaterSystem(options)), webgpu: errorOf(() => new GPUWaterSystem(options as never)) }));
@@ -1321,7 +1370,7 @@ async function run() {
   const reuseFallbackFrames = await timed('reuseFallbacks', reuseFallbacks);
   const underwaterDrawCounts = await timed('underwaterDraws', underwaterDraws);
   const underwaterCanvases = await timed('underwaterCanvases', () => ({ aces: underwaterCanvas(THREE.ACESFilmicToneMapping), none: underwaterCanvas(THREE.NoToneMapping) }));
-  return { size: SIZE, lakeSize: LAKE, evenBed, frames, errors, unsupported, webgpuOnly, setterErrors, lakes, onChange, policy, mirror, rippledFrames, screenSpaceFrames, screenSpaceBelow: screenSpaceBelowFrames, terrain, terrainProxy: terrainProxyFrames, terrainOrthographic: terrainOrthographicFrames, terrainShadows: terrainShadowFrames, severalWaters: severalWaterFrames, sameFrame, setters: setterChecks(), reuseFallbacks: reuseFallbackFrames, underwaterDraws: underwaterDrawCounts, underwaterCanvases, splitScreens, cameras, lakeLives, wrongRenderer, absorption, shorelines, gridFrames, timings };
+  return { size: SIZE, lakeSize: LAKE, evenBed, frames, errors, unsupported, webgpuOnly, setterErrors, lakes, onChange, onChangeCopies: onChangeCopied, policy, mirror, rippledFrames, screenSpaceFrames, screenSpaceBelow: screenSpaceBelowFrames, terrain, terrainProxy: terrainProxyFrames, terrainOrthographic: terrainOrthographicFrames, terrainShadows: terrainShadowFrames, severalWaters: severalWaterFrames, sameFrame, setters: setterChecks(), reuseFallbacks: reuseFallbackFrames, underwaterDraws: underwaterDrawCounts, underwaterCanvases, splitScreens, cameras, lakeLives, wrongRenderer, absorption, shorelines, gridFrames, timings };
 }
 
 run().then(
