@@ -15,7 +15,7 @@ import { absorptionShoreMiss } from '../helpers/absorptionShore';
 import { channelDifference } from '../helpers/images';
 
 interface Frame { backend: string; refraction: string; reflectionPass?: string; pixels: number[]; mirrored: [number, number]; lastFrame?: Record<string, unknown>; memoryBefore?: Record<string, number>; memoryWith?: Record<string, number>; memoryLater?: Record<string, number>; memoryAfter?: Record<string, number> }
-interface Result { size: number; evenBed: number[]; frames: Frame[]; errors: Errors; unsupported: string[]; webgpuOnly: Errors; setterErrors: string[]; lakeSize: number; lakes: Record<string, { webgl: number[]; webgpu: number[]; fallback: number[]; inAir?: number[] }>; onChange: Record<string, Array<[string, boolean]>>; onChangeCopies: { kept: Array<[string, boolean]>; keptAgainstFirst: number; keptAgainstCopied: number }; policy: Policy; mirror: Mirror[]; rippledFrames: Frame[]; screenSpaceFrames: Frame[]; screenSpaceBelow: Record<string, unknown>; terrain: TerrainHeights[]; terrainProxy: Record<string, number[]>; terrainOrthographic: number[][]; terrainShadows: { hills: Record<string, number[]>; boxShadow: number[]; boxNotReceived: number[] }; severalWaters: Record<string, WatersFrame> & { size: number }; sameFrame: SameFrame; setters: Record<string, string | number>; reuseFallbacks: Record<string, { lastFrame: Record<string, unknown>; pixel: number[]; greenPixels: number }>; underwaterDraws: Record<'above' | 'below' | 'overridden' | 'clear', { draws: number; underwater: boolean }> & { hits: number; unsortedOff: number; bounds: boolean; belowPixels: number }; underwaterCanvases: Record<'aces' | 'none', { canvas: number[]; expected: number[]; inAir: number[]; underwater: boolean[] }>; splitScreens: SplitScreen[]; wrongRenderer: Record<string, string>; absorption: AbsorptionFrames[]; shorelines: Array<{ backend: string; frames: Record<string, { pixels: number[]; lastFrame: Record<string, unknown> | null }> }>; gridFrames: Array<{ backend: string; counts: Record<string, { triangles: number; standInDraws: number; viewDraws: number; restored: boolean }> }>; lakeLives: Array<{ backend: string; before: Record<string, number>; drawing: Record<string, number>; after: Record<string, number> }>; cameras: Array<{ backend: string; refraction: string; steady: number; crowded: number; after: number; lastFrame: Record<string, unknown> }>; timings: Array<[string, number]>; error?: string }
+interface Result { size: number; evenBed: number[]; frames: Frame[]; errors: Errors; unsupported: string[]; webgpuOnly: Errors; setterErrors: string[]; lakeSize: number; lakes: Record<string, { webgl: number[]; webgpu: number[]; fallback: number[]; inAir?: number[] }>; onChange: Record<string, Array<[string, boolean]>>; onChangeCopies: Record<'reuse' | 'absorbing', { kept: Array<[string, boolean, number]>; keptAgainstFirst: number; keptAgainstCopied: number }>; policy: Policy; mirror: Mirror[]; rippledFrames: Frame[]; screenSpaceFrames: Frame[]; screenSpaceBelow: Record<string, unknown>; terrain: TerrainHeights[]; terrainProxy: Record<string, number[]>; terrainOrthographic: number[][]; terrainShadows: { hills: Record<string, number[]>; boxShadow: number[]; boxNotReceived: number[] }; severalWaters: Record<string, WatersFrame> & { size: number }; sameFrame: SameFrame; setters: Record<string, string | number>; reuseFallbacks: Record<string, { lastFrame: Record<string, unknown>; pixel: number[]; greenPixels: number }>; underwaterDraws: Record<'above' | 'below' | 'overridden' | 'clear', { draws: number; underwater: boolean }> & { hits: number; unsortedOff: number; bounds: boolean; belowPixels: number }; underwaterCanvases: Record<'aces' | 'none', { canvas: number[]; expected: number[]; inAir: number[]; underwater: boolean[] }>; splitScreens: SplitScreen[]; wrongRenderer: Record<string, string>; absorption: AbsorptionFrames[]; shorelines: Array<{ backend: string; frames: Record<string, { pixels: number[]; lastFrame: Record<string, unknown> | null }> }>; gridFrames: Array<{ backend: string; counts: Record<string, { triangles: number; standInDraws: number; viewDraws: number; restored: boolean }> }>; lakeLives: Array<{ backend: string; before: Record<string, number>; drawing: Record<string, number>; after: Record<string, number> }>; cameras: Array<{ backend: string; refraction: string; steady: number; crowded: number; after: number; lastFrame: Record<string, unknown> }>; timings: Array<[string, number]>; error?: string }
 interface AbsorptionFrames { backend: string; ramps: Record<string, Drawn>; below: Record<string, Drawn>; memoryBefore: Record<string, number>; memoryAfter: Record<string, number> }
 interface SplitScreen { backend: string; options: string; alone: number[][]; split: number[]; lastFrame: Record<string, unknown> }
 interface SameFrame { moved: number[]; movedFrame: Record<string, unknown>; fresh: number[]; calls: number[] }
@@ -524,16 +524,18 @@ it.each(PASSES)("with reflectionUpdate 'onChange' (%s), the reflection is drawn 
   ]);
 });
 
-it("with reflectionUpdate 'onChange', the copy of the opaque pass is kept while nothing it shows changed, and a kept copy's frame is the copied one's", () => {
-  const { kept, keptAgainstFirst, keptAgainstCopied } = result.onChangeCopies;
-  expect(kept).toEqual([
-    ['first frame', false],
-    ['nothing changed', true],
-    ['the ripple clock advanced', true],
-    ['the ball moved', false],
-    ['nothing changed again', true],
-    ['invalidate()', false],
-    ['the camera moved', false],
+it.each(['reuse', 'absorbing'] as const)("with reflectionUpdate 'onChange' (%s), the copies of the opaque pass are kept, none taken, while nothing they show changed, and a kept copy's frame is the copied one's", (kind) => {
+  const { kept, keptAgainstFirst, keptAgainstCopied } = result.onChangeCopies[kind];
+  // [step, lastFrame.opaqueCopyKept, copies taken in that render]: 'reuse' copies the colour;
+  // absorbing, its depth too (and a render that copies takes each copy once or more)
+  expect(kept.map(([label, k, n]) => [label, k, n > 0])).toEqual([
+    ['first frame', false, true],
+    ['nothing changed', true, false],
+    ['the ripple clock advanced', true, false],
+    ['the ball moved', false, true],
+    ['nothing changed again', true, false],
+    ['invalidate()', false, true],
+    ['the camera moved', false, true],
   ]);
   // measured: 0 and 0 (8-bit levels): a kept copy is the same image
   expect(keptAgainstFirst).toBeLessThanOrEqual(1);

@@ -4,6 +4,7 @@
 import * as THREE from 'three';
 import * as webgl from '@shoal/three';
 import * as webgpu from '@shoal/three/webgpu';
+import { SceneSignature } from '../../packages/three/src/passes/SceneSignature';
 
 const errorOf = (make: () => unknown): string => {
   try {
@@ -290,4 +291,22 @@ it('the WebGPU water clones with its underwater view\'s holder, which shows the 
   for (const h of holders) expect(() => h.update(camera)).not.toThrow();
   copy.dispose();
   water.dispose();
+});
+
+it("a scene's signature sees the WebGPU sky's environment ('onChange' keeps the opaque pass's copy only while nothing it shows changed)", () => {
+  const sky = new webgpu.Sky();
+  const scene = new THREE.Scene().add(sky);
+  const camera = new THREE.PerspectiveCamera(50, 1, 0.1, 100);
+  camera.updateMatrixWorld();
+  const plane = new THREE.Plane(new THREE.Vector3(0, 1, 0), 0);
+  const signature = new SceneSignature();
+  expect(signature.changed(scene, camera, plane)).toBe(true);
+  expect(signature.changed(scene, camera, plane)).toBe(false);
+  // the sky draws with the environment's values (TSL uniforms, outside any ShaderMaterial's uniforms)
+  sky.environment.sunDirection.set(0.3, 0.5, -0.8).normalize();
+  expect(signature.changed(scene, camera, plane)).toBe(true);
+  sky.environment.skyZenith.set(0x102040);
+  expect(signature.changed(scene, camera, plane)).toBe(true);
+  expect(signature.changed(scene, camera, plane)).toBe(false);
+  sky.dispose();
 });

@@ -125,6 +125,9 @@ export class SceneSignature {
     const properties = material as unknown as Record<string, unknown>;
     for (const key in properties) {
       const value = properties[key];
+      // a node material's nodes (colorNode, …) are TSL proxies, on which any swizzle (.x, .r) is a
+      // new node: left out (their uniforms need invalidate(), or a `uniforms` record as the sky has)
+      if (value !== null && typeof value === 'object' && (value as { isNode?: boolean }).isNode === true) continue;
       if (key !== 'uniforms' && key !== 'userData' && (typeof value !== 'object' || value === null || (value as UniformValue).isTexture || (value as UniformValue).r !== undefined || (value as UniformValue).x !== undefined)) this.addValue(value);
     }
     // its own clipping planes (an array, left out above)

@@ -25,6 +25,8 @@ export class Sky extends Mesh<BoxGeometry, MeshBasicNodeMaterial> {
     material.vertexNode = (cameraProjectionMatrix as NodeValue).mul(vec4(mat3(cameraViewMatrix).mul(positionLocal), 1)).xyww;
     material.colorNode = (shoalNodes.shoal_skyColor as (...a: unknown[]) => NodeValue)(normalize(positionLocal), normalize(uniform(environment.sunDirection)), uniform(environment.skyHorizon), uniform(environment.skyZenith), uniform(environment.sunColor));
     material.fog = false;
+    // the values it draws with, where a scene's signature ('onChange') reads a material's uniforms
+    (material as unknown as { uniforms: Record<string, { value: unknown }> }).uniforms = { sunDirection: { value: environment.sunDirection }, sunColor: { value: environment.sunColor }, skyHorizon: { value: environment.skyHorizon }, skyZenith: { value: environment.skyZenith } };
     super(new BoxGeometry(2, 2, 2), material);
     this.name = 'ShoalSky';
     this.environment = environment;

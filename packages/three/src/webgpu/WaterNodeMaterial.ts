@@ -103,6 +103,19 @@ export interface ReflectionSampler {
 }
 
 type NodeValue = any;
+/** A copy node's texture, as three's ViewportTextureNode holds it. */
+type CopiedTexture = { image: { width: number; height: number } };
+const _copySize = new Vector2();
+
+/** Whether a copy texture has the size three's copy node would give it in this render (its updateBefore's own measure). */
+function copySized(frame: NodeFrame, texture: CopiedTexture): boolean {
+  const renderer = (frame as unknown as { renderer: { getRenderTarget(): unknown; getCanvasTarget(): unknown; getDrawingBufferSize(v: Vector2): Vector2 } }).renderer;
+  const reference = (renderer.getRenderTarget() ?? renderer.getCanvasTarget()) as { getDrawingBufferSize?(v: Vector2): Vector2; width?: number; height?: number } | null;
+  if (reference === null) renderer.getDrawingBufferSize(_copySize);
+  else if (reference.getDrawingBufferSize) reference.getDrawingBufferSize(_copySize);
+  else _copySize.set(reference.width ?? 0, reference.height ?? 0);
+  return texture.image.width === _copySize.x && texture.image.height === _copySize.y;
+}
 
 export class WaterNodeMaterial extends MeshBasicNodeMaterial {
   readonly uniforms: WaterNodeUniforms;
@@ -608,13 +621,42 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
     return (this.depthCopy ??= this.gatedCopy((viewportDepthTexture as (...args: unknown[]) => NodeValue)(screenUV, null, new DepthTexture(1, 1)) as NodeValue));
   }
 
-  /** A copy node that copies (three does it before the first draw that samples it) only where keepsOpaqueCopy says it may not keep its last. */
+  /**
+   * A copy node that copies (three does it before the first draw that samples it, once per
+   * render) only where its texture for this render's target cannot be kept: keepsOpaqueCopy says
+   * the view is unchanged, this texture was copied since it last changed (a generation per view
+   * change; a target or canvas never copied has none), and it has the size the copy would have.
+   * Its clones (each `.sample()` makes one, sharing the textures) are gated alike. (three runs
+   * one updateBefore per texture per render, keyed by the texture, so which node of a texture
+   * copies depends on the graph's order: with absorption, the depth sampled through clones only,
+   * none copied on a kept frame with or without this, measured; it keeps any order right.)
+   */
   private gatedCopy(node: NodeValue): NodeValue {
-    const copying = node as unknown as { updateBefore(frame: NodeFrame): unknown };
+    const copying = node as unknown as { updateBefore(frame: NodeFrame): unknown; clone(): NodeValue; value: CopiedTexture };
     const copy = copying.updateBefore.bind(copying);
-    copying.updateBefore = (frame: NodeFrame): unknown => (this.keepsOpaqueCopy?.(frame) === true ? undefined : copy(frame));
+    const cloneOf = copying.clone.bind(copying);
+    copying.updateBefore = (frame: NodeFrame): unknown => {
+      const texture = copying.value; // this render's target's (three's updateReference ran first)
+      if (this.keepsOpaqueCopy?.(frame) === true && this.copiedIn.get(texture) === this.copyGeneration && copySized(frame, texture)) {
+        this.opaqueCopyKeptNow = true;
+        return undefined;
+      }
+      const done = copy(frame);
+      this.copiedIn.set(copying.value, this.copyGeneration);
+      this.opaqueCopyTakenNow = true;
+      return done;
+    };
+    copying.clone = (): NodeValue => this.gatedCopy(cloneOf());
     return node;
   }
+
+  /** Bumped by WaterSystem whenever the copies' view changed: a texture copied before then is stale. */
+  copyGeneration = 0;
+  /** Whether a copy node kept its texture, and whether one copied, in the render being drawn (WaterSystem reads and clears them). */
+  opaqueCopyKeptNow = false;
+  opaqueCopyTakenNow = false;
+  /** The generation each copy texture was last copied in. */
+  private readonly copiedIn = new WeakMap<CopiedTexture, number>();
 
   /** Notes the textures the copies of the opaque pass drew into this frame (WaterSystem calls it after each draw), for dispose(). */
   noteCopies(): void {

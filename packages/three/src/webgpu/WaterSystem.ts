@@ -107,7 +107,7 @@ export class WaterSystem extends Object3D implements CoplanarWater {
   /** With reflectionUpdate 'onChange': whether the view the opaque pass's copies were taken of is unchanged (they are then kept). */
   private readonly opaqueView = new UnchangedView();
   /** The render (NodeFrame.renderId) and camera the copies were last decided for, and what was decided: both copies ask, once. */
-  private readonly copiesFor = { render: -1, camera: -1, kept: false };
+  private readonly copiesFor = { frame: null as NodeFrame | null, render: -1, camera: -1, kept: false };
   /** What the copies' view leaves out: this water's own parts, drawn after the copies are taken. */
   private readonly drawnAfterCopy = (object: Object3D): boolean => object === this.surface || object === this.underwater.mesh;
   private readonly mirrorLayers = new Layers();
@@ -210,7 +210,11 @@ export class WaterSystem extends Object3D implements CoplanarWater {
     this.surface.userData.shoalWater = true;
     if (this.reflectors) this.surface.add(this.reflectors.above.target, this.reflectors.below.target);
     this.surface.onBeforeRender = (renderer, _scene, camera) => this.beforeSurfaceRender(renderer as unknown as Renderer, camera);
-    this.surface.onAfterRender = () => this.material.noteCopies();
+    this.surface.onAfterRender = () => {
+      this.material.noteCopies();
+      // every copy of the opaque pass this render sampled was one taken earlier (outside the water's passes)
+      if (!waterPasses.inside()) this.lastFrame.opaqueCopyKept = this.material.opaqueCopyKeptNow && !this.material.opaqueCopyTakenNow;
+    };
     // drawn after the other opaque objects and just before the surface, in every view (the eye
     // under the water may see none of the surface), while the water absorbs and holds the eye;
     // added before the surface, for a renderer that does not sort
@@ -453,16 +457,20 @@ export class WaterSystem extends Object3D implements CoplanarWater {
    * every render, so the next compares with this one). Each copy asks; decided once per render.
    */
   private keepsOpaqueCopy(frame: NodeFrame): boolean {
+    // (inside a water pass: that pass's own render, which copies as three would)
+    if (waterPasses.inside()) return false;
     const { renderer, scene, camera, renderId } = frame as unknown as { renderer: Renderer; scene: Scene; camera: Camera; renderId: number };
     const decided = this.copiesFor;
-    if (decided.render === renderId && decided.camera === camera.id) return decided.kept;
+    if (decided.frame === frame && decided.render === renderId && decided.camera === camera.id) return decided.kept;
+    decided.frame = frame;
     decided.render = renderId;
     decided.camera = camera.id;
     let kept = false;
     if (this.updateMode === 'onChange') kept = !this.opaqueView.changed(renderer, scene, camera, this.worldPlane(), viewRectangle(renderer, _view), this.drawnAfterCopy);
     else this.opaqueView.reset();
+    // a change makes every copy taken before it stale
+    if (!kept) this.material.copyGeneration++;
     decided.kept = kept;
-    this.lastFrame.opaqueCopyKept = kept;
     return kept;
   }
 
@@ -671,6 +679,7 @@ export class WaterSystem extends Object3D implements CoplanarWater {
     // render" of the water, as on WebGL, whose surface says so)
     this.lastFrame.underwater = false;
     this.lastFrame.opaqueCopyKept = false;
+    this.material.opaqueCopyKeptNow = this.material.opaqueCopyTakenNow = false;
     let root: Object3D = this;
     while (root.parent !== null) root = root.parent;
     if ((root as Partial<Scene>).overrideMaterial) return false;

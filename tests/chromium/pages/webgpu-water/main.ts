@@ -622,17 +622,25 @@ async function onChangeFrames(reflectionPass: Pass): Promise<Array<[string, bool
 }
 
 /**
- * reflectionUpdate 'onChange' on the WebGPU backend: which renders keep the copy of the opaque
- * pass ('reuse') taken in an earlier one, and how far a kept copy's frame is from one copied anew
- * (the largest channel difference, 8-bit): the first frame against the next (kept), and the frame
- * kept after the ball moved against the same view with 'always' (copied).
+ * reflectionUpdate 'onChange' on the WebGPU backend: which renders keep the copies of the opaque
+ * pass ('reuse'; with absorption its depth's too) taken in an earlier one, how many copies each
+ * render took (the backend's copyFramebufferToTexture calls), and how far a kept copy's frame is
+ * from one copied anew (the largest channel difference, 8-bit): the first frame against the next
+ * (kept), and the frame kept after the ball moved against the same view with 'always' (copied).
  */
-async function onChangeCopies(): Promise<{ kept: Array<[string, boolean]>; keptAgainstFirst: number; keptAgainstCopied: number }> {
+async function onChangeCopies(options: Record<string, unknown>): Promise<{ kept: Array<[string, boolean, number]>; keptAgainstFirst: number; keptAgainstCopied: number }> {
   const { renderer, target } = await startRenderer();
   const { scene, camera } = buildScene();
-  const w = new GPUWaterSystem({ ...water, reflectionUpdate: 'onChange' });
+  const w = new GPUWaterSystem({ ...water, ...options, reflectionUpdate: 'onChange' });
   scene.add(w);
   renderer.setRenderTarget(target);
+  const backend = renderer.backend as unknown as { copyFramebufferToTexture(...args: unknown[]): unknown };
+  const copyOf = backend.copyFramebufferToTexture.bind(backend);
+  let copies = 0;
+  backend.copyFramebufferToTexture = (...args: unknown[]) => {
+    copies++;
+    return copyOf(...args);
+  };
   const ball = scene.children[0]!;
   const pixels = async () => Array.from((await renderer.readRenderTargetPixelsAsync(target, 0, 0, SIZE, SIZE)) as Uint8Array);
   const largest = (a: number[], b: number[]) => a.reduce((m, v, k) => (k % 4 === 3 ? m : Math.max(m, Math.abs(v - b[k]!))), 0);
@@ -645,13 +653,14 @@ async function onChangeCopies(): Promise<{ kept: Array<[string, boolean]>; keptA
     ['invalidate()', () => w.invalidate()],
     ['the camera moved', () => { camera.position.y += 0.2; camera.updateMatrixWorld(); }],
   ];
-  const kept: Array<[string, boolean]> = [];
+  const kept: Array<[string, boolean, number]> = [];
   const frames = new Map<string, number[]>();
   for (const [label, change] of steps) {
     await new Promise(requestAnimationFrame);
     change();
+    copies = 0;
     renderer.render(scene, camera);
-    kept.push([label, w.lastFrame.opaqueCopyKept]);
+    kept.push([label, w.lastFrame.opaqueCopyKept, copies]);
     if (label === 'first frame' || label === 'nothing changed' || label === 'nothing changed again') frames.set(label, await pixels());
   }
   // the view of 'nothing changed again', copied: the camera back, every render copying
@@ -1319,7 +1328,7 @@ async function run() {
   const rippledFrames = await timed('rippledFrames', async () => [drawWebGL('reuse', rippled), drawWebGL('separate', rippled), await drawWebGPU(false, 'reuse', 'mirror', rippled), await drawWebGPU(true, 'separate', 'mirror', rippled)]);
   const errors = BAD_OPTIONS.map((options) => ({ options: JSON.stringify(options), webgl: errorOf(() => new GLWaterSystem(options)), webgpu: errorOf(() => new GPUWaterSystem(options)) }));
   const onChange = await timed('onChange', async () => ({ mirror: await onChangeFrames('mirror'), reflector: await onChangeFrames('reflector') }));
-  const onChangeCopied = await timed('onChangeCopies', onChangeCopies);
+  const onChangeCopied = await timed('onChangeCopies', async () => ({ reuse: await onChangeCopies({}), absorbing: await onChangeCopies({ absorption: [0.3, 0.1, 0.05] }) }));
   const policy = await timed('policy', policyAndLife);
   const unsupported = [{ clipMode: 'clipPlane' }].map((options) => errorOf(() => new GPUWaterSystem(options as never)));
   const webgpuOnly = BAD_WEBGPU_OPTIONS.map((options) => ({ options: JSON.stringify(options), webgl: errorOf(() => new GLWaterSystem(options)), webgpu: errorOf(() => new GPUWaterSystem(options as never)) }));
