@@ -454,8 +454,8 @@ vec3 shoal_windowMarchUV(vec3 surface, vec3 bent, vec3 up, float reach) {
       vec2 met = shoal_windowMetUV(surface, bent, clipStart, clipAlong, before, after);
       // met at the line: within four texels' height of the plane (a bank seen nearly edge-on
       // there spans less of the image than its height)
-      float texelHeight = 2.0 * -(surface.z + after * bent.z) * refractionTexel.y / cameraProjection[1][1];
-      if (met.x >= 0.0) return vec3(met, after * dot(bent, up) < 4.0 * texelHeight ? 0.875 : 1.0);
+      // (told only where the caller uses it: a separate pass)
+      if (met.x >= 0.0) return vec3(met, behindClipped > 0.5 && after * dot(bent, up) < 4.0 * 2.0 * -(surface.z + after * bent.z) * refractionTexel.y / cameraProjection[1][1] ? 0.875 : 1.0);
     }
     inFront = at.x < 0.1;
     previous = at;

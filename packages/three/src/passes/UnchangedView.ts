@@ -18,6 +18,7 @@ export interface ViewRenderer {
 }
 
 const _clear = new Color();
+const NO_PLANES: readonly Plane[] = [];
 /** A number per renderer (one water may be drawn by two: each context holds its own images). */
 const rendererIds = new WeakMap<ViewRenderer, number>();
 let nextRendererId = 0;
@@ -67,7 +68,7 @@ export class UnchangedView {
     s.push(_clear.r, _clear.g, _clear.b, renderer.getClearAlpha());
     s.push(renderer.toneMapping, renderer.toneMappingExposure, renderer.outputColorSpace, renderer.localClippingEnabled === true);
     s.push(renderer.shadowMap.enabled, renderer.shadowMap.type);
-    for (const p of renderer.clippingPlanes ?? []) s.push(p.normal.x, p.normal.y, p.normal.z, p.constant);
+    for (const p of renderer.clippingPlanes ?? NO_PLANES) s.push(p.normal.x, p.normal.y, p.normal.z, p.constant);
     const override = scene.overrideMaterial;
     s.push(override?.id ?? -1, override?.version ?? -1);
     const wasKnown = this.known;

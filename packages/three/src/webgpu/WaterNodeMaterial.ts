@@ -146,6 +146,14 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
    */
   keepsOpaqueCopy: ((frame: NodeFrame) => boolean) | null = null;
 
+  /** Bumped by WaterSystem whenever the copies' view changed: a texture copied before then is stale. */
+  copyGeneration = 0;
+  /** Whether a copy node kept its texture, and whether one copied, in the render being drawn (WaterSystem reads and clears them). */
+  opaqueCopyKeptNow = false;
+  opaqueCopyTakenNow = false;
+  /** The generation each copy texture was last copied in. */
+  private readonly copiedIn = new WeakMap<CopiedTexture, number>();
+
   constructor(options: WaterMaterialOptions = {}) {
     const o = resolveWaterMaterialOptions(options);
     if (o.lookups !== 'offset') throw new RangeError(`${WATER_MATERIAL_OWNER}: lookups '${o.lookups}' is not on WebGPURenderer yet (WebGLRenderer's WaterSystem has it): leave it 'offset' here`);
@@ -650,13 +658,6 @@ export class WaterNodeMaterial extends MeshBasicNodeMaterial {
     return node;
   }
 
-  /** Bumped by WaterSystem whenever the copies' view changed: a texture copied before then is stale. */
-  copyGeneration = 0;
-  /** Whether a copy node kept its texture, and whether one copied, in the render being drawn (WaterSystem reads and clears them). */
-  opaqueCopyKeptNow = false;
-  opaqueCopyTakenNow = false;
-  /** The generation each copy texture was last copied in. */
-  private readonly copiedIn = new WeakMap<CopiedTexture, number>();
 
   /** Notes the textures the copies of the opaque pass drew into this frame (WaterSystem calls it after each draw), for dispose(). */
   noteCopies(): void {
